@@ -1,0 +1,13 @@
+# The command line: main.cpp plus one cmd_<name>.cpp per subcommand.
+file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
+add_executable(edflow-vp main.cpp ${command_sources})
+target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
+target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings)
+# Link every project library that exists; commands pick what they need.
+foreach(lib edflow_io edflow_reference edflow_sim edflow_models edflow_power
+            edflow_platform edflow_firmware)
+  if(TARGET ${lib})
+    target_link_libraries(edflow-vp PRIVATE ${lib})
+  endif()
+endforeach()
+set_target_properties(edflow-vp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
