@@ -1,0 +1,92 @@
+// Streaming event readers and writers: the interface every file format
+// implements. Readers hand out events in batches (constant memory for any
+// file length); writers take batches.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+
+#include "common/event.h"
+
+namespace edflow::io {
+
+enum class Format { Aedat2, Aedat31, Aedat4, RpgText, Evt2, Evt3, Dat, Hdf5, Unknown };
+
+std::string to_string(Format f);
+// Parses a format name as the command line spells it ("aedat2", "aedat4",
+// "txt", "evt3", ...). Throws std::invalid_argument naming the choices.
+Format parse_format(const std::string& name);
+
+// What a reader knows about its stream before or while reading it.
+struct StreamInfo {
+  Format format = Format::Unknown;
+  uint16_t width = 0;   // sensor width in pixels (0 if the file does not say)
+  uint16_t height = 0;  // sensor height in pixels
+  std::string source;   // path, for messages
+  std::string chip;     // e.g. "DAVIS346" when the header names it
+};
+
+// A problem with the input, with where it was found: a byte offset for
+// binary formats, a line number for text formats.
+class FormatError : public std::runtime_error {
+ public:
+  FormatError(const std::string& file, std::string where, const std::string& what);
+  const std::string& file() const { return file_; }
+  const std::string& where() const { return where_; }
+
+ private:
+  std::string file_;
+  std::string where_;
+};
+
+// How a reader treats data that is readable but wrong (coordinates outside
+// the sensor, timestamps going backwards). The default stops with an error:
+// data is never silently changed.
+enum class BadDataPolicy { Stop, SkipAndCount };
+
+struct ReaderOptions {
+  BadDataPolicy policy = BadDataPolicy::Stop;
+  std::optional<uint16_t> width;   // override the sensor size from the file
+  std::optional<uint16_t> height;
+  std::optional<Format> format;    // override content-based detection
+};
+
+// Counts of what a reader passed over, by reason.
+struct ReaderCounts {
+  uint64_t events = 0;            // events handed out
+  uint64_t skipped_non_dvs = 0;   // APS, IMU, special, trigger, frame data
+  uint64_t skipped_out_of_range = 0;
+  uint64_t skipped_time_backwards = 0;
+};
+
+class EventReader {
+ public:
+  virtual ~EventReader() = default;
+  // Fills out with up to out.size() events, returns how many; 0 means the
+  // end of the stream. Throws FormatError on input it cannot read.
+  virtual size_t read(std::span<Event> out) = 0;
+  virtual const StreamInfo& info() const = 0;
+  virtual const ReaderCounts& counts() const = 0;
+};
+
+class EventWriter {
+ public:
+  virtual ~EventWriter() = default;
+  virtual void write(std::span<const Event> events) = 0;
+  // Flushes and closes; called by the destructor too, but call it to see errors.
+  virtual void close() = 0;
+};
+
+// Opens a reader, detecting the format from the file's content (the file
+// name only breaks ties). Throws FormatError for a missing, empty or
+// unrecognised file.
+std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOptions& opts = {});
+
+// Opens a writer for format (Format::Unknown: from the file name's ending).
+std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamInfo& info,
+                                         Format format = Format::Unknown);
+
+}  // namespace edflow::io
