@@ -38,7 +38,7 @@ include_directories(${CMAKE_SOURCE_DIR})
 enable_testing()
 
 # Each folder has one job and its own CMakeLists.txt; libraries first.
-foreach(dir common io reference sim models power platforms firmware apps bench tests)
+foreach(dir common io reference synth metrics sim models power platforms firmware apps bench tests)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
