@@ -4,7 +4,7 @@ add_executable(edflow-vp main.cpp ${command_sources})
 target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings)
 # Link every project library that exists; commands pick what they need.
-foreach(lib edflow_io edflow_reference edflow_sim edflow_models edflow_power
+foreach(lib edflow_io edflow_reference edflow_synth edflow_metrics edflow_sim edflow_models edflow_power
             edflow_platform edflow_firmware)
   if(TARGET ${lib})
     target_link_libraries(edflow-vp PRIVATE ${lib})
