@@ -13,7 +13,8 @@
 
 namespace edflow::io {
 
-enum class Format { Aedat2, Aedat31, Aedat4, RpgText, Evt2, Evt3, Dat, Hdf5, Unknown };
+// Csv: the `[i,]t_us,x,y,p` table the golden files use (optionally .csv.gz).
+enum class Format { Aedat2, Aedat31, Aedat4, RpgText, Evt2, Evt3, Dat, Hdf5, Csv, Unknown };
 
 std::string to_string(Format f);
 // Parses a format name as the command line spells it ("aedat2", "aedat4",
@@ -52,6 +53,9 @@ struct ReaderOptions {
   std::optional<uint16_t> width;   // override the sensor size from the file
   std::optional<uint16_t> height;
   std::optional<Format> format;    // override content-based detection
+  // AEDAT 2.0: the jAER chip class (or a short name like "DAVIS346") to use
+  // instead of the file's `# AEChip:` line; it decides the address layout.
+  std::optional<std::string> chip;
 };
 
 // Counts of what a reader passed over, by reason.
@@ -60,6 +64,11 @@ struct ReaderCounts {
   uint64_t skipped_non_dvs = 0;   // APS, IMU, special, trigger, frame data
   uint64_t skipped_out_of_range = 0;
   uint64_t skipped_time_backwards = 0;
+  uint64_t skipped_invalid = 0;   // events the file itself marks invalid (AEDAT 3.1)
+  // The non-DVS elements by kind (each also counted in skipped_non_dvs).
+  uint64_t frames = 0;
+  uint64_t imu_samples = 0;
+  uint64_t triggers = 0;
 };
 
 class EventReader {
