@@ -1,0 +1,125 @@
+// SFAST corner detector as built (HLS: SFAST_process_data, sfast.cpp), stage
+// by stage: preProcessStream (own slice rotation, border marking) -> rwSAE
+// (write, incremental clear, ring read from slice t+1) -> sortedIdx
+// (rank_ring) -> checkIdx (detect_streak) -> finalCornerChecking
+// (condition2) -> combineOutputStream (flag, status counters).
+// The thesis variant (inner then outer ring, §6.3.2) is a parameter.
+#pragma once
+#include <cstdint>
+
+#include "common/event.h"
+#include "reference/finding_log.h"
+#include "reference/param.h"
+#include "reference/sfast_condition2.h"
+#include "reference/sfast_slice.h"
+#include "reference/slice_rotator.h"
+
+namespace edflow::ref {
+
+enum class SfastRings : uint8_t { OuterOnly, InnerAndOuter };
+
+struct SfastConfig {
+  SliceRotatorConfig rotation;  // SFAST's own copy of the area logic
+  Param<SfastRings> rings{SfastRings::OuterOnly, "sfast.rings",
+                          "circles tested: OuterOnly (as built; the inner ring is dead code) or "
+                          "InnerAndOuter (thesis: a corner on both)",
+                          SfastRings::OuterOnly, SfastRings::InnerAndOuter};
+  Param<int> threshold{3, "sfast.threshold",
+                       "KP_thr: min streak count minus max other count must exceed it", 0, 255};
+  Param<int> outer_min_streak{3, "sfast.outer_min_streak", "shortest outer streak tested", 1, 11};
+  Param<int> outer_max_streak{11, "sfast.outer_max_streak", "longest outer streak tested", 1, 11};
+  Param<int> inner_min_streak{3, "sfast.inner_min_streak", "shortest inner streak tested", 1, 7};
+  Param<int> inner_max_streak{6, "sfast.inner_max_streak",
+                              "longest inner streak tested (HLS INNER_STREAK_SIZE_END 6)", 1, 7};
+  Param<bool> condition2{true, "sfast.condition2", "apply the Condition 2 shape check", false,
+                         true};
+  Param<int> border_cells{4, "sfast.border_cells",
+                          "coarse pixels at each sensor edge whose events are never checked", 0,
+                          30};
+  Param<int> sensor_width{346, "sfast.sensor_width", "pixels along x, for the border rule", 16,
+                          512};
+  Param<int> sensor_height{260, "sfast.sensor_height", "pixels along y, for the border rule", 16,
+                           512};
+  Param<bool> events_out_doubled{true, "sfast.events_out_doubled",
+                                 "count 2 per event in the events-out status (as built)", false,
+                                 true};
+
+  template <class F>
+  void visit(F&& f) const {
+    rotation.visit(f);
+    f(rings), f(threshold), f(outer_min_streak), f(outer_max_streak), f(inner_min_streak),
+        f(inner_max_streak), f(condition2), f(border_cells), f(sensor_width), f(sensor_height),
+        f(events_out_doubled);
+  }
+  static SfastConfig thesis();
+};
+
+// What preProcessStream hands to rwSAE.
+struct SfastPreProcessed {
+  uint32_t x = 0, y = 0;  // 10-bit addresses
+  uint32_t ts = 0;        // 32-bit timestamp, 0 = do not check (border or t = 0)
+  uint8_t slot = 0;       // write slice
+  bool rotated = false;
+  bool border = false;
+};
+
+// Work of one event, for the timing and power models.
+struct SfastWork {
+  uint8_t ring_pixels_read = 0;  // BRAM reads of ring pixels (one word each)
+  uint8_t words_written = 0;     // read-modify-write of the event pixel
+  uint8_t words_cleared = 0;     // background clear of the spare slice
+  bool checked = false;          // ranking and streak test ran (size != 0)
+  bool rotated = false;          // preProcessStream ran its 32-step reset loop
+};
+
+struct SfastResult {
+  bool corner = false;     // final flag (config bit 0 forces it)
+  bool forwarded = true;   // false in filter mode (config bit 1) for a non-corner
+  SfastPreProcessed pre;
+  StreakResult outer;      // checkIdx result (size, start) on the outer ring
+  bool inner_corner = true;
+  SfastWork work;
+};
+
+struct SfastStatus {  // AXI4-Lite status registers at 0x43C50000
+  uint64_t events_in = 0;    // 0x18
+  uint64_t events_out = 0;   // 0x24
+  uint64_t corners = 0;      // 0x30 (64-bit)
+  uint32_t threshold = 3;    // 0x3C
+  uint32_t area_threshold = 700;  // 0x44
+};
+
+class SfastAsBuilt {
+ public:
+  explicit SfastAsBuilt(const SfastConfig& cfg = {}, FindingLog* log = nullptr);
+
+  // Config register 0x10: bit 0 every event a corner, bit 1 only corners
+  // pass, bit 2 threshold from bits 15:8, bit 3 area threshold from 23:8.
+  void set_config(uint32_t reg) { config_ = reg; }
+
+  SfastResult process(const Event& e);
+
+  // Stages, for the timed PE models (each mutates state as the PE does).
+  SfastPreProcessed pre_process(const Event& e);
+  RingValues rw_sae(const SfastPreProcessed& p, RingValues* inner, SfastWork* work);
+  bool combine(bool corner, SfastResult* res);
+
+  const SfastStatus& status() const { return status_; }
+  const SliceRotator& rotator() const { return rotator_; }
+  const SfastSlice& slice() const { return slice_; }
+
+ private:
+  SfastRings rings_;
+  int threshold_, outer_min_, outer_max_, inner_min_, inner_max_;
+  bool condition2_;
+  int border_cells_, coarse_w_, coarse_h_;
+  bool doubled_;
+  int internal_area_threshold_;
+  uint32_t config_ = 0;
+  SliceRotator rotator_;
+  SfastSlice slice_;
+  SfastStatus status_;
+  FindingLog* log_;
+};
+
+}  // namespace edflow::ref

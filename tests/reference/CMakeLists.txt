@@ -1,0 +1,11 @@
+find_package(ZLIB REQUIRED)
+
+add_library(edflow_golden_files STATIC golden_files.cpp)
+target_link_libraries(edflow_golden_files PUBLIC edflow_common ZLIB::ZLIB PRIVATE edflow_warnings)
+target_compile_definitions(edflow_golden_files PRIVATE EDFLOW_SHARED_DIR="${EDFLOW_SHARED_DIR}")
+
+file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+edflow_add_test(reference_unit_tests SOURCES ${unit_sources} LIBS edflow_reference)
+file(GLOB golden_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden_*_test.cpp)
+edflow_add_test(reference_golden_tests SOURCES ${golden_sources}
+                LIBS edflow_reference edflow_golden_files ZLIB::ZLIB)
