@@ -1,0 +1,25 @@
+// Scene specification files (scenarios/synth/*.toml): which scene, its
+// parameters and the DVS emulator's. Strict: a key the loader does not know
+// is an error naming the key, so a typo never silently falls back to a default.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "synth/dvs_emulator.h"
+#include "synth/scene.h"
+#include "synth/strict_toml.h"
+
+namespace edflow::synth {
+
+struct SceneSpec {
+  std::string name;
+  std::string description;
+  std::unique_ptr<Scene> scene;
+  DvsParams dvs;
+};
+
+// Throws SpecError naming the file and key on any problem.
+SceneSpec load_scene_spec(const std::string& path);
+SceneSpec parse_scene_spec(const toml::table& root, const std::string& source);
+
+}  // namespace edflow::synth
