@@ -54,7 +54,9 @@ FormatError::FormatError(const std::string& file, std::string where, const std::
 std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOptions& opts) {
   Format f = opts.format ? *opts.format : detect_format(path);
   switch (f) {
+    case Format::Aedat2: return make_aedat2_reader(path, opts);
     case Format::Aedat4: return make_aedat4_reader(path, opts);
+    case Format::RpgText: return make_rpg_text_reader(path, opts);
     case Format::Csv: return make_csv_reader(path, opts);
     default: break;
   }
@@ -64,6 +66,8 @@ std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOp
 std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamInfo& info, Format format) {
   Format f = format == Format::Unknown ? format_from_name(path) : format;
   switch (f) {
+    case Format::Aedat2: return make_aedat2_writer(path, info);
+    case Format::RpgText: return make_rpg_text_writer(path, info);
     case Format::Csv: return make_csv_writer(path, info);
     default: break;
   }

@@ -36,9 +36,13 @@ bool ReaderBase::reject_range(const Event& e, Where w) {
   return false;
 }
 
-bool ReaderBase::reject_coordinates(int64_t x, int64_t y, int64_t t, Where w) {
-  if (opts_.policy == BadDataPolicy::Stop)
-    fail(w, fmt::format("event at x={} y={} (t={} us) has a coordinate outside 0..65535", x, y, t));
+bool ReaderBase::reject_coordinates(int64_t x, int64_t y, int64_t t, Where w, const char* note) {
+  if (opts_.policy == BadDataPolicy::Stop) {
+    if (check_range_)
+      fail(w, fmt::format("event at {}x={} y={} (t={} us) is outside the {}x{} sensor", note, x, y, t, info_.width,
+                          info_.height));
+    fail(w, fmt::format("event at {}x={} y={} (t={} us) has a coordinate outside 0..65535", note, x, y, t));
+  }
   ++counts_.skipped_out_of_range;
   return false;
 }

@@ -35,8 +35,9 @@ class ReaderBase : public EventReader {
     last_t_ = e.t_us;
     return true;
   }
-  // For coordinates that do not even fit the Event type (negative, > 65535).
-  bool reject_coordinates(int64_t x, int64_t y, int64_t t, Where w);
+  // For coordinates that cannot become an Event (negative, > 65535, or a
+  // raw address outside the sensor before a flip); note names the kind.
+  bool reject_coordinates(int64_t x, int64_t y, int64_t t, Where w, const char* note = "");
   [[noreturn]] void fail(Where w, const std::string& what) const;
 
   StreamInfo info_;
