@@ -19,6 +19,7 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)
 
 # One interface target carries the SystemC settings everyone needs.
 add_library(edflow_systemc INTERFACE)

@@ -1,0 +1,105 @@
+// The local time of one simulated process, with temporal decoupling.
+//
+// A process (a PE's thread) may run ahead of the SystemC kernel on its own
+// local time and only synchronises when it is more than a quantum ahead
+// (tlm_utils::tlm_quantumkeeper). Its local time is also its *horizon*: a
+// promise that it will never again act on a FIFO at an earlier time. Other
+// processes use the horizon to answer time-dependent questions ("is the FIFO
+// full at t?") exactly, whatever the kernel's interleaving: this is the
+// conservative-synchronisation half of the smart-FIFO scheme.
+#pragma once
+#include <string>
+
+#include <systemc>
+#include <tlm_utils/tlm_quantumkeeper.h>
+
+#include "sim/time.h"
+
+namespace edflow::sim {
+
+// Something a blocked process waits for, that can say the earliest time it
+// could arrive (a FIFO: its producer's horizon plus the FIFO latency).
+class ArrivalBound {
+ public:
+  virtual ~ArrivalBound() = default;
+  virtual Tick earliest_arrival(int depth) const = 0;
+};
+
+class LocalClock {
+ public:
+  explicit LocalClock(std::string owner) : owner_(std::move(owner)) {}
+
+  const std::string& owner() const { return owner_; }
+  Tick now() const { return now_; }
+
+  // The earliest time this process can act again. While it is blocked
+  // reading an empty FIFO it cannot act before that FIFO's next item
+  // arrives, which lets a producer that feeds it along another path decide
+  // time-dependent questions without waiting for it (lookahead).
+  Tick horizon(int depth = 0) const {
+    if (awaiting_ && depth < kMaxLookaheadDepth) {
+      const Tick a = awaiting_->earliest_arrival(depth + 1);
+      return a > now_ ? a : now_;
+    }
+    return now_;
+  }
+  void set_awaiting(const ArrivalBound* a) { awaiting_ = a; }
+
+  // Moves local time forward (never back) and lets waiters see the progress.
+  void advance_to(Tick t) {
+    if (t > now_) {
+      now_ = t;
+      signal_progress();
+    }
+  }
+  void advance_by(Tick dt) { advance_to(now_ + dt); }
+
+  // Called when the process is done: its horizon becomes infinite.
+  void finish() {
+    now_ = kNever;
+    finished_ = true;
+    signal_progress();
+  }
+  bool finished() const { return finished_; }
+
+  // Yields to the kernel if local time is more than the global quantum
+  // ahead. A process may lag behind the kernel after it was blocked; then
+  // there is nothing to wait for.
+  void maybe_sync() {
+    const Tick k = kernel_now();
+    if (now_ <= k) return;
+    qk_.set(to_sc_time(now_ - k));
+    if (qk_.need_sync()) qk_.sync();
+  }
+
+  // Blocks the calling process until this clock's owner makes progress
+  // (advances its time or acts on one of its FIFOs).
+  void wait_for_progress() {
+    progress_wanted_ = true;
+    sc_core::wait(progress_);
+  }
+  // The same, but gives up after a kernel-time timeout; answers are exact
+  // either way, the timeout only keeps chains of lookahead live.
+  void wait_for_progress(const sc_core::sc_time& timeout) {
+    progress_wanted_ = true;
+    sc_core::wait(timeout, progress_);
+  }
+  void signal_progress() {
+    if (progress_wanted_) {
+      progress_wanted_ = false;
+      progress_.notify(sc_core::SC_ZERO_TIME);
+    }
+  }
+
+ private:
+  static constexpr int kMaxLookaheadDepth = 32;
+  std::string owner_;
+  const ArrivalBound* awaiting_ = nullptr;
+  Tick now_ = 0;
+  bool finished_ = false;
+  bool progress_wanted_ = false;
+  sc_core::sc_event progress_;
+  tlm_utils::tlm_quantumkeeper qk_;
+};
+
+}  // namespace edflow::sim

@@ -1,0 +1,55 @@
+#include "sim/pe.h"
+
+#include <algorithm>
+
+namespace edflow::sim {
+
+static std::vector<Pe*>& registry() {
+  static std::vector<Pe*> r;
+  return r;
+}
+
+const std::vector<Pe*>& Pe::all() { return registry(); }
+
+Pe::Pe(const sc_core::sc_module_name& name, const ClockDomain& clk)
+    : sc_module(name),
+      clk_(clk),
+      clock_(this->name()),
+      stats_(this->name()),
+      items_in_(stats_.counter("items_in", "items", "items accepted")),
+      items_out_(stats_.counter("items_out", "items", "results written")),
+      busy_(stats_.counter("busy_time", "ps", "time the initiation slot was occupied (sum of II)")),
+      starved_(stats_.counter("starved_time", "ps", "time waiting for input (input FIFO empty)")),
+      backpressure_(stats_.counter("backpressure_time", "ps",
+                                   "time stalled by a full output FIFO")),
+      ii_(stats_.distribution("ii", "cycles", "time between accepted items",
+                              static_cast<double>(clk.period()))),
+      latency_(stats_.distribution("latency", "cycles", "accept to result written",
+                                   static_cast<double>(clk.period()))) {
+  registry().push_back(this);
+}
+
+Pe::~Pe() {
+  auto& r = registry();
+  r.erase(std::remove(r.begin(), r.end(), this), r.end());
+}
+
+void Pe::begin_item(Tick t) {
+  if (t > ready()) starved_ += t - ready();
+  accept_ = t;
+  stall_ = 0;
+  ++items_in_;
+}
+
+void Pe::retire(uint64_t ii_cycles) {
+  if (has_accepted_) ii_.sample(accept_ - prev_accept_);
+  has_accepted_ = true;
+  prev_accept_ = accept_;
+  const Tick next = accept_ + cycles(ii_cycles) + stall_;
+  busy_ += cycles(ii_cycles);
+  backpressure_ += stall_;
+  clock_.advance_to(next);
+  clock_.maybe_sync();
+}
+
+}  // namespace edflow::sim

@@ -1,0 +1,123 @@
+// Base of every timed processing element (PE).
+//
+// A PE handles one item per activation and advances its local time by what
+// the hardware spends on it (DESIGN.md, "Transactions, not cycles"). The
+// base does the bookkeeping every PE shares, from the timestamps alone:
+//   accept(in)        an item enters at a = max(ready, item readable)
+//   emit(out, x, L)   the result leaves at a + L cycles, later if the
+//                     output FIFO is full (back-pressure stalls the pipeline)
+//   retire(II)        the next item may enter at a + II + stall
+// and measures II (time between accepted items), latency, busy time, and
+// stall time split into starved (input empty) and back-pressured (output
+// full).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "sim/local_clock.h"
+#include "sim/stats.h"
+#include "sim/time.h"
+#include "sim/timed_fifo.h"
+
+namespace edflow::sim {
+
+class Pe : public sc_core::sc_module {
+ public:
+  Pe(const sc_core::sc_module_name& name, const ClockDomain& clk);
+
+  LocalClock& local() { return clock_; }
+  const ClockDomain& clock_domain() const { return clk_; }
+  const StatGroup& stats() const { return stats_; }
+  uint64_t items_in() const { return items_in_.value(); }
+  uint64_t items_out() const { return items_out_.value(); }
+  const Distribution& ii() const { return ii_; }
+  const Distribution& latency() const { return latency_; }
+  Tick busy_time() const { return busy_.value(); }
+  Tick starved_time() const { return starved_.value(); }
+  Tick backpressure_time() const { return backpressure_.value(); }
+  bool finished() const { return clock_.finished(); }
+
+  // Every PE constructed, for the end-of-run deadlock check and reports.
+  static const std::vector<Pe*>& all();
+  ~Pe() override;
+
+ protected:
+  Tick ready() const { return clock_.now(); }
+  Tick accepted_at() const { return accept_; }
+  Tick cycles(uint64_t n) const { return clk_.cycles(n); }
+
+  // Takes the next item; nullopt at the end of the stream.
+  template <class T>
+  std::optional<T> accept(TimedFifo<T>& in) {
+    auto p = in.pop(ready());
+    if (!p) return std::nullopt;
+    begin_item(p->time);
+    return std::move(p->item);
+  }
+
+  // A source's item (no input FIFO): it starts at t, or when the PE is ready.
+  void start_item_at(Tick t) { begin_item(std::max(t, ready())); }
+
+  // Takes a further input of the item being processed (a second operand):
+  // it may only delay the item's start.
+  template <class T>
+  std::optional<T> accept_also(TimedFifo<T>& in) {
+    auto p = in.pop(accept_);
+    if (!p) return std::nullopt;
+    if (p->time > accept_) {
+      starved_ += p->time - accept_;
+      accept_ = p->time;
+    }
+    return std::move(p->item);
+  }
+
+  // Writes a result latency_cycles after the item was accepted (plus any
+  // stall so far); returns the write time.
+  template <class T>
+  Tick emit(TimedFifo<T>& out, T item, uint64_t latency_cycles) {
+    const Tick want = accept_ + stall_ + cycles(latency_cycles);
+    const Tick w = out.push(std::move(item), want);
+    stall_ += w - want;
+    ++items_out_;
+    latency_.sample(w - accept_);
+    return w;
+  }
+
+  // Ends the item: the next may enter ii_cycles after this one did, plus
+  // the stalls it suffered. Yields to the kernel if a quantum ahead.
+  void retire(uint64_t ii_cycles);
+
+  // No more input: closes the outputs and gives an infinite horizon.
+  template <class... Fifos>
+  void finish(Fifos&... outs) {
+    [[maybe_unused]] const Tick t = std::max(ready(), last_out_time());
+    (outs.close(t), ...);
+    clock_.finish();
+  }
+
+  StatGroup& stat_group() { return stats_; }
+
+ private:
+  void begin_item(Tick t);
+  Tick last_out_time() const { return accept_ + stall_; }
+
+  const ClockDomain& clk_;
+  LocalClock clock_;
+  StatGroup stats_;
+  Counter& items_in_;
+  Counter& items_out_;
+  Counter& busy_;
+  Counter& starved_;
+  Counter& backpressure_;
+  Distribution& ii_;
+  Distribution& latency_;
+  Tick accept_ = 0;
+  Tick prev_accept_ = 0;
+  Tick stall_ = 0;
+  bool has_accepted_ = false;
+};
+
+}  // namespace edflow::sim

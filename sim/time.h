@@ -1,0 +1,45 @@
+// Simulated time as the timing arithmetic sees it: integer picoseconds.
+//
+// Every timing decision in EDFLOW-VP is computed from these ticks, never
+// from sc_time_stamp(): the kernel only orders processes. That is what makes
+// a run with temporal decoupling give the same statistics as one without
+// (DESIGN.md, "How timing is modelled").
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <systemc>
+
+namespace edflow::sim {
+
+using Tick = uint64_t;  // picoseconds
+inline constexpr Tick kNever = std::numeric_limits<Tick>::max();
+inline constexpr Tick kPsPerUs = 1'000'000;
+
+inline sc_core::sc_time to_sc_time(Tick t) { return sc_core::sc_time::from_value(t); }
+inline Tick kernel_now() { return sc_core::sc_time_stamp().value(); }
+
+// A block's clock: cycles of it converted to ticks in one place (STYLE.md 4).
+class ClockDomain {
+ public:
+  explicit ClockDomain(double mhz = 100.0) { set_mhz(mhz); }
+  void set_mhz(double mhz) {
+    if (!(mhz > 0.0 && mhz <= 10'000.0))
+      throw std::invalid_argument("clock frequency " + std::to_string(mhz) +
+                                  " MHz is outside (0, 10000] MHz");
+    mhz_ = mhz;
+    period_ = static_cast<Tick>(1e6 / mhz + 0.5);
+  }
+  double mhz() const { return mhz_; }
+  Tick period() const { return period_; }
+  Tick cycles(uint64_t n) const { return n * period_; }
+  double to_cycles(Tick t) const { return static_cast<double>(t) / static_cast<double>(period_); }
+
+ private:
+  double mhz_ = 100.0;
+  Tick period_ = 10'000;
+};
+
+}  // namespace edflow::sim

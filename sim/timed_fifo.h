@@ -1,0 +1,308 @@
+// A bounded FIFO whose items carry simulated time: the channel between PEs.
+//
+// Writers and readers run on their own local time (LocalClock) and may be
+// ahead of the kernel. Item n is written at
+//     w_n = max(t_writer, r_{n-D} + free_latency, w_{n-1})
+// (the slot it needs was freed when item n-D was read) and read at
+//     r_n = max(t_reader, w_n + latency, r_{n-1}).
+// These formulas alone decide the timing; the kernel is only asked to block
+// a process when the item or the slot it needs has not been produced yet in
+// simulation order. So the statistics do not depend on how far processes
+// run ahead (the smart-FIFO idea, Helmstetter et al., DATE 2013).
+//
+// Time-dependent questions (is there room at t? how full is it at t?) are
+// answered exactly with the other side's horizon (see LocalClock).
+#pragma once
+#include <algorithm>
+#include <deque>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <systemc>
+
+#include "sim/blocking.h"
+#include "sim/local_clock.h"
+#include "sim/stats.h"
+#include "sim/time.h"
+
+namespace edflow::sim {
+
+// What every FIFO offers regardless of its item type: reports, the
+// end-of-run accounting, and the list of all FIFOs.
+class FifoBase : public ArrivalBound {
+ public:
+  FifoBase();
+  ~FifoBase() override;
+  virtual const std::string& path() const = 0;
+  virtual size_t depth() const = 0;
+  virtual const LevelHistogram& occupancy() const = 0;
+  virtual const StatGroup& stats() const = 0;
+  virtual std::string writer_name() const = 0;
+  virtual std::string reader_name() const = 0;
+  virtual void finalize(Tick end) = 0;
+  // The latest write or read time so far.
+  virtual Tick last_activity() const = 0;
+  static const std::vector<FifoBase*>& all();
+};
+
+template <class T>
+class TimedFifo : public FifoBase {
+ public:
+  struct Popped {
+    T item;
+    Tick time;  // when the reader took it
+  };
+
+  // latency: write to earliest read; free_latency: read to earliest reuse of
+  // the slot by a write (a registered full flag: one cycle).
+  TimedFifo(std::string path, size_t depth, Tick latency, Tick free_latency)
+      : path_(std::move(path)),
+        depth_(check_depth(path_, depth)),
+        latency_(latency),
+        free_latency_(free_latency),
+        ring_(depth),
+        stats_(path_),
+        pushes_(stats_.counter("pushes", "items", "items written")),
+        pops_(stats_.counter("pops", "items", "items read")),
+        rejected_(stats_.counter("rejected", "items", "non-blocking writes refused: FIFO full")),
+        writer_blocked_(stats_.counter("writer_blocked_time", "ps",
+                                       "time the writer waited for a free slot")),
+        reader_starved_(stats_.counter("reader_starved_time", "ps",
+                                       "time the reader waited for an item")),
+        occupancy_(stats_.level_histogram("occupancy", "fill level over simulated time", depth,
+                                          static_cast<double>(kPsPerUs))) {}
+
+  TimedFifo(const TimedFifo&) = delete;
+  TimedFifo& operator=(const TimedFifo&) = delete;
+
+  void bind(LocalClock& writer, LocalClock& reader) {
+    writer_ = &writer;
+    reader_ = &reader;
+  }
+
+  const std::string& path() const override { return path_; }
+  size_t depth() const override { return depth_; }
+  const StatGroup& stats() const override { return stats_; }
+  const LevelHistogram& occupancy() const override { return occupancy_; }
+  std::string writer_name() const override { return writer_ ? writer_->owner() : "?"; }
+  std::string reader_name() const override { return reader_ ? reader_->owner() : "?"; }
+  uint64_t pushed() const { return n_push_; }
+  uint64_t popped() const { return n_pop_; }
+  bool closed() const { return closed_; }
+
+  // Blocking write at local time t; returns the time it was written (>= t).
+  Tick push(T item, Tick t) {
+    while (n_push_ >= n_pop_ + depth_) wait_blocked(pop_event_, writer_waiting_, "full", *writer_);
+    const Tick w = std::max({t, slot_free_time(), last_push_});
+    writer_blocked_ += w - t;
+    store(std::move(item), w);
+    return w;
+  }
+
+  // Non-blocking write at t: false (and counted) if there is no room at t.
+  bool try_push(T item, Tick t) {
+    for (;;) {
+      if (n_push_ < n_pop_ + depth_) {
+        if (slot_free_time() > t) break;
+        store(std::move(item), std::max(t, last_push_));
+        return true;
+      }
+      // The slot's occupant is unread: can the reader free it by t?
+      if (reader_->finished() || reader_->horizon() + free_latency_ > t) break;
+      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+    }
+    ++rejected_;
+    return false;
+  }
+
+  // Blocking read at local time t; nullopt when the writer closed the FIFO
+  // and every item was read.
+  std::optional<Popped> pop(Tick t) {
+    if (n_pop_ == n_push_) {
+      if (closed_) return std::nullopt;
+      reader_->set_awaiting(this);
+      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
+      reader_->set_awaiting(nullptr);
+      if (n_pop_ == n_push_) return std::nullopt;
+    }
+    Slot& s = ring_[n_pop_ % depth_];
+    const Tick r = std::max({t, s.written + latency_, last_pop_});
+    reader_starved_ += r - t;
+    pending_reads_.push_back(r);
+    s.read = r;
+    last_pop_ = r;
+    ++n_pop_;
+    ++pops_;
+    Popped out{std::move(s.item), r};
+    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    reader_->signal_progress();
+    account(false);
+    return out;
+  }
+
+  // The writer is done: once drained, pop() returns nullopt.
+  void close(Tick t) {
+    closed_ = true;
+    close_time_ = std::max(t, last_push_);
+    if (reader_waiting_) notify(push_event_, reader_waiting_);
+    writer_->signal_progress();
+  }
+
+  // Reader side, before reading at t: how many items are in the FIFO at t.
+  size_t level_at_reader(Tick t) {
+    for (;;) {
+      const bool exact = closed_ || writer_->finished() || n_push_ - n_pop_ == depth_ ||
+                         writer_->horizon() > t;
+      if (exact) return count_written_by(t);
+      writer_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+    }
+  }
+
+  // Writer side, at t (not before its last write): how many items are in
+  // the FIFO at t: the unread ones plus those read after t.
+  size_t level_at_writer(Tick t) {
+    t = std::max(t, last_push_);
+    for (;;) {
+      if (n_push_ == n_pop_ || reader_->finished() || reader_->horizon() > t)
+        return static_cast<size_t>(n_push_ - n_pop_ + (n_pop_ - first_read_after(t)));
+      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+    }
+  }
+
+  // ArrivalBound: the earliest time a next item could be readable.
+  Tick earliest_arrival(int depth) const override {
+    if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written + latency_;
+    if (closed_ || !writer_) return kNever;
+    const Tick h = writer_->horizon(depth);
+    return h == kNever ? kNever : h + latency_;
+  }
+
+  // Closes the occupancy accounting at the end of the run.
+  void finalize(Tick end) override {
+    account(true);
+    if (end > acct_time_) occupancy_.add(level_, end - acct_time_);
+    acct_time_ = std::max(acct_time_, end);
+  }
+  Tick last_activity() const override { return std::max(last_push_, last_pop_); }
+
+ private:
+  struct Slot {
+    T item{};
+    Tick written = 0;
+    Tick read = 0;
+  };
+
+  static size_t check_depth(const std::string& path, size_t depth) {
+    if (depth == 0 || depth > (1u << 24))
+      throw std::invalid_argument("FIFO " + path + ": depth " + std::to_string(depth) +
+                                  " is outside [1, 16777216]");
+    return depth;
+  }
+
+  Tick slot_free_time() const {
+    if (n_push_ < depth_) return 0;
+    return ring_[(n_push_ - depth_) % depth_].read + free_latency_;
+  }
+
+  void store(T&& item, Tick w) {
+    Slot& s = ring_[n_push_ % depth_];
+    s.item = std::move(item);
+    s.written = w;
+    last_push_ = w;
+    ++n_push_;
+    ++pushes_;
+    pending_writes_.push_back(w);
+    if (reader_waiting_) notify(push_event_, reader_waiting_);
+    writer_->signal_progress();
+    account(false);
+  }
+
+  // Occupancy over time: writes and reads merged in time order (reads
+  // first at equal times). The two sides run on their own local times, so
+  // a write or read is added only once the other side's horizon shows that
+  // nothing earlier can still come; at the end everything is added.
+  void account(bool all) {
+    for (;;) {
+      const bool w = !pending_writes_.empty(), r = !pending_reads_.empty();
+      if (w && r) {
+        if (pending_reads_.front() <= pending_writes_.front()) apply(false); else apply(true);
+      } else if (r && (all || writer_done() || writer_->horizon() >= pending_reads_.front())) {
+        apply(false);
+      } else if (w && (all || reader_->finished() || reader_->horizon() > pending_writes_.front())) {
+        apply(true);
+      } else {
+        return;
+      }
+    }
+  }
+  bool writer_done() const { return closed_ || writer_->finished(); }
+  void apply(bool write) {
+    auto& q = write ? pending_writes_ : pending_reads_;
+    const Tick t = q.front();
+    q.pop_front();
+    occupancy_.add(level_, t - acct_time_);
+    acct_time_ = t;
+    if (write) ++level_; else --level_;
+  }
+
+  // Unread items written at or before t (write times are monotone).
+  size_t count_written_by(Tick t) const {
+    uint64_t lo = n_pop_, hi = n_push_;
+    while (lo < hi) {
+      const uint64_t mid = lo + (hi - lo) / 2;
+      if (ring_[mid % depth_].written <= t) lo = mid + 1; else hi = mid;
+    }
+    return static_cast<size_t>(lo - n_pop_);
+  }
+
+  // Index of the first read item whose read time is after t (reads are
+  // monotone; only the last depth reads are still in the ring).
+  uint64_t first_read_after(Tick t) const {
+    uint64_t lo = n_push_ > depth_ ? n_push_ - depth_ : 0, hi = n_pop_;
+    while (lo < hi) {
+      const uint64_t mid = lo + (hi - lo) / 2;
+      if (ring_[mid % depth_].read <= t) lo = mid + 1; else hi = mid;
+    }
+    return lo;
+  }
+
+  void wait_blocked(sc_core::sc_event& ev, bool& flag, const char* why, LocalClock& who) {
+    const size_t token = BlockRegistry::instance().block({who.owner(), path_, why, who.now()});
+    flag = true;
+    sc_core::wait(ev);
+    BlockRegistry::instance().unblock(token);
+  }
+
+  static void notify(sc_core::sc_event& ev, bool& flag) {
+    flag = false;
+    ev.notify(sc_core::SC_ZERO_TIME);
+  }
+
+  std::string path_;
+  size_t depth_;
+  Tick latency_;
+  Tick free_latency_;
+  std::vector<Slot> ring_;
+  LocalClock* writer_ = nullptr;
+  LocalClock* reader_ = nullptr;
+
+  uint64_t n_push_ = 0, n_pop_ = 0;
+  std::deque<Tick> pending_writes_, pending_reads_;
+  Tick last_push_ = 0, last_pop_ = 0, close_time_ = 0, acct_time_ = 0;
+  size_t level_ = 0;
+  bool closed_ = false;
+  bool writer_waiting_ = false, reader_waiting_ = false;
+  sc_core::sc_event push_event_, pop_event_;
+
+  StatGroup stats_;
+  Counter& pushes_;
+  Counter& pops_;
+  Counter& rejected_;
+  Counter& writer_blocked_;
+  Counter& reader_starved_;
+  LevelHistogram& occupancy_;
+};
+
+}  // namespace edflow::sim

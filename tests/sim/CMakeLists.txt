@@ -1,0 +1,2 @@
+edflow_add_test(sim_fifo_timing_test SOURCES fifo_timing_test.cpp LIBS edflow_sim edflow_test_support)
+edflow_add_test(sim_decoupling_test SOURCES decoupling_test.cpp LIBS edflow_sim edflow_test_support)

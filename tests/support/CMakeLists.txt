@@ -1,0 +1,2 @@
+add_library(edflow_test_support STATIC isolated.cpp)
+target_link_libraries(edflow_test_support PUBLIC nlohmann_json::nlohmann_json PRIVATE edflow_warnings)
