@@ -1,0 +1,135 @@
+// ABMOF as built (HLS: EVABMOFStreamWithControl, abmofAccel.cpp), stage by
+// stage: truncateStreamWithControl (select = SFAST's corner flag) ->
+// rotateSliceAllScales (SliceRotator) -> per scale, coarse (2) to fine (0):
+// rwSlices (MultiscaleSlices: write, clear, read RB/SA), [reOrderStream],
+// colStreamToColSum + accumulateStream + findStreamMin (ScaleMatcher), then
+// getInitOffsetForNextScale -> feedbackAndCombineOutputStream
+// (check_and_combine, FeedbackControl, encode_result_word).
+// Non-corner events skip the matching PEs but are still accumulated.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "common/event.h"
+#include "reference/density_check.h"
+#include "reference/feedback_control.h"
+#include "reference/multiscale_slices.h"
+#include "reference/output_word.h"
+#include "reference/scale_matcher.h"
+#include "reference/slice_rotator.h"
+
+namespace edflow::ref {
+
+struct BlockMatchConfig {
+  Param<int> block_fine{25, "match.block_fine", "b_f: block side at scale 0 (odd)", 3, 31};
+  Param<int> block_medium{13, "match.block_medium", "b_m: block side at scale 1 (odd)", 3, 31};
+  Param<int> block_coarse{7, "match.block_coarse", "b_c: block side at scale 2 (odd)", 3, 31};
+  Param<double> min_valid_fraction{
+      0.01, "match.min_valid_fraction",
+      "B_sparsity,max / SAD_overlap,min: a block with fewer than floor(f b^2) non-zero RB, TB "
+      "or overlapping pixels is rejected (as built 0.01, thesis 0.10)",
+      0.0, 1.0};
+  Param<double> sad_limit_fraction{
+      1.0, "match.sad_limit_fraction",
+      "SAD_max: a minimum SAD >= f * 15 * b^2 is rejected (as built 1.0, from jAER's 2 x 0.5; "
+      "thesis 0.5)",
+      0.0, 1.0};
+  Param<bool> zero_count_in_inner_loop{true, "match.zero_count_in_inner_loop",
+                                       "scales 0/1 add the RB non-zero count 7 times (as built)",
+                                       false, true};
+  Param<bool> valid_count_9bit{true, "match.valid_count_9bit",
+                               "TB/overlap pixel counts are 9 bits wide (as built)", false, true};
+  Param<int> npc_fine{3, "match.npc_fine", "ColSad columns per step at scale 0 (NPC)", 1, 31};
+  Param<bool> dense{false, "match.dense", "match at every event, not only at corners", false,
+                    true};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(block_fine), f(block_medium), f(block_coarse), f(min_valid_fraction), f(sad_limit_fraction),
+        f(zero_count_in_inner_loop), f(valid_count_9bit), f(npc_fine), f(dense);
+  }
+  static BlockMatchConfig thesis();
+};
+
+struct AbmofConfig {
+  SliceRotatorConfig rotation = as_built_rotation();
+  BlockMatchConfig match;
+  FeedbackConfig feedback;
+  Param<int> sensor_width{346, "abmof.sensor_width", "pixels along x", 16, 512};
+  Param<int> sensor_height{260, "abmof.sensor_height", "pixels along y", 16, 512};
+
+  template <class F>
+  void visit(F&& f) const {
+    rotation.visit(f);
+    match.visit(f);
+    feedback.visit(f);
+    f(sensor_width), f(sensor_height);
+  }
+  static SliceRotatorConfig as_built_rotation();  // ABMOF compares t in uint32
+  static AbmofConfig thesis();
+};
+
+struct AbmofWork {
+  bool matched = false;   // the matching PEs ran (corner, or dense mode)
+  bool rotated = false;   // the 32x32 area reset loop ran
+  std::array<ScaleWork, 3> scale{};
+};
+
+struct AbmofResult {
+  uint16_t word = kWordNoFlow;  // bits 10..0 of the result word
+  bool rotation = false;
+  bool valid = false;
+  int ofx = 0, ofy = 0;
+  std::array<ScaleMatch, 3> scale{};  // per-scale minima (when matched)
+  std::array<InitOffset, 3> init{};   // per-scale initial offsets
+  AbmofWork work;
+};
+
+struct AbmofStatus {  // AXI4-Lite status registers at 0x43C60000
+  uint32_t delta_ts = 0;             // 0x18: last rotation delta-ts >> 9
+  uint32_t area_threshold = 700;     // 0x20: k in use
+  uint32_t feedback_threshold = 700; // 0x28
+  uint32_t vector_count = 0;         // 0x30
+  uint32_t radius_sum = 0;           // 0x38
+  uint32_t average_target = 30;      // 0x40
+};
+
+class AbmofAsBuilt {
+ public:
+  explicit AbmofAsBuilt(const AbmofConfig& cfg = {}, FindingLog* log = nullptr);
+
+  // Config register 0x10: bit 0 area threshold from bits 23:8, bit 1
+  // average target from bits 23:8 (both sticky, as built).
+  void set_config(uint32_t reg) { config_ = reg; }
+
+  AbmofResult process(const Event& e, bool corner);
+
+  // Stages, for the timed PE models.
+  bool rotate_slice(const Event& e);  // returns the rotation decision
+  // rwSlices<s>: write + clear for one scale; when matched, also the patch read.
+  void rw_slices(int scale, const Event& e, bool matched, ScaleWork* work);
+  MatchPatch read_patch(int scale, const Event& e, InitOffset init) const;
+  const ScaleMatcher& matcher(int scale) const { return matchers_[static_cast<size_t>(scale)]; }
+  FlowDecision decide(const Event& e, const std::array<ScaleMatch, 3>& m,
+                      const std::array<InitOffset, 3>& init) const;
+  uint16_t feedback_and_output(const FlowDecision& d, bool rotation, AbmofResult* res);
+
+  AbmofStatus status() const;
+  const SliceRotator& rotator() const { return rotator_; }
+  const MultiscaleSlices& slices() const { return slices_; }
+  const FeedbackControl& feedback() const { return feedback_; }
+
+ private:
+  bool dense_;
+  std::array<int, 3> block_{};
+  DensityCheckConfig check_;
+  std::array<ScaleMatcher, 3> matchers_;
+  int internal_area_threshold_;
+  uint32_t config_ = 0;
+  SliceRotator rotator_;
+  MultiscaleSlices slices_;
+  FeedbackControl feedback_;
+  FindingLog* log_;
+};
+
+}  // namespace edflow::ref

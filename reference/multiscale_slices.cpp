@@ -1,0 +1,80 @@
+#include "reference/multiscale_slices.h"
+
+#include <algorithm>
+#include <cstring>
+
+namespace edflow::ref {
+
+MultiscaleSlices::MultiscaleSlices() {
+  for (int s = 0; s < kScales; ++s)
+    mem_[s].assign(static_cast<size_t>(kSlices) * side(s) * side(s), 0);
+}
+
+void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y,
+                                  FindingLog* log) {
+  uint32_t col = (x & 1023) >> scale, row = (y & 1023) >> scale;
+  if (col >= static_cast<uint32_t>(side(scale)) || row >= static_cast<uint32_t>(side(scale))) {
+    note(log, Quirk::AbmofWriteOutOfRange);
+    return;
+  }
+  uint8_t& p = mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(row))];
+  if (p < 15) ++p;
+}
+
+void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
+  const uint32_t words = static_cast<uint32_t>(words_per_column(scale));
+  const uint32_t s = static_cast<uint32_t>(side(scale));
+  for (int k = 0; k < n; ++k) {
+    uint32_t col = (clear_count_[scale] / words) % s;
+    uint32_t word = clear_count_[scale] % words;
+    uint8_t* p = &mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(word * 32))];
+    std::memset(p, 0, 32);
+    clear_count_[scale] = (clear_count_[scale] + 1) & 8191;
+  }
+}
+
+bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int row0, int n,
+                                   uint8_t* dst) const {
+  const int s = side(scale);
+  if (col >= static_cast<uint32_t>(s)) {
+    std::memset(dst, 0, static_cast<size_t>(n));
+    return false;
+  }
+  int lo = std::max(row0, 0), hi = std::min(row0 + n, s);
+  if (lo >= hi) {
+    std::memset(dst, 0, static_cast<size_t>(n));
+    return false;
+  }
+  std::memset(dst, 0, static_cast<size_t>(n));
+  std::memcpy(dst + (lo - row0), &mem_[scale][index(scale, slot, static_cast<int>(col), lo)],
+              static_cast<size_t>(hi - lo));
+  return lo == row0 && hi == row0 + n;
+}
+
+MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x,
+                                        uint32_t y, InitOffset init, int block,
+                                        FindingLog* log) const {
+  constexpr int r = MatchPatch::kRadius;
+  MatchPatch p;
+  p.block = block;
+  const int h = block / 2 + r;  // half width of the column the hardware reads
+  const int xs = static_cast<int>((x & 1023) >> scale), ys = static_cast<int>((y & 1023) >> scale);
+  bool ok = true;
+  for (int kx = 0; kx < block; ++kx) {
+    // Scales 0/1 address the column at x - h + k (10-bit) plus r; scale 2
+    // at x - h + (k + r): the same column unless the address wraps.
+    uint32_t col = scale == 2 ? static_cast<uint32_t>(xs - h + kx + r) & 1023
+                              : (static_cast<uint32_t>(xs - h + kx) & 1023) + r;
+    ok &= read_column(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
+  }
+  const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & 1023);
+  for (int tx = 0; tx < block + 2 * r; ++tx) {
+    uint32_t col = static_cast<uint32_t>(xs - h + tx + init.dx) & 1023;
+    ok &= read_column(scale, tag_slot, col, yw - h, block + 2 * r, p.tag[tx]);
+  }
+  p.out_of_range = !ok;
+  if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);
+  return p;
+}
+
+}  // namespace edflow::ref

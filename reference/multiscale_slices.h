@@ -1,0 +1,59 @@
+// The multiscale slice memory (§3.2.4, §6.4.1; HLS: glPLSlices,
+// glPLSlicesScale1/2 with writePixScale*, resetPixScale* and readBlockCols*
+// in abmofAccel.cpp). 4 slices x 3 scales of 4-bit saturating counts, one
+// byte per pixel here; scale s is (512 >> s)^2 pixels stored as columns of
+// 32-pixel words along y, [slice][x][word]. Slice t (the write slot) takes
+// the events, t+1 is the reference slice, t+2 the target slice and t+3 is
+// cleared in the background, a few words per event (2 words per event and
+// scale, 2 (b+2r) when the matcher runs), by a free-running 13-bit counter.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "reference/finding_log.h"
+#include "reference/match_patch.h"
+
+namespace edflow::ref {
+
+class MultiscaleSlices {
+ public:
+  static constexpr int kSlices = 4;
+  static constexpr int kScales = 3;
+  static constexpr int side(int scale) { return 512 >> scale; }
+  static constexpr int words_per_column(int scale) { return 16 >> scale; }
+
+  MultiscaleSlices();
+
+  // writePixScale<s>: +1 (saturating at 15) at (x >> s, y >> s) of slot;
+  // x, y are the 10-bit event addresses.
+  void accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, FindingLog* log);
+  // resetPixScale<s> n times with the scale's counter, on slot.
+  void clear_next_words(int scale, uint8_t slot, int n);
+  // readBlockCols<s>: RB from ref_slot around (x >> s, y >> s) and SA from
+  // tag_slot around it moved by init; block side b, radius MatchPatch::kRadius.
+  // Addresses wrap in 10 bits as in the hardware; a pixel outside the arrays
+  // reads 0 and sets out_of_range (the C model reads out of bounds there).
+  MatchPatch read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
+                        InitOffset init, int block, FindingLog* log) const;
+
+  uint8_t pixel(int scale, uint8_t slot, int col, int row) const {
+    return mem_[scale][index(scale, slot, col, row)];
+  }
+  uint32_t clear_counter(int scale) const { return clear_count_[scale]; }
+
+ private:
+  static size_t index(int scale, uint8_t slot, int col, int row) {
+    size_t s = static_cast<size_t>(side(scale));
+    return (static_cast<size_t>(slot & 3) * s + static_cast<size_t>(col)) * s +
+           static_cast<size_t>(row);
+  }
+  // Copies column col, rows row0..row0+n-1 of slot into dst; false if any
+  // pixel was outside the array (those read 0).
+  bool read_column(int scale, uint8_t slot, uint32_t col, int row0, int n, uint8_t* dst) const;
+
+  std::array<std::vector<uint8_t>, kScales> mem_;
+  std::array<uint32_t, kScales> clear_count_{};  // ap_uint<13> resetCntScale<s>
+};
+
+}  // namespace edflow::ref

@@ -1,0 +1,53 @@
+// RowSummer (§6.4.3 PE 5; HLS: accumulateStreamScale* in abmofAccel.cpp,
+// including its minWide/min over y). Sums the b column results of one x
+// offset into the 2r+1 block SADs, applies the density checks (a block with
+// fewer than min_valid non-zero RB pixels, TB pixels or overlapping pixels
+// gets SAD 0x7fff) and returns the first minimum over the y offsets.
+// As built, scales 0 and 1 add the RB non-zero count inside the y loop
+// (7 times per column group; the last group once per y offset so far), and
+// the TB/overlap sums are 9 bits wide; both are switchable.
+#pragma once
+#include <cstdint>
+
+#include "reference/col_sad.h"
+#include "reference/finding_log.h"
+
+namespace edflow::ref {
+
+inline constexpr uint16_t kInvalidSad = 0x7fff;
+inline constexpr uint8_t kNoOffset = 0x3f;  // "no minimum" offset code
+
+struct RowSummerConfig {
+  int block = 25;
+  int min_valid = 6;                    // floor(fraction x b^2)
+  bool zero_count_in_inner_loop = true; // as built at scales 0 and 1
+  int npc = 3;                          // columns per hardware step (groups for the quirk)
+  bool valid_count_9bit = true;         // as built
+};
+
+struct RowMin {
+  uint16_t sad = kInvalidSad;  // minimum block SAD over y offsets (0x7fff: all rejected)
+  uint8_t y_index = 0;         // its y offset index 0..2r, first minimum wins
+};
+
+class RowSummer {
+ public:
+  explicit RowSummer(const RowSummerConfig& cfg) : cfg_(cfg) {}
+  void reset();
+  void add_column(int kx, const ColumnSads& c);
+  // Block SADs after the checks (0x7fff where rejected), then the minimum.
+  RowMin finish(FindingLog* log);
+  const uint16_t* block_sads() const { return block_sad_; }
+
+ private:
+  bool ref_too_sparse(int l, FindingLog* log) const;
+  RowSummerConfig cfg_;
+  uint32_t sad_[kOffsets]{};
+  uint32_t tag_nz_[kOffsets]{};
+  uint32_t overlap_[kOffsets]{};
+  uint32_t ref_nz_before_last_ = 0;  // RB non-zero pixels in all but the last column group
+  uint32_t ref_nz_last_ = 0;         // ... in the last group
+  uint16_t block_sad_[kOffsets]{};
+};
+
+}  // namespace edflow::ref

@@ -1,0 +1,31 @@
+#include "reference/scale_matcher.h"
+
+namespace edflow::ref {
+
+ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const {
+  const int b = cfg_.block;
+  RowSummer rows(cfg_);
+  FindStreamMin fmin;
+  ColumnSads c;
+  for (int i = 0; i < kOffsets; ++i) {
+    rows.reset();
+    for (int kx = 0; kx < b; ++kx) {
+      col_sad(patch.ref[kx], patch.tag[kx + i], b, &c);
+      rows.add_column(kx, c);
+    }
+    fmin.push(i, rows.finish(log));
+  }
+  if (work) {
+    int padded_cols = ((b + cfg_.npc - 1) / cfg_.npc) * cfg_.npc;
+    work->sad_ops = static_cast<uint32_t>(b * b * kOffsets * kOffsets);
+    work->sad_ops_computed = static_cast<uint32_t>(padded_cols * b * kOffsets * kOffsets);
+  }
+  return fmin.result();
+}
+
+InitOffset init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log) {
+  if (!m.found()) note(log, Quirk::AbmofInvalidScaleSeedsNext);
+  return InitOffset{2 * (m.dx() + current.dx), 2 * (m.dy() + current.dy)};
+}
+
+}  // namespace edflow::ref

@@ -1,0 +1,83 @@
+// SFAST then ABMOF as built against the golden outputs of the HLS C models
+// (../shared/golden/README.md): corner flag and 11-bit result word on every
+// event, rotation and valid-vector counts, status registers at the end.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "reference/abmof_as_built.h"
+#include "reference/sfast_as_built.h"
+#include "tests/reference/golden_files.h"
+
+namespace edflow::ref {
+namespace {
+
+struct Expected {
+  const char* name;
+  uint64_t events, corners, rotations, valid;
+  SfastStatus sfast;
+  AbmofStatus abmof;
+};
+
+std::string describe(size_t i, const Event& e, const SfastResult& s, const AbmofResult& a,
+                     const test::GoldenRow& g) {
+  std::ostringstream o;
+  o << "event " << i << " (t=" << e.t_us << " x=" << e.x << " y=" << e.y << " p=" << int(e.p)
+    << "): model corner=" << s.corner << " word=" << a.word << " (scale minima";
+  for (int k = 2; k >= 0; --k)
+    o << " s" << k << ":" << a.scale[k].min_sad << "/0x" << std::hex << int(a.scale[k].code)
+      << std::dec;
+  o << "), golden corner=" << g.sfast_corner << " word=" << g.abmof_word;
+  return o.str();
+}
+
+void run(const Expected& x) {
+  auto events = test::read_golden_events(x.name);
+  auto rows = test::read_golden_rows(x.name);
+  ASSERT_EQ(events.size(), x.events);
+  ASSERT_EQ(rows.size(), x.events);
+  FindingLog log;
+  SfastAsBuilt sfast({}, &log);
+  AbmofAsBuilt abmof({}, &log);
+  uint64_t rotations = 0, valid = 0, bad = 0;
+  for (size_t i = 0; i < events.size(); ++i) {
+    log.set_event(static_cast<int64_t>(i), events[i].t_us);
+    SfastResult s = sfast.process(events[i]);
+    AbmofResult a = abmof.process(events[i], s.corner);
+    rotations += a.rotation;
+    valid += a.valid;
+    bool same = int(s.corner) == rows[i].sfast_corner && a.word == rows[i].abmof_word;
+    if (!same && bad++ == 0) ADD_FAILURE() << x.name << ": first mismatch at " << describe(i, events[i], s, a, rows[i]);
+  }
+  EXPECT_EQ(bad, 0u) << x.name << ": events that differ";
+  EXPECT_EQ(rotations, x.rotations);
+  EXPECT_EQ(valid, x.valid);
+  EXPECT_EQ(sfast.status().events_in, x.sfast.events_in);
+  EXPECT_EQ(sfast.status().events_out, x.sfast.events_out);
+  EXPECT_EQ(sfast.status().corners, x.sfast.corners);
+  AbmofStatus st = abmof.status();
+  EXPECT_EQ(st.delta_ts, x.abmof.delta_ts);
+  EXPECT_EQ(st.area_threshold, x.abmof.area_threshold);
+  EXPECT_EQ(st.feedback_threshold, x.abmof.feedback_threshold);
+  EXPECT_EQ(st.vector_count, x.abmof.vector_count);
+  EXPECT_EQ(st.radius_sum, x.abmof.radius_sum);
+  EXPECT_EQ(st.average_target, x.abmof.average_target);
+  for (const Finding& f : log.findings())
+    std::cout << "  finding " << f.code << " first at event " << f.event_index << " (t=" << f.t_us
+              << " us), " << f.occurrences << " times\n";
+}
+
+TEST(GoldenPipeline, DavisSample) {
+  run({"davis346_sample", 6676, 1050, 2, 221, {6676, 13352, 1050, 3, 700}, {136, 700, 700, 0, 0, 30}});
+}
+TEST(GoldenPipeline, EmlbDemo01) {
+  run({"davis346_emlb_demo01", 319512, 50736, 29, 46029, {319512, 639024, 50736, 3, 700},
+       {23, 700, 1641, 1528, 49187, 30}});
+}
+TEST(GoldenPipeline, SyntheticSquare) {
+  run({"synthetic_square", 100000, 4999, 11, 4426, {100000, 200000, 4999, 3, 700},
+       {67, 700, 1102, 346, 6920, 30}});
+}
+
+}  // namespace
+}  // namespace edflow::ref
