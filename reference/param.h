@@ -1,58 +1,9 @@
-// A configuration parameter declared once: value, default, name, one-line
-// description and the allowed range. Assigning a value outside the range
-// throws std::invalid_argument naming the parameter, so an impossible
-// configuration never reaches the models (STYLE.md 6).
+// The reference library's parameters are the project-wide Param (moved to
+// common/ so the platform, the models and the command line share it).
 #pragma once
-#include <sstream>
-#include <stdexcept>
-#include <string>
+#include "common/param.h"
 
 namespace edflow::ref {
-
-template <class T>
-class Param {
- public:
-  constexpr Param(T def, const char* name, const char* description, T lo, T hi)
-      : value_(def), default_(def), name_(name), description_(description), lo_(lo), hi_(hi) {}
-
-  Param& operator=(T v) {
-    if (v < lo_ || hi_ < v) {
-      std::ostringstream msg;
-      msg << "parameter " << name_ << " = " << show(v) << " is outside [" << show(lo_) << ", "
-          << show(hi_) << "] (" << description_ << ")";
-      throw std::invalid_argument(msg.str());
-    }
-    value_ = v;
-    return *this;
-  }
-  Param& operator=(const Param& other) { return *this = other.value_; }
-  Param(const Param&) = default;
-
-  operator T() const { return value_; }  // NOLINT: a parameter reads like its value
-  T get() const { return value_; }
-  T default_value() const { return default_; }
-  const char* name() const { return name_; }
-  const char* description() const { return description_; }
-  T lo() const { return lo_; }
-  T hi() const { return hi_; }
-
- private:
-  static auto show(T v) {
-    if constexpr (std::is_enum_v<T>) return static_cast<long long>(v);
-    else return v;
-  }
-  T value_;
-  T default_;
-  const char* name_;
-  const char* description_;
-  T lo_;
-  T hi_;
-};
-
-// Throws std::invalid_argument naming the parameter when a cross-parameter
-// rule is broken (for example "must be a power of two").
-inline void require(bool ok, const char* name, const std::string& rule) {
-  if (!ok) throw std::invalid_argument(std::string("parameter ") + name + ": " + rule);
-}
-
+using edflow::Param;
+using edflow::require;
 }  // namespace edflow::ref
