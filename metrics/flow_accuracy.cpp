@@ -1,0 +1,99 @@
+#include "metrics/flow_accuracy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace edflow::metrics {
+
+namespace ba = boost::accumulators;
+
+double endpoint_error(const FlowSample& s) { return std::hypot(s.vx_pps - s.gx_pps, s.vy_pps - s.gy_pps); }
+
+// 2-D angle between the vectors: the flow is in px/s, where Barron's
+// (u, v, 1) convention would mix units; [115] (DVSFLOW16) compares directions.
+double angular_error_deg(const FlowSample& s) {
+  const double ng = std::hypot(s.gx_pps, s.gy_pps), nv = std::hypot(s.vx_pps, s.vy_pps);
+  if (ng <= 0) return -1;
+  if (nv <= 0) return 90;  // a zero estimate has no direction: count it as orthogonal
+  const double c = std::clamp((s.vx_pps * s.gx_pps + s.vy_pps * s.gy_pps) / (ng * nv), -1.0, 1.0);
+  return std::acos(c) * 180 / std::numbers::pi;
+}
+
+void AccuracyAccumulator::add_valid(const FlowSample& s) {
+  ++valid_;
+  vx_(s.vx_pps), vy_(s.vy_pps), gx_(s.gx_pps), gy_(s.gy_pps);
+  const double ee = endpoint_error(s), ee_px = ee * s.interval_s;
+  const double gmag = std::hypot(s.gx_pps, s.gy_pps);
+  ee_pps_(ee), ee_px_(ee_px), gt_mag_(gmag);
+  if (const double ae = angular_error_deg(s); ae >= 0) ae_deg_(ae);
+  const bool over_px = ee_px > rule_.px, over_rel = ee > rule_.fraction_of_gt * gmag;
+  outliers_ += (over_px && over_rel) ? 1 : 0;
+  outliers_either_ += (over_px || over_rel) ? 1 : 0;
+}
+
+static MeanStd mean_std(const auto& acc) {
+  if (ba::count(acc) == 0) return {};
+  return {ba::mean(acc), std::sqrt(std::max(0.0, ba::variance(acc)))};
+}
+
+AccuracyReport AccuracyAccumulator::report() const {
+  AccuracyReport r;
+  r.events = events_;
+  r.processed = processed_;
+  r.valid = valid_;
+  auto pct = [](double a, double b) { return b > 0 ? 100.0 * a / b : 0.0; };
+  r.density_pct = pct(double(valid_), double(events_));
+  r.processed_pct = pct(double(processed_), double(events_));
+  r.flow_x = mean_std(vx_), r.flow_y = mean_std(vy_);
+  r.gt_x = mean_std(gx_), r.gt_y = mean_std(gy_);
+  const double gt_norm = std::hypot(r.gt_x.mean, r.gt_y.mean);
+  r.global_flow_error_pct =
+      pct(std::hypot(r.flow_x.mean - r.gt_x.mean, r.flow_y.mean - r.gt_y.mean), gt_norm);
+  r.aee_pps = mean_std(ee_pps_), r.aee_px = mean_std(ee_px_), r.aae_deg = mean_std(ae_deg_);
+  r.aae_samples = ba::count(ae_deg_);
+  r.relative_aee_pct = valid_ ? pct(r.aee_pps.mean, ba::mean(gt_mag_)) : 0;
+  r.outlier_pct = pct(double(outliers_), double(valid_));
+  r.outlier_either_pct = pct(double(outliers_either_), double(valid_));
+  return r;
+}
+
+static nlohmann::json ms(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
+
+nlohmann::json to_json(const AccuracyReport& r) {
+  return {{"events", r.events},
+          {"processed", r.processed},
+          {"valid", r.valid},
+          {"density_pct", r.density_pct},
+          {"processed_pct", r.processed_pct},
+          {"global_flow_pps", {{"x", ms(r.flow_x)}, {"y", ms(r.flow_y)}}},
+          {"ground_truth_pps", {{"x", ms(r.gt_x)}, {"y", ms(r.gt_y)}}},
+          {"global_flow_error_pct", r.global_flow_error_pct},
+          {"aee_pps", ms(r.aee_pps)},
+          {"aee_px", ms(r.aee_px)},
+          {"aae_deg", ms(r.aae_deg)},
+          {"aae_samples", r.aae_samples},
+          {"relative_aee_pct", r.relative_aee_pct},
+          {"outlier_pct", r.outlier_pct},
+          {"outlier_either_pct", r.outlier_either_pct}};
+}
+
+std::string csv_header() {
+  return "label,events,processed,valid,density_pct,processed_pct,flow_x_mean,flow_x_std,"
+         "flow_y_mean,flow_y_std,gt_x_mean,gt_y_mean,global_flow_error_pct,aee_pps,aee_pps_std,"
+         "aee_px,aee_px_std,aae_deg,aae_deg_std,relative_aee_pct,outlier_pct,outlier_either_pct";
+}
+
+std::string csv_row(const std::string& label, const AccuracyReport& r) {
+  return fmt::format("{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
+                     "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
+                     label, r.events, r.processed, r.valid, r.density_pct, r.processed_pct,
+                     r.flow_x.mean, r.flow_x.std, r.flow_y.mean, r.flow_y.std, r.gt_x.mean,
+                     r.gt_y.mean, r.global_flow_error_pct, r.aee_pps.mean, r.aee_pps.std,
+                     r.aee_px.mean, r.aee_px.std, r.aae_deg.mean, r.aae_deg.std,
+                     r.relative_aee_pct, r.outlier_pct, r.outlier_either_pct);
+}
+
+}  // namespace edflow::metrics
