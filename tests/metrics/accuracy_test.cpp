@@ -93,7 +93,8 @@ TEST(Accuracy, JsonAndCsvCarryTheSameFigures) {
   EXPECT_DOUBLE_EQ(j["aee_pps"]["mean"].get<double>(), 10);
   EXPECT_EQ(j["valid"].get<uint64_t>(), 1u);
   const std::string row = csv_row("x", r);
-  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(csv_header().begin(), csv_header().end(), ','));
+  const std::string header = csv_header();
+  EXPECT_EQ(std::count(row.begin(), row.end(), ','), std::count(header.begin(), header.end(), ','));
   EXPECT_NE(row.find(",10.0000,"), std::string::npos) << row;
 }
 
