@@ -118,7 +118,7 @@ AbmofResult AbmofAsBuilt::process(const Event& e, bool corner) {
     res.init[static_cast<size_t>(s)] = init;
     MatchPatch patch = read_patch(s, e, init);
     res.scale[static_cast<size_t>(s)] = matchers_[static_cast<size_t>(s)].match(patch, log_, &work);
-    if (s > 0) init = init_offset_for_next_scale(res.scale[static_cast<size_t>(s)], init, log_);
+    if (s > 0) init = get_init_offset_for_next_scale(res.scale[static_cast<size_t>(s)], init, log_);
   }
   FlowDecision d = matched ? decide(e, res.scale, res.init) : FlowDecision{};
   feedback_and_output(d, rotation, &res);

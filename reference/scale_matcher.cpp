@@ -23,7 +23,7 @@ ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWo
   return fmin.result();
 }
 
-InitOffset init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log) {
+InitOffset get_init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log) {
   if (!m.found()) note(log, Quirk::AbmofInvalidScaleSeedsNext);
   return InitOffset{2 * (m.dx() + current.dx), 2 * (m.dy() + current.dy)};
 }

@@ -34,6 +34,6 @@ class ScaleMatcher {
 // getInitOffsetForNextScale1/0WithSelect: the next scale's initial offset is
 // twice (this scale's offset plus this scale's initial offset). A code of
 // 0x3f (no minimum) decodes as offset (+4, +4), i.e. +8 px at the next scale.
-InitOffset init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log);
+InitOffset get_init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log);
 
 }  // namespace edflow::ref

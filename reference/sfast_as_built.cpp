@@ -17,12 +17,9 @@ SfastAsBuilt::SfastAsBuilt(const SfastConfig& cfg, FindingLog* log)
       inner_min_(cfg.inner_min_streak),
       inner_max_(cfg.inner_max_streak),
       condition2_(cfg.condition2),
-      border_cells_(cfg.border_cells),
-      coarse_w_(cfg.sensor_width >> 2),
-      coarse_h_(cfg.sensor_height >> 2),
       doubled_(cfg.events_out_doubled),
       internal_area_threshold_(cfg.rotation.area_threshold),
-      rotator_(cfg.rotation),
+      pre_(cfg.rotation, cfg.border_cells, cfg.sensor_width, cfg.sensor_height),
       log_(log) {
   require(cfg.outer_min_streak <= cfg.outer_max_streak, cfg.outer_min_streak.name(),
           "must not exceed sfast.outer_max_streak");
@@ -36,20 +33,9 @@ SfastPreProcessed SfastAsBuilt::pre_process(const Event& e) {
   // Config bit 3: area threshold from bits 23:8. As built the register copy
   // is sticky: clearing the bit keeps the last external value.
   if (config_ & 8u) internal_area_threshold_ = static_cast<int>((config_ >> 8) & 0xffff);
-  int area_thr = internal_area_threshold_;
-  rotator_.set_area_threshold(area_thr);
-  SfastPreProcessed p;
-  p.rotated = rotator_.on_event(e.x, e.y, e.t_us, log_);
-  p.slot = rotator_.write_slot();
-  p.x = e.x & 1023u;
-  p.y = e.y & 1023u;
-  int cx = e.x >> 2, cy = e.y >> 2;
-  p.border = cx < border_cells_ || cx >= coarse_w_ - border_cells_ || cy < border_cells_ ||
-             cy >= coarse_h_ - border_cells_;
-  // Border events are marked by a zero timestamp, so t = 0 is never checked.
-  p.ts = p.border ? 0u : static_cast<uint32_t>(e.t_us);
+  SfastPreProcessed p = pre_.process(e, internal_area_threshold_, log_);
   status_.events_in++;
-  status_.area_threshold = static_cast<uint32_t>(area_thr);
+  status_.area_threshold = static_cast<uint32_t>(internal_area_threshold_);
   return p;
 }
 

@@ -11,8 +11,8 @@
 #include "reference/finding_log.h"
 #include "reference/param.h"
 #include "reference/sfast_condition2.h"
+#include "reference/sfast_pre_process.h"
 #include "reference/sfast_slice.h"
-#include "reference/slice_rotator.h"
 
 namespace edflow::ref {
 
@@ -52,15 +52,6 @@ struct SfastConfig {
         f(events_out_doubled);
   }
   static SfastConfig thesis();
-};
-
-// What preProcessStream hands to rwSAE.
-struct SfastPreProcessed {
-  uint32_t x = 0, y = 0;  // 10-bit addresses
-  uint32_t ts = 0;        // 32-bit timestamp, 0 = do not check (border or t = 0)
-  uint8_t slot = 0;       // write slice
-  bool rotated = false;
-  bool border = false;
 };
 
 // Work of one event, for the timing and power models.
@@ -105,18 +96,17 @@ class SfastAsBuilt {
   bool combine(bool corner, SfastResult* res);
 
   const SfastStatus& status() const { return status_; }
-  const SliceRotator& rotator() const { return rotator_; }
+  const SliceRotator& rotator() const { return pre_.rotator(); }
   const SfastSlice& slice() const { return slice_; }
 
  private:
   SfastRings rings_;
   int threshold_, outer_min_, outer_max_, inner_min_, inner_max_;
   bool condition2_;
-  int border_cells_, coarse_w_, coarse_h_;
   bool doubled_;
   int internal_area_threshold_;
   uint32_t config_ = 0;
-  SliceRotator rotator_;
+  SfastPreProcess pre_;
   SfastSlice slice_;
   SfastStatus status_;
   FindingLog* log_;
