@@ -69,6 +69,8 @@ struct ReaderCounts {
   uint64_t frames = 0;
   uint64_t imu_samples = 0;
   uint64_t triggers = 0;
+  // Under SkipAndCount: where and why the first bad event was dropped.
+  std::string first_skipped;
 };
 
 class EventReader {

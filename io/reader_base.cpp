@@ -33,7 +33,12 @@ bool ReaderBase::reject_range(const Event& e, Where w) {
     fail(w, fmt::format("event at x={} y={} is outside the {}x{} sensor", e.x, e.y, info_.width,
                         info_.height));
   ++counts_.skipped_out_of_range;
+  note_skip(w, fmt::format("x={} y={} outside the {}x{} sensor", e.x, e.y, info_.width, info_.height));
   return false;
+}
+
+void ReaderBase::note_skip(Where w, const std::string& why) {
+  if (counts_.first_skipped.empty()) counts_.first_skipped = fmt::format("{}: {}", w.str(), why);
 }
 
 bool ReaderBase::reject_coordinates(int64_t x, int64_t y, int64_t t, Where w, const char* note) {
@@ -44,6 +49,7 @@ bool ReaderBase::reject_coordinates(int64_t x, int64_t y, int64_t t, Where w, co
     fail(w, fmt::format("event at {}x={} y={} (t={} us) has a coordinate outside 0..65535", note, x, y, t));
   }
   ++counts_.skipped_out_of_range;
+  note_skip(w, fmt::format("{}x={} y={} outside the sensor", note, x, y));
   return false;
 }
 
@@ -51,6 +57,7 @@ bool ReaderBase::reject_time(const Event& e, Where w) {
   if (opts_.policy == BadDataPolicy::Stop)
     fail(w, fmt::format("timestamp goes backwards: {} us after {} us", e.t_us, last_t_));
   ++counts_.skipped_time_backwards;
+  note_skip(w, fmt::format("timestamp {} us after {} us", e.t_us, last_t_));
   return false;
 }
 

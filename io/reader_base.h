@@ -47,6 +47,7 @@ class ReaderBase : public EventReader {
  private:
   bool reject_range(const Event& e, Where w);
   bool reject_time(const Event& e, Where w);
+  void note_skip(Where w, const std::string& why);
 
   bool check_range_ = false;
   int64_t last_t_ = INT64_MIN;

@@ -1,0 +1,97 @@
+// `edflow-vp convert IN OUT`: re-writes a recording in another format
+// (aedat2, txt, csv[.gz]), optionally through the replay filter (window,
+// crop, time scale, rate cap; see io/replay_filter.h).
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "apps/command.h"
+#include "io/event_stream.h"
+#include "io/replay_filter.h"
+
+namespace {
+
+using namespace edflow::io;
+using edflow::Event;
+
+struct ConvertArgs {
+  std::string in, out, format, in_format, chip, crop, rate_mode = "drop";
+  uint16_t width = 0, height = 0;
+  bool skip_bad = false;
+  double from_s = 0, to_s = -1, time_scale = 1, rate_cap = 0;
+};
+
+bool wants_filter(const ConvertArgs& a) {
+  return a.from_s > 0 || a.to_s >= 0 || a.time_scale != 1 || !a.crop.empty() || a.rate_cap > 0;
+}
+
+int run(const ConvertArgs& a) {
+  ReaderOptions opts;
+  opts.policy = a.skip_bad ? BadDataPolicy::SkipAndCount : BadDataPolicy::Stop;
+  if (!a.in_format.empty()) opts.format = parse_format(a.in_format);
+  if (!a.chip.empty()) opts.chip = a.chip;
+  if (a.width) opts.width = a.width;
+  if (a.height) opts.height = a.height;
+  std::unique_ptr<EventReader> reader = open_reader(a.in, opts);
+  const ReplayFilter* filter = nullptr;
+  if (wants_filter(a)) {
+    ReplayOptions r;
+    r.from_us = std::llround(a.from_s * 1e6);
+    if (a.to_s >= 0) r.to_us = std::llround(a.to_s * 1e6);
+    r.time_scale = a.time_scale;
+    if (!a.crop.empty()) r.crop = parse_crop(a.crop);
+    r.rate_cap_eps = a.rate_cap;
+    r.rate_cap_mode = a.rate_mode == "delay" ? RateCapMode::Delay : RateCapMode::Drop;
+    auto f = std::make_unique<ReplayFilter>(std::move(reader), r);
+    filter = f.get();
+    reader = std::move(f);
+  }
+  auto writer = open_writer(a.out, reader->info(), a.format.empty() ? Format::Unknown : parse_format(a.format));
+  std::vector<Event> batch(1 << 16);
+  uint64_t written = 0;
+  while (size_t n = reader->read(batch)) {
+    writer->write(std::span<const Event>(batch).first(n));
+    written += n;
+  }
+  writer->close();
+  const ReaderCounts& c = reader->counts();
+  std::cerr << fmt::format("edflow-vp convert: {} events from {} ({}) to {}\n", written, a.in,
+                           to_string(reader->info().format), a.out);
+  if (c.skipped_non_dvs) std::cerr << fmt::format("  skipped {} non-DVS elements\n", c.skipped_non_dvs);
+  if (c.skipped_time_backwards || c.skipped_out_of_range)
+    std::cerr << fmt::format("  dropped {} events going back in time, {} outside the sensor (first: {})\n",
+                             c.skipped_time_backwards, c.skipped_out_of_range, c.first_skipped);
+  if (filter) {
+    const ReplayCounts& r = filter->replay_counts();
+    std::cerr << fmt::format("  filter: {} before the window, {} outside the crop, {} beyond the sensor, "
+                             "{} dropped and {} delayed by the rate cap\n",
+                             r.before_window, r.outside_crop, r.outside_sensor, r.rate_dropped, r.rate_delayed);
+  }
+  return 0;
+}
+
+const edflow::app::RegisterCommand reg{
+    "convert", "Convert an event recording to aedat2, txt or csv[.gz]", [](CLI::App& sub) {
+      auto a = std::make_shared<ConvertArgs>();
+      sub.add_option("IN", a->in, "input event file (any readable format)")->required();
+      sub.add_option("OUT", a->out, "output file; its ending picks the format unless --format")->required();
+      sub.add_option("--format", a->format, "output format: aedat2, txt, csv");
+      sub.add_option("--in-format", a->in_format, "read IN as this format instead of detecting it");
+      sub.add_option("--chip", a->chip, "AEDAT 2.0 input: jAER chip, e.g. DAVIS346");
+      sub.add_option("--width", a->width, "input sensor width (overrides the file)");
+      sub.add_option("--height", a->height, "input sensor height (overrides the file)");
+      sub.add_flag("--skip-bad", a->skip_bad, "drop and count bad events instead of stopping");
+      sub.add_option("--from", a->from_s, "window start, seconds after the first event")->check(CLI::NonNegativeNumber);
+      sub.add_option("--to", a->to_s, "window end (exclusive), seconds after the first event")->check(CLI::NonNegativeNumber);
+      sub.add_option("--time-scale", a->time_scale, "replay N times faster (timestamps divided by N)")->check(CLI::PositiveNumber);
+      sub.add_option("--crop", a->crop, "X,Y,WIDTH,HEIGHT: keep this rectangle, moved to the origin");
+      sub.add_option("--rate-cap", a->rate_cap, "events per second at most")->check(CLI::NonNegativeNumber);
+      sub.add_option("--rate-cap-mode", a->rate_mode, "drop (token bucket) or delay")->check(CLI::IsMember({"drop", "delay"}));
+      return [a] { return run(*a); };
+    }};
+
+}  // namespace

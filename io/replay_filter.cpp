@@ -1,0 +1,111 @@
+#include "io/replay_filter.h"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace edflow::io {
+
+Crop parse_crop(const std::string& text) {
+  std::istringstream in(text);
+  long v[4];
+  char sep;
+  if (!(in >> v[0] >> sep) || sep != ',' || !(in >> v[1] >> sep) || sep != ',' || !(in >> v[2] >> sep) ||
+      sep != ',' || !(in >> v[3]) || !in.eof())
+    throw std::invalid_argument(fmt::format("crop '{}': expected X,Y,WIDTH,HEIGHT", text));
+  for (long x : v)
+    if (x < 0 || x > 65535) throw std::invalid_argument(fmt::format("crop '{}': values must be 0..65535", text));
+  if (v[2] == 0 || v[3] == 0) throw std::invalid_argument(fmt::format("crop '{}': empty rectangle", text));
+  return {static_cast<uint16_t>(v[0]), static_cast<uint16_t>(v[1]), static_cast<uint16_t>(v[2]),
+          static_cast<uint16_t>(v[3])};
+}
+
+ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptions& opts)
+    : inner_(std::move(inner)), opts_(opts), info_(inner_->info()), batch_(size_t{1} << 16) {
+  if (!(opts_.time_scale > 0) || !std::isfinite(opts_.time_scale))
+    throw std::invalid_argument(fmt::format("time scale must be > 0, got {}", opts_.time_scale));
+  if (opts_.from_us < 0) throw std::invalid_argument("--from must not be negative");
+  if (opts_.to_us && *opts_.to_us <= opts_.from_us)
+    throw std::invalid_argument(fmt::format("empty window: --to {} us <= --from {} us", *opts_.to_us, opts_.from_us));
+  if (opts_.rate_cap_eps < 0) throw std::invalid_argument("rate cap must be >= 0");
+  if (opts_.crop) {
+    info_.width = opts_.crop->width;
+    info_.height = opts_.crop->height;
+  }
+  if (opts_.width) info_.width = *opts_.width;
+  if (opts_.height) info_.height = *opts_.height;
+  burst_ = opts_.burst_events > 0 ? opts_.burst_events : std::max(1.0, opts_.rate_cap_eps * 1e-3);
+  tokens_ = burst_;
+}
+
+size_t ReplayFilter::read(std::span<Event> out) {
+  size_t n = 0;
+  while (n < out.size() && !done_) {
+    if (next_ == filled_) {
+      filled_ = inner_->read(batch_);
+      next_ = 0;
+      if (filled_ == 0) break;
+    }
+    Event e = batch_[next_++];
+    ++counts_.read;
+    if (pass(e)) out[n++] = e;
+  }
+  counts_.passed += n;
+  return n;
+}
+
+bool ReplayFilter::pass(Event& e) {
+  if (!started_) {
+    started_ = true;
+    t0_ = e.t_us;
+  }
+  const int64_t rel = e.t_us - t0_;
+  if (rel < opts_.from_us) {
+    ++counts_.before_window;
+    return false;
+  }
+  if (opts_.to_us && rel >= *opts_.to_us) {
+    counts_.reached_window_end = done_ = true;
+    --counts_.read;  // not part of the replay: it only showed the window's end
+    return false;
+  }
+  if (opts_.crop) {
+    const Crop& c = *opts_.crop;
+    if (e.x < c.x || e.y < c.y || e.x - c.x >= c.width || e.y - c.y >= c.height) {
+      ++counts_.outside_crop;
+      return false;
+    }
+    e.x = static_cast<uint16_t>(e.x - c.x);
+    e.y = static_cast<uint16_t>(e.y - c.y);
+  }
+  if ((info_.width && e.x >= info_.width) || (info_.height && e.y >= info_.height)) {
+    ++counts_.outside_sensor;
+    return false;
+  }
+  e.t_us = std::llround(static_cast<double>(rel - opts_.from_us) / opts_.time_scale);
+  return opts_.rate_cap_eps > 0 ? rate_limit(e) : true;
+}
+
+bool ReplayFilter::rate_limit(Event& e) {
+  const double t = static_cast<double>(e.t_us);
+  const double period_us = 1e6 / opts_.rate_cap_eps;
+  if (opts_.rate_cap_mode == RateCapMode::Delay) {
+    const double leave = std::max(t, next_free_us_);
+    if (leave > t) ++counts_.rate_delayed;
+    next_free_us_ = leave + period_us;
+    e.t_us = std::llround(leave);
+    return true;
+  }
+  tokens_ = std::min(burst_, tokens_ + (t - last_refill_us_) / period_us);
+  last_refill_us_ = t;
+  if (tokens_ < 1.0) {
+    ++counts_.rate_dropped;
+    return false;
+  }
+  tokens_ -= 1.0;
+  return true;
+}
+
+}  // namespace edflow::io
