@@ -1,0 +1,168 @@
+// Unit tests of the block matcher: ColSad against brute force, the tie
+// rules, each density check, the as-built counter quirks, SAD work counts.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "reference/scale_matcher.h"
+
+namespace edflow::ref {
+namespace {
+
+MatchPatch random_patch(int b, unsigned seed, int max_value = 15) {
+  std::mt19937 rng(seed);
+  MatchPatch p;
+  p.block = b;
+  for (int x = 0; x < b; ++x)
+    for (int y = 0; y < b; ++y) p.ref[x][y] = static_cast<uint8_t>(rng() % (max_value + 1));
+  for (int x = 0; x < b + 6; ++x)
+    for (int y = 0; y < b + 6; ++y) p.tag[x][y] = static_cast<uint8_t>(rng() % (max_value + 1));
+  return p;
+}
+
+TEST(ColSad, MatchesBruteForce) {
+  for (int b : {7, 13, 25, 31}) {
+    MatchPatch p = random_patch(b, 11u + static_cast<unsigned>(b), 3);  // many zeros
+    for (int i = 0; i < 7; ++i) {
+      ColumnSads c;
+      col_sad(p.ref[2], p.tag[2 + i], b, &c);
+      int rnz = 0;
+      for (int j = 0; j < b; ++j) rnz += p.ref[2][j] != 0;
+      EXPECT_EQ(c.ref_nonzero, rnz);
+      for (int l = 0; l < 7; ++l) {
+        int sad = 0, tnz = 0, ov = 0;
+        for (int j = 0; j < b; ++j) {
+          sad += std::abs(p.ref[2][j] - p.tag[2 + i][l + j]);
+          tnz += p.tag[2 + i][l + j] != 0;
+          ov += p.ref[2][j] != 0 && p.tag[2 + i][l + j] != 0;
+        }
+        EXPECT_EQ(c.sad[l], sad) << "b=" << b << " l=" << l;
+        EXPECT_EQ(c.tag_nonzero[l], tnz);
+        EXPECT_EQ(c.overlap[l], ov);
+      }
+    }
+  }
+}
+
+TEST(ScaleMatcher, FindsAKnownShift) {
+  MatchPatch p = random_patch(13, 5u, 15);
+  // Target = reference moved by (+2, -1): TB at offset (dx, dy) is SA[kx+3+dx][ky+3+dy].
+  for (int x = 0; x < 13; ++x)
+    for (int y = 0; y < 13; ++y) p.tag[x + 3 + 2][y + 3 - 1] = p.ref[x][y];
+  RowSummerConfig cfg{13, 1, false, 1, true};
+  ScaleMatch m = ScaleMatcher(cfg).match(p, nullptr, nullptr);
+  EXPECT_EQ(m.min_sad, 0);
+  EXPECT_EQ(m.dx(), 2);
+  EXPECT_EQ(m.dy(), -1);
+}
+
+TEST(ScaleMatcher, TiesGoToTheFirstXThenTheFirstY) {
+  MatchPatch p;
+  p.block = 7;
+  for (int x = 0; x < 7; ++x)
+    for (int y = 0; y < 7; ++y) p.ref[x][y] = 5;
+  for (int x = 0; x < 13; ++x)
+    for (int y = 0; y < 13; ++y) p.tag[x][y] = 5;  // SAD 0 everywhere
+  ScaleMatch m = ScaleMatcher(RowSummerConfig{7, 0, false, 1, true}).match(p, nullptr, nullptr);
+  EXPECT_EQ(m.code, 0);  // x index 0, y index 0: offset (-3, -3)
+  // Rows: a later x offset with an equal minimum does not replace an earlier one.
+  FindStreamMin f;
+  f.push(0, RowMin{9, 4});
+  f.push(1, RowMin{3, 6});
+  f.push(2, RowMin{3, 0});
+  EXPECT_EQ(f.result().code, (6 << 3) | 1);
+  EXPECT_EQ(f.result().min_sad, 3);
+}
+
+TEST(RowSummer, FirstMinimumOverY) {
+  RowSummer r(RowSummerConfig{1, 0, false, 1, true});
+  ColumnSads c{{8, 2, 5, 2, 9, 2, 7}, {1, 1, 1, 1, 1, 1, 1}, {1, 1, 1, 1, 1, 1, 1}, 1};
+  r.reset();
+  r.add_column(0, c);
+  RowMin m = r.finish(nullptr);
+  EXPECT_EQ(m.sad, 2);
+  EXPECT_EQ(m.y_index, 1);
+}
+
+ColumnSads column(uint8_t ref_nz, uint8_t tag_nz, uint8_t overlap) {
+  ColumnSads c{};
+  for (int l = 0; l < kOffsets; ++l) {
+    c.sad[l] = static_cast<uint16_t>(10 + l);
+    c.tag_nonzero[l] = tag_nz;
+    c.overlap[l] = overlap;
+  }
+  c.ref_nonzero = ref_nz;
+  return c;
+}
+
+RowMin sum_columns(const RowSummerConfig& cfg, const ColumnSads& c, FindingLog* log = nullptr) {
+  RowSummer r(cfg);
+  r.reset();
+  for (int kx = 0; kx < cfg.block; ++kx) r.add_column(kx, c);
+  return r.finish(log);
+}
+
+TEST(DensityChecks, EachConditionRejectsOnItsOwn) {
+  RowSummerConfig cfg{5, 6, false, 1, true};  // 5 columns, min 6 pixels
+  EXPECT_EQ(sum_columns(cfg, column(2, 2, 2)).sad, 10 * 5);  // 10 of each: valid
+  EXPECT_EQ(sum_columns(cfg, column(1, 2, 2)).sad, kInvalidSad);  // RB too sparse (5)
+  EXPECT_EQ(sum_columns(cfg, column(2, 1, 2)).sad, kInvalidSad);  // TB too sparse
+  EXPECT_EQ(sum_columns(cfg, column(2, 2, 1)).sad, kInvalidSad);  // overlap too small
+}
+
+TEST(DensityChecks, ZeroCountCountedSevenTimesAtScalesZeroAndOne) {
+  // b = 25, NPC 3: columns 0..23 form 8 groups, column 24 the last group.
+  RowSummerConfig quirk{25, 6, true, 3, true};
+  RowSummerConfig fixed{25, 6, false, 3, true};
+  RowSummer q(quirk), f(fixed);
+  q.reset();
+  f.reset();
+  FindingLog log;
+  for (int kx = 0; kx < 25; ++kx) {
+    ColumnSads c = column(kx == 0 ? 1 : 0, 10, 10);  // one RB pixel in all
+    q.add_column(kx, c);
+    f.add_column(kx, c);
+  }
+  EXPECT_NE(q.finish(&log).sad, kInvalidSad);  // counted 7 x 1 = 7 >= 6: accepted
+  EXPECT_EQ(f.finish(nullptr).sad, kInvalidSad);
+  EXPECT_GT(log.count(Quirk::AbmofZeroCountChangedResult), 0u);
+}
+
+TEST(DensityChecks, LastGroupCountsOncePerYOffsetSoFar) {
+  // Only column 24 (the last group) has RB pixels: 2 of them. At y index l
+  // the hardware has added them l + 1 times: 2, 4, 6 ... so l = 0, 1 fail.
+  RowSummerConfig quirk{25, 6, true, 3, true};
+  RowSummer q(quirk);
+  q.reset();
+  for (int kx = 0; kx < 25; ++kx) q.add_column(kx, column(kx == 24 ? 2 : 0, 10, 10));
+  q.finish(nullptr);
+  EXPECT_EQ(q.block_sads()[0], kInvalidSad);
+  EXPECT_EQ(q.block_sads()[1], kInvalidSad);
+  EXPECT_NE(q.block_sads()[2], kInvalidSad);
+}
+
+TEST(DensityChecks, NineBitValidCountersWrap) {
+  RowSummerConfig quirk{25, 200, false, 3, true};
+  RowSummerConfig fixed{25, 200, false, 3, false};
+  FindingLog log;
+  EXPECT_EQ(sum_columns(quirk, column(25, 25, 25), &log).sad, kInvalidSad);  // 625 -> 113
+  EXPECT_NE(sum_columns(fixed, column(25, 25, 25)).sad, kInvalidSad);
+  EXPECT_GT(log.count(Quirk::AbmofValidCount9BitWrap), 0u);
+}
+
+TEST(ScaleMatcher, SadWorkCountsMatchTheThesis) {
+  uint32_t total = 0, computed = 0;
+  for (auto [b, npc] : {std::pair{25, 3}, std::pair{13, 1}, std::pair{7, 1}}) {
+    ScaleWork w;
+    MatchPatch p = random_patch(b, 1u);
+    ScaleMatcher(RowSummerConfig{b, 0, false, npc, true}).match(p, nullptr, &w);
+    total += w.sad_ops;
+    computed += w.sad_ops_computed;
+  }
+  EXPECT_EQ(total, 41307u);     // §6.6 footnote 3
+  EXPECT_EQ(computed, 43757u);  // scale 0 computes 27 columns per offset (NPC 3)
+}
+
+}  // namespace
+}  // namespace edflow::ref

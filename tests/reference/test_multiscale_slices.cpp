@@ -1,0 +1,65 @@
+// Unit tests of the multiscale slice memory: saturation, clearing, patches.
+#include <gtest/gtest.h>
+
+#include "reference/multiscale_slices.h"
+
+namespace edflow::ref {
+namespace {
+
+TEST(MultiscaleSlices, CountsSaturateAtFifteenOnEveryScale) {
+  MultiscaleSlices m;
+  for (int i = 0; i < 40; ++i)
+    for (int s = 0; s < 3; ++s) m.accumulate(s, 2, 101, 57, nullptr);
+  EXPECT_EQ(m.pixel(0, 2, 101, 57), 15);
+  EXPECT_EQ(m.pixel(1, 2, 50, 28), 15);
+  EXPECT_EQ(m.pixel(2, 2, 25, 14), 15);
+  EXPECT_EQ(m.pixel(0, 1, 101, 57), 0);  // other slots untouched
+  m.accumulate(0, 0, 3, 3, nullptr);
+  EXPECT_EQ(m.pixel(0, 0, 3, 3), 1);
+}
+
+TEST(MultiscaleSlices, ClearSweepsColumnsWordByWord) {
+  MultiscaleSlices m;
+  m.accumulate(0, 3, 2, 40, nullptr);  // column 2, word 1
+  m.clear_next_words(0, 3, 2 * 16 + 1);  // columns 0, 1 and word 0 of column 2
+  EXPECT_EQ(m.pixel(0, 3, 2, 40), 1);
+  m.clear_next_words(0, 3, 1);
+  EXPECT_EQ(m.pixel(0, 3, 2, 40), 0);
+  EXPECT_EQ(m.clear_counter(0), 34u);
+  // A full sweep of scale 0 is 8192 words: 4096 events at 2 words each.
+  m.clear_next_words(0, 3, 8192 - 34);
+  EXPECT_EQ(m.clear_counter(0), 0u);
+}
+
+TEST(MultiscaleSlices, PatchGeometryFollowsTheInitialOffset) {
+  MultiscaleSlices m;
+  // A ramp in the target slot (1) and a different ramp in the reference slot (0).
+  for (int x = 0; x < 128; ++x)
+    for (int y = 0; y < 128; ++y) {
+      for (int k = 0; k < (x + y) % 7; ++k) m.accumulate(2, 1, x * 4, y * 4, nullptr);
+      for (int k = 0; k < (x * 3 + y) % 5; ++k) m.accumulate(2, 0, x * 4, y * 4, nullptr);
+    }
+  const uint32_t ex = 40 * 4, ey = 30 * 4;
+  InitOffset init{2, -1};
+  MatchPatch p = m.read_patch(2, 0, 1, ex, ey, init, 7, nullptr);
+  EXPECT_FALSE(p.out_of_range);
+  for (int kx = 0; kx < 7; ++kx)
+    for (int ky = 0; ky < 7; ++ky) EXPECT_EQ(p.ref[kx][ky], m.pixel(2, 0, 37 + kx, 27 + ky));
+  for (int tx = 0; tx < 13; ++tx)
+    for (int ty = 0; ty < 13; ++ty)
+      EXPECT_EQ(p.tag[tx][ty], m.pixel(2, 1, 40 + 2 - 6 + tx, 30 - 1 - 6 + ty));
+  EXPECT_EQ(p.ref[0][7], 0);  // lanes past b are zero
+}
+
+TEST(MultiscaleSlices, ReadsOutsideTheArrayAreFindings) {
+  MultiscaleSlices m;
+  FindingLog log;
+  MatchPatch p = m.read_patch(0, 0, 1, 5, 5, InitOffset{}, 25, &log);
+  EXPECT_TRUE(p.out_of_range);
+  EXPECT_EQ(log.count(Quirk::AbmofSliceReadOutOfRange), 1u);
+  MatchPatch q = m.read_patch(0, 0, 1, 100, 100, InitOffset{}, 25, &log);
+  EXPECT_FALSE(q.out_of_range);
+}
+
+}  // namespace
+}  // namespace edflow::ref
