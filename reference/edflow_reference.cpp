@@ -1,0 +1,34 @@
+#include "reference/edflow_reference.h"
+
+#include <stdexcept>
+
+namespace edflow::ref {
+
+EdflowConfig EdflowConfig::variant(const std::string& name) {
+  EdflowConfig c;
+  if (name == "as-built") return c;
+  if (name == "thesis") {
+    c.sfast = SfastConfig::thesis();
+    c.abmof = AbmofConfig::thesis();
+    return c;
+  }
+  throw std::invalid_argument("unknown variant '" + name + "' (choices: as-built, thesis)");
+}
+
+EdflowReference::EdflowReference(const EdflowConfig& cfg, FindingSink sink)
+    : log_(std::move(sink)), sfast_(cfg.sfast, &log_), abmof_(cfg.abmof, &log_) {
+  sfast_.set_config(cfg.sfast_register);
+  abmof_.set_config(cfg.abmof_register);
+}
+
+EdflowRow EdflowReference::process(const Event& e) {
+  EdflowRow row;
+  row.index = next_index_++;
+  log_.set_event(row.index, e.t_us);
+  row.sfast = sfast_.process(e);
+  row.abmof_ran = row.sfast.forwarded;
+  if (row.abmof_ran) row.abmof = abmof_.process(e, row.sfast.corner);
+  return row;
+}
+
+}  // namespace edflow::ref

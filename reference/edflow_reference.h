@@ -1,0 +1,51 @@
+// The untimed EDFLOW pipeline as in the block design: each event goes into
+// SFAST, SFAST's event and corner flag go into ABMOF (the flag as ABMOF's
+// control input). This is the reference run the timed platform must equal,
+// and what `edflow-vp golden` writes out.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "reference/abmof_as_built.h"
+#include "reference/sfast_as_built.h"
+
+namespace edflow::ref {
+
+struct EdflowConfig {
+  SfastConfig sfast;
+  AbmofConfig abmof;
+  uint32_t sfast_register = 0;  // SFAST config register 0x10 (0: forward all, internal thresholds)
+  uint32_t abmof_register = 0;  // ABMOF config register 0x10
+
+  // "as-built" (the defaults) or "thesis" (both rings, 32x32-pixel areas,
+  // exposure in [1 ms, 100 ms], feedback closed in hardware, thesis density
+  // checks); throws std::invalid_argument naming the choices otherwise.
+  static EdflowConfig variant(const std::string& name);
+};
+
+struct EdflowRow {
+  int64_t index = 0;
+  SfastResult sfast;
+  bool abmof_ran = false;  // false when SFAST's filter mode dropped the event
+  AbmofResult abmof;
+};
+
+class EdflowReference {
+ public:
+  explicit EdflowReference(const EdflowConfig& cfg = {}, FindingSink sink = {});
+  EdflowRow process(const Event& e);
+
+  const SfastAsBuilt& sfast() const { return sfast_; }
+  const AbmofAsBuilt& abmof() const { return abmof_; }
+  const FindingLog& findings() const { return log_; }
+  int64_t events() const { return next_index_; }
+
+ private:
+  FindingLog log_;  // declared first: the blocks keep a pointer to it
+  SfastAsBuilt sfast_;
+  AbmofAsBuilt abmof_;
+  int64_t next_index_ = 0;
+};
+
+}  // namespace edflow::ref
