@@ -57,6 +57,9 @@ std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOp
     case Format::Aedat2: return make_aedat2_reader(path, opts);
     case Format::Aedat4: return make_aedat4_reader(path, opts);
     case Format::RpgText: return make_rpg_text_reader(path, opts);
+    case Format::Evt2: return make_evt2_reader(path, opts);
+    case Format::Evt3: return make_evt3_reader(path, opts);
+    case Format::Dat: return make_dat_reader(path, opts);
     case Format::Csv: return make_csv_reader(path, opts);
     default: break;
   }
@@ -69,9 +72,12 @@ std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamIn
     case Format::Aedat2: return make_aedat2_writer(path, info);
     case Format::RpgText: return make_rpg_text_writer(path, info);
     case Format::Csv: return make_csv_writer(path, info);
+    case Format::Evt2: return make_evt2_writer(path, info);
+    case Format::Evt3: return make_evt3_writer(path, info);
+    case Format::Dat: return make_dat_writer(path, info);
     default: break;
   }
-  throw FormatError(path, "", fmt::format("no writer for format '{}' (writers: aedat2, txt, csv)", to_string(f)));
+  throw FormatError(path, "", fmt::format("no writer for format '{}' (writers: aedat2, txt, csv, evt2, evt3, dat)", to_string(f)));
 }
 
 }  // namespace edflow::io

@@ -20,5 +20,8 @@ std::unique_ptr<EventReader> make_csv_reader(const std::string& path, const Read
 std::unique_ptr<EventWriter> make_aedat2_writer(const std::string& path, const StreamInfo& info);
 std::unique_ptr<EventWriter> make_rpg_text_writer(const std::string& path, const StreamInfo& info);
 std::unique_ptr<EventWriter> make_csv_writer(const std::string& path, const StreamInfo& info);
+std::unique_ptr<EventWriter> make_evt2_writer(const std::string& path, const StreamInfo& info);
+std::unique_ptr<EventWriter> make_evt3_writer(const std::string& path, const StreamInfo& info);
+std::unique_ptr<EventWriter> make_dat_writer(const std::string& path, const StreamInfo& info);
 
 }  // namespace edflow::io
