@@ -22,9 +22,11 @@ double angular_error_deg(const FlowSample& s) {
   return std::acos(c) * 180 / std::numbers::pi;
 }
 
-void AccuracyAccumulator::add_valid(const FlowSample& s) {
+void AccuracyAccumulator::add_vector(const FlowSample& s, bool has_truth) {
   ++valid_;
-  vx_(s.vx_pps), vy_(s.vy_pps), gx_(s.gx_pps), gy_(s.gy_pps);
+  vx_(s.vx_pps), vy_(s.vy_pps);
+  if (!has_truth) return;
+  evx_(s.vx_pps), evy_(s.vy_pps), gx_(s.gx_pps), gy_(s.gy_pps);
   const double ee = endpoint_error(s), ee_px = ee * s.interval_s;
   const double gmag = std::hypot(s.gx_pps, s.gy_pps);
   ee_pps_(ee), ee_px_(ee_px), gt_mag_(gmag);
@@ -44,19 +46,20 @@ AccuracyReport AccuracyAccumulator::report() const {
   r.events = events_;
   r.processed = processed_;
   r.valid = valid_;
+  r.evaluated = ba::count(ee_pps_);
   auto pct = [](double a, double b) { return b > 0 ? 100.0 * a / b : 0.0; };
   r.density_pct = pct(double(valid_), double(events_));
   r.processed_pct = pct(double(processed_), double(events_));
   r.flow_x = mean_std(vx_), r.flow_y = mean_std(vy_);
   r.gt_x = mean_std(gx_), r.gt_y = mean_std(gy_);
   const double gt_norm = std::hypot(r.gt_x.mean, r.gt_y.mean);
-  r.global_flow_error_pct =
-      pct(std::hypot(r.flow_x.mean - r.gt_x.mean, r.flow_y.mean - r.gt_y.mean), gt_norm);
+  const MeanStd ex = mean_std(evx_), ey = mean_std(evy_);
+  r.global_flow_error_pct = pct(std::hypot(ex.mean - r.gt_x.mean, ey.mean - r.gt_y.mean), gt_norm);
   r.aee_pps = mean_std(ee_pps_), r.aee_px = mean_std(ee_px_), r.aae_deg = mean_std(ae_deg_);
   r.aae_samples = ba::count(ae_deg_);
-  r.relative_aee_pct = valid_ ? pct(r.aee_pps.mean, ba::mean(gt_mag_)) : 0;
-  r.outlier_pct = pct(double(outliers_), double(valid_));
-  r.outlier_either_pct = pct(double(outliers_either_), double(valid_));
+  r.relative_aee_pct = r.evaluated ? pct(r.aee_pps.mean, ba::mean(gt_mag_)) : 0;
+  r.outlier_pct = pct(double(outliers_), double(r.evaluated));
+  r.outlier_either_pct = pct(double(outliers_either_), double(r.evaluated));
   return r;
 }
 
@@ -66,6 +69,7 @@ nlohmann::json to_json(const AccuracyReport& r) {
   return {{"events", r.events},
           {"processed", r.processed},
           {"valid", r.valid},
+          {"evaluated", r.evaluated},
           {"density_pct", r.density_pct},
           {"processed_pct", r.processed_pct},
           {"global_flow_pps", {{"x", ms(r.flow_x)}, {"y", ms(r.flow_y)}}},
@@ -81,15 +85,15 @@ nlohmann::json to_json(const AccuracyReport& r) {
 }
 
 std::string csv_header() {
-  return "label,events,processed,valid,density_pct,processed_pct,flow_x_mean,flow_x_std,"
+  return "label,events,processed,valid,evaluated,density_pct,processed_pct,flow_x_mean,flow_x_std,"
          "flow_y_mean,flow_y_std,gt_x_mean,gt_y_mean,global_flow_error_pct,aee_pps,aee_pps_std,"
          "aee_px,aee_px_std,aae_deg,aae_deg_std,relative_aee_pct,outlier_pct,outlier_either_pct";
 }
 
 std::string csv_row(const std::string& label, const AccuracyReport& r) {
-  return fmt::format("{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
+  return fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
                      "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
-                     label, r.events, r.processed, r.valid, r.density_pct, r.processed_pct,
+                     label, r.events, r.processed, r.valid, r.evaluated, r.density_pct, r.processed_pct,
                      r.flow_x.mean, r.flow_x.std, r.flow_y.mean, r.flow_y.std, r.gt_x.mean,
                      r.gt_y.mean, r.global_flow_error_pct, r.aee_pps.mean, r.aee_pps.std,
                      r.aee_px.mean, r.aee_px.std, r.aae_deg.mean, r.aae_deg.std,

@@ -37,11 +37,13 @@ struct AccuracyReport {
   uint64_t events = 0;          // every event of the stream
   uint64_t processed = 0;       // events that went through block matching (corners, or all if dense)
   uint64_t valid = 0;           // events with a valid flow vector
+  uint64_t evaluated = 0;       // valid vectors with ground truth (the error figures' base)
   double density_pct = 0;       // valid / events (§3.3.2 "ED")
   double processed_pct = 0;     // processed / events (§6.5.1 "event density" of corner methods)
-  MeanStd flow_x, flow_y;       // global flow of the estimates, px/s (Table 3.2 "GF")
-  MeanStd gt_x, gt_y;           // the same over the ground truth of those events
-  double global_flow_error_pct = 0;  // |mean estimate - mean truth| / |mean truth|
+  MeanStd flow_x, flow_y;       // global flow of all valid estimates, px/s (Table 3.2 "GF")
+  MeanStd gt_x, gt_y;           // the ground truth at the evaluated events
+  // |mean estimate - mean truth| / |mean truth|, both over the evaluated events
+  double global_flow_error_pct = 0;
   MeanStd aee_pps;              // endpoint error, px/s
   MeanStd aee_px;               // endpoint error times the slice interval, px
   MeanStd aae_deg;              // angle between estimate and truth, over |truth| > 0
@@ -55,7 +57,8 @@ class AccuracyAccumulator {
  public:
   explicit AccuracyAccumulator(OutlierRule rule = {}) : rule_(rule) {}
   void add_event(bool processed) { ++events_, processed_ += processed ? 1 : 0; }
-  void add_valid(const FlowSample& s);
+  // A valid vector; with has_truth false only the density and global flow see it.
+  void add_vector(const FlowSample& s, bool has_truth = true);
   AccuracyReport report() const;
 
  private:
@@ -64,7 +67,7 @@ class AccuracyAccumulator {
                                          boost::accumulators::tag::variance>>;
   OutlierRule rule_;
   uint64_t events_ = 0, processed_ = 0, valid_ = 0, outliers_ = 0, outliers_either_ = 0;
-  Acc vx_, vy_, gx_, gy_, ee_pps_, ee_px_, ae_deg_, gt_mag_;
+  Acc vx_, vy_, gx_, gy_, ee_pps_, ee_px_, ae_deg_, gt_mag_, evx_, evy_;
 };
 
 // The endpoint error (px/s) and the angular error (degrees, in [0, 180];

@@ -18,7 +18,7 @@ TEST(Accuracy, PerfectFlowHasNoError) {
   AccuracyAccumulator acc;
   for (int i = 0; i < 10; ++i) {
     acc.add_event(true);
-    acc.add_valid(sample(90.5, 0, 90.5, 0));
+    acc.add_vector(sample(90.5, 0, 90.5, 0));
   }
   const AccuracyReport r = acc.report();
   EXPECT_EQ(r.valid, 10u);
@@ -45,7 +45,7 @@ TEST(Accuracy, MeansStdsAndPixelErrorsOverASet) {
   // Estimates 80, 100, 120 px/s against a truth of 100: EE 20, 0, 20.
   for (double vx : {80.0, 100.0, 120.0}) {
     acc.add_event(true);
-    acc.add_valid(sample(vx, 0, 100, 0, 0.1));
+    acc.add_vector(sample(vx, 0, 100, 0, 0.1));
   }
   for (int i = 0; i < 7; ++i) acc.add_event(i < 2);  // 7 events without a vector
   const AccuracyReport r = acc.report();
@@ -64,10 +64,10 @@ TEST(Accuracy, MeansStdsAndPixelErrorsOverASet) {
 
 TEST(Accuracy, OutliersNeedBothLimitsAsInKitti) {
   AccuracyAccumulator acc;
-  acc.add_valid(sample(140, 0, 100, 0, 0.1));   // 4 px and 40 %: outlier
-  acc.add_valid(sample(110, 0, 100, 0, 0.1));   // 1 px, 10 %: only the relative limit
-  acc.add_valid(sample(1040, 0, 1000, 0, 0.1)); // 4 px, 4 %: only the pixel limit
-  acc.add_valid(sample(101, 0, 100, 0, 0.1));   // neither
+  acc.add_vector(sample(140, 0, 100, 0, 0.1));   // 4 px and 40 %: outlier
+  acc.add_vector(sample(110, 0, 100, 0, 0.1));   // 1 px, 10 %: only the relative limit
+  acc.add_vector(sample(1040, 0, 1000, 0, 0.1)); // 4 px, 4 %: only the pixel limit
+  acc.add_vector(sample(101, 0, 100, 0, 0.1));   // neither
   const AccuracyReport r = acc.report();
   EXPECT_DOUBLE_EQ(r.outlier_pct, 25);
   EXPECT_DOUBLE_EQ(r.outlier_either_pct, 75);
@@ -75,8 +75,8 @@ TEST(Accuracy, OutliersNeedBothLimitsAsInKitti) {
 
 TEST(Accuracy, GlobalFlowErrorAndAngularErrorSkipUndefinedAngles) {
   AccuracyAccumulator acc;
-  acc.add_valid(sample(86.85, 0.17, 90.5, 0));
-  acc.add_valid(sample(3, 4, 0, 0));  // truth zero: in AEE, not in AAE
+  acc.add_vector(sample(86.85, 0.17, 90.5, 0));
+  acc.add_vector(sample(3, 4, 0, 0));  // truth zero: in AEE, not in AAE
   const AccuracyReport r = acc.report();
   EXPECT_EQ(r.aae_samples, 1u);
   EXPECT_NEAR(r.aee_pps.mean, (std::hypot(3.65, 0.17) + 5) / 2, 1e-9);
@@ -84,10 +84,24 @@ TEST(Accuracy, GlobalFlowErrorAndAngularErrorSkipUndefinedAngles) {
   EXPECT_NEAR(r.global_flow_error_pct, 100 * std::hypot(mx - 45.25, my) / 45.25, 1e-9);
 }
 
+TEST(Accuracy, VectorsWithoutTruthCountForDensityAndGlobalFlowOnly) {
+  AccuracyAccumulator acc;
+  for (int i = 0; i < 4; ++i) acc.add_event(true);
+  acc.add_vector(sample(100, 0, 100, 0), true);
+  acc.add_vector(sample(300, 0, 0, 0), false);
+  const AccuracyReport r = acc.report();
+  EXPECT_EQ(r.valid, 2u);
+  EXPECT_EQ(r.evaluated, 1u);
+  EXPECT_DOUBLE_EQ(r.density_pct, 50);
+  EXPECT_DOUBLE_EQ(r.flow_x.mean, 200);
+  EXPECT_DOUBLE_EQ(r.aee_pps.mean, 0);
+  EXPECT_DOUBLE_EQ(r.global_flow_error_pct, 0);  // over the evaluated vector only
+}
+
 TEST(Accuracy, JsonAndCsvCarryTheSameFigures) {
   AccuracyAccumulator acc;
   acc.add_event(true);
-  acc.add_valid(sample(100, 10, 100, 0));
+  acc.add_vector(sample(100, 10, 100, 0));
   const AccuracyReport r = acc.report();
   const auto j = to_json(r);
   EXPECT_DOUBLE_EQ(j["aee_pps"]["mean"].get<double>(), 10);
