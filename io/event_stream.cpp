@@ -55,11 +55,13 @@ std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOp
   Format f = opts.format ? *opts.format : detect_format(path);
   switch (f) {
     case Format::Aedat2: return make_aedat2_reader(path, opts);
+    case Format::Aedat31: return make_aedat31_reader(path, opts);
     case Format::Aedat4: return make_aedat4_reader(path, opts);
     case Format::RpgText: return make_rpg_text_reader(path, opts);
     case Format::Evt2: return make_evt2_reader(path, opts);
     case Format::Evt3: return make_evt3_reader(path, opts);
     case Format::Dat: return make_dat_reader(path, opts);
+    case Format::Hdf5: return make_hdf5_reader(path, opts);
     case Format::Csv: return make_csv_reader(path, opts);
     default: break;
   }

@@ -12,3 +12,8 @@ if(TARGET io_test_aedat4)
   pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
   target_link_libraries(io_test_aedat4 PRIVATE flatbuffers::flatbuffers PkgConfig::LZ4 PkgConfig::ZSTD)
 endif()
+# The HDF5 tests write their files with the HDF5 C library.
+if(TARGET io_test_hdf5)
+  pkg_check_modules(EDFLOW_HDF5 REQUIRED IMPORTED_TARGET hdf5)
+  target_link_libraries(io_test_hdf5 PRIVATE PkgConfig::EDFLOW_HDF5)
+endif()

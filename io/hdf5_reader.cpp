@@ -1,0 +1,235 @@
+// HDF5 event files through Debian's HDF5 C library, in the layouts people
+// publish: DSEC (`/events/{x,y,t,p}`, t in us, plus `/t_offset`), the same
+// names at the root or under `/CD/events`, the `xs, ys, ts, ps` naming
+// (ts in seconds when floating point), and MVSEC (`/davis/left/events`, an
+// N x 4 float array of x, y, t in seconds, p in -1/1). Read in hyperslabs of
+// a fixed size: constant memory for any file.
+#include <hdf5.h>
+
+#include <array>
+#include <cmath>
+#include <optional>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "io/formats.h"
+#include "io/reader_base.h"
+
+namespace edflow::io {
+
+namespace {
+
+constexpr hsize_t kChunk = 1 << 16;
+
+// Owns an HDF5 identifier.
+struct Id {
+  hid_t id = H5I_INVALID_HID;
+  herr_t (*close)(hid_t) = nullptr;
+  Id() = default;
+  Id(hid_t i, herr_t (*c)(hid_t)) : id(i), close(c) {}
+  Id(Id&& o) noexcept : id(o.id), close(o.close) { o.id = H5I_INVALID_HID; }
+  Id& operator=(Id&& o) noexcept {
+    std::swap(id, o.id);
+    std::swap(close, o.close);
+    return *this;
+  }
+  ~Id() {
+    if (id >= 0 && close) close(id);
+  }
+  bool ok() const { return id >= 0; }
+};
+
+bool exists(hid_t file, const std::string& path) {
+  // Check each level: H5Lexists fails on a path whose parent is missing.
+  size_t at = 0;
+  while ((at = path.find('/', at + 1)) != std::string::npos)
+    if (H5Lexists(file, path.substr(0, at).c_str(), H5P_DEFAULT) <= 0) return false;
+  return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+class Hdf5Reader final : public ReaderBase {
+ public:
+  Hdf5Reader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Hdf5, path, opts) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become FormatError, not stderr dumps
+    file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file_.ok()) throw FormatError(path, "offset 0", "not a readable HDF5 file (truncated or corrupt?)");
+    if (!open_columns() && !open_matrix())
+      throw FormatError(path, "", "no event datasets: expected x, y, t, p (or xs, ys, ts, ps) under /events, /, "
+                                  "/CD/events, or an N x 4 /davis/left/events");
+    read_size_attributes();
+  }
+
+  size_t read(std::span<Event> out) override {
+    size_t n = 0;
+    while (n < out.size() && (buf_next_ < buf_len_ || next_ < total_)) {
+      if (buf_next_ == buf_len_) load();
+      for (; buf_next_ < buf_len_ && n < out.size(); ++buf_next_) {
+        const uint64_t index = next_ - (buf_len_ - buf_next_);
+        const double xv = x_[buf_next_], yv = y_[buf_next_], pv = p_[buf_next_];
+        const int64_t t = seconds_ ? std::llround(tf_[buf_next_] * 1e6) + t_offset_ : ti_[buf_next_] + t_offset_;
+        const Where w{Where::Index, index};
+        if (pv != -1 && pv != 0 && pv != 1) fail(w, fmt::format("polarity {} (expected -1, 0 or 1)", pv));
+        if (!(xv >= 0 && yv >= 0 && xv <= 65535 && yv <= 65535) || xv != std::floor(xv) || yv != std::floor(yv)) {
+          reject_coordinates(static_cast<int64_t>(xv), static_cast<int64_t>(yv), t, w);
+          continue;
+        }
+        const Event e{t, static_cast<uint16_t>(xv), static_cast<uint16_t>(yv), static_cast<uint8_t>(pv > 0)};
+        if (accept(e, w)) out[n++] = e;
+      }
+    }
+    counts_.events += n;
+    return n;
+  }
+
+ private:
+  bool open_columns() {
+    for (const char* group : {"/events", "", "/CD/events"}) {
+      for (const auto& names : {std::array<const char*, 4>{"x", "y", "t", "p"}, {"xs", "ys", "ts", "ps"}}) {
+        std::array<std::string, 4> paths;
+        bool all = true;
+        for (int i = 0; i < 4; ++i) all = all && exists(file_.id, paths[i] = fmt::format("{}/{}", group, names[i]));
+        if (!all) continue;
+        for (int i = 0; i < 4; ++i) cols_[i] = open_1d(paths[i]);
+        total_ = length_of(cols_[0], paths[0]);
+        for (int i = 1; i < 4; ++i)
+          if (hsize_t len = length_of(cols_[i], paths[i]); len != total_)
+            throw FormatError(info_.source, paths[i],
+                              fmt::format("{} events but {} has {} (the datasets disagree)", len, paths[0], total_));
+        seconds_ = is_float(cols_[2]);
+        if (exists(file_.id, "/t_offset")) t_offset_ = read_scalar("/t_offset");
+        group_ = group;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  bool open_matrix() {
+    for (const char* path : {"/davis/left/events", "/davis/right/events", "/events"}) {
+      if (!exists(file_.id, path) || H5Oexists_by_name(file_.id, path, H5P_DEFAULT) <= 0) continue;
+      Id d(H5Dopen2(file_.id, path, H5P_DEFAULT), H5Dclose);
+      if (!d.ok()) continue;
+      Id space(H5Dget_space(d.id), H5Sclose);
+      hsize_t dims[2] = {0, 0};
+      if (H5Sget_simple_extent_ndims(space.id) != 2) continue;
+      H5Sget_simple_extent_dims(space.id, dims, nullptr);
+      if (dims[1] != 4) throw FormatError(info_.source, path, fmt::format("{} columns, expected 4 (x, y, t, p)", dims[1]));
+      total_ = dims[0];
+      seconds_ = is_float(d);
+      matrix_ = std::move(d);
+      group_ = path;
+      return true;
+    }
+    return false;
+  }
+
+  Id open_1d(const std::string& path) {
+    Id d(H5Dopen2(file_.id, path.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!d.ok()) throw FormatError(info_.source, path, "cannot open the dataset");
+    return d;
+  }
+
+  hsize_t length_of(const Id& d, const std::string& path) {
+    Id space(H5Dget_space(d.id), H5Sclose);
+    if (H5Sget_simple_extent_ndims(space.id) != 1) throw FormatError(info_.source, path, "expected a 1-D dataset");
+    hsize_t len = 0;
+    H5Sget_simple_extent_dims(space.id, &len, nullptr);
+    return len;
+  }
+
+  static bool is_float(const Id& d) {
+    Id type(H5Dget_type(d.id), H5Tclose);
+    return H5Tget_class(type.id) == H5T_FLOAT;
+  }
+
+  int64_t read_scalar(const char* path) {
+    Id d(H5Dopen2(file_.id, path, H5P_DEFAULT), H5Dclose);
+    int64_t v = 0;
+    if (!d.ok() || H5Dread(d.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
+      throw FormatError(info_.source, path, "cannot read the scalar");
+    return v;
+  }
+
+  void read_size_attributes() {
+    uint32_t wh[2] = {0, 0};
+    const char* names[2] = {"width", "height"};
+    for (int i = 0; i < 2; ++i) {
+      for (const std::string& obj : {std::string("/"), group_.empty() ? std::string("/") : group_}) {
+        if (H5Aexists_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT) <= 0) continue;
+        Id a(H5Aopen_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+        if (a.ok()) H5Aread(a.id, H5T_NATIVE_UINT32, &wh[i]);
+      }
+    }
+    set_size_from_file(wh[0], wh[1]);
+  }
+
+  // Reads the next hyperslab of every column into the buffers.
+  void load() {
+    const hsize_t count = std::min(kChunk, total_ - next_);
+    x_.resize(count);
+    y_.resize(count);
+    p_.resize(count);
+    if (seconds_) tf_.resize(count);
+    ti_.resize(seconds_ ? 0 : count);
+    if (matrix_.ok()) load_matrix(count);
+    else {
+      read_column(cols_[0], x_.data(), H5T_NATIVE_DOUBLE, count);
+      read_column(cols_[1], y_.data(), H5T_NATIVE_DOUBLE, count);
+      if (seconds_) read_column(cols_[2], tf_.data(), H5T_NATIVE_DOUBLE, count);
+      else read_column(cols_[2], ti_.data(), H5T_NATIVE_INT64, count);
+      read_column(cols_[3], p_.data(), H5T_NATIVE_DOUBLE, count);
+    }
+    next_ += count;
+    buf_len_ = static_cast<size_t>(count);
+    buf_next_ = 0;
+  }
+
+  void read_column(const Id& d, void* dst, hid_t type, hsize_t count) {
+    Id file_space(H5Dget_space(d.id), H5Sclose);
+    hsize_t start = next_;
+    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+    Id mem(H5Screate_simple(1, &count, nullptr), H5Sclose);
+    if (H5Dread(d.id, type, mem.id, file_space.id, H5P_DEFAULT, dst) < 0)
+      throw FormatError(info_.source, fmt::format("event {}", next_), "cannot read the datasets (corrupt file?)");
+  }
+
+  void load_matrix(hsize_t count) {
+    rows_.resize(count * 4);
+    Id file_space(H5Dget_space(matrix_.id), H5Sclose);
+    hsize_t start[2] = {next_, 0}, size[2] = {count, 4};
+    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, size, nullptr);
+    Id mem(H5Screate_simple(2, size, nullptr), H5Sclose);
+    if (H5Dread(matrix_.id, H5T_NATIVE_DOUBLE, mem.id, file_space.id, H5P_DEFAULT, rows_.data()) < 0)
+      throw FormatError(info_.source, fmt::format("event {}", next_), "cannot read the event array (corrupt file?)");
+    tf_.resize(count);
+    for (hsize_t i = 0; i < count; ++i) {
+      x_[i] = rows_[4 * i];
+      y_[i] = rows_[4 * i + 1];
+      tf_[i] = rows_[4 * i + 2];
+      p_[i] = rows_[4 * i + 3];
+    }
+    if (!seconds_) {
+      ti_.resize(count);
+      for (hsize_t i = 0; i < count; ++i) ti_[i] = static_cast<int64_t>(tf_[i]);
+    }
+  }
+
+  Id file_, matrix_;
+  std::array<Id, 4> cols_;
+  std::string group_;
+  hsize_t total_ = 0, next_ = 0;
+  bool seconds_ = false;
+  int64_t t_offset_ = 0;
+  std::vector<double> x_, y_, p_, tf_, rows_;
+  std::vector<int64_t> ti_;
+  size_t buf_len_ = 0, buf_next_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<EventReader> make_hdf5_reader(const std::string& path, const ReaderOptions& opts) {
+  return std::make_unique<Hdf5Reader>(path, opts);
+}
+
+}  // namespace edflow::io
