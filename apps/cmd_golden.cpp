@@ -1,0 +1,177 @@
+// `edflow-vp golden --input FILE [--out rows.csv]`: runs a recording through
+// the untimed as-built pipeline (SFAST then ABMOF, reference/) and writes one
+// row per input event in the golden files' layout
+// `i,sfast_corner,abmof_word,rotation,valid,ofx,ofy`, so it can be diffed
+// against ../shared/golden/*.hls.csv.gz; prints the final status registers,
+// the findings and the effective configuration (text, or JSON with --json).
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/command.h"
+
+#if __has_include("io/event_stream.h") && __has_include("reference/edflow_reference.h")
+#include "io/event_stream.h"
+#include "reference/edflow_reference.h"
+
+namespace {
+
+using namespace edflow::ref;
+using nlohmann::json;
+
+struct GoldenArgs {
+  std::string input, out, variant = "as-built";
+  uint32_t sfast_register = 0, abmof_register = 0;
+  bool json = false;
+};
+
+struct Totals {
+  uint64_t events = 0, corners = 0, rotations = 0, valid = 0, no_flow = 0, matched = 0;
+  uint64_t sad_ops = 0, words_read = 0, words_cleared = 0;
+};
+
+const char* name_of(RotationMode m) {
+  return m == RotationMode::AreaEventNumber  ? "AreaEventNumber"
+         : m == RotationMode::ConstantDuration ? "ConstantDuration"
+                                               : "ConstantEventNumber";
+}
+const char* name_of(SfastRings r) { return r == SfastRings::OuterOnly ? "OuterOnly" : "InnerAndOuter"; }
+const char* name_of(FeedbackMetric m) {
+  return m == FeedbackMetric::SquaredRadius ? "SquaredRadius" : "MeanDistance";
+}
+template <class T>
+json value_of(T v) {
+  if constexpr (std::is_enum_v<T>) return name_of(v);
+  else return v;
+}
+
+json config_json(const EdflowConfig& c) {
+  json s, a;
+  c.sfast.visit([&](const auto& p) { s[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
+  c.abmof.visit([&](const auto& p) { a[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
+  return {{"sfast", s}, {"abmof", a}, {"sfast_register", c.sfast_register}, {"abmof_register", c.abmof_register}};
+}
+
+void write_row(std::FILE* f, const EdflowRow& r) {
+  if (!r.abmof_ran) {  // SFAST filter mode dropped the event: ABMOF saw nothing
+    std::fprintf(f, "%lld,%d,,,,,\n", static_cast<long long>(r.index), int(r.sfast.corner));
+    return;
+  }
+  const AbmofResult& a = r.abmof;
+  if (a.valid)
+    std::fprintf(f, "%lld,%d,%u,0,1,%d,%d\n", static_cast<long long>(r.index), int(r.sfast.corner),
+                 unsigned(a.word), a.ofx, a.ofy);
+  else
+    std::fprintf(f, "%lld,%d,%u,%d,0,,\n", static_cast<long long>(r.index), int(r.sfast.corner),
+                 unsigned(a.word), int(a.rotation));
+}
+
+void add(Totals& t, const EdflowRow& r) {
+  t.events++;
+  t.corners += r.sfast.corner;
+  if (!r.abmof_ran) return;
+  t.rotations += r.abmof.rotation;
+  t.valid += r.abmof.valid;
+  t.no_flow += r.abmof.word == kWordNoFlow;
+  t.matched += r.abmof.work.matched;
+  for (const ScaleWork& w : r.abmof.work.scale) {
+    t.sad_ops += w.sad_ops;
+    t.words_read += w.words_read;
+    t.words_cleared += w.words_cleared;
+  }
+}
+
+json report(const GoldenArgs& a, const EdflowConfig& cfg, const EdflowReference& ref, const Totals& t) {
+  const SfastStatus& s = ref.sfast().status();
+  AbmofStatus b = ref.abmof().status();
+  json findings = json::array();
+  for (const auto& f : ref.findings().findings())
+    findings.push_back({{"code", f.code}, {"place", f.place}, {"message", f.message}, {"t_us", f.t_us},
+                        {"event_index", f.event_index}, {"occurrences", f.occurrences}});
+  return {{"schema_version", 1},
+          {"input", a.input},
+          {"variant", a.variant},
+          {"counts", {{"events", t.events}, {"corners", t.corners}, {"rotations", t.rotations},
+                      {"valid_vectors", t.valid}, {"no_flow", t.no_flow}, {"matched_events", t.matched}}},
+          {"work", {{"sad_ops", t.sad_ops}, {"bram_words_read", t.words_read}, {"bram_words_cleared", t.words_cleared}}},
+          {"status",
+           {{"sfast", {{"events_in", s.events_in}, {"events_out", s.events_out}, {"corners", s.corners},
+                       {"threshold", s.threshold}, {"area_threshold", s.area_threshold}}},
+            {"abmof", {{"delta_ts", b.delta_ts}, {"area_threshold", b.area_threshold},
+                       {"feedback_threshold", b.feedback_threshold}, {"vector_count", b.vector_count},
+                       {"radius_sum", b.radius_sum}, {"average_target", b.average_target}}}}},
+          {"findings", findings},
+          {"config", config_json(cfg)}};
+}
+
+void print_text(const json& j) {
+  const auto& c = j["counts"];
+  fmt::print("input:     {} ({})\n", j["input"].get<std::string>(), j["variant"].get<std::string>());
+  fmt::print("events:    {}, corners {}, rotations {}, valid vectors {}, no flow {}\n", c["events"].get<uint64_t>(),
+             c["corners"].get<uint64_t>(), c["rotations"].get<uint64_t>(), c["valid_vectors"].get<uint64_t>(),
+             c["no_flow"].get<uint64_t>());
+  const auto& s = j["status"]["sfast"];
+  fmt::print("SFAST:     events in {} / events out {} / corners {}; threshold {}, area threshold {}\n",
+             s["events_in"].get<uint64_t>(), s["events_out"].get<uint64_t>(), s["corners"].get<uint64_t>(),
+             s["threshold"].get<uint32_t>(), s["area_threshold"].get<uint32_t>());
+  const auto& b = j["status"]["abmof"];
+  fmt::print("ABMOF:     delta-ts {}, area threshold {}, feedback threshold {}, vector count {}, radius sum {}, "
+             "average target {}\n",
+             b["delta_ts"].get<uint32_t>(), b["area_threshold"].get<uint32_t>(),
+             b["feedback_threshold"].get<uint32_t>(), b["vector_count"].get<uint32_t>(),
+             b["radius_sum"].get<uint32_t>(), b["average_target"].get<uint32_t>());
+  for (const auto& f : j["findings"])
+    fmt::print("finding:   {} at event {} (t {} us), {} times: {}\n", f["code"].get<std::string>(),
+               f["event_index"].get<int64_t>(), f["t_us"].get<int64_t>(), f["occurrences"].get<uint64_t>(),
+               f["message"].get<std::string>());
+}
+
+int run(const GoldenArgs& a) {
+  EdflowConfig cfg = EdflowConfig::variant(a.variant);
+  cfg.sfast_register = a.sfast_register;
+  cfg.abmof_register = a.abmof_register;
+  auto reader = edflow::io::open_reader(a.input);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
+  if (!a.out.empty()) {
+    out.reset(std::fopen(a.out.c_str(), "w"));
+    if (!out) throw std::runtime_error("cannot write " + a.out);
+    std::fputs("i,sfast_corner,abmof_word,rotation,valid,ofx,ofy\n", out.get());
+  }
+  auto ref = std::make_unique<EdflowReference>(cfg);
+  Totals t;
+  std::vector<edflow::Event> batch(8192);
+  while (size_t n = reader->read(batch)) {
+    for (size_t i = 0; i < n; ++i) {
+      EdflowRow r = ref->process(batch[i]);
+      add(t, r);
+      if (out) write_row(out.get(), r);
+    }
+  }
+  json j = report(a, cfg, *ref, t);
+  if (a.json) std::cout << j.dump(2) << "\n";
+  else print_text(j);
+  return 0;
+}
+
+const edflow::app::RegisterCommand reg{
+    "golden", "Run a recording through the untimed as-built SFAST+ABMOF; one golden-layout row per event",
+    [](CLI::App& sub) {
+      auto a = std::make_shared<GoldenArgs>();
+      sub.add_option("--input", a->input, "event file (any readable format, e.g. the golden *.events.csv.gz)")
+          ->required();
+      sub.add_option("--out", a->out, "write the rows i,sfast_corner,abmof_word,rotation,valid,ofx,ofy here");
+      sub.add_option("--variant", a->variant, "as-built (default) or thesis")
+          ->check(CLI::IsMember({"as-built", "thesis"}));
+      sub.add_option("--sfast-config", a->sfast_register, "SFAST config register 0x10 (default 0)");
+      sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
+      sub.add_flag("--json", a->json, "print the report as JSON instead of text");
+      return [a] { return run(*a); };
+    }};
+
+}  // namespace
+#endif  // io and reference present
