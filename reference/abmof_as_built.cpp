@@ -47,6 +47,7 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
                 ScaleMatcher(summer_config(cfg.match, 2, cfg.match.block_coarse))},
       internal_area_threshold_(cfg.rotation.area_threshold),
       rotator_(cfg.rotation),
+      slices_(cfg.polarity),
       feedback_(cfg.feedback),
       log_(log) {
   for (int s = 0; s < 3; ++s) {
@@ -69,7 +70,7 @@ bool AbmofAsBuilt::rotate_slice(const Event& e) {
 
 void AbmofAsBuilt::rw_slices(int scale, const Event& e, bool matched, ScaleWork* work) {
   const uint8_t slot = rotator_.write_slot();
-  slices_.accumulate(scale, slot, e.x, e.y, log_);
+  slices_.accumulate(scale, slot, e.x, e.y, e.p != 0, log_);
   const int columns = block_[static_cast<size_t>(scale)] + 2 * MatchPatch::kRadius;
   // Two words per pipeline step: one step without matching, b + 2r with it.
   const int cleared = matched ? 2 * columns : 2;

@@ -55,6 +55,10 @@ struct AbmofConfig {
   SliceRotatorConfig rotation = as_built_rotation();
   BlockMatchConfig match;
   FeedbackConfig feedback;
+  Param<SlicePolarity> polarity{SlicePolarity::Ignore, "abmof.polarity",
+                                "Ignore (as built: every event +1) or Signed (thesis option: ON "
+                                "+1, OFF -1, signed 4-bit counts)",
+                                SlicePolarity::Ignore, SlicePolarity::Signed};
   Param<int> sensor_width{346, "abmof.sensor_width", "pixels along x", 16, 512};
   Param<int> sensor_height{260, "abmof.sensor_height", "pixels along y", 16, 512};
 
@@ -63,7 +67,7 @@ struct AbmofConfig {
     rotation.visit(f);
     match.visit(f);
     feedback.visit(f);
-    f(sensor_width), f(sensor_height);
+    f(polarity), f(sensor_width), f(sensor_height);
   }
   static SliceRotatorConfig as_built_rotation();  // ABMOF compares t in uint32
   static AbmofConfig thesis();

@@ -20,7 +20,9 @@ struct ColumnSads {
 };
 
 // ref_col: MatchPatch::kRefStride lanes, zero beyond b; tag_col:
-// MatchPatch::kTagStride lanes. b <= MatchPatch::kMaxBlock.
-void col_sad(const uint8_t* ref_col, const uint8_t* tag_col, int b, ColumnSads* out);
+// MatchPatch::kTagStride lanes. b <= MatchPatch::kMaxBlock. signed_counts:
+// the bytes are int8 counts (SlicePolarity::Signed).
+void col_sad(const uint8_t* ref_col, const uint8_t* tag_col, int b, bool signed_counts,
+             ColumnSads* out);
 
 }  // namespace edflow::ref

@@ -24,6 +24,7 @@ struct MatchPatch {
   static constexpr int kTagStride = 48;  // lanes per search column (>= kRefStride + 2 r)
 
   int block = 0;
+  bool signed_counts = false;  // counts are int8 (ON +1, OFF -1), not unsigned
   bool out_of_range = false;  // some pixel lay outside the slice arrays
   alignas(32) uint8_t ref[kMaxBlock][kRefStride]{};
   alignas(32) uint8_t tag[kMaxArea][kTagStride]{};

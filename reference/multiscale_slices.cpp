@@ -5,12 +5,12 @@
 
 namespace edflow::ref {
 
-MultiscaleSlices::MultiscaleSlices() {
+MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity) : polarity_(polarity) {
   for (int s = 0; s < kScales; ++s)
     mem_[s].assign(static_cast<size_t>(kSlices) * side(s) * side(s), 0);
 }
 
-void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y,
+void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, bool on,
                                   FindingLog* log) {
   uint32_t col = (x & 1023) >> scale, row = (y & 1023) >> scale;
   if (col >= static_cast<uint32_t>(side(scale)) || row >= static_cast<uint32_t>(side(scale))) {
@@ -18,7 +18,13 @@ void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t 
     return;
   }
   uint8_t& p = mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(row))];
-  if (p < 15) ++p;
+  if (polarity_ == SlicePolarity::Ignore) {
+    if (p < 15) ++p;
+    return;
+  }
+  int v = static_cast<int8_t>(p);
+  v = on ? (v < 7 ? v + 1 : 7) : (v > -8 ? v - 1 : -8);
+  p = static_cast<uint8_t>(static_cast<int8_t>(v));
 }
 
 void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
@@ -57,6 +63,7 @@ MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag
   constexpr int r = MatchPatch::kRadius;
   MatchPatch p;
   p.block = block;
+  p.signed_counts = polarity_ == SlicePolarity::Signed;
   const int h = block / 2 + r;  // half width of the column the hardware reads
   const int xs = static_cast<int>((x & 1023) >> scale), ys = static_cast<int>((y & 1023) >> scale);
   bool ok = true;

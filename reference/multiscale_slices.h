@@ -16,6 +16,11 @@
 
 namespace edflow::ref {
 
+// How an event changes its pixel: as built the polarity is ignored (+1,
+// saturating at 15); the thesis option keeps it (§3.2.4): ON +1, OFF -1 in
+// a signed 4-bit count saturating at -8 and +7.
+enum class SlicePolarity : uint8_t { Ignore, Signed };
+
 class MultiscaleSlices {
  public:
   static constexpr int kSlices = 4;
@@ -23,11 +28,11 @@ class MultiscaleSlices {
   static constexpr int side(int scale) { return 512 >> scale; }
   static constexpr int words_per_column(int scale) { return 16 >> scale; }
 
-  MultiscaleSlices();
+  explicit MultiscaleSlices(SlicePolarity polarity = SlicePolarity::Ignore);
 
   // writePixScale<s>: +1 (saturating at 15) at (x >> s, y >> s) of slot;
   // x, y are the 10-bit event addresses.
-  void accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, FindingLog* log);
+  void accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, bool on, FindingLog* log);
   // resetPixScale<s> n times with the scale's counter, on slot.
   void clear_next_words(int scale, uint8_t slot, int n);
   // readBlockCols<s>: RB from ref_slot around (x >> s, y >> s) and SA from
@@ -52,6 +57,7 @@ class MultiscaleSlices {
   // pixel was outside the array (those read 0).
   bool read_column(int scale, uint8_t slot, uint32_t col, int row0, int n, uint8_t* dst) const;
 
+  SlicePolarity polarity_;
   std::array<std::vector<uint8_t>, kScales> mem_;
   std::array<uint32_t, kScales> clear_count_{};  // ap_uint<13> resetCntScale<s>
 };

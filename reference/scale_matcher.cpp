@@ -10,7 +10,7 @@ ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWo
   for (int i = 0; i < kOffsets; ++i) {
     rows.reset();
     for (int kx = 0; kx < b; ++kx) {
-      col_sad(patch.ref[kx], patch.tag[kx + i], b, &c);
+      col_sad(patch.ref[kx], patch.tag[kx + i], b, patch.signed_counts, &c);
       rows.add_column(kx, c);
     }
     fmin.push(i, rows.finish(log));

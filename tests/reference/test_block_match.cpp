@@ -26,7 +26,7 @@ TEST(ColSad, MatchesBruteForce) {
     MatchPatch p = random_patch(b, 11u + static_cast<unsigned>(b), 3);  // many zeros
     for (int i = 0; i < 7; ++i) {
       ColumnSads c;
-      col_sad(p.ref[2], p.tag[2 + i], b, &c);
+      col_sad(p.ref[2], p.tag[2 + i], b, false, &c);
       int rnz = 0;
       for (int j = 0; j < b; ++j) rnz += p.ref[2][j] != 0;
       EXPECT_EQ(c.ref_nonzero, rnz);
@@ -42,6 +42,22 @@ TEST(ColSad, MatchesBruteForce) {
         EXPECT_EQ(c.overlap[l], ov);
       }
     }
+  }
+}
+
+TEST(ColSad, SignedCountsMatchBruteForce) {
+  MatchPatch p = random_patch(13, 3u, 15);
+  for (auto& col : p.ref)
+    for (int j = 0; j < 13; ++j) col[j] = static_cast<uint8_t>(static_cast<int8_t>(col[j] - 8));
+  for (auto& col : p.tag)
+    for (int j = 0; j < 19; ++j) col[j] = static_cast<uint8_t>(static_cast<int8_t>(col[j] - 8));
+  ColumnSads c;
+  col_sad(p.ref[1], p.tag[4], 13, true, &c);
+  for (int l = 0; l < 7; ++l) {
+    int sad = 0;
+    for (int j = 0; j < 13; ++j)
+      sad += std::abs(int8_t(p.ref[1][j]) - int8_t(p.tag[4][l + j]));
+    EXPECT_EQ(c.sad[l], sad);
   }
 }
 

@@ -9,18 +9,28 @@ namespace {
 TEST(MultiscaleSlices, CountsSaturateAtFifteenOnEveryScale) {
   MultiscaleSlices m;
   for (int i = 0; i < 40; ++i)
-    for (int s = 0; s < 3; ++s) m.accumulate(s, 2, 101, 57, nullptr);
+    for (int s = 0; s < 3; ++s) m.accumulate(s, 2, 101, 57, true, nullptr);
   EXPECT_EQ(m.pixel(0, 2, 101, 57), 15);
   EXPECT_EQ(m.pixel(1, 2, 50, 28), 15);
   EXPECT_EQ(m.pixel(2, 2, 25, 14), 15);
   EXPECT_EQ(m.pixel(0, 1, 101, 57), 0);  // other slots untouched
-  m.accumulate(0, 0, 3, 3, nullptr);
+  m.accumulate(0, 0, 3, 3, true, nullptr);
   EXPECT_EQ(m.pixel(0, 0, 3, 3), 1);
+}
+
+TEST(MultiscaleSlices, SignedPolarityOption) {
+  MultiscaleSlices m(SlicePolarity::Signed);
+  for (int i = 0; i < 12; ++i) m.accumulate(0, 0, 9, 9, false, nullptr);
+  EXPECT_EQ(static_cast<int8_t>(m.pixel(0, 0, 9, 9)), -8);
+  for (int i = 0; i < 20; ++i) m.accumulate(0, 0, 9, 9, true, nullptr);
+  EXPECT_EQ(static_cast<int8_t>(m.pixel(0, 0, 9, 9)), 7);
+  MatchPatch p = m.read_patch(0, 0, 1, 100, 100, InitOffset{}, 25, nullptr);
+  EXPECT_TRUE(p.signed_counts);
 }
 
 TEST(MultiscaleSlices, ClearSweepsColumnsWordByWord) {
   MultiscaleSlices m;
-  m.accumulate(0, 3, 2, 40, nullptr);  // column 2, word 1
+  m.accumulate(0, 3, 2, 40, true, nullptr);  // column 2, word 1
   m.clear_next_words(0, 3, 2 * 16 + 1);  // columns 0, 1 and word 0 of column 2
   EXPECT_EQ(m.pixel(0, 3, 2, 40), 1);
   m.clear_next_words(0, 3, 1);
@@ -36,8 +46,8 @@ TEST(MultiscaleSlices, PatchGeometryFollowsTheInitialOffset) {
   // A ramp in the target slot (1) and a different ramp in the reference slot (0).
   for (int x = 0; x < 128; ++x)
     for (int y = 0; y < 128; ++y) {
-      for (int k = 0; k < (x + y) % 7; ++k) m.accumulate(2, 1, x * 4, y * 4, nullptr);
-      for (int k = 0; k < (x * 3 + y) % 5; ++k) m.accumulate(2, 0, x * 4, y * 4, nullptr);
+      for (int k = 0; k < (x + y) % 7; ++k) m.accumulate(2, 1, x * 4, y * 4, true, nullptr);
+      for (int k = 0; k < (x * 3 + y) % 5; ++k) m.accumulate(2, 0, x * 4, y * 4, true, nullptr);
     }
   const uint32_t ex = 40 * 4, ey = 30 * 4;
   InitOffset init{2, -1};
