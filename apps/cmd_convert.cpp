@@ -1,5 +1,5 @@
 // `edflow-vp convert IN OUT`: re-writes a recording in another format
-// (aedat2, txt, csv[.gz], evt2, evt3, dat), optionally through the replay filter (window,
+// (aedat2, aedat4, txt, csv[.gz], evt2, evt3, dat), optionally through the replay filter (window,
 // crop, time scale, rate cap; see io/replay_filter.h).
 #include <cmath>
 #include <iostream>
@@ -75,11 +75,11 @@ int run(const ConvertArgs& a) {
 }
 
 const edflow::app::RegisterCommand reg{
-    "convert", "Convert an event recording to aedat2, txt, csv[.gz], evt2, evt3 or dat", [](CLI::App& sub) {
+    "convert", "Convert an event recording to aedat2, aedat4, txt, csv[.gz], evt2, evt3 or dat", [](CLI::App& sub) {
       auto a = std::make_shared<ConvertArgs>();
       sub.add_option("IN", a->in, "input event file (any readable format)")->required();
       sub.add_option("OUT", a->out, "output file; its ending picks the format unless --format")->required();
-      sub.add_option("--format", a->format, "output format: aedat2, txt, csv, evt2, evt3, dat");
+      sub.add_option("--format", a->format, "output format: aedat2, aedat4, txt, csv, evt2, evt3, dat");
       sub.add_option("--in-format", a->in_format, "read IN as this format instead of detecting it");
       sub.add_option("--chip", a->chip, "AEDAT 2.0 input: jAER chip, e.g. DAVIS346");
       sub.add_option("--width", a->width, "input sensor width (overrides the file)");

@@ -72,6 +72,7 @@ std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamIn
   Format f = format == Format::Unknown ? format_from_name(path) : format;
   switch (f) {
     case Format::Aedat2: return make_aedat2_writer(path, info);
+    case Format::Aedat4: return make_aedat4_writer(path, info);
     case Format::RpgText: return make_rpg_text_writer(path, info);
     case Format::Csv: return make_csv_writer(path, info);
     case Format::Evt2: return make_evt2_writer(path, info);
@@ -79,7 +80,7 @@ std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamIn
     case Format::Dat: return make_dat_writer(path, info);
     default: break;
   }
-  throw FormatError(path, "", fmt::format("no writer for format '{}' (writers: aedat2, txt, csv, evt2, evt3, dat)", to_string(f)));
+  throw FormatError(path, "", fmt::format("no writer for format '{}' (writers: aedat2, aedat4, txt, csv, evt2, evt3, dat)", to_string(f)));
 }
 
 }  // namespace edflow::io

@@ -18,6 +18,7 @@ std::unique_ptr<EventReader> make_hdf5_reader(const std::string& path, const Rea
 std::unique_ptr<EventReader> make_csv_reader(const std::string& path, const ReaderOptions& opts);
 
 std::unique_ptr<EventWriter> make_aedat2_writer(const std::string& path, const StreamInfo& info);
+std::unique_ptr<EventWriter> make_aedat4_writer(const std::string& path, const StreamInfo& info);
 std::unique_ptr<EventWriter> make_rpg_text_writer(const std::string& path, const StreamInfo& info);
 std::unique_ptr<EventWriter> make_csv_writer(const std::string& path, const StreamInfo& info);
 std::unique_ptr<EventWriter> make_evt2_writer(const std::string& path, const StreamInfo& info);

@@ -232,5 +232,19 @@ TEST(Aedat4, OutOfSensorAndBackwardsEventsStopOrAreCounted) {
             std::string::npos);
 }
 
+TEST(Aedat4, WriterRoundTripOfTheEmlbRecording) {
+  test::TempDir dir;
+  auto in = open_reader(shared("data/davis346-emlb-demo01.aedat4"));
+  auto ev = test::read_all(*in);
+  auto w = open_writer(dir.file("rt.aedat4"), in->info());
+  for (size_t i = 0; i < ev.size(); i += 5000)
+    w->write(std::span<const Event>(ev).subspan(i, std::min<size_t>(5000, ev.size() - i)));
+  w->close();
+  auto r = open_reader(dir.file("rt.aedat4"));
+  EXPECT_EQ(r->info().width, 346);
+  EXPECT_EQ(r->info().height, 260);
+  EXPECT_EQ(test::read_all(*r), ev);
+}
+
 }  // namespace
 }  // namespace edflow::io
