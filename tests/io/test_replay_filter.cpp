@@ -76,7 +76,7 @@ TEST(ReplayFilter, TimeScale) {
 
 TEST(ReplayFilter, CropMovesToTheOriginAndSetsTheSize) {
   ReplayOptions o;
-  o.crop = parse_crop("10,20,5,5");
+  o.crop = parse_crop("10,10,5,5");
   ReplayFilter f(std::make_unique<VectorReader>(ramp(400)), o);
   EXPECT_EQ(f.info().width, 5);
   EXPECT_EQ(f.info().height, 5);
@@ -86,7 +86,7 @@ TEST(ReplayFilter, CropMovesToTheOriginAndSetsTheSize) {
     EXPECT_LT(e.y, 5);
   }
   size_t expect = 0;
-  for (const Event& e : ramp(400)) expect += e.x >= 10 && e.x < 15 && e.y >= 20 && e.y < 25;
+  for (const Event& e : ramp(400)) expect += e.x >= 10 && e.x < 15 && e.y >= 10 && e.y < 15;
   ASSERT_GT(expect, 0u);
   EXPECT_EQ(out.size(), expect);
   EXPECT_EQ(f.replay_counts().outside_crop, 400 - expect);
