@@ -122,8 +122,20 @@ AbmofResult AbmofAsBuilt::process(const Event& e, bool corner) {
     if (s > 0) init = get_init_offset_for_next_scale(res.scale[static_cast<size_t>(s)], init, log_);
   }
   FlowDecision d = matched ? decide(e, res.scale, res.init) : FlowDecision{};
+  const uint8_t slot = rotator_.write_slot();
+  res.slice_interval_us = rotator_.slice_time_us(static_cast<uint8_t>(slot + 1)) -
+                          rotator_.slice_time_us(static_cast<uint8_t>(slot + 2));
   feedback_and_output(d, rotation, &res);
   return res;
+}
+
+FlowVelocity flow_velocity(const AbmofResult& r) {
+  FlowVelocity v;
+  if (!r.valid || r.slice_interval_us <= 0) return v;
+  v.valid = true;
+  v.vx_pps = -r.ofx * 1e6 / r.slice_interval_us;
+  v.vy_pps = -r.ofy * 1e6 / r.slice_interval_us;
+  return v;
 }
 
 AbmofStatus AbmofAsBuilt::status() const {

@@ -86,8 +86,19 @@ struct AbmofResult {
   int ofx = 0, ofy = 0;
   std::array<ScaleMatch, 3> scale{};  // per-scale minima (when matched)
   std::array<InitOffset, 3> init{};   // per-scale initial offsets
+  // Time from the target slice (t-2) to the reference slice (t-1), each
+  // slice's time being the mean of its first and last event: the interval
+  // the vector spans. Velocity in px/s = -(ofx, ofy) * 1e6 / slice_interval_us.
+  double slice_interval_us = 0;
   AbmofWork work;
 };
+
+// Flow velocity in px/s of a valid result (the vector points back in time).
+struct FlowVelocity {
+  double vx_pps = 0, vy_pps = 0;
+  bool valid = false;
+};
+FlowVelocity flow_velocity(const AbmofResult& r);
 
 struct AbmofStatus {  // AXI4-Lite status registers at 0x43C60000
   uint32_t delta_ts = 0;             // 0x18: last rotation delta-ts >> 9

@@ -52,7 +52,7 @@ bool SliceRotator::count_trigger(int64_t t_us) const {
 bool SliceRotator::on_event(uint32_t x, uint32_t y, int64_t t_us, FindingLog* log) {
   bool rotated = count_trigger(t_us) || time_trigger(t_us);
   if (rotated) rotate(t_us, log);
-  count(x, y, log);
+  count(x, y, t_us, log);
   return rotated;
 }
 
@@ -73,8 +73,9 @@ void SliceRotator::rotate(int64_t t_us, FindingLog* log) {
   delta_status_ = delta;
 }
 
-void SliceRotator::count(uint32_t x, uint32_t y, FindingLog* log) {
-  ++events_in_slice_;
+void SliceRotator::count(uint32_t x, uint32_t y, int64_t t_us, FindingLog* log) {
+  if (++events_in_slice_ == 1) first_t_[slot_] = t_us;
+  last_t_[slot_] = t_us;
   uint32_t ax = x >> area_shift_, ay = y >> area_shift_;
   if (ax >= static_cast<uint32_t>(grid_) || ay >= static_cast<uint32_t>(grid_)) {
     note(log, Quirk::AbmofAreaOutOfRange);

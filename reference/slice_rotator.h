@@ -74,12 +74,17 @@ class SliceRotator {
   uint64_t rotations() const { return rotations_; }
   // Status 0x18: (t_rotation - t_previous_rotation) >> 9, 9 bits as built.
   uint32_t delta_ts_status() const { return delta_status_; }
+  // A slice's time for flow in px/s (issue 4): the mean of its first and
+  // last event time; NaN-free: 0 for a slot that never held an event.
+  double slice_time_us(uint8_t slot) const {
+    return 0.5 * static_cast<double>(first_t_[slot & 3] + last_t_[slot & 3]);
+  }
 
  private:
   bool count_trigger(int64_t t_us) const;
   bool time_trigger(int64_t t_us) const;
   void rotate(int64_t t_us, FindingLog* log);
-  void count(uint32_t x, uint32_t y, FindingLog* log);
+  void count(uint32_t x, uint32_t y, int64_t t_us, FindingLog* log);
 
   RotationMode mode_;
   int area_shift_;
@@ -100,6 +105,7 @@ class SliceRotator {
   int64_t previous_rotation_us_ = 0;
   uint32_t delta_status_ = 0;
   uint64_t rotations_ = 0;
+  int64_t first_t_[4]{}, last_t_[4]{};  // per slot: first and last event time
 };
 
 }  // namespace edflow::ref

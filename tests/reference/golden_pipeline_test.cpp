@@ -5,8 +5,7 @@
 
 #include <sstream>
 
-#include "reference/abmof_as_built.h"
-#include "reference/sfast_as_built.h"
+#include "reference/edflow_reference.h"
 #include "tests/reference/golden_files.h"
 
 namespace edflow::ref {
@@ -40,12 +39,16 @@ void run(const Expected& x) {
   SfastAsBuilt sfast({}, &log);
   AbmofAsBuilt abmof({}, &log);
   uint64_t rotations = 0, valid = 0, bad = 0;
+  double vx = 0, vy = 0;
   for (size_t i = 0; i < events.size(); ++i) {
     log.set_event(static_cast<int64_t>(i), events[i].t_us);
     SfastResult s = sfast.process(events[i]);
     AbmofResult a = abmof.process(events[i], s.corner);
     rotations += a.rotation;
     valid += a.valid;
+    FlowVelocity v = flow_velocity(a);
+    vx += v.vx_pps;
+    vy += v.vy_pps;
     bool same = int(s.corner) == rows[i].sfast_corner && a.word == rows[i].abmof_word;
     if (!same && bad++ == 0) ADD_FAILURE() << x.name << ": first mismatch at " << describe(i, events[i], s, a, rows[i]);
   }
@@ -62,6 +65,8 @@ void run(const Expected& x) {
   EXPECT_EQ(st.vector_count, x.abmof.vector_count);
   EXPECT_EQ(st.radius_sum, x.abmof.radius_sum);
   EXPECT_EQ(st.average_target, x.abmof.average_target);
+  std::cout << "  mean flow of the valid vectors: (" << vx / double(valid ? valid : 1) << ", "
+            << vy / double(valid ? valid : 1) << ") px/s\n";
   for (const Finding& f : log.findings())
     std::cout << "  finding " << f.code << " first at event " << f.event_index << " (t=" << f.t_us
               << " us), " << f.occurrences << " times\n";
@@ -74,6 +79,23 @@ TEST(GoldenPipeline, EmlbDemo01) {
   run({"davis346_emlb_demo01", 319512, 50736, 29, 46029, {319512, 639024, 50736, 3, 700},
        {23, 700, 1641, 1528, 49187, 30}});
 }
+TEST(GoldenPipeline, SyntheticSquareFlowIsTheMotion) {
+  // The square moves at (+100, +50) px/s; the as-built vectors are (-4, -2)
+  // over the slice interval, so the velocity must come out near the motion.
+  auto events = test::read_golden_events("synthetic_square");
+  EdflowReference ref;
+  double vx = 0, vy = 0;
+  int n = 0;
+  for (const Event& e : events) {
+    FlowVelocity v = flow_velocity(ref.process(e).abmof);
+    if (!v.valid) continue;
+    vx += v.vx_pps, vy += v.vy_pps, ++n;
+  }
+  ASSERT_GT(n, 1000);
+  EXPECT_NEAR(vx / n, 100.0, 10.0);
+  EXPECT_NEAR(vy / n, 50.0, 5.0);
+}
+
 TEST(GoldenPipeline, SyntheticSquare) {
   run({"synthetic_square", 100000, 4999, 11, 4426, {100000, 200000, 4999, 3, 700},
        {67, 700, 1102, 346, 6920, 30}});

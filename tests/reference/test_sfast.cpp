@@ -116,6 +116,57 @@ TEST(SfastAsBuilt, FirstEventAndBorderAreNeverChecked) {
   EXPECT_EQ(sf.status().events_out, 6u);  // the doubled counter
 }
 
+TEST(SfastAsBuilt, EventsOutCountsOnceWhenFixed) {
+  SfastConfig c;
+  c.events_out_doubled = false;
+  SfastAsBuilt sf(c);
+  sf.process(Event{1, 100, 100, 1});
+  sf.process(Event{2, 100, 100, 1});
+  EXPECT_EQ(sf.status().events_out, 2u);
+}
+
+TEST(SfastAsBuilt, ConfigRegisterModes) {
+  SfastAsBuilt sf;
+  sf.set_config(1u);  // every event a corner
+  SfastResult r = sf.process(Event{1, 100, 100, 1});
+  EXPECT_TRUE(r.corner);
+  EXPECT_EQ(sf.status().corners, 0u);  // the counter counts real corners only
+  sf.set_config(2u);  // filter mode: a non-corner is not forwarded
+  EXPECT_FALSE(sf.process(Event{2, 100, 100, 1}).forwarded);
+  sf.set_config((9u << 8) | 4u);  // threshold 9 from bits 15:8
+  sf.process(Event{3, 100, 100, 1});
+  EXPECT_EQ(sf.status().threshold, 9u);
+}
+
+// Counts 10 at the given coarse offsets around coarse (40, 30) in the slice
+// that becomes the reference after a timeout rotation, then one event there.
+SfastResult corner_probe(SfastAsBuilt& s, std::initializer_list<RingOffset> pixels) {
+  for (int k = 0; k < 10; ++k)
+    for (RingOffset o : pixels) s.process(Event{1 + k, uint16_t(4 * (40 + o.dx)), uint16_t(4 * (30 + o.dy)), 1});
+  return s.process(Event{300000, 160, 120, 1});
+}
+
+TEST(SfastAsBuilt, InnerAndOuterNeedsBothRings) {
+  SfastConfig c;
+  c.rings = SfastRings::InnerAndOuter;
+  // A filled 3x3 blob with the event at its corner: a corner on both rings.
+  std::initializer_list<RingOffset> blob{{0, 0}, {1, 0}, {2, 0}, {0, 1}, {1, 1}, {2, 1}, {0, 2}, {1, 2}, {2, 2}};
+  SfastAsBuilt outer1, both1(c);
+  SfastResult o = corner_probe(outer1, blob);
+  EXPECT_TRUE(o.corner);
+  EXPECT_EQ(o.outer.size, 4);
+  EXPECT_EQ(o.outer.start, 0);
+  EXPECT_TRUE(corner_probe(both1, blob).corner);
+  // Only the outer arc (0,2) (1,2) (2,1) (2,0): the inner ring sees nothing.
+  std::initializer_list<RingOffset> arc{{0, 2}, {1, 2}, {2, 1}, {2, 0}};
+  SfastAsBuilt outer2, both2(c);
+  EXPECT_TRUE(corner_probe(outer2, arc).corner);
+  SfastResult b = corner_probe(both2, arc);
+  EXPECT_FALSE(b.inner_corner);
+  EXPECT_FALSE(b.corner);
+  EXPECT_EQ(b.work.ring_pixels_read, 20);
+}
+
 TEST(SfastConfig, ImpossibleValuesNameTheParameter) {
   SfastConfig c;
   try {

@@ -108,6 +108,17 @@ TEST(SliceRotator, UnsignedTimeCompareRotatesOnAStepBackwards) {
   EXPECT_FALSE(sfast.on_event(0, 0, 299000, nullptr));
 }
 
+TEST(SliceRotator, SliceTimeIsTheMeanOfFirstAndLastEvent) {
+  SliceRotator r(SliceRotatorConfig{});
+  r.on_event(0, 0, 100, nullptr);
+  r.on_event(0, 0, 300, nullptr);
+  EXPECT_DOUBLE_EQ(r.slice_time_us(0), 200.0);
+  r.on_event(0, 0, 300000, nullptr);  // timeout: slot 3 starts here
+  r.on_event(0, 0, 300100, nullptr);
+  EXPECT_DOUBLE_EQ(r.slice_time_us(3), 300050.0);
+  EXPECT_DOUBLE_EQ(r.slice_time_us(0), 200.0);
+}
+
 TEST(SliceRotatorConfig, RejectsImpossibleValues) {
   SliceRotatorConfig c;
   EXPECT_THROW(c.area_threshold = 0, std::invalid_argument);
