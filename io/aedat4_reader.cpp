@@ -3,6 +3,7 @@
 // packets of {int32 stream id, int32 body size, body}. A body is one LZ4 or
 // zstd frame (or raw) holding a size-prefixed flatbuffer whose identifier
 // names the packet type. Packets end where the FTAB file table begins.
+#include <charconv>
 #include <cstring>
 #include <map>
 #include <string>
@@ -130,17 +131,22 @@ class Aedat4Reader final : public ReaderBase {
   }
 
   void parse_streams(const std::string& xml) {
+    info_.chip = "DV";
     for (auto& [id, section] : stream_sections(xml)) {
       if (attr_value(section, "typeIdentifier") != "EVTS" || event_stream_ >= 0) continue;
       event_stream_ = id;
       std::string w = attr_value(section, "sizeX"), hgt = attr_value(section, "sizeY");
-      if (!w.empty() && !hgt.empty()) set_size_from_file(std::stoul(w), std::stoul(hgt));
+      if (!w.empty() && !hgt.empty()) set_size_from_file(xml_number(w), xml_number(hgt));
+      if (std::string source = attr_value(section, "source"); !source.empty()) info_.chip = source;
     }
-    info_.chip = "DV";
-    if (auto s = stream_sections(xml); event_stream_ >= 0) {
-      std::string source = attr_value(s[event_stream_], "source");
-      if (!source.empty()) info_.chip = source;
-    }
+  }
+
+  uint32_t xml_number(const std::string& text) const {
+    uint32_t v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || end != text.data() + text.size())
+      src_.fail(kMagicLen + 4, fmt::format("the info node gives the sensor size as '{}'", text));
+    return v;
   }
 
   // Decodes packets until one with events; false at the file table or end.
