@@ -28,6 +28,9 @@ EdflowRow EdflowReference::process(const Event& e) {
   row.sfast = sfast_.process(e);
   row.abmof_ran = row.sfast.forwarded;
   if (row.abmof_ran) row.abmof = abmof_.process(e, row.sfast.corner);
+  // With the loop closed in hardware both rotators follow the feedback k,
+  // as they share the 700 as built; otherwise their rotations would drift.
+  if (abmof_.feedback().closed_loop()) sfast_.set_area_threshold(abmof_.feedback().threshold());
   return row;
 }
 

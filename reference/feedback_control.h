@@ -18,6 +18,13 @@ enum class FeedbackMetric : uint8_t {
   SquaredRadius,  // as built: sum(dx^2 + dy^2) > count * target (target in px^2)
   MeanDistance,   // thesis: mean sqrt(dx^2 + dy^2) > d_targ (in px)
 };
+}  // namespace edflow::ref
+template <>
+struct edflow::EnumNames<edflow::ref::FeedbackMetric> {
+  static constexpr std::array<const char*, 2> names{"SquaredRadius", "MeanDistance"};
+};
+namespace edflow::ref {
+
 
 struct FeedbackConfig {
   Param<bool> closed_loop{false, "feedback.closed_loop",

@@ -7,6 +7,7 @@
 // cleared in the background, a few words per event (2 words per event and
 // scale, 2 (b+2r) when the matcher runs), by a free-running 13-bit counter.
 #pragma once
+#include "common/param.h"
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -20,6 +21,13 @@ namespace edflow::ref {
 // saturating at 15); the thesis option keeps it (§3.2.4): ON +1, OFF -1 in
 // a signed 4-bit count saturating at -8 and +7.
 enum class SlicePolarity : uint8_t { Ignore, Signed };
+}  // namespace edflow::ref
+template <>
+struct edflow::EnumNames<edflow::ref::SlicePolarity> {
+  static constexpr std::array<const char*, 2> names{"Ignore", "Signed"};
+};
+namespace edflow::ref {
+
 
 class MultiscaleSlices {
  public:

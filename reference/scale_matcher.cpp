@@ -15,8 +15,12 @@ ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWo
     }
     fmin.push(i, rows.finish(log));
   }
+  // reOrderStreamScale0 hands out NPC columns at a time: at the last x
+  // offsets the padding columns index past the b + 2r target columns.
+  const int padded_cols = ((b + cfg_.npc - 1) / cfg_.npc) * cfg_.npc;
+  if (padded_cols + kOffsets - 1 > b + 2 * MatchPatch::kRadius)
+    note(log, Quirk::AbmofReorderReadOutOfRange);
   if (work) {
-    int padded_cols = ((b + cfg_.npc - 1) / cfg_.npc) * cfg_.npc;
     work->sad_ops = static_cast<uint32_t>(b * b * kOffsets * kOffsets);
     work->sad_ops_computed = static_cast<uint32_t>(padded_cols * b * kOffsets * kOffsets);
   }

@@ -17,6 +17,13 @@
 namespace edflow::ref {
 
 enum class SfastRings : uint8_t { OuterOnly, InnerAndOuter };
+}  // namespace edflow::ref
+template <>
+struct edflow::EnumNames<edflow::ref::SfastRings> {
+  static constexpr std::array<const char*, 2> names{"OuterOnly", "InnerAndOuter"};
+};
+namespace edflow::ref {
+
 
 struct SfastConfig {
   SliceRotatorConfig rotation;  // SFAST's own copy of the area logic
@@ -87,6 +94,9 @@ class SfastAsBuilt {
   // Config register 0x10: bit 0 every event a corner, bit 1 only corners
   // pass, bit 2 threshold from bits 15:8, bit 3 area threshold from 23:8.
   void set_config(uint32_t reg) { config_ = reg; }
+  // The area threshold k from outside (the firmware, or ABMOF's feedback
+  // when the loop is closed in hardware), so both IPs rotate together.
+  void set_area_threshold(int k) { internal_area_threshold_ = k; }
 
   SfastResult process(const Event& e);
 

@@ -15,6 +15,13 @@
 namespace edflow::ref {
 
 enum class RotationMode : uint8_t { AreaEventNumber, ConstantDuration, ConstantEventNumber };
+}  // namespace edflow::ref
+template <>
+struct edflow::EnumNames<edflow::ref::RotationMode> {
+  static constexpr std::array<const char*, 3> names{"AreaEventNumber", "ConstantDuration", "ConstantEventNumber"};
+};
+namespace edflow::ref {
+
 
 struct SliceRotatorConfig {
   Param<RotationMode> mode{RotationMode::AreaEventNumber, "rotation.mode",

@@ -16,6 +16,7 @@ namespace {
 struct Figures {
   uint64_t corners_a = 0, corners_b = 0, corners_both = 0;
   uint64_t valid_a = 0, valid_b = 0, valid_both = 0, same_vector = 0, rotations_b = 0;
+  uint64_t sfast_rotations_b = 0;
   double endpoint_diff = 0;  // summed over events valid in both, px
 };
 
@@ -30,6 +31,8 @@ Figures compare(const std::vector<Event>& ev, const EdflowConfig& b_cfg) {
     f.valid_a += ra.abmof.valid;
     f.valid_b += rb.abmof.valid;
     f.rotations_b += rb.abmof.rotation;
+    f.sfast_rotations_b += rb.sfast.pre.rotated;
+    EXPECT_EQ(rb.sfast.pre.rotated, rb.abmof.rotation) << "SFAST and ABMOF must rotate together";
     EXPECT_LE(std::abs(rb.abmof.ofx), kMaxFlow);
     EXPECT_LE(std::abs(rb.abmof.ofy), kMaxFlow);
     if (ra.abmof.valid && rb.abmof.valid) {
