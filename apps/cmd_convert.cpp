@@ -1,6 +1,6 @@
 // `edflow-vp convert IN OUT`: re-writes a recording in another format
-// (aedat2, aedat4, txt, csv[.gz], evt2, evt3, dat), optionally through the replay filter (window,
-// crop, time scale, rate cap; see io/replay_filter.h).
+// (aedat2, aedat4, txt, csv[.gz], evt2, evt3, dat), optionally through the
+// replay filter (window, crop, time scale, rate cap; io/replay_filter.h).
 #include <cmath>
 #include <iostream>
 #include <memory>

@@ -27,7 +27,8 @@ struct InspectArgs {
 
 std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s) {
   std::vector<std::string> out;
-  if (c.skipped_time_backwards) out.push_back(fmt::format("{} events with timestamps going backwards", c.skipped_time_backwards));
+  if (c.skipped_time_backwards)
+    out.push_back(fmt::format("{} events with timestamps going backwards", c.skipped_time_backwards));
   if (c.skipped_out_of_range) out.push_back(fmt::format("{} events outside the sensor", c.skipped_out_of_range));
   if (!c.first_skipped.empty()) out.push_back(fmt::format("first dropped event: {}", c.first_skipped));
   if (c.skipped_invalid) out.push_back(fmt::format("{} events marked invalid by the file", c.skipped_invalid));
@@ -71,7 +72,11 @@ void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts
   fmt::print("format:     {}{}\n", to_string(info.format), info.chip.empty() ? "" : " (" + info.chip + ")");
   if (info.width) fmt::print("sensor:     {} x {}\n", info.width, info.height);
   else fmt::print("sensor:     not in the file (largest x {}, y {})\n", s.max_x, s.max_y);
-  fmt::print("events:     {} (ON {:.1f} %, OFF {:.1f} %)\n", s.events, 100 * s.on_fraction(), 100 * (1 - s.on_fraction()));
+  if (s.events)
+    fmt::print("events:     {} (ON {:.1f} %, OFF {:.1f} %)\n", s.events, 100 * s.on_fraction(),
+               100 * (1 - s.on_fraction()));
+  else
+    fmt::print("events:     0\n");
   fmt::print("duration:   {:.6f} s (t {} .. {} us)\n", s.duration_us() / 1e6, s.first_t, s.last_t);
   fmt::print("rate:       mean {:.1f} kev/s, peak {:.1f} kev/s (1 ms window at +{:.3f} s)\n", s.mean_rate() / 1e3,
              s.peak_rate() / 1e3, s.peak_window_start / 1e6);
@@ -79,7 +84,7 @@ void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts
     fmt::print("other data: {} skipped ({} frames, {} IMU samples, {} triggers)\n", c.skipped_non_dvs, c.frames,
                c.imu_samples, c.triggers);
   auto list = anomalies(c, s);
-  fmt::print("anomalies:  {}\n", list.empty() ? "none" : "");
+  fmt::print("anomalies:{}\n", list.empty() ? "  none" : "");
   for (auto& line : list) fmt::print("  - {}\n", line);
 }
 
@@ -93,7 +98,9 @@ int run(const InspectArgs& a) {
   if (a.height) opts.height = a.height;
   auto reader = open_reader(a.file, opts);
   StreamStats stats;
-  std::vector<Event> batch(1 << 16);
+  // A reader that throws loses its current batch: in strict mode read one
+  // event at a time, so the report covers everything before the problem.
+  std::vector<Event> batch(a.strict ? 1 : 1 << 16);
   std::string error;
   try {
     while (size_t n = reader->read(batch)) stats.add(std::span<const Event>(batch).first(n));
