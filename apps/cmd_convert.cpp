@@ -1,13 +1,13 @@
 // `edflow-vp convert IN OUT`: re-writes a recording in another format
 // (aedat2, aedat4, txt, csv[.gz], evt2, evt3, dat), optionally through the
 // replay filter (window, crop, time scale, rate cap; io/replay_filter.h).
+#include <fmt/format.h>
+
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "apps/command.h"
 #include "io/event_stream.h"
@@ -50,7 +50,8 @@ int run(const ConvertArgs& a) {
     filter = f.get();
     reader = std::move(f);
   }
-  auto writer = open_writer(a.out, reader->info(), a.format.empty() ? Format::Unknown : parse_format(a.format));
+  auto writer =
+      open_writer(a.out, reader->info(), a.format.empty() ? Format::Unknown : parse_format(a.format));
   std::vector<Event> batch(1 << 16);
   uint64_t written = 0;
   while (size_t n = reader->read(batch)) {
@@ -67,15 +68,17 @@ int run(const ConvertArgs& a) {
                              c.skipped_time_backwards, c.skipped_out_of_range, c.first_skipped);
   if (filter) {
     const ReplayCounts& r = filter->replay_counts();
-    std::cerr << fmt::format("  filter: {} before the window, {} outside the crop, {} beyond the sensor, "
-                             "{} dropped and {} delayed by the rate cap\n",
-                             r.before_window, r.outside_crop, r.outside_sensor, r.rate_dropped, r.rate_delayed);
+    std::cerr << fmt::format(
+        "  filter: {} before the window, {} outside the crop, {} beyond the sensor, "
+        "{} dropped and {} delayed by the rate cap\n",
+        r.before_window, r.outside_crop, r.outside_sensor, r.rate_dropped, r.rate_delayed);
   }
   return 0;
 }
 
 const edflow::app::RegisterCommand reg{
-    "convert", "Convert an event recording to aedat2, aedat4, txt, csv[.gz], evt2, evt3 or dat", [](CLI::App& sub) {
+    "convert", "Convert an event recording to aedat2, aedat4, txt, csv[.gz], evt2, evt3 or dat",
+    [](CLI::App& sub) {
       auto a = std::make_shared<ConvertArgs>();
       sub.add_option("IN", a->in, "input event file (any readable format)")->required();
       sub.add_option("OUT", a->out, "output file; its ending picks the format unless --format")->required();
@@ -85,12 +88,16 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--width", a->width, "input sensor width (overrides the file)");
       sub.add_option("--height", a->height, "input sensor height (overrides the file)");
       sub.add_flag("--skip-bad", a->skip_bad, "drop and count bad events instead of stopping");
-      sub.add_option("--from", a->from_s, "window start, seconds after the first event")->check(CLI::NonNegativeNumber);
-      sub.add_option("--to", a->to_s, "window end (exclusive), seconds after the first event")->check(CLI::NonNegativeNumber);
-      sub.add_option("--time-scale", a->time_scale, "replay N times faster (timestamps divided by N)")->check(CLI::PositiveNumber);
+      sub.add_option("--from", a->from_s, "window start, seconds after the first event")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--to", a->to_s, "window end (exclusive), seconds after the first event")
+          ->check(CLI::NonNegativeNumber);
+      sub.add_option("--time-scale", a->time_scale, "replay N times faster (timestamps divided by N)")
+          ->check(CLI::PositiveNumber);
       sub.add_option("--crop", a->crop, "X,Y,WIDTH,HEIGHT: keep this rectangle, moved to the origin");
       sub.add_option("--rate-cap", a->rate_cap, "events per second at most")->check(CLI::NonNegativeNumber);
-      sub.add_option("--rate-cap-mode", a->rate_mode, "drop (token bucket) or delay")->check(CLI::IsMember({"drop", "delay"}));
+      sub.add_option("--rate-cap-mode", a->rate_mode, "drop (token bucket) or delay")
+          ->check(CLI::IsMember({"drop", "delay"}));
       return [a] { return run(*a); };
     }};
 

@@ -1,14 +1,14 @@
 // `edflow-vp inspect FILE`: what a recording holds (format, sensor, count,
 // duration, polarity balance, mean and peak rate over 1 ms windows) and the
 // timestamp and coordinate anomalies found in it.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/command.h"
 #include "io/event_stream.h"
@@ -29,17 +29,19 @@ std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s) 
   std::vector<std::string> out;
   if (c.skipped_time_backwards)
     out.push_back(fmt::format("{} events with timestamps going backwards", c.skipped_time_backwards));
-  if (c.skipped_out_of_range) out.push_back(fmt::format("{} events outside the sensor", c.skipped_out_of_range));
+  if (c.skipped_out_of_range)
+    out.push_back(fmt::format("{} events outside the sensor", c.skipped_out_of_range));
   if (!c.first_skipped.empty()) out.push_back(fmt::format("first dropped event: {}", c.first_skipped));
-  if (c.skipped_invalid) out.push_back(fmt::format("{} events marked invalid by the file", c.skipped_invalid));
+  if (c.skipped_invalid)
+    out.push_back(fmt::format("{} events marked invalid by the file", c.skipped_invalid));
   if (s.long_gaps)
     out.push_back(fmt::format("{} gaps of {} ms or more without events (longest {:.3f} ms)", s.long_gaps,
                               StreamStats::kLongGapUs / 1000, s.longest_gap_us / 1000.0));
   return out;
 }
 
-nlohmann::json to_json(const InspectArgs& a, const StreamInfo& info, const ReaderCounts& c, const StreamStats& s,
-                       const std::string& error) {
+nlohmann::json to_json(const InspectArgs& a, const StreamInfo& info, const ReaderCounts& c,
+                       const StreamStats& s, const std::string& error) {
   return {{"schema_version", 1},
           {"file", a.file},
           {"format", to_string(info.format)},
@@ -70,19 +72,21 @@ nlohmann::json to_json(const InspectArgs& a, const StreamInfo& info, const Reade
 void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts& c, const StreamStats& s) {
   fmt::print("file:       {}\n", a.file);
   fmt::print("format:     {}{}\n", to_string(info.format), info.chip.empty() ? "" : " (" + info.chip + ")");
-  if (info.width) fmt::print("sensor:     {} x {}\n", info.width, info.height);
-  else fmt::print("sensor:     not in the file (largest x {}, y {})\n", s.max_x, s.max_y);
+  if (info.width)
+    fmt::print("sensor:     {} x {}\n", info.width, info.height);
+  else
+    fmt::print("sensor:     not in the file (largest x {}, y {})\n", s.max_x, s.max_y);
   if (s.events)
     fmt::print("events:     {} (ON {:.1f} %, OFF {:.1f} %)\n", s.events, 100 * s.on_fraction(),
                100 * (1 - s.on_fraction()));
   else
     fmt::print("events:     0\n");
   fmt::print("duration:   {:.6f} s (t {} .. {} us)\n", s.duration_us() / 1e6, s.first_t, s.last_t);
-  fmt::print("rate:       mean {:.1f} kev/s, peak {:.1f} kev/s (1 ms window at +{:.3f} s)\n", s.mean_rate() / 1e3,
-             s.peak_rate() / 1e3, s.peak_window_start / 1e6);
+  fmt::print("rate:       mean {:.1f} kev/s, peak {:.1f} kev/s (1 ms window at +{:.3f} s)\n",
+             s.mean_rate() / 1e3, s.peak_rate() / 1e3, s.peak_window_start / 1e6);
   if (c.skipped_non_dvs)
-    fmt::print("other data: {} skipped ({} frames, {} IMU samples, {} triggers)\n", c.skipped_non_dvs, c.frames,
-               c.imu_samples, c.triggers);
+    fmt::print("other data: {} skipped ({} frames, {} IMU samples, {} triggers)\n", c.skipped_non_dvs,
+               c.frames, c.imu_samples, c.triggers);
   auto list = anomalies(c, s);
   fmt::print("anomalies:{}\n", list.empty() ? "  none" : "");
   for (auto& line : list) fmt::print("  - {}\n", line);
@@ -107,8 +111,10 @@ int run(const InspectArgs& a) {
   } catch (const FormatError& e) {
     error = e.what();  // report what was read before the problem too
   }
-  if (a.json) std::cout << to_json(a, reader->info(), reader->counts(), stats, error).dump(2) << "\n";
-  else print_text(a, reader->info(), reader->counts(), stats);
+  if (a.json)
+    std::cout << to_json(a, reader->info(), reader->counts(), stats, error).dump(2) << "\n";
+  else
+    print_text(a, reader->info(), reader->counts(), stats);
   if (!error.empty()) {
     std::cerr << "edflow-vp inspect: stopped: " << error << "\n";
     return 1;
@@ -119,7 +125,8 @@ int run(const InspectArgs& a) {
 const edflow::app::RegisterCommand reg{
     "inspect", "Describe an event recording: format, size, events, rates, anomalies", [](CLI::App& sub) {
       auto a = std::make_shared<InspectArgs>();
-      sub.add_option("FILE", a->file, "event file (aedat2/3.1/4, txt, evt2/3, dat, hdf5, csv[.gz])")->required();
+      sub.add_option("FILE", a->file, "event file (aedat2/3.1/4, txt, evt2/3, dat, hdf5, csv[.gz])")
+          ->required();
       sub.add_option("--format", a->format, "read as this format instead of detecting it");
       sub.add_option("--chip", a->chip, "AEDAT 2.0: jAER chip, e.g. DAVIS346 (overrides # AEChip:)");
       sub.add_option("--width", a->width, "sensor width in pixels (overrides the file)");

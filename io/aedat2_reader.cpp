@@ -29,13 +29,16 @@ class Aedat2Reader final : public ReaderBase {
       auto buf = src_.peek(8);
       if (buf.size() < 8) {
         if (!buf.empty())
-          src_.fail(src_.offset(), fmt::format("truncated: the last record has {} of its 8 bytes", buf.size()));
+          src_.fail(src_.offset(),
+                    fmt::format("truncated: the last record has {} of its 8 bytes", buf.size()));
         break;
       }
       size_t records = buf.size() / 8, i = 0;
       const uint64_t base = src_.offset();
-      if (chip_.layout == AddressLayout::Davis) i = decode<AddressLayout::Davis>(buf.data(), records, out, n, base);
-      else i = decode<AddressLayout::Dvs128>(buf.data(), records, out, n, base);
+      if (chip_.layout == AddressLayout::Davis)
+        i = decode<AddressLayout::Davis>(buf.data(), records, out, n, base);
+      else
+        i = decode<AddressLayout::Dvs128>(buf.data(), records, out, n, base);
       src_.consume(i * 8);
     }
     counts_.events += n;
@@ -86,7 +89,8 @@ class Aedat2Reader final : public ReaderBase {
   void read_header() {
     std::string line;
     if (!src_.read_line(line, 4096) || !line.starts_with("#!AER-DAT2.0"))
-      src_.fail(0, fmt::format("wrong magic: expected '#!AER-DAT2.0', found '{}'", printable(line.substr(0, 16))));
+      src_.fail(
+          0, fmt::format("wrong magic: expected '#!AER-DAT2.0', found '{}'", printable(line.substr(0, 16))));
     std::string chip_name;
     for (;;) {
       auto next = src_.peek(1);

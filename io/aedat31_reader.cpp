@@ -6,9 +6,9 @@
 // {uint32 data: bit 0 valid, bit 1 polarity, y bits 16..2, x bits 31..17;
 // int32 timestamp}; time = eventTSOverflow << 31 | timestamp. libcaer's
 // coordinates already have the origin at the top left: no flip here.
-#include <algorithm>
-
 #include <fmt/format.h>
+
+#include <algorithm>
 
 #include "io/byte_source.h"
 #include "io/detect.h"
@@ -30,7 +30,8 @@ class Aedat31Reader final : public ReaderBase {
       : ReaderBase(Format::Aedat31, path, opts), src_(path) {
     std::string line;
     if (!src_.read_line(line, 4096) || !line.starts_with("#!AER-DAT3"))
-      src_.fail(0, fmt::format("wrong magic: expected '#!AER-DAT3.1', found '{}'", printable(line.substr(0, 16))));
+      src_.fail(
+          0, fmt::format("wrong magic: expected '#!AER-DAT3.1', found '{}'", printable(line.substr(0, 16))));
     uint32_t w = 0, h = 0;
     for (;;) {
       if (!src_.read_line(line)) src_.fail(src_.offset(), "truncated: the header has no #!END-HEADER line");
@@ -99,7 +100,8 @@ class Aedat31Reader final : public ReaderBase {
       const uint64_t bytes = uint64_t(capacity) * uint64_t(size);
       if (bytes > src_.remaining())
         src_.fail(at, fmt::format("packet header says {} bytes of events but only {} remain "
-                                  "(truncated file or lying header)", bytes, src_.remaining()));
+                                  "(truncated file or lying header)",
+                                  bytes, src_.remaining()));
       if (type == kPolarity) {
         if (size != 8) src_.fail(at, fmt::format("polarity events of {} bytes (expected 8)", size));
         ts_high_ = static_cast<int64_t>(overflow) << 31;
@@ -109,8 +111,10 @@ class Aedat31Reader final : public ReaderBase {
         src_.skip(spare_, "an empty packet");
         continue;
       }
-      if (type == kFrame) counts_.frames += static_cast<uint64_t>(number);
-      else if (type == kImu6 || type == kImu9) counts_.imu_samples += static_cast<uint64_t>(number);
+      if (type == kFrame)
+        counts_.frames += static_cast<uint64_t>(number);
+      else if (type == kImu6 || type == kImu9)
+        counts_.imu_samples += static_cast<uint64_t>(number);
       counts_.skipped_non_dvs += static_cast<uint64_t>(number);
       src_.skip(bytes, "a packet's events");
     }

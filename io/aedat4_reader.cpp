@@ -3,13 +3,13 @@
 // packets of {int32 stream id, int32 body size, body}. A body is one LZ4 or
 // zstd frame (or raw) holding a size-prefixed flatbuffer whose identifier
 // names the packet type. Packets end where the FTAB file table begins.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cstring>
 #include <map>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "io/aedat4_generated.h"
 #include "io/byte_source.h"
@@ -59,7 +59,8 @@ std::map<int32_t, std::string> stream_sections(const std::string& xml) {
     size_t name_end = xml.find('"', at + tag.size());
     std::string name = xml.substr(at + tag.size(), name_end - at - tag.size());
     // A stream node is named by its number and sits directly in outInfo/.
-    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos || name.size() > 9) continue;
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos || name.size() > 9)
+      continue;
     if (xml.find("outInfo/" + name + "/\"", at) > xml.find('>', at)) continue;
     starts.push_back({std::stoi(name), at});
   }
@@ -101,7 +102,8 @@ class Aedat4Reader final : public ReaderBase {
     std::string magic(kMagicLen, '\0');
     if (src_.size() < kMagicLen + 4) src_.fail(0, "truncated: too short for an AEDAT 4.0 header");
     src_.read_exact(magic.data(), kMagicLen, "the magic");
-    if (magic != kMagic) src_.fail(0, fmt::format("wrong magic: expected '#!AER-DAT4.0', found '{}'", printable(magic)));
+    if (magic != kMagic)
+      src_.fail(0, fmt::format("wrong magic: expected '#!AER-DAT4.0', found '{}'", printable(magic)));
     uint8_t len_bytes[4];
     src_.read_exact(len_bytes, 4, "the header length");
     int32_t len = le32(len_bytes);
@@ -121,11 +123,14 @@ class Aedat4Reader final : public ReaderBase {
     }
     parse_streams(h->info_node() ? h->info_node()->str() : std::string());
     switch (h->compression()) {
-      case fb::CompressionType::NONE: return Codec::None;
+      case fb::CompressionType::NONE:
+        return Codec::None;
       case fb::CompressionType::LZ4:
-      case fb::CompressionType::LZ4_HIGH: return Codec::Lz4;
+      case fb::CompressionType::LZ4_HIGH:
+        return Codec::Lz4;
       case fb::CompressionType::ZSTD:
-      case fb::CompressionType::ZSTD_HIGH: return Codec::Zstd;
+      case fb::CompressionType::ZSTD_HIGH:
+        return Codec::Zstd;
     }
     src_.fail(kMagicLen + 4, fmt::format("unknown compression type {}", static_cast<int>(h->compression())));
   }
@@ -156,14 +161,16 @@ class Aedat4Reader final : public ReaderBase {
       if (src_.offset() >= end_) return false;
       packet_off_ = src_.offset();
       if (end_ - packet_off_ < 8)
-        src_.fail(packet_off_, fmt::format("truncated: {} bytes left, a packet header needs 8", end_ - packet_off_));
+        src_.fail(packet_off_,
+                  fmt::format("truncated: {} bytes left, a packet header needs 8", end_ - packet_off_));
       uint8_t head[8];
       src_.read_exact(head, 8, "a packet header");
       int32_t stream = le32(head), size = le32(head + 4);
       if (size <= 0 || static_cast<uint64_t>(size) > end_ - src_.offset())
         src_.fail(packet_off_, fmt::format("packet header says {} bytes but only {} remain before {} "
                                            "(truncated file or lying header)",
-                                           size, end_ - src_.offset(), end_ == src_.size() ? "the end" : "the file table"));
+                                           size, end_ - src_.offset(),
+                                           end_ == src_.size() ? "the end" : "the file table"));
       body_.resize(static_cast<size_t>(size));
       src_.read_exact(body_.data(), body_.size(), "a packet body");
       std::span<const uint8_t> data;
@@ -202,12 +209,15 @@ class Aedat4Reader final : public ReaderBase {
       return false;
     }
     if (!verifier.VerifyBuffer<fb::ElementsOnly>(nullptr))
-      src_.fail(packet_off_, fmt::format("corrupt '{}' packet flatbuffer (stream {})", printable(id), stream));
+      src_.fail(packet_off_,
+                fmt::format("corrupt '{}' packet flatbuffer (stream {})", printable(id), stream));
     auto* elems = flatbuffers::GetRoot<fb::ElementsOnly>(buf)->elements();
     uint64_t n = elems ? elems->size() : 0;
     counts_.skipped_non_dvs += n;
-    if (id == "IMUS") counts_.imu_samples += n;
-    else if (id == "TRIG") counts_.triggers += n;
+    if (id == "IMUS")
+      counts_.imu_samples += n;
+    else if (id == "TRIG")
+      counts_.triggers += n;
     return false;
   }
 

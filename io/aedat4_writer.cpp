@@ -2,11 +2,10 @@
 // node describing one EVTS stream of the sensor's size, then LZ4-framed
 // EVTS packets of up to kPacketEvents events, as DV's recorder does. Files
 // without a file table are valid: readers walk the packets instead.
+#include <fmt/format.h>
 #include <lz4frame.h>
 
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "io/aedat4_generated.h"
 #include "io/binary_sink.h"
@@ -61,7 +60,8 @@ class Aedat4Writer final : public EventWriter {
   void write(std::span<const Event> events) override {
     for (const Event& e : events) {
       if (e.x > 32767 || e.y > 32767)
-        throw FormatError(sink_.path(), "", fmt::format("x={} y={} does not fit AEDAT 4.0's int16", e.x, e.y));
+        throw FormatError(sink_.path(), "",
+                          fmt::format("x={} y={} does not fit AEDAT 4.0's int16", e.x, e.y));
       pending_.emplace_back(e.t_us, static_cast<int16_t>(e.x), static_cast<int16_t>(e.y), e.p != 0);
       if (pending_.size() == kPacketEvents) flush();
     }

@@ -1,9 +1,9 @@
 #include "io/binary_sink.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "io/event_stream.h"
 

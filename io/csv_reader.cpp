@@ -2,10 +2,10 @@
 // `t_us,x,y,p`), one event per row, integers only; plain or gzip. An
 // optional first line `# sensor_size W H` (written by the CSV writer) gives
 // the sensor size, which the golden files do not carry.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "io/formats.h"
 #include "io/line_source.h"
@@ -25,20 +25,25 @@ bool parse_int(std::string_view& s, T& v) {
 
 class CsvReader final : public ReaderBase {
  public:
-  CsvReader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Csv, path, opts), lines_(path) {
+  CsvReader(const std::string& path, const ReaderOptions& opts)
+      : ReaderBase(Format::Csv, path, opts), lines_(path) {
     std::string_view line;
-    if (!lines_.next(line)) throw FormatError(path, "line 1", "empty file: expected the header `i,t_us,x,y,p`");
+    if (!lines_.next(line))
+      throw FormatError(path, "line 1", "empty file: expected the header `i,t_us,x,y,p`");
     if (line.starts_with("# sensor_size ")) {
       std::string_view rest = line.substr(14);
       unsigned w = 0, h = 0;
-      if (!parse_int(rest, w) || rest.empty() || rest[0] != ' ' || (rest.remove_prefix(1), !parse_int(rest, h)))
+      if (!parse_int(rest, w) || rest.empty() || rest[0] != ' ' ||
+          (rest.remove_prefix(1), !parse_int(rest, h)))
         lines_.fail("expected `# sensor_size WIDTH HEIGHT`");
       set_size_from_file(w, h);
       if (!lines_.next(line)) lines_.fail("missing the header `i,t_us,x,y,p` after the sensor size");
     }
-    if (line == "i,t_us,x,y,p") with_index_ = true;
+    if (line == "i,t_us,x,y,p")
+      with_index_ = true;
     else if (line != "t_us,x,y,p")
-      lines_.fail(fmt::format("expected the header `i,t_us,x,y,p` or `t_us,x,y,p`, found `{}`", line.substr(0, 60)));
+      lines_.fail(
+          fmt::format("expected the header `i,t_us,x,y,p` or `t_us,x,y,p`, found `{}`", line.substr(0, 60)));
   }
 
   size_t read(std::span<Event> out) override {
@@ -67,10 +72,11 @@ class CsvReader final : public ReaderBase {
     uint64_t index = 0;
     int64_t t = 0, x = 0, y = 0;
     int p = 0;
-    bool ok = (!with_index_ || field(index, false)) && field(t, false) && field(x, false) && field(y, false) &&
-              field(p, true);
+    bool ok = (!with_index_ || field(index, false)) && field(t, false) && field(x, false) &&
+              field(y, false) && field(p, true);
     if (!ok)
-      lines_.fail(fmt::format("expected {}, found `{}`", with_index_ ? "5 integers i,t_us,x,y,p" : "4 integers t_us,x,y,p",
+      lines_.fail(fmt::format("expected {}, found `{}`",
+                              with_index_ ? "5 integers i,t_us,x,y,p" : "4 integers t_us,x,y,p",
                               row.substr(0, 80)));
     if (p != 0 && p != 1) lines_.fail(fmt::format("polarity must be 0 or 1, found {}", p));
     if (x < 0 || y < 0 || x > 65535 || y > 65535)

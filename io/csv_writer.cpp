@@ -12,14 +12,16 @@ namespace {
 class CsvWriter final : public EventWriter {
  public:
   CsvWriter(const std::string& path, const StreamInfo& info) : sink_(path) {
-    if (info.width > 0 && info.height > 0) sink_.write(fmt::format("# sensor_size {} {}\n", info.width, info.height));
+    if (info.width > 0 && info.height > 0)
+      sink_.write(fmt::format("# sensor_size {} {}\n", info.width, info.height));
     sink_.write("i,t_us,x,y,p\n");
   }
   ~CsvWriter() override = default;
 
   void write(std::span<const Event> events) override {
     buf_.clear();
-    for (const Event& e : events) fmt::format_to(std::back_inserter(buf_), "{},{},{},{},{}\n", index_++, e.t_us, e.x, e.y, e.p);
+    for (const Event& e : events)
+      fmt::format_to(std::back_inserter(buf_), "{},{},{},{},{}\n", index_++, e.t_us, e.x, e.y, e.p);
     sink_.write({buf_.data(), buf_.size()});
   }
   void close() override { sink_.close(); }

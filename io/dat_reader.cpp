@@ -17,7 +17,8 @@ namespace {
 
 class DatReader final : public ReaderBase {
  public:
-  DatReader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Dat, path, opts), src_(path) {
+  DatReader(const std::string& path, const ReaderOptions& opts)
+      : ReaderBase(Format::Dat, path, opts), src_(path) {
     PropheseeHeader h = read_prophesee_header(src_);
     if (!h.encoding.empty() && h.encoding != "dat")
       src_.fail(0, fmt::format("the header declares '{}', not DAT", h.encoding));
@@ -25,7 +26,8 @@ class DatReader final : public ReaderBase {
     uint8_t ts[2];
     const uint64_t at = src_.offset();
     src_.read_exact(ts, 2, "the event type and size bytes");
-    if (ts[0] == 0x0E) trigger_file_ = true;
+    if (ts[0] == 0x0E)
+      trigger_file_ = true;
     else if (ts[0] != 0x0C && ts[0] != 0x00)
       src_.fail(at, fmt::format("event type 0x{:02X} is not CD (0x0C), 2D (0x00) or trigger (0x0E)", ts[0]));
     if (ts[1] != 8) src_.fail(at + 1, fmt::format("event size {} (only 8-byte events are defined)", ts[1]));
@@ -37,7 +39,8 @@ class DatReader final : public ReaderBase {
       auto buf = src_.peek(8);
       if (buf.size() < 8) {
         if (!buf.empty())
-          src_.fail(src_.offset(), fmt::format("truncated: the last record has {} of its 8 bytes", buf.size()));
+          src_.fail(src_.offset(),
+                    fmt::format("truncated: the last record has {} of its 8 bytes", buf.size()));
         break;
       }
       const size_t records = buf.size() / 8;
@@ -60,8 +63,8 @@ class DatReader final : public ReaderBase {
           ++counts_.skipped_invalid;
           continue;
         }
-        const Event e{epoch_ + t, static_cast<uint16_t>(d & 0x3FFF), static_cast<uint16_t>((d >> 14) & 0x3FFF),
-                      static_cast<uint8_t>(pol)};
+        const Event e{epoch_ + t, static_cast<uint16_t>(d & 0x3FFF),
+                      static_cast<uint16_t>((d >> 14) & 0x3FFF), static_cast<uint8_t>(pol)};
         if (accept(e, {Where::Offset, base + 8 * i})) out[n++] = e;
       }
       src_.consume(i * 8);

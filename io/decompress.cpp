@@ -33,9 +33,12 @@ void Decompressor::grow(size_t max_out) {
 
 std::span<const uint8_t> Decompressor::run(std::span<const uint8_t> in, size_t max_out) {
   switch (codec_) {
-    case Codec::None: return in;
-    case Codec::Lz4: return run_lz4(in, max_out);
-    case Codec::Zstd: return run_zstd(in, max_out);
+    case Codec::None:
+      return in;
+    case Codec::Lz4:
+      return run_lz4(in, max_out);
+    case Codec::Zstd:
+      return run_zstd(in, max_out);
   }
   return {};
 }
@@ -48,7 +51,8 @@ std::span<const uint8_t> Decompressor::run_lz4(std::span<const uint8_t> in, size
     if (out_pos == out_.size()) grow(max_out);
     size_t src = in.size() - in_pos, dst = out_.size() - out_pos;
     size_t hint = LZ4F_decompress(ctx, out_.data() + out_pos, &dst, in.data() + in_pos, &src, nullptr);
-    if (LZ4F_isError(hint)) throw std::runtime_error(std::string("corrupt LZ4 data: ") + LZ4F_getErrorName(hint));
+    if (LZ4F_isError(hint))
+      throw std::runtime_error(std::string("corrupt LZ4 data: ") + LZ4F_getErrorName(hint));
     in_pos += src;
     out_pos += dst;
     if (hint == 0) break;  // frame complete
@@ -67,11 +71,13 @@ std::span<const uint8_t> Decompressor::run_zstd(std::span<const uint8_t> in, siz
     if (out_pos == out_.size()) grow(max_out);
     ZSTD_outBuffer dst{out_.data(), out_.size(), out_pos};
     size_t hint = ZSTD_decompressStream(ctx, &dst, &src);
-    if (ZSTD_isError(hint)) throw std::runtime_error(std::string("corrupt zstd data: ") + ZSTD_getErrorName(hint));
+    if (ZSTD_isError(hint))
+      throw std::runtime_error(std::string("corrupt zstd data: ") + ZSTD_getErrorName(hint));
     bool progressed = dst.pos > out_pos;
     out_pos = dst.pos;
     if (hint == 0) break;  // frame complete
-    if (src.pos == src.size && !progressed && out_pos < out_.size()) throw std::runtime_error("truncated zstd frame");
+    if (src.pos == src.size && !progressed && out_pos < out_.size())
+      throw std::runtime_error("truncated zstd frame");
   }
   if (src.pos != src.size) throw std::runtime_error("bytes after the end of the zstd frame");
   return {out_.data(), out_pos};

@@ -1,5 +1,6 @@
 #include "io/detect.h"
 
+#include <fmt/format.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -7,8 +8,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-
-#include <fmt/format.h>
 
 namespace edflow::io {
 
@@ -31,8 +30,10 @@ std::string lower(std::string_view s) {
 // Prophesee files all start with "% " header lines; the header says which.
 Format prophesee_kind(std::string_view head, const std::string& path) {
   std::string h = lower(head);
-  if (h.find("evt 3.0") != std::string::npos || h.find("format evt3") != std::string::npos) return Format::Evt3;
-  if (h.find("evt 2.0") != std::string::npos || h.find("format evt2") != std::string::npos) return Format::Evt2;
+  if (h.find("evt 3.0") != std::string::npos || h.find("format evt3") != std::string::npos)
+    return Format::Evt3;
+  if (h.find("evt 2.0") != std::string::npos || h.find("format evt2") != std::string::npos)
+    return Format::Evt2;
   if (h.find("data file containing") != std::string::npos || h.find("% version") != std::string::npos)
     return Format::Dat;
   Format by_name = format_from_name(path);
@@ -102,7 +103,8 @@ Format detect_format(const std::string& path) {
   int code = Z_OK;
   std::string why = gzerror(f, &code);
   gzclose(f);
-  if (got < 0) throw FormatError(path, "offset 0", fmt::format("cannot decompress the file's first bytes: {}", why));
+  if (got < 0)
+    throw FormatError(path, "offset 0", fmt::format("cannot decompress the file's first bytes: {}", why));
   if (got == 0) throw FormatError(path, "offset 0", "the file is empty");
   head.resize(static_cast<size_t>(got));
   Format f_content = detect_from_content(head, path);

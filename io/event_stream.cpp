@@ -1,11 +1,11 @@
 // The format registry: names, content-based detection and the factories.
 #include "io/event_stream.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 #include <utility>
-
-#include <fmt/format.h>
 
 #include "io/detect.h"
 #include "io/formats.h"
@@ -54,16 +54,26 @@ FormatError::FormatError(const std::string& file, std::string where, const std::
 std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOptions& opts) {
   Format f = opts.format ? *opts.format : detect_format(path);
   switch (f) {
-    case Format::Aedat2: return make_aedat2_reader(path, opts);
-    case Format::Aedat31: return make_aedat31_reader(path, opts);
-    case Format::Aedat4: return make_aedat4_reader(path, opts);
-    case Format::RpgText: return make_rpg_text_reader(path, opts);
-    case Format::Evt2: return make_evt2_reader(path, opts);
-    case Format::Evt3: return make_evt3_reader(path, opts);
-    case Format::Dat: return make_dat_reader(path, opts);
-    case Format::Hdf5: return make_hdf5_reader(path, opts);
-    case Format::Csv: return make_csv_reader(path, opts);
-    default: break;
+    case Format::Aedat2:
+      return make_aedat2_reader(path, opts);
+    case Format::Aedat31:
+      return make_aedat31_reader(path, opts);
+    case Format::Aedat4:
+      return make_aedat4_reader(path, opts);
+    case Format::RpgText:
+      return make_rpg_text_reader(path, opts);
+    case Format::Evt2:
+      return make_evt2_reader(path, opts);
+    case Format::Evt3:
+      return make_evt3_reader(path, opts);
+    case Format::Dat:
+      return make_dat_reader(path, opts);
+    case Format::Hdf5:
+      return make_hdf5_reader(path, opts);
+    case Format::Csv:
+      return make_csv_reader(path, opts);
+    default:
+      break;
   }
   throw FormatError(path, "", fmt::format("no reader for format '{}'", to_string(f)));
 }
@@ -71,16 +81,27 @@ std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOp
 std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamInfo& info, Format format) {
   Format f = format == Format::Unknown ? format_from_name(path) : format;
   switch (f) {
-    case Format::Aedat2: return make_aedat2_writer(path, info);
-    case Format::Aedat4: return make_aedat4_writer(path, info);
-    case Format::RpgText: return make_rpg_text_writer(path, info);
-    case Format::Csv: return make_csv_writer(path, info);
-    case Format::Evt2: return make_evt2_writer(path, info);
-    case Format::Evt3: return make_evt3_writer(path, info);
-    case Format::Dat: return make_dat_writer(path, info);
-    default: break;
+    case Format::Aedat2:
+      return make_aedat2_writer(path, info);
+    case Format::Aedat4:
+      return make_aedat4_writer(path, info);
+    case Format::RpgText:
+      return make_rpg_text_writer(path, info);
+    case Format::Csv:
+      return make_csv_writer(path, info);
+    case Format::Evt2:
+      return make_evt2_writer(path, info);
+    case Format::Evt3:
+      return make_evt3_writer(path, info);
+    case Format::Dat:
+      return make_dat_writer(path, info);
+    default:
+      break;
   }
-  throw FormatError(path, "", fmt::format("no writer for format '{}' (writers: aedat2, aedat4, txt, csv, evt2, evt3, dat)", to_string(f)));
+  throw FormatError(
+      path, "",
+      fmt::format("no writer for format '{}' (writers: aedat2, aedat4, txt, csv, evt2, evt3, dat)",
+                  to_string(f)));
 }
 
 }  // namespace edflow::io

@@ -50,9 +50,9 @@ enum class BadDataPolicy { Stop, SkipAndCount };
 
 struct ReaderOptions {
   BadDataPolicy policy = BadDataPolicy::Stop;
-  std::optional<uint16_t> width;   // override the sensor size from the file
+  std::optional<uint16_t> width;  // override the sensor size from the file
   std::optional<uint16_t> height;
-  std::optional<Format> format;    // override content-based detection
+  std::optional<Format> format;  // override content-based detection
   // AEDAT 2.0: the jAER chip class (or a short name like "DAVIS346") to use
   // instead of the file's `# AEChip:` line; it decides the address layout.
   std::optional<std::string> chip;
@@ -60,11 +60,11 @@ struct ReaderOptions {
 
 // Counts of what a reader passed over, by reason.
 struct ReaderCounts {
-  uint64_t events = 0;            // events handed out
-  uint64_t skipped_non_dvs = 0;   // APS, IMU, special, trigger, frame data
+  uint64_t events = 0;           // events handed out
+  uint64_t skipped_non_dvs = 0;  // APS, IMU, special, trigger, frame data
   uint64_t skipped_out_of_range = 0;
   uint64_t skipped_time_backwards = 0;
-  uint64_t skipped_invalid = 0;   // events the file itself marks invalid (AEDAT 3.1)
+  uint64_t skipped_invalid = 0;  // events the file itself marks invalid (AEDAT 3.1)
   // The non-DVS elements by kind (each also counted in skipped_non_dvs).
   uint64_t frames = 0;
   uint64_t imu_samples = 0;

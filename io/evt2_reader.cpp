@@ -17,7 +17,8 @@ namespace {
 
 class Evt2Reader final : public ReaderBase {
  public:
-  Evt2Reader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Evt2, path, opts), src_(path) {
+  Evt2Reader(const std::string& path, const ReaderOptions& opts)
+      : ReaderBase(Format::Evt2, path, opts), src_(path) {
     PropheseeHeader h = read_prophesee_header(src_);
     if (!h.encoding.empty() && h.encoding != "evt2")
       src_.fail(0, fmt::format("the header declares '{}', not EVT 2.0", h.encoding));
@@ -76,8 +77,9 @@ class Evt2Reader final : public ReaderBase {
         return n;
       default:
         if (opts_.policy == BadDataPolicy::Stop)
-          src_.fail(off, fmt::format("reserved EVT 2.0 word type 0x{:X} (word 0x{:08X}): not an EVT 2.0 stream?",
-                                     w >> 28, w));
+          src_.fail(off,
+                    fmt::format("reserved EVT 2.0 word type 0x{:X} (word 0x{:08X}): not an EVT 2.0 stream?",
+                                w >> 28, w));
         ++counts_.skipped_invalid;
         return n;
     }

@@ -4,10 +4,10 @@
 // 23..12) and EVT_TIME_LOW (11..0), and a base x and polarity for the
 // vector words, which carry a 12- or 8-bit mask of events at base x + i and
 // then advance the base. The 24-bit time wraps every 16.777216 s.
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
-
-#include <fmt/format.h>
 
 #include "io/byte_source.h"
 #include "io/endian.h"
@@ -20,13 +20,23 @@ namespace edflow::io {
 namespace {
 
 enum : uint16_t {
-  kAddrY = 0x0, kAddrX = 0x2, kVectBaseX = 0x3, kVect12 = 0x4, kVect8 = 0x5, kTimeLow = 0x6,
-  kContinued4 = 0x7, kTimeHigh = 0x8, kExtTrigger = 0xA, kOthers = 0xE, kContinued12 = 0xF,
+  kAddrY = 0x0,
+  kAddrX = 0x2,
+  kVectBaseX = 0x3,
+  kVect12 = 0x4,
+  kVect8 = 0x5,
+  kTimeLow = 0x6,
+  kContinued4 = 0x7,
+  kTimeHigh = 0x8,
+  kExtTrigger = 0xA,
+  kOthers = 0xE,
+  kContinued12 = 0xF,
 };
 
 class Evt3Reader final : public ReaderBase {
  public:
-  Evt3Reader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Evt3, path, opts), src_(path) {
+  Evt3Reader(const std::string& path, const ReaderOptions& opts)
+      : ReaderBase(Format::Evt3, path, opts), src_(path) {
     PropheseeHeader h = read_prophesee_header(src_);
     if (!h.encoding.empty() && h.encoding != "evt3")
       src_.fail(0, fmt::format("the header declares '{}', not EVT 3.0", h.encoding));
@@ -112,15 +122,17 @@ class Evt3Reader final : public ReaderBase {
         return n;
       default:
         if (opts_.policy == BadDataPolicy::Stop)
-          src_.fail(off, fmt::format("reserved EVT 3.0 word type 0x{:X} (word 0x{:04X}): not an EVT 3.0 stream?",
-                                     w >> 12, w));
+          src_.fail(off,
+                    fmt::format("reserved EVT 3.0 word type 0x{:X} (word 0x{:04X}): not an EVT 3.0 stream?",
+                                w >> 12, w));
         ++counts_.skipped_invalid;
         return n;
     }
   }
 
   size_t vector(std::span<Event> out, size_t n, uint32_t mask, uint16_t width, uint64_t off) {
-    for (; mask; mask &= mask - 1) n = emit(out, n, base_x_ + static_cast<uint16_t>(__builtin_ctz(mask)), pol_, off);
+    for (; mask; mask &= mask - 1)
+      n = emit(out, n, base_x_ + static_cast<uint16_t>(__builtin_ctz(mask)), pol_, off);
     base_x_ = static_cast<uint16_t>(base_x_ + width);
     return n;
   }

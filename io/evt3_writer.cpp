@@ -5,9 +5,9 @@
 // TIME_HIGH words are repeated across long silences so that the 24-bit time
 // never jumps by more than half its range between two of them (the reader
 // could not tell such a jump from a wrap).
-#include <vector>
-
 #include <fmt/format.h>
+
+#include <vector>
 
 #include "io/binary_sink.h"
 #include "io/formats.h"
@@ -19,9 +19,10 @@ namespace {
 class Evt3Writer final : public EventWriter {
  public:
   Evt3Writer(const std::string& path, const StreamInfo& info) : sink_(path) {
-    sink_.write(fmt::format("% evt 3.0\n% format EVT3;height={};width={}\n% geometry {}x{}\n"
-                            "% generator EDFLOW-VP\n% end\n",
-                            info.height, info.width, info.width, info.height));
+    sink_.write(
+        fmt::format("% evt 3.0\n% format EVT3;height={};width={}\n% geometry {}x{}\n"
+                    "% generator EDFLOW-VP\n% end\n",
+                    info.height, info.width, info.width, info.height));
   }
   ~Evt3Writer() override = default;
 
@@ -33,7 +34,8 @@ class Evt3Writer final : public EventWriter {
         throw FormatError(sink_.path(), fmt::format("event {}", index_ + i),
                           e.t_us < 0 ? "EVT 3.0 cannot hold negative timestamps" : "timestamps go backwards");
       if (e.x > 2047 || e.y > 2047)
-        throw FormatError(sink_.path(), fmt::format("event {}", index_ + i), "EVT 3.0 holds coordinates up to 2047");
+        throw FormatError(sink_.path(), fmt::format("event {}", index_ + i),
+                          "EVT 3.0 holds coordinates up to 2047");
       time(e.t_us);
       if (!have_y_ || e.y != y_) {
         words_.push_back(static_cast<uint16_t>(e.y));  // EVT_ADDR_Y, system type 0

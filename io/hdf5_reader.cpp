@@ -4,14 +4,13 @@
 // (ts in seconds when floating point), and MVSEC (`/davis/left/events`, an
 // N x 4 float array of x, y, t in seconds, p in -1/1). Read in hyperslabs of
 // a fixed size: constant memory for any file.
+#include <fmt/format.h>
 #include <hdf5.h>
 
 #include <array>
 #include <cmath>
 #include <optional>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "io/formats.h"
 #include "io/reader_base.h"
@@ -55,8 +54,9 @@ class Hdf5Reader final : public ReaderBase {
     file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
     if (!file_.ok()) throw FormatError(path, "offset 0", "not a readable HDF5 file (truncated or corrupt?)");
     if (!open_columns() && !open_matrix())
-      throw FormatError(path, "", "no event datasets: expected x, y, t, p (or xs, ys, ts, ps) under /events, /, "
-                                  "/CD/events, or an N x 4 /davis/left/events");
+      throw FormatError(path, "",
+                        "no event datasets: expected x, y, t, p (or xs, ys, ts, ps) under /events, /, "
+                        "/CD/events, or an N x 4 /davis/left/events");
     read_size_attributes();
   }
 
@@ -67,10 +67,12 @@ class Hdf5Reader final : public ReaderBase {
       for (; buf_next_ < buf_len_ && n < out.size(); ++buf_next_) {
         const uint64_t index = next_ - (buf_len_ - buf_next_);
         const double xv = x_[buf_next_], yv = y_[buf_next_], pv = p_[buf_next_];
-        const int64_t t = seconds_ ? std::llround(tf_[buf_next_] * 1e6) + t_offset_ : ti_[buf_next_] + t_offset_;
+        const int64_t t =
+            seconds_ ? std::llround(tf_[buf_next_] * 1e6) + t_offset_ : ti_[buf_next_] + t_offset_;
         const Where w{Where::Index, index};
         if (pv != -1 && pv != 0 && pv != 1) fail(w, fmt::format("polarity {} (expected -1, 0 or 1)", pv));
-        if (!(xv >= 0 && yv >= 0 && xv <= 65535 && yv <= 65535) || xv != std::floor(xv) || yv != std::floor(yv)) {
+        if (!(xv >= 0 && yv >= 0 && xv <= 65535 && yv <= 65535) || xv != std::floor(xv) ||
+            yv != std::floor(yv)) {
           reject_coordinates(static_cast<int64_t>(xv), static_cast<int64_t>(yv), t, w);
           continue;
         }
@@ -88,14 +90,16 @@ class Hdf5Reader final : public ReaderBase {
       for (const auto& names : {std::array<const char*, 4>{"x", "y", "t", "p"}, {"xs", "ys", "ts", "ps"}}) {
         std::array<std::string, 4> paths;
         bool all = true;
-        for (int i = 0; i < 4; ++i) all = all && exists(file_.id, paths[i] = fmt::format("{}/{}", group, names[i]));
+        for (int i = 0; i < 4; ++i)
+          all = all && exists(file_.id, paths[i] = fmt::format("{}/{}", group, names[i]));
         if (!all) continue;
         for (int i = 0; i < 4; ++i) cols_[i] = open_1d(paths[i]);
         total_ = length_of(cols_[0], paths[0]);
         for (int i = 1; i < 4; ++i)
           if (hsize_t len = length_of(cols_[i], paths[i]); len != total_)
-            throw FormatError(info_.source, paths[i],
-                              fmt::format("{} events but {} has {} (the datasets disagree)", len, paths[0], total_));
+            throw FormatError(
+                info_.source, paths[i],
+                fmt::format("{} events but {} has {} (the datasets disagree)", len, paths[0], total_));
         seconds_ = is_float(cols_[2]);
         if (exists(file_.id, "/t_offset")) t_offset_ = read_scalar("/t_offset");
         group_ = group;
@@ -114,7 +118,8 @@ class Hdf5Reader final : public ReaderBase {
       hsize_t dims[2] = {0, 0};
       if (H5Sget_simple_extent_ndims(space.id) != 2) continue;
       H5Sget_simple_extent_dims(space.id, dims, nullptr);
-      if (dims[1] != 4) throw FormatError(info_.source, path, fmt::format("{} columns, expected 4 (x, y, t, p)", dims[1]));
+      if (dims[1] != 4)
+        throw FormatError(info_.source, path, fmt::format("{} columns, expected 4 (x, y, t, p)", dims[1]));
       total_ = dims[0];
       seconds_ = is_float(d);
       matrix_ = std::move(d);
@@ -132,7 +137,8 @@ class Hdf5Reader final : public ReaderBase {
 
   hsize_t length_of(const Id& d, const std::string& path) {
     Id space(H5Dget_space(d.id), H5Sclose);
-    if (H5Sget_simple_extent_ndims(space.id) != 1) throw FormatError(info_.source, path, "expected a 1-D dataset");
+    if (H5Sget_simple_extent_ndims(space.id) != 1)
+      throw FormatError(info_.source, path, "expected a 1-D dataset");
     hsize_t len = 0;
     H5Sget_simple_extent_dims(space.id, &len, nullptr);
     return len;
@@ -172,12 +178,15 @@ class Hdf5Reader final : public ReaderBase {
     p_.resize(count);
     if (seconds_) tf_.resize(count);
     ti_.resize(seconds_ ? 0 : count);
-    if (matrix_.ok()) load_matrix(count);
+    if (matrix_.ok())
+      load_matrix(count);
     else {
       read_column(cols_[0], x_.data(), H5T_NATIVE_DOUBLE, count);
       read_column(cols_[1], y_.data(), H5T_NATIVE_DOUBLE, count);
-      if (seconds_) read_column(cols_[2], tf_.data(), H5T_NATIVE_DOUBLE, count);
-      else read_column(cols_[2], ti_.data(), H5T_NATIVE_INT64, count);
+      if (seconds_)
+        read_column(cols_[2], tf_.data(), H5T_NATIVE_DOUBLE, count);
+      else
+        read_column(cols_[2], ti_.data(), H5T_NATIVE_INT64, count);
       read_column(cols_[3], p_.data(), H5T_NATIVE_DOUBLE, count);
     }
     next_ += count;
@@ -191,7 +200,8 @@ class Hdf5Reader final : public ReaderBase {
     H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
     Id mem(H5Screate_simple(1, &count, nullptr), H5Sclose);
     if (H5Dread(d.id, type, mem.id, file_space.id, H5P_DEFAULT, dst) < 0)
-      throw FormatError(info_.source, fmt::format("event {}", next_), "cannot read the datasets (corrupt file?)");
+      throw FormatError(info_.source, fmt::format("event {}", next_),
+                        "cannot read the datasets (corrupt file?)");
   }
 
   void load_matrix(hsize_t count) {
@@ -201,7 +211,8 @@ class Hdf5Reader final : public ReaderBase {
     H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, size, nullptr);
     Id mem(H5Screate_simple(2, size, nullptr), H5Sclose);
     if (H5Dread(matrix_.id, H5T_NATIVE_DOUBLE, mem.id, file_space.id, H5P_DEFAULT, rows_.data()) < 0)
-      throw FormatError(info_.source, fmt::format("event {}", next_), "cannot read the event array (corrupt file?)");
+      throw FormatError(info_.source, fmt::format("event {}", next_),
+                        "cannot read the event array (corrupt file?)");
     tf_.resize(count);
     for (hsize_t i = 0; i < count; ++i) {
       x_[i] = rows_[4 * i];

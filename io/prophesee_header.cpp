@@ -1,10 +1,10 @@
 #include "io/prophesee_header.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
-
-#include <fmt/format.h>
 
 namespace edflow::io {
 
@@ -18,7 +18,9 @@ std::string lower(std::string s) {
 // The number after key= in "EVT3;height=720;width=1280", or 0.
 uint32_t keyed(const std::string& s, const std::string& key) {
   auto at = s.find(key + "=");
-  return at == std::string::npos ? 0 : static_cast<uint32_t>(std::strtoul(s.c_str() + at + key.size() + 1, nullptr, 10));
+  return at == std::string::npos
+             ? 0
+             : static_cast<uint32_t>(std::strtoul(s.c_str() + at + key.size() + 1, nullptr, 10));
 }
 
 void parse_line(const std::string& raw, PropheseeHeader& h) {
@@ -27,13 +29,17 @@ void parse_line(const std::string& raw, PropheseeHeader& h) {
     unsigned w = 0, hh = 0;
     if (std::sscanf(l.c_str() + 11, "%ux%u", &w, &hh) == 2) h.width = w, h.height = hh;
   } else if (l.starts_with("% format ")) {
-    if (l.find("evt3") != std::string::npos) h.encoding = "evt3";
-    else if (l.find("evt2") != std::string::npos) h.encoding = "evt2";
+    if (l.find("evt3") != std::string::npos)
+      h.encoding = "evt3";
+    else if (l.find("evt2") != std::string::npos)
+      h.encoding = "evt2";
     if (uint32_t w = keyed(l, "width")) h.width = w;
     if (uint32_t hh = keyed(l, "height")) h.height = hh;
   } else if (l.starts_with("% evt ")) {
-    if (l.find("3.0") != std::string::npos) h.encoding = "evt3";
-    else if (l.find("2.0") != std::string::npos) h.encoding = "evt2";
+    if (l.find("3.0") != std::string::npos)
+      h.encoding = "evt3";
+    else if (l.find("2.0") != std::string::npos)
+      h.encoding = "evt2";
   } else if (l.starts_with("% width ")) {
     h.width = static_cast<uint32_t>(std::strtoul(l.c_str() + 8, nullptr, 10));
   } else if (l.starts_with("% height ")) {

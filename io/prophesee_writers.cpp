@@ -1,8 +1,8 @@
 // Writers for Prophesee EVT 2.0 and DAT, the inverses of their readers
 // (EVT 3.0 has its own file: its encoder keeps more state).
-#include <vector>
-
 #include <fmt/format.h>
+
+#include <vector>
 
 #include "io/binary_sink.h"
 #include "io/formats.h"
@@ -13,16 +13,18 @@ namespace {
 
 void check(const BinarySink& sink, const Event& e, uint64_t index, int64_t last_t, uint16_t max_xy) {
   if (e.t_us < 0) throw FormatError(sink.path(), fmt::format("event {}", index), "negative timestamp");
-  if (e.t_us < last_t) throw FormatError(sink.path(), fmt::format("event {}", index), "timestamps go backwards");
+  if (e.t_us < last_t)
+    throw FormatError(sink.path(), fmt::format("event {}", index), "timestamps go backwards");
   if (e.x > max_xy || e.y > max_xy)
-    throw FormatError(sink.path(), fmt::format("event {}", index), fmt::format("coordinates above {}", max_xy));
+    throw FormatError(sink.path(), fmt::format("event {}", index),
+                      fmt::format("coordinates above {}", max_xy));
 }
 
 class Evt2Writer final : public EventWriter {
  public:
   Evt2Writer(const std::string& path, const StreamInfo& info) : sink_(path) {
-    sink_.write(fmt::format("% evt 2.0\n% format EVT2;height={};width={}\n% geometry {}x{}\n% end\n", info.height,
-                            info.width, info.width, info.height));
+    sink_.write(fmt::format("% evt 2.0\n% format EVT2;height={};width={}\n% geometry {}x{}\n% end\n",
+                            info.height, info.width, info.width, info.height));
   }
   void write(std::span<const Event> events) override {
     words_.clear();
@@ -54,8 +56,8 @@ class Evt2Writer final : public EventWriter {
 class DatWriter final : public EventWriter {
  public:
   DatWriter(const std::string& path, const StreamInfo& info) : sink_(path) {
-    sink_.write(fmt::format("% Data file containing CD events\n% Version 2\n% Width {}\n% Height {}\n", info.width,
-                            info.height));
+    sink_.write(fmt::format("% Data file containing CD events\n% Version 2\n% Width {}\n% Height {}\n",
+                            info.width, info.height));
     sink_.write("\x0C\x08");  // CD events of 8 bytes
   }
   void write(std::span<const Event> events) override {

@@ -6,10 +6,14 @@ namespace edflow::io {
 
 std::string Where::str() const {
   switch (kind) {
-    case Offset: return fmt::format("offset {}", value);
-    case Line: return fmt::format("line {}", value);
-    case PacketEvent: return fmt::format("offset {} (packet), event {}", value, index);
-    case Index: return fmt::format("event {}", value);
+    case Offset:
+      return fmt::format("offset {}", value);
+    case Line:
+      return fmt::format("line {}", value);
+    case PacketEvent:
+      return fmt::format("offset {} (packet), event {}", value, index);
+    case Index:
+      return fmt::format("event {}", value);
   }
   return {};
 }
@@ -30,8 +34,8 @@ void ReaderBase::set_size_from_file(uint32_t width, uint32_t height) {
 
 bool ReaderBase::reject_range(const Event& e, Where w) {
   if (opts_.policy == BadDataPolicy::Stop)
-    fail(w, fmt::format("event at x={} y={} is outside the {}x{} sensor", e.x, e.y, info_.width,
-                        info_.height));
+    fail(w,
+         fmt::format("event at x={} y={} is outside the {}x{} sensor", e.x, e.y, info_.width, info_.height));
   ++counts_.skipped_out_of_range;
   note_skip(w, fmt::format("x={} y={} outside the {}x{} sensor", e.x, e.y, info_.width, info_.height));
   return false;
@@ -44,8 +48,8 @@ void ReaderBase::note_skip(Where w, const std::string& why) {
 bool ReaderBase::reject_coordinates(int64_t x, int64_t y, int64_t t, Where w, const char* note) {
   if (opts_.policy == BadDataPolicy::Stop) {
     if (check_range_)
-      fail(w, fmt::format("event at {}x={} y={} (t={} us) is outside the {}x{} sensor", note, x, y, t, info_.width,
-                          info_.height));
+      fail(w, fmt::format("event at {}x={} y={} (t={} us) is outside the {}x{} sensor", note, x, y, t,
+                          info_.width, info_.height));
     fail(w, fmt::format("event at {}x={} y={} (t={} us) has a coordinate outside 0..65535", note, x, y, t));
   }
   ++counts_.skipped_out_of_range;

@@ -1,10 +1,10 @@
 #include "io/replay_filter.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace edflow::io {
 
@@ -16,7 +16,8 @@ Crop parse_crop(const std::string& text) {
       sep != ',' || !(in >> v[3]) || !in.eof())
     throw std::invalid_argument(fmt::format("crop '{}': expected X,Y,WIDTH,HEIGHT", text));
   for (long x : v)
-    if (x < 0 || x > 65535) throw std::invalid_argument(fmt::format("crop '{}': values must be 0..65535", text));
+    if (x < 0 || x > 65535)
+      throw std::invalid_argument(fmt::format("crop '{}': values must be 0..65535", text));
   if (v[2] == 0 || v[3] == 0) throw std::invalid_argument(fmt::format("crop '{}': empty rectangle", text));
   return {static_cast<uint16_t>(v[0]), static_cast<uint16_t>(v[1]), static_cast<uint16_t>(v[2]),
           static_cast<uint16_t>(v[3])};
@@ -28,7 +29,8 @@ ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptio
     throw std::invalid_argument(fmt::format("time scale must be > 0, got {}", opts_.time_scale));
   if (opts_.from_us < 0) throw std::invalid_argument("--from must not be negative");
   if (opts_.to_us && *opts_.to_us <= opts_.from_us)
-    throw std::invalid_argument(fmt::format("empty window: --to {} us <= --from {} us", *opts_.to_us, opts_.from_us));
+    throw std::invalid_argument(
+        fmt::format("empty window: --to {} us <= --from {} us", *opts_.to_us, opts_.from_us));
   if (opts_.rate_cap_eps < 0) throw std::invalid_argument("rate cap must be >= 0");
   if (opts_.crop) {
     info_.width = opts_.crop->width;

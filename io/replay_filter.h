@@ -39,20 +39,20 @@ Crop parse_crop(const std::string& text);
 enum class RateCapMode { Drop, Delay };
 
 struct ReplayOptions {
-  double time_scale = 1.0;          // > 0
-  int64_t from_us = 0;              // window start, us after the first event
-  std::optional<int64_t> to_us;     // window end (exclusive)
+  double time_scale = 1.0;       // > 0
+  int64_t from_us = 0;           // window start, us after the first event
+  std::optional<int64_t> to_us;  // window end (exclusive)
   std::optional<Crop> crop;
-  std::optional<uint16_t> width;    // output sensor size override
+  std::optional<uint16_t> width;  // output sensor size override
   std::optional<uint16_t> height;
-  double rate_cap_eps = 0;          // 0: no cap
+  double rate_cap_eps = 0;  // 0: no cap
   RateCapMode rate_cap_mode = RateCapMode::Drop;
-  double burst_events = 0;          // Drop mode bucket size; 0: one ms at the cap (at least 1)
+  double burst_events = 0;  // Drop mode bucket size; 0: one ms at the cap (at least 1)
 };
 
 struct ReplayCounts {
-  uint64_t read = 0;          // events taken from the reader
-  uint64_t passed = 0;        // events handed out
+  uint64_t read = 0;    // events taken from the reader
+  uint64_t passed = 0;  // events handed out
   uint64_t before_window = 0;
   uint64_t outside_crop = 0;
   uint64_t outside_sensor = 0;  // beyond the resolution override

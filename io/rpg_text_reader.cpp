@@ -1,11 +1,11 @@
 // RPG / Event Camera Dataset text: one event per line `t x y p`, t in
 // seconds (decimal), fields separated by spaces or tabs; an optional first
 // line `width height`. Timestamps become integer microseconds, rounded.
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "io/formats.h"
 #include "io/line_source.h"

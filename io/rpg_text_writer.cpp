@@ -1,9 +1,9 @@
 // Writes RPG text: a `width height` line when the size is known, then
 // `t x y p` with t in seconds printed exactly from integer microseconds
 // (six decimals, no floating point), so the reader gets the same t_us back.
-#include <cstdlib>
-
 #include <fmt/format.h>
+
+#include <cstdlib>
 
 #include "io/formats.h"
 #include "io/text_sink.h"

@@ -21,7 +21,7 @@ struct StreamStats {
   uint64_t equal_timestamps = 0;    // events with the same t as the previous one
   uint64_t long_gaps = 0;           // silences >= kLongGapUs
   int64_t longest_gap_us = 0;
-  uint16_t max_x = 0, max_y = 0;    // largest coordinates seen
+  uint16_t max_x = 0, max_y = 0;  // largest coordinates seen
 
   void add(std::span<const Event> batch);
   int64_t duration_us() const { return events ? last_t - first_t : 0; }

@@ -1,11 +1,10 @@
 #include "io/text_sink.h"
 
+#include <fmt/format.h>
 #include <zlib.h>
 
 #include <cerrno>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "io/event_stream.h"
 

@@ -47,7 +47,8 @@ void write_aedat31(const std::string& path, uint64_t events) {
     ev.resize(std::min<uint64_t>(4096, events - done));
     s.fill(ev);
     const auto n = static_cast<int32_t>(ev.size());
-    int32_t h[7] = {1 | (1 << 16), 8, 4, 0, n, n, n};  // type 1, source 1; size; offset; overflow; cap; num; valid
+    int32_t h[7] = {
+        1 | (1 << 16), 8, 4, 0, n, n, n};  // type 1, source 1; size; offset; overflow; cap; num; valid
     std::fwrite(h, 4, 7, f);
     words.clear();
     for (const Event& e : ev) {
@@ -68,7 +69,8 @@ void write_hdf5(const std::string& path, uint64_t events) {
   hsize_t dims = events;
   hid_t space = H5Screate_simple(1, &dims, nullptr);
   hid_t d[4];
-  for (int i = 0; i < 4; ++i) d[i] = H5Dcreate2(g, names[i], types[i], space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (int i = 0; i < 4; ++i)
+    d[i] = H5Dcreate2(g, names[i], types[i], space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   SyntheticStream s;
   std::vector<Event> ev(1 << 16);
   std::vector<uint16_t> x, y;

@@ -3,13 +3,11 @@
 // each benchmark iteration reads its whole file from the page cache.
 // Run: build-io/bench/io_readers [--events=N] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
-
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <string>
-
-#include <fmt/format.h>
 
 #include "bench/io/bench_files.h"
 
@@ -40,8 +38,10 @@ int main(int argc, char** argv) {
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
-    if (a.starts_with("--events=")) events = std::stoull(a.substr(9));
-    else args.push_back(argv[i]);
+    if (a.starts_with("--events="))
+      events = std::stoull(a.substr(9));
+    else
+      args.push_back(argv[i]);
   }
   int n_args = static_cast<int>(args.size());
   benchmark::Initialize(&n_args, args.data());
@@ -53,9 +53,11 @@ int main(int argc, char** argv) {
     uint64_t events;
   };
   const Case cases[] = {
-      {Format::Aedat2, "b.aedat", events}, {Format::Aedat31, "b.aedat3", events}, {Format::Aedat4, "b.aedat4", events},
-      {Format::Evt2, "b.evt2", events},    {Format::Evt3, "b.raw", events},       {Format::Dat, "b.dat", events},
-      {Format::Hdf5, "b.h5", events},      {Format::RpgText, "b.txt", events / 10}, {Format::Csv, "b.csv", events / 10},
+      {Format::Aedat2, "b.aedat", events},  {Format::Aedat31, "b.aedat3", events},
+      {Format::Aedat4, "b.aedat4", events}, {Format::Evt2, "b.evt2", events},
+      {Format::Evt3, "b.raw", events},      {Format::Dat, "b.dat", events},
+      {Format::Hdf5, "b.h5", events},       {Format::RpgText, "b.txt", events / 10},
+      {Format::Csv, "b.csv", events / 10},
   };
   for (const Case& c : cases) {
     const std::string path = (dir / c.file).string();

@@ -1,10 +1,9 @@
 // jAER AEDAT 2.0: the DAVIS346 address layout with jAER's flips, timestamp
 // wrap, skipped APS/IMU/special words, chips, bad input, and the round trip.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "tests/io/io_test_util.h"
 
@@ -33,11 +32,11 @@ const std::string kHeader346 = "#!AER-DAT2.0\r\n# AEChip: eu.seebetter.ini.chips
 
 TEST(Aedat2, DavisLayoutFlipsAndSkipsNonDvs) {
   test::TempDir dir;
-  std::string body = record(davis(345, 259, 1), 10)     // raw corner -> image (0,0), ON
-                     + record(0x80000000u | 5, 11)     // APS sample
-                     + record(0x80000C00u, 12)         // IMU word
+  std::string body = record(davis(345, 259, 1), 10)         // raw corner -> image (0,0), ON
+                     + record(0x80000000u | 5, 11)          // APS sample
+                     + record(0x80000C00u, 12)              // IMU word
                      + record(davis(0, 0, 0) | 0x400u, 13)  // special event
-                     + record(davis(0, 0, 0), 14);     // raw origin -> image (345,259), OFF
+                     + record(davis(0, 0, 0), 14);          // raw origin -> image (345,259), OFF
   test::write_bytes(dir.file("a.aedat"), kHeader346 + body);
   auto r = open_reader(dir.file("a.aedat"));
   EXPECT_EQ(r->info().format, Format::Aedat2);
@@ -52,8 +51,9 @@ TEST(Aedat2, DavisLayoutFlipsAndSkipsNonDvs) {
 
 TEST(Aedat2, LfHeaderAndTimestampWrap) {
   test::TempDir dir;
-  std::string f = "#!AER-DAT2.0\n# AEChip: Davis346B\n# created by hand\n" + record(davis(1, 1, 1), 0xFFFFFFF0u) +
-                  record(davis(1, 1, 1), 0x00000005u) + record(davis(1, 1, 1), 0x00000009u);
+  std::string f = "#!AER-DAT2.0\n# AEChip: Davis346B\n# created by hand\n" +
+                  record(davis(1, 1, 1), 0xFFFFFFF0u) + record(davis(1, 1, 1), 0x00000005u) +
+                  record(davis(1, 1, 1), 0x00000009u);
   test::write_bytes(dir.file("w.aedat"), f);
   auto ev = read_all(dir.file("w.aedat"));
   ASSERT_EQ(ev.size(), 3u);
@@ -91,14 +91,18 @@ TEST(Aedat2, BadInputNamesTheOffset) {
   a2.format = Format::Aedat2;
   EXPECT_NE(error_of(dir.file("m.aedat"), a2).find("offset 0: wrong magic"), std::string::npos);
   test::write_bytes(dir.file("t.aedat"), kHeader346 + record(davis(1, 1, 1), 5) + "abc");
-  EXPECT_NE(error_of(dir.file("t.aedat")).find(fmt::format("offset {}: truncated: the last record has 3", h + 8)),
-            std::string::npos);
-  test::write_bytes(dir.file("x.aedat"), kHeader346 + record(davis(1, 1, 1), 5) + record(davis(400, 1, 1), 6));
-  EXPECT_NE(error_of(dir.file("x.aedat"))
-                .find(fmt::format("offset {}: event at raw x=400 y=1 (t=6 us) is outside the 346x260", h + 8)),
-            std::string::npos)
+  EXPECT_NE(
+      error_of(dir.file("t.aedat")).find(fmt::format("offset {}: truncated: the last record has 3", h + 8)),
+      std::string::npos);
+  test::write_bytes(dir.file("x.aedat"),
+                    kHeader346 + record(davis(1, 1, 1), 5) + record(davis(400, 1, 1), 6));
+  EXPECT_NE(
+      error_of(dir.file("x.aedat"))
+          .find(fmt::format("offset {}: event at raw x=400 y=1 (t=6 us) is outside the 346x260", h + 8)),
+      std::string::npos)
       << error_of(dir.file("x.aedat"));
-  test::write_bytes(dir.file("b.aedat"), kHeader346 + record(davis(1, 1, 1), 500) + record(davis(1, 1, 1), 400));
+  test::write_bytes(dir.file("b.aedat"),
+                    kHeader346 + record(davis(1, 1, 1), 500) + record(davis(1, 1, 1), 400));
   EXPECT_NE(error_of(dir.file("b.aedat")).find(fmt::format("offset {}: timestamp goes backwards", h + 8)),
             std::string::npos);
   ReaderOptions skip;

@@ -1,10 +1,9 @@
 // AEDAT 3.1: crafted libcaer packets (polarity with tsOverflow, other packet
 // types skipped and counted, invalid events), and bad headers.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "tests/io/io_test_util.h"
 
@@ -53,10 +52,11 @@ const std::string kHeader = "#!AER-DAT3.1\r\n#Format: RAW\r\n#Source 1: DAVIS346
 TEST(Aedat31, PolarityPacketsAndSkippedOnes) {
   test::TempDir dir;
   std::string f = kHeader;
-  f += packet(1, 8, 0, 3, 3, polarity(1, 2, 1, 100) + polarity(3, 4, 0, 110, false) + polarity(345, 259, 0, 120));
-  f += packet(3, 36, 0, 2, 2, std::string(72, '\0'));           // 2 IMU6 samples
-  f += packet(2, 100, 0, 1, 1, std::string(100, '\0'));         // 1 frame
-  f += packet(0, 8, 0, 1, 1, std::string(8, '\0'));             // 1 special event
+  f += packet(1, 8, 0, 3, 3,
+              polarity(1, 2, 1, 100) + polarity(3, 4, 0, 110, false) + polarity(345, 259, 0, 120));
+  f += packet(3, 36, 0, 2, 2, std::string(72, '\0'));                         // 2 IMU6 samples
+  f += packet(2, 100, 0, 1, 1, std::string(100, '\0'));                       // 1 frame
+  f += packet(0, 8, 0, 1, 1, std::string(8, '\0'));                           // 1 special event
   f += packet(1, 8, 1, 2, 1, polarity(7, 8, 1, 5) + std::string(8, '\x55'));  // overflow 1, spare capacity
   test::write_bytes(dir.file("a.aedat"), f);
   auto r = open_reader(dir.file("a.aedat"));
@@ -91,8 +91,9 @@ TEST(Aedat31, BadInput) {
   EXPECT_NE(error_of(dir.file("t.aedat")).find(fmt::format("offset {}: truncated: 3 bytes left", h + 36)),
             std::string::npos);
   test::write_bytes(dir.file("x.aedat"), kHeader + packet(1, 8, 0, 1, 1, polarity(400, 1, 1, 1)));
-  EXPECT_NE(error_of(dir.file("x.aedat")).find(fmt::format("offset {}: event at x=400 y=1 is outside", h + 28)),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(dir.file("x.aedat")).find(fmt::format("offset {}: event at x=400 y=1 is outside", h + 28)),
+      std::string::npos);
 }
 
 }  // namespace

@@ -1,12 +1,11 @@
 // AEDAT 4.0: the two real DAVIS346 recordings (exact counts, events equal to
 // the golden tables) and crafted files for every kind of bad input.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <lz4frame.h>
 #include <zstd.h>
 
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "io/aedat4_generated.h"
 #include "tests/io/io_test_util.h"
@@ -168,7 +167,8 @@ TEST(Aedat4, TruncatedRealFileNamesTheMissingFileTable) {
   test::write_bytes(dir.file("cut.aedat4"), bytes.substr(0, bytes.size() / 2));
   std::string err = error_of(dir.file("cut.aedat4"));
   EXPECT_NE(err.find("offset 18: the header puts the file table at offset 428314, past the end (214683)"),
-            std::string::npos) << err;
+            std::string::npos)
+      << err;
 }
 
 TEST(Aedat4, TruncatedPacketReportsItsOffset) {
@@ -228,8 +228,9 @@ TEST(Aedat4, OutOfSensorAndBackwardsEventsStopOrAreCounted) {
   ReaderOptions wide = skip;
   wide.width = 640;
   wide.policy = BadDataPolicy::Stop;
-  EXPECT_NE(error_of(dir.file("b.aedat4"), wide).find("event 7: timestamp goes backwards: 5 us after 1060 us"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of(dir.file("b.aedat4"), wide).find("event 7: timestamp goes backwards: 5 us after 1060 us"),
+      std::string::npos);
 }
 
 TEST(Aedat4, WriterRoundTripOfTheEmlbRecording) {

@@ -47,8 +47,8 @@ TEST(Detect, FilesThatCannotBeRead) {
 }
 
 TEST(Detect, FormatNames) {
-  for (Format f : {Format::Aedat2, Format::Aedat31, Format::Aedat4, Format::RpgText, Format::Evt2, Format::Evt3,
-                   Format::Dat, Format::Hdf5, Format::Csv})
+  for (Format f : {Format::Aedat2, Format::Aedat31, Format::Aedat4, Format::RpgText, Format::Evt2,
+                   Format::Evt3, Format::Dat, Format::Hdf5, Format::Csv})
     EXPECT_EQ(parse_format(to_string(f)), f);
   EXPECT_EQ(parse_format("H5"), Format::Hdf5);
   EXPECT_THROW(parse_format("mp4"), std::invalid_argument);

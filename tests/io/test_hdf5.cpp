@@ -70,7 +70,8 @@ TEST(Hdf5, DsecLayoutAcrossManyChunks) {
   auto ev = test::read_all(*r, 777);
   ASSERT_EQ(ev.size(), n);
   for (size_t i : {size_t{0}, size_t{65535}, size_t{65536}, n - 1})
-    EXPECT_EQ(ev[i], (Event{1000000 + int64_t(i) * 3, uint16_t(i % 640), uint16_t(i % 480), uint8_t(i % 2)})) << i;
+    EXPECT_EQ(ev[i], (Event{1000000 + int64_t(i) * 3, uint16_t(i % 640), uint16_t(i % 480), uint8_t(i % 2)}))
+        << i;
 }
 
 TEST(Hdf5, SecondsAsFloatAndMvsecMatrix) {
@@ -86,7 +87,8 @@ TEST(Hdf5, SecondsAsFloatAndMvsecMatrix) {
   f = H5Fcreate(dir.file("m.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   hid_t davis = H5Gcreate2(f, "davis", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   hid_t left = H5Gcreate2(davis, "left", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  dataset(left, "events", H5T_NATIVE_DOUBLE, std::vector<double>{10, 20, 1504645177.1, 1, 11, 21, 1504645177.2, -1}, 2);
+  dataset(left, "events", H5T_NATIVE_DOUBLE,
+          std::vector<double>{10, 20, 1504645177.1, 1, 11, 21, 1504645177.2, -1}, 2);
   H5Gclose(left);
   H5Gclose(davis);
   H5Fclose(f);
@@ -105,7 +107,8 @@ TEST(Hdf5, LyingAndBrokenFiles) {
   std::string bytes = test::read_bytes(dir.file("l.h5"));
   test::write_bytes(dir.file("cut.h5"), bytes.substr(0, 600));
   std::string err = error_of(dir.file("cut.h5"));
-  EXPECT_TRUE(err.find("not a readable HDF5 file") != std::string::npos || err.find("cannot") != std::string::npos)
+  EXPECT_TRUE(err.find("not a readable HDF5 file") != std::string::npos ||
+              err.find("cannot") != std::string::npos)
       << err;
   hid_t f = H5Fcreate(dir.file("o.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   dataset(f, "x", H5T_NATIVE_INT32, std::vector<int32_t>{1, 700});

@@ -1,10 +1,9 @@
 // Prophesee EVT 3.0, EVT 2.0 and DAT: hand-made words pin the encodings as
 // Prophesee documents them; round trips through the writers; bad input.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "io/detect.h"
 #include "tests/io/io_test_util.h"
@@ -30,7 +29,8 @@ std::string words(std::initializer_list<T> w) {
   return out;
 }
 
-const std::string kEvt3Header = "% camera_integrator_name Prophesee\n% evt 3.0\n% format EVT3;height=720;width=1280\n% end\n";
+const std::string kEvt3Header =
+    "% camera_integrator_name Prophesee\n% evt 3.0\n% format EVT3;height=720;width=1280\n% end\n";
 
 TEST(Evt3, DocumentedWordsDecode) {
   test::TempDir dir;
@@ -51,7 +51,8 @@ TEST(Evt3, DocumentedWordsDecode) {
   EXPECT_EQ(r->info().width, 1280);
   EXPECT_EQ(r->info().height, 720);
   auto ev = test::read_all(*r, 5);
-  std::vector<Event> expect{{4101, 3, 10, 1}, {4101, 16, 10, 0}, {4101, 18, 10, 0}, {4101, 28, 10, 0}, {4103, 4, 10, 1}};
+  std::vector<Event> expect{
+      {4101, 3, 10, 1}, {4101, 16, 10, 0}, {4101, 18, 10, 0}, {4101, 28, 10, 0}, {4103, 4, 10, 1}};
   EXPECT_EQ(ev, expect);
   EXPECT_EQ(r->counts().triggers, 1u);
   EXPECT_EQ(r->counts().skipped_invalid, 1u);
@@ -59,8 +60,8 @@ TEST(Evt3, DocumentedWordsDecode) {
 
 TEST(Evt3, TimeHighWraps) {
   test::TempDir dir;
-  test::write_bytes(dir.file("w.raw"), kEvt3Header + words<uint16_t>({0x8FFF, 0x6FFF, 0x0001, 0x2001, 0x8000, 0x6001,
-                                                                      0x2002}));
+  test::write_bytes(dir.file("w.raw"),
+                    kEvt3Header + words<uint16_t>({0x8FFF, 0x6FFF, 0x0001, 0x2001, 0x8000, 0x6001, 0x2002}));
   auto ev = read_all(dir.file("w.raw"));
   ASSERT_EQ(ev.size(), 2u);
   EXPECT_EQ(ev[0].t_us, (1 << 24) - 1);
@@ -77,7 +78,8 @@ TEST(Evt3, BadInput) {
   EXPECT_NE(error_of(dir.file("t.raw")).find(fmt::format("offset {}: truncated", h + 2)), std::string::npos);
   test::write_bytes(dir.file("o.raw"), kEvt3Header + words<uint16_t>({0x8001, 0x0002, 0x2000 | 1300}));
   EXPECT_NE(error_of(dir.file("o.raw")).find("x=1300 y=2 is outside the 1280x720 sensor"), std::string::npos);
-  test::write_bytes(dir.file("b.raw"), kEvt3Header + words<uint16_t>({0x8002, 0x0002, 0x2001, 0x8001, 0x2001}));
+  test::write_bytes(dir.file("b.raw"),
+                    kEvt3Header + words<uint16_t>({0x8002, 0x0002, 0x2001, 0x8001, 0x2001}));
   EXPECT_NE(error_of(dir.file("b.raw")).find(fmt::format("offset {}: timestamp goes backwards", h + 8)),
             std::string::npos);
   test::write_bytes(dir.file("e.raw"), "% evt 2.0\n% end\n");
@@ -123,7 +125,8 @@ TEST(Evt3, RoundTripWithVectorsAndALongGap) {
 TEST(Evt2, DocumentedWordsDecodeAndRoundTrip) {
   test::TempDir dir;
   // TIME_HIGH = 2 (t bits 33..6), then CD_ON with t low 5, x 300, y 200.
-  std::string body = words<uint32_t>({0x10000000u, 0x80000002u, (1u << 28) | (5u << 22) | (300u << 11) | 200u, 0xA0000001u});
+  std::string body =
+      words<uint32_t>({0x10000000u, 0x80000002u, (1u << 28) | (5u << 22) | (300u << 11) | 200u, 0xA0000001u});
   test::write_bytes(dir.file("e.raw"), "% evt 2.0\n% geometry 640x480\n% end\n" + body);
   auto r = open_reader(dir.file("e.raw"));
   EXPECT_EQ(r->info().format, Format::Evt2);
@@ -136,7 +139,8 @@ TEST(Evt2, DocumentedWordsDecodeAndRoundTrip) {
 TEST(Dat, DocumentedRecordsDecodeAndRoundTrip) {
   test::TempDir dir;
   std::string head = "% Data file containing CD events\n% Version 2\n% Width 640\n% Height 480\n";
-  std::string body = words<uint32_t>({1000u, (1u << 28) | (123u << 14) | 456u, 1010u, (0u << 28) | (479u << 14) | 639u});
+  std::string body =
+      words<uint32_t>({1000u, (1u << 28) | (123u << 14) | 456u, 1010u, (0u << 28) | (479u << 14) | 639u});
   test::write_bytes(dir.file("c.dat"), head + "\x0C\x08" + body);
   auto r = open_reader(dir.file("c.dat"));
   EXPECT_EQ(r->info().format, Format::Dat);
@@ -146,7 +150,8 @@ TEST(Dat, DocumentedRecordsDecodeAndRoundTrip) {
   EXPECT_NE(error_of(dir.file("t.dat")).find(fmt::format("offset {}: event size 16", head.size() + 1)),
             std::string::npos);
   test::write_bytes(dir.file("p.dat"), head + "\x0C\x08" + body.substr(0, 12));
-  EXPECT_NE(error_of(dir.file("p.dat")).find("truncated: the last record has 4 of its 8 bytes"), std::string::npos);
+  EXPECT_NE(error_of(dir.file("p.dat")).find("truncated: the last record has 4 of its 8 bytes"),
+            std::string::npos);
   round_trip(Format::Dat, "sq.dat", golden_square());
 }
 

@@ -36,11 +36,13 @@ class VectorReader final : public EventReader {
 // Events every 10 us from t = 1000, at x = i % 100, y = i % 80.
 std::vector<Event> ramp(int n) {
   std::vector<Event> v;
-  for (int i = 0; i < n; ++i) v.push_back({1000 + 10 * i, uint16_t(i % 100), uint16_t(i % 80), uint8_t(i & 1)});
+  for (int i = 0; i < n; ++i)
+    v.push_back({1000 + 10 * i, uint16_t(i % 100), uint16_t(i % 80), uint8_t(i & 1)});
   return v;
 }
 
-std::vector<Event> replay(const std::vector<Event>& in, const ReplayOptions& o, ReplayCounts* counts = nullptr) {
+std::vector<Event> replay(const std::vector<Event>& in, const ReplayOptions& o,
+                          ReplayCounts* counts = nullptr) {
   ReplayFilter f(std::make_unique<VectorReader>(in), o);
   auto out = test::read_all(f, 7);
   if (counts) *counts = f.replay_counts();
@@ -133,9 +135,9 @@ TEST(ReplayFilter, ConstantMemoryOverALongStream) {
 
 TEST(StreamStats, RatesOverOneMillisecondWindows) {
   std::vector<Event> ev;
-  for (int i = 0; i < 10; ++i) ev.push_back({i * 100, 1, 1, 1});           // 10 events in ms 0
-  for (int i = 0; i < 30; ++i) ev.push_back({5000 + i * 10, 2, 3, 0});     // 30 in ms 5
-  ev.push_back({205000, 4, 4, 1});                                         // after a 200 ms gap
+  for (int i = 0; i < 10; ++i) ev.push_back({i * 100, 1, 1, 1});        // 10 events in ms 0
+  for (int i = 0; i < 30; ++i) ev.push_back({5000 + i * 10, 2, 3, 0});  // 30 in ms 5
+  ev.push_back({205000, 4, 4, 1});                                      // after a 200 ms gap
   StreamStats s;
   s.add(std::span<const Event>(ev).first(15));
   s.add(std::span<const Event>(ev).subspan(15));

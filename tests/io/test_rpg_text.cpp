@@ -20,7 +20,8 @@ std::string error_of(const std::string& path, const ReaderOptions& opts = {}) {
 
 TEST(RpgText, SizeLineAndSeconds) {
   test::TempDir dir;
-  test::write_bytes(dir.file("e.txt"), "240 180\n0.003811000 96 133 0\n0.003820001\t127 171 1\r\n\n1.5 0 0 1");
+  test::write_bytes(dir.file("e.txt"),
+                    "240 180\n0.003811000 96 133 0\n0.003820001\t127 171 1\r\n\n1.5 0 0 1");
   auto r = open_reader(dir.file("e.txt"));
   EXPECT_EQ(r->info().format, Format::RpgText);
   EXPECT_EQ(r->info().width, 240);
