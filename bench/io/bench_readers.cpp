@@ -1,7 +1,7 @@
 // Events per second of every reader on a large generated file, one core.
 // The files are written once into a temporary folder (removed at the end);
 // each benchmark iteration reads its whole file from the page cache.
-// Run: build-io/bench/io_readers [--events=N] [--benchmark_filter=...]
+// Run: build-io/bench/io_readers [--events=N] [--dir=PATH] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 #include <unistd.h>
@@ -34,18 +34,24 @@ void read_file(benchmark::State& state, const std::string& path, uint64_t expect
 
 int main(int argc, char** argv) {
   // Binary formats get --events events (default 20 M); text formats a tenth.
+  // --dir=PATH keeps the files there (to inspect them, or measure memory).
   uint64_t events = 20'000'000;
+  std::string keep_dir;
   std::vector<char*> args;
   for (int i = 0; i < argc; ++i) {
     std::string a = argv[i];
     if (a.starts_with("--events="))
       events = std::stoull(a.substr(9));
+    else if (a.starts_with("--dir="))
+      keep_dir = a.substr(6);
     else
       args.push_back(argv[i]);
   }
   int n_args = static_cast<int>(args.size());
   benchmark::Initialize(&n_args, args.data());
-  auto dir = std::filesystem::temp_directory_path() / fmt::format("edflow_io_bench_{}", ::getpid());
+  auto dir = keep_dir.empty()
+                 ? std::filesystem::temp_directory_path() / fmt::format("edflow_io_bench_{}", ::getpid())
+                 : std::filesystem::path(keep_dir);
   std::filesystem::create_directories(dir);
   struct Case {
     Format format;
@@ -69,6 +75,6 @@ int main(int argc, char** argv) {
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  std::filesystem::remove_all(dir);
+  if (keep_dir.empty()) std::filesystem::remove_all(dir);
   return 0;
 }
