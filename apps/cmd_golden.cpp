@@ -35,18 +35,9 @@ struct Totals {
   uint64_t sad_ops = 0, words_read = 0, words_cleared = 0;
 };
 
-const char* name_of(RotationMode m) {
-  return m == RotationMode::AreaEventNumber  ? "AreaEventNumber"
-         : m == RotationMode::ConstantDuration ? "ConstantDuration"
-                                               : "ConstantEventNumber";
-}
-const char* name_of(SfastRings r) { return r == SfastRings::OuterOnly ? "OuterOnly" : "InnerAndOuter"; }
-const char* name_of(FeedbackMetric m) {
-  return m == FeedbackMetric::SquaredRadius ? "SquaredRadius" : "MeanDistance";
-}
 template <class T>
 json value_of(T v) {
-  if constexpr (std::is_enum_v<T>) return name_of(v);
+  if constexpr (std::is_enum_v<T>) return edflow::enum_name(v);
   else return v;
 }
 

@@ -3,6 +3,7 @@
 // throws std::invalid_argument naming the parameter, so an impossible
 // configuration never reaches the models (STYLE.md 6).
 #pragma once
+#include <array>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -53,6 +54,37 @@ class Param {
 // rule is broken (for example "must be a power of two").
 inline void require(bool ok, const char* name, const std::string& rule) {
   if (!ok) throw std::invalid_argument(std::string("parameter ") + name + ": " + rule);
+}
+
+}  // namespace edflow
+
+namespace edflow {
+
+// The names of an enum's values, in value order, for configuration files,
+// the command line and reports. Each enum used in a Param specialises it
+// beside its definition: template <> struct EnumNames<E> { static constexpr
+// std::array<const char*, N> names{...}; };
+template <class E>
+struct EnumNames;
+
+template <class E>
+const char* enum_name(E v) {
+  const auto& names = EnumNames<E>::names;
+  const auto i = static_cast<size_t>(v);
+  return i < names.size() ? names[i] : "?";
+}
+
+// Parses a value by name (or by number); throws std::invalid_argument
+// listing the names.
+template <class E>
+E parse_enum(const char* param, const std::string& text) {
+  const auto& names = EnumNames<E>::names;
+  for (size_t i = 0; i < names.size(); ++i)
+    if (text == names[i]) return static_cast<E>(i);
+  std::string list;
+  for (auto* n : names) list += (list.empty() ? "" : ", ") + std::string(n);
+  throw std::invalid_argument(std::string("parameter ") + param + ": '" + text +
+                              "' is not one of " + list);
 }
 
 }  // namespace edflow

@@ -1,5 +1,6 @@
 #include "metrics/param_set.h"
 
+#include <array>
 #include <charconv>
 #include <stdexcept>
 #include <type_traits>
@@ -7,20 +8,6 @@
 namespace edflow::metrics {
 namespace {
 
-template <class E>
-struct EnumNames;
-template <>
-struct EnumNames<ref::RotationMode> {
-  static constexpr const char* names[] = {"AreaEventNumber", "ConstantDuration", "ConstantEventNumber"};
-};
-template <>
-struct EnumNames<ref::SfastRings> {
-  static constexpr const char* names[] = {"OuterOnly", "InnerAndOuter"};
-};
-template <>
-struct EnumNames<ref::FeedbackMetric> {
-  static constexpr const char* names[] = {"SquaredRadius", "MeanDistance"};
-};
 
 template <class T>
 T parse_value(const std::string& name, const std::string& text) {
@@ -35,6 +22,7 @@ T parse_value(const std::string& name, const std::string& text) {
       if (text == n) return static_cast<T>(i);
       ++i;
     }
+    if (EnumNames<T>::names.empty()) return static_cast<T>(parse_value<int>(name, text));
     throw bad();
   } else {
     T v{};
@@ -46,8 +34,13 @@ T parse_value(const std::string& name, const std::string& text) {
 
 template <class T>
 nlohmann::json show(T v) {
-  if constexpr (std::is_enum_v<T>) return EnumNames<T>::names[static_cast<int>(v)];
-  else return v;
+  if constexpr (std::is_enum_v<T>) {
+    const auto i = static_cast<size_t>(v);
+    if (i < EnumNames<T>::names.size()) return EnumNames<T>::names[i];
+    return static_cast<int>(v);
+  } else {
+    return v;
+  }
 }
 
 // visit() hands out const references; the configuration object itself is

@@ -1,8 +1,8 @@
 # The simulation core: time-stamped FIFOs, PE base, statistics, reports.
 add_library(edflow_sim STATIC
-  blocking.cpp fifo_base.cpp interrupt.cpp pe.cpp progress.cpp report.cpp run.cpp stats.cpp)
+  blocking.cpp config_binder.cpp fifo_base.cpp interrupt.cpp pe.cpp progress.cpp report.cpp run.cpp stats.cpp)
 target_link_libraries(edflow_sim PUBLIC edflow_systemc edflow_common fmt::fmt
-                      nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto edflow_warnings)
+                      nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto tomlplusplus::tomlplusplus edflow_warnings)
 
 # Linked into every executable that uses SystemC (see the file for why).
 target_sources(edflow_sim INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/sc_main_unused.cpp)

@@ -41,12 +41,12 @@ void Pe::begin_item(Tick t) {
   ++items_in_;
 }
 
-void Pe::retire(uint64_t ii_cycles) {
+void Pe::retire_after(Tick ii) {
   if (has_accepted_) ii_.sample(accept_ - prev_accept_);
   has_accepted_ = true;
   prev_accept_ = accept_;
-  const Tick next = accept_ + cycles(ii_cycles) + stall_;
-  busy_ += cycles(ii_cycles);
+  const Tick next = accept_ + ii + stall_;
+  busy_ += ii;
   backpressure_ += stall_;
   clock_.advance_to(next);
   clock_.maybe_sync();

@@ -88,7 +88,9 @@ class Pe : public sc_core::sc_module {
 
   // Ends the item: the next may enter ii_cycles after this one did, plus
   // the stalls it suffered. Yields to the kernel if a quantum ahead.
-  void retire(uint64_t ii_cycles);
+  void retire(uint64_t ii_cycles) { retire_after(cycles(ii_cycles)); }
+  // The same with the initiation interval in ticks (links timed by bandwidth).
+  void retire_after(Tick ii);
 
   // No more input: closes the outputs and gives an infinite horizon.
   template <class... Fifos>

@@ -171,6 +171,25 @@ class TimedFifo : public FifoBase {
     }
   }
 
+  // Writer side: the first time from `from` on (not before the last write)
+  // at which at most `limit` items are in the FIFO. A programmable full
+  // flag: the writer pauses until then. kNever if the reader stopped.
+  Tick when_level_at_most(size_t limit, Tick from) {
+    from = std::max(from, last_push_);
+    if (limit >= depth_) return from;
+    for (;;) {
+      const uint64_t unread = n_push_ - n_pop_;
+      if (unread <= limit) {
+        const uint64_t allowed = limit - unread;  // reads still allowed after the time found
+        if (n_pop_ <= allowed) return from;
+        const Tick need = ring_[(n_pop_ - allowed - 1) % depth_].read;
+        return std::max(from, need);
+      }
+      if (reader_->finished()) return kNever;
+      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+    }
+  }
+
   // ArrivalBound: the earliest time a next item could be readable.
   Tick earliest_arrival(int depth) const override {
     if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written + latency_;

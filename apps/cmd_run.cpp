@@ -1,0 +1,60 @@
+// edflow-vp run: replay a recording through the virtual DAVIS346Zynq.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "apps/command.h"
+#include "platforms/davis346zynq/run_platform.h"
+#include "sim/report.h"
+
+namespace {
+
+struct RunOptions {
+  edflow::davis::RunRequest req;
+  std::string report;
+  std::string platform = "davis346zynq";
+  std::string crop;
+  bool quiet = false;
+};
+
+std::function<int()> setup(CLI::App& sub) {
+  auto o = std::make_shared<RunOptions>();
+  sub.add_option("--input,-i", o->req.input, "recording to replay (any supported format)")
+      ->required();
+  sub.add_option("--report,-r", o->report, "write the JSON report here");
+  sub.add_option("--platform", o->platform, "platform to build")->check(CLI::IsMember({"davis346zynq"}));
+  sub.add_option("--config,-c", o->req.config_file, "TOML file of parameters");
+  sub.add_option("--set", o->req.assignments, "parameter override name=value (repeatable)");
+  sub.add_option("--host-output", o->req.host_output, "file the virtual host writes what USB delivered");
+  sub.add_option("--time-scale", o->req.replay.time_scale, "replay N times faster (>1) or slower (<1)");
+  sub.add_option("--from", o->req.replay.from_us, "start, us after the first event");
+  sub.add_option_function<int64_t>("--to", [o](int64_t v) { o->req.replay.to_us = v; },
+                                   "end, us after the first event");
+  sub.add_option("--crop", o->crop, "X,Y,WIDTH,HEIGHT: replay only this window");
+  sub.add_option("--rate-cap", o->req.replay.rate_cap_eps, "cap the input rate, events/s");
+  sub.add_option_function<uint16_t>("--width", [o](uint16_t v) { o->req.replay.width = v; },
+                                    "override the sensor width");
+  sub.add_option_function<uint16_t>("--height", [o](uint16_t v) { o->req.replay.height = v; },
+                                    "override the sensor height");
+  sub.add_flag("--skip-bad-events", [o](int64_t) { o->req.reader.policy = edflow::io::BadDataPolicy::SkipAndCount; },
+               "skip and count out-of-range or backward events instead of stopping");
+  sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
+  return [o]() {
+    o->req.progress = !o->quiet;
+    o->req.tool_version = EDFLOW_VP_VERSION;
+    if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
+    auto result = edflow::davis::run_platform(o->req);
+    if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
+    if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
+    if (!result.ok) {
+      std::cerr << "edflow-vp: error: " << result.error << "\n";
+      return 1;
+    }
+    return result.report["run"]["status"] == "interrupted" ? 130 : 0;
+  };
+}
+
+const edflow::app::RegisterCommand reg{"run", "replay a recording through the virtual camera", setup};
+
+}  // namespace

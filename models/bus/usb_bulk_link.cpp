@@ -1,0 +1,57 @@
+#include "models/bus/usb_bulk_link.h"
+
+#include <fmt/format.h>
+
+namespace edflow::bus {
+
+UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                         const UsbLinkTiming& timing, sim::TimedFifo<UsbWord>& fifo,
+                         UsbHost& host, FindingSink findings)
+    : Pe(name, clk),
+      timing_(timing),
+      fifo_(fifo),
+      host_(host),
+      findings_(std::move(findings)),
+      ps_per_byte_(static_cast<sim::Tick>(1e6 / timing.bandwidth_mbyte_s + 0.5)),
+      packets_(stat_group().counter("packets", "packets", "bulk IN packets sent")),
+      bytes_(stat_group().counter("bytes", "bytes", "payload bytes sent")),
+      oversize_(stat_group().counter("oversize_packets", "packets",
+                                     "packets above the USB 2.0 high-speed bulk limit (512 B)")),
+      packet_bytes_(stat_group().distribution("packet_bytes", "bytes", "payload per packet")) {
+  packet_.reserve(static_cast<size_t>(timing.max_packet_bytes / 2 + 1));
+  SC_THREAD(run);
+}
+
+void UsbBulkLink::end_packet() {
+  const size_t n = packet_.size() * 2;
+  ++packets_;
+  bytes_ += n;
+  packet_bytes_.sample(n);
+  // The packet is on the wire for its payload plus the protocol overhead.
+  const sim::Tick arrival = ready() + timing_.packet_overhead_bytes * ps_per_byte_;
+  if (n > static_cast<size_t>(kUsb2HighSpeedBulkMaxPacket)) {
+    ++oversize_;
+    if (findings_)
+      findings_({"usb.packet_exceeds_usb2_bulk_max", name(),
+                 fmt::format("bulk IN packet of {} bytes: USB 2.0 high speed allows at most {} "
+                             "bytes per bulk packet (as built the limit is {})",
+                             n, kUsb2HighSpeedBulkMaxPacket, timing_.max_packet_bytes),
+                 static_cast<int64_t>(arrival / sim::kPsPerUs), -1, 1});
+  }
+  host_.on_packet(packet_, arrival);
+  packet_.clear();
+  local().advance_to(arrival);
+}
+
+void UsbBulkLink::run() {
+  const size_t max_words = static_cast<size_t>(timing_.max_packet_bytes / 2);
+  while (auto w = accept(fifo_)) {
+    packet_.push_back(*w);
+    retire_after(2 * ps_per_byte_);
+    if (packet_.size() >= max_words || fifo_.level_at_reader(ready()) == 0) end_packet();
+  }
+  if (!packet_.empty()) end_packet();
+  finish();
+}
+
+}  // namespace edflow::bus

@@ -1,0 +1,45 @@
+// The DAVIS controller's DVS state machine (thesis §5.3.3, Fig. 5.4): it
+// answers the sensor's word-serial AER handshake (a row address, then one or
+// more column addresses with polarity) and writes each event into the DVS
+// FIFO. If that FIFO is full when a request comes, the event is skipped
+// ("FIFO Full" state) and counted here.
+//
+// Timing per event (aer.* parameters): an event on a new row costs the row
+// word plus a column word (20 cycles: 5 Meps); the second event of the same
+// row 5 cycles, further ones 8 cycles each. A row group is a run of events
+// with the same y and the same timestamp, as the sensor's row readout
+// groups them.
+#pragma once
+#include "platforms/davis346zynq/dvs_event.h"
+#include "platforms/davis346zynq/platform_config.h"
+#include "sim/pe.h"
+
+namespace edflow::davis {
+
+class DvsStateMachine : public sim::Pe {
+ public:
+  SC_HAS_PROCESS(DvsStateMachine);
+  DvsStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                  const AerConfig& cfg, sim::TimedFifo<DvsEvent>& aer,
+                  sim::TimedFifo<DvsEvent>& dvs_fifo);
+
+  uint64_t dropped_fifo_full() const { return dropped_.value(); }
+  uint64_t handshakes() const { return row_words_.value() + col_words_.value(); }
+
+ private:
+  void run();
+  uint64_t cycles_for(const DvsEvent& e);
+
+  const AerConfig& cfg_;
+  sim::TimedFifo<DvsEvent>& aer_;
+  sim::TimedFifo<DvsEvent>& fifo_;
+  sim::Counter& dropped_;
+  sim::Counter& row_words_;
+  sim::Counter& col_words_;
+  bool have_row_ = false;
+  uint16_t row_ = 0;
+  int64_t row_t_us_ = 0;
+  int in_row_ = 0;  // events so far in the current row group
+};
+
+}  // namespace edflow::davis

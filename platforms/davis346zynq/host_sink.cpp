@@ -1,0 +1,49 @@
+#include "platforms/davis346zynq/host_sink.h"
+
+namespace edflow::davis {
+
+HostSink::HostSink(const std::string& path, std::unique_ptr<io::EventWriter> writer)
+    : stats_(path),
+      events_(stats_.counter("events", "events", "events received by the host")),
+      results_(stats_.counter("results", "words", "EDFLOW result words received")),
+      packets_(stats_.counter("packets", "packets", "bulk packets received")),
+      latency_(stats_.distribution("latency", "us", "sensor to host latency per event",
+                                   static_cast<double>(sim::kPsPerUs))),
+      writer_(std::move(writer)) {
+  pending_.reserve(4096);
+}
+
+HostSink::~HostSink() {
+  try {
+    close();
+  } catch (...) {  // a destructor must not throw; close() reports errors when called
+  }
+}
+
+void HostSink::on_packet(std::span<const bus::UsbWord> words, sim::Tick arrival) {
+  ++packets_;
+  for (const auto& w : words) {
+    const auto d = decoder_.feed(w.data);
+    if (d.is_result) ++results_;
+    if (!d.is_event) continue;
+    ++events_;
+    if (w.born && arrival >= w.born) latency_.sample(arrival - w.born);
+    if (writer_) {
+      pending_.push_back(d.ev);
+      if (pending_.size() == pending_.capacity()) flush();
+    }
+  }
+}
+
+void HostSink::flush() {
+  if (writer_ && !pending_.empty()) writer_->write(pending_);
+  pending_.clear();
+}
+
+void HostSink::close() {
+  flush();
+  if (writer_) writer_->close();
+  writer_.reset();
+}
+
+}  // namespace edflow::davis

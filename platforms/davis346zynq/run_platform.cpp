@@ -1,0 +1,84 @@
+#include "platforms/davis346zynq/run_platform.h"
+
+#include "platforms/davis346zynq/davis346zynq.h"
+#include "sim/config_binder.h"
+#include "sim/interrupt.h"
+#include "sim/progress.h"
+#include "sim/run.h"
+
+namespace edflow::davis {
+
+static void configure(PlatformConfig& cfg, sim::ConfigBinder& binder, const RunRequest& req) {
+  binder.bind(cfg);
+  if (!req.config_file.empty()) binder.load_toml(req.config_file);
+  for (auto& a : req.assignments) binder.set_assignment(a);
+  cfg.validate();
+}
+
+nlohmann::json platform_parameters() {
+  PlatformConfig cfg;
+  sim::ConfigBinder binder;
+  binder.bind(cfg);
+  return binder.effective();
+}
+
+RunResult run_platform(const RunRequest& req) {
+  PlatformConfig cfg;
+  sim::ConfigBinder binder;
+  configure(cfg, binder, req);
+
+  auto reader = std::make_unique<io::ReplayFilter>(io::open_reader(req.input, req.reader), req.replay);
+  std::unique_ptr<io::EventWriter> host_out;
+  if (!req.host_output.empty()) {
+    io::StreamInfo info = reader->info();
+    host_out = io::open_writer(req.host_output, info);
+  }
+  sim::Progress progress(req.progress && sim::Progress::stderr_is_terminal());
+  sim::install_interrupt_handler();
+
+  Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
+  const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
+  sim::RunOutcome outcome = sim::run_to_completion(quantum);
+  progress.finish();
+  top.host().close();
+
+  sim::ReportInput in;
+  in.command = "run";
+  in.tool_version = req.tool_version;
+  in.input_path = req.input;
+  in.input_format = io::to_string(reader->info().format);
+  in.config = binder.effective();
+  in.events_in = top.sensor().events_read();
+  in.interrupted = top.sensor().stopped_by_interrupt();
+  in.outcome = outcome;
+  in.drops = top.drops();
+  in.findings = top.findings();
+  const auto& rc = reader->replay_counts();
+  in.extra["replay"] = {{"read", rc.read},          {"passed", rc.passed},
+                        {"before_window", rc.before_window}, {"outside_crop", rc.outside_crop},
+                        {"outside_sensor", rc.outside_sensor}, {"rate_dropped", rc.rate_dropped},
+                        {"rate_delayed", rc.rate_delayed}};
+  in.extra["host"] = {{"events", top.host().events()},
+                      {"latency_us", {{"p50", top.host().latency().percentile(0.5)},
+                                      {"p95", top.host().latency().percentile(0.95)},
+                                      {"p99", top.host().latency().percentile(0.99)},
+                                      {"max", top.host().latency().max()}}}};
+  RunResult result;
+  result.report = sim::build_report(in);
+  if (auto err = top.sensor().error()) {
+    try {
+      std::rethrow_exception(err);
+    } catch (const std::exception& e) {
+      result.ok = false;
+      result.error = e.what();
+      result.report["run"]["status"] = "input_error";
+      result.report["run"]["error"] = result.error;
+    }
+  } else if (outcome.deadlock) {
+    result.ok = false;
+    result.error = outcome.deadlock_message();
+  }
+  return result;
+}
+
+}  // namespace edflow::davis

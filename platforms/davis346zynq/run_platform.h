@@ -1,0 +1,36 @@
+// One replay of a recording through the virtual camera, from the command
+// line's request to the report.
+#pragma once
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "io/event_stream.h"
+#include "io/replay_filter.h"
+
+namespace edflow::davis {
+
+struct RunRequest {
+  std::string input;
+  io::ReaderOptions reader;
+  io::ReplayOptions replay;
+  std::string config_file;               // TOML, optional
+  std::vector<std::string> assignments;  // --set name=value
+  std::string host_output;               // file the host writes, optional
+  bool progress = true;
+  std::string tool_version;
+};
+
+struct RunResult {
+  nlohmann::json report;
+  bool ok = true;          // false: deadlock or input error
+  std::string error;       // one line, when !ok
+};
+
+RunResult run_platform(const RunRequest& req);
+
+// The effective configuration with defaults and descriptions (no run).
+nlohmann::json platform_parameters();
+
+}  // namespace edflow::davis

@@ -1,0 +1,40 @@
+// The DAVIS346 pixel array, replayed: events leave the sensor at their
+// recorded timestamps (us resolution) as AER requests. The arbiter holds a
+// bounded number of pending requests (aer.sensor_backlog); when the AER
+// handshake cannot keep up and that backlog is full, the event is lost at
+// the sensor, as a saturated DVS loses events.
+#pragma once
+#include <exception>
+#include <memory>
+
+#include "io/event_stream.h"
+#include "platforms/davis346zynq/dvs_event.h"
+#include "sim/pe.h"
+#include "sim/progress.h"
+
+namespace edflow::davis {
+
+class SensorReplay : public sim::Pe {
+ public:
+  SC_HAS_PROCESS(SensorReplay);
+  SensorReplay(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+               io::EventReader& reader, sim::TimedFifo<DvsEvent>& out, sim::Progress* progress);
+
+  uint64_t events_read() const { return read_; }
+  uint64_t dropped_backlog_full() const { return dropped_.value(); }
+  bool stopped_by_interrupt() const { return interrupted_; }
+  // A reader error (corrupt file) stops the replay; the run rethrows it.
+  std::exception_ptr error() const { return error_; }
+
+ private:
+  void run();
+  io::EventReader& reader_;
+  sim::TimedFifo<DvsEvent>& out_;
+  sim::Progress* progress_;
+  sim::Counter& dropped_;
+  uint64_t read_ = 0;
+  bool interrupted_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace edflow::davis

@@ -1,0 +1,2 @@
+edflow_add_test(platform_run_command_test SOURCES run_command_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_run_command_test edflow-vp)
