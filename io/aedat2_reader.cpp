@@ -93,8 +93,7 @@ class Aedat2Reader final : public ReaderBase {
           0, fmt::format("wrong magic: expected '#!AER-DAT2.0', found '{}'", printable(line.substr(0, 16))));
     std::string chip_name;
     for (;;) {
-      auto next = src_.peek(1);
-      if (next.empty() || next[0] != '#') break;
+      if (!src_.next_is_text_line('#')) break;
       src_.read_line(line);
       if (auto at = line.find("AEChip:"); at != std::string::npos) {
         chip_name = line.substr(at + 7);

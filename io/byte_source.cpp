@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -101,6 +102,17 @@ bool ByteSource::read_line(std::string& line, size_t max_len) {
   }
   if (!line.empty() && line.back() == '\r') line.pop_back();
   return true;
+}
+
+bool ByteSource::next_is_text_line(char lead, size_t max_len) {
+  auto buf = peek(max_len);
+  if (buf.empty() || buf[0] != static_cast<uint8_t>(lead)) return false;
+  for (size_t i = 1; i < std::min(buf.size(), max_len); ++i) {
+    const uint8_t c = buf[i];
+    if (c == '\n') return true;
+    if (c != '\r' && c != '\t' && (c < 0x20 || c > 0x7E)) return false;
+  }
+  return false;
 }
 
 void ByteSource::fail(uint64_t off, const std::string& what) const {

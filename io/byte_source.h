@@ -35,6 +35,11 @@ class ByteSource {
   // One text line (LF or CRLF stripped), at most max_len bytes; false at EOF.
   bool read_line(std::string& line, size_t max_len = 65536);
 
+  // True when the next bytes are a text line starting with lead: printable
+  // up to a LF within max_len bytes. Header readers use it so that binary
+  // data whose first byte happens to be '#' or '%' is not taken for a line.
+  bool next_is_text_line(char lead, size_t max_len = 4096);
+
   // Throws FormatError(path, "offset <off>", what).
   [[noreturn]] void fail(uint64_t off, const std::string& what) const;
 

@@ -57,8 +57,7 @@ PropheseeHeader read_prophesee_header(ByteSource& src) {
   PropheseeHeader h;
   std::string line;
   for (int lines = 0;; ++lines) {
-    auto next = src.peek(1);
-    if (next.empty() || next[0] != '%') break;
+    if (!src.next_is_text_line('%')) break;
     if (lines > 10000) src.fail(src.offset(), "header has more than 10000 lines");
     src.read_line(line, 4096);
     if (line == "% end") break;

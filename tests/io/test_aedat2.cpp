@@ -62,6 +62,15 @@ TEST(Aedat2, LfHeaderAndTimestampWrap) {
   EXPECT_EQ(ev[2].t_us, 0x100000009ll);
 }
 
+TEST(Aedat2, FirstRecordStartingWithAHashIsData) {
+  test::TempDir dir;
+  // Raw y = 140 puts 0x23 ('#') in the record's first byte.
+  ASSERT_EQ(davis(5, 140, 1) >> 24, uint32_t{'#'});
+  test::write_bytes(dir.file("h.aedat"),
+                    kHeader346 + record(davis(5, 140, 1), 7) + record(davis(6, 140, 1), 8));
+  EXPECT_EQ(read_all(dir.file("h.aedat")), (std::vector<Event>{{7, 340, 119, 1}, {8, 339, 119, 1}}));
+}
+
 TEST(Aedat2, Dvs128AndChipOverride) {
   test::TempDir dir;
   // DVS128: y 14..8, x 7..1, bit 0 set = OFF.

@@ -68,6 +68,14 @@ TEST(Evt3, TimeHighWraps) {
   EXPECT_EQ(ev[1].t_us, (1 << 24) + 1);
 }
 
+TEST(Evt3, HeaderWithoutEndLineAndAPercentFirstByte) {
+  test::TempDir dir;
+  // TIME_HIGH 0x025 is stored as the bytes 25 80: a '%' right after the header.
+  test::write_bytes(dir.file("p.raw"),
+                    "% evt 3.0\n% geometry 64x64\n" + words<uint16_t>({0x8025, 0x0003, 0x2801}));
+  EXPECT_EQ(read_all(dir.file("p.raw")), (std::vector<Event>{{0x25 << 12, 1, 3, 1}}));
+}
+
 TEST(Evt3, BadInput) {
   test::TempDir dir;
   const size_t h = kEvt3Header.size();
