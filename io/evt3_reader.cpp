@@ -44,24 +44,22 @@ class Evt3Reader final : public ReaderBase {
   }
 
   size_t read(std::span<Event> out) override {
-    // A vector word yields up to 12 events: small requests go through a staging buffer.
-    if (out.size() < kMaxPerWord) {
-      if (staged_next_ == staged_) {
-        staged_ = decode(staging_);
-        staged_next_ = 0;
-      }
-      size_t n = std::min(out.size(), staged_ - staged_next_);
-      std::copy_n(staging_.begin() + static_cast<long>(staged_next_), n, out.begin());
-      staged_next_ += n;
-      return n;
+    // A vector word yields up to 12 events: small requests, and what is left
+    // of an earlier one, go through a staging buffer.
+    if (out.size() < kMaxPerWord && staged_next_ == staged_) {
+      staged_ = decode(staging_);
+      staged_next_ = 0;
     }
+    size_t n = 0;
     if (staged_next_ < staged_) {
-      size_t n = std::min(out.size(), staged_ - staged_next_);
+      n = std::min(out.size(), staged_ - staged_next_);
       std::copy_n(staging_.begin() + static_cast<long>(staged_next_), n, out.begin());
       staged_next_ += n;
-      return n;
+    } else {
+      n = decode(out);
     }
-    return decode(out);
+    counts_.events += n;  // counted when handed out, not when decoded
+    return n;
   }
 
  private:
@@ -80,7 +78,6 @@ class Evt3Reader final : public ReaderBase {
       for (size_t i = 0; i < words; ++i) n = word(load_le16(buf.data() + 2 * i), out, n, base + 2 * i);
       src_.consume(words * 2);
     }
-    counts_.events += n;
     return n;
   }
 

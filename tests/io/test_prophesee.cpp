@@ -50,10 +50,16 @@ TEST(Evt3, DocumentedWordsDecode) {
   EXPECT_EQ(r->info().format, Format::Evt3);
   EXPECT_EQ(r->info().width, 1280);
   EXPECT_EQ(r->info().height, 720);
-  auto ev = test::read_all(*r, 5);
+  // Batches of 1 then 5: through the staging buffer and around it.
+  std::vector<Event> ev(1);
+  ASSERT_EQ(r->read(ev), 1u);
+  EXPECT_EQ(r->counts().events, 1u);
+  auto rest = test::read_all(*r, 5);
+  ev.insert(ev.end(), rest.begin(), rest.end());
   std::vector<Event> expect{
       {4101, 3, 10, 1}, {4101, 16, 10, 0}, {4101, 18, 10, 0}, {4101, 28, 10, 0}, {4103, 4, 10, 1}};
   EXPECT_EQ(ev, expect);
+  EXPECT_EQ(r->counts().events, 5u);
   EXPECT_EQ(r->counts().triggers, 1u);
   EXPECT_EQ(r->counts().skipped_invalid, 1u);
 }
