@@ -160,6 +160,21 @@ class TimedFifo : public FifoBase {
     }
   }
 
+  // Writer side: are at least n items in the FIFO at t? Decided without
+  // waiting when even the most the FIFO can hold at t is below n.
+  bool at_least_at_writer(size_t n, Tick t) {
+    t = std::max(t, last_push_);
+    const uint64_t most = n_push_ - n_pop_ + (n_pop_ - first_read_after(t));
+    if (most < n) return false;
+    return level_at_writer(t) >= n;
+  }
+
+  // Reader side: is the FIFO empty at t (nothing written by t unread)?
+  bool empty_at_reader(Tick t) {
+    if (count_written_by(t) > 0) return false;
+    return level_at_reader(t) == 0;
+  }
+
   // Writer side, at t (not before its last write): how many items are in
   // the FIFO at t: the unread ones plus those read after t.
   size_t level_at_writer(Tick t) {

@@ -48,7 +48,7 @@ void UsbBulkLink::run() {
   while (auto w = accept(fifo_)) {
     packet_.push_back(*w);
     retire_after(2 * ps_per_byte_);
-    if (packet_.size() >= max_words || fifo_.level_at_reader(ready()) == 0) end_packet();
+    if (packet_.size() >= max_words || fifo_.empty_at_reader(ready())) end_packet();
   }
   if (!packet_.empty()) end_packet();
   finish();

@@ -37,7 +37,7 @@ void DvsStateMachine::run() {
   while (auto e = accept(aer_)) {
     const uint64_t c = cycles_for(*e);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
-    if (fifo_.level_at_writer(accepted_at()) >= full_at)
+    if (fifo_.at_least_at_writer(full_at, accepted_at()))
       ++dropped_;
     else
       emit(fifo_, *e, c);
