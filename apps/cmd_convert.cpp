@@ -20,13 +20,14 @@ using edflow::Event;
 
 struct ConvertArgs {
   std::string in, out, format, in_format, chip, crop, rate_mode = "drop";
-  uint16_t width = 0, height = 0;
-  bool skip_bad = false;
+  uint16_t width = 0, height = 0, out_width = 0, out_height = 0;
+  bool skip_bad = false, scale = false;
   double from_s = 0, to_s = -1, time_scale = 1, rate_cap = 0;
 };
 
 bool wants_filter(const ConvertArgs& a) {
-  return a.from_s > 0 || a.to_s >= 0 || a.time_scale != 1 || !a.crop.empty() || a.rate_cap > 0;
+  return a.from_s > 0 || a.to_s >= 0 || a.time_scale != 1 || !a.crop.empty() || a.rate_cap > 0 ||
+         a.out_width || a.out_height;
 }
 
 int run(const ConvertArgs& a) {
@@ -44,6 +45,9 @@ int run(const ConvertArgs& a) {
     if (a.to_s >= 0) r.to_us = std::llround(a.to_s * 1e6);
     r.time_scale = a.time_scale;
     if (!a.crop.empty()) r.crop = parse_crop(a.crop);
+    if (a.out_width) r.width = a.out_width;
+    if (a.out_height) r.height = a.out_height;
+    r.scale_coordinates = a.scale;
     r.rate_cap_eps = a.rate_cap;
     r.rate_cap_mode = a.rate_mode == "delay" ? RateCapMode::Delay : RateCapMode::Drop;
     auto f = std::make_unique<ReplayFilter>(std::move(reader), r);
@@ -95,6 +99,9 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--time-scale", a->time_scale, "replay N times faster (timestamps divided by N)")
           ->check(CLI::PositiveNumber);
       sub.add_option("--crop", a->crop, "X,Y,WIDTH,HEIGHT: keep this rectangle, moved to the origin");
+      sub.add_option("--out-width", a->out_width, "output sensor width (events beyond it dropped)");
+      sub.add_option("--out-height", a->out_height, "output sensor height (events beyond it dropped)");
+      sub.add_flag("--scale", a->scale, "scale coordinates to --out-width/--out-height instead of dropping");
       sub.add_option("--rate-cap", a->rate_cap, "events per second at most")->check(CLI::NonNegativeNumber);
       sub.add_option("--rate-cap-mode", a->rate_mode, "drop (token bucket) or delay")
           ->check(CLI::IsMember({"drop", "delay"}));

@@ -36,8 +36,12 @@ ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptio
     info_.width = opts_.crop->width;
     info_.height = opts_.crop->height;
   }
+  in_width_ = info_.width;
+  in_height_ = info_.height;
   if (opts_.width) info_.width = *opts_.width;
   if (opts_.height) info_.height = *opts_.height;
+  if (opts_.scale_coordinates && (in_width_ == 0 || in_height_ == 0 || info_.width == 0 || info_.height == 0))
+    throw std::invalid_argument("scaling coordinates needs the input's sensor size and the output's");
   burst_ = opts_.burst_events > 0 ? opts_.burst_events : std::max(1.0, opts_.rate_cap_eps * 1e-3);
   tokens_ = burst_;
 }
@@ -81,6 +85,10 @@ bool ReplayFilter::pass(Event& e) {
     }
     e.x = static_cast<uint16_t>(e.x - c.x);
     e.y = static_cast<uint16_t>(e.y - c.y);
+  }
+  if (opts_.scale_coordinates) {
+    e.x = static_cast<uint16_t>(uint32_t{e.x} * info_.width / in_width_);
+    e.y = static_cast<uint16_t>(uint32_t{e.y} * info_.height / in_height_);
   }
   if ((info_.width && e.x >= info_.width) || (info_.height && e.y >= info_.height)) {
     ++counts_.outside_sensor;

@@ -8,8 +8,11 @@
 //     hand out times in order, so none can follow inside the window).
 //  2. Crop {x, y, width, height}: events outside the rectangle are dropped;
 //     the rest move by (-x, -y), and the output sensor is width x height.
-//  3. Resolution override: the output sensor's size; events at or beyond it
-//     are dropped. Coordinates are not scaled.
+//  3. Resolution override: the output sensor's size. By default events at
+//     or beyond it are dropped (coordinates kept); with scale_coordinates,
+//     x and y are scaled instead, x_out = floor(x * W_out / W_in), so a
+//     recording fills a larger or smaller sensor (the what-if of another
+//     resolution; events are neither added nor merged).
 //  4. Time: t_out = round((t_rel - from_us) / time_scale). time_scale 2 plays
 //     twice as fast (timestamps halve); 0.5 plays at half speed. Output
 //     timestamps start near 0.
@@ -45,7 +48,8 @@ struct ReplayOptions {
   std::optional<Crop> crop;
   std::optional<uint16_t> width;  // output sensor size override
   std::optional<uint16_t> height;
-  double rate_cap_eps = 0;  // 0: no cap
+  bool scale_coordinates = false;  // scale to the override instead of dropping
+  double rate_cap_eps = 0;         // 0: no cap
   RateCapMode rate_cap_mode = RateCapMode::Drop;
   double burst_events = 0;  // Drop mode bucket size; 0: one ms at the cap (at least 1)
 };
@@ -83,6 +87,7 @@ class ReplayFilter final : public EventReader {
   size_t next_ = 0, filled_ = 0;
   bool started_ = false, done_ = false;
   int64_t t0_ = 0;
+  uint16_t in_width_ = 0, in_height_ = 0;  // the size before the override
   double tokens_ = 0, last_refill_us_ = 0, burst_ = 0, next_free_us_ = 0;
 };
 

@@ -106,6 +106,23 @@ TEST(ReplayFilter, ResolutionOverrideDropsEventsBeyondIt) {
   EXPECT_EQ(c.outside_sensor, 50u);
 }
 
+TEST(ReplayFilter, ResolutionOverrideCanScaleInstead) {
+  ReplayOptions o;
+  o.width = 1000;  // input 100 x 80
+  o.height = 800;
+  o.scale_coordinates = true;
+  ReplayFilter f(std::make_unique<VectorReader>(ramp(100)), o);
+  auto out = test::read_all(f);
+  ASSERT_EQ(out.size(), 100u);
+  EXPECT_EQ(out[99].x, 990);
+  EXPECT_EQ(out[99].y, 190);  // 99 % 80 = 19
+  o.width = 50;
+  o.height = 40;
+  out = replay(ramp(100), o);
+  EXPECT_EQ(out[99].x, 49);
+  EXPECT_EQ(out[99].y, 9);
+}
+
 TEST(ReplayFilter, RateCapDropAndDelay) {
   // 100 kev/s in (one event per 10 us), capped at 25 kev/s.
   ReplayOptions o;
