@@ -61,15 +61,18 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
   check_.sensor_height = cfg.sensor_height;
 }
 
-bool AbmofAsBuilt::rotate_slice(const Event& e) {
+SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
   if (config_ & 1u) internal_area_threshold_ = static_cast<int>((config_ >> 8) & 0xffff);
   int k = feedback_.closed_loop() ? feedback_.threshold() : internal_area_threshold_;
   rotator_.set_area_threshold(k);
-  return rotator_.on_event(e.x & 1023u, e.y & 1023u, e.t_us, log_);
+  SliceStep step;
+  step.rotated = rotator_.on_event(e.x & 1023u, e.y & 1023u, e.t_us, log_);
+  step.slot = rotator_.write_slot();
+  return step;
 }
 
-void AbmofAsBuilt::rw_slices(int scale, const Event& e, bool matched, ScaleWork* work) {
-  const uint8_t slot = rotator_.write_slot();
+void AbmofAsBuilt::rw_slices(int scale, const Event& e, uint8_t slot, bool matched,
+                             ScaleWork* work) {
   slices_.accumulate(scale, slot, e.x, e.y, e.p != 0, log_);
   const int columns = block_[static_cast<size_t>(scale)] + 2 * MatchPatch::kRadius;
   // Two words per pipeline step: one step without matching, b + 2r with it.
@@ -81,8 +84,8 @@ void AbmofAsBuilt::rw_slices(int scale, const Event& e, bool matched, ScaleWork*
   work->columns = static_cast<uint16_t>(matched ? columns : 0);
 }
 
-MatchPatch AbmofAsBuilt::read_patch(int scale, const Event& e, InitOffset init) const {
-  const uint8_t slot = rotator_.write_slot();
+MatchPatch AbmofAsBuilt::read_patch(int scale, const Event& e, uint8_t slot,
+                                    InitOffset init) const {
   return slices_.read_patch(scale, static_cast<uint8_t>(slot + 1), static_cast<uint8_t>(slot + 2),
                             e.x, e.y, init, block_[static_cast<size_t>(scale)], log_);
 }
@@ -107,26 +110,30 @@ uint16_t AbmofAsBuilt::feedback_and_output(const FlowDecision& d, bool rotation,
 
 AbmofResult AbmofAsBuilt::process(const Event& e, bool corner) {
   AbmofResult res;
-  bool rotation = rotate_slice(e);
+  const SliceStep step = rotate_slice(e);
+  const bool rotation = step.rotated;
   bool matched = dense_ || corner;
   res.work.rotated = rotation;
   res.work.matched = matched;
   InitOffset init{};
   for (int s = 2; s >= 0; --s) {
     auto& work = res.work.scale[static_cast<size_t>(s)];
-    rw_slices(s, e, matched, &work);
+    rw_slices(s, e, step.slot, matched, &work);
     if (!matched) continue;
     res.init[static_cast<size_t>(s)] = init;
-    MatchPatch patch = read_patch(s, e, init);
+    MatchPatch patch = read_patch(s, e, step.slot, init);
     res.scale[static_cast<size_t>(s)] = matchers_[static_cast<size_t>(s)].match(patch, log_, &work);
     if (s > 0) init = get_init_offset_for_next_scale(res.scale[static_cast<size_t>(s)], init, log_);
   }
   FlowDecision d = matched ? decide(e, res.scale, res.init) : FlowDecision{};
-  const uint8_t slot = rotator_.write_slot();
-  res.slice_interval_us = rotator_.slice_time_us(static_cast<uint8_t>(slot + 1)) -
-                          rotator_.slice_time_us(static_cast<uint8_t>(slot + 2));
+  res.slice_interval_us = slice_interval_us(step.slot);
   feedback_and_output(d, rotation, &res);
   return res;
+}
+
+double AbmofAsBuilt::slice_interval_us(uint8_t slot) const {
+  return rotator_.slice_time_us(static_cast<uint8_t>(slot + 1)) -
+         rotator_.slice_time_us(static_cast<uint8_t>(slot + 2));
 }
 
 FlowVelocity flow_velocity(const AbmofResult& r) {

@@ -73,6 +73,12 @@ struct AbmofConfig {
   static AbmofConfig thesis();
 };
 
+// What SliceRotator hands on with an event.
+struct SliceStep {
+  bool rotated = false;
+  uint8_t slot = 0;  // write slot t for this event
+};
+
 struct AbmofWork {
   bool matched = false;   // the matching PEs ran (corner, or dense mode)
   bool rotated = false;   // the 32x32 area reset loop ran
@@ -119,11 +125,17 @@ class AbmofAsBuilt {
 
   AbmofResult process(const Event& e, bool corner);
 
-  // Stages, for the timed PE models.
-  bool rotate_slice(const Event& e);  // returns the rotation decision
-  // rwSlices<s>: write + clear for one scale; when matched, also the patch read.
-  void rw_slices(int scale, const Event& e, bool matched, ScaleWork* work);
-  MatchPatch read_patch(int scale, const Event& e, InitOffset init) const;
+  // Stages, for the timed PE models. As in the hardware (idxStream), the
+  // write slot travels with the event: a pipelined model may rotate for
+  // event k+1 before event k reaches rwSlices. rw_slices must be called in
+  // event order per scale (its clears precede the next event's write).
+  SliceStep rotate_slice(const Event& e);
+  // rwSlices<s>: write + background clear for one scale.
+  void rw_slices(int scale, const Event& e, uint8_t slot, bool matched, ScaleWork* work);
+  // rwSlices<s> reads: RB from slot+1 and SA from slot+2, as a copy.
+  MatchPatch read_patch(int scale, const Event& e, uint8_t slot, InitOffset init) const;
+  // Mean time of slice slot+1 minus that of slot+2 (see AbmofResult).
+  double slice_interval_us(uint8_t slot) const;
   const ScaleMatcher& matcher(int scale) const { return matchers_[static_cast<size_t>(scale)]; }
   FlowDecision decide(const Event& e, const std::array<ScaleMatch, 3>& m,
                       const std::array<InitOffset, 3>& init) const;

@@ -103,3 +103,44 @@ TEST(GoldenPipeline, SyntheticSquare) {
 
 }  // namespace
 }  // namespace edflow::ref
+
+namespace edflow::ref {
+namespace {
+
+// The contract the timed PE models rely on: driving ABMOF stage by stage,
+// with the rotator one event ahead of the rest (as a pipeline does), gives
+// the same words as process().
+TEST(GoldenPipeline, StageApiInPipelineOrderEqualsProcess) {
+  auto events = test::read_golden_events("davis346_sample");
+  auto rows = test::read_golden_rows("davis346_sample");
+  AbmofAsBuilt a;
+  SliceStep pending{};
+  size_t bad = 0;
+  auto finish = [&](size_t k, SliceStep step) {
+    const Event& e = events[k];
+    bool matched = rows[k].sfast_corner != 0;
+    AbmofResult res;
+    std::array<ScaleMatch, 3> m{};
+    std::array<InitOffset, 3> init{};
+    InitOffset next{};
+    for (int s = 2; s >= 0; --s) {
+      a.rw_slices(s, e, step.slot, matched, &res.work.scale[s]);
+      if (!matched) continue;
+      init[s] = next;
+      m[s] = a.matcher(s).match(a.read_patch(s, e, step.slot, next), nullptr, nullptr);
+      if (s > 0) next = get_init_offset_for_next_scale(m[s], next, nullptr);
+    }
+    FlowDecision d = matched ? a.decide(e, m, init) : FlowDecision{};
+    bad += a.feedback_and_output(d, step.rotated, &res) != rows[k].abmof_word;
+  };
+  for (size_t k = 0; k < events.size(); ++k) {
+    SliceStep step = a.rotate_slice(events[k]);
+    if (k > 0) finish(k - 1, pending);
+    pending = step;
+  }
+  finish(events.size() - 1, pending);
+  EXPECT_EQ(bad, 0u);
+}
+
+}  // namespace
+}  // namespace edflow::ref
