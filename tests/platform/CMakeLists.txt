@@ -1,2 +1,4 @@
 edflow_add_test(platform_run_command_test SOURCES run_command_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_run_command_test edflow-vp)
+edflow_add_test(platform_interrupt_test SOURCES interrupt_test.cpp LIBS edflow_io nlohmann_json::nlohmann_json)
+add_dependencies(platform_interrupt_test edflow-vp)
