@@ -74,15 +74,23 @@ SfastResult SfastAsBuilt::process(const Event& e) {
   RingValues inner;
   RingValues outer = rw_sae(res.pre, &inner, &res.work);
   res.work.checked = outer.size != 0;
-  RingRanks ranks = rank_ring(outer);
-  res.outer = detect_streak(ranks, threshold_, outer_min_, outer_max_);
-  bool corner = condition2_ ? condition2(res.outer, kOuterRing) : res.outer.corner;
-  if (rings_ == SfastRings::InnerAndOuter && outer.size != 0) {
-    res.inner_corner = detect_streak(rank_ring(inner), threshold_, inner_min_, inner_max_).corner;
-    corner = corner && res.inner_corner;
-  }
-  combine(corner, &res);
+  res.outer = check_idx(rank_ring(outer));
+  combine(final_corner_checking(res.outer, inner, &res), &res);
   return res;
+}
+
+StreakResult SfastAsBuilt::check_idx(const RingRanks& outer) const {
+  return detect_streak(outer, threshold_, outer_min_, outer_max_);
+}
+
+bool SfastAsBuilt::final_corner_checking(const StreakResult& outer, const RingValues& inner,
+                                         SfastResult* res) const {
+  bool corner = condition2_ ? condition2(outer, kOuterRing) : outer.corner;
+  if (rings_ == SfastRings::InnerAndOuter && outer.corner) {
+    res->inner_corner = detect_streak(rank_ring(inner), threshold_, inner_min_, inner_max_).corner;
+    corner = corner && res->inner_corner;
+  }
+  return corner;
 }
 
 }  // namespace edflow::ref

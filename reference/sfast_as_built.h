@@ -103,7 +103,13 @@ class SfastAsBuilt {
   // Stages, for the timed PE models (each mutates state as the PE does).
   SfastPreProcessed pre_process(const Event& e);
   RingValues rw_sae(const SfastPreProcessed& p, RingValues* inner, SfastWork* work);
+  // checkIdx with this IP's threshold (config bit 2) and streak range.
+  StreakResult check_idx(const RingRanks& outer) const;
+  // finalCornerChecking (if enabled) and, with both rings, the inner test.
+  bool final_corner_checking(const StreakResult& outer, const RingValues& inner,
+                             SfastResult* res) const;
   bool combine(bool corner, SfastResult* res);
+  int threshold() const { return threshold_; }
 
   const SfastStatus& status() const { return status_; }
   const SliceRotator& rotator() const { return pre_.rotator(); }

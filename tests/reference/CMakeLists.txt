@@ -9,3 +9,12 @@ edflow_add_test(reference_unit_tests SOURCES ${unit_sources} LIBS edflow_referen
 file(GLOB golden_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden_*_test.cpp)
 edflow_add_test(reference_golden_tests SOURCES ${golden_sources}
                 LIBS edflow_reference edflow_golden_files ZLIB::ZLIB)
+
+# The command end to end: its rows must be byte-identical to the golden file.
+if(TARGET edflow-vp)
+  foreach(stream davis346_sample synthetic_square)
+    add_test(NAME golden_command_${stream}
+             COMMAND bash -c "set -o pipefail; $<TARGET_FILE:edflow-vp> golden --input ${EDFLOW_SHARED_DIR}/golden/${stream}.events.csv.gz --out ${CMAKE_CURRENT_BINARY_DIR}/${stream}.rows.csv > /dev/null && zcat ${EDFLOW_SHARED_DIR}/golden/${stream}.hls.csv.gz | cmp - ${CMAKE_CURRENT_BINARY_DIR}/${stream}.rows.csv")
+    set_tests_properties(golden_command_${stream} PROPERTIES TIMEOUT 300)
+  endforeach()
+endif()
