@@ -151,3 +151,42 @@ TEST(AbmofAsBuilt, ClosedLoopRotatesWithTheFeedbackThreshold) {
 
 }  // namespace
 }  // namespace edflow::ref
+
+namespace edflow::ref {
+namespace {
+
+TEST(AbmofConfig, ImpossibleValuesNameTheParameter) {
+  AbmofConfig c;
+  EXPECT_THROW(c.match.block_fine = 33, std::invalid_argument);
+  EXPECT_THROW(c.match.min_valid_fraction = 1.5, std::invalid_argument);
+  EXPECT_THROW(c.feedback.step_den = 0, std::invalid_argument);
+  c.match.block_fine = 24;  // in range, but even
+  EXPECT_THROW(AbmofAsBuilt{c}, std::invalid_argument);
+  AbmofConfig k;
+  k.feedback.k_min = 3000;
+  try {
+    AbmofAsBuilt a(k);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("feedback.k_min"), std::string::npos);
+  }
+}
+
+TEST(AbmofConfig, ThesisPresetDiffersWhereTheThesisDoes) {
+  AbmofConfig t = AbmofConfig::thesis();
+  EXPECT_EQ(t.rotation.area_size_px, 32);
+  EXPECT_EQ(t.rotation.max_duration_us, 100000);
+  EXPECT_EQ(t.rotation.min_duration_us, 1000);
+  EXPECT_TRUE(t.feedback.closed_loop);
+  EXPECT_DOUBLE_EQ(t.match.min_valid_fraction, 0.10);
+  EXPECT_DOUBLE_EQ(t.match.sad_limit_fraction, 0.5);
+  AbmofConfig b;
+  int n = 0;
+  b.visit([&](const auto& p) { n += p.get() == p.default_value(); });
+  int total = 0;
+  b.visit([&](const auto&) { ++total; });
+  EXPECT_EQ(n, total - 1);  // as built = defaults, except ABMOF's uint32 time compare
+}
+
+}  // namespace
+}  // namespace edflow::ref
