@@ -72,6 +72,15 @@ void run(const char* name) {
   print(name, "density checks", fd);
   EXPECT_EQ(fd.corners_a, fd.corners_b);
 
+  // The as-built quirks fixed (the counters): do they change any output?
+  EdflowConfig quirks;
+  quirks.abmof.match.valid_count_9bit = false;
+  quirks.abmof.match.zero_count_in_inner_loop = false;
+  quirks.abmof.feedback.sums_16bit = false;
+  Figures fq = compare(ev, quirks);
+  print(name, "quirks fixed", fq);
+  EXPECT_EQ(fq.corners_a, fq.corners_b);
+
   EdflowConfig areas;
   areas.sfast.rotation = SliceRotatorConfig::thesis();
   areas.abmof.rotation = SliceRotatorConfig::thesis();
