@@ -28,6 +28,7 @@ struct GoldenArgs {
   std::string input, out, variant = "as-built";
   uint32_t sfast_register = 0, abmof_register = 0;
   bool json = false;
+  bool keep_time = false;  // do not rebase timestamps to the first event
 };
 
 struct Totals {
@@ -136,8 +137,15 @@ int run(const GoldenArgs& a) {
   auto ref = std::make_unique<EdflowReference>(cfg);
   Totals t;
   std::vector<edflow::Event> batch(8192);
+  bool first = true;
+  int64_t t0 = 0;
   while (size_t n = reader->read(batch)) {
     for (size_t i = 0; i < n; ++i) {
+      // The golden convention: t relative to the first event (which has t = 0,
+      // so it is never a corner), as the IPs see a freshly reset camera.
+      if (first && !a.keep_time) t0 = batch[i].t_us;
+      first = false;
+      batch[i].t_us -= t0;
       EdflowRow r = ref->process(batch[i]);
       add(t, r);
       if (out) write_row(out.get(), r);
@@ -161,6 +169,9 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--sfast-config", a->sfast_register, "SFAST config register 0x10 (default 0)");
       sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
       sub.add_flag("--json", a->json, "print the report as JSON instead of text");
+      sub.add_flag("--keep-time", a->keep_time,
+                   "use the file's timestamps as they are (default: relative to the first event, as "
+                   "the golden files)");
       return [a] { return run(*a); };
     }};
 

@@ -18,3 +18,10 @@ if(TARGET edflow-vp)
     set_tests_properties(golden_command_${stream} PROPERTIES TIMEOUT 300)
   endforeach()
 endif()
+
+# From the original AEDAT 4.0 recording (through edflow_io) to the same rows.
+if(TARGET edflow-vp AND EXISTS ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4)
+  add_test(NAME golden_command_aedat4_sample
+           COMMAND bash -c "set -o pipefail; $<TARGET_FILE:edflow-vp> golden --input ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4 --out ${CMAKE_CURRENT_BINARY_DIR}/aedat4_sample.rows.csv > /dev/null && zcat ${EDFLOW_SHARED_DIR}/golden/davis346_sample.hls.csv.gz | cmp - ${CMAKE_CURRENT_BINARY_DIR}/aedat4_sample.rows.csv")
+  set_tests_properties(golden_command_aedat4_sample PROPERTIES TIMEOUT 300)
+endif()
