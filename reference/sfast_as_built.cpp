@@ -67,8 +67,7 @@ bool SfastAsBuilt::combine(bool corner, SfastResult* res) {
 
 SfastResult SfastAsBuilt::process(const Event& e) {
   SfastResult res;
-  if (config_ & 4u) threshold_ = static_cast<int>((config_ >> 8) & 0xff);
-  status_.threshold = static_cast<uint32_t>(threshold_);
+  apply_threshold_config();
   res.pre = pre_process(e);
   res.work.rotated = res.pre.rotated;
   RingValues inner;
@@ -77,6 +76,11 @@ SfastResult SfastAsBuilt::process(const Event& e) {
   res.outer = check_idx(rank_ring(outer));
   combine(final_corner_checking(res.outer, inner, &res), &res);
   return res;
+}
+
+void SfastAsBuilt::apply_threshold_config() {
+  if (config_ & 4u) threshold_ = static_cast<int>((config_ >> 8) & 0xff);
+  status_.threshold = static_cast<uint32_t>(threshold_);
 }
 
 StreakResult SfastAsBuilt::check_idx(const RingRanks& outer) const {

@@ -103,6 +103,8 @@ class SfastAsBuilt {
   // Stages, for the timed PE models (each mutates state as the PE does).
   SfastPreProcessed pre_process(const Event& e);
   RingValues rw_sae(const SfastPreProcessed& p, RingValues* inner, SfastWork* work);
+  // Config bit 2: the threshold from bits 15:8 (sticky, as built).
+  void apply_threshold_config();
   // checkIdx with this IP's threshold (config bit 2) and streak range.
   StreakResult check_idx(const RingRanks& outer) const;
   // finalCornerChecking (if enabled) and, with both rings, the inner test.
