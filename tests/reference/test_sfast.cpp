@@ -43,14 +43,17 @@ TEST(SfastStreak, ArcWrapsAroundTheRing) {
   EXPECT_EQ(s.start, 10);  // group 8..11, position 10
 }
 
-TEST(SfastStreak, LongestWinsEarliestGroupLastPosition) {
-  // Top-3 arc of equal values: starts 3 and 4 cannot both be length 3 arcs
-  // of the top 3 unless the arc is exactly them; use a 5-long plateau so
-  // length-3 arcs start at 3, 4, 5 but the longest (5) starts at 3.
-  RingRanks r = rank_ring(ring_of({0, 0, 0, 8, 8, 8, 8, 8, 0, 0, 0, 0}));
+TEST(SfastStreak, LongestStreakHasAUniqueStart) {
+  // At most s pixels can rank >= n - s (each has n - s strictly smaller
+  // ones), so for a length there is one start at most, and the hardware's
+  // group/position priorities never choose. A plateau of 5 with a step of 2
+  // inside: lengths 3 (the 9s) and 5 (9s and 5s) both pass; 5 is kept.
+  RingRanks r = rank_ring(ring_of({0, 0, 0, 5, 9, 9, 9, 5, 0, 0, 0, 0}));
   StreakResult s = detect_streak(r, 3, 3, 11);
   EXPECT_EQ(s.size, 5);
   EXPECT_EQ(s.start, 3);
+  EXPECT_EQ(detect_streak(r, 3, 3, 4).size, 3);  // capped at 4: the 3 nines
+  EXPECT_EQ(detect_streak(r, 3, 3, 4).start, 4);
 }
 
 TEST(SfastStreak, EmptyRingIsNoCorner) {
