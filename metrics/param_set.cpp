@@ -1,13 +1,11 @@
 #include "metrics/param_set.h"
 
-#include <array>
 #include <charconv>
 #include <stdexcept>
 #include <type_traits>
 
 namespace edflow::metrics {
 namespace {
-
 
 template <class T>
 T parse_value(const std::string& name, const std::string& text) {
@@ -17,13 +15,7 @@ T parse_value(const std::string& name, const std::string& text) {
     if (text == "false" || text == "0") return false;
     throw bad();
   } else if constexpr (std::is_enum_v<T>) {
-    int i = 0;
-    for (const char* n : EnumNames<T>::names) {
-      if (text == n) return static_cast<T>(i);
-      ++i;
-    }
-    if (EnumNames<T>::names.empty()) return static_cast<T>(parse_value<int>(name, text));
-    throw bad();
+    return parse_enum<T>(name.c_str(), text);  // common/param.h: the names each enum declares
   } else {
     T v{};
     auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -34,13 +26,8 @@ T parse_value(const std::string& name, const std::string& text) {
 
 template <class T>
 nlohmann::json show(T v) {
-  if constexpr (std::is_enum_v<T>) {
-    const auto i = static_cast<size_t>(v);
-    if (i < EnumNames<T>::names.size()) return EnumNames<T>::names[i];
-    return static_cast<int>(v);
-  } else {
-    return v;
-  }
+  if constexpr (std::is_enum_v<T>) return enum_name(v);
+  else return v;
 }
 
 // visit() hands out const references; the configuration object itself is

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <stdexcept>
@@ -40,15 +41,31 @@ class PixelArray {
   }
 
   void start(const cv::Mat& lin) {
-    to_log(lin, prev_);
+    lin.convertTo(lin_prev_, CV_32F);
+    to_log(lin_prev_, prev_);
     ref_ = prev_.clone();
+    cur_ = prev_.clone();
   }
 
   // All events in (t0, t1], appended to out (unsorted).
   void step(double t0, double t1, const cv::Mat& lin, std::vector<Pending>& out, EmulatorStats& st) {
-    to_log(lin, cur_);
+    // Rows whose intensity did not change cost a compare: a dot or a few
+    // shapes touch a small part of the array, and the log is the expensive part.
+    std::vector<uint8_t> changed(static_cast<size_t>(h_), 0);
+    for (int y = 0; y < h_; ++y) {
+      if (std::memcmp(lin.ptr<float>(y), lin_prev_.ptr<float>(y), sizeof(float) * size_t(w_)) == 0) {
+        std::memcpy(cur_.ptr<float>(y), prev_.ptr<float>(y), sizeof(float) * size_t(w_));
+        continue;
+      }
+      changed[size_t(y)] = 1;
+      cv::Mat row = cur_.row(y);
+      cv::add(lin.row(y), p_.log_eps, row);
+      cv::log(row, row);
+      std::memcpy(lin_prev_.ptr<float>(y), lin.ptr<float>(y), sizeof(float) * size_t(w_));
+    }
     const double dt = t1 - t0;
     for (int y = 0; y < h_; ++y) {
+      if (!changed[size_t(y)]) continue;
       const float* l0 = prev_.ptr<float>(y);
       const float* l1 = cur_.ptr<float>(y);
       float* ref = ref_.ptr<float>(y);
@@ -123,6 +140,7 @@ class PixelArray {
   int w_, h_;
   size_t n_;
   std::mt19937_64 rng_;
+  cv::Mat lin_prev_;          // linear intensity of the last frame
   cv::Mat prev_, cur_, ref_;  // log intensity: last frame, this frame, at the last event
   std::vector<int64_t> last_us_;
   std::vector<double> con_, coff_;

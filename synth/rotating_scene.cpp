@@ -42,19 +42,21 @@ void RotatingScene::render(double t_s, cv::Mat& out) const {
   out.setTo(p_.background);
   const double a = angle(t_s), ca = std::cos(a), sa = std::sin(a);
   const double fg = p_.foreground, bg = p_.background;
-  // Only pixels within the shape's reach can differ from the background.
-  const double reach = p_.shape == RotatingShape::Dot ? p_.radius_px + p_.dot_radius_px + 2
-                                                      : p_.radius_px + p_.bar_width_px + 2;
-  const int x0 = std::max(0, static_cast<int>(p_.center_x - reach));
-  const int x1 = std::min(p_.size.width - 1, static_cast<int>(p_.center_x + reach) + 1);
-  const int y0 = std::max(0, static_cast<int>(p_.center_y - reach));
-  const int y1 = std::min(p_.size.height - 1, static_cast<int>(p_.center_y + reach) + 1);
+  // Only pixels near the dot (or within the bar's reach) can differ from
+  // the background.
   const double dx0 = p_.center_x + p_.radius_px * ca, dy0 = p_.center_y + p_.radius_px * sa;
+  const bool dot = p_.shape == RotatingShape::Dot;
+  const double cx = dot ? dx0 : p_.center_x, cy = dot ? dy0 : p_.center_y;
+  const double reach = (dot ? p_.dot_radius_px : p_.radius_px + p_.bar_width_px) + 2;
+  const int x0 = std::max(0, static_cast<int>(std::floor(cx - reach)));
+  const int x1 = std::min(p_.size.width - 1, static_cast<int>(std::ceil(cx + reach)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(cy - reach)));
+  const int y1 = std::min(p_.size.height - 1, static_cast<int>(std::ceil(cy + reach)));
   for (int y = y0; y <= y1; ++y) {
     float* o = out.ptr<float>(y);
     for (int x = x0; x <= x1; ++x) {
       double sd;
-      if (p_.shape == RotatingShape::Dot) {
+      if (dot) {
         sd = std::hypot(x - dx0, y - dy0) - p_.dot_radius_px;
       } else {
         // Distance to the segment from -radius to +radius along (ca, sa).
