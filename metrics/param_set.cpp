@@ -7,6 +7,10 @@
 namespace edflow::metrics {
 namespace {
 
+// An enum the reference has not named yet is read and shown as its number.
+template <class T>
+concept Named = requires { EnumNames<T>::names; };
+
 template <class T>
 T parse_value(const std::string& name, const std::string& text) {
   auto bad = [&] { return std::invalid_argument("parameter " + name + ": cannot read '" + text + "'"); };
@@ -15,7 +19,8 @@ T parse_value(const std::string& name, const std::string& text) {
     if (text == "false" || text == "0") return false;
     throw bad();
   } else if constexpr (std::is_enum_v<T>) {
-    return parse_enum<T>(name.c_str(), text);  // common/param.h: the names each enum declares
+    if constexpr (Named<T>) return parse_enum<T>(name.c_str(), text);  // common/param.h's names
+    else return static_cast<T>(parse_value<int>(name, text));
   } else {
     T v{};
     auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -26,8 +31,12 @@ T parse_value(const std::string& name, const std::string& text) {
 
 template <class T>
 nlohmann::json show(T v) {
-  if constexpr (std::is_enum_v<T>) return enum_name(v);
-  else return v;
+  if constexpr (std::is_enum_v<T>) {
+    if constexpr (Named<T>) return enum_name(v);
+    else return static_cast<int>(v);
+  } else {
+    return v;
+  }
 }
 
 // visit() hands out const references; the configuration object itself is
