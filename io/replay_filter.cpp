@@ -42,6 +42,8 @@ ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptio
   if (opts_.height) info_.height = *opts_.height;
   if (opts_.scale_coordinates && (in_width_ == 0 || in_height_ == 0 || info_.width == 0 || info_.height == 0))
     throw std::invalid_argument("scaling coordinates needs the input's sensor size and the output's");
+  unscaled_ = opts_.time_scale == 1.0;
+  inv_scale_ = 1.0 / opts_.time_scale;
   burst_ = opts_.burst_events > 0 ? opts_.burst_events : std::max(1.0, opts_.rate_cap_eps * 1e-3);
   tokens_ = burst_;
 }
@@ -94,7 +96,9 @@ bool ReplayFilter::pass(Event& e) {
     ++counts_.outside_sensor;
     return false;
   }
-  e.t_us = std::llround(static_cast<double>(rel - opts_.from_us) / opts_.time_scale);
+  // Exact integers at scale 1; otherwise round half away from zero (t >= 0 here).
+  const int64_t shifted = rel - opts_.from_us;
+  e.t_us = unscaled_ ? shifted : static_cast<int64_t>(static_cast<double>(shifted) * inv_scale_ + 0.5);
   return opts_.rate_cap_eps > 0 ? rate_limit(e) : true;
 }
 
@@ -108,7 +112,7 @@ bool ReplayFilter::rate_limit(Event& e) {
     e.t_us = std::llround(leave);
     return true;
   }
-  tokens_ = std::min(burst_, tokens_ + (t - last_refill_us_) / period_us);
+  tokens_ = std::min(burst_, tokens_ + (t - last_refill_us_) * opts_.rate_cap_eps * 1e-6);
   last_refill_us_ = t;
   if (tokens_ < 1.0) {
     ++counts_.rate_dropped;

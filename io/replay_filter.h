@@ -88,6 +88,8 @@ class ReplayFilter final : public EventReader {
   bool started_ = false, done_ = false;
   int64_t t0_ = 0;
   uint16_t in_width_ = 0, in_height_ = 0;  // the size before the override
+  bool unscaled_ = true;
+  double inv_scale_ = 1.0;
   double tokens_ = 0, last_refill_us_ = 0, burst_ = 0, next_free_us_ = 0;
 };
 

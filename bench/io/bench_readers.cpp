@@ -10,6 +10,7 @@
 #include <string>
 
 #include "bench/io/bench_files.h"
+#include "io/replay_filter.h"
 
 namespace {
 
@@ -28,6 +29,26 @@ void read_file(benchmark::State& state, const std::string& path, uint64_t expect
   }
   state.SetItemsProcessed(static_cast<int64_t>(total));
   state.SetBytesProcessed(static_cast<int64_t>(std::filesystem::file_size(path)) * state.iterations());
+}
+
+// The replay adapter on top of the AEDAT 2.0 reader: window, crop, time scale
+// and a rate cap all active, to show what the adapter itself costs.
+void replay_file(benchmark::State& state, const std::string& path) {
+  std::vector<edflow::Event> batch(1 << 16);
+  uint64_t total = 0;
+  for (auto _ : state) {
+    ReplayOptions o;
+    o.from_us = 1000;
+    o.crop = Crop{10, 10, 320, 240};
+    o.time_scale = 2;
+    o.rate_cap_eps = 50e6;
+    ReplayFilter f(open_reader(path), o);
+    while (f.read(batch)) {
+    }
+    benchmark::DoNotOptimize(batch.data());
+    total += f.replay_counts().read;
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(total));
 }
 
 }  // namespace
@@ -73,6 +94,10 @@ int main(int argc, char** argv) {
         ->Unit(benchmark::kMillisecond)
         ->MinTime(1.0);
   }
+  const std::string aedat2 = (dir / "b.aedat").string();
+  benchmark::RegisterBenchmark("replay/aedat2", [aedat2](benchmark::State& s) { replay_file(s, aedat2); })
+      ->Unit(benchmark::kMillisecond)
+      ->MinTime(1.0);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   if (keep_dir.empty()) std::filesystem::remove_all(dir);
