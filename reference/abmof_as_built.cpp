@@ -33,6 +33,7 @@ SliceRotatorConfig AbmofConfig::as_built_rotation() {
 
 AbmofConfig AbmofConfig::thesis() {
   AbmofConfig c;
+  c.clear = SliceClear::Full;
   c.rotation = SliceRotatorConfig::thesis();
   c.match = BlockMatchConfig::thesis();
   c.feedback = FeedbackConfig::thesis();
@@ -41,6 +42,7 @@ AbmofConfig AbmofConfig::thesis() {
 
 AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
     : dense_(cfg.match.dense),
+      clear_(cfg.clear),
       block_{cfg.match.block_fine, cfg.match.block_medium, cfg.match.block_coarse},
       matchers_{ScaleMatcher(summer_config(cfg.match, 0, cfg.match.block_fine)),
                 ScaleMatcher(summer_config(cfg.match, 1, cfg.match.block_medium)),
@@ -68,6 +70,16 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
   SliceStep step;
   step.rotated = rotator_.on_event(e.x & 1023u, e.y & 1023u, e.t_us, log_);
   step.slot = rotator_.write_slot();
+  if (step.rotated && clear_ == SliceClear::Full) {
+    // The thesis clears the spare slice in the background during the last
+    // slice; modelled as one clear of the new slice t at the rotation. Safe
+    // in a pipeline: events still in flight neither write nor read it.
+    for (int s = 0; s < MultiscaleSlices::kScales; ++s) {
+      slices_.clear_slot(s, step.slot);
+      step.full_clear_words +=
+          static_cast<uint32_t>(MultiscaleSlices::side(s) * MultiscaleSlices::words_per_column(s));
+    }
+  }
   return step;
 }
 
@@ -76,8 +88,11 @@ void AbmofAsBuilt::rw_slices(int scale, const Event& e, uint8_t slot, bool match
   slices_.accumulate(scale, slot, e.x, e.y, e.p != 0, log_);
   const int columns = block_[static_cast<size_t>(scale)] + 2 * MatchPatch::kRadius;
   // Two words per pipeline step: one step without matching, b + 2r with it.
-  const int cleared = matched ? 2 * columns : 2;
-  slices_.clear_next_words(scale, static_cast<uint8_t>(slot + 3), cleared);
+  int cleared = 0;  // SliceClear::Full: done at the rotation (rotate_slice)
+  if (clear_ == SliceClear::Incremental) {
+    cleared = matched ? 2 * columns : 2;
+    slices_.clear_next_words(scale, static_cast<uint8_t>(slot + 3), cleared);
+  }
   work->words_written = 1;
   work->words_cleared = static_cast<uint16_t>(cleared);
   work->words_read = static_cast<uint16_t>(1 + (matched ? 4 * columns : 0));

@@ -59,6 +59,10 @@ struct AbmofConfig {
                                 "Ignore (as built: every event +1) or Signed (thesis option: ON "
                                 "+1, OFF -1, signed 4-bit counts)",
                                 SlicePolarity::Ignore, SlicePolarity::Signed};
+  Param<SliceClear> clear{SliceClear::Incremental, "abmof.clear",
+                          "spare-slice clearing: Incremental (as built, 2 words per event and "
+                          "scale) or Full (thesis: the slice is empty when written)",
+                          SliceClear::Incremental, SliceClear::Full};
   Param<int> sensor_width{346, "abmof.sensor_width", "pixels along x", 16, 512};
   Param<int> sensor_height{260, "abmof.sensor_height", "pixels along y", 16, 512};
 
@@ -67,7 +71,7 @@ struct AbmofConfig {
     rotation.visit(f);
     match.visit(f);
     feedback.visit(f);
-    f(polarity), f(sensor_width), f(sensor_height);
+    f(polarity), f(clear), f(sensor_width), f(sensor_height);
   }
   static SliceRotatorConfig as_built_rotation();  // ABMOF compares t in uint32
   static AbmofConfig thesis();
@@ -77,6 +81,7 @@ struct AbmofConfig {
 struct SliceStep {
   bool rotated = false;
   uint8_t slot = 0;  // write slot t for this event
+  uint32_t full_clear_words = 0;  // SliceClear::Full: words cleared at this rotation
 };
 
 struct AbmofWork {
@@ -148,6 +153,7 @@ class AbmofAsBuilt {
 
  private:
   bool dense_;
+  SliceClear clear_;
   std::array<int, 3> block_{};
   DensityCheckConfig check_;
   std::array<ScaleMatcher, 3> matchers_;

@@ -39,6 +39,11 @@ void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
   }
 }
 
+void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {
+  const size_t n = static_cast<size_t>(side(scale)) * static_cast<size_t>(side(scale));
+  std::memset(&mem_[scale][index(scale, slot, 0, 0)], 0, n);
+}
+
 bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int row0, int n,
                                    uint8_t* dst) const {
   const int s = side(scale);

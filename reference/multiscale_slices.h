@@ -21,10 +21,19 @@ namespace edflow::ref {
 // saturating at 15); the thesis option keeps it (§3.2.4): ON +1, OFF -1 in
 // a signed 4-bit count saturating at -8 and +7.
 enum class SlicePolarity : uint8_t { Ignore, Signed };
+
+// How the spare slice (t+3) is emptied: as built a few words per event by a
+// free-running counter (a slice can be reused before the sweep reaches all
+// of it); the thesis variant clears it completely before it is written.
+enum class SliceClear : uint8_t { Incremental, Full };
 }  // namespace edflow::ref
 template <>
 struct edflow::EnumNames<edflow::ref::SlicePolarity> {
   static constexpr std::array<const char*, 2> names{"Ignore", "Signed"};
+};
+template <>
+struct edflow::EnumNames<edflow::ref::SliceClear> {
+  static constexpr std::array<const char*, 2> names{"Incremental", "Full"};
 };
 namespace edflow::ref {
 
@@ -43,6 +52,9 @@ class MultiscaleSlices {
   void accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, bool on, FindingLog* log);
   // resetPixScale<s> n times with the scale's counter, on slot.
   void clear_next_words(int scale, uint8_t slot, int n);
+  // The thesis's background clear (§6.4.1: a slice cleared in 4086 cycles,
+  // so it is empty when it becomes slice t): every word of slot at scale.
+  void clear_slot(int scale, uint8_t slot);
   // readBlockCols<s>: RB from ref_slot around (x >> s, y >> s) and SA from
   // tag_slot around it moved by init; block side b, radius MatchPatch::kRadius.
   // Addresses wrap in 10 bits as in the hardware; a pixel outside the arrays

@@ -6,6 +6,7 @@ SfastConfig SfastConfig::thesis() {
   SfastConfig c;
   c.rotation = SliceRotatorConfig::thesis();
   c.rings = SfastRings::InnerAndOuter;
+  c.clear = SliceClear::Full;
   return c;
 }
 
@@ -18,6 +19,7 @@ SfastAsBuilt::SfastAsBuilt(const SfastConfig& cfg, FindingLog* log)
       inner_max_(cfg.inner_max_streak),
       condition2_(cfg.condition2),
       doubled_(cfg.events_out_doubled),
+      clear_(cfg.clear),
       internal_area_threshold_(cfg.rotation.area_threshold),
       pre_(cfg.rotation, cfg.border_cells, cfg.sensor_width, cfg.sensor_height),
       log_(log) {
@@ -41,12 +43,17 @@ SfastPreProcessed SfastAsBuilt::pre_process(const Event& e) {
 
 RingValues SfastAsBuilt::rw_sae(const SfastPreProcessed& p, RingValues* inner, SfastWork* work) {
   slice_.accumulate(p.x, p.y, p.slot, log_);
-  slice_.clear_next_word(static_cast<uint8_t>(p.slot + 3));
+  if (clear_ == SliceClear::Incremental) {
+    slice_.clear_next_word(static_cast<uint8_t>(p.slot + 3));
+    work->words_cleared = 1;
+  } else if (p.rotated) {
+    slice_.clear_slot(p.slot);
+    work->words_cleared = SfastSlice::kRows * SfastSlice::kWords;
+  }
   uint8_t ref = static_cast<uint8_t>((p.slot + 1) & 3);
   RingValues outer = slice_.read_ring(p.x, p.y, ref, kOuterRing, log_);
   work->ring_pixels_read = kOuterRingSize;  // read even when the result is unused
   work->words_written = 1;
-  work->words_cleared = 1;
   if (rings_ == SfastRings::InnerAndOuter && inner) {
     *inner = slice_.read_ring(p.x, p.y, ref, kInnerRing, log_);
     work->ring_pixels_read += kInnerRingSize;

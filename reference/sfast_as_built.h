@@ -10,6 +10,7 @@
 #include "common/event.h"
 #include "reference/finding_log.h"
 #include "reference/param.h"
+#include "reference/multiscale_slices.h"
 #include "reference/sfast_condition2.h"
 #include "reference/sfast_pre_process.h"
 #include "reference/sfast_slice.h"
@@ -47,6 +48,10 @@ struct SfastConfig {
                           512};
   Param<int> sensor_height{260, "sfast.sensor_height", "pixels along y, for the border rule", 16,
                            512};
+  Param<SliceClear> clear{SliceClear::Incremental, "sfast.clear",
+                          "spare-slice clearing: Incremental (as built, one word per event) or "
+                          "Full (the slice is empty when written)",
+                          SliceClear::Incremental, SliceClear::Full};
   Param<bool> events_out_doubled{true, "sfast.events_out_doubled",
                                  "count 2 per event in the events-out status (as built)", false,
                                  true};
@@ -56,7 +61,7 @@ struct SfastConfig {
     rotation.visit(f);
     f(rings), f(threshold), f(outer_min_streak), f(outer_max_streak), f(inner_min_streak),
         f(inner_max_streak), f(condition2), f(border_cells), f(sensor_width), f(sensor_height),
-        f(events_out_doubled);
+        f(clear), f(events_out_doubled);
   }
   static SfastConfig thesis();
 };
@@ -65,7 +70,7 @@ struct SfastConfig {
 struct SfastWork {
   uint8_t ring_pixels_read = 0;  // BRAM reads of ring pixels (one word each)
   uint8_t words_written = 0;     // read-modify-write of the event pixel
-  uint8_t words_cleared = 0;     // background clear of the spare slice
+  uint16_t words_cleared = 0;    // background clear of the spare slice (512 at a full clear)
   bool checked = false;          // ranking and streak test ran (size != 0)
   bool rotated = false;          // preProcessStream ran its 32-step reset loop
 };
@@ -122,6 +127,7 @@ class SfastAsBuilt {
   int threshold_, outer_min_, outer_max_, inner_min_, inner_max_;
   bool condition2_;
   bool doubled_;
+  SliceClear clear_;
   int internal_area_threshold_;
   uint32_t config_ = 0;
   SfastPreProcess pre_;

@@ -30,6 +30,8 @@ class SfastSlice {
   // resetSFASTPix with its free-running 10-bit counter: clears one word of
   // slice slot and advances the counter.
   void clear_next_word(uint8_t slot);
+  // The thesis variant: the whole slot, when it becomes slice t.
+  void clear_slot(uint8_t slot) { px_[slot & 3] = {}; }
   // The ring around (x >> 2, y >> 2) in slice slot; coordinates wrap at 10
   // bits like X_TYPE/Y_TYPE, pixels outside the array read 0 (the C model
   // reads out of bounds there; only border events, whose result is unused).

@@ -81,6 +81,11 @@ void run(const char* name) {
   print(name, "quirks fixed", fq);
   EXPECT_EQ(fq.corners_a, fq.corners_b);
 
+  EdflowConfig full_clear;
+  full_clear.sfast.clear = SliceClear::Full;
+  full_clear.abmof.clear = SliceClear::Full;
+  print(name, "full slice clear", compare(ev, full_clear));
+
   EdflowConfig areas;
   areas.sfast.rotation = SliceRotatorConfig::thesis();
   areas.abmof.rotation = SliceRotatorConfig::thesis();

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "reference/abmof_as_built.h"
+#include "reference/sfast_as_built.h"
 
 namespace edflow::ref {
 namespace {
@@ -186,6 +187,40 @@ TEST(AbmofConfig, ThesisPresetDiffersWhereTheThesisDoes) {
   int total = 0;
   b.visit([&](const auto&) { ++total; });
   EXPECT_EQ(n, total - 1);  // as built = defaults, except ABMOF's uint32 time compare
+}
+
+}  // namespace
+}  // namespace edflow::ref
+
+namespace edflow::ref {
+namespace {
+
+// Four timeout rotations bring slot 0 back as slice t: as built only the
+// words the sweep reached are clear; with the thesis's full clear it is empty.
+uint8_t pixel_after_four_rotations(SliceClear mode) {
+  AbmofConfig c;
+  c.clear = mode;
+  AbmofAsBuilt a(c);
+  a.process(Event{1, 200, 100, 1}, false);  // slot 0, column 200
+  for (int r = 1; r <= 4; ++r) a.process(Event{r * 300000, 20, 20, 1}, false);
+  EXPECT_EQ(a.rotator().write_slot(), 0);
+  return a.slices().pixel(0, 0, 200, 100);
+}
+
+TEST(AbmofAsBuilt, SpareSliceClearing) {
+  EXPECT_EQ(pixel_after_four_rotations(SliceClear::Incremental), 1);
+  EXPECT_EQ(pixel_after_four_rotations(SliceClear::Full), 0);
+}
+
+TEST(SfastAsBuilt, SpareSliceClearing) {
+  for (SliceClear mode : {SliceClear::Incremental, SliceClear::Full}) {
+    SfastConfig c;
+    c.clear = mode;
+    SfastAsBuilt s(c);
+    s.process(Event{1, 200, 100, 1});
+    for (int r = 1; r <= 4; ++r) s.process(Event{r * 300000, 20, 20, 1});
+    EXPECT_EQ(s.slice().pixel(0, 25, 50), mode == SliceClear::Full ? 0 : 1);
+  }
 }
 
 }  // namespace
