@@ -34,6 +34,9 @@ struct EdflowRow {
 class EdflowReference {
  public:
   explicit EdflowReference(const EdflowConfig& cfg = {}, FindingSink sink = {});
+  // The blocks point at log_: a copy would report into the original.
+  EdflowReference(const EdflowReference&) = delete;
+  EdflowReference& operator=(const EdflowReference&) = delete;
   EdflowRow process(const Event& e);
 
   const SfastAsBuilt& sfast() const { return sfast_; }
