@@ -1,0 +1,59 @@
+#include "models/memory/slice_clear.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace edflow::memory {
+
+BackgroundClear::BackgroundClear(int64_t words_per_slice, int words_per_cycle,
+                                 bool stall_early_rotation)
+    : words_per_slice_(words_per_slice),
+      words_per_cycle_(words_per_cycle),
+      clear_cycles_(words_per_cycle > 0 ? (words_per_slice + words_per_cycle - 1) / words_per_cycle
+                                        : 0),
+      stall_(stall_early_rotation) {
+  if (words_per_slice < 1 || words_per_cycle < 1)
+    throw std::invalid_argument("BackgroundClear: words per slice and per cycle must be >= 1");
+}
+
+uint64_t BackgroundClear::rotate(uint64_t cycle) {
+  ++counts_.rotations;
+  uint64_t at = cycle;
+  if (counts_.rotations > 1) {
+    if (cycle < done_at_) {
+      if (stall_) {
+        counts_.stall_cycles += done_at_ - cycle;
+        at = done_at_;
+        counts_.words_cleared += static_cast<uint64_t>(words_per_slice_);
+      } else {
+        ++counts_.early_rotations;
+        const uint64_t done_words = (cycle - started_at_) * static_cast<uint64_t>(words_per_cycle_);
+        counts_.dirty_words += static_cast<uint64_t>(words_per_slice_) - done_words;
+        counts_.words_cleared += done_words;
+      }
+    } else {
+      counts_.words_cleared += static_cast<uint64_t>(words_per_slice_);
+    }
+  }
+  started_at_ = at;
+  done_at_ = at + static_cast<uint64_t>(clear_cycles_);
+  return at;
+}
+
+void IncrementalClear::cleared(int64_t words) {
+  const int64_t take = std::min(words, words_per_slice_ - done_);
+  done_ += take;
+  counts_.words_cleared += static_cast<uint64_t>(take);
+}
+
+void IncrementalClear::rotate() {
+  ++counts_.rotations;
+  if (!first_ && done_ < words_per_slice_) {
+    ++counts_.early_rotations;
+    counts_.dirty_words += static_cast<uint64_t>(words_per_slice_ - done_);
+  }
+  first_ = false;
+  done_ = 0;
+}
+
+}  // namespace edflow::memory
