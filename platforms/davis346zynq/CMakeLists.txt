@@ -1,6 +1,10 @@
 # The virtual DAVIS346Zynq camera.
+# The PS side (register map, register files, PS model, UART, bridge): ps_*.cpp, *register*.cpp.
+file(GLOB EDFLOW_PS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ps_*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/*register*.cpp)
 add_library(edflow_platform STATIC
   davis346zynq.cpp dvs_state_machine.cpp host_sink.cpp multiplexer_state_machine.cpp
-  run_platform.cpp sensor_replay.cpp usb_word_format.cpp)
+  run_platform.cpp sensor_replay.cpp usb_word_format.cpp
+  ${EDFLOW_PS_SOURCES})
 target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io
                       PRIVATE edflow_warnings)

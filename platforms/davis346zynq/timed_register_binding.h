@@ -1,0 +1,44 @@
+// Hooks that join an AXI4-Lite register file (bus::RegisterFile) to the
+// sim::TimedRegisters the timed PEs use. A configuration write at time t
+// becomes a TimedRegister write at t, so the IP sees it from its first
+// event after t, whatever the kernel's interleaving. A status read at t
+// returns the value the IP had published by t (the read waits, in the
+// kernel, until the IP's horizon passes t: exact, not approximate).
+#pragma once
+#include <cstdint>
+#include <memory>
+
+#include "models/bus/register_file.h"
+#include "sim/timed_register.h"
+
+namespace edflow::davis {
+
+// A RW configuration register: reads return the last value written (the
+// HLS config_V register), writes go to the PL at their time.
+inline void bind_config(bus::RegisterFile& rf, const char* reg, sim::TimedRegister<uint32_t>& r) {
+  rf.reg(reg).on_write([&r](uint32_t v, sim::Tick t) { r.write(v, t); });
+}
+
+// A status value of 32 or 64 bits with its clear-on-read valid flag. As
+// modelled the flag means "changed since the flag was last read": the PEs
+// publish a status value when it changes, so a change is what the model
+// can see. (As built the HLS core raises ap_vld at every write of the
+// port, once per event, even with an unchanged value.)
+template <class T>
+void bind_status(bus::RegisterFile& rf, const char* lo, const char* hi, const char* vld,
+                 sim::TimedRegister<T>& r) {
+  auto seen = std::make_shared<T>(r.last());
+  rf.reg(lo).on_read([&r](sim::Tick t) { return static_cast<uint32_t>(r.read(t)); });
+  if (hi)
+    rf.reg(hi).on_read([&r](sim::Tick t) {
+      return static_cast<uint32_t>(static_cast<uint64_t>(r.read(t)) >> 32);
+    });
+  rf.reg(vld).on_read([&r, seen](sim::Tick t) {
+    const T v = r.read(t);
+    const bool changed = v != *seen;
+    *seen = v;
+    return changed ? 1u : 0u;
+  });
+}
+
+}  // namespace edflow::davis
