@@ -22,6 +22,7 @@ struct AccuracyOptions {
   std::vector<std::string> sets;
   bool signal_only = false;
   double outlier_px = 3.0, outlier_fraction = 0.05;
+  int64_t score_from_us = 0;
 };
 
 struct ModeResult {
@@ -65,6 +66,7 @@ ModeResult run_mode(const AccuracyOptions& o, metrics::CornerMode mode, const me
   std::unique_ptr<synth::GroundTruthReader> gt;
   if (!o.gt.empty()) gt = std::make_unique<synth::GroundTruthReader>(o.gt);
   metrics::FlowRun run(mode, cfg, {o.outlier_px, o.outlier_fraction});
+  run.score_from_us(o.score_from_us);
   SliceSummary summary;
   run.on_slice = [&](const metrics::SliceRecord& s) {
     summary.all.push_back(s);
@@ -137,6 +139,7 @@ int run_accuracy(const AccuracyOptions& o) {
   for (const auto& m : o.modes) results.push_back(run_mode(o, metrics::parse_corner_mode(m), cfg, slices.get()));
   nlohmann::json j = {{"schema_version", 1},   {"command", "accuracy"}, {"input", o.input},
                       {"ground_truth", o.gt},  {"variant", o.variant},  {"signal_only", o.signal_only},
+                      {"score_from_us", o.score_from_us},
                       {"parameters", metrics::describe(cfg)},
                       {"outlier_rule", {{"px", o.outlier_px}, {"fraction_of_gt", o.outlier_fraction}}}};
   std::string csv = metrics::csv_header() + ",corners,slices,wall_s\n";
@@ -179,6 +182,8 @@ RegisterCommand reg_accuracy{
       app.add_flag("--signal-only", o->signal_only, "evaluate only events the scene's motion caused");
       app.add_option("--outlier-px", o->outlier_px, "outlier limit in px (KITTI: 3)");
       app.add_option("--outlier-fraction", o->outlier_fraction, "outlier limit as a fraction of |GT| (KITTI: 0.05)");
+      app.add_option("--score-from-us", o->score_from_us,
+                     "score only events from this time on (earlier ones still fill the slices)");
       app.add_option("--json", o->json, "JSON report (schema_version 1)");
       app.add_option("--csv", o->csv, "CSV, one row per mode");
       app.add_option("--slices-csv", o->slices_csv, "CSV, one row per slice (k, exposure, d_avg)");

@@ -74,7 +74,8 @@ void FlowRun::process(const Event& e, std::optional<synth::Velocity> gt) {
     open_.index = clock_.slices_closed();
     dist_sum_ = gt_sum_ = flow_sum_ = 0;
   }
-  acc_.add_event(mode_ == CornerMode::Dense || corner);
+  const bool scored = e.t_us >= score_from_us_;
+  if (scored) acc_.add_event(mode_ == CornerMode::Dense || corner);
   if (!r.valid) return;
   // The vector points from the current slice back to the older one
   // (DESIGN.md, golden README), so the motion is its negative.
@@ -87,6 +88,7 @@ void FlowRun::process(const Event& e, std::optional<synth::Velocity> gt) {
   ++open_.vectors;
   dist_sum_ += std::hypot(r.ofx, r.ofy);
   flow_sum_ += std::hypot(s.vx_pps, s.vy_pps);
+  if (!scored) return;
   if (gt) {
     s.gx_pps = gt->vx;
     s.gy_pps = gt->vy;

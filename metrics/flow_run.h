@@ -47,6 +47,11 @@ class FlowRun {
   // One event, in stream order; gt is the true velocity there (nullopt:
   // no ground truth, the event still runs and counts for density).
   void process(const Event& e, std::optional<synth::Velocity> gt);
+  // Events before t_us still run (and fill the slices) but are not scored:
+  // the first slices of a synthetic scene are a start-up transient (every
+  // pixel's reference starts at the first frame, so the first events fire
+  // in step), which a long recording dilutes and a short test does not.
+  void score_from_us(int64_t t_us) { score_from_us_ = t_us; }
   AccuracyReport report() const { return acc_.report(); }
   uint64_t corners() const { return corners_; }
   uint64_t slices() const { return clock_.slices_closed(); }
@@ -63,6 +68,7 @@ class FlowRun {
   SliceRecord open_;  // statistics of the slice being written
   double dist_sum_ = 0, gt_sum_ = 0, flow_sum_ = 0;
   uint64_t corners_ = 0;
+  int64_t score_from_us_ = 0;
 };
 
 }  // namespace edflow::metrics

@@ -24,11 +24,13 @@ struct Outcome {
   std::vector<SliceRecord> slices;
 };
 
-Outcome run(const synth::Scene& scene, CornerMode mode, PipelineConfig cfg, const synth::DvsParams& dvs = {}) {
+Outcome run(const synth::Scene& scene, CornerMode mode, PipelineConfig cfg, const synth::DvsParams& dvs = {},
+            int64_t score_from_us = 0) {
   const std::string w = std::to_string(scene.size().width), h = std::to_string(scene.size().height);
   for (const char* p : {"abmof.sensor_width=", "sfast.sensor_width="}) set_parameter(cfg, p + w);
   for (const char* p : {"abmof.sensor_height=", "sfast.sensor_height="}) set_parameter(cfg, p + h);
   FlowRun fr(mode, cfg);
+  fr.score_from_us(score_from_us);
   Outcome out;
   fr.on_slice = [&](const SliceRecord& s) { out.slices.push_back(s); };
   synth::emulate(scene, dvs, [&](std::span<const synth::SynthEvent> b) {
@@ -50,9 +52,13 @@ synth::TextureParams texture(cv::Size size, double duration, synth::Velocity v) 
 }
 
 // Table 3.2: slider_hdr_far, ground truth [90.50, 0] px/s, ABMOF 86.85.
+// DAVIS240 size, not smaller: on a 128x96 array half the blocks touch the
+// border and the flow comes out 8 % low. Slices last ~130 ms; the first two
+// have no vector and the third matches the start-up slice, so scoring
+// starts at 0.4 s (3 scored slices).
 TEST(AbmofAccuracy, TranslatingTextureAt90_5GivesGlobalFlowWithin5Percent) {
-  synth::TextureScene s(texture({128, 96}, 0.9, {90.5, 0}));
-  const Outcome o = run(s, CornerMode::Dense, pipeline_config("as-built"));
+  synth::TextureScene s(texture({240, 180}, 0.8, {90.5, 0}));
+  const Outcome o = run(s, CornerMode::Dense, pipeline_config("as-built"), {}, 400000);
   ASSERT_GT(o.acc.evaluated, 1000u);
   EXPECT_NEAR(o.acc.gt_x.mean, 90.5, 1e-3);
   EXPECT_LT(o.acc.global_flow_error_pct, 5.0)
