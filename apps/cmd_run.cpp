@@ -26,6 +26,8 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--platform", o->platform, "platform to build")->check(CLI::IsMember({"davis346zynq"}));
   sub.add_option("--config,-c", o->req.config_file, "TOML file of parameters");
   sub.add_option("--set", o->req.assignments, "parameter override name=value (repeatable)");
+  sub.add_option("--rows", o->req.rows_output,
+                 "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");
   sub.add_option("--host-output", o->req.host_output, "file the virtual host writes what USB delivered");
   sub.add_option("--time-scale", o->req.replay.time_scale, "replay N times faster (>1) or slower (<1)");
   sub.add_option("--from", o->req.replay.from_us, "start, us after the first event");

@@ -31,8 +31,16 @@ class ConfigBinder {
     e.value = [&p] { return to_json_value(p.get()); };
     e.default_value = to_json_value(p.default_value());
     e.range = {to_json_value(p.lo()), to_json_value(p.hi())};
-    if (!entries_.emplace(p.name(), std::move(e)).second)
-      throw std::logic_error(std::string("parameter declared twice: ") + p.name());
+    // One name may stand for several copies of a parameter (both IPs'
+    // rotation logic): setting it sets all of them.
+    auto [it, fresh] = entries_.emplace(p.name(), std::move(e));
+    if (!fresh) {
+      auto first = std::move(it->second.set);
+      it->second.set = [first = std::move(first), &p](const std::string& text) {
+        first(text);
+        p = parse<T>(p.name(), text);
+      };
+    }
   }
 
   bool has(const std::string& name) const { return entries_.count(name) != 0; }

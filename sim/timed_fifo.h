@@ -81,6 +81,8 @@ class TimedFifo : public FifoBase {
     writer_ = &writer;
     reader_ = &reader;
   }
+  void set_writer(LocalClock& writer) { writer_ = &writer; }
+  void set_reader(LocalClock& reader) { reader_ = &reader; }
 
   const std::string& path() const override { return path_; }
   size_t depth() const override { return depth_; }

@@ -22,12 +22,25 @@ class TimedRegister {
   TimedRegister(std::string name, T reset) : name_(std::move(name)), value_(reset) {}
 
   void bind_writer(LocalClock& writer) { writer_ = &writer; }
+  // The process that reads it: history older than its horizon is dropped,
+  // so a register written on every event stays small. Without a reader
+  // only the latest value is kept.
+  void bind_reader(LocalClock& reader) { reader_ = &reader; }
   const std::string& name() const { return name_; }
 
   // Writes at t (t must not go back: writes from one process are in order).
   void write(T v, Tick t) {
+    if (!reader_) {
+      value_ = v;
+      return;
+    }
     if (!pending_.empty() && t < pending_.back().first) t = pending_.back().first;
     pending_.emplace_back(t, v);
+    const Tick h = reader_->horizon();
+    while (!pending_.empty() && pending_.front().first < h) {  // reads come at >= h
+      value_ = pending_.front().second;
+      pending_.pop_front();
+    }
   }
 
   T read(Tick t) {
@@ -48,6 +61,7 @@ class TimedRegister {
   T value_;
   std::deque<std::pair<Tick, T>> pending_;
   LocalClock* writer_ = nullptr;
+  LocalClock* reader_ = nullptr;
 };
 
 }  // namespace edflow::sim

@@ -7,7 +7,7 @@
 #include "common/event.h"
 #include "sim/time.h"
 
-namespace edflow::davis {
+namespace edflow::bus {
 
 struct DvsEvent {
   Event ev;
@@ -15,4 +15,11 @@ struct DvsEvent {
   sim::Tick sensor_time = 0;  // when the sensor raised its request
 };
 
+}  // namespace edflow::bus
+
+namespace edflow::davis {
+using bus::DvsEvent;
 }  // namespace edflow::davis
+namespace edflow::pe {
+using bus::DvsEvent;
+}  // namespace edflow::pe

@@ -9,10 +9,16 @@ void PlatformConfig::validate() const {
           "must be below usb.fifo_depth, or the controller never pauses");
   require(usb.max_packet_bytes % 2 == 0, "usb.max_packet_bytes",
           "must be even: the FIFO holds 16-bit words");
+  require(edflow.fifo.ip_throttle < edflow.fifo.ip_input, "edflow.fifo.ip_throttle",
+          "must be below edflow.fifo.ip_input");
 }
 
 static bus::UsbLinkTiming usb_timing(const UsbConfig& u) {
   return {u.max_packet_bytes, u.bandwidth_mbyte_s, u.packet_overhead_bytes};
+}
+
+static std::string child(const sc_core::sc_module& m, const char* n) {
+  return std::string(m.name()) + "." + n;
 }
 
 Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
@@ -21,22 +27,40 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
     : sc_module(name),
       cfg_(cfg),
       clk_(cfg.kernel.clock_mhz),
-      aer_requests_(std::string(this->name()) + ".aer_requests",
-                    static_cast<size_t>(cfg.aer.sensor_backlog.get()), clk_.period(),
-                    clk_.period()),
-      dvs_fifo_(std::string(this->name()) + ".dvs_fifo",
-                static_cast<size_t>(cfg.aer.dvs_fifo_depth.get()), clk_.period(), clk_.period()),
-      usb_fifo_(std::string(this->name()) + ".usb_fifo",
-                static_cast<size_t>(cfg.usb.fifo_depth.get()), clk_.period(), clk_.period()),
-      host_(std::string(this->name()) + ".host", std::move(host_output)),
+      aer_requests_(child(*this, "aer_requests"), static_cast<size_t>(cfg.aer.sensor_backlog.get()),
+                    clk_.period(), clk_.period()),
+      dvs_fifo_(child(*this, "dvs_fifo"), static_cast<size_t>(cfg.aer.dvs_fifo_depth.get()),
+                clk_.period(), clk_.period()),
+      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr)
+                                 : std::nullopt),
+      bypass_(cfg.edflow_enabled ? std::nullopt
+                                 : std::optional<sim::TimedFifo<pe::EdflowToken>>(
+                                       std::in_place, child(*this, "ip_input"),
+                                       static_cast<size_t>(cfg.edflow.fifo.ip_input.get()),
+                                       clk_.period(), clk_.period())),
+      usb_fifo_(child(*this, "usb_fifo"), static_cast<size_t>(cfg.usb.fifo_depth.get()), clk_.period(),
+                clk_.period()),
+      host_(child(*this, "host"), std::move(host_output)),
       sensor_("sensor", clk_, input, aer_requests_, progress),
       dvs_sm_("dvs_state_machine", clk_, cfg.aer, aer_requests_, dvs_fifo_),
-      mux_("multiplexer", clk_, cfg.usb, dvs_fifo_, usb_fifo_),
+      mux_("multiplexer", clk_, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()), dvs_fifo_,
+           edflow_ ? edflow_->input() : *bypass_),
+      packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
   aer_requests_.bind(sensor_.local(), dvs_sm_.local());
   dvs_fifo_.bind(dvs_sm_.local(), mux_.local());
-  usb_fifo_.bind(mux_.local(), usb_.local());
+  if (edflow_) {
+    edflow_->input().set_writer(mux_.local());
+    edflow_->output().set_reader(packer_.local());
+  } else {
+    bypass_->bind(mux_.local(), packer_.local());
+  }
+  usb_fifo_.bind(packer_.local(), usb_.local());
+}
+
+sim::TimedFifo<pe::EdflowToken>& Davis346Zynq::packer_input() {
+  return edflow_ ? edflow_->output() : *bypass_;
 }
 
 void Davis346Zynq::on_finding(const Finding& f) {
@@ -48,10 +72,19 @@ void Davis346Zynq::on_finding(const Finding& f) {
   findings_.push_back(f);
 }
 
+std::vector<Finding> Davis346Zynq::findings() const {
+  std::vector<Finding> all = findings_;
+  if (edflow_)
+    for (auto& f : edflow_->finding_log().findings()) all.push_back(f);
+  return all;
+}
+
 std::vector<sim::Drop> Davis346Zynq::drops() const {
-  return {{sensor_.name(), "aer_backlog_full", sensor_.dropped_backlog_full()},
-          {dvs_sm_.name(), "dvs_fifo_full", dvs_sm_.dropped_fifo_full()},
-          {mux_.name(), "usb_fifo_full", mux_.words_dropped()}};
+  std::vector<sim::Drop> d = {{sensor_.name(), "aer_backlog_full", sensor_.dropped_backlog_full()},
+                              {dvs_sm_.name(), "dvs_fifo_full", dvs_sm_.dropped_fifo_full()},
+                              {packer_.name(), "usb_fifo_full (words)", packer_.words_dropped()}};
+  if (edflow_) d.push_back({"top.edflow.abmof_dvs_interface", "flow_skipped_half_full", edflow_->skipped()});
+  return d;
 }
 
 }  // namespace edflow::davis

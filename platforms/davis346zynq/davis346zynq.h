@@ -1,9 +1,10 @@
-// The virtual DAVIS346Zynq camera (thesis chapter 5, Fig. 5.1/5.3): sensor
-// replay -> AER -> DVS state machine -> DVS FIFO -> multiplexer state
-// machine -> USB FIFO -> USB bulk link -> host. The EDFLOW IPs sit between
-// the multiplexer and the USB FIFO once they are composed in (issue 5).
+// The virtual DAVIS346Zynq camera (thesis chapter 5, Fig. 5.1/5.3, and the
+// EDFLOW IPs of Fig. 6.2): sensor replay -> AER -> DVS state machine -> DVS
+// FIFO -> multiplexer -> [SFAST -> ABMOF] -> output packer -> USB FIFO ->
+// USB bulk link -> host.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,8 +14,10 @@
 #include "io/event_stream.h"
 #include "models/bus/usb_bulk_link.h"
 #include "platforms/davis346zynq/dvs_state_machine.h"
+#include "platforms/davis346zynq/edflow_ip.h"
 #include "platforms/davis346zynq/host_sink.h"
 #include "platforms/davis346zynq/multiplexer_state_machine.h"
+#include "platforms/davis346zynq/output_packer.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "platforms/davis346zynq/sensor_replay.h"
 #include "sim/report.h"
@@ -25,12 +28,17 @@ struct PlatformConfig {
   KernelConfig kernel;
   AerConfig aer;
   UsbConfig usb;
+  Param<bool> edflow_enabled{true, "edflow.enabled", "the EDFLOW IPs (SFAST + ABMOF) are in the path",
+                             false, true};
+  EdflowConfig edflow;
 
   template <class F>
   void visit(F&& f) const {
     kernel.visit(f);
     aer.visit(f);
     usb.visit(f);
+    f(edflow_enabled);
+    edflow.visit(f);
   }
   // Rules across parameters; throws std::invalid_argument naming them.
   void validate() const;
@@ -43,12 +51,15 @@ class Davis346Zynq : public sc_core::sc_module {
                sim::Progress* progress);
 
   std::vector<sim::Drop> drops() const;
-  const std::vector<Finding>& findings() const { return findings_; }
+  std::vector<Finding> findings() const;
   SensorReplay& sensor() { return sensor_; }
   HostSink& host() { return host_; }
+  OutputPacker& packer() { return packer_; }
+  EdflowIp* edflow() { return edflow_ ? &*edflow_ : nullptr; }
 
  private:
   void on_finding(const Finding& f);
+  sim::TimedFifo<pe::EdflowToken>& packer_input();
 
   const PlatformConfig& cfg_;
   sim::ClockDomain clk_;
@@ -56,11 +67,14 @@ class Davis346Zynq : public sc_core::sc_module {
   std::vector<Finding> findings_;
   sim::TimedFifo<DvsEvent> aer_requests_;
   sim::TimedFifo<DvsEvent> dvs_fifo_;
+  std::optional<EdflowIp> edflow_;
+  std::optional<sim::TimedFifo<pe::EdflowToken>> bypass_;  // without EDFLOW
   sim::TimedFifo<bus::UsbWord> usb_fifo_;
   HostSink host_;
   SensorReplay sensor_;
   DvsStateMachine dvs_sm_;
   MultiplexerStateMachine mux_;
+  OutputPacker packer_;
   bus::UsbBulkLink usb_;
 };
 

@@ -10,7 +10,7 @@
 // with the same y and the same timestamp, as the sensor's row readout
 // groups them.
 #pragma once
-#include "platforms/davis346zynq/dvs_event.h"
+#include "models/bus/dvs_event.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "sim/pe.h"
 

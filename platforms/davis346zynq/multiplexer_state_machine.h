@@ -1,14 +1,17 @@
 // The DAVIS controller's multiplexer state machine (thesis §5.3.3, Fig.
-// 5.3): takes events from the DVS FIFO, stamps and packs them into 16-bit
-// words (usb_word_format.h) and writes them into the USB FIFO, one word per
-// cycle. It stops reading the DVS FIFO while the USB FIFO is above its
-// programmable full level (usb.throttle_level), so a slow USB link backs up
-// into the DVS FIFO, where the DVS state machine then drops events.
+// 5.3): takes events from the DVS FIFO and hands them, one per cycle, to
+// the x/y/ts/pol FIFO into the EDFLOW IPs. It pauses while that FIFO is
+// above its programmable full level (edflow.fifo.ip_throttle, as built
+// 1001), so a stall anywhere downstream (a slow USB link, a busy ABMOF)
+// backs up into the DVS FIFO, where the DVS state machine drops events.
+//
+// Simplification: as built the USB FIFO's full flag throttles this state
+// machine too; here it stalls the output packer instead, and the stall
+// reaches this PE through the IP FIFOs (the order in which FIFOs fill is
+// the same; the time the controller notices is later by their depth).
 #pragma once
-#include "models/bus/usb_types.h"
-#include "platforms/davis346zynq/dvs_event.h"
-#include "platforms/davis346zynq/platform_config.h"
-#include "platforms/davis346zynq/usb_word_format.h"
+#include "models/pe/edflow_token.h"
+#include "models/bus/dvs_event.h"
 #include "sim/pe.h"
 
 namespace edflow::davis {
@@ -17,21 +20,14 @@ class MultiplexerStateMachine : public sim::Pe {
  public:
   SC_HAS_PROCESS(MultiplexerStateMachine);
   MultiplexerStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-                          const UsbConfig& cfg, sim::TimedFifo<DvsEvent>& dvs_fifo,
-                          sim::TimedFifo<bus::UsbWord>& usb_fifo);
-
-  uint64_t words_dropped() const { return dropped_words_.value(); }
+                          size_t throttle_level, sim::TimedFifo<DvsEvent>& dvs_fifo,
+                          sim::TimedFifo<pe::EdflowToken>& ip_fifo);
 
  private:
   void run();
-  void wait_below_throttle();
-
-  const UsbConfig& cfg_;
+  size_t throttle_level_;
   sim::TimedFifo<DvsEvent>& in_;
-  sim::TimedFifo<bus::UsbWord>& usb_;
-  UsbWordPacker packer_;
-  sim::Counter& words_;
-  sim::Counter& dropped_words_;
+  sim::TimedFifo<pe::EdflowToken>& out_;
   sim::Counter& throttled_;
 };
 

@@ -1,5 +1,9 @@
 #include "platforms/davis346zynq/run_platform.h"
 
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
@@ -37,6 +41,13 @@ RunResult run_platform(const RunRequest& req) {
   sim::install_interrupt_handler();
 
   Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
+  if (!req.rows_output.empty()) {
+    rows.reset(std::fopen(req.rows_output.c_str(), "w"));
+    if (!rows) throw std::runtime_error("cannot write " + req.rows_output);
+    std::fputs("i,sfast_corner,abmof_word,rotation,valid,ofx,ofy\n", rows.get());
+    top.packer().record_rows(rows.get());
+  }
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
@@ -58,6 +69,7 @@ RunResult run_platform(const RunRequest& req) {
                         {"before_window", rc.before_window}, {"outside_crop", rc.outside_crop},
                         {"outside_sensor", rc.outside_sensor}, {"rate_dropped", rc.rate_dropped},
                         {"rate_delayed", rc.rate_delayed}};
+  if (auto* ip = top.edflow()) in.extra["registers"] = ip->status_json();
   in.extra["host"] = {{"events", top.host().events()},
                       {"latency_us", {{"p50", top.host().latency().percentile(0.5)},
                                       {"p95", top.host().latency().percentile(0.95)},

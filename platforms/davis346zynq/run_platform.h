@@ -18,6 +18,7 @@ struct RunRequest {
   std::string config_file;               // TOML, optional
   std::vector<std::string> assignments;  // --set name=value
   std::string host_output;               // file the host writes, optional
+  std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
   std::string tool_version;
 };

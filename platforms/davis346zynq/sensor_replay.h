@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "io/event_stream.h"
-#include "platforms/davis346zynq/dvs_event.h"
+#include "models/bus/dvs_event.h"
 #include "sim/pe.h"
 #include "sim/progress.h"
 

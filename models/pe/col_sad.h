@@ -1,0 +1,47 @@
+// ABMOF PE 4, ColSad (§6.4.3, Fig. 6.13; HLS colStreamToColSumScale<s>):
+// column SADs of RB against every shifted column of SA, NPC columns per
+// cycle: (2r+1) ceil(b/NPC) iterations (§6.4.4; 63 at scale 0 with NPC 3).
+//
+// The scale's whole block match (ColSad, RowSummer, FindStreamMin) is
+// computed here, once, by ref::ScaleMatcher; the next two PEs add only
+// their timing. Carrying the (2r+1) b (2r+1) column SADs through two more
+// FIFOs per event would cost more than it shows: the result is the same.
+#pragma once
+#include "models/pe/edflow_context.h"
+#include "models/pe/stage.h"
+
+namespace edflow::pe {
+
+class ColSad : public Stage<PatchToken, EdflowToken> {
+ public:
+  ColSad(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
+         sim::TimedFifo<PatchToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx,
+         int scale)
+      : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
+        sad_ops_(stat_group().counter("sad_ops", "ops", "4-bit absolute differences entering a block SAD")),
+        sad_ops_computed_(stat_group().counter("sad_ops_computed", "ops",
+                                               "absolute differences computed, with the NPC padding lanes")) {}
+
+ private:
+  Cost process(PatchToken& p, EdflowToken& out) override {
+    const auto s = static_cast<size_t>(scale_);
+    if (!p.t.matched) {
+      out = std::move(p.t);
+      return {1, 1};
+    }
+    auto& work = p.t.result.work.scale[s];
+    ctx_.at(p.t.e);
+    p.t.match[s] = ctx_.abmof.matcher(scale_).match(*p.patch, &ctx_.log, &work);
+    sad_ops_ += work.sad_ops;
+    sad_ops_computed_ += work.sad_ops_computed;
+    out = std::move(p.t);
+    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.colsad_overhead(scale_));
+    return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
+  }
+  EdflowContext& ctx_;
+  int scale_;
+  sim::Counter& sad_ops_;
+  sim::Counter& sad_ops_computed_;
+};
+
+}  // namespace edflow::pe

@@ -1,0 +1,44 @@
+// ABMOF PE 1, DVSInterface (§6.4.3; HLS truncateStreamWithControl): takes
+// the event and SFAST's corner flag (the select bit: non-corners skip the
+// matching PEs but are still accumulated), samples the config register,
+// and, in the thesis variant, skips flow when the input FIFO is at least
+// half full (§3.2.5: the event is still accumulated).
+#pragma once
+#include "models/pe/edflow_context.h"
+#include "models/pe/stage.h"
+
+namespace edflow::pe {
+
+class DvsInterface : public Stage<EdflowToken> {
+ public:
+  DvsInterface(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
+               sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+      : Stage(n, clk, in, out), ctx_(ctx),
+        selected_(stat_group().counter("selected", "events", "events sent to block matching")),
+        skipped_(stat_group().counter("skipped_half_full", "events",
+                                      "flow skipped: input FIFO at least half full (§3.2.5)")) {}
+
+  uint64_t skipped() const { return skipped_.value(); }
+
+ private:
+  Cost process(EdflowToken& t, EdflowToken&) override {
+    t.abmof_config = ctx_.abmof_regs.config.read(accepted_at());
+    t.matched = ctx_.abmof_config.match.dense || t.corner;
+    if (t.matched && ctx_.abmof_timing.skip_when_half_full) {
+      // This event plus what is still waiting behind it.
+      const size_t level = input().level_at_reader(accepted_at()) + 1;
+      if (2 * level >= input().depth()) {
+        t.matched = false;
+        t.skipped = true;
+        ++skipped_;
+      }
+    }
+    if (t.matched) ++selected_;
+    return {1, 1};
+  }
+  EdflowContext& ctx_;
+  sim::Counter& selected_;
+  sim::Counter& skipped_;
+};
+
+}  // namespace edflow::pe

@@ -1,0 +1,42 @@
+// What the EDFLOW PEs share: the functional state of each IP (plain C++
+// from reference/, each PE touching only its own part of it, so timing
+// cannot change the function), the findings log, the timing parameters
+// and the registers.
+#pragma once
+#include "models/bus/dvs_event.h"
+#include "models/pe/edflow_registers.h"
+#include "models/pe/edflow_timing.h"
+#include "reference/abmof_as_built.h"
+#include "reference/finding_log.h"
+#include "reference/sfast_as_built.h"
+
+namespace edflow::pe {
+
+struct EdflowContext {
+  ref::SfastAsBuilt& sfast;
+  ref::AbmofAsBuilt& abmof;
+  ref::FindingLog& log;
+  const SfastTiming& sfast_timing;
+  const AbmofTiming& abmof_timing;
+  const ref::AbmofConfig& abmof_config;
+  SfastRegisters& sfast_regs;
+  AbmofRegisters& abmof_regs;
+
+  // Quirks found by the next call belong to this event.
+  void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }
+  int block(int scale) const {
+    return scale == 0 ? abmof_config.match.block_fine
+           : scale == 1 ? abmof_config.match.block_medium : abmof_config.match.block_coarse;
+  }
+  int npc(int scale) const {
+    return scale == 0 ? abmof_config.match.npc_fine
+           : scale == 1 ? abmof_timing.npc_medium : abmof_timing.npc_coarse;
+  }
+  // (2r+1) ceil(b / NPC): ColSad / RowSummer iterations (§6.4.4).
+  uint64_t sad_iterations(int scale) const {
+    const int r = abmof_timing.radius, b = block(scale), n = npc(scale);
+    return static_cast<uint64_t>((2 * r + 1) * ((b + n - 1) / n));
+  }
+};
+
+}  // namespace edflow::pe

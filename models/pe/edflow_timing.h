@@ -1,0 +1,107 @@
+// Cycle costs of the EDFLOW PEs, declared once (STYLE.md 6). Defaults are
+// the camera as built: the Vivado HLS 2018.1 estimates of the public
+// sources (DESIGN.md "As built"), expressed through the thesis's formulas
+// where one exists (§6.4.4: ColSad/RowSummer iterate (2r+1) ceil(b/NPC)
+// times) plus a fixed per-PE overhead fitted to the HLS report. The thesis
+// variant (thesis()) uses the formulas alone.
+#pragma once
+#include <array>
+
+#include "common/param.h"
+
+namespace edflow::pe {
+
+struct SfastTiming {
+  Param<int> pre_ii{5, "sfast.timing.pre_ii", "preProcessStream cycles per event (HLS II 5)", 1, 1000};
+  Param<int> pre_rotation_ii{38, "sfast.timing.pre_rotation_ii",
+                             "preProcessStream cycles on a rotation (32-step area reset)", 1, 10000};
+  Param<int> rw_ii{7, "sfast.timing.rw_ii",
+                   "rwSAE cycles per event: 7 pipelined steps as built; the thesis's 6 gives "
+                   "its 16.6 Meps (§6.4.2)",
+                   1, 1000};
+  Param<int> npc{4, "sfast.timing.npc",
+                 "ring pixels StreakRanker/StreakDetector handle per cycle (§6.4.2: 4 copies)", 1, 16};
+  Param<int> condition2_cycles{1, "sfast.timing.condition2_cycles", "finalCornerChecking cycles", 1, 100};
+  Param<int> combine_cycles{1, "sfast.timing.combine_cycles", "combineOutputStream cycles", 1, 100};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(pre_ii), f(pre_rotation_ii), f(rw_ii), f(npc), f(condition2_cycles), f(combine_cycles);
+  }
+};
+
+struct AbmofTiming {
+  Param<int> radius{3, "abmof.timing.radius", "search radius r (fixed at 3 as built)", 3, 3};
+  Param<int> npc_medium{1, "abmof.timing.npc_medium", "ColSad columns per cycle at scale 1", 1, 31};
+  Param<int> npc_coarse{1, "abmof.timing.npc_coarse", "ColSad columns per cycle at scale 2", 1, 31};
+  Param<int> rotator_ii{5, "abmof.timing.rotator_ii", "rotateSliceAllScales cycles per event", 1, 1000};
+  Param<int> rotator_rotation_ii{38, "abmof.timing.rotator_rotation_ii",
+                                 "rotateSliceAllScales cycles on a rotation (area reset loop)", 1,
+                                 10000};
+  Param<int> rw_idle_cycles{2, "abmof.timing.rw_idle_cycles",
+                            "rwSlices cycles for an event without matching (write + clear)", 1, 100};
+  // Overheads fitted to the HLS estimates: rwSlices 37/25/18 = (b + 2r) + o.
+  Param<int> rw_overhead_fine{6, "abmof.timing.rw_overhead_fine", "rwSlices extra cycles, scale 0", 0, 1000};
+  Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000};
+  Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000};
+  // reOrderStream 88/100 = (2r+1) ceil(b/NPC) + o; absent in the thesis.
+  Param<bool> reorder{true, "abmof.timing.reorder", "reOrderStream PEs at scales 1 and 0 (as built)", false, true};
+  Param<int> reorder_overhead_fine{25, "abmof.timing.reorder_overhead_fine", "reOrderStream extra, scale 0", 0, 1000};
+  Param<int> reorder_overhead_medium{9, "abmof.timing.reorder_overhead_medium", "reOrderStream extra, scale 1", 0, 1000};
+  // colStreamToColSum 68/95/53 and accumulateStream 67/95/51.
+  Param<int> colsad_overhead_fine{5, "abmof.timing.colsad_overhead_fine", "ColSad extra cycles, scale 0", 0, 1000};
+  Param<int> colsad_overhead_medium{4, "abmof.timing.colsad_overhead_medium", "ColSad extra cycles, scale 1", 0, 1000};
+  Param<int> colsad_overhead_coarse{4, "abmof.timing.colsad_overhead_coarse", "ColSad extra cycles, scale 2", 0, 1000};
+  Param<int> rowsum_overhead_fine{4, "abmof.timing.rowsum_overhead_fine", "RowSummer extra cycles, scale 0", 0, 1000};
+  Param<int> rowsum_overhead_medium{4, "abmof.timing.rowsum_overhead_medium", "RowSummer extra cycles, scale 1", 0, 1000};
+  Param<int> rowsum_overhead_coarse{2, "abmof.timing.rowsum_overhead_coarse", "RowSummer extra cycles, scale 2", 0, 1000};
+  Param<int> findmin_overhead{8, "abmof.timing.findmin_overhead",
+                              "FindStreamMin cycles beyond its 2r+1 columns (HLS: 15 at scale 2)", 0, 1000};
+  Param<int> feedback_ii{8, "abmof.timing.feedback_ii",
+                         "feedbackAndCombineOutputStream cycles per event (HLS: whole-IP II 8)", 1, 1000};
+  Param<int> feedback_rotation_ii{11, "abmof.timing.feedback_rotation_ii",
+                                  "feedbackAndCombineOutputStream cycles on a rotation (HLS 7-11)", 1, 1000};
+  Param<int> stream_lead{3, "abmof.timing.stream_lead",
+                         "cycles until a column-streaming PE's first column reaches the next PE", 1, 100};
+  Param<bool> skip_when_half_full{false, "abmof.skip_when_half_full",
+                                  "thesis §3.2.5: skip flow (still accumulate) when the input FIFO "
+                                  "is at least half full; the as-built IP has no skipping",
+                                  false, true};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(radius), f(npc_medium), f(npc_coarse), f(rotator_ii), f(rotator_rotation_ii),
+        f(rw_idle_cycles), f(rw_overhead_fine), f(rw_overhead_medium), f(rw_overhead_coarse),
+        f(reorder), f(reorder_overhead_fine), f(reorder_overhead_medium), f(colsad_overhead_fine),
+        f(colsad_overhead_medium), f(colsad_overhead_coarse), f(rowsum_overhead_fine),
+        f(rowsum_overhead_medium), f(rowsum_overhead_coarse), f(findmin_overhead), f(feedback_ii),
+        f(feedback_rotation_ii), f(stream_lead), f(skip_when_half_full);
+  }
+  int rw_overhead(int s) const { return s == 0 ? rw_overhead_fine : s == 1 ? rw_overhead_medium : rw_overhead_coarse; }
+  int reorder_overhead(int s) const { return s == 0 ? reorder_overhead_fine.get() : reorder_overhead_medium.get(); }
+  int colsad_overhead(int s) const { return s == 0 ? colsad_overhead_fine : s == 1 ? colsad_overhead_medium : colsad_overhead_coarse; }
+  int rowsum_overhead(int s) const { return s == 0 ? rowsum_overhead_fine : s == 1 ? rowsum_overhead_medium : rowsum_overhead_coarse; }
+};
+
+struct EdflowFifoDepths {
+  Param<int> ip_input{1024, "edflow.fifo.ip_input", "x/y/ts/pol FIFO into the IPs (as built 1024)", 1, 1 << 20};
+  Param<int> ip_throttle{1001, "edflow.fifo.ip_throttle",
+                         "level of the IP input FIFO above which the controller pauses (as built 1001)",
+                         1, 1 << 20};
+  Param<int> sfast_stream{10, "edflow.fifo.sfast_stream", "SFAST internal streams (as built 10)", 1, 1 << 16};
+  Param<int> abmof_input{70, "edflow.fifo.abmof_input", "ABMOF packet stream (as built 70)", 1, 1 << 16};
+  Param<int> abmof_event{30, "edflow.fifo.abmof_event",
+                         "ABMOF per-event streams: select, offset, OFRet, miniSum (as built 30)", 1, 1 << 16};
+  Param<int> abmof_column{2, "edflow.fifo.abmof_column",
+                          "events in flight on a column stream (as built: 20 columns, less than "
+                          "one event's 31, so one event plus the next one's first columns)",
+                          1, 1 << 16};
+  Param<int> output{20, "edflow.fifo.output", "ABMOF output stream (as built 20)", 1, 1 << 16};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(ip_input), f(ip_throttle), f(sfast_stream), f(abmof_input), f(abmof_event), f(abmof_column), f(output);
+  }
+};
+
+}  // namespace edflow::pe

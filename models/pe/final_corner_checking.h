@@ -1,0 +1,26 @@
+// SFAST PE finalCornerChecking (the Condition 2 shape check of §6.3.2, a PE
+// of its own per §6.4.2.2): rejects streaks of 11 and arcs whose ends are
+// too close in x or y; with both rings (thesis variant) also the inner test.
+#pragma once
+#include "models/pe/edflow_context.h"
+#include "models/pe/stage.h"
+
+namespace edflow::pe {
+
+class FinalCornerChecking : public Stage<EdflowToken> {
+ public:
+  FinalCornerChecking(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
+                      sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
+                      EdflowContext& ctx)
+      : Stage(n, clk, in, out), ctx_(ctx) {}
+
+ private:
+  Cost process(EdflowToken& t, EdflowToken&) override {
+    t.corner = ctx_.sfast.final_corner_checking(t.sfast.outer, t.inner, &t.sfast);
+    const auto c = static_cast<uint64_t>(ctx_.sfast_timing.condition2_cycles.get());
+    return {c, c};
+  }
+  EdflowContext& ctx_;
+};
+
+}  // namespace edflow::pe

@@ -1,0 +1,33 @@
+// ABMOF PE 6, FindStreamMin (§6.4.3, Fig. 6.15; HLS findStreamMinScale<s>):
+// one column of block SADs per cycle against a running minimum (2r+1
+// columns, plus the HLS loop overhead); its result leaves only when the
+// last column is in. The minimum itself was computed in ColSad.
+#pragma once
+#include "models/pe/edflow_context.h"
+#include "models/pe/stage.h"
+
+namespace edflow::pe {
+
+class FindStreamMin : public Stage<EdflowToken> {
+ public:
+  FindStreamMin(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
+                sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
+                EdflowContext& ctx, int scale)
+      : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
+        compares_(stat_group().counter("compares", "ops", "block SADs compared")) {}
+
+ private:
+  Cost process(EdflowToken& t, EdflowToken&) override {
+    if (!t.matched) return {1, 1};
+    const int r = ctx_.abmof_timing.radius;
+    compares_ += static_cast<uint64_t>((2 * r + 1) * (2 * r + 1));
+    const auto c = static_cast<uint64_t>(2 * r + 1 + ctx_.abmof_timing.findmin_overhead);
+    (void)scale_;
+    return {c, c};
+  }
+  EdflowContext& ctx_;
+  int scale_;
+  sim::Counter& compares_;
+};
+
+}  // namespace edflow::pe

@@ -1,0 +1,39 @@
+// ABMOF PE 2, SliceRotator (§6.4.3; HLS rotateSliceAllScales): counts
+// events per area and rotates the slices when an area reached k, or after
+// the maximum slice duration; hands the rotation decision and the write
+// slot on with the event (so every later PE uses the slot of its own
+// event, however far ahead this PE runs).
+#pragma once
+#include "models/pe/edflow_context.h"
+#include "models/pe/stage.h"
+
+namespace edflow::pe {
+
+class SliceRotator : public Stage<EdflowToken> {
+ public:
+  SliceRotator(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
+               sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+      : Stage(n, clk, in, out), ctx_(ctx),
+        rotations_(stat_group().counter("rotations", "events", "slice rotations")) {}
+
+ private:
+  Cost process(EdflowToken& t, EdflowToken&) override {
+    ctx_.abmof.set_config(t.abmof_config);
+    ctx_.at(t.e);
+    t.step = ctx_.abmof.rotate_slice(t.e.ev);
+    t.slice_interval_us = ctx_.abmof.slice_interval_us(t.step.slot);
+    if (t.step.rotated) {
+      ++rotations_;
+      const auto st = ctx_.abmof.status();
+      ctx_.abmof_regs.delta_ts.write(st.delta_ts, accepted_at());
+      ctx_.abmof_regs.area_threshold.write(st.area_threshold, accepted_at());
+    }
+    const auto c = static_cast<uint64_t>(t.step.rotated ? ctx_.abmof_timing.rotator_rotation_ii
+                                                         : ctx_.abmof_timing.rotator_ii);
+    return {c, c};
+  }
+  EdflowContext& ctx_;
+  sim::Counter& rotations_;
+};
+
+}  // namespace edflow::pe

@@ -1,0 +1,137 @@
+#include "platforms/davis346zynq/edflow_ip.h"
+
+#include "models/pe/col_sad.h"
+#include "models/pe/density_check_and_feedback.h"
+#include "models/pe/dvs_interface.h"
+#include "models/pe/final_corner_checking.h"
+#include "models/pe/find_stream_min.h"
+#include "models/pe/get_init_offset.h"
+#include "models/pe/reorder_stream.h"
+#include "models/pe/row_summer.h"
+#include "models/pe/rw_slices.h"
+#include "models/pe/sfast_output_combine.h"
+#include "models/pe/sfast_pre_process_stream.h"
+#include "models/pe/sfast_rw_sae.h"
+#include "models/pe/slice_rotator.h"
+#include "models/pe/streak_detector.h"
+#include "models/pe/streak_ranker.h"
+
+namespace edflow::davis {
+
+EdflowConfig EdflowConfig::thesis() {
+  EdflowConfig c;
+  c.sfast = ref::SfastConfig::thesis();
+  c.abmof = ref::AbmofConfig::thesis();
+  // §6.4.2: 6 cycles per non-corner event; §6.4.4: NPC 2 at the fine
+  // scale, the iteration counts alone, 7 PEs (no reOrderStream).
+  c.sfast_timing.rw_ii = 6;
+  c.abmof.match.npc_fine = 2;
+  auto& t = c.abmof_timing;
+  t.reorder = false;
+  t.colsad_overhead_fine = 0, t.colsad_overhead_medium = 0, t.colsad_overhead_coarse = 0;
+  t.rowsum_overhead_fine = 0, t.rowsum_overhead_medium = 0, t.rowsum_overhead_coarse = 0;
+  t.findmin_overhead = 0;
+  t.skip_when_half_full = true;
+  return c;
+}
+
+EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
+                   const sim::ClockDomain& clk, FindingSink findings)
+    : sc_module(name),
+      cfg_(cfg),
+      clk_(clk),
+      log_(std::move(findings)),
+      sfast_(cfg.sfast, &log_),
+      abmof_(cfg.abmof, &log_),
+      ctx_{sfast_, abmof_, log_, cfg.sfast_timing, cfg.abmof_timing, cfg.abmof, sfast_regs_, abmof_regs_} {
+  build_sfast();
+  build_abmof();
+}
+
+EdflowIp::~EdflowIp() = default;
+
+template <class T>
+sim::TimedFifo<T>& EdflowIp::fifo(const std::string& n, int depth) {
+  auto f = std::make_unique<sim::TimedFifo<T>>(std::string(name()) + "." + n,
+                                               static_cast<size_t>(depth), clk_.period(), clk_.period());
+  auto& ref = *f;
+  fifos_.push_back(std::move(f));
+  return ref;
+}
+
+template <class P, class In, class Out, class... Args>
+P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out, Args&&... args) {
+  auto p = std::make_unique<P>(n, clk_, in, out, ctx_, std::forward<Args>(args)...);
+  in.set_reader(p->local());
+  out.set_writer(p->local());
+  auto& ref = *p;
+  pes_.push_back(std::move(p));
+  return ref;
+}
+
+void EdflowIp::build_sfast() {
+  const int d = cfg_.fifo.sfast_stream;
+  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
+  auto& f1 = fifo<pe::EdflowToken>("sfast.pre_to_rw", d);
+  auto& f2 = fifo<pe::EdflowToken>("sfast.rw_to_rank", d);
+  auto& f3 = fifo<pe::EdflowToken>("sfast.rank_to_detect", d);
+  auto& f4 = fifo<pe::EdflowToken>("sfast.detect_to_check", d);
+  auto& f5 = fifo<pe::EdflowToken>("sfast.check_to_combine", d);
+  auto& out = fifo<pe::EdflowToken>("abmof_input", cfg_.fifo.abmof_input);
+  first_ = &add<pe::SfastPreProcessStream>("sfast_pre_process_stream", *input_, f1);
+  add<pe::SfastRwSae>("sfast_rw_sae", f1, f2);
+  add<pe::StreakRanker>("sfast_streak_ranker", f2, f3);
+  add<pe::StreakDetector>("sfast_streak_detector", f3, f4);
+  add<pe::FinalCornerChecking>("sfast_final_corner_checking", f4, f5);
+  add<pe::SfastOutputCombine>("sfast_output_combine", f5, out);
+}
+
+void EdflowIp::build_abmof() {
+  auto& in = *static_cast<sim::TimedFifo<pe::EdflowToken>*>(fifos_.back().get());
+  const int ev = cfg_.fifo.abmof_event, col = cfg_.fifo.abmof_column;
+  auto& a1 = fifo<pe::EdflowToken>("abmof.select", ev);
+  auto& a2 = fifo<pe::EdflowToken>("abmof.rotated", ev);
+  dvs_interface_ = &add<pe::DvsInterface>("abmof_dvs_interface", in, a1);
+  add<pe::SliceRotator>("abmof_slice_rotator", a1, a2);
+  sim::TimedFifo<pe::EdflowToken>* next = &a2;
+  for (int s = 2; s >= 0; --s) {
+    const std::string sc = "abmof.s" + std::to_string(s) + ".";
+    const std::string pn = "abmof_s" + std::to_string(s) + "_";
+    auto& cols = fifo<pe::PatchToken>(sc + "columns", col);
+    add<pe::RwSlices>((pn + "rw_slices").c_str(), *next, cols, s);
+    sim::TimedFifo<pe::PatchToken>* to_sad = &cols;
+    if (s < 2 && cfg_.abmof_timing.reorder) {
+      auto& re = fifo<pe::PatchToken>(sc + "reordered", col);
+      add<pe::ReorderStream>((pn + "reorder_stream").c_str(), cols, re, s);
+      to_sad = &re;
+    }
+    auto& sums = fifo<pe::EdflowToken>(sc + "col_sums", ev);
+    auto& blocks = fifo<pe::EdflowToken>(sc + "block_sads", ev);
+    auto& mins = fifo<pe::EdflowToken>(sc + "of_ret", ev);
+    add<pe::ColSad>((pn + "col_sad").c_str(), *to_sad, sums, s);
+    add<pe::RowSummer>((pn + "row_summer").c_str(), sums, blocks, s);
+    add<pe::FindStreamMin>((pn + "find_stream_min").c_str(), blocks, mins, s);
+    next = &mins;
+    if (s > 0) {
+      auto& off = fifo<pe::EdflowToken>(sc + "offset", ev);
+      add<pe::GetInitOffset>((pn + "get_init_offset").c_str(), mins, off, s);
+      next = &off;
+    }
+  }
+  output_ = &fifo<pe::EdflowToken>("abmof_output", cfg_.fifo.output);
+  last_ = &add<pe::DensityCheckAndFeedback>("abmof_density_check_and_feedback", *next, *output_);
+}
+
+uint64_t EdflowIp::skipped() const { return dvs_interface_->skipped(); }
+
+nlohmann::json EdflowIp::status_json() const {
+  const auto& s = sfast_.status();
+  const auto a = abmof_.status();
+  return {{"sfast", {{"events_in", s.events_in}, {"events_out", s.events_out}, {"corners", s.corners},
+                     {"threshold", s.threshold}, {"area_threshold", s.area_threshold}}},
+          {"abmof", {{"delta_ts", a.delta_ts}, {"area_threshold", a.area_threshold},
+                     {"feedback_threshold", a.feedback_threshold}, {"vector_count", a.vector_count},
+                     {"radius_sum", a.radius_sum}, {"average_target", a.average_target}}}};
+}
+
+}  // namespace edflow::davis

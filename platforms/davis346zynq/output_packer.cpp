@@ -1,0 +1,66 @@
+#include "platforms/davis346zynq/output_packer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace edflow::davis {
+
+OutputPacker::OutputPacker(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                           const UsbConfig& cfg, bool with_result,
+                           sim::TimedFifo<pe::EdflowToken>& in, sim::TimedFifo<bus::UsbWord>& usb_fifo)
+    : Pe(name, clk),
+      cfg_(cfg),
+      with_result_(with_result),
+      in_(in),
+      usb_(usb_fifo),
+      words_(stat_group().counter("words", "words", "16-bit words written to the USB FIFO")),
+      dropped_words_(stat_group().counter("dropped_words", "words",
+                                          "words lost: USB FIFO full (usb.drop_when_full)")),
+      throttled_(stat_group().counter("throttled_time", "ps",
+                                      "time paused: USB FIFO above its full level")),
+      flow_latency_(stat_group().distribution("flow_latency", "cycles",
+                                              "sensor to result output, per event",
+                                              static_cast<double>(clk.period()))) {
+  SC_THREAD(run);
+}
+
+void OutputPacker::wait_below_throttle() {
+  const sim::Tick start = ready();
+  const sim::Tick t = usb_.when_level_at_most(static_cast<size_t>(cfg_.throttle_level.get()), start);
+  if (t == sim::kNever) throw std::runtime_error(std::string(name()) + ": USB link stopped reading");
+  if (t > start) {
+    throttled_ += t - start;
+    local().advance_to(t);
+  }
+}
+
+void OutputPacker::run() {
+  for (;;) {
+    if (!cfg_.drop_when_full) wait_below_throttle();
+    auto tok = accept(in_);
+    if (!tok) break;
+    flow_latency_.sample(accepted_at() - tok->e.sensor_time);
+    if (rows_) {
+      const auto& r = tok->result;
+      std::fprintf(rows_, "%llu,%d,%u,%d,%d,", static_cast<unsigned long long>(tok->e.index),
+                   tok->corner ? 1 : 0, r.word, r.rotation ? 1 : 0, r.valid ? 1 : 0);
+      if (r.valid) std::fprintf(rows_, "%d,%d\n", r.ofx, r.ofy); else std::fputs(",\n", rows_);
+    }
+    const auto words = packer_.pack(tok->e.ev, with_result_ ? std::optional<uint16_t>(tok->result.word)
+                                                            : std::nullopt);
+    for (uint8_t k = 0; k < words.n; ++k) {
+      bus::UsbWord w{words.w[k], k == words.column ? tok->e.sensor_time : 0};
+      if (cfg_.drop_when_full) {
+        if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_; else ++dropped_words_;
+      } else {
+        emit(usb_, w, k + 1);
+        ++words_;
+      }
+    }
+    retire(std::max<uint64_t>(3, words.n));
+  }
+  finish(usb_);
+}
+
+}  // namespace edflow::davis
