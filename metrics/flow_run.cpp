@@ -5,7 +5,7 @@
 
 #include "metrics/efast.h"
 #include "reference/abmof_as_built.h"
-#include "reference/sfast_as_built.h"
+#include "reference/edflow_reference.h"
 
 namespace edflow::metrics {
 
@@ -25,45 +25,51 @@ std::string to_string(CornerMode m) {
   return "?";
 }
 
+// SFAST mode runs edflow_reference's own EDFLOW pipeline (SFAST -> ABMOF,
+// with both rotators following the feedback k when the loop is closed), so
+// the flow scored here is exactly the reference run; the other modes drive
+// ABMOF alone, with every event (dense) or at EFAST's corners.
 struct FlowRun::Pipeline {
-  explicit Pipeline(const PipelineConfig& c) : abmof(c.abmof), sfast(c.sfast), efast(c.efast) {}
+  explicit Pipeline(const PipelineConfig& c, CornerMode mode) : abmof(c.abmof), efast(c.efast) {
+    if (mode == CornerMode::Sfast) {
+      ref::EdflowConfig e;
+      e.sfast = c.sfast;
+      e.abmof = c.abmof;
+      edflow = std::make_unique<ref::EdflowReference>(e);
+    }
+  }
+  const ref::AbmofAsBuilt& abmof_now() const { return edflow ? edflow->abmof() : abmof; }
   ref::AbmofAsBuilt abmof;
-  ref::SfastAsBuilt sfast;
   Efast efast;
-  int sfast_k = -1;  // area threshold last written to SFAST's config register
+  std::unique_ptr<ref::EdflowReference> edflow;
 };
 
 FlowRun::FlowRun(CornerMode mode, const PipelineConfig& cfg, OutlierRule rule)
     : mode_(mode), acc_(rule) {
   PipelineConfig c = cfg;
   c.abmof.match.dense = mode == CornerMode::Dense;
-  p_ = std::make_unique<Pipeline>(c);
+  p_ = std::make_unique<Pipeline>(c, mode);
 }
 
 FlowRun::~FlowRun() = default;
 
 void FlowRun::process(const Event& e, std::optional<synth::Velocity> gt) {
+  const int k_before = p_->abmof_now().rotator().area_threshold();
   bool corner = true;
+  ref::AbmofResult r;
   if (mode_ == CornerMode::Sfast) {
-    // With the feedback loop closed in ABMOF, SFAST must rotate with the same
-    // k, or its slices drift from ABMOF's; the firmware does this through
-    // SFAST's config register (bit 3: area threshold from bits 23:8).
-    const int k = p_->abmof.rotator().area_threshold();
-    if (k != p_->sfast_k) {
-      p_->sfast.set_config(0x8u | (static_cast<uint32_t>(k) << 8));
-      p_->sfast_k = k;
-    }
-    corner = p_->sfast.process(e).corner;
-  } else if (mode_ == CornerMode::Efast) {
-    corner = p_->efast.process(e);
+    const ref::EdflowRow row = p_->edflow->process(e);
+    corner = row.sfast.corner;
+    r = row.abmof;
+  } else {
+    if (mode_ == CornerMode::Efast) corner = p_->efast.process(e);
+    r = p_->abmof.process(e, corner);
   }
-  const int k_before = p_->abmof.rotator().area_threshold();
-  const ref::AbmofResult r = p_->abmof.process(e, corner);
   corners_ += (mode_ != CornerMode::Dense && corner) ? 1 : 0;
   if (auto closed = clock_.on_event(e.t_us, r.rotation)) {
     open_.span = *closed;
     open_.k = k_before;  // the k that ended it, before this rotation's step
-    open_.feedback_k = p_->abmof.feedback().threshold();
+    open_.feedback_k = p_->abmof_now().feedback().threshold();
     if (open_.vectors) {
       open_.mean_distance_px = dist_sum_ / double(open_.vectors);
       open_.gt_speed_pps = gt_sum_ / double(open_.vectors);
