@@ -1,0 +1,138 @@
+// edflow-vp resources: the resource estimate (LUT, FF, BRAM18K, DSP48) of the
+// EDFLOW design beside Table 6.5, and its power at the quiet and busy
+// operating points beside Fig. 6.20, for the parameters given (--set).
+// --calibrate fits the profile's factors; --markdown prints the tables of
+// docs/power.md.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/command.h"
+#include "power/calibrate.h"
+#include "power/estimator.h"
+#include "power/operating_point.h"
+#include "power/thesis_figures.h"
+#include "sim/config_binder.h"
+
+namespace {
+
+using namespace edflow::power;
+
+struct Options {
+  std::vector<std::string> assignments;
+  std::string config;
+  std::string profile = "xc7z100-1";
+  double clock_mhz = 100.0;
+  bool calibrate = false, markdown = false, json = false;
+};
+
+std::string pct(double est, double ref) {
+  return ref > 0 ? fmt::format("{:+.1f} %", 100.0 * (est - ref) / ref) : "-";
+}
+
+void print_resources(const ResourceTable& t, bool md) {
+  const char* head = md ? "| module | LUT | LUT (thesis) | FF | FF (thesis) | BRAM18K | BRAM18K (thesis) | DSP48 | DSP48 (thesis) |\n|---|---|---|---|---|---|---|---|---|\n"
+                        : "module                        LUT   thesis       FF   thesis  BRAM18K thesis   DSP thesis\n";
+  std::cout << head;
+  auto line = [&](const std::string& m, const Resources& r, const thesis::ResourceFigure* f) {
+    if (md)
+      std::cout << fmt::format("| {} | {:.0f} | {} | {:.0f} | {} | {} | {} | {} | {} |\n", m, r.lut,
+                               f ? fmt::format("{:.0f} ({})", f->lut, pct(r.lut, f->lut)) : "",
+                               r.ff, f ? fmt::format("{:.0f} ({})", f->ff, pct(r.ff, f->ff)) : "",
+                               r.bram18k, f ? std::to_string(f->bram18k) : "", r.dsp,
+                               f ? std::to_string(f->dsp) : "");
+    else
+      std::cout << fmt::format("{:<26} {:>7.0f} {:>8} {:>8.0f} {:>8} {:>8} {:>6} {:>5} {:>6}\n", m,
+                               r.lut, f ? fmt::format("{:.0f}", f->lut) : "", r.ff,
+                               f ? fmt::format("{:.0f}", f->ff) : "", r.bram18k,
+                               f ? std::to_string(f->bram18k) : "", r.dsp, f ? std::to_string(f->dsp) : "");
+  };
+  for (auto& row : t.rows) {
+    const thesis::ResourceFigure* f = nullptr;
+    for (auto& x : thesis::kTable65)
+      if (row.module == x.module) f = &x;
+    line(row.module, row.r, f);
+  }
+  line("total", t.total(), &thesis::kTable65Total);
+}
+
+void print_power(const PowerEstimate& busy, const PowerEstimate& quiet, bool md) {
+  std::cout << (md ? "\n| figure | busy (10 Meps, 10 % corners) | quiet (no events) | thesis (Fig. 6.20) |\n|---|---|---|---|\n"
+                   : "\npower (W)                      busy    quiet   thesis\n");
+  auto line = [&](const char* what, double b, double q, const std::string& ref) {
+    std::cout << (md ? fmt::format("| {} | {:.3f} | {:.3f} | {} |\n", what, b, q, ref)
+                     : fmt::format("{:<28} {:>7.3f} {:>8.3f} {:>8}\n", what, b, q, ref));
+  };
+  line("total on-chip dynamic", busy.total_dynamic_w, quiet.total_dynamic_w, "2.96");
+  line("EDFLOW IP (SFAST + ABMOF)", busy.edflow_dynamic_w, quiet.edflow_dynamic_w, "1.03");
+  line("activity-proportional part", busy.activity_w, quiet.activity_w, "~0.40 swing");
+  for (const char* m : {"aer", "sfast", "abmof", "abmof.rw_slices", "abmof.col_sad",
+                        "abmof.row_summer", "abmof.find_stream_min", "abmof.streams", "abmof.control",
+                        "sfast.rw_sae", "usb"})
+    line(m, busy.at(m).dynamic_w(), quiet.at(m).dynamic_w(), "");
+  line("PS7 + clocking + other PL (fixed)", busy.fixed_w, quiet.fixed_w, "");
+  line("device static (not in Fig. 6.20)", busy.device_static_w, quiet.device_static_w, "");
+  std::cout << (md ? fmt::format("\nEDFLOW energy at the busy point: {:.1f} nJ per input event, {:.1f} nJ per matched event.\n",
+                                 busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9)
+                   : fmt::format("EDFLOW energy (busy): {:.1f} nJ/event, {:.1f} nJ/matched event\n",
+                                 busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9));
+}
+
+int run(const Options& o) {
+  DesignConfig cfg;
+  edflow::sim::ConfigBinder binder;
+  binder.bind(cfg);
+  if (!o.config.empty()) binder.load_toml(o.config);
+  for (auto& a : o.assignments) binder.set_assignment(a);
+  const TechProfile profile = load_profile(profile_path(o.profile));
+  if (o.calibrate) {
+    const auto fit = fit_calibration(profile, cfg, o.clock_mhz);
+    const auto& c = fit.factors;
+    std::cout << fmt::format(
+        "[calibration]\nactivity = {:.4f}\nidle = {:.4f}\nfixed = {:.4f}\nlut_abmof = {:.4f}\n"
+        "ff_abmof = {:.4f}\nlut_sfast = {:.4f}\nff_sfast = {:.4f}\n# furthest from 1: {}; all in "
+        "[0.5, 2]: {}\n",
+        c.activity, c.idle, c.fixed, c.lut_abmof, c.ff_abmof, c.lut_sfast, c.ff_sfast, fit.worst,
+        fit.all_in_range ? "yes" : "NO (the model is wrong)");
+    return fit.all_in_range ? 0 : 1;
+  }
+  const auto res = estimate_resources(cfg, profile.calibration);
+  const auto busy = estimate_power(profile, res, operating_activity(cfg, busy_point()), o.clock_mhz);
+  const auto quiet = estimate_power(profile, res, operating_activity(cfg, quiet_point()), o.clock_mhz);
+  if (o.json) {
+    std::cout << nlohmann::json{{"resources", res.to_json()}, {"busy", busy.to_json()},
+                                {"quiet", quiet.to_json()}, {"profile", profile.to_json()}}
+                     .dump(2)
+              << "\n";
+    return 0;
+  }
+  if (!o.markdown) std::cout << "profile " << profile.name << ", clock " << o.clock_mhz << " MHz\n";
+  print_resources(res, o.markdown);
+  print_power(busy, quiet, o.markdown);
+  return 0;
+}
+
+std::function<int()> setup(CLI::App& sub) {
+  auto o = std::make_shared<Options>();
+  sub.add_option("--set", o->assignments, "design parameter name=value (repeatable; see --json)");
+  sub.add_option("--config,-c", o->config, "TOML file of design parameters");
+  sub.add_option("--profile", o->profile, "technology profile: a name in power/profiles or a path");
+  sub.add_option("--clock-mhz", o->clock_mhz, "PL clock, MHz");
+  sub.add_flag("--calibrate", o->calibrate, "fit the profile's calibration factors to the thesis");
+  sub.add_flag("--markdown", o->markdown, "print the docs/power.md tables");
+  sub.add_flag("--json", o->json, "print JSON");
+  return [o]() {
+    try {
+      return run(*o);
+    } catch (const std::exception& e) {
+      std::cerr << "edflow-vp resources: " << e.what() << "\n";
+      return 2;
+    }
+  };
+}
+
+const edflow::app::RegisterCommand reg{"resources", "resource and power estimate vs the thesis", setup};
+
+}  // namespace

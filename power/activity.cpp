@@ -1,0 +1,129 @@
+#include "power/activity.h"
+
+#include <array>
+#include <cctype>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace edflow::power {
+
+const char* action_name(Action a) {
+  static constexpr std::array<const char*, kActions> names{
+      "bram18k_read", "bram18k_write", "bram18k_clear", "sad_dsp",    "sad_lut",
+      "add16",        "compare",       "fifo_push",     "fifo_pop",   "register_access",
+      "axi_beat",     "usb_byte",      "usb_packet",    "aer_handshake"};
+  return names.at(static_cast<size_t>(a));
+}
+
+void Activity::add(const std::string& module, Action a, double n) {
+  auto& c = modules[module];
+  c[static_cast<size_t>(a)] += n;
+}
+
+double Activity::count(const std::string& module, Action a) const {
+  auto it = modules.find(module);
+  return it == modules.end() ? 0.0 : it->second[static_cast<size_t>(a)];
+}
+
+double Activity::total(Action a) const {
+  double n = 0;
+  for (auto& [m, c] : modules) n += c[static_cast<size_t>(a)];
+  return n;
+}
+
+Activity Activity::minus(const Activity& earlier) const {
+  Activity d = *this;
+  d.seconds -= earlier.seconds;
+  d.events_in -= earlier.events_in;
+  d.flow_vectors -= earlier.flow_vectors;
+  for (auto& [m, c] : earlier.modules)
+    for (size_t i = 0; i < kActions; ++i) d.modules[m][i] -= c[i];
+  return d;
+}
+
+namespace {
+
+bool has(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
+
+// "top.edflow.abmof.rw_slices0" -> "abmof.rw_slices"; the IP is the segment
+// naming it, the PE the segment after it, digits (a scale) dropped.
+std::string module_of(const std::string& path) {
+  for (const char* ip : {"abmof", "sfast"}) {
+    const auto at = path.find(std::string(".") + ip);
+    if (at == std::string::npos && path.rfind(ip, 0) != 0) continue;
+    const size_t start = at == std::string::npos ? 0 : at + 1;
+    const size_t dot = path.find('.', start);
+    if (dot == std::string::npos) return ip;
+    std::string pe = path.substr(dot + 1, path.find('.', dot + 1) - dot - 1);
+    while (!pe.empty() && (std::isdigit(static_cast<unsigned char>(pe.back())) || pe.back() == '_'))
+      pe.pop_back();
+    if (pe.size() > 6 && pe.compare(pe.size() - 6, 6, "_scale") == 0) pe.resize(pe.size() - 6);
+    return std::string(ip) + (pe.empty() ? "" : "." + pe);
+  }
+  if (has(path, "usb")) return "usb";
+  if (has(path, "dvs") || has(path, "aer") || has(path, "multiplexer") || has(path, "sensor"))
+    return "aer";
+  return "platform";
+}
+
+// The scale a slice PE works on: the last digit of its path (rw_slices0,
+// rw_slices_scale1, scale2.rw_slices).
+size_t scale_of(const std::string& path) {
+  for (auto it = path.rbegin(); it != path.rend(); ++it)
+    if (std::isdigit(static_cast<unsigned char>(*it))) return static_cast<size_t>(*it - '0');
+  return 0;
+}
+
+double value(const nlohmann::json& group, const char* name) {
+  auto it = group.find(name);
+  if (it == group.end() || !it->is_object() || !it->contains("value")) return 0.0;
+  return (*it)["value"].get<double>();
+}
+
+}  // namespace
+
+Activity activity_from_stats(const nlohmann::json& stats, double seconds,
+                             const SliceAccessWidth& width) {
+  Activity a;
+  a.seconds = seconds;
+  for (auto& [path, g] : stats.items()) {
+    if (has(path, "host")) continue;  // the host PC is off chip
+    const std::string m = module_of(path);
+    a.add(m, Action::FifoPush, value(g, "pushes"));
+    a.add(m, Action::FifoPop, value(g, "pops"));
+    a.add(m, Action::RegisterAccess, value(g, "reads") + value(g, "writes"));
+    a.add(m, Action::AxiBeat, value(g, "beats"));
+    a.add(m, Action::Compare, value(g, "compares"));
+    a.add(m, Action::Add16, value(g, "adds"));
+    const double sads = g.contains("sad_ops_computed") ? value(g, "sad_ops_computed")
+                                                       : value(g, "sad_ops");
+    a.add(m, Action::SadDsp, sads);
+    a.add(m, Action::SadLut, sads);
+    a.add(m, Action::AerHandshake, value(g, "row_words") + value(g, "col_words"));
+    if (m == "usb") {
+      a.add(m, Action::UsbByte, value(g, "bytes"));
+      a.add(m, Action::UsbPacket, value(g, "packets"));
+    }
+    if (has(path, "rw_slices")) {  // ABMOF slice RAMs, per scale
+      const double w = width.abmof_scale.at(std::min<size_t>(scale_of(path), 7));
+      a.add(m, Action::BramRead, w * value(g, "words_read"));
+      a.add(m, Action::BramWrite, w * value(g, "words_written"));
+      a.add(m, Action::BramClear, w * value(g, "words_cleared"));
+    } else if (m.rfind("sfast", 0) == 0) {  // rwSAE: ring reads, read-modify-write, clear
+      const double w = width.sfast;
+      a.add(m, Action::BramRead, w * (value(g, "ring_pixels_read") + value(g, "words_written")));
+      a.add(m, Action::BramWrite, w * value(g, "words_written"));
+      a.add(m, Action::BramClear, w * value(g, "words_cleared"));
+    }
+    a.flow_vectors += static_cast<uint64_t>(value(g, "valid_vectors"));
+  }
+  for (auto it = a.modules.begin(); it != a.modules.end();) {  // drop empty rows
+    bool any = false;
+    for (double v : it->second) any = any || v != 0;
+    it = any ? std::next(it) : a.modules.erase(it);
+  }
+  return a;
+}
+
+}  // namespace edflow::power

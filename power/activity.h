@@ -1,0 +1,68 @@
+// What the estimator takes in: counts of actions per module over a span of
+// simulated time (the Accelergy/Aladdin approach: energy = sum of action
+// counts x energy per action). The platform fills it from its StatRegistry
+// after a run (activity_from_stats) or per window from counter deltas
+// (Activity::minus); tests and the calibration fill it from the model's
+// per-event work formulas (operating_point.h).
+#pragma once
+#include <array>
+#include <cstddef>
+#include <map>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace edflow::power {
+
+// One row of the profile's [energy_pj] table each.
+enum class Action : size_t {
+  BramRead,       // one 18 Kb primitive enabled for a read
+  BramWrite,      // ... for a write
+  BramClear,      // ... for a write of zeros (background/incremental clear)
+  SadDsp,         // one |RB - TB| subtract done in a DSP48 (AddSub_DSP)
+  SadLut,         // abs + accumulate of one difference in LUT adders
+  Add16,          // one 16-bit add in LUTs (RowSummer: column SAD into block SAD)
+  Compare,        // one comparison (StreakRanker 4-bit, FindStreamMin 16-bit)
+  FifoPush,
+  FifoPop,
+  RegisterAccess, // AXI4-Lite read or write
+  AxiBeat,        // AXI4-Stream beat between IPs
+  UsbByte,        // payload byte out through the ULPI pins
+  UsbPacket,      // per bulk packet overhead
+  AerHandshake,   // one word on the sensor's AER bus (req/ack cycle)
+  kCount
+};
+inline constexpr size_t kActions = static_cast<size_t>(Action::kCount);
+const char* action_name(Action a);  // the profile key, e.g. "bram18k_read"
+
+using ActionCounts = std::array<double, kActions>;
+
+struct Activity {
+  double seconds = 0;  // simulated time the counts span
+  uint64_t events_in = 0;
+  uint64_t flow_vectors = 0;
+  // Module path ("aer", "sfast", "abmof.rw_slices", "usb", ...) -> counts.
+  std::map<std::string, ActionCounts> modules;
+
+  void add(const std::string& module, Action a, double n);
+  double count(const std::string& module, Action a) const;
+  double total(Action a) const;
+  // Counts of *this minus an earlier snapshot (a window of a run).
+  Activity minus(const Activity& earlier) const;
+};
+
+// Primitives one word access to each slice RAM enables (from the memory
+// mapping, models/memory): scale 0/1/2 of ABMOF and SFAST's copy.
+struct SliceAccessWidth {
+  std::array<double, 8> abmof_scale{64, 15, 8, 8, 8, 8, 8, 8};
+  double sfast = 8;
+};
+
+// Reads the `stats` section of a report (sim::StatRegistry::to_json) by the
+// counter names the models use; see power.md "Counter conventions".
+// Unknown groups are ignored: a missing counter means no activity of that
+// kind, never an error.
+Activity activity_from_stats(const nlohmann::json& stats, double seconds,
+                             const SliceAccessWidth& width);
+
+}  // namespace edflow::power

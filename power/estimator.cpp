@@ -1,0 +1,127 @@
+#include "power/estimator.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace edflow::power {
+
+namespace {
+
+std::string ip_of(const std::string& module) { return module.substr(0, module.find('.')); }
+
+double idle_of(const TechProfile& p, const Resources& r, double mhz) {
+  const auto& k = p.idle_uw_per_mhz;
+  return 1e-6 * mhz * p.calibration.idle *
+         (k.lut * r.lut + k.ff * r.ff + k.bram18k * static_cast<double>(r.bram18k) +
+          k.dsp * static_cast<double>(r.dsp));
+}
+
+double static_of(const TechProfile& p, const Resources& r) {
+  const auto& k = p.static_uw;
+  return 1e-6 * (k.lut * r.lut + k.ff * r.ff + k.bram18k * static_cast<double>(r.bram18k) +
+                 k.dsp * static_cast<double>(r.dsp));
+}
+
+ModulePower& row(std::vector<ModulePower>& rows, const std::string& module) {
+  for (auto& m : rows)
+    if (m.module == module) return m;
+  rows.push_back({module});
+  return rows.back();
+}
+
+}  // namespace
+
+PowerEstimate estimate_power(const TechProfile& p, const ResourceTable& res, const Activity& a,
+                             double clock_mhz) {
+  PowerEstimate e;
+  e.profile = p.name;
+  e.seconds = a.seconds;
+  e.clock_mhz = clock_mhz;
+  for (auto& r : res.rows) {  // IP rows first keep the table order
+    auto& m = row(e.modules, r.module);
+    m.idle_w = idle_of(p, r.r, clock_mhz);
+    m.static_w = static_of(p, r.r);
+  }
+  const double t = a.seconds > 0 ? a.seconds : 1.0;
+  for (auto& [module, counts] : a.modules) {
+    const bool child = module.find('.') != std::string::npos;
+    if (child) row(e.modules, ip_of(module));  // the IP row first: no reallocation below
+    auto& pe = row(e.modules, module);
+    ModulePower* ip = child ? &row(e.modules, ip_of(module)) : nullptr;
+    for (size_t i = 0; i < kActions; ++i) {
+      const double w = counts[i] * p.energy_pj[i] * 1e-12 * p.calibration.activity / t;
+      pe.per_action_w[i] += w;
+      pe.action_w += w;
+      if (ip) {
+        ip->per_action_w[i] += w;
+        ip->action_w += w;
+      }
+    }
+  }
+  for (auto& m : e.modules) {
+    if (m.module.find('.') != std::string::npos) continue;  // children are inside their IP
+    e.idle_w += m.idle_w;
+    e.activity_w += m.action_w;
+    if (m.module == "sfast" || m.module == "abmof") e.edflow_dynamic_w += m.dynamic_w();
+  }
+  e.fixed_w = p.calibration.fixed * (p.ps7_w + p.clocking_w + p.other_pl_w);
+  e.total_dynamic_w = e.idle_w + e.activity_w + e.fixed_w;
+  e.device_static_w = p.device_static_w;
+  for (auto& m : e.modules)
+    if (m.module.find('.') == std::string::npos) e.device_static_w += m.static_w;
+  if (a.events_in) e.energy_per_event_j = e.edflow_dynamic_w * t / static_cast<double>(a.events_in);
+  if (a.flow_vectors)
+    e.energy_per_flow_vector_j = e.edflow_dynamic_w * t / static_cast<double>(a.flow_vectors);
+  return e;
+}
+
+const ModulePower& PowerEstimate::at(const std::string& module) const {
+  for (auto& m : modules)
+    if (m.module == module) return m;
+  static const ModulePower none;
+  return none;
+}
+
+nlohmann::json PowerEstimate::to_json() const {
+  nlohmann::json j;
+  j["profile"] = profile;
+  j["seconds"] = seconds;
+  j["clock_mhz"] = clock_mhz;
+  j["total_dynamic_w"] = total_dynamic_w;
+  j["edflow_dynamic_w"] = edflow_dynamic_w;
+  j["activity_w"] = activity_w;
+  j["idle_w"] = idle_w;
+  j["fixed_w"] = fixed_w;
+  j["static_w"] = device_static_w;
+  j["energy_per_event_nj"] = energy_per_event_j * 1e9;
+  j["energy_per_flow_vector_nj"] = energy_per_flow_vector_j * 1e9;
+  for (auto& m : modules) {
+    auto& o = j["modules"][m.module];
+    o = {{"dynamic_w", m.dynamic_w()}, {"idle_w", m.idle_w}, {"activity_w", m.action_w},
+         {"static_w", m.static_w}};
+    for (size_t i = 0; i < kActions; ++i)
+      if (m.per_action_w[i] != 0) o["actions_w"][action_name(static_cast<Action>(i))] = m.per_action_w[i];
+  }
+  return j;
+}
+
+void PowerTimeSeries::add_snapshot(const Activity& cumulative) {
+  const Activity d = cumulative.minus(last_);
+  starts_.push_back(last_.seconds);
+  windows_.push_back(estimate_power(profile_, resources_, d, clock_mhz_));
+  last_ = cumulative;
+}
+
+std::string PowerTimeSeries::csv() const {
+  std::string out = "t_start_s,t_end_s,total_dynamic_w,edflow_dynamic_w,aer_w,sfast_w,abmof_w,usb_w,activity_w\n";
+  for (size_t i = 0; i < windows_.size(); ++i) {
+    const auto& w = windows_[i];
+    out += fmt::format("{:.9g},{:.9g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", starts_[i],
+                       starts_[i] + w.seconds, w.total_dynamic_w, w.edflow_dynamic_w,
+                       w.at("aer").dynamic_w(), w.at("sfast").dynamic_w(), w.at("abmof").dynamic_w(),
+                       w.at("usb").dynamic_w(), w.activity_w);
+  }
+  return out;
+}
+
+}  // namespace edflow::power

@@ -1,0 +1,190 @@
+// The LUT/FF formulas, in LUT6/FF units before the per-IP factor. Symbols per
+// scale s: b block side, P = NPC, n = 2r+1 offsets per axis, c = b + 2r
+// pixels per column read. Each term names the hardware it stands for
+// (abmofAccel.cpp / sfast.cpp structure, §6.4.2-6.4.3); the counts are
+// first-order (a w-bit adder = w LUTs, a 4:1 mux = 1 LUT per bit, a 64:1
+// mux = 16 LUTs per bit) and the factor fitted to Table 6.5 absorbs the
+// rest (carry chains, control, HLS overheads). A factor far from 1 would
+// mean a missing structure, so the fit is checked to stay in [0.5, 2].
+#include "power/resources.h"
+
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace edflow::power {
+
+using memory::map_to_bram18k;
+using memory::PortMode;
+
+int DesignConfig::block(int scale) const {
+  return scale == 0 ? match.block_fine.get() : scale == 1 ? match.block_medium.get()
+                                                          : match.block_coarse.get();
+}
+int DesignConfig::npc(int scale) const {
+  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium.get() : npc_coarse.get();
+}
+
+Resources& Resources::operator+=(const Resources& o) {
+  lut += o.lut, ff += o.ff, bram18k += o.bram18k, dsp += o.dsp;
+  return *this;
+}
+
+namespace {
+
+struct AbmofParts {
+  Resources rw_slices, col_sad, row_summer, find_stream_min, control;
+};
+
+AbmofParts abmof_parts(const DesignConfig& cfg) {
+  AbmofParts p;
+  const double n = 2.0 * cfg.search_radius + 1;
+  const double word = cfg.memory.bits_per_pixel * cfg.memory.pixels_per_word;  // 128
+  for (int s = 0; s < cfg.memory.scales; ++s) {
+    const double b = cfg.block(s), P = cfg.npc(s), c = b + 2.0 * cfg.search_radius;
+    const double lanes = P * n * b;  // column-SAD pixel lanes working each cycle
+    // rwSlices: RB and TB columns cut out of two concatenated words by a
+    // 64:1 pixel shifter (2 x c pixels x 4 bits x 16 LUTs); 4:1 slice-select
+    // muxes on the 5 words read per step (RMW, RB pair, TB pair); the
+    // read-modify-write of the event pixel (extract 32, insert 128, +1).
+    p.rw_slices.lut += 2 * c * cfg.memory.bits_per_pixel * 16 + 5 * word + 170;
+    p.rw_slices.ff += 2 * c * cfg.memory.bits_per_pixel * 2 + 5 * word;
+    // ColSad: per lane abs of a 5-bit difference (5) and its share of the
+    // column adder tree to 16 bits (6); +5 when the subtract is in LUTs;
+    // zero counts: OR of each pixel (2c) and RB&TB overlap popcounts (2nb).
+    p.col_sad.lut += lanes * (cfg.sad_in_dsp ? 11 : 16) + P * (2 * c + 2 * n * b);
+    p.col_sad.ff += lanes * 8;
+    // The subtract bound to a DSP48 (sadScale<s>: AddSub_DSP), one per lane.
+    if (cfg.sad_in_dsp) p.col_sad.dsp += static_cast<int64_t>(lanes);
+    // RowSummer: n x n block-SAD accumulators (16 bit) and two 9-bit
+    // valid-pixel counters each.
+    p.row_summer.lut += n * n * (16 + 2 * 9);
+    p.row_summer.ff += n * n * (16 + 2 * 9);
+    // FindStreamMin: n 16-bit compares and the running minimum and offset.
+    p.find_stream_min.lut += n * 20;
+    p.find_stream_min.ff += n * 21;
+    // Per-scale stage FSMs and stream handshakes.
+    p.control.lut += 500;
+    p.control.ff += 300;
+  }
+  // DVSInterface, SliceRotator (32 x 32 area counters of 16 bits in LUTRAM:
+  // 256 LUTs, and its reset loop), feedback, AXI4-Lite slave and status.
+  p.control.lut += 2000;
+  p.control.ff += 1500;
+  // Assumption: 4 DSPs in feedbackAndCombineOutputStream (dx^2, dy^2, the
+  // k*3 step, (ofx+21)*43): the 669 - 665 of Table 6.5 beside the SADs.
+  p.control.dsp += 4;
+  // Slice RAMs belong to rwSlices (the only PE touching them, §6.4.3).
+  const memory::MultiscaleSliceMemory mem(cfg.memory);
+  p.rw_slices.bram18k = mem.abmof_bram18k();
+  return p;
+}
+
+struct SfastParts {
+  Resources rw_sae, ranker, detector, condition2, pre_process, control;
+};
+
+SfastParts sfast_parts(const DesignConfig& cfg) {
+  SfastParts p;
+  const double R = cfg.sfast_ring, P = cfg.sfast_npc, L = R - 3;  // streak lengths 3..R-1
+  const double word = cfg.memory.bits_per_pixel * cfg.memory.pixels_per_word;
+  // rwSAE: 2 ring pixels a step (slice mux 128 + pixel select 32 each),
+  // RMW path 170, clear address 50; ring registers over the 7 steps.
+  p.rw_sae.lut = 2 * (word + 32) + 170 + 50;
+  p.rw_sae.ff = 2 * word * 2 + R * cfg.memory.bits_per_pixel * 7;
+  // StreakRanker: per copy R 4-bit compares (2 LUTs), a popcount to a rank
+  // (8) and the cycle-shift read (16), §6.4.2.1.
+  p.ranker.lut = P * (2 * R + 8 + 16);
+  p.ranker.ff = P * 2 * R * cfg.memory.bits_per_pixel;
+  // StreakDetector: per copy R x L rank conditions, their AND trees (2RL),
+  // the threshold check (8R) and the longest-streak select (50).
+  p.detector.lut = P * (R * L + 2 * R * L + 8 * R + 50);
+  p.detector.ff = P * R * L;
+  p.condition2.lut = 150;  // "a few logic gates" (§6.4.2.2)
+  p.condition2.ff = 100;
+  // preProcessStream: area counters in LUTRAM (1024 x 16 bit / 64) + border logic.
+  p.pre_process.lut = 256 + 200;
+  p.pre_process.ff = 200;
+  // Status counters (3 x 64 bit), AXI4-Lite slave, stream FIFOs (SRL) and FSMs.
+  p.control.lut = 500 + 540;
+  p.control.ff = 3 * 64 + 256 + 500;
+  const memory::MultiscaleSliceMemory mem(cfg.memory);
+  p.rw_sae.bram18k = mem.sfast_bram18k();
+  return p;
+}
+
+Resources sum(std::initializer_list<Resources> parts) {
+  Resources r;
+  for (auto& x : parts) r += x;
+  return r;
+}
+
+void scale(Resources& r, double lut, double ff) { r.lut *= lut, r.ff *= ff; }
+
+}  // namespace
+
+Resources abmof_raw(const DesignConfig& cfg) {
+  const auto p = abmof_parts(cfg);
+  return sum({p.rw_slices, p.col_sad, p.row_summer, p.find_stream_min, p.control});
+}
+
+Resources sfast_raw(const DesignConfig& cfg) {
+  const auto p = sfast_parts(cfg);
+  return sum({p.rw_sae, p.ranker, p.detector, p.condition2, p.pre_process, p.control});
+}
+
+ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal) {
+  ResourceTable t;
+  // AER: the DAVIS controller is fixed VHDL logic: LUT/FF as Table 6.5
+  // reports them (not a prediction). Its BRAMs are its FIFOs, mapped by the
+  // same rule: the DVS event FIFO and the x/y/ts/pol FIFOs into the IPs
+  // (16/16/64/1 bits wide, as the HLS stream types).
+  Resources aer{2147, 4845, 0, 0};
+  aer.bram18k = map_to_bram18k(cfg.dvs_fifo_depth, cfg.aer_fifo_width, PortMode::SimpleDual).primitives();
+  for (int w : {16, 16, 64, 1})
+    aer.bram18k += map_to_bram18k(cfg.ip_fifo_depth, w, PortMode::SimpleDual).primitives();
+  t.rows.push_back({"aer", aer});
+
+  auto s = sfast_parts(cfg);
+  for (auto* r : {&s.rw_sae, &s.ranker, &s.detector, &s.condition2, &s.pre_process, &s.control})
+    scale(*r, cal.lut_sfast, cal.ff_sfast);
+  t.rows.push_back({"sfast", sum({s.rw_sae, s.ranker, s.detector, s.condition2, s.pre_process, s.control})});
+  auto a = abmof_parts(cfg);
+  for (auto* r : {&a.rw_slices, &a.col_sad, &a.row_summer, &a.find_stream_min, &a.control})
+    scale(*r, cal.lut_abmof, cal.ff_abmof);
+  t.rows.push_back({"abmof", sum({a.rw_slices, a.col_sad, a.row_summer, a.find_stream_min, a.control})});
+  t.rows.push_back({"sfast.rw_sae", s.rw_sae});
+  t.rows.push_back({"sfast.streak_ranker", s.ranker});
+  t.rows.push_back({"sfast.streak_detector", s.detector});
+  t.rows.push_back({"sfast.final_corner_checking", s.condition2});
+  t.rows.push_back({"sfast.pre_process_stream", s.pre_process});
+  t.rows.push_back({"sfast.control", s.control});
+  t.rows.push_back({"abmof.rw_slices", a.rw_slices});
+  t.rows.push_back({"abmof.col_sad", a.col_sad});
+  t.rows.push_back({"abmof.row_summer", a.row_summer});
+  t.rows.push_back({"abmof.find_stream_min", a.find_stream_min});
+  t.rows.push_back({"abmof.control", a.control});
+  return t;
+}
+
+const Resources& ResourceTable::at(const std::string& module) const {
+  for (auto& r : rows)
+    if (r.module == module) return r.r;
+  throw std::out_of_range("no resource row " + module);
+}
+
+Resources ResourceTable::total() const {
+  Resources r;
+  for (auto& row : rows)
+    if (row.module.find('.') == std::string::npos) r += row.r;
+  return r;
+}
+
+nlohmann::json ResourceTable::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (auto& row : rows)
+    j[row.module] = {{"lut", row.r.lut}, {"ff", row.r.ff}, {"bram18k", row.r.bram18k}, {"dsp", row.r.dsp}};
+  return j;
+}
+
+}  // namespace edflow::power
