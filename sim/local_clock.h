@@ -92,7 +92,7 @@ class LocalClock {
   }
 
  private:
-  static constexpr int kMaxLookaheadDepth = 32;
+  static constexpr int kMaxLookaheadDepth = 256;
   std::string owner_;
   const ArrivalBound* awaiting_ = nullptr;
   Tick now_ = 0;

@@ -140,7 +140,7 @@ class TimedFifo : public FifoBase {
     Popped out{std::move(s.item), r};
     if (writer_waiting_) notify(pop_event_, writer_waiting_);
     reader_->signal_progress();
-    account(false);
+    maybe_account();
     return out;
   }
 
@@ -252,7 +252,7 @@ class TimedFifo : public FifoBase {
     pending_writes_.push_back(w);
     if (reader_waiting_) notify(push_event_, reader_waiting_);
     writer_->signal_progress();
-    account(false);
+    maybe_account();
   }
 
   // Occupancy over time: writes and reads merged in time order (reads
@@ -273,6 +273,15 @@ class TimedFifo : public FifoBase {
       }
     }
   }
+  // The merge asks the other side's horizon, which walks the pipeline's
+  // lookahead chain; batching it keeps that off the per-item path.
+  void maybe_account() {
+    const size_t pending = pending_writes_.size() + pending_reads_.size();
+    if (pending < next_account_) return;
+    account(false);
+    next_account_ = pending_writes_.size() + pending_reads_.size() + kAccountBatch;
+  }
+  static constexpr size_t kAccountBatch = 64;
   bool writer_done() const { return closed_ || writer_->finished(); }
   void apply(bool write) {
     auto& q = write ? pending_writes_ : pending_reads_;
@@ -326,6 +335,7 @@ class TimedFifo : public FifoBase {
 
   uint64_t n_push_ = 0, n_pop_ = 0;
   std::deque<Tick> pending_writes_, pending_reads_;
+  size_t next_account_ = kAccountBatch;
   Tick last_push_ = 0, last_pop_ = 0, close_time_ = 0, acct_time_ = 0;
   size_t level_ = 0;
   bool closed_ = false;

@@ -2,3 +2,6 @@ edflow_add_test(platform_run_command_test SOURCES run_command_test.cpp LIBS nloh
 add_dependencies(platform_run_command_test edflow-vp)
 edflow_add_test(platform_interrupt_test SOURCES interrupt_test.cpp LIBS edflow_io nlohmann_json::nlohmann_json)
 add_dependencies(platform_interrupt_test edflow-vp)
+find_package(ZLIB REQUIRED)
+edflow_add_test(platform_golden_test SOURCES golden_platform_test.cpp LIBS nlohmann_json::nlohmann_json ZLIB::ZLIB)
+add_dependencies(platform_golden_test edflow-vp)
