@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "synth/dvs_emulator.h"
+#include "synth/rotating_scene.h"
 #include "synth/shapes_scene.h"
 #include "synth/texture_scene.h"
 
@@ -174,6 +175,35 @@ TEST(Emulator, EventsAndGroundTruthFollowTheSceneMotion) {
   const double n = static_cast<double>(ev.size());
   const double slope = (n * stx - st * sx) / (n * stt - st * st);
   EXPECT_NEAR(slope, 200.0, 2.0);
+}
+
+// The rotating dot: every event lies on the dot's outline at its time, and
+// its ground truth is the rigid rotation omega x (p - c) there.
+TEST(Emulator, RotatingDotEventsLieOnTheDotAndCarryTheRotation) {
+  RotatingParams rp;
+  rp.size = {120, 120};
+  rp.center_x = rp.center_y = 60;
+  rp.radius_px = 40;
+  rp.dot_radius_px = 6;
+  rp.speed_start_pps = 100;
+  rp.speed_end_pps = 1000;
+  rp.duration_s = 0.5;
+  RotatingScene s(rp);
+  DvsParams p;
+  p.refractory_us = 0;
+  auto ev = run(s, p);
+  ASSERT_GT(ev.size(), 1000u);
+  for (const auto& e : ev) {
+    const double t = e.ev.t_us * 1e-6, a = s.angle(t);
+    const double d = std::hypot(e.ev.x - (60 + 40 * std::cos(a)), e.ev.y - (60 + 40 * std::sin(a)));
+    // On the 1-px antialiasing ramp around radius 6, give or take the
+    // motion between two frames (max_px_per_frame) the crossing was
+    // interpolated over.
+    ASSERT_NEAR(d, 6.0, 0.5 + p.max_px_per_frame + 1e-3) << "t=" << t;
+    const double w = s.omega(t);
+    ASSERT_NEAR(e.vx_pps, -w * (e.ev.y - 60), 1e-3 * std::abs(w * 60) + 1e-3);
+    ASSERT_NEAR(e.vy_pps, w * (e.ev.x - 60), 1e-3 * std::abs(w * 60) + 1e-3);
+  }
 }
 
 }  // namespace
