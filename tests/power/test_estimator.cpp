@@ -1,0 +1,156 @@
+// The estimator: quiet vs busy streams differ only in the activity part; the
+// operating-point formulas equal the reference's per-event work; power moves
+// with the design as the formulas say; stats and time series.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "power/estimator.h"
+#include "power/operating_point.h"
+#include "power/reference_activity.h"
+#include "power/thesis_figures.h"
+
+using namespace edflow::power;
+
+namespace {
+
+const TechProfile& fpga() {
+  static const TechProfile p = load_profile(profile_path("xc7z100-1"));
+  return p;
+}
+
+// A bar of events sweeping right at `rate` events/s for `seconds`: enough
+// structure for corners and matches once the slices have rotated.
+Activity stream_activity(double rate, double seconds) {
+  edflow::ref::EdflowReference ref;
+  const edflow::memory::MultiscaleSliceMemory mem;
+  ReferenceActivity act(mem);
+  const int64_t n = static_cast<int64_t>(rate * seconds);
+  for (int64_t i = 0; i < n; ++i) {
+    const int64_t t = static_cast<int64_t>(static_cast<double>(i) / rate * 1e6);
+    const int x = 60 + static_cast<int>((t / 200) % 200) + static_cast<int>(i % 3);
+    const int y = 60 + static_cast<int>((i * 7) % 120);
+    act.add(ref.process(edflow::Event{t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), 1}));
+  }
+  return act.activity(seconds);
+}
+
+PowerEstimate power_of(const Activity& a, const DesignConfig& cfg = {}) {
+  return estimate_power(fpga(), estimate_resources(cfg, fpga().calibration), a, 100.0);
+}
+
+}  // namespace
+
+TEST(Estimator, ReproducesFig620AtTheBusyPoint) {
+  const auto busy = power_of(operating_activity({}, busy_point()));
+  const auto quiet = power_of(operating_activity({}, quiet_point()));
+  EXPECT_NEAR(busy.total_dynamic_w, thesis::kTotalDynamicW, 0.01);
+  EXPECT_NEAR(busy.edflow_dynamic_w, thesis::kEdflowW, 0.01);
+  EXPECT_NEAR(busy.total_dynamic_w - quiet.total_dynamic_w, thesis::kActivitySwingW, 0.01);
+}
+
+TEST(Estimator, QuietAndBusyStreamsDifferOnlyInTheActivityPart) {
+  const auto quiet = power_of(stream_activity(2e4, 0.5));
+  const auto busy = power_of(stream_activity(4e5, 0.5));
+  EXPECT_GT(busy.activity_w, 1.5 * quiet.activity_w);
+  EXPECT_DOUBLE_EQ(busy.idle_w, quiet.idle_w);
+  EXPECT_DOUBLE_EQ(busy.fixed_w, quiet.fixed_w);
+  EXPECT_DOUBLE_EQ(busy.device_static_w, quiet.device_static_w);
+  EXPECT_NEAR(busy.total_dynamic_w - quiet.total_dynamic_w, busy.activity_w - quiet.activity_w, 1e-12);
+  for (const char* ip : {"sfast", "abmof"})
+    EXPECT_DOUBLE_EQ(busy.at(ip).idle_w, quiet.at(ip).idle_w) << ip;
+}
+
+TEST(Estimator, OperatingPointFormulasMatchTheReferenceWork) {
+  edflow::ref::AbmofAsBuilt abmof;
+  const DesignConfig cfg;
+  for (bool matched : {false, true}) {
+    for (int s = 0; s < 3; ++s) {
+      edflow::ref::ScaleWork w;
+      edflow::Event e{1000, 200, 130, 1};
+      abmof.rw_slices(s, e, 0, matched, &w);
+      const auto f = abmof_scale_work(cfg, s, matched);
+      SCOPED_TRACE(testing::Message() << "scale " << s << " matched " << matched);
+      EXPECT_EQ(w.words_read, f.words_read);
+      EXPECT_EQ(w.words_written, f.words_written);
+      EXPECT_EQ(w.words_cleared, f.words_cleared);
+    }
+  }
+  // SAD ops: the thesis's 41307 (§6.6 footnote 3) plus the NPC padding of scale 0.
+  double sads = 0;
+  for (int s = 0; s < 3; ++s) sads += abmof_scale_work(cfg, s, true).sad_ops_computed;
+  EXPECT_EQ(sads, 41307 + 2 * 25 * 49);
+}
+
+TEST(Estimator, PowerMovesWithTheDesignAsTheFormulasSay) {
+  const auto op = busy_point();
+  const auto base = power_of(operating_activity({}, op));
+  const double e_dsp = fpga().energy_pj[static_cast<size_t>(Action::SadDsp)];
+  const double e_lut = fpga().energy_pj[static_cast<size_t>(Action::SadLut)];
+  const double k = fpga().calibration.activity;
+  DesignConfig c;
+  c.match.npc_fine = 5;  // 25 / 5: no padding column -> 2 fewer columns of 25 x 49 SADs
+  const auto npc5 = power_of(operating_activity(c, op), c);
+  const double d_sads = -2.0 * 25 * 49 * op.events_per_s * op.corner_fraction;
+  EXPECT_NEAR(npc5.at("abmof.col_sad").action_w - base.at("abmof.col_sad").action_w,
+              d_sads * (e_dsp + e_lut) * 1e-12 * k, 1e-9);
+  EXPECT_GT(npc5.at("abmof").idle_w, base.at("abmof").idle_w);  // more DSPs and lanes clocked
+  // A larger sensor: scale 0 words span 128 primitives instead of 64, so
+  // every scale-0 BRAM access costs twice as much.
+  c = {};
+  c.memory.sensor_width = 640;
+  c.memory.sensor_height = 480;
+  const auto vga = power_of(operating_activity(c, op), c);
+  EXPECT_GT(vga.at("abmof.rw_slices").action_w, 1.8 * base.at("abmof.rw_slices").action_w);
+  EXPECT_GT(vga.at("abmof").idle_w, base.at("abmof").idle_w);
+  // Fewer scales: less of everything in ABMOF.
+  c = {};
+  c.memory.scales = 2;
+  const auto two = power_of(operating_activity(c, op), c);
+  EXPECT_LT(two.at("abmof").dynamic_w(), base.at("abmof").dynamic_w());
+  // The 28 nm what-if: more than 10x lower EDFLOW power (§6.6).
+  const auto asic = load_profile(profile_path("asic-28nm"));
+  const auto a = estimate_power(asic, estimate_resources({}, asic.calibration),
+                                operating_activity({}, op), 100.0);
+  EXPECT_LT(a.edflow_dynamic_w * 10, base.edflow_dynamic_w);
+}
+
+TEST(Estimator, ReadsTheStatsSectionOfAReport) {
+  nlohmann::json stats = {
+      {"top.edflow.abmof.rw_slices0", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
+      {"top.edflow.abmof.rw_slices2", {{"words_read", {{"value", 10}}}}},
+      {"top.edflow.abmof.col_sad1", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
+      {"top.edflow.sfast.rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
+      {"top.usb.link", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
+      {"top.davis.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.host", {{"packets", {{"value", 4}}}}}};
+  const auto a = activity_from_stats(stats, 1e-3, SliceAccessWidth{});
+  EXPECT_EQ(a.count("abmof.rw_slices", Action::BramRead), 10 * 64 + 10 * 8);
+  EXPECT_EQ(a.count("abmof.rw_slices", Action::BramClear), 2 * 64);
+  EXPECT_EQ(a.count("abmof.col_sad", Action::SadDsp), 1000);
+  EXPECT_EQ(a.count("sfast.rw_sae", Action::BramRead), 15 * 8);
+  EXPECT_EQ(a.count("sfast.rw_sae", Action::BramWrite), 8);
+  EXPECT_EQ(a.count("usb", Action::UsbByte), 4096);
+  EXPECT_EQ(a.total(Action::UsbPacket), 4);  // the host's packets are not counted twice
+  EXPECT_EQ(a.count("aer", Action::FifoPush), 5);
+}
+
+TEST(Estimator, TimeSeriesUsesWindowDeltas) {
+  PowerTimeSeries ts(fpga(), estimate_resources({}, fpga().calibration), 100.0);
+  auto op = busy_point();
+  op.seconds = 0.001;
+  const auto w1 = operating_activity({}, op);
+  Activity cum = w1;
+  ts.add_snapshot(cum);  // busy first millisecond
+  Activity quiet_ms = operating_activity({}, quiet_point());
+  quiet_ms.seconds = 0.001;
+  cum.seconds += 0.001;  // a quiet second millisecond: counts do not grow
+  ts.add_snapshot(cum);
+  ASSERT_EQ(ts.windows().size(), 2u);
+  EXPECT_NEAR(ts.windows()[0].total_dynamic_w, thesis::kTotalDynamicW, 0.01);
+  EXPECT_NEAR(ts.windows()[1].total_dynamic_w, thesis::kTotalDynamicW - thesis::kActivitySwingW, 0.01);
+  const auto csv = ts.csv();
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
+  EXPECT_NE(csv.find("0.001,0.002,"), std::string::npos) << csv;
+}

@@ -1,0 +1,93 @@
+// Resources against Table 6.5 and how they move on a small grid of design
+// parameters, by the amounts the formulas give.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "power/profile.h"
+#include "power/resources.h"
+#include "power/thesis_figures.h"
+
+using namespace edflow::power;
+
+namespace {
+
+Calibration shipped_factors() { return load_profile(profile_path("xc7z100-1")).calibration; }
+
+ResourceTable table(const DesignConfig& cfg) { return estimate_resources(cfg, shipped_factors()); }
+
+}  // namespace
+
+TEST(Resources, Table65) {
+  const auto t = table(DesignConfig{});
+  for (const auto& f : thesis::kTable65) {
+    SCOPED_TRACE(f.module);
+    const auto& r = t.at(f.module);
+    EXPECT_NEAR(r.lut, f.lut, 0.001 * f.lut);
+    EXPECT_NEAR(r.ff, f.ff, 0.001 * f.ff);
+    EXPECT_EQ(r.dsp, f.dsp);
+  }
+  // BRAM18K from the memory mapping alone: exact for the IPs.
+  EXPECT_EQ(t.at("sfast").bram18k, 32);
+  EXPECT_EQ(t.at("abmof").bram18k, 348);
+  // AER: its FIFOs map to 9 (DVS 2048x16: 2; x, y: 1 each; ts 64 bit: 4;
+  // pol: 1); Table 6.5 has 10. The tenth is not explained by the FIFOs the
+  // public sources name (finding, docs/power.md).
+  EXPECT_EQ(t.at("aer").bram18k, 9);
+  // PE rows add up to their IP.
+  Resources pes;
+  for (const char* m : {"abmof.rw_slices", "abmof.col_sad", "abmof.row_summer",
+                        "abmof.find_stream_min", "abmof.control"})
+    pes += t.at(m);
+  EXPECT_NEAR(pes.lut, t.at("abmof").lut, 1e-6);
+  EXPECT_EQ(pes.dsp, t.at("abmof").dsp);
+}
+
+// DSP = sum over scales of NPC x (2r+1) x b, + 4 outside the SADs.
+TEST(Resources, DspFollowsNpcBlockSizeRadiusAndScales) {
+  const auto dsp = [](const DesignConfig& c) { return table(c).at("abmof").dsp; };
+  DesignConfig c;
+  EXPECT_EQ(dsp(c), 3 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
+  c.match.npc_fine = 2;  // the thesis's NPC = 2 at the fine scale (II 91)
+  EXPECT_EQ(dsp(c), 2 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
+  c = {};
+  c.match.block_fine = 21;
+  EXPECT_EQ(dsp(c), 669 - 3 * 7 * 4);
+  c = {};
+  c.search_radius = 2;
+  EXPECT_EQ(dsp(c), 3 * 5 * 25 + 5 * 13 + 5 * 7 + 4);
+  c = {};
+  c.memory.scales = 2;
+  EXPECT_EQ(dsp(c), 669 - 49);
+  c = {};
+  c.sad_in_dsp = false;
+  EXPECT_EQ(dsp(c), 4);
+  EXPECT_GT(table(c).at("abmof.col_sad").lut, table(DesignConfig{}).at("abmof.col_sad").lut);
+}
+
+TEST(Resources, LutMovesByTheFormulaTerms) {
+  const double f = shipped_factors().lut_abmof;
+  DesignConfig c;
+  const double base = table(c).at("abmof").lut;
+  c.match.block_fine = 21;  // scale 0: b 25 -> 21, c 31 -> 27
+  // ColSad: 11 x P n db + P (2 dc + 2 n db); rwSlices: 2 dc x 4 x 16.
+  const double d = 11 * 3 * 7 * -4 + 3 * (2 * -4 + 2 * 7 * -4) + 2 * -4 * 4 * 16;
+  EXPECT_NEAR(table(c).at("abmof").lut - base, f * d, 1e-6);
+}
+
+TEST(Resources, BramFollowsResolutionScalesAndPorts) {
+  DesignConfig c;
+  c.memory.sensor_width = 640;
+  c.memory.sensor_height = 480;  // 1024 x 512 slices
+  // scale 0: 16384 x 128 -> 16Kx1 x 128 per slice; scale 1: 4096 -> 4Kx4 x 32;
+  // scale 2: 1024 -> 1Kx18 x 8 (as at 512: the true-dual-port floor).
+  EXPECT_EQ(table(c).at("abmof").bram18k, 4 * (128 + 32 + 8));
+  EXPECT_EQ(table(c).at("sfast").bram18k, 32);
+  c = {};
+  c.memory.scales = 2;
+  EXPECT_EQ(table(c).at("abmof").bram18k, 348 - 32);
+  c = {};
+  c.memory.ports = edflow::memory::PortMode::SimpleDual;
+  EXPECT_EQ(table(c).at("abmof").bram18k, 348 - 16);
+  EXPECT_EQ(table(c).at("sfast").bram18k, 16);
+}
