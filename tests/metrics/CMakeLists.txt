@@ -3,3 +3,4 @@ edflow_add_test(metrics_accuracy_test SOURCES accuracy_test.cpp LIBS edflow_metr
 edflow_add_test(metrics_slice_clock_test SOURCES slice_clock_test.cpp LIBS edflow_metrics ZLIB::ZLIB)
 edflow_add_test(metrics_efast_test SOURCES efast_test.cpp LIBS edflow_metrics)
 edflow_add_test(metrics_abmof_accuracy_test SOURCES abmof_accuracy_test.cpp LIBS edflow_metrics)
+edflow_add_test(metrics_flow_run_golden_test SOURCES flow_run_golden_test.cpp LIBS edflow_metrics edflow_io)
