@@ -149,12 +149,17 @@ int run_accuracy(const AccuracyOptions& o) {
     csv += metrics::csv_row(metrics::to_string(r.mode), r.acc) +
            fmt::format(",{},{},{:.2f}\n", r.corners, r.slices.value("count", 0), r.wall_s);
     const auto& a = r.acc;
-    std::cout << fmt::format("{:6}: {} events, {:.2f} % processed, density {:.2f} %, global flow [{:.2f}, {:.2f}] "
-                             "px/s (GT [{:.2f}, {:.2f}], error {:.2f} %), AEE {:.2f} px/s = {:.3f} px, AAE {:.2f} "
-                             "deg, outliers {:.2f} %, {} slices, {:.1f} s\n",
+    std::cout << fmt::format("{:6}: {} events, {:.2f} % processed, density {:.2f} %, global flow [{:.2f}, {:.2f}] px/s",
                              metrics::to_string(r.mode), a.events, a.processed_pct, a.density_pct, a.flow_x.mean,
-                             a.flow_y.mean, a.gt_x.mean, a.gt_y.mean, a.global_flow_error_pct, a.aee_pps.mean,
-                             a.aee_px.mean, a.aae_deg.mean, a.outlier_pct, r.slices.value("count", 0), r.wall_s);
+                             a.flow_y.mean);
+    if (a.evaluated)
+      std::cout << fmt::format(" (GT [{:.2f}, {:.2f}], error {:.2f} %), AEE {:.2f} px/s = {:.3f} px, AAE {:.2f} deg, "
+                               "outliers {:.2f} %",
+                               a.gt_x.mean, a.gt_y.mean, a.global_flow_error_pct, a.aee_pps.mean, a.aee_px.mean,
+                               a.aae_deg.mean, a.outlier_pct);
+    else
+      std::cout << " (no ground truth)";
+    std::cout << fmt::format(", {} slices, {:.1f} s\n", r.slices.value("count", 0), r.wall_s);
   }
   auto write = [](const std::string& path, const std::string& text) {
     std::ofstream f(path);
