@@ -20,8 +20,10 @@ struct RunOptions {
 
 std::function<int()> setup(CLI::App& sub) {
   auto o = std::make_shared<RunOptions>();
-  sub.add_option("--input,-i", o->req.input, "recording to replay (any supported format)")
-      ->required();
+  auto* input = sub.add_option("--input,-i", o->req.input, "recording to replay (any supported format)");
+  auto* gen = sub.add_option("--generate", o->req.generate,
+                             "generate the stream instead: random|rows|row[:rate_meps=R,events=N,seed=S,width=W,height=H]");
+  input->excludes(gen);
   sub.add_option("--report,-r", o->report, "write the JSON report here");
   sub.add_option("--platform", o->platform, "platform to build")->check(CLI::IsMember({"davis346zynq"}));
   sub.add_option("--config,-c", o->req.config_file, "TOML file of parameters");
@@ -43,6 +45,8 @@ std::function<int()> setup(CLI::App& sub) {
                "skip and count out-of-range or backward events instead of stopping");
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   return [o]() {
+    if (o->req.input.empty() && o->req.generate.empty())
+      throw std::invalid_argument("give --input FILE or --generate PATTERN");
     o->req.progress = !o->quiet;
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "platforms/davis346zynq/davis346zynq.h"
+#include "platforms/davis346zynq/stream_generator.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
@@ -31,7 +32,10 @@ RunResult run_platform(const RunRequest& req) {
   sim::ConfigBinder binder;
   configure(cfg, binder, req);
 
-  auto reader = std::make_unique<io::ReplayFilter>(io::open_reader(req.input, req.reader), req.replay);
+  std::unique_ptr<io::EventReader> source;
+  if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
+  else source = io::open_reader(req.input, req.reader);
+  auto reader = std::make_unique<io::ReplayFilter>(std::move(source), req.replay);
   std::unique_ptr<io::EventWriter> host_out;
   if (!req.host_output.empty()) {
     io::StreamInfo info = reader->info();

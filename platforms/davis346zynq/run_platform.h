@@ -12,7 +12,8 @@
 namespace edflow::davis {
 
 struct RunRequest {
-  std::string input;
+  std::string input;                     // a file, or
+  std::string generate;                  // a generated stream (stream_generator.h)
   io::ReaderOptions reader;
   io::ReplayOptions replay;
   std::string config_file;               // TOML, optional
