@@ -8,6 +8,8 @@
 #include <systemc>
 #include <tlm>
 
+#include "models/bus/access_time.h"
+
 namespace edflow::bus {
 
 struct AxiLiteResult {
@@ -17,10 +19,13 @@ struct AxiLiteResult {
 };
 
 // `delay` goes in as the initiator's offset from kernel time and comes out
-// increased by what the transfer cost.
+// increased by what the transfer cost. With `at`, the access carries that
+// absolute time (AccessTime) and *at comes out as the time it completed;
+// `initiator` is the clock that moves with it (see access_time.h).
 template <class Socket>
 AxiLiteResult axi_lite_transfer(Socket& socket, bool is_write, uint64_t addr, uint32_t data,
-                                sc_core::sc_time& delay) {
+                                sc_core::sc_time& delay, sim::Tick* at = nullptr,
+                                sim::LocalClock* initiator = nullptr) {
   tlm::tlm_generic_payload p;
   unsigned char buf[4];
   std::memcpy(buf, &data, 4);
@@ -32,7 +37,17 @@ AxiLiteResult axi_lite_transfer(Socket& socket, bool is_write, uint64_t addr, ui
   p.set_byte_enable_ptr(nullptr);
   p.set_dmi_allowed(false);
   p.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+  AccessTime when;
+  if (at) {
+    when.t = *at;
+    when.initiator = initiator;
+    p.set_extension(&when);
+  }
   socket->b_transport(p, delay);
+  if (at) {
+    *at = when.t;
+    p.clear_extension(&when);  // on the stack: the payload must not free it
+  }
   AxiLiteResult r;
   r.status = p.get_response_status();
   if (!is_write) std::memcpy(&r.data, buf, 4);

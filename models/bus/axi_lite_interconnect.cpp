@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "models/bus/access_time.h"
+
 namespace edflow::bus {
 
 AxiLiteInterconnect::AxiLiteInterconnect(const sc_core::sc_module_name& name,
@@ -38,7 +40,7 @@ int AxiLiteInterconnect::decode(uint64_t addr) const {
 }
 
 void AxiLiteInterconnect::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
-  delay += sim::to_sc_time(clk_.cycles(decode_cycles_));
+  add_access_cost(p, delay, clk_.cycles(decode_cycles_));
   const uint64_t addr = p.get_address();
   const int i = decode(addr);
   if (i < 0) {

@@ -1,5 +1,7 @@
 #include "models/bus/register_file.h"
 
+#include "models/bus/access_time.h"
+
 #include <cstring>
 #include <stdexcept>
 
@@ -95,7 +97,9 @@ void RegisterFile::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& de
     for (unsigned b = 0; b < 4; ++b)
       if (len && be[b % len] == TLM_BYTE_ENABLED) mask |= 1u << b;
   }
-  const sim::Tick t = sim::kernel_now() + delay.value() + clk_.cycles(access_cycles_);
+  // The handshake first: the access takes effect at its end.
+  const sim::Tick t = access_start(p, delay) + clk_.cycles(access_cycles_);
+  add_access_cost(p, delay, clk_.cycles(access_cycles_));
   uint32_t word = 0;
   const bool is_write = p.is_write();
   if (is_write) std::memcpy(&word, p.get_data_ptr(), 4);
@@ -104,7 +108,6 @@ void RegisterFile::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& de
                           ? tlm::TLM_ADDRESS_ERROR_RESPONSE
                           : access(is_write, offset, &word, t, mask);
   if (!is_write && status == tlm::TLM_OK_RESPONSE) std::memcpy(p.get_data_ptr(), &word, 4);
-  delay = sim::to_sc_time(t - sim::kernel_now());
   p.set_response_status(status);
 }
 

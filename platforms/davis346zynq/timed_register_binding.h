@@ -41,4 +41,14 @@ void bind_status(bus::RegisterFile& rf, const char* lo, const char* hi, const ch
   });
 }
 
+// The PS is the only reader of a status register and the only writer of a
+// configuration register (the socket bridge goes through the PS). The
+// reader binding lets a register written on every event drop the history
+// the reader can no longer ask for (sim::TimedRegister::bind_reader, where
+// the core has it).
+template <class R>
+void bind_ps_reader(R& r, sim::LocalClock& ps) {
+  if constexpr (requires { r.bind_reader(ps); }) r.bind_reader(ps);
+}
+
 }  // namespace edflow::davis

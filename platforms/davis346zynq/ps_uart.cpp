@@ -1,0 +1,86 @@
+#include "platforms/davis346zynq/ps_uart.h"
+
+#include <poll.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace edflow::davis {
+
+PsUart::PsUart(double baud, int fifo_depth, std::ostream* echo)
+    // 8N1: start bit, 8 data bits, stop bit.
+    : char_time_(static_cast<sim::Tick>(std::llround(10.0 / baud * 1e12))),
+      depth_(static_cast<size_t>(fifo_depth)),
+      echo_(echo) {
+  if (baud <= 0 || fifo_depth < 1) throw std::invalid_argument("uart: baud and FIFO depth must be positive");
+}
+
+void PsUart::queue_rx(sim::Tick t, const std::string& bytes) {
+  for (char c : bytes) {
+    t = std::max(t, last_rx_) + char_time_;  // a byte is received after its 10 bit times
+    incoming_.emplace_back(t, c);
+    last_rx_ = t;
+  }
+}
+
+void PsUart::poll_live(sim::Tick t) {
+  if (live_fd_ < 0) return;
+  pollfd p{live_fd_, POLLIN, 0};
+  while (::poll(&p, 1, 0) > 0 && (p.revents & POLLIN)) {
+    char buf[64];
+    const ssize_t n = ::read(live_fd_, buf, sizeof buf);
+    if (n <= 0) {
+      live_fd_ = -1;  // end of input: the console stays as it is
+      return;
+    }
+    queue_rx(t, std::string(buf, static_cast<size_t>(n)));
+  }
+}
+
+void PsUart::take_arrivals(sim::Tick t) {
+  while (!incoming_.empty() && incoming_.front().first <= t) {
+    if (rx_fifo_.size() >= depth_) ++overruns_;
+    else rx_fifo_.push_back(incoming_.front().second);
+    incoming_.pop_front();
+  }
+}
+
+std::optional<char> PsUart::getc(sim::Tick t) {
+  poll_live(t);
+  take_arrivals(t);
+  if (rx_fifo_.empty()) return std::nullopt;
+  const char c = rx_fifo_.front();
+  rx_fifo_.pop_front();
+  ++received_;
+  return c;
+}
+
+sim::Tick PsUart::next_rx_arrival() const {
+  if (!rx_fifo_.empty()) return 0;
+  return incoming_.empty() ? sim::kNever : incoming_.front().first;
+}
+
+sim::Tick PsUart::putc(char c, sim::Tick t) {
+  while (!tx_done_.empty() && tx_done_.front() <= t) tx_done_.pop_front();
+  if (tx_done_.size() >= depth_) {  // full: wait until the oldest byte has left
+    t = tx_done_.front();
+    tx_done_.pop_front();
+  }
+  const sim::Tick start = tx_done_.empty() ? t : std::max(t, tx_done_.back());
+  tx_done_.push_back(start + char_time_);
+  transcript_ += c;
+  if (c != '\r') {
+    if (!line_open_) lines_.emplace_back(t, std::string());
+    line_open_ = c != '\n';
+    if (c != '\n') lines_.back().second += c;
+  }
+  if (echo_) {
+    echo_->put(c);
+    if (c == '\n' || c == ':' || c == ' ') echo_->flush();
+  }
+  return t;
+}
+
+}  // namespace edflow::davis

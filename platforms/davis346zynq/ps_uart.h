@@ -1,0 +1,67 @@
+// The PS UART the console firmware talks to (Zynq UART0 as a byte pipe):
+// bytes take 10 bit times each at the baud rate, both directions have a
+// 64-byte FIFO (the Zynq UART's), a received byte that finds the RX FIFO
+// full is lost (overrun, counted), and a write while the TX FIFO is full
+// waits for a byte to leave. Plain C++ on simulated time; the PS model
+// calls it at its local time.
+//
+// Input comes from a script (bytes arriving at given simulated times,
+// deterministic) or live from a file descriptor (the terminal: a byte is
+// stamped with the PS's time when it is first polled). Output goes to an
+// optional stream (the terminal) and is kept as a time-stamped transcript.
+#pragma once
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim/time.h"
+
+namespace edflow::davis {
+
+class PsUart {
+ public:
+  PsUart(double baud, int fifo_depth, std::ostream* echo);
+
+  sim::Tick char_time() const { return char_time_; }
+
+  // Bytes arriving back to back from t on (the last queued byte first).
+  void queue_rx(sim::Tick t, const std::string& bytes);
+  // Reads live input from fd (non-blocking) whenever the PS polls.
+  void set_live_input(int fd) { live_fd_ = fd; }
+  // The next byte received by t, if any.
+  std::optional<char> getc(sim::Tick t);
+  // When the next byte arrives (kNever: none queued, live input unknown).
+  sim::Tick next_rx_arrival() const;
+  // A byte written at t: returns when the write returns (>= t).
+  sim::Tick putc(char c, sim::Tick t);
+
+  const std::string& transcript() const { return transcript_; }
+  // Output lines with the time their first byte was written.
+  const std::vector<std::pair<sim::Tick, std::string>>& lines() const { return lines_; }
+  uint64_t overruns() const { return overruns_; }
+  uint64_t received() const { return received_; }
+
+ private:
+  void poll_live(sim::Tick t);
+  void take_arrivals(sim::Tick t);
+
+  sim::Tick char_time_;
+  size_t depth_;
+  std::ostream* echo_;
+  int live_fd_ = -1;
+  std::deque<std::pair<sim::Tick, char>> incoming_;  // arrival time, byte
+  std::deque<char> rx_fifo_;
+  std::deque<sim::Tick> tx_done_;  // when each byte in the TX FIFO has left
+  sim::Tick last_rx_ = 0;
+  std::string transcript_;
+  std::vector<std::pair<sim::Tick, std::string>> lines_;
+  bool line_open_ = false;
+  uint64_t overruns_ = 0;
+  uint64_t received_ = 0;
+};
+
+}  // namespace edflow::davis
