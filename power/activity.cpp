@@ -3,6 +3,7 @@
 #include <array>
 #include <cctype>
 #include <stdexcept>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -46,20 +47,42 @@ namespace {
 
 bool has(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
 
-// "top.edflow.abmof.rw_slices0" -> "abmof.rw_slices"; the IP is the segment
-// naming it, the PE the segment after it, digits (a scale) dropped.
-std::string module_of(const std::string& path) {
-  for (const char* ip : {"abmof", "sfast"}) {
-    const auto at = path.find(std::string(".") + ip);
-    if (at == std::string::npos && path.rfind(ip, 0) != 0) continue;
-    const size_t start = at == std::string::npos ? 0 : at + 1;
-    const size_t dot = path.find('.', start);
-    if (dot == std::string::npos) return ip;
-    std::string pe = path.substr(dot + 1, path.find('.', dot + 1) - dot - 1);
-    while (!pe.empty() && (std::isdigit(static_cast<unsigned char>(pe.back())) || pe.back() == '_'))
-      pe.pop_back();
-    if (pe.size() > 6 && pe.compare(pe.size() - 6, 6, "_scale") == 0) pe.resize(pe.size() - 6);
-    return std::string(ip) + (pe.empty() ? "" : "." + pe);
+// Tokens of a path split at '.' and '_'.
+std::vector<std::string> tokens(const std::string& s) {
+  std::vector<std::string> out(1);
+  for (char ch : s) {
+    if (ch == '.' || ch == '_') {
+      if (!out.back().empty()) out.emplace_back();
+    } else {
+      out.back() += ch;
+    }
+  }
+  if (out.back().empty()) out.pop_back();
+  return out;
+}
+
+// A scale token: "s0", "scale1", "2".
+bool is_scale(const std::string& t) {
+  size_t i = t.rfind("scale", 0) == 0 ? 5 : (t.size() > 1 && t[0] == 's') ? 1 : 0;
+  if (i >= t.size()) return false;
+  for (; i < t.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(t[i]))) return false;
+  return true;
+}
+
+// The platform's names (platforms/davis346zynq): PEs "top.edflow.abmof_s0_rw_slices",
+// "top.edflow.sfast_rw_sae"; FIFOs "top.edflow.abmof.s0.columns",
+// "top.edflow.sfast.pre_to_rw". A PE maps to "<ip>.<pe>" without its scale
+// (abmof.rw_slices), every FIFO of an IP to "<ip>.streams".
+std::string module_of(const std::string& path, bool fifo) {
+  const auto t = tokens(path);
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] != "abmof" && t[i] != "sfast") continue;
+    if (fifo) return t[i] + ".streams";
+    std::string pe;
+    for (size_t j = i + 1; j < t.size(); ++j)
+      if (!is_scale(t[j])) pe += (pe.empty() ? "" : "_") + t[j];
+    return pe.empty() ? t[i] : t[i] + "." + pe;
   }
   if (has(path, "usb")) return "usb";
   if (has(path, "dvs") || has(path, "aer") || has(path, "multiplexer") || has(path, "sensor"))
@@ -67,11 +90,10 @@ std::string module_of(const std::string& path) {
   return "platform";
 }
 
-// The scale a slice PE works on: the last digit of its path (rw_slices0,
-// rw_slices_scale1, scale2.rw_slices).
+// The scale a slice PE works on: its scale token (s0, scale1), else 0.
 size_t scale_of(const std::string& path) {
-  for (auto it = path.rbegin(); it != path.rend(); ++it)
-    if (std::isdigit(static_cast<unsigned char>(*it))) return static_cast<size_t>(*it - '0');
+  for (auto& t : tokens(path))
+    if (is_scale(t)) return static_cast<size_t>(std::stoi(t.substr(t.find_first_of("0123456789"))));
   return 0;
 }
 
@@ -89,7 +111,7 @@ Activity activity_from_stats(const nlohmann::json& stats, double seconds,
   a.seconds = seconds;
   for (auto& [path, g] : stats.items()) {
     if (has(path, "host")) continue;  // the host PC is off chip
-    const std::string m = module_of(path);
+    const std::string m = module_of(path, g.contains("pushes"));
     a.add(m, Action::FifoPush, value(g, "pushes"));
     a.add(m, Action::FifoPop, value(g, "pops"));
     a.add(m, Action::RegisterAccess, value(g, "reads") + value(g, "writes"));

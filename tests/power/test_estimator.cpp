@@ -8,6 +8,7 @@
 
 #include "power/estimator.h"
 #include "power/operating_point.h"
+#include "power/report_section.h"
 #include "power/reference_activity.h"
 #include "power/thesis_figures.h"
 
@@ -117,13 +118,16 @@ TEST(Estimator, PowerMovesWithTheDesignAsTheFormulasSay) {
 }
 
 TEST(Estimator, ReadsTheStatsSectionOfAReport) {
+  // Names as the platform registers them (platforms/davis346zynq).
   nlohmann::json stats = {
-      {"top.edflow.abmof.rw_slices0", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
-      {"top.edflow.abmof.rw_slices2", {{"words_read", {{"value", 10}}}}},
-      {"top.edflow.abmof.col_sad1", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
-      {"top.edflow.sfast.rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
-      {"top.usb.link", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
-      {"top.davis.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.edflow.abmof_s0_rw_slices", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
+      {"top.edflow.abmof_s2_rw_slices", {{"words_read", {{"value", 10}}}}},
+      {"top.edflow.abmof_s1_col_sad", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
+      {"top.edflow.sfast_rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
+      {"top.edflow.abmof.s0.columns", {{"pushes", {{"value", 31}}}, {"pops", {{"value", 31}}}}},
+      {"top.usb", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
+      {"top.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.dvs_state_machine", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
       {"top.host", {{"packets", {{"value", 4}}}}}};
   const auto a = activity_from_stats(stats, 1e-3, SliceAccessWidth{});
   EXPECT_EQ(a.count("abmof.rw_slices", Action::BramRead), 10 * 64 + 10 * 8);
@@ -134,6 +138,8 @@ TEST(Estimator, ReadsTheStatsSectionOfAReport) {
   EXPECT_EQ(a.count("usb", Action::UsbByte), 4096);
   EXPECT_EQ(a.total(Action::UsbPacket), 4);  // the host's packets are not counted twice
   EXPECT_EQ(a.count("aer", Action::FifoPush), 5);
+  EXPECT_EQ(a.count("aer", Action::AerHandshake), 8);
+  EXPECT_EQ(a.count("abmof.streams", Action::FifoPop), 31);
 }
 
 TEST(Estimator, TimeSeriesUsesWindowDeltas) {
@@ -153,4 +159,22 @@ TEST(Estimator, TimeSeriesUsesWindowDeltas) {
   const auto csv = ts.csv();
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3);
   EXPECT_NE(csv.find("0.001,0.002,"), std::string::npos) << csv;
+}
+
+TEST(ReportSection, UsesTheRunConfigurationAndStats) {
+  const nlohmann::json stats = {
+      {"top.sensor", {{"items_in", {{"value", 1000}}}}},
+      {"top.edflow.abmof_s0_rw_slices", {{"words_read", {{"value", 1000}}}}}};
+  const nlohmann::json config = {{"match.npc_fine", {{"value", 2}}},
+                                 {"abmof.sensor_width", {{"value", 640}}},
+                                 {"abmof.sensor_height", {{"value", 480}}},
+                                 {"clock_mhz", {{"value", 100.0}}}};
+  const auto s = power_section(stats, 1e-3, config);
+  EXPECT_EQ(s["resources"]["abmof"]["dsp"].get<int>(), 2 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
+  EXPECT_EQ(s["resources"]["abmof"]["bram18k"].get<int>(), 4 * (128 + 32 + 8));
+  // 1000 scale-0 words of 128 primitives each at 12 pJ x activity factor, in 1 ms.
+  const double expect = 1000 * 128 * 12e-12 * fpga().calibration.activity / 1e-3;
+  EXPECT_NEAR(s["power"]["modules"]["abmof.rw_slices"]["activity_w"].get<double>(), expect, 1e-12);
+  EXPECT_GT(s["power"]["energy_per_event_nj"].get<double>(), 0);
+  EXPECT_NE(power_summary(s).find("abmof.rw_slices"), std::string::npos);
 }

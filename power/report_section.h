@@ -1,0 +1,28 @@
+// The `power` section of a run report: resources and power from the run's
+// own statistics (sim::StatRegistry) over its simulated time, with the
+// design parameters taken from the run's effective configuration. The
+// platform calls power_section() after a run when --power is given.
+#pragma once
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "power/resources.h"
+
+namespace edflow::power {
+
+// The design parameters the resource formulas need, read from a report's
+// effective configuration ({"name": {"value": ...}}): match.*, the sensor
+// size (abmof.sensor_width/height), aer.dvs_fifo_depth, edflow.fifo.ip_input.
+// Parameters the run does not have keep their as-built defaults.
+void design_from_config(const nlohmann::json& effective, DesignConfig& cfg);
+
+// stats: sim::StatRegistry::instance().to_json() (the report's "stats").
+nlohmann::json power_section(const nlohmann::json& stats, double simulated_seconds,
+                             const nlohmann::json& effective_config,
+                             const std::string& profile = "xc7z100-1");
+
+// A few terminal lines: per-module power beside the resource table.
+std::string power_summary(const nlohmann::json& section);
+
+}  // namespace edflow::power
