@@ -4,7 +4,8 @@
 # built), plus the feedback experiment of §6.5.3 (thesis variant) on the
 # rotating-dot ramp. Every number in the page comes from these runs.
 #   scenarios/synth/accuracy_table.sh [BUILD_DIR]   (default: build)
-# About 10 minutes on 2 cores; the outputs stay in BUILD_DIR/accuracy/.
+# About 10 minutes on 2 idle cores; the outputs stay in BUILD_DIR/accuracy/.
+# REUSE=1 keeps the runs already in BUILD_DIR/accuracy/ and only rewrites the page.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD=${1:-build}
@@ -15,6 +16,7 @@ mkdir -p "$OUT"
 
 run_scene() {  # scene [accuracy options...]
   local s=$1; shift
+  if [ "${REUSE:-0}" = 1 ] && [ -f "$OUT/$s.md" ]; then return; fi
   "$BIN" synth "scenarios/synth/$s.toml" -o "$OUT/$s.aedat" > "$OUT/$s.synth.txt"
   "$BIN" accuracy --input "$OUT/$s.aedat" --gt "$OUT/$s.gt.csv" --label "$s" \
     --json "$OUT/$s.json" --csv "$OUT/$s.csv" --slices-csv "$OUT/$s.slices.csv" \
@@ -58,7 +60,9 @@ degrees (2-D angle); outliers: KITTI 2015 (error above 3 px *and* 5 % of
 |GT|); d_avg = mean |vector| (px) per slice, median over the second half of
 the slices. Flow = -(ofx, ofy) / (t(slice t-d1) - t(slice t-d2)), each slice's
 time the mean of its first and last event (§3.2.1). Noise events are scored
-against the scene motion at their pixel (zero on a static background).
+against the scene motion at their pixel (zero on a static background). On
+the rotating scenes the mean truth is near zero, so their GF error is
+meaningless: read AEE and AAE there.
 
 HEAD
   echo "## Targets of issue 4"
@@ -75,7 +79,9 @@ HEAD
   for s in boxes shapes_corners moving_edges; do
     pd=$(col "$OUT/$s.csv" dense processed_pct); ps=$(col "$OUT/$s.csv" sfast processed_pct)
     ad=$(col "$OUT/$s.csv" dense aee_pps); as=$(col "$OUT/$s.csv" sfast aee_pps)
-    echo "| $s: SFAST processes far fewer events than dense and lowers AEE | processed $ps % vs $pd %; AEE $as vs $ad px/s | $(awk -v a="$as" -v b="$ad" -v p="$ps" -v q="$pd" 'BEGIN{print (a<b && p<0.2*q)?"met":"NOT met"}') |"
+    gd=$(col "$OUT/$s.csv" dense global_flow_error_pct); gs=$(col "$OUT/$s.csv" sfast global_flow_error_pct)
+    # Lower means lower by more than 5 %: a smaller difference is a tie.
+    echo "| $s: SFAST processes far fewer events than dense and lowers AEE | processed $ps % vs $pd %; AEE $as vs $ad px/s (GF error $gs vs $gd %) | $(awk -v a="$as" -v b="$ad" -v p="$ps" -v q="$pd" 'BEGIN{if (p>=0.2*q) print "NOT met (events)"; else if (a<0.95*b) print "met"; else if (a<=1.05*b) print "tie (within 5 %)"; else print "NOT met (AEE higher)"}') |"
   done
   echo
   for s in "${scenes[@]}" rotating_dot_ramp; do
