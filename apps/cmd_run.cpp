@@ -6,6 +6,7 @@
 
 #include "apps/command.h"
 #include "platforms/davis346zynq/run_platform.h"
+#include "power/report_section.h"
 #include "sim/report.h"
 
 namespace {
@@ -16,6 +17,8 @@ struct RunOptions {
   std::string platform = "davis346zynq";
   std::string crop;
   bool quiet = false;
+  bool power = false;  // --power: add the power/resource section (power/)
+  std::string power_profile = "xc7z100-1";
 };
 
 std::function<int()> setup(CLI::App& sub) {
@@ -26,7 +29,15 @@ std::function<int()> setup(CLI::App& sub) {
   input->excludes(gen);
   sub.add_option("--report,-r", o->report, "write the JSON report here");
   sub.add_option("--platform", o->platform, "platform to build")->check(CLI::IsMember({"davis346zynq"}));
+  sub.add_option("--variant", o->req.variant, "starting point: as-built (default) or thesis")
+      ->check(CLI::IsMember({"as-built", "thesis"}));
   sub.add_option("--config,-c", o->req.config_file, "TOML file of parameters");
+  sub.add_flag("--console", o->req.console,
+               "run the PS firmware with its A.5 console on this terminal (paced to real time)");
+  sub.add_option("--script", o->req.console_script,
+                 "run the PS firmware with console keystrokes at simulated times from this file");
+  sub.add_option("--bridge", o->req.bridge_port,
+                 "run the PS firmware and serve the AXI4-Lite bridge on this loopback port (0: any)");
   sub.add_option("--set", o->req.assignments, "parameter override name=value (repeatable)");
   sub.add_option("--rows", o->req.rows_output,
                  "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");
@@ -43,6 +54,9 @@ std::function<int()> setup(CLI::App& sub) {
                                     "override the sensor height");
   sub.add_flag("--skip-bad-events", [o](int64_t) { o->req.reader.policy = edflow::io::BadDataPolicy::SkipAndCount; },
                "skip and count out-of-range or backward events instead of stopping");
+  sub.add_flag("--power", o->power, "estimate power and resources from the run's activity");
+  sub.add_option("--power-profile", o->power_profile,
+                 "technology profile for --power (power/profiles: xc7z100-1, asic-28nm, or a path)");
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
@@ -51,8 +65,14 @@ std::function<int()> setup(CLI::App& sub) {
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
     auto result = edflow::davis::run_platform(o->req);
+    if (o->power)
+      result.report["power"] = edflow::power::power_section(
+          result.report["stats"], result.report["run"]["simulated_time_s"].get<double>(),
+          result.report["config"], o->power_profile);
     if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
+    if (!o->quiet && result.report.contains("power"))
+      std::cout << edflow::power::power_summary(result.report["power"]);
     if (!result.ok) {
       std::cerr << "edflow-vp: error: " << result.error << "\n";
       return 1;

@@ -23,7 +23,10 @@ class Stage : public sim::Pe {
   SC_HAS_PROCESS(Stage);
   Stage(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
         sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out)
-      : Pe(name, clk), in_(in), out_(out) {
+      : Pe(name, clk), in_(in), out_(out),
+        work_(stat_group().counter("work_time", "ps",
+                                   "time the PE's own work took (its cycle formula), without waiting "
+                                   "for streamed input or output room")) {
     SC_THREAD(run);
   }
 
@@ -50,6 +53,7 @@ class Stage : public sim::Pe {
   void step(In& x, Out& o) {
     const sim::Tick upstream_end = stream_end(x);
     const Cost c = process(x, o);
+    work_ += cycles(c.ii);
     sim::Tick end = accepted_at() + cycles(c.ii);
     if (upstream_end && upstream_end + cycles(1) > end) end = upstream_end + cycles(1);
     const uint64_t busy = (end - accepted_at()) / clock_domain().period();
@@ -62,6 +66,7 @@ class Stage : public sim::Pe {
 
   sim::TimedFifo<In>& in_;
   sim::TimedFifo<Out>& out_;
+  sim::Counter& work_;
 };
 
 }  // namespace edflow::pe

@@ -49,8 +49,9 @@ struct UsbConfig {
                               2, 65536};
   Param<double> bandwidth_mbyte_s{40.0, "usb.bandwidth_mbyte_s",
                                   "assumption: sustained bulk payload bandwidth, MB/s (480 Mbit/s "
-                                  "line rate less protocol and host scheduling)",
-                                  0.001, 60.0};
+                                  "line rate less protocol and host scheduling; above 60 is a "
+                                  "what-if beyond USB 2.0)",
+                                  0.001, 1e6};
   Param<int> packet_overhead_bytes{20, "usb.packet_overhead_bytes",
                                    "assumption: per-packet cost of token, PID, CRC, handshake "
                                    "and inter-packet gaps, in byte times",

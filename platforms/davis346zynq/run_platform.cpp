@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "platforms/davis346zynq/davis346zynq.h"
+#include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
@@ -13,8 +14,13 @@
 
 namespace edflow::davis {
 
-static void configure(PlatformConfig& cfg, sim::ConfigBinder& binder, const RunRequest& req) {
+static void configure(PlatformConfig& cfg, PsConfig& ps, sim::ConfigBinder& binder,
+                      const RunRequest& req) {
+  if (req.variant == "thesis") cfg.edflow = EdflowConfig::thesis();
+  else if (req.variant != "as-built")
+    throw std::invalid_argument("--variant: '" + req.variant + "' is not as-built or thesis");
   binder.bind(cfg);
+  binder.bind(ps);
   if (!req.config_file.empty()) binder.load_toml(req.config_file);
   for (auto& a : req.assignments) binder.set_assignment(a);
   cfg.validate();
@@ -23,14 +29,17 @@ static void configure(PlatformConfig& cfg, sim::ConfigBinder& binder, const RunR
 nlohmann::json platform_parameters() {
   PlatformConfig cfg;
   sim::ConfigBinder binder;
+  PsConfig ps;
   binder.bind(cfg);
+  binder.bind(ps);
   return binder.effective();
 }
 
 RunResult run_platform(const RunRequest& req) {
   PlatformConfig cfg;
   sim::ConfigBinder binder;
-  configure(cfg, binder, req);
+  PsConfig ps_cfg;
+  configure(cfg, ps_cfg, binder, req);
 
   std::unique_ptr<io::EventReader> source;
   if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
@@ -45,6 +54,7 @@ RunResult run_platform(const RunRequest& req) {
   sim::install_interrupt_handler();
 
   Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
+  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, {req.console, req.console_script, req.bridge_port});
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
   if (!req.rows_output.empty()) {
     rows.reset(std::fopen(req.rows_output.c_str(), "w"));
@@ -63,6 +73,7 @@ RunResult run_platform(const RunRequest& req) {
   in.input_path = req.input;
   in.input_format = io::to_string(reader->info().format);
   in.config = binder.effective();
+  in.config["variant"] = req.variant;
   in.events_in = top.sensor().events_read();
   in.interrupted = top.sensor().stopped_by_interrupt();
   in.outcome = outcome;
@@ -74,6 +85,7 @@ RunResult run_platform(const RunRequest& req) {
                         {"outside_sensor", rc.outside_sensor}, {"rate_dropped", rc.rate_dropped},
                         {"rate_delayed", rc.rate_delayed}};
   if (auto* ip = top.edflow()) in.extra["registers"] = ip->status_json();
+  if (ps) in.extra["ps"] = ps->report();
   in.extra["host"] = {{"events", top.host().events()},
                       {"latency_us", {{"p50", top.host().latency().percentile(0.5)},
                                       {"p95", top.host().latency().percentile(0.95)},

@@ -16,9 +16,13 @@ struct RunRequest {
   std::string generate;                  // a generated stream (stream_generator.h)
   io::ReaderOptions reader;
   io::ReplayOptions replay;
+  std::string variant = "as-built";      // or "thesis": the starting point before overrides
   std::string config_file;               // TOML, optional
   std::vector<std::string> assignments;  // --set name=value
   std::string host_output;               // file the host writes, optional
+  bool console = false;                  // the A.5 firmware console on this terminal
+  std::string console_script;            // console keystrokes at simulated times (file)
+  int bridge_port = -1;                  // >= 0: AXI4-Lite socket bridge (docs/bridge.md)
   std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
   std::string tool_version;

@@ -7,3 +7,5 @@ edflow_add_test(platform_golden_test SOURCES golden_platform_test.cpp LIBS nlohm
 add_dependencies(platform_golden_test edflow-vp)
 edflow_add_test(platform_limits_test SOURCES aer_usb_limits_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_limits_test edflow-vp)
+edflow_add_test(platform_timing_grid_test SOURCES timing_grid_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt)
+add_dependencies(platform_timing_grid_test edflow-vp)

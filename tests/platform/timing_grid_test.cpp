@@ -1,0 +1,77 @@
+// The PE timing follows the thesis's formulas as the parameters change
+// (§6.4.4: ColSad and RowSummer iterate (2r+1) ceil(b/NPC) times,
+// FindStreamMin 2r+1), and time scales with the clock. Measured from runs of
+// the virtual camera (dense ABMOF, thesis variant: formulas without the
+// HLS overheads, no event skipping, ideal sensor and USB side).
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json run(const std::string& sets) {
+  const fs::path report = fs::temp_directory_path() / fmt::format("edflow_grid_{}.json", ::getpid());
+  const std::string cmd = fmt::format(
+      "{}/edflow-vp run --quiet --variant thesis --report {} --generate random:rate_meps=40,events=1500 "
+      "--set match.dense=true --set abmof.skip_when_half_full=false --set aer.row_cycles=1 "
+      "--set aer.col_cycles=1 --set aer.sensor_backlog=100000 --set aer.dvs_fifo_depth=100000 "
+      "--set usb.bandwidth_mbyte_s=100000 {}",
+      EDFLOW_BINARY_DIR, report.string(), sets);
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream f(report);
+  json j = json::parse(f, nullptr, false);
+  fs::remove(report);
+  return j;
+}
+
+double work_cycles(const json& r, const std::string& pe) {
+  const auto& s = r["stats"]["top.edflow." + pe];
+  const double period = 1e6 / r["config"]["clock_mhz"]["value"].get<double>();
+  return s["work_time"]["value"].get<double>() / period / s["items_in"]["value"].get<double>();
+}
+
+double us_per_event(const json& r) {
+  return r["run"]["simulated_time_s"].get<double>() * 1e6 /
+         r["stats"]["top.edflow.abmof_density_check_and_feedback"]["items_in"]["value"].get<double>();
+}
+
+}  // namespace
+
+TEST(TimingGrid, ColSadAndRowSummerFollowBlockAndNpc) {
+  for (int b : {21, 25})
+    for (int npc : {1, 2, 3, 5}) {
+      const json r = run(fmt::format("--set match.block_fine={} --set match.npc_fine={}", b, npc));
+      ASSERT_FALSE(r.is_discarded());
+      const double want = 7.0 * std::ceil(static_cast<double>(b) / npc);
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_col_sad"), want) << "b " << b << " npc " << npc;
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_row_summer"), want) << "b " << b << " npc " << npc;
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_find_stream_min"), 7.0);
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_rw_slices"), b + 6.0 + 6.0);  // b + 2r columns + overhead
+    }
+}
+
+TEST(TimingGrid, TheSlowestPeSetsTheFlowRate) {
+  // NPC 1 at the fine scale: 175 cycles per flow event; NPC 2: 91 (§6.4.4).
+  const json slow = run("--set match.npc_fine=1"), fast = run("--set match.npc_fine=2");
+  EXPECT_NEAR(us_per_event(slow), 1.75, 0.05);
+  EXPECT_NEAR(us_per_event(fast), 0.91, 0.03);
+  // The medium scale (13 x 7 = 91) becomes the bottleneck above NPC 2.
+  const json npc5 = run("--set match.npc_fine=5");
+  EXPECT_NEAR(us_per_event(npc5), 0.91, 0.03);
+}
+
+TEST(TimingGrid, TimeScalesWithTheClock) {
+  const json a = run("--set match.npc_fine=2 --set clock_mhz=100");
+  const json b = run("--set match.npc_fine=2 --set clock_mhz=200");
+  EXPECT_DOUBLE_EQ(work_cycles(a, "abmof_s0_col_sad"), work_cycles(b, "abmof_s0_col_sad"));
+  EXPECT_NEAR(us_per_event(a) / us_per_event(b), 2.0, 0.05);
+}
