@@ -20,6 +20,7 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(tomlplusplus REQUIRED)
 
 # One interface target carries the SystemC settings everyone needs.
 add_library(edflow_systemc INTERFACE)
