@@ -17,7 +17,7 @@ namespace edflow::app {
 namespace {
 
 struct AccuracyOptions {
-  std::string input, gt, variant = "as-built", json, csv, slices_csv, markdown, label;
+  std::string input, gt, variant = "as-built", json, csv, slices_csv, flow_csv, markdown, label;
   std::vector<std::string> modes{"dense"};
   std::vector<std::string> sets;
   bool signal_only = false;
@@ -60,7 +60,7 @@ struct SliceSummary {
 };
 
 ModeResult run_mode(const AccuracyOptions& o, metrics::CornerMode mode, const metrics::PipelineConfig& cfg,
-                    std::ofstream* slices_out) {
+                    std::ofstream* slices_out, std::ofstream* flow_out) {
   ModeResult res{mode, {}, 0, {}, 0};
   auto reader = io::open_reader(o.input);
   std::unique_ptr<synth::GroundTruthReader> gt;
@@ -76,6 +76,12 @@ ModeResult run_mode(const AccuracyOptions& o, metrics::CornerMode mode, const me
                                  s.span.events, s.k, s.feedback_k, s.vectors, s.mean_distance_px,
                                  s.gt_speed_pps, s.flow_speed_pps);
   };
+  if (flow_out)
+    run.on_flow = [&](const metrics::FlowEvent& f) {
+      *flow_out << fmt::format("{},{},{},{},{},{:d},{:.3f},{:.3f},{:.3f},{:.3f},{:.1f}\n", metrics::to_string(mode),
+                               f.ev.t_us, f.ev.x, f.ev.y, int(f.ev.p), f.corner, f.sample.vx_pps, f.sample.vy_pps,
+                               f.sample.gx_pps, f.sample.gy_pps, f.sample.interval_s * 1e6);
+    };
   std::vector<Event> buf(65536);
   synth::SynthEvent truth;
   const auto t0 = std::chrono::steady_clock::now();
@@ -135,8 +141,14 @@ int run_accuracy(const AccuracyOptions& o) {
     *slices << "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,mean_distance_px,"
                "gt_speed_pps,flow_speed_pps\n";
   }
+  std::unique_ptr<std::ofstream> flows;
+  if (!o.flow_csv.empty()) {
+    flows = std::make_unique<std::ofstream>(o.flow_csv);
+    *flows << "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n";
+  }
   std::vector<ModeResult> results;
-  for (const auto& m : o.modes) results.push_back(run_mode(o, metrics::parse_corner_mode(m), cfg, slices.get()));
+  for (const auto& m : o.modes)
+    results.push_back(run_mode(o, metrics::parse_corner_mode(m), cfg, slices.get(), flows.get()));
   nlohmann::json j = {{"schema_version", 1},   {"command", "accuracy"}, {"input", o.input},
                       {"ground_truth", o.gt},  {"variant", o.variant},  {"signal_only", o.signal_only},
                       {"score_from_us", o.score_from_us},
@@ -192,6 +204,7 @@ RegisterCommand reg_accuracy{
       app.add_option("--json", o->json, "JSON report (schema_version 1)");
       app.add_option("--csv", o->csv, "CSV, one row per mode");
       app.add_option("--slices-csv", o->slices_csv, "CSV, one row per slice (k, exposure, d_avg)");
+      app.add_option("--flow-csv", o->flow_csv, "CSV, one row per valid flow vector (estimate, truth)");
       app.add_option("--markdown", o->markdown, "Markdown table, one row per mode");
       app.add_option("--label", o->label, "first column's header in the Markdown table");
       return [o] { return run_accuracy(*o); };
