@@ -23,11 +23,23 @@ run_scene() {  # scene [accuracy options...]
     --markdown "$OUT/$s.md" "$@" > "$OUT/$s.accuracy.txt"
 }
 
+run_variant() {  # scene tag [accuracy options...]: the same events, other parameters
+  local s=$1 tag=$2; shift 2
+  if [ "${REUSE:-0}" = 1 ] && [ -f "$OUT/$s.$tag.md" ]; then return; fi
+  "$BIN" accuracy --input "$OUT/$s.aedat" --gt "$OUT/$s.gt.csv" --label "$s ($tag)" \
+    --json "$OUT/$s.$tag.json" --csv "$OUT/$s.$tag.csv" --slices-csv "$OUT/$s.$tag.slices.csv" \
+    --markdown "$OUT/$s.$tag.md" "$@" > "$OUT/$s.$tag.accuracy.txt"
+}
+
 scenes=(slider_like pavement_fast_like boxes shapes_corners moving_edges rotating_bar)
 for s in "${scenes[@]}"; do run_scene "$s" --mode dense,sfast,efast; done
 # Fig. 6.19: feedback closed in hardware (thesis variant), k starting at 1000.
 run_scene rotating_dot_ramp --mode sfast,dense --variant thesis \
   --set feedback.k_init=1000 --set rotation.area_threshold=1000
+
+# The thesis variant (§6.3-6.4: both SFAST rings, 32x32-pixel areas, exposure
+# in [1 ms, 100 ms], feedback closed towards d_targ, 10 % density checks).
+for s in slider_like pavement_fast_like boxes; do run_variant "$s" thesis --variant thesis --mode sfast,efast; done
 
 col() { awk -F, -v m="$2" -v c="$3" 'NR==1{for(i=1;i<=NF;i++) if($i==c) k=i; next} $1==m{print $k}' "$1"; }
 # Mean slice exposure (us), count-triggered slices only (below 99 % of the cap).
@@ -94,5 +106,12 @@ HEAD
     cat "$OUT/$s.md"
     echo
   done
+  echo "## Thesis variant"
+  echo
+  echo "The same events with \`--variant thesis\` (SFAST and EFAST only, for time)."
+  echo "Its shortest slice exposure of 1 ms caps the measurable speed near 21 px/ms;"
+  echo "the thesis's own pavement_fast run (§3.3.2.2) used 450-us slices in jAER."
+  echo
+  for s in slider_like pavement_fast_like boxes; do cat "$OUT/$s.thesis.md"; echo; done
 } > "$DOC"
 echo "wrote $DOC (runs in $OUT)"
