@@ -54,8 +54,10 @@ Activity operating_activity(const DesignConfig& cfg, const OperatingPoint& op) {
     a.add("abmof.rw_slices", Action::BramWrite, prim * both(&ScaleEventWork::words_written));
     a.add("abmof.rw_slices", Action::BramClear, prim * both(&ScaleEventWork::words_cleared));
     const double sads = both(&ScaleEventWork::sad_ops_computed);
+    // The subtract is a DSP op, or (sad_in_dsp off) one more LUT op of about
+    // the abs + accumulate's size (an upper bound: 5 of its 11 LUTs).
     a.add("abmof.col_sad", cfg.sad_in_dsp ? Action::SadDsp : Action::SadLut, sads);
-    if (cfg.sad_in_dsp) a.add("abmof.col_sad", Action::SadLut, sads);
+    a.add("abmof.col_sad", Action::SadLut, sads);
     a.add("abmof.row_summer", Action::Add16, both(&ScaleEventWork::adds));
     a.add("abmof.find_stream_min", Action::Compare, both(&ScaleEventWork::compares));
     // Column streams RB/TB (2c items), column SADs and block SADs (n each).
