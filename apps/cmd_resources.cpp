@@ -75,7 +75,8 @@ void print_power(const PowerEstimate& busy, const PowerEstimate& quiet, bool md)
   line("PS7 + clocking + other PL (fixed)", busy.fixed_w, quiet.fixed_w, "");
   line("device static (not in Fig. 6.20)", busy.device_static_w, quiet.device_static_w, "");
   std::cout << (md ? fmt::format("\nEDFLOW energy at the busy point: {:.1f} nJ per input event, {:.1f} nJ per matched event.\n",
-                                 busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9)
+                                 busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9) +
+                         fmt::format("Activity part alone: {:.2f} nJ per input event.\n", busy.activity_energy_per_event_j * 1e9)
                    : fmt::format("EDFLOW energy (busy): {:.1f} nJ/event, {:.1f} nJ/matched event\n",
                                  busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9));
 }

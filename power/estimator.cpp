@@ -69,7 +69,11 @@ PowerEstimate estimate_power(const TechProfile& p, const ResourceTable& res, con
   e.device_static_w = p.device_static_w;
   for (auto& m : e.modules)
     if (m.module.find('.') == std::string::npos) e.device_static_w += m.static_w;
-  if (a.events_in) e.energy_per_event_j = e.edflow_dynamic_w * t / static_cast<double>(a.events_in);
+  if (a.events_in) {
+    e.energy_per_event_j = e.edflow_dynamic_w * t / static_cast<double>(a.events_in);
+    e.activity_energy_per_event_j =
+        (e.at("sfast").action_w + e.at("abmof").action_w) * t / static_cast<double>(a.events_in);
+  }
   if (a.flow_vectors)
     e.energy_per_flow_vector_j = e.edflow_dynamic_w * t / static_cast<double>(a.flow_vectors);
   return e;
@@ -95,6 +99,7 @@ nlohmann::json PowerEstimate::to_json() const {
   j["static_w"] = device_static_w;
   j["energy_per_event_nj"] = energy_per_event_j * 1e9;
   j["energy_per_flow_vector_nj"] = energy_per_flow_vector_j * 1e9;
+  j["activity_energy_per_event_nj"] = activity_energy_per_event_j * 1e9;
   for (auto& m : modules) {
     auto& o = j["modules"][m.module];
     o = {{"dynamic_w", m.dynamic_w()}, {"idle_w", m.idle_w}, {"activity_w", m.action_w},

@@ -33,6 +33,7 @@ struct PowerEstimate {
   double total_dynamic_w = 0;        // every module + fixed (Fig. 6.20's total)
   double activity_w = 0, idle_w = 0;
   double energy_per_event_j = 0, energy_per_flow_vector_j = 0;  // EDFLOW dynamic energy
+  double activity_energy_per_event_j = 0;  // EDFLOW activity part only: the marginal cost
   const ModulePower& at(const std::string& module) const;
   nlohmann::json to_json() const;
 };

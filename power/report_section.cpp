@@ -57,10 +57,11 @@ std::string power_summary(const nlohmann::json& s) {
   const auto& p = s["power"];
   std::string out = fmt::format(
       "  power ({}): total on-chip dynamic {:.3f} W, EDFLOW IP {:.3f} W, activity {:.3f} W, "
-      "static {:.3f} W; {:.2f} nJ/event\n",
+      "static {:.3f} W; {:.2f} nJ/event ({:.2f} nJ/event activity)\n",
       p["profile"].get<std::string>(), p["total_dynamic_w"].get<double>(),
       p["edflow_dynamic_w"].get<double>(), p["activity_w"].get<double>(),
-      p["static_w"].get<double>(), p["energy_per_event_nj"].get<double>());
+      p["static_w"].get<double>(), p["energy_per_event_nj"].get<double>(),
+      p["activity_energy_per_event_nj"].get<double>());
   out += fmt::format("  {:<30} {:>9} {:>9} {:>8} {:>8} {:>7} {:>5}\n", "module", "dyn W", "act W",
                      "LUT", "FF", "BRAM18K", "DSP");
   for (auto& [m, mp] : p["modules"].items()) {
