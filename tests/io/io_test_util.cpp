@@ -45,4 +45,13 @@ std::string read_bytes(const std::string& path) {
 
 std::string shared(const std::string& relative) { return std::string(EDFLOW_SHARED_DIR) + "/" + relative; }
 
+std::string error_of(const std::string& path, const ReaderOptions& opts) {
+  try {
+    read_all(path, opts);
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 }  // namespace edflow::io::test

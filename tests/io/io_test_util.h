@@ -22,6 +22,8 @@ class TempDir {
 
 std::vector<Event> read_all(EventReader& reader, size_t batch = 4096);
 std::vector<Event> read_all(const std::string& path, const ReaderOptions& opts = {});
+// The FormatError message reading `path` gives, or "no error".
+std::string error_of(const std::string& path, const ReaderOptions& opts = {});
 void write_bytes(const std::string& path, const std::string& bytes);
 std::string read_bytes(const std::string& path);
 // The golden CSV (relative timestamps) from the shared folder.

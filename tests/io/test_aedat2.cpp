@@ -12,14 +12,7 @@ namespace {
 
 using test::read_all;
 
-std::string error_of(const std::string& path, const ReaderOptions& opts = {}) {
-  try {
-    read_all(path, opts);
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 std::string record(uint32_t addr, uint32_t ts) {
   uint32_t be[2] = {__builtin_bswap32(addr), __builtin_bswap32(ts)};

@@ -119,14 +119,7 @@ std::vector<fb::Event> ramp(int n, int64_t t0 = 1000) {
   return v;
 }
 
-std::string error_of(const std::string& path, const ReaderOptions& opts = {}) {
-  try {
-    read_all(path, opts);
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 TEST(Aedat4, CraftedLz4AndZstdAndRawReadBack) {
   test::TempDir dir;

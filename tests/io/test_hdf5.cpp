@@ -12,14 +12,7 @@ namespace {
 
 using test::read_all;
 
-std::string error_of(const std::string& path, const ReaderOptions& opts = {}) {
-  try {
-    read_all(path, opts);
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 template <typename T>
 void dataset(hid_t loc, const char* name, hid_t type, const std::vector<T>& v, int rank = 1) {

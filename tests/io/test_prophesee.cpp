@@ -13,14 +13,7 @@ namespace {
 
 using test::read_all;
 
-std::string error_of(const std::string& path, const ReaderOptions& opts = {}) {
-  try {
-    read_all(path, opts);
-  } catch (const FormatError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::error_of;
 
 template <typename T>
 std::string words(std::initializer_list<T> w) {
