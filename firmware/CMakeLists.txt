@@ -18,4 +18,5 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bridge_client.c)
   set_target_properties(edflow-bridge-client PROPERTIES C_STANDARD 11 RUNTIME_OUTPUT_DIRECTORY
                         ${CMAKE_BINARY_DIR})
   target_compile_options(edflow-bridge-client PRIVATE -Wall -Wextra -Wshadow -pedantic)
+  target_include_directories(edflow-bridge-client PRIVATE ${CMAKE_SOURCE_DIR})
 endif()

@@ -121,6 +121,7 @@ void PsProcessor::sleep_us(uint32_t us) {
 
 void PsProcessor::idle_us(uint32_t us) {
   if (idle_hook_) idle_hook_(*this);
+  if (idle_cap_us_ && us > idle_cap_us_) us = idle_cap_us_;
   const sim::Tick until = clock_.now() + static_cast<sim::Tick>(us) * sim::kPsPerUs;
   // The RX interrupt ends the wait early when a byte arrives.
   const sim::Tick rx = uart_.next_rx_arrival();

@@ -43,6 +43,8 @@ class PsProcessor : public sc_core::sc_module {
   // Called at every idle point with the PS's time: external masters (the
   // socket bridge) run their accesses through this PS there.
   void set_idle_hook(std::function<void(PsProcessor&)> h) { idle_hook_ = std::move(h); }
+  // Idle at most this long (0: as long as the firmware asks).
+  void set_idle_cap_us(uint32_t us) { idle_cap_us_ = us; }
   bool parked() const { return parked_; }
 
   // One access at the PS's local time, which it advances. False on an
@@ -71,6 +73,7 @@ class PsProcessor : public sc_core::sc_module {
   sim::Tick axi_latency_;
   bool realtime_ = false;
   bool parked_ = false;
+  uint32_t idle_cap_us_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
   std::function<void(PsProcessor&)> idle_hook_;
   sc_core::sc_event never_;
