@@ -64,7 +64,10 @@ PowerEstimate estimate_power(const TechProfile& p, const ResourceTable& res, con
     e.activity_w += m.action_w;
     if (m.module == "sfast" || m.module == "abmof") e.edflow_dynamic_w += m.dynamic_w();
   }
-  e.fixed_w = p.calibration.fixed * (p.ps7_w + p.clocking_w + p.other_pl_w);
+  e.ps7_w = p.calibration.fixed * p.ps7_w;
+  e.clocking_w = p.calibration.fixed * p.clocking_w;
+  e.other_pl_w = p.calibration.fixed * p.other_pl_w;
+  e.fixed_w = e.ps7_w + e.clocking_w + e.other_pl_w;
   e.total_dynamic_w = e.idle_w + e.activity_w + e.fixed_w;
   e.device_static_w = p.device_static_w;
   for (auto& m : e.modules)
@@ -96,6 +99,7 @@ nlohmann::json PowerEstimate::to_json() const {
   j["activity_w"] = activity_w;
   j["idle_w"] = idle_w;
   j["fixed_w"] = fixed_w;
+  j["fixed"] = {{"ps7_w", ps7_w}, {"clocking_w", clocking_w}, {"other_pl_w", other_pl_w}};
   j["static_w"] = device_static_w;
   j["energy_per_event_nj"] = energy_per_event_j * 1e9;
   j["energy_per_flow_vector_nj"] = energy_per_flow_vector_j * 1e9;

@@ -28,6 +28,7 @@ struct PowerEstimate {
   double seconds = 0, clock_mhz = 0;
   std::vector<ModulePower> modules;  // IPs ("aer", "sfast", "abmof", "usb", ...), then "ip.pe"
   double fixed_w = 0;                // PS7 + clocking + other PL (profile, x calibration.fixed)
+  double ps7_w = 0, clocking_w = 0, other_pl_w = 0;  // its parts
   double device_static_w = 0;
   double edflow_dynamic_w = 0;       // SFAST + ABMOF (Fig. 6.20's "EDFLOW IP")
   double total_dynamic_w = 0;        // every module + fixed (Fig. 6.20's total)
