@@ -2,3 +2,4 @@ edflow_add_test(firmware_console_test SOURCES console_test.cpp LIBS edflow_firmw
 edflow_add_test(firmware_ps_script_test SOURCES ps_script_test.cpp LIBS edflow_platform edflow_test_support)
 edflow_add_test(firmware_platform_console_test SOURCES platform_console_test.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+edflow_add_test(firmware_bridge_test SOURCES bridge_test.cpp LIBS edflow_platform edflow_test_support)
