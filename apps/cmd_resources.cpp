@@ -13,6 +13,8 @@
 #include "power/calibrate.h"
 #include "power/estimator.h"
 #include "power/operating_point.h"
+#include "power/reference_timeline.h"
+#include "io/event_stream.h"
 #include "power/thesis_figures.h"
 #include "sim/config_binder.h"
 
@@ -26,7 +28,21 @@ struct Options {
   std::string profile = "xc7z100-1";
   double clock_mhz = 100.0;
   bool calibrate = false, markdown = false, json = false;
+  std::string timeline;  // recording for the untimed power-over-time CSV
+  double window_us = 1000;
 };
+
+// Power per window of event time from the untimed reference run, as CSV.
+int timeline(const Options& o, const DesignConfig& cfg, const TechProfile& profile) {
+  auto reader = edflow::io::open_reader(o.timeline);
+  ReferenceTimeline tl(cfg, profile, o.window_us, o.clock_mhz);
+  std::vector<edflow::Event> buf(4096);
+  while (size_t n = reader->read(buf))
+    for (size_t i = 0; i < n; ++i) tl.feed(buf[i]);
+  tl.finish();
+  std::cout << tl.series().csv();
+  return 0;
+}
 
 std::string pct(double est, double ref) {
   return ref > 0 ? fmt::format("{:+.1f} %", 100.0 * (est - ref) / ref) : "-";
@@ -99,6 +115,7 @@ int run(const Options& o) {
         fit.all_in_range ? "yes" : "NO (the model is wrong)");
     return fit.all_in_range ? 0 : 1;
   }
+  if (!o.timeline.empty()) return timeline(o, cfg, profile);
   const auto res = estimate_resources(cfg, profile.calibration);
   const auto busy = estimate_power(profile, res, operating_activity(cfg, busy_point()), o.clock_mhz);
   const auto quiet = estimate_power(profile, res, operating_activity(cfg, quiet_point()), o.clock_mhz);
@@ -124,6 +141,9 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_flag("--calibrate", o->calibrate, "fit the profile's calibration factors to the thesis");
   sub.add_flag("--markdown", o->markdown, "print the docs/power.md tables");
   sub.add_flag("--json", o->json, "print JSON");
+  sub.add_option("--timeline", o->timeline,
+                 "recording: print power per window of event time as CSV (untimed reference run)");
+  sub.add_option("--window-us", o->window_us, "window length for --timeline, us");
   return [o]() {
     try {
       return run(*o);

@@ -10,6 +10,7 @@
 #include "power/operating_point.h"
 #include "power/report_section.h"
 #include "power/reference_activity.h"
+#include "power/reference_timeline.h"
 #include "power/thesis_figures.h"
 
 using namespace edflow::power;
@@ -177,4 +178,24 @@ TEST(ReportSection, UsesTheRunConfigurationAndStats) {
   EXPECT_NEAR(s["power"]["modules"]["abmof.rw_slices"]["activity_w"].get<double>(), expect, 1e-12);
   EXPECT_GT(s["power"]["energy_per_event_nj"].get<double>(), 0);
   EXPECT_NE(power_summary(s).find("abmof.rw_slices"), std::string::npos);
+}
+
+TEST(ReferenceTimeline, WindowsSumToTheWholeRun) {
+  ReferenceTimeline tl({}, fpga(), 1000, 100.0);
+  edflow::ref::EdflowReference whole_ref;
+  const edflow::memory::MultiscaleSliceMemory mem;
+  ReferenceActivity whole(mem);
+  for (int i = 0; i < 20000; ++i) {
+    const edflow::Event e{i / 2, static_cast<uint16_t>(60 + (i / 100) % 200),
+                          static_cast<uint16_t>(60 + (i * 7) % 120), 1};
+    tl.feed(e);
+    whole.add(whole_ref.process(e));
+  }
+  tl.finish();
+  const auto& w = tl.series().windows();
+  ASSERT_EQ(w.size(), 10u);  // 10 ms of events in 1 ms windows
+  double energy = 0;
+  for (auto& x : w) energy += x.activity_w * x.seconds;
+  const auto all = power_of(whole.activity(0.010));
+  EXPECT_NEAR(energy, all.activity_w * 0.010, 1e-9 * energy);
 }
