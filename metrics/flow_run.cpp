@@ -85,7 +85,12 @@ void FlowRun::process(const Event& e, std::optional<synth::Velocity> gt) {
   if (!r.valid) return;
   // The vector points from the current slice back to the older one
   // (DESIGN.md, golden README), so the motion is its negative.
-  const auto dt = clock_.match_interval_s();
+  // The reference's interval (AbmofResult::slice_interval_us) is the one
+  // used; the slice clock, computed from the rotation flags alone, must agree.
+  const auto mine = clock_.match_interval_s();
+  const std::optional<double> dt =
+      r.slice_interval_us > 0 ? std::optional<double>(r.slice_interval_us * 1e-6) : std::nullopt;
+  if (!mine || !dt || std::abs(*mine - *dt) > 1e-9) ++interval_mismatches_;
   if (!dt) return;  // cannot happen as built: no vector before two slices
   FlowSample s;
   s.vx_pps = -r.ofx / *dt;

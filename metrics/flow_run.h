@@ -55,6 +55,9 @@ class FlowRun {
   AccuracyReport report() const { return acc_.report(); }
   uint64_t corners() const { return corners_; }
   uint64_t slices() const { return clock_.slices_closed(); }
+  // Vectors whose slice interval from edflow_reference differs from the one
+  // metrics/slice_clock.h derives from the rotation events (should be 0).
+  uint64_t interval_mismatches() const { return interval_mismatches_; }
 
   std::function<void(const SliceRecord&)> on_slice;  // called as each slice closes
   std::function<void(const FlowEvent&)> on_flow;     // called for each valid vector
@@ -69,6 +72,7 @@ class FlowRun {
   double dist_sum_ = 0, gt_sum_ = 0, flow_sum_ = 0;
   uint64_t corners_ = 0;
   int64_t score_from_us_ = 0;
+  uint64_t interval_mismatches_ = 0;
 };
 
 }  // namespace edflow::metrics

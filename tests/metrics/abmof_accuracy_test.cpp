@@ -37,6 +37,7 @@ Outcome run(const synth::Scene& scene, CornerMode mode, PipelineConfig cfg, cons
     for (const auto& e : b) fr.process(e.ev, synth::Velocity{e.vx_pps, e.vy_pps});
   });
   out.acc = fr.report();
+  EXPECT_EQ(fr.interval_mismatches(), 0u);  // edflow_reference and the slice clock agree
   return out;
 }
 

@@ -26,6 +26,7 @@ TEST(FlowRunGolden, SfastModeReproducesTheAsBuiltCountsOnTheSyntheticSquare) {
   EXPECT_EQ(run.corners(), 4999u);  // golden README: corners, valid vectors, rotations
   EXPECT_EQ(r.valid, 4426u);
   EXPECT_EQ(run.slices(), 11u);
+  EXPECT_EQ(run.interval_mismatches(), 0u);  // reference and slice clock agree
   // All vectors are (-4, -2) over ~38 ms slice intervals (slice_clock_test).
   EXPECT_NEAR(r.flow_x.mean, 104.46, 0.01);
   EXPECT_NEAR(r.flow_y.mean, 52.23, 0.01);
