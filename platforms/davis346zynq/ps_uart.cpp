@@ -1,7 +1,10 @@
 #include "platforms/davis346zynq/ps_uart.h"
 
 #include <poll.h>
+#include <termios.h>
 #include <unistd.h>
+
+#include <cstring>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +18,26 @@ PsUart::PsUart(double baud, int fifo_depth, std::ostream* echo)
       depth_(static_cast<size_t>(fifo_depth)),
       echo_(echo) {
   if (baud <= 0 || fifo_depth < 1) throw std::invalid_argument("uart: baud and FIFO depth must be positive");
+}
+
+PsUart::~PsUart() {
+  if (tty_fd_ >= 0) {
+    termios t;
+    std::memcpy(&t, saved_tty_.data(), sizeof t);
+    ::tcsetattr(tty_fd_, TCSANOW, &t);
+  }
+}
+
+void PsUart::set_live_input(int fd) {
+  live_fd_ = fd;
+  termios t;
+  if (!::isatty(fd) || ::tcgetattr(fd, &t) != 0) return;
+  saved_tty_.assign(reinterpret_cast<unsigned char*>(&t), reinterpret_cast<unsigned char*>(&t) + sizeof t);
+  tty_fd_ = fd;
+  t.c_lflag &= static_cast<tcflag_t>(~(ICANON | ECHO));  // keys at once; the firmware echoes
+  t.c_cc[VMIN] = 0;
+  t.c_cc[VTIME] = 0;
+  ::tcsetattr(fd, TCSANOW, &t);
 }
 
 void PsUart::queue_rx(sim::Tick t, const std::string& bytes) {

@@ -25,13 +25,18 @@ namespace edflow::davis {
 class PsUart {
  public:
   PsUart(double baud, int fifo_depth, std::ostream* echo);
+  ~PsUart();
+  PsUart(const PsUart&) = delete;
+  PsUart& operator=(const PsUart&) = delete;
 
   sim::Tick char_time() const { return char_time_; }
 
   // Bytes arriving back to back from t on (the last queued byte first).
   void queue_rx(sim::Tick t, const std::string& bytes);
-  // Reads live input from fd (non-blocking) whenever the PS polls.
-  void set_live_input(int fd) { live_fd_ = fd; }
+  // Reads live input from fd (non-blocking) whenever the PS polls. A
+  // terminal is put in non-canonical mode without echo, so each key reaches
+  // the firmware at once as on a serial console (restored on destruction).
+  void set_live_input(int fd);
   // The next byte received by t, if any.
   std::optional<char> getc(sim::Tick t);
   // When the next byte arrives (kNever: none queued, live input unknown).
@@ -53,6 +58,8 @@ class PsUart {
   size_t depth_;
   std::ostream* echo_;
   int live_fd_ = -1;
+  int tty_fd_ = -1;             // the terminal whose mode was changed
+  std::vector<unsigned char> saved_tty_;  // its struct termios, as bytes
   std::deque<std::pair<sim::Tick, char>> incoming_;  // arrival time, byte
   std::deque<char> rx_fifo_;
   std::deque<sim::Tick> tx_done_;  // when each byte in the TX FIFO has left
