@@ -1,6 +1,11 @@
 #include "reference/col_sad.h"
 
 #include <cstdlib>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace edflow::ref {
 
@@ -62,5 +67,76 @@ void col_sad(const uint8_t* __restrict ref_col, const uint8_t* __restrict tag_co
     out->overlap[l] = static_cast<uint8_t>(overlap32(ref_nz_lane, tag_nz + l));
   }
 }
+
+ColSadBatch::ColSadBatch(const MatchPatch& p, int b) : p_(p), b_(b), signed_(p.signed_counts) {
+  const int area = b_ + 2 * MatchPatch::kRadius;
+  for (int j = 0; j < kLanes; ++j) lane_mask_[j] = j < b_ ? 0xff : 0;
+  // Signed counts: x ^ 0x80 maps int8 onto uint8 keeping |a - b|, so one
+  // unsigned SAD serves both; masked lanes become 0x80 on both sides.
+#if defined(__SSE2__)
+  const uint8_t bias = signed_ ? 0x80 : 0;
+#else
+  const uint8_t bias = 0;  // the scalar fallback's col_sad reads int8 itself
+#endif
+  for (int x = 0; x < b_; ++x) {
+    unsigned n = 0;
+    for (int j = 0; j < kLanes; ++j) {
+      const uint8_t v = static_cast<uint8_t>(p.ref[x][j] & lane_mask_[j]);
+      ref_[x][j] = static_cast<uint8_t>(v ^ bias);
+      ref_nz_[x][j] = v != 0;
+      n += v != 0;
+    }
+    ref_nz_count_[x] = static_cast<uint8_t>(n);
+  }
+  for (int x = 0; x < area; ++x) {
+    uint8_t prefix[MatchPatch::kTagStride + 1];
+    prefix[0] = 0;
+    for (int j = 0; j < MatchPatch::kTagStride; ++j) {
+      tag_nz_[x][j] = p.tag[x][j] != 0;
+      prefix[j + 1] = static_cast<uint8_t>(prefix[j] + tag_nz_[x][j]);
+    }
+    for (int l = 0; l < kOffsets; ++l) tag_nz_count_[x][l] = static_cast<uint8_t>(prefix[l + b_] - prefix[l]);
+  }
+}
+
+#if defined(__SSE2__)
+namespace {
+inline unsigned hsum_sad(__m128i s) {  // the two 64-bit psadbw sums
+  return static_cast<unsigned>(_mm_cvtsi128_si32(s) + _mm_cvtsi128_si32(_mm_srli_si128(s, 8)));
+}
+}  // namespace
+
+void ColSadBatch::column(int kx, int i, ColumnSads* out) const {
+  const uint8_t* t = p_.tag[kx + i];
+  const uint8_t* tn = tag_nz_[kx + i];
+  const __m128i m0 = _mm_load_si128(reinterpret_cast<const __m128i*>(lane_mask_));
+  const __m128i m1 = _mm_load_si128(reinterpret_cast<const __m128i*>(lane_mask_ + 16));
+  const __m128i bias = _mm_set1_epi8(signed_ ? static_cast<char>(0x80) : 0);
+  const __m128i r0 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_[kx]));
+  const __m128i r1 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_[kx] + 16));
+  const __m128i n0 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_nz_[kx]));
+  const __m128i n1 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_nz_[kx] + 16));
+  const __m128i zero = _mm_setzero_si128();
+  out->ref_nonzero = ref_nz_count_[kx];
+  for (int l = 0; l < kOffsets; ++l) {
+    // Lanes l .. l+31 of a 48-lane column: inside the array for l <= 6.
+    __m128i t0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + l));
+    __m128i t1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + l + 16));
+    t0 = _mm_xor_si128(_mm_and_si128(t0, m0), bias);
+    t1 = _mm_xor_si128(_mm_and_si128(t1, m1), bias);
+    const __m128i sad = _mm_add_epi64(_mm_sad_epu8(t0, r0), _mm_sad_epu8(t1, r1));
+    const __m128i z0 = _mm_and_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(tn + l)), n0);
+    const __m128i z1 = _mm_and_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(tn + l + 16)), n1);
+    const __m128i ov = _mm_sad_epu8(_mm_add_epi8(z0, z1), zero);
+    out->sad[l] = static_cast<uint16_t>(hsum_sad(sad));
+    out->overlap[l] = static_cast<uint8_t>(hsum_sad(ov));
+    out->tag_nonzero[l] = tag_nz_count_[kx + i][l];
+  }
+}
+#else
+void ColSadBatch::column(int kx, int i, ColumnSads* out) const {
+  col_sad(ref_[kx], p_.tag[kx + i], b_, signed_, out);  // ref_ is unbiased without SSE2
+}
+#endif
 
 }  // namespace edflow::ref

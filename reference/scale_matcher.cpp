@@ -7,10 +7,11 @@ ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWo
   RowSummer rows(cfg_);
   FindStreamMin fmin;
   ColumnSads c;
+  const ColSadBatch cols(patch, b);  // col_sad on every pair, prepared once per patch
   for (int i = 0; i < kOffsets; ++i) {
     rows.reset();
     for (int kx = 0; kx < b; ++kx) {
-      col_sad(patch.ref[kx], patch.tag[kx + i], b, patch.signed_counts, &c);
+      cols.column(kx, i, &c);
       rows.add_column(kx, c);
     }
     fmin.push(i, rows.finish(log));
