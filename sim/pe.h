@@ -76,10 +76,10 @@ class Pe : public sc_core::sc_module {
 
   // Writes a result latency_cycles after the item was accepted (plus any
   // stall so far); returns the write time.
-  template <class T>
-  Tick emit(TimedFifo<T>& out, T item, uint64_t latency_cycles) {
+  template <class T, class U>
+  Tick emit(TimedFifo<T>& out, U&& item, uint64_t latency_cycles) {
     const Tick want = accept_ + stall_ + cycles(latency_cycles);
-    const Tick w = out.push(std::move(item), want);
+    const Tick w = out.push(std::forward<U>(item), want);
     stall_ += w - want;
     ++items_out_;
     latency_.sample(w - accept_);

@@ -51,6 +51,9 @@ template <class T>
 class TimedFifo : public FifoBase {
  public:
   struct Popped {
+    // Built in place in pop()'s optional: a token is copied once out of its
+    // slot, not twice (EdflowToken ~400 B, PatchToken ~3 KB per copy).
+    Popped(T&& i, Tick t) : item(std::move(i)), time(t) {}
     T item;
     Tick time;  // when the reader took it
   };
@@ -95,7 +98,9 @@ class TimedFifo : public FifoBase {
   bool closed() const { return closed_; }
 
   // Blocking write at local time t; returns the time it was written (>= t).
-  Tick push(T item, Tick t) {
+  // By reference: the item is copied once, into its slot.
+  Tick push(const T& item, Tick t) { return push(T(item), t); }
+  Tick push(T&& item, Tick t) {
     while (n_push_ >= n_pop_ + depth_) wait_blocked(pop_event_, writer_waiting_, "full", *writer_);
     const Tick w = std::max({t, slot_free_time(), last_push_});
     writer_blocked_ += w - t;
@@ -137,7 +142,7 @@ class TimedFifo : public FifoBase {
     last_pop_ = r;
     ++n_pop_;
     ++pops_;
-    Popped out{std::move(s.item), r};
+    std::optional<Popped> out(std::in_place, std::move(s.item), r);
     if (writer_waiting_) notify(pop_event_, writer_waiting_);
     reader_->signal_progress();
     maybe_account();
