@@ -5,6 +5,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 #include "models/bus/dvs_event.h"
@@ -40,7 +41,10 @@ struct EdflowToken {
 
 struct PatchToken {
   EdflowToken t;
-  std::optional<ref::MatchPatch> patch;  // only for matched events
+  // Only for matched events. On the heap: the token moves through 2-3
+  // FIFOs per scale, and a pointer moves where a 2.8 KB patch would be
+  // copied 3 times per hop.
+  std::unique_ptr<ref::MatchPatch> patch;
 };
 
 inline sim::Tick& stream_end(EdflowToken& t) { return t.stream_end; }

@@ -25,7 +25,7 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
     const auto c = static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_cycles.get());
     return {c, c};
   }
-  out.patch.emplace(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, t.init[s]));
+  out.patch = std::make_unique<ref::MatchPatch>(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, t.init[s]));
   out.t = std::move(t);
   const int columns = ctx_.block(scale_) + 2 * ctx_.abmof_timing.radius;
   const auto c = static_cast<uint64_t>(columns + ctx_.abmof_timing.rw_overhead(scale_));
