@@ -126,7 +126,10 @@ void write_report(const std::string& path, const json& report) {
   if (!f) throw std::runtime_error("error while writing the report to " + path);
 }
 
+// The few lines an architect reads first: status and rate, where events
+// were lost, the busiest PEs and the fullest FIFOs (the report has all).
 std::string human_summary(const json& r) {
+  constexpr size_t kTop = 8;
   const auto& run = r["run"];
   std::string s = fmt::format(
       "{}: {} events in {:.3f} s simulated, {:.2f} s wall ({:.2f} M ev/s)\n",
@@ -134,22 +137,37 @@ std::string human_summary(const json& r) {
       run["simulated_time_s"].get<double>(), run["wall_time_s"].get<double>(),
       run["events_per_wall_s"].get<double>() / 1e6);
   if (run.contains("deadlock")) s += "  " + run["deadlock"]["message"].get<std::string>() + "\n";
-  s += fmt::format("  {:<44} {:>10} {:>9} {:>9} {:>7} {:>7}\n", "PE", "items", "II mean",
-                   "II min", "busy", "stall");
-  for (auto& [name, pe] : r["pes"].items())
-    s += fmt::format("  {:<44} {:>10} {:>9.2f} {:>9.0f} {:>6.1f}% {:>6.1f}%\n", name,
+  for (auto& d : r["drops"])
+    if (d["count"].get<uint64_t>())
+      s += fmt::format("  lost {} at {} ({})\n", d["count"].get<uint64_t>(),
+                       d["place"].get<std::string>(), d["reason"].get<std::string>());
+  std::vector<std::pair<double, std::string>> pes;
+  for (auto& [name, pe] : r["pes"].items()) pes.emplace_back(pe["busy_share"].get<double>(), name);
+  std::sort(pes.rbegin(), pes.rend());
+  s += fmt::format("  {:<44} {:>10} {:>8} {:>8} {:>7} {:>7}\n", "busiest PEs", "items", "II mean",
+                   "II min", "busy", "stalled");
+  for (size_t i = 0; i < pes.size() && i < kTop; ++i) {
+    const auto& pe = r["pes"][pes[i].second];
+    s += fmt::format("  {:<44} {:>10} {:>8.1f} {:>8.0f} {:>6.1f}% {:>6.1f}%\n", pes[i].second,
                      pe["items_in"].get<uint64_t>(), pe["ii_cycles"]["mean"].get<double>(),
                      pe["ii_cycles"]["min"].get<double>(), 100 * pe["busy_share"].get<double>(),
                      100 * pe["backpressure_share"].get<double>());
-  s += fmt::format("  {:<44} {:>10} {:>9} {:>9} {:>7}\n", "FIFO", "depth", "max", "mean", "full");
+  }
+  std::vector<std::pair<double, std::string>> fifos;
   for (auto& [name, f] : r["fifos"].items())
-    s += fmt::format("  {:<44} {:>10} {:>9} {:>9.2f} {:>6.2f}%\n", name, f["depth"].get<size_t>(),
-                     f["occupancy"]["max"].get<size_t>(), f["occupancy"]["mean"].get<double>(),
+    fifos.emplace_back(f["occupancy"]["max"].get<double>() / f["depth"].get<double>(), name);
+  std::sort(fifos.rbegin(), fifos.rend());
+  s += fmt::format("  {:<44} {:>10} {:>8} {:>8} {:>7}\n", "fullest FIFOs", "depth", "max", "mean",
+                   "full");
+  for (size_t i = 0; i < fifos.size() && i < kTop; ++i) {
+    const auto& f = r["fifos"][fifos[i].second];
+    s += fmt::format("  {:<44} {:>10} {:>8} {:>8.2f} {:>6.2f}%\n", fifos[i].second,
+                     f["depth"].get<size_t>(), f["occupancy"]["max"].get<size_t>(),
+                     f["occupancy"]["mean"].get<double>(),
                      100 * f["occupancy"]["time_full_share"].get<double>());
-  for (auto& d : r["drops"])
-    if (d["count"].get<uint64_t>())
-      s += fmt::format("  dropped {} at {} ({})\n", d["count"].get<uint64_t>(),
-                       d["place"].get<std::string>(), d["reason"].get<std::string>());
+  }
+  s += fmt::format("  ({} PEs and {} FIFOs in all; every figure is in the JSON report)\n", pes.size(),
+                   fifos.size());
   for (auto& f : r["findings"])
     s += fmt::format("  finding {}: {}\n", f["code"].get<std::string>(),
                      f["message"].get<std::string>());
