@@ -75,6 +75,9 @@ class RegisterFile : public sc_core::sc_module {
   const BlockSpec& spec() const { return spec_; }
   Register& reg(const std::string& name);  // throws std::logic_error if unknown
   const sim::StatGroup& stats() const { return stats_; }
+  // The slave's handshake cost, cycles of its clock, per access.
+  void set_access_cycles(uint32_t c) { access_cycles_ = c; }
+  uint32_t access_cycles() const { return access_cycles_; }
 
   // The same access as a b_transport would do, at time t, for callers
   // without a socket (tests, the debug path). Returns the TLM response.

@@ -46,6 +46,7 @@ class PsProcessor : public sc_core::sc_module {
   // Idle at most this long (0: as long as the firmware asks).
   void set_idle_cap_us(uint32_t us) { idle_cap_us_ = us; }
   bool parked() const { return parked_; }
+  const sim::StatGroup& stats() const { return stats_; }
 
   // One access at the PS's local time, which it advances. False on an
   // error response (counted and reported as a warning, as a data abort

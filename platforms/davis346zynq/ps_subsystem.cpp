@@ -34,8 +34,10 @@ PsSubsystem::PsSubsystem(const sc_core::sc_module_name& name, const PsConfig& cf
   for (bus::RegisterFile* rf :
        std::initializer_list<bus::RegisterFile*>{&sfast_rf_, &abmof_rf_, &event_mux_rf_,
                                                  &stream_switch_rf_, &stream_duplicate_rf_,
-                                                 &events_generator_rf_})
+                                                 &events_generator_rf_}) {
+    rf->set_access_cycles(static_cast<uint32_t>(cfg.slave_cycles.get()));
     xbar_.map(*rf);
+  }
   ps_.out.bind(xbar_.in);
   sim::LocalClock& c = ps_.local();
   bind_writer_all(c, sfast.config, abmof.config, pl.play_source, pl.display);

@@ -150,3 +150,28 @@ TEST(PsScript, ScriptErrorsNameTheLine) {
   EXPECT_EQ(e[0].at, 1'500'000 * kUs);
   EXPECT_EQ(e[0].keys, "j7#00\r");
 }
+
+TEST(PsScript, BusLatencyComesFromTheParameters) {
+  // Each access costs ps.axi_latency_ns + interconnect and slave cycles:
+  // with 1 us per access the firmware's bus time grows accordingly.
+  auto r = test::run_isolated([] {
+    sim::ClockDomain clk(100.0);
+    pe::SfastRegisters sfast;
+    pe::AbmofRegisters abmof;
+    davis::PlControlRegisters pl;
+    davis::PsConfig cfg;
+    cfg.axi_latency_ns = 930.0;  // + 2 + 5 cycles of 10 ns = 1 us
+    cfg.interconnect_cycles = 2;
+    cfg.slave_cycles = 5;
+    davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);
+    FakeIp ip("ip", clk, sfast, abmof, 1000);
+    sim::run_to_completion(0);
+    const auto* reads = static_cast<const sim::Counter*>(sub.ps().stats().find("reads"));
+    const auto* writes = static_cast<const sim::Counter*>(sub.ps().stats().find("writes"));
+    const auto* t = static_cast<const sim::Counter*>(sub.ps().stats().find("bus_time"));
+    return json{{"n", reads->value() + writes->value()}, {"t", t->value()}};
+  }, 60);
+  ASSERT_TRUE(r.ok) << r.error;
+  ASSERT_GT(r.value["n"].get<uint64_t>(), 0u);
+  EXPECT_EQ(r.value["t"].get<uint64_t>(), r.value["n"].get<uint64_t>() * 1'000'000u);
+}
