@@ -44,6 +44,9 @@ class TimedRegister {
   }
 
   T read(Tick t) {
+    // The reader acts at t: saying so first lets a writer that waits for
+    // the reader's horizon (the firmware polling a status) go on.
+    if (reader_) reader_->advance_to(t);
     while (writer_ && !writer_->finished() && writer_->horizon() < t)
       writer_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
     while (!pending_.empty() && pending_.front().first < t) {

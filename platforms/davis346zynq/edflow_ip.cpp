@@ -81,9 +81,15 @@ void EdflowIp::build_sfast() {
   first_ = &add<pe::SfastPreProcessStream>("sfast_pre_process_stream", *input_, f1);
   add<pe::SfastRwSae>("sfast_rw_sae", f1, f2);
   add<pe::StreakRanker>("sfast_streak_ranker", f2, f3);
-  add<pe::StreakDetector>("sfast_streak_detector", f3, f4);
+  auto& detector = add<pe::StreakDetector>("sfast_streak_detector", f3, f4);
   add<pe::FinalCornerChecking>("sfast_final_corner_checking", f4, f5);
-  add<pe::SfastOutputCombine>("sfast_output_combine", f5, out);
+  auto& combine = add<pe::SfastOutputCombine>("sfast_output_combine", f5, out);
+  // Each status register has the PE that writes it, so the firmware's
+  // reads see the value at their own simulated time.
+  sfast_regs_.events_in.bind_writer(first_->local());
+  sfast_regs_.threshold.bind_writer(detector.local());
+  sfast_regs_.events_out.bind_writer(combine.local());
+  sfast_regs_.corners.bind_writer(combine.local());
 }
 
 void EdflowIp::build_abmof() {
@@ -92,7 +98,9 @@ void EdflowIp::build_abmof() {
   auto& a1 = fifo<pe::EdflowToken>("abmof.select", ev);
   auto& a2 = fifo<pe::EdflowToken>("abmof.rotated", ev);
   dvs_interface_ = &add<pe::DvsInterface>("abmof_dvs_interface", in, a1);
-  add<pe::SliceRotator>("abmof_slice_rotator", a1, a2);
+  auto& rotator = add<pe::SliceRotator>("abmof_slice_rotator", a1, a2);
+  abmof_regs_.delta_ts.bind_writer(rotator.local());
+  abmof_regs_.area_threshold.bind_writer(rotator.local());
   sim::TimedFifo<pe::EdflowToken>* next = &a2;
   for (int s = 2; s >= 0; --s) {
     const std::string sc = "abmof.s" + std::to_string(s) + ".";
@@ -120,6 +128,9 @@ void EdflowIp::build_abmof() {
   }
   output_ = &fifo<pe::EdflowToken>("abmof_output", cfg_.fifo.output);
   last_ = &add<pe::DensityCheckAndFeedback>("abmof_density_check_and_feedback", *next, *output_);
+  for (auto* r : {&abmof_regs_.vector_count, &abmof_regs_.radius_sum, &abmof_regs_.feedback_threshold,
+                  &abmof_regs_.average_target})
+    r->bind_writer(last_->local());
 }
 
 uint64_t EdflowIp::skipped() const { return dvs_interface_->skipped(); }

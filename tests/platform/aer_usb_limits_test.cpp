@@ -10,21 +10,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-json run(const std::string& args) {
-  const fs::path report = fs::temp_directory_path() / ("edflow_limits_" + std::to_string(::getpid()) + ".json");
-  const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp run --quiet --report " +
-                          report.string() + " " + args;
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream f(report);
-  json j = json::parse(f, nullptr, false);
-  fs::remove(report);
-  return j;
-}
+using edflow::test::run_edflow;
+
 
 uint64_t dropped(const json& r, const std::string& reason) {
   for (auto& d : r["drops"])
@@ -36,7 +30,7 @@ uint64_t dropped(const json& r, const std::string& reason) {
 }  // namespace
 
 TEST(AerLimits, DifferentRowsAbove5MepsAreDroppedAtTheSensorInterface) {
-  const json r = run("--generate rows:rate_meps=8,events=100000 --set edflow.enabled=false");
+  const json r = run_edflow("--generate rows:rate_meps=8,events=100000 --set edflow.enabled=false");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_DOUBLE_EQ(r["pes"]["top.dvs_state_machine"]["ii_cycles"]["min"].get<double>(), 20.0);
   // 20 cycles per event at 100 MHz carry 5 Meps: of 8 Meps, about 3/8 are lost.
@@ -46,7 +40,7 @@ TEST(AerLimits, DifferentRowsAbove5MepsAreDroppedAtTheSensorInterface) {
 }
 
 TEST(AerLimits, TheSameRateOnOneRowPassesWhole) {
-  const json r = run("--generate row:rate_meps=8,events=100000 --set edflow.enabled=false");
+  const json r = run_edflow("--generate row:rate_meps=8,events=100000 --set edflow.enabled=false");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(dropped(r, "aer_backlog_full"), 0u);
   EXPECT_EQ(dropped(r, "dvs_fifo_full"), 0u);
@@ -55,7 +49,7 @@ TEST(AerLimits, TheSameRateOnOneRowPassesWhole) {
 }
 
 TEST(UsbLimits, ASlowLinkBacksUpIntoTheDvsFifoWhereEventsAreDropped) {
-  const json r = run("--generate random:rate_meps=2,events=100000 --set usb.bandwidth_mbyte_s=2");
+  const json r = run_edflow("--generate random:rate_meps=2,events=100000 --set usb.bandwidth_mbyte_s=2");
   ASSERT_FALSE(r.is_discarded());
   // The USB FIFO sits at its programmable full level, the IPs' FIFOs fill,
   // and the DVS state machine skips what finds its FIFO full.
@@ -66,7 +60,7 @@ TEST(UsbLimits, ASlowLinkBacksUpIntoTheDvsFifoWhereEventsAreDropped) {
 }
 
 TEST(UsbLimits, DroppingInsteadOfStallingLosesWordsAtThePacker) {
-  const json r = run("--generate random:rate_meps=2,events=30000 --set usb.bandwidth_mbyte_s=2 "
+  const json r = run_edflow("--generate random:rate_meps=2,events=30000 --set usb.bandwidth_mbyte_s=2 "
                      "--set usb.drop_when_full=true");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(r["fifos"]["top.usb_fifo"]["occupancy"]["max"].get<int>(), 16384);
@@ -76,13 +70,13 @@ TEST(UsbLimits, DroppingInsteadOfStallingLosesWordsAtThePacker) {
 
 TEST(UsbFindings, PacketsAboveTheUsb2BulkLimitAreAFinding) {
   // A link slower than the stream: the FIFO never empties, packets grow to 1024 bytes.
-  const json r = run("--generate random:rate_meps=2,events=20000 --set usb.bandwidth_mbyte_s=8");
+  const json r = run_edflow("--generate random:rate_meps=2,events=20000 --set usb.bandwidth_mbyte_s=8");
   ASSERT_FALSE(r.is_discarded());
   bool found = false;
   for (auto& f : r["findings"])
     if (f["code"] == "usb.packet_exceeds_usb2_bulk_max") found = true;
   EXPECT_TRUE(found) << r["findings"].dump();
-  const json fixed = run("--generate random:rate_meps=2,events=20000 --set usb.bandwidth_mbyte_s=8 "
+  const json fixed = run_edflow("--generate random:rate_meps=2,events=20000 --set usb.bandwidth_mbyte_s=8 "
                          "--set usb.max_packet_bytes=512");
   ASSERT_FALSE(fixed.is_discarded());
   for (auto& f : fixed["findings"]) EXPECT_NE(f["code"], "usb.packet_exceeds_usb2_bulk_max");

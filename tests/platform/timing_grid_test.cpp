@@ -13,24 +13,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
 json run(const std::string& sets) {
-  const fs::path report = fs::temp_directory_path() / fmt::format("edflow_grid_{}.json", ::getpid());
-  const std::string cmd = fmt::format(
-      "{}/edflow-vp run --quiet --variant thesis --report {} --generate random:rate_meps=40,events=1500 "
-      "--set match.dense=true --set abmof.skip_when_half_full=false --set aer.row_cycles=1 "
-      "--set aer.col_cycles=1 --set aer.sensor_backlog=100000 --set aer.dvs_fifo_depth=100000 "
-      "--set usb.bandwidth_mbyte_s=100000 {}",
-      EDFLOW_BINARY_DIR, report.string(), sets);
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream f(report);
-  json j = json::parse(f, nullptr, false);
-  fs::remove(report);
-  return j;
+  return edflow::test::run_edflow(
+      "--variant thesis --generate random:rate_meps=40,events=1500 --set match.dense=true "
+      "--set abmof.skip_when_half_full=false --set aer.row_cycles=1 --set aer.col_cycles=1 "
+      "--set aer.sensor_backlog=100000 --set aer.dvs_fifo_depth=100000 "
+      "--set usb.bandwidth_mbyte_s=100000 " + sets);
 }
 
 double work_cycles(const json& r, const std::string& pe) {

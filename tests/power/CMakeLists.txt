@@ -2,5 +2,5 @@ edflow_add_test(test_power SOURCES test_profile.cpp test_resources.cpp test_esti
                 LIBS edflow_power)
 target_compile_definitions(test_power PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # End to end through the command line (a process per run: one elaboration each).
-edflow_add_test(test_run_power SOURCES test_run_power.cpp LIBS nlohmann_json::nlohmann_json)
+edflow_add_test(test_run_power SOURCES test_run_power.cpp LIBS edflow_test_support)
 add_dependencies(test_run_power edflow-vp)

@@ -11,22 +11,14 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-json run(const std::string& args) {
-  const fs::path report =
-      fs::temp_directory_path() / ("edflow_power_" + std::to_string(::getpid()) + ".json");
-  const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp run --quiet --power --report " +
-                          report.string() + " " + args;
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream f(report);
-  json j = json::parse(f, nullptr, false);
-  fs::remove(report);
-  return j;
-}
+json run(const std::string& args) { return edflow::test::run_edflow("--power " + args); }
 
 const std::string kRecording = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 
