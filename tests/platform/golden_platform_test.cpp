@@ -44,7 +44,8 @@ std::vector<std::string> lines_of(const fs::path& p) {
 }
 
 json run_platform(const std::string& name, const std::string& extra, const fs::path& rows) {
-  const fs::path report = fs::temp_directory_path() / ("edflow_golden_" + name + ".json");
+  // Named after the rows file: ctest runs these tests in parallel.
+  const fs::path report = rows.string() + ".report.json";
   const std::string cmd = kTool + " run --quiet --input " + kGolden + name + ".events.csv.gz --rows " +
                           rows.string() + " --report " + report.string() + " " + extra;
   EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
