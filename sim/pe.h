@@ -12,6 +12,7 @@
 // full).
 #pragma once
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,18 @@ class Pe : public sc_core::sc_module {
 
   // A source's item (no input FIFO): it starts at t, or when the PE is ready.
   void start_item_at(Tick t) { begin_item(std::max(t, ready())); }
+
+  // A programmable full flag: pauses until at most `limit` items are in
+  // `out` (found exactly from its reader's times); returns the pause.
+  template <class T>
+  Tick pause_until_level_at_most(TimedFifo<T>& out, size_t limit) {
+    const Tick start = ready();
+    const Tick t = out.when_level_at_most(limit, start);
+    if (t == kNever)
+      throw std::runtime_error(std::string(name()) + ": " + out.path() + " is no longer read");
+    clock_.advance_to(t);
+    return t - start;
+  }
 
   // Takes a further input of the item being processed (a second operand):
   // it may only delay the item's start.

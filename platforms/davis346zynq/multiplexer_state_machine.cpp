@@ -20,14 +20,7 @@ MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& 
 
 void MultiplexerStateMachine::run() {
   for (;;) {
-    // The programmable full flag, found exactly from the reader's times.
-    const sim::Tick start = ready();
-    const sim::Tick t = out_.when_level_at_most(throttle_level_, start);
-    if (t == sim::kNever) throw std::runtime_error(std::string(name()) + ": the IPs stopped reading");
-    if (t > start) {
-      throttled_ += t - start;
-      local().advance_to(t);
-    }
+    throttled_ += pause_until_level_at_most(out_, throttle_level_);
     auto e = accept(in_);
     if (!e) break;
     pe::EdflowToken tok;

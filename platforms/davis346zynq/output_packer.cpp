@@ -25,19 +25,10 @@ OutputPacker::OutputPacker(const sc_core::sc_module_name& name, const sim::Clock
   SC_THREAD(run);
 }
 
-void OutputPacker::wait_below_throttle() {
-  const sim::Tick start = ready();
-  const sim::Tick t = usb_.when_level_at_most(static_cast<size_t>(cfg_.throttle_level.get()), start);
-  if (t == sim::kNever) throw std::runtime_error(std::string(name()) + ": USB link stopped reading");
-  if (t > start) {
-    throttled_ += t - start;
-    local().advance_to(t);
-  }
-}
-
 void OutputPacker::run() {
   for (;;) {
-    if (!cfg_.drop_when_full) wait_below_throttle();
+    if (!cfg_.drop_when_full)
+      throttled_ += pause_until_level_at_most(usb_, static_cast<size_t>(cfg_.throttle_level.get()));
     auto tok = accept(in_);
     if (!tok) break;
     flow_latency_.sample(accepted_at() - tok->e.sensor_time);

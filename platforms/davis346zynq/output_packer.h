@@ -30,7 +30,6 @@ class OutputPacker : public sim::Pe {
 
  private:
   void run();
-  void wait_below_throttle();
 
   const UsbConfig& cfg_;
   bool with_result_;
