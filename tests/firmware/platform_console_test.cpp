@@ -5,7 +5,9 @@
 // and change the hardware's output after it.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
+#include <unistd.h>
 #include <sstream>
 
 #include "common/event.h"
@@ -34,13 +36,19 @@ json run(const std::string& name, const std::string& script) {
     davis::RunRequest req;
     req.input = kInput;
     req.progress = false;
-    req.rows_output = std::string(EDFLOW_BINARY_DIR) + "/" + name + ".rows.csv";
+    // ctest runs each test in its own process and every process computes
+    // the baseline: the pid keeps their files apart.
+    const std::string stem = std::string(EDFLOW_BINARY_DIR) + "/" + name + "_" + std::to_string(::getpid());
+    req.rows_output = stem + ".rows.csv";
     if (!script.empty()) {
-      req.console_script = std::string(EDFLOW_BINARY_DIR) + "/" + name + ".script";
+      req.console_script = stem + ".script";
       std::ofstream(req.console_script) << script;
     }
     auto res = davis::run_platform(req);
-    return json{{"ok", res.ok}, {"report", res.report}, {"rows", lines_of(req.rows_output)}};
+    json out{{"ok", res.ok}, {"report", res.report}, {"rows", lines_of(req.rows_output)}};
+    std::filesystem::remove(req.rows_output);
+    if (!script.empty()) std::filesystem::remove(req.console_script);
+    return out;
   }, 300);
   EXPECT_TRUE(r.ok) << r.error;
   return r.value;

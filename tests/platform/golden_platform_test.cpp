@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
@@ -99,7 +100,8 @@ TEST(GoldenPlatform, EmlbDemo01) {
 }
 
 TEST(GoldenPlatform, NoDecouplingGivesTheSameRowsAndStatistics) {
-  const fs::path a = fs::temp_directory_path() / "edflow_q0.rows", b = fs::temp_directory_path() / "edflow_q1.rows";
+  const fs::path a = fs::temp_directory_path() / ("edflow_q0_" + std::to_string(::getpid()) + ".rows"),
+                 b = fs::temp_directory_path() / ("edflow_q1_" + std::to_string(::getpid()) + ".rows");
   json ra = run_platform("davis346_sample", "--set quantum_us=0", a);
   json rb = run_platform("davis346_sample", "--set quantum_us=100000", b);
   EXPECT_EQ(lines_of(a), lines_of(b));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
@@ -47,7 +48,7 @@ size_t lines(const std::string& s) { return static_cast<size_t>(std::count(s.beg
 }  // namespace
 
 TEST(RunCommand, SampleRecordingGivesReportFromModelActivity) {
-  const fs::path report = fs::temp_directory_path() / "edflow_run_sample.json";
+  const fs::path report = fs::temp_directory_path() / ("edflow_run_sample_" + std::to_string(::getpid()) + ".json");
   auto r = run("--input " + kData + "/davis346-sample.aedat4 --report " + report.string());
   ASSERT_EQ(r.code, 0) << r.err;
   const json j = read_json(report);

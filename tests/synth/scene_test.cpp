@@ -1,6 +1,7 @@
 // Scenes, their ground truth, the strict scene-spec loader and the
 // ground-truth file format.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -137,7 +138,7 @@ TEST(SceneSpec, EveryShippedScenarioLoads) {
 }
 
 TEST(GroundTruthFile, RoundTripsAndRejectsMalformedRows) {
-  const auto dir = std::filesystem::temp_directory_path() / "edflow_synth_gt_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("edflow_synth_gt_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "a.gt.csv").string();
   EXPECT_EQ(ground_truth_path_for((dir / "a.aedat").string()), path);
