@@ -48,6 +48,9 @@ std::function<int()> setup(CLI::App& sub) {
                                    "end, us after the first event");
   sub.add_option("--crop", o->crop, "X,Y,WIDTH,HEIGHT: replay only this window");
   sub.add_option("--rate-cap", o->req.replay.rate_cap_eps, "cap the input rate, events/s");
+  sub.add_option("--sensor", o->req.sensor,
+                 "WxH: build the EDFLOW IPs for this sensor (slice memories and address width "
+                 "follow; default 346x260, the DAVIS346)");
   sub.add_option_function<uint16_t>("--width", [o](uint16_t v) { o->req.replay.width = v; },
                                     "override the sensor width");
   sub.add_option_function<uint16_t>("--height", [o](uint16_t v) { o->req.replay.height = v; },

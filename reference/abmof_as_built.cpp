@@ -48,8 +48,8 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
                 ScaleMatcher(summer_config(cfg.match, 1, cfg.match.block_medium)),
                 ScaleMatcher(summer_config(cfg.match, 2, cfg.match.block_coarse))},
       internal_area_threshold_(cfg.rotation.area_threshold),
-      rotator_(cfg.rotation),
-      slices_(cfg.polarity),
+      rotator_(cfg.rotation, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
+      slices_(cfg.polarity, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
       feedback_(cfg.feedback),
       log_(log) {
   for (int s = 0; s < 3; ++s) {
@@ -68,7 +68,8 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
   int k = feedback_.closed_loop() ? feedback_.threshold() : internal_area_threshold_;
   rotator_.set_area_threshold(k);
   SliceStep step;
-  step.rotated = rotator_.on_event(e.x & 1023u, e.y & 1023u, e.t_us, log_);
+  const uint32_t mask = slices_.geometry().address_mask();
+  step.rotated = rotator_.on_event(e.x & mask, e.y & mask, e.t_us, log_);
   step.slot = rotator_.write_slot();
   if (step.rotated && clear_ == SliceClear::Full) {
     // The thesis clears the spare slice in the background during the last
@@ -76,8 +77,7 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
     // in a pipeline: events still in flight neither write nor read it.
     for (int s = 0; s < MultiscaleSlices::kScales; ++s) {
       slices_.clear_slot(s, step.slot);
-      step.full_clear_words +=
-          static_cast<uint32_t>(MultiscaleSlices::side(s) * MultiscaleSlices::words_per_column(s));
+      step.full_clear_words += static_cast<uint32_t>(slices_.geometry().words(s));
     }
   }
   return step;

@@ -63,8 +63,14 @@ struct AbmofConfig {
                           "spare-slice clearing: Incremental (as built, 2 words per event and "
                           "scale) or Full (thesis: the slice is empty when written)",
                           SliceClear::Incremental, SliceClear::Full};
-  Param<int> sensor_width{346, "abmof.sensor_width", "pixels along x", 16, 512};
-  Param<int> sensor_height{260, "abmof.sensor_height", "pixels along y", 16, 512};
+  Param<int> sensor_width{346, "abmof.sensor_width",
+                          "pixels along x: the density check's border, and the slice memory and "
+                          "address width the IP is built with (slice_geometry.h: 346 -> 512 "
+                          "columns, as built)",
+                          16, 4096};
+  Param<int> sensor_height{260, "abmof.sensor_height",
+                           "pixels along y: border and slice memory (260 -> 512 rows, as built)",
+                           16, 4096};
 
   template <class F>
   void visit(F&& f) const {

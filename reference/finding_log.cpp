@@ -8,7 +8,7 @@ constexpr std::array<QuirkInfo, static_cast<size_t>(Quirk::kCount)> kQuirks{{
      "SFAST reads ring pixels outside its slice copy (coordinates wrap in 10 bits) for an event "
      "near the border; the C model reads out of bounds, the result is discarded"},
     {"sfast.write_out_of_range", "edflow.sfast.rw_sae",
-     "an event address lies outside SFAST's 512x512 slice memory; the C model writes out of bounds"},
+     "an event address lies outside SFAST's slice memory (512x512 as built); the C model writes out of bounds"},
     {"sfast.events_out_doubled", "edflow.sfast.combine_output",
      "SFAST's events-out status counter (0x24) adds 2 per event"},
     {"abmof.slice_read_out_of_range", "edflow.abmof.rw_slices",

@@ -5,15 +5,20 @@
 
 namespace edflow::ref {
 
-MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity) : polarity_(polarity) {
+MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometry)
+    : polarity_(polarity), geo_(geometry) {
   for (int s = 0; s < kScales; ++s)
-    mem_[s].assign(static_cast<size_t>(kSlices) * side(s) * side(s), 0);
+    mem_[s].assign(static_cast<size_t>(kSlices) * static_cast<size_t>(geo_.width(s)) *
+                       static_cast<size_t>(geo_.height(s)),
+                   0);
 }
 
 void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, bool on,
                                   FindingLog* log) {
-  uint32_t col = (x & 1023) >> scale, row = (y & 1023) >> scale;
-  if (col >= static_cast<uint32_t>(side(scale)) || row >= static_cast<uint32_t>(side(scale))) {
+  const uint32_t mask = geo_.address_mask();
+  uint32_t col = (x & mask) >> scale, row = (y & mask) >> scale;
+  if (col >= static_cast<uint32_t>(geo_.width(scale)) ||
+      row >= static_cast<uint32_t>(geo_.height(scale))) {
     note(log, Quirk::AbmofWriteOutOfRange);
     return;
   }
@@ -28,26 +33,29 @@ void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t 
 }
 
 void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
-  const uint32_t words = static_cast<uint32_t>(words_per_column(scale));
-  const uint32_t s = static_cast<uint32_t>(side(scale));
+  // One counter width for every scale (ap_uint<13> as built: the words of a
+  // scale-0 slice), so the smaller scales are swept several times a period.
+  const uint32_t words = static_cast<uint32_t>(geo_.words_per_column(scale));
+  const uint32_t s = static_cast<uint32_t>(geo_.width(scale));
+  const auto period = static_cast<uint32_t>(geo_.words(0));
   for (int k = 0; k < n; ++k) {
     uint32_t col = (clear_count_[scale] / words) % s;
     uint32_t word = clear_count_[scale] % words;
     uint8_t* p = &mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(word * 32))];
     std::memset(p, 0, 32);
-    clear_count_[scale] = (clear_count_[scale] + 1) & 8191;
+    clear_count_[scale] = (clear_count_[scale] + 1) % period;
   }
 }
 
 void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {
-  const size_t n = static_cast<size_t>(side(scale)) * static_cast<size_t>(side(scale));
+  const size_t n = static_cast<size_t>(geo_.width(scale)) * static_cast<size_t>(geo_.height(scale));
   std::memset(&mem_[scale][index(scale, slot, 0, 0)], 0, n);
 }
 
 bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int row0, int n,
                                    uint8_t* dst) const {
-  const int s = side(scale);
-  if (col >= static_cast<uint32_t>(s)) {
+  const int s = geo_.height(scale);
+  if (col >= static_cast<uint32_t>(geo_.width(scale))) {
     std::memset(dst, 0, static_cast<size_t>(n));
     return false;
   }
@@ -70,18 +78,19 @@ MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag
   p.block = block;
   p.signed_counts = polarity_ == SlicePolarity::Signed;
   const int h = block / 2 + r;  // half width of the column the hardware reads
-  const int xs = static_cast<int>((x & 1023) >> scale), ys = static_cast<int>((y & 1023) >> scale);
+  const uint32_t mask = geo_.address_mask();
+  const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   bool ok = true;
   for (int kx = 0; kx < block; ++kx) {
-    // Scales 0/1 address the column at x - h + k (10-bit) plus r; scale 2
-    // at x - h + (k + r): the same column unless the address wraps.
-    uint32_t col = scale == 2 ? static_cast<uint32_t>(xs - h + kx + r) & 1023
-                              : (static_cast<uint32_t>(xs - h + kx) & 1023) + r;
+    // Scales 0/1 address the column at x - h + k (address width) plus r;
+    // scale 2 at x - h + (k + r): the same column unless the address wraps.
+    uint32_t col = scale == 2 ? static_cast<uint32_t>(xs - h + kx + r) & mask
+                              : (static_cast<uint32_t>(xs - h + kx) & mask) + r;
     ok &= read_column(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
   }
-  const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & 1023);
+  const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);
   for (int tx = 0; tx < block + 2 * r; ++tx) {
-    uint32_t col = static_cast<uint32_t>(xs - h + tx + init.dx) & 1023;
+    uint32_t col = static_cast<uint32_t>(xs - h + tx + init.dx) & mask;
     ok &= read_column(scale, tag_slot, col, yw - h, block + 2 * r, p.tag[tx]);
   }
   p.out_of_range = !ok;

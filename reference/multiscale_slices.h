@@ -1,8 +1,9 @@
 // The multiscale slice memory (§3.2.4, §6.4.1; HLS: glPLSlices,
 // glPLSlicesScale1/2 with writePixScale*, resetPixScale* and readBlockCols*
 // in abmofAccel.cpp). 4 slices x 3 scales of 4-bit saturating counts, one
-// byte per pixel here; scale s is (512 >> s)^2 pixels stored as columns of
-// 32-pixel words along y, [slice][x][word]. Slice t (the write slot) takes
+// byte per pixel here; scale s is (W >> s) x (H >> s) pixels (512 x 512
+// as built, slice_geometry.h) stored as columns of 32-pixel words along y,
+// [slice][x][word]. Slice t (the write slot) takes
 // the events, t+1 is the reference slice, t+2 the target slice and t+3 is
 // cleared in the background, a few words per event (2 words per event and
 // scale, 2 (b+2r) when the matcher runs), by a free-running 13-bit counter.
@@ -14,6 +15,7 @@
 
 #include "reference/finding_log.h"
 #include "reference/match_patch.h"
+#include "reference/slice_geometry.h"
 
 namespace edflow::ref {
 
@@ -42,13 +44,13 @@ class MultiscaleSlices {
  public:
   static constexpr int kSlices = 4;
   static constexpr int kScales = 3;
-  static constexpr int side(int scale) { return 512 >> scale; }
-  static constexpr int words_per_column(int scale) { return 16 >> scale; }
 
-  explicit MultiscaleSlices(SlicePolarity polarity = SlicePolarity::Ignore);
+  explicit MultiscaleSlices(SlicePolarity polarity = SlicePolarity::Ignore,
+                            SliceGeometry geometry = {});
+  const SliceGeometry& geometry() const { return geo_; }
 
   // writePixScale<s>: +1 (saturating at 15) at (x >> s, y >> s) of slot;
-  // x, y are the 10-bit event addresses.
+  // x, y are the event addresses (10 bits as built).
   void accumulate(int scale, uint8_t slot, uint32_t x, uint32_t y, bool on, FindingLog* log);
   // resetPixScale<s> n times with the scale's counter, on slot.
   void clear_next_words(int scale, uint8_t slot, int n);
@@ -57,7 +59,7 @@ class MultiscaleSlices {
   void clear_slot(int scale, uint8_t slot);
   // readBlockCols<s>: RB from ref_slot around (x >> s, y >> s) and SA from
   // tag_slot around it moved by init; block side b, radius MatchPatch::kRadius.
-  // Addresses wrap in 10 bits as in the hardware; a pixel outside the arrays
+  // Addresses wrap at the address width as in the hardware; a pixel outside the arrays
   // reads 0 and sets out_of_range (the C model reads out of bounds there).
   MatchPatch read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
                         InitOffset init, int block, FindingLog* log) const;
@@ -68,9 +70,9 @@ class MultiscaleSlices {
   uint32_t clear_counter(int scale) const { return clear_count_[scale]; }
 
  private:
-  static size_t index(int scale, uint8_t slot, int col, int row) {
-    size_t s = static_cast<size_t>(side(scale));
-    return (static_cast<size_t>(slot & 3) * s + static_cast<size_t>(col)) * s +
+  size_t index(int scale, uint8_t slot, int col, int row) const {
+    const auto w = static_cast<size_t>(geo_.width(scale)), h = static_cast<size_t>(geo_.height(scale));
+    return (static_cast<size_t>(slot & 3) * w + static_cast<size_t>(col)) * h +
            static_cast<size_t>(row);
   }
   // Copies column col, rows row0..row0+n-1 of slot into dst; false if any
@@ -78,6 +80,7 @@ class MultiscaleSlices {
   bool read_column(int scale, uint8_t slot, uint32_t col, int row0, int n, uint8_t* dst) const;
 
   SlicePolarity polarity_;
+  SliceGeometry geo_;
   std::array<std::vector<uint8_t>, kScales> mem_;
   std::array<uint32_t, kScales> clear_count_{};  // ap_uint<13> resetCntScale<s>
 };

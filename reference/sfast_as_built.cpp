@@ -22,6 +22,7 @@ SfastAsBuilt::SfastAsBuilt(const SfastConfig& cfg, FindingLog* log)
       clear_(cfg.clear),
       internal_area_threshold_(cfg.rotation.area_threshold),
       pre_(cfg.rotation, cfg.border_cells, cfg.sensor_width, cfg.sensor_height),
+      slice_(SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
       log_(log) {
   require(cfg.outer_min_streak <= cfg.outer_max_streak, cfg.outer_min_streak.name(),
           "must not exceed sfast.outer_max_streak");
@@ -48,7 +49,7 @@ RingValues SfastAsBuilt::rw_sae(const SfastPreProcessed& p, RingValues* inner, S
     work->words_cleared = 1;
   } else if (p.rotated) {
     slice_.clear_slot(p.slot);
-    work->words_cleared = SfastSlice::kRows * SfastSlice::kWords;
+    work->words_cleared = static_cast<uint16_t>(slice_.words_per_slice());
   }
   uint8_t ref = static_cast<uint8_t>((p.slot + 1) & 3);
   RingValues outer = slice_.read_ring(p.x, p.y, ref, kOuterRing, log_);

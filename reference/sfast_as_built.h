@@ -44,10 +44,13 @@ struct SfastConfig {
   Param<int> border_cells{4, "sfast.border_cells",
                           "coarse pixels at each sensor edge whose events are never checked", 0,
                           30};
-  Param<int> sensor_width{346, "sfast.sensor_width", "pixels along x, for the border rule", 16,
-                          512};
-  Param<int> sensor_height{260, "sfast.sensor_height", "pixels along y, for the border rule", 16,
-                           512};
+  Param<int> sensor_width{346, "sfast.sensor_width",
+                          "pixels along x: the border rule, and the slice copy and address width "
+                          "the IP is built with (slice_geometry.h: 346 -> 512, as built)",
+                          16, 4096};
+  Param<int> sensor_height{260, "sfast.sensor_height",
+                           "pixels along y: the border rule and the slice copy (260 -> 512)", 16,
+                           4096};
   Param<SliceClear> clear{SliceClear::Incremental, "sfast.clear",
                           "spare-slice clearing: Incremental (as built, one word per event) or "
                           "Full (the slice is empty when written)",

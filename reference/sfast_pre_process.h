@@ -14,7 +14,7 @@ namespace edflow::ref {
 
 // What preProcessStream hands to rwSAE.
 struct SfastPreProcessed {
-  uint32_t x = 0, y = 0;  // 10-bit addresses
+  uint32_t x = 0, y = 0;  // addresses at the IP's address width (10 bits as built)
   uint32_t ts = 0;        // 32-bit timestamp, 0 = do not check (border or t = 0)
   uint8_t slot = 0;       // write slice
   bool rotated = false;
@@ -31,6 +31,7 @@ class SfastPreProcess {
  private:
   SliceRotator rotator_;
   int border_cells_, coarse_w_, coarse_h_;
+  uint32_t mask_;
 };
 
 }  // namespace edflow::ref

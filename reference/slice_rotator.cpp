@@ -5,10 +5,6 @@
 
 namespace edflow::ref {
 
-namespace {
-constexpr int kMemorySide = 512;  // slice memory is 512x512 at scale 0
-}
-
 SliceRotatorConfig SliceRotatorConfig::thesis() {
   SliceRotatorConfig c;
   c.area_size_px = 32;
@@ -17,10 +13,11 @@ SliceRotatorConfig SliceRotatorConfig::thesis() {
   return c;
 }
 
-SliceRotator::SliceRotator(const SliceRotatorConfig& cfg)
+SliceRotator::SliceRotator(const SliceRotatorConfig& cfg, const SliceGeometry& geometry)
     : mode_(cfg.mode),
       area_shift_(std::countr_zero(static_cast<unsigned>(cfg.area_size_px.get()))),
-      grid_(kMemorySide / cfg.area_size_px),
+      grid_x_(std::max(1, geometry.width() / cfg.area_size_px)),
+      grid_y_(std::max(1, geometry.height() / cfg.area_size_px)),
       threshold_(cfg.area_threshold),
       slice_events_(cfg.slice_events),
       slice_duration_us_(cfg.slice_duration_us),
@@ -28,7 +25,7 @@ SliceRotator::SliceRotator(const SliceRotatorConfig& cfg)
       min_duration_us_(cfg.min_duration_us),
       unsigned_compare_(cfg.unsigned_time_compare),
       delta_9bit_(cfg.delta_ts_9bit),
-      area_counts_(static_cast<size_t>(grid_ * grid_), 0) {
+      area_counts_(static_cast<size_t>(grid_x_) * static_cast<size_t>(grid_y_), 0) {
   require(std::has_single_bit(static_cast<unsigned>(cfg.area_size_px.get())),
           cfg.area_size_px.name(), "must be a power of two");
 }
@@ -77,11 +74,11 @@ void SliceRotator::count(uint32_t x, uint32_t y, int64_t t_us, FindingLog* log) 
   if (++events_in_slice_ == 1) first_t_[slot_] = t_us;
   last_t_[slot_] = t_us;
   uint32_t ax = x >> area_shift_, ay = y >> area_shift_;
-  if (ax >= static_cast<uint32_t>(grid_) || ay >= static_cast<uint32_t>(grid_)) {
+  if (ax >= static_cast<uint32_t>(grid_x_) || ay >= static_cast<uint32_t>(grid_y_)) {
     note(log, Quirk::AbmofAreaOutOfRange);
     return;
   }
-  uint16_t& c = area_counts_[ax * static_cast<uint32_t>(grid_) + ay];
+  uint16_t& c = area_counts_[ax * static_cast<uint32_t>(grid_y_) + ay];
   c = static_cast<uint16_t>(c + 1);
   // Sticky until the rotation: as built the flag is consumed by the very next
   // event, so this equals the hardware; it matters only with min_duration_us.

@@ -11,6 +11,7 @@
 
 #include "reference/finding_log.h"
 #include "reference/param.h"
+#include "reference/slice_geometry.h"
 
 namespace edflow::ref {
 
@@ -65,11 +66,13 @@ struct SliceRotatorConfig {
 
 class SliceRotator {
  public:
-  explicit SliceRotator(const SliceRotatorConfig& cfg);
+  // The area grid covers the scale-0 slice memory (32 x 32 areas of 16
+  // pixels over 512 x 512 as built).
+  explicit SliceRotator(const SliceRotatorConfig& cfg, const SliceGeometry& geometry = {});
 
   // One event: decides the rotation (returns true when the slices rotate on
-  // this event), then counts the event. x, y are the 10-bit addresses the
-  // hardware indexes with; t_us the event time.
+  // this event), then counts the event. x, y are the addresses the
+  // hardware indexes with (10 bits as built); t_us the event time.
   bool on_event(uint32_t x, uint32_t y, int64_t t_us, FindingLog* log);
 
   // The k that AreaEventNumber compares with (config register or feedback).
@@ -95,7 +98,7 @@ class SliceRotator {
 
   RotationMode mode_;
   int area_shift_;
-  int grid_;
+  int grid_x_, grid_y_;
   int threshold_;
   int64_t slice_events_;
   int64_t slice_duration_us_;
@@ -104,7 +107,7 @@ class SliceRotator {
   bool unsigned_compare_;
   bool delta_9bit_;
 
-  std::vector<uint16_t> area_counts_;  // grid_ x grid_, wraps at 16 bits as built
+  std::vector<uint16_t> area_counts_;  // grid_x_ x grid_y_, wraps at 16 bits as built
   bool flag_ = false;                  // raised by the previous event
   int64_t events_in_slice_ = 0;
   uint8_t slot_ = 0;

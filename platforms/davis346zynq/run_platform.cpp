@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "platforms/davis346zynq/davis346zynq.h"
@@ -22,6 +23,18 @@ static void configure(PlatformConfig& cfg, PsConfig& ps, sim::ConfigBinder& bind
   binder.bind(cfg);
   binder.bind(ps);
   if (!req.config_file.empty()) binder.load_toml(req.config_file);
+  if (!req.sensor.empty()) {
+    // Re-building the IPs for another sensor: both IPs' sensor size, from
+    // which their slice memories and address widths follow (slice_geometry.h).
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(req.sensor.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
+      throw std::invalid_argument("--sensor: '" + req.sensor + "' is not WIDTHxHEIGHT, e.g. 1280x720");
+    for (const char* ip : {"sfast", "abmof"}) {
+      binder.set_assignment(std::string(ip) + ".sensor_width=" + std::to_string(w));
+      binder.set_assignment(std::string(ip) + ".sensor_height=" + std::to_string(h));
+    }
+  }
   for (auto& a : req.assignments) binder.set_assignment(a);
   cfg.validate();
 }
@@ -33,6 +46,25 @@ nlohmann::json platform_parameters() {
   binder.bind(cfg);
   binder.bind(ps);
   return binder.effective();
+}
+
+// A recording from a larger sensor than the IPs are built for: the events
+// beyond the slice memories are lost inside the IPs (their out-of-range
+// findings say where), which is worth one clear sentence at the top.
+static std::optional<Finding> sensor_mismatch(const io::StreamInfo& info, const PlatformConfig& cfg) {
+  const auto& a = cfg.edflow.abmof;
+  if (!cfg.edflow_enabled || info.width == 0 || info.height == 0) return std::nullopt;
+  if (info.width <= a.sensor_width && info.height <= a.sensor_height) return std::nullopt;
+  Finding f;
+  f.code = "platform.sensor_larger_than_ip";
+  f.place = "top.edflow";
+  f.message = "the input is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
+              " but the EDFLOW IPs are built for " + std::to_string(a.sensor_width.get()) + "x" +
+              std::to_string(a.sensor_height.get()) +
+              ": events beyond that get no corner or flow; --sensor " +
+              std::to_string(info.width) + "x" + std::to_string(info.height) +
+              " rebuilds the IPs for it";
+  return f;
 }
 
 RunResult run_platform(const RunRequest& req) {
@@ -79,6 +111,7 @@ RunResult run_platform(const RunRequest& req) {
   in.outcome = outcome;
   in.drops = top.drops();
   in.findings = top.findings();
+  if (auto f = sensor_mismatch(reader->info(), cfg)) in.findings.push_back(*f);
   const auto& rc = reader->replay_counts();
   in.extra["replay"] = {{"read", rc.read},          {"passed", rc.passed},
                         {"before_window", rc.before_window}, {"outside_crop", rc.outside_crop},

@@ -19,6 +19,7 @@ struct RunRequest {
   std::string variant = "as-built";      // or "thesis": the starting point before overrides
   std::string config_file;               // TOML, optional
   std::vector<std::string> assignments;  // --set name=value
+  std::string sensor;                    // "WxH": the sensor the IPs are built for (--sensor)
   std::string host_output;               // file the host writes, optional
   bool console = false;                  // the A.5 firmware console on this terminal
   std::string console_script;            // console keystrokes at simulated times (file)

@@ -1,0 +1,54 @@
+// How big the slice memories of the EDFLOW IPs are, from the sensor they are
+// built for. As built (abmofAccel.cpp, sfast.cpp) the arrays are sized for
+// the DAVIS346: each side of the scale-0 slice is the sensor side rounded up
+// to a power of two (346 x 260 -> 512 x 512; the arrays are [4][512][16]
+// words of 32 pixels along y) and the event addresses are 10-bit types,
+// one bit wider than the 9 bits a 512-pixel side needs. Re-building the IP
+// for another sensor (the "what about 1280x720?" question) sizes the arrays
+// and the address width by the same rule; for the DAVIS346 the rule gives
+// exactly the as-built numbers, so nothing else changes.
+#pragma once
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace edflow::ref {
+
+struct SliceGeometry {
+  int x_bits = 9;         // log2 of the scale-0 slice width (512)
+  int y_bits = 9;         // log2 of the scale-0 slice height (512)
+  int address_bits = 10;  // width of the event address types (X_TYPE, Y_TYPE)
+
+  // The smallest slice of 2^k x 2^k pixels covering the sensor, at least 128
+  // per side so that the coarse scale (and SFAST's copy, side >> 2) holds at
+  // least one 32-pixel word. Throws std::invalid_argument for a side < 1.
+  static SliceGeometry for_sensor(int width, int height) {
+    if (width < 1 || height < 1)
+      throw std::invalid_argument("sensor size " + std::to_string(width) + "x" +
+                                  std::to_string(height) + " has an empty side");
+    auto bits = [](int side) {
+      return std::bit_width(std::bit_ceil(static_cast<unsigned>(std::max(side, 128)))) - 1;
+    };
+    SliceGeometry g;
+    g.x_bits = bits(width);
+    g.y_bits = bits(height);
+    g.address_bits = std::max(g.x_bits, g.y_bits) + 1;
+    return g;
+  }
+
+  int width(int scale = 0) const { return (1 << x_bits) >> scale; }
+  int height(int scale = 0) const { return (1 << y_bits) >> scale; }
+  // Addresses wrap at address_bits, as the HLS ap_uint types do.
+  uint32_t address_mask() const { return (1u << address_bits) - 1u; }
+  // 32-pixel words along y in one column of a scale.
+  int words_per_column(int scale) const { return height(scale) / 32; }
+  // Words of one slice at a scale; at scale 0 this is also the period of the
+  // free-running 13-bit spare-slice clear counter (8192 as built).
+  int64_t words(int scale) const { return int64_t{width(scale)} * words_per_column(scale); }
+
+  bool operator==(const SliceGeometry&) const = default;
+};
+
+}  // namespace edflow::ref
