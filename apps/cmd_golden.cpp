@@ -18,6 +18,7 @@
 #if __has_include("io/event_stream.h") && __has_include("reference/edflow_reference.h")
 #include "io/event_stream.h"
 #include "reference/edflow_reference.h"
+#include "reference/slice_geometry.h"
 
 namespace {
 
@@ -29,6 +30,7 @@ struct GoldenArgs {
   uint32_t sfast_register = 0, abmof_register = 0;
   bool json = false;
   bool keep_time = false;  // do not rebase timestamps to the first event
+  std::string sensor;      // WxH the IPs are built for (default the DAVIS346)
 };
 
 struct Totals {
@@ -127,6 +129,13 @@ int run(const GoldenArgs& a) {
   EdflowConfig cfg = EdflowConfig::variant(a.variant);
   cfg.sfast_register = a.sfast_register;
   cfg.abmof_register = a.abmof_register;
+  if (!a.sensor.empty()) {
+    const auto size = parse_sensor_size(a.sensor, "--sensor");
+    cfg.sfast.sensor_width = size.width;
+    cfg.sfast.sensor_height = size.height;
+    cfg.abmof.sensor_width = size.width;
+    cfg.abmof.sensor_height = size.height;
+  }
   auto reader = edflow::io::open_reader(a.input);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
   if (!a.out.empty()) {
@@ -169,6 +178,7 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--sfast-config", a->sfast_register, "SFAST config register 0x10 (default 0)");
       sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
       sub.add_flag("--json", a->json, "print the report as JSON instead of text");
+      sub.add_option("--sensor", a->sensor, "WxH: build the IPs for this sensor (as `run --sensor`)");
       sub.add_flag("--keep-time", a->keep_time,
                    "use the file's timestamps as they are (default: relative to the first event, as "
                    "the golden files)");

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstdint>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -50,5 +51,18 @@ struct SliceGeometry {
 
   bool operator==(const SliceGeometry&) const = default;
 };
+
+// "1280x720" -> {1280, 720}; `what` names the option in the error.
+struct SensorSize {
+  int width = 0, height = 0;
+};
+inline SensorSize parse_sensor_size(const std::string& text, const std::string& what) {
+  SensorSize s;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%dx%d%c", &s.width, &s.height, &tail) != 2 || s.width < 1 ||
+      s.height < 1)
+    throw std::invalid_argument(what + ": '" + text + "' is not WIDTHxHEIGHT, e.g. 1280x720");
+  return s;
+}
 
 }  // namespace edflow::ref

@@ -8,6 +8,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
+#include "reference/slice_geometry.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
@@ -26,13 +27,10 @@ static void configure(PlatformConfig& cfg, PsConfig& ps, sim::ConfigBinder& bind
   if (!req.sensor.empty()) {
     // Re-building the IPs for another sensor: both IPs' sensor size, from
     // which their slice memories and address widths follow (slice_geometry.h).
-    int w = 0, h = 0;
-    char tail = 0;
-    if (std::sscanf(req.sensor.c_str(), "%dx%d%c", &w, &h, &tail) != 2)
-      throw std::invalid_argument("--sensor: '" + req.sensor + "' is not WIDTHxHEIGHT, e.g. 1280x720");
+    const auto size = ref::parse_sensor_size(req.sensor, "--sensor");
     for (const char* ip : {"sfast", "abmof"}) {
-      binder.set_assignment(std::string(ip) + ".sensor_width=" + std::to_string(w));
-      binder.set_assignment(std::string(ip) + ".sensor_height=" + std::to_string(h));
+      binder.set_assignment(std::string(ip) + ".sensor_width=" + std::to_string(size.width));
+      binder.set_assignment(std::string(ip) + ".sensor_height=" + std::to_string(size.height));
     }
   }
   for (auto& a : req.assignments) binder.set_assignment(a);
