@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <vector>
 
 #include <fmt/format.h>
@@ -64,8 +65,13 @@ std::string repeated_recording(const std::string& source, const std::string& dir
 }
 
 std::string synthetic_stream(const SyntheticSpec& s, const std::string& dir) {
-  const std::string out = fmt::format("{}/synth_{}x{}_{:g}Meps_{}.raw", dir, s.width, s.height,
+  const uint16_t sw = s.sensor_width ? s.sensor_width : s.width;
+  const uint16_t sh = s.sensor_height ? s.sensor_height : s.height;
+  if (sw < s.width || sh < s.height) throw std::invalid_argument("synthetic sensor smaller than its scene");
+  const std::string out = fmt::format("{}/synth_{}x{}{}_{:g}Meps_{}.raw", dir, s.width, s.height,
+                                      sw == s.width && sh == s.height ? "" : fmt::format("_in_{}x{}", sw, sh),
                                       s.rate_eps / 1e6, s.events);
+  const int ox = (sw - s.width) / 2, oy = (sh - s.height) / 2;
   if (exists_nonempty(out)) return out;
   Rng rng(s.seed);
   const double side = 0.06 * s.height, sx = s.width / 346.0, sy = s.height / 260.0;
@@ -82,8 +88,8 @@ std::string synthetic_stream(const SyntheticSpec& s, const std::string& dir) {
   }
   const double speed = s.rate_eps / sweep;  // scale of the unit velocities, px/s
   io::StreamInfo info;
-  info.width = s.width;
-  info.height = s.height;
+  info.width = sw;
+  info.height = sh;
   auto w = io::open_writer(out + ".tmp", info, io::Format::Evt3);
   std::vector<Event> batch;
   batch.reserve(1 << 16);
@@ -103,7 +109,8 @@ std::string synthetic_stream(const SyntheticSpec& s, const std::string& dir) {
       x += along;
     }
     const auto wrap = [](double v, int n) { return static_cast<uint16_t>(((static_cast<int64_t>(std::floor(v)) % n) + n) % n); };
-    batch.push_back({static_cast<int64_t>(t * 1e6), wrap(x, s.width), wrap(y, s.height), static_cast<uint8_t>(leading)});
+    batch.push_back({static_cast<int64_t>(t * 1e6), static_cast<uint16_t>(wrap(x, s.width) + ox),
+                     static_cast<uint16_t>(wrap(y, s.height) + oy), static_cast<uint8_t>(leading)});
     if (batch.size() == batch.capacity()) {
       w->write(batch);
       batch.clear();

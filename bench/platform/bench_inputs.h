@@ -22,6 +22,9 @@ struct SyntheticSpec {
   uint16_t width = 346, height = 260;
   uint64_t events = 1'000'000;
   uint64_t seed = 7;
+  // A larger sensor around the scene (0: the scene's own size): the same
+  // events, centred, so a larger array is compared on identical content.
+  uint16_t sensor_width = 0, sensor_height = 0;
 };
 std::string synthetic_stream(const SyntheticSpec& s, const std::string& dir);
 

@@ -186,9 +186,16 @@ int main(int argc, char** argv) {
     json& s = o["sensor"];
     double base = 0;
     for (auto [w, h] : {std::pair<uint16_t, uint16_t>{346, 260}, {640, 480}, {1280, 720}}) {
-      const std::string f = synthetic_stream({5e6, w, h, 1'000'000 / scale}, b.work);
-      Child c = b.platform(f, {});
+      // The 346x260 scene centred in each sensor, and the IPs rebuilt for it
+      // (run --sensor): identical events, so the ratio is what the larger
+      // arrays cost (memory footprint, clearing), not different content.
+      const std::string f = synthetic_stream({5e6, 346, 260, 1'000'000 / scale, 7, w, h}, b.work);
+      std::vector<std::string> sets;
+      for (const char* ip : {"sfast", "abmof"})
+        sets.insert(sets.end(), {fmt::format("{}.sensor_width={}", ip, w), fmt::format("{}.sensor_height={}", ip, h)});
+      Child c = b.platform(f, sets);
       json t = throughput(c, fmt::format("5 Meps synthetic at {}x{}", w, h));
+      t["corners"] = c.ok ? c.report["output"]["registers"]["sfast"]["corners"] : json();
       const double per_event = c.cpu_s / std::max(1.0, t["events"].get<double>());
       if (base == 0) base = per_event;
       t["cost_ratio_vs_346x260"] = per_event / base;
