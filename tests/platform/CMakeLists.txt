@@ -11,3 +11,5 @@ edflow_add_test(platform_timing_grid_test SOURCES timing_grid_test.cpp LIBS edfl
 add_dependencies(platform_timing_grid_test edflow-vp)
 edflow_add_test(platform_sensor_size_test SOURCES sensor_size_test.cpp LIBS edflow_test_support edflow_io edflow_reference)
 add_dependencies(platform_sensor_size_test edflow-vp)
+edflow_add_test(platform_sweep_test SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_sweep_test edflow-vp)

@@ -1,0 +1,83 @@
+// edflow-vp sweep: one run per combination of the --vary lists, compared in
+// one table; the figures come from each run's own report.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
+
+struct Out {
+  int code;
+  std::string text;
+};
+
+Out sh(const std::string& args) {
+  const std::string cmd = kTool + " sweep -q " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  Out o{-1, ""};
+  if (!p) return o;
+  char buf[1024];
+  while (std::fgets(buf, sizeof buf, p)) o.text += buf;
+  const int st = ::pclose(p);
+  o.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return o;
+}
+
+}  // namespace
+
+TEST(Sweep, EveryCombinationRunsAndItsFiguresComeFromItsReport) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_sweep_" + std::to_string(::getpid()) + ".json");
+  const Out o = sh("-j 2 --power --vary match.npc_fine=3,2 --vary edflow.fifo.abmof_input=70,35 --json " +
+                   j.string() + " --input " + kSample);
+  ASSERT_EQ(o.code, 0) << o.text;
+  std::ifstream in(j);
+  const json all = json::parse(in);
+  ASSERT_EQ(all.size(), 4u);  // 2 x 2, the first axis slowest
+  EXPECT_EQ(all[0]["set"], json({"match.npc_fine=3", "edflow.fifo.abmof_input=70"}));
+  EXPECT_EQ(all[3]["set"], json({"match.npc_fine=2", "edflow.fifo.abmof_input=35"}));
+  const json& base = all[0]["figures"];
+  EXPECT_EQ(base["status"], "completed");
+  EXPECT_EQ(base["events_in"], 6676);
+  EXPECT_EQ(base["corners"], 1050);  // the golden sample's corners
+  EXPECT_GT(base["flow_vectors"].get<double>(), 0);
+  for (const auto& c : all) {
+    EXPECT_EQ(c["exit_code"], 0);
+    EXPECT_EQ(c["figures"]["flow_vectors"], base["flow_vectors"]) << c["set"];  // same function
+  }
+  // NPC 2 at scale 0: fewer SAD accumulators (DSP), the same BRAM, slower matching.
+  const json& npc2 = all[2]["figures"];
+  EXPECT_LT(npc2["dsp48"].get<double>(), base["dsp48"].get<double>());
+  EXPECT_EQ(npc2["bram18k"], base["bram18k"]);
+  EXPECT_GE(npc2["latency_p99_us"].get<double>(), base["latency_p99_us"].get<double>());
+  EXPECT_NE(o.text.find("match.npc_fine=2 edflow.fifo.abmof_input=35"), std::string::npos) << o.text;
+  fs::remove(j);
+}
+
+TEST(Sweep, BadAxesAndFailingConfigurationsAreNamed) {
+  Out o = sh("--vary no.such.param=1 --input " + kSample);
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find("no parameter 'no.such.param'"), std::string::npos) << o.text;
+  o = sh("--vary match.npc_fine --input " + kSample);
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find("expected NAME=V1,V2"), std::string::npos) << o.text;
+  o = sh("--vary match.npc_fine=3");
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find("give --input FILE or --generate"), std::string::npos) << o.text;
+  // One configuration out of range: its row says failed with the run's own
+  // message, the others still run, and the exit code says not all passed.
+  o = sh("--vary edflow.fifo.abmof_event=0,30 --input " + kSample);
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.text.find("edflow.fifo.abmof_event = 0 is outside"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("completed"), std::string::npos) << o.text;
+}
