@@ -11,6 +11,19 @@ using nlohmann::json;
 
 static json header(const StatInfo& i) { return json{{"unit", i.unit}, {"desc", i.desc}}; }
 
+void WindowedCount::add_slow(uint64_t w, uint64_t n) {
+  auto it = std::lower_bound(buckets_.begin(), buckets_.end(), w,
+                             [](const auto& b, uint64_t x) { return b.first < x; });
+  if (it != buckets_.end() && it->first == w) it->second += n;
+  else buckets_.insert(it, {w, n});
+}
+
+Counter::Counter(StatInfo info, const Tick* when) : Stat(std::move(info)), when_(when) {
+  const auto& spec = StatRegistry::instance().windows();
+  if (when_ && spec.length && spec.names.count(this->info().name))
+    windows_ = std::make_unique<WindowedCount>(spec.length, spec.max_windows);
+}
+
 void Counter::to_json(json& out) const {
   out = header(info());
   out["value"] = value_;
@@ -79,7 +92,7 @@ void LevelHistogram::to_json(json& out) const {
   if (levels.size() <= 128) out["time_share_by_level"] = levels;
 }
 
-StatGroup::StatGroup(std::string path) : path_(std::move(path)) {
+StatGroup::StatGroup(std::string path, const Tick* when) : path_(std::move(path)), when_(when) {
   StatRegistry::instance().add(this);
 }
 StatGroup::~StatGroup() { StatRegistry::instance().remove(this); }
@@ -92,8 +105,12 @@ Stat& StatGroup::add(std::unique_ptr<Stat> s) {
 }
 
 Counter& StatGroup::counter(std::string name, std::string unit, std::string desc) {
-  return static_cast<Counter&>(
-      add(std::make_unique<Counter>(StatInfo{std::move(name), std::move(unit), std::move(desc)})));
+  return counter(std::move(name), std::move(unit), std::move(desc), when_);
+}
+
+Counter& StatGroup::counter(std::string name, std::string unit, std::string desc, const Tick* when) {
+  return static_cast<Counter&>(add(std::make_unique<Counter>(
+      StatInfo{std::move(name), std::move(unit), std::move(desc)}, when)));
 }
 
 Distribution& StatGroup::distribution(std::string name, std::string unit, std::string desc,
@@ -137,6 +154,23 @@ void StatRegistry::remove(StatGroup* g) {
 const StatGroup* StatRegistry::find(const std::string& path) const {
   auto it = groups_.find(path);
   return it == groups_.end() ? nullptr : it->second;
+}
+
+WindowedStats StatRegistry::windowed() const {
+  WindowedStats out;
+  out.length = windows_.length;
+  out.max_windows = windows_.max_windows;
+  for (auto& [path, g] : groups_) {
+    WindowedStats::Group wg{path, {}};
+    for (auto& s : g->stats()) {
+      const auto* c = dynamic_cast<const Counter*>(s.get());
+      if (!c || !c->windows()) continue;
+      wg.counters.push_back({c->info().name, c->windows()->buckets()});
+      out.overflow = out.overflow || c->windows()->overflow();
+    }
+    if (!wg.counters.empty()) out.groups.push_back(std::move(wg));
+  }
+  return out;
 }
 
 json StatRegistry::to_json() const {

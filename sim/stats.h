@@ -11,6 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "sim/stat_windows.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -32,16 +33,25 @@ class Stat {
   StatInfo info_;
 };
 
+// A count of actions. `when`, if given, points at the simulated time of the
+// action being counted (its owner keeps it current); with windows enabled
+// (stat_windows.h) each increment is also added to that time's window.
 class Counter : public Stat {
  public:
-  using Stat::Stat;
-  void operator+=(uint64_t n) { value_ += n; }
-  void operator++() { ++value_; }
+  explicit Counter(StatInfo info, const Tick* when = nullptr);
+  void operator+=(uint64_t n) {
+    value_ += n;
+    if (windows_) windows_->add(*when_, n);
+  }
+  void operator++() { *this += 1; }
   uint64_t value() const { return value_; }
+  const WindowedCount* windows() const { return windows_.get(); }
   void to_json(nlohmann::json& out) const override;
 
  private:
   uint64_t value_ = 0;
+  const Tick* when_;
+  std::unique_ptr<WindowedCount> windows_;
 };
 
 // A distribution of integer samples (ticks, counts) with exact per-value
@@ -109,16 +119,19 @@ class LevelHistogram : public Stat {
   double tick_scale_;
 };
 
-// The statistics of one block, under its hierarchical name.
+// The statistics of one block, under its hierarchical name. `when`: the
+// time of the action its counters count, by default (a PE's accepted item).
 class StatGroup {
  public:
-  explicit StatGroup(std::string path);
+  explicit StatGroup(std::string path, const Tick* when = nullptr);
   ~StatGroup();
   StatGroup(const StatGroup&) = delete;
   StatGroup& operator=(const StatGroup&) = delete;
 
   const std::string& path() const { return path_; }
   Counter& counter(std::string name, std::string unit, std::string desc);
+  // A counter whose actions happen at another time than the group's.
+  Counter& counter(std::string name, std::string unit, std::string desc, const Tick* when);
   Distribution& distribution(std::string name, std::string unit, std::string desc,
                              double scale = 1.0);
   LevelHistogram& level_histogram(std::string name, std::string desc, size_t max_level,
@@ -130,6 +143,7 @@ class StatGroup {
  private:
   Stat& add(std::unique_ptr<Stat> s);
   std::string path_;
+  const Tick* when_;
   std::vector<std::unique_ptr<Stat>> stats_;
 };
 
@@ -143,8 +157,16 @@ class StatRegistry {
   const std::map<std::string, StatGroup*>& groups() const { return groups_; }
   nlohmann::json to_json() const;
 
+  // Bucketing per window of simulated time, for counters created from now on.
+  void enable_windows(WindowSpec spec) { windows_ = std::move(spec); }
+  void disable_windows() { windows_ = {}; }
+  const WindowSpec& windows() const { return windows_; }
+  // The bucketed counters of every live group.
+  WindowedStats windowed() const;
+
  private:
   std::map<std::string, StatGroup*> groups_;
+  WindowSpec windows_;
 };
 
 }  // namespace edflow::sim

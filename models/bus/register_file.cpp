@@ -36,7 +36,7 @@ RegisterFile::RegisterFile(const sc_core::sc_module_name& name, const BlockSpec&
       spec_(spec),
       clk_(clk),
       access_cycles_(access_cycles),
-      stats_(this->name()),
+      stats_(this->name(), &access_time_),
       reads_(stats_.counter("reads", "accesses", "AXI4-Lite reads answered")),
       writes_(stats_.counter("writes", "accesses", "AXI4-Lite writes taken")),
       ignored_writes_(stats_.counter("ignored_writes", "accesses",
@@ -61,6 +61,7 @@ Register& RegisterFile::reg(const std::string& name) {
 
 tlm::tlm_response_status RegisterFile::access(bool is_write, uint32_t offset, uint32_t* data,
                                               sim::Tick t, uint32_t strobe_mask) {
+  access_time_ = t;
   if (offset % 4 != 0 || offset >= spec_.size) {
     ++errors_;
     return tlm::TLM_ADDRESS_ERROR_RESPONSE;

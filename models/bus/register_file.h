@@ -95,6 +95,7 @@ class RegisterFile : public sc_core::sc_module {
   uint32_t access_cycles_;
   std::vector<Register> regs_;
   std::map<uint32_t, size_t> by_offset_;
+  sim::Tick access_time_ = 0;  // of the access being answered: its counters' time
   sim::StatGroup stats_;
   sim::Counter& reads_;
   sim::Counter& writes_;

@@ -37,7 +37,7 @@ PsProcessor::PsProcessor(const sc_core::sc_module_name& name, const PsConfig& cf
       uart_(uart),
       clock_(this->name()),
       axi_latency_(static_cast<sim::Tick>(std::llround(cfg.axi_latency_ns * 1000.0))),
-      stats_(this->name()),
+      stats_(this->name(), &access_done_),
       reads_(stats_.counter("reads", "accesses", "AXI4-Lite reads by the firmware")),
       writes_(stats_.counter("writes", "accesses", "AXI4-Lite writes by the firmware")),
       bus_errors_(stats_.counter("bus_errors", "accesses",
@@ -63,6 +63,7 @@ bool PsProcessor::transfer(bool is_write, uint32_t addr, uint32_t* data) {
   sc_core::sc_time delay = sim::to_sc_time(at > k ? at - k : 0);
   const auto r =
       bus::axi_lite_transfer(out, is_write, addr, is_write ? *data : 0, delay, &at, &clock_);
+  access_done_ = at;
   bus_time_ += at - start;
   advance_to(at);
   if (is_write) ++writes_;

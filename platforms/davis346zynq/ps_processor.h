@@ -72,6 +72,7 @@ class PsProcessor : public sc_core::sc_module {
   PsUart& uart_;
   sim::LocalClock clock_;
   sim::Tick axi_latency_;
+  sim::Tick access_done_ = 0;  // when the last bus access completed: its counters' time
   bool realtime_ = false;
   bool parked_ = false;
   uint32_t idle_cap_us_ = 0;
