@@ -1,12 +1,17 @@
 // edflow-vp run: replay a recording through the virtual DAVIS346Zynq.
+#include <cmath>
+#include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "apps/command.h"
 #include "platforms/davis346zynq/run_platform.h"
+#include "power/activity.h"
 #include "power/report_section.h"
+#include "power/run_timeline.h"
 #include "sim/report.h"
 
 namespace {
@@ -19,7 +24,26 @@ struct RunOptions {
   bool quiet = false;
   bool power = false;  // --power: add the power/resource section (power/)
   std::string power_profile = "xc7z100-1";
+  std::string power_timeline;     // --power-timeline: power per window of simulated time, CSV
+  double power_window_us = 1000;  // its window length
 };
+
+// --power-window-us as whole picoseconds, the unit the counters bucket in.
+edflow::sim::Tick window_ticks(double us) {
+  if (!(us >= 1 && us <= 1e9))
+    throw std::invalid_argument(
+        fmt::format("--power-window-us {:g}: the window must be between 1 us and 1e9 us", us));
+  return static_cast<edflow::sim::Tick>(std::llround(us * 1e6));
+}
+
+void write_power_timeline(const RunOptions& o, const edflow::davis::RunResult& r) {
+  const auto series = edflow::power::run_power_timeline(
+      r.windows, r.report["run"]["simulated_time_s"].get<double>(), r.report["config"],
+      o.power_profile);
+  std::ofstream f(o.power_timeline);
+  if (!(f << series.csv()))
+    throw std::runtime_error("--power-timeline: cannot write " + o.power_timeline);
+}
 
 std::function<int()> setup(CLI::App& sub) {
   auto o = std::make_shared<RunOptions>();
@@ -57,6 +81,11 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_flag("--power", o->power, "estimate power and resources from the run's activity");
   sub.add_option("--power-profile", o->power_profile,
                  "technology profile for --power (power/profiles: xc7z100-1, asic-28nm, or a path)");
+  auto* timeline = sub.add_option("--power-timeline", o->power_timeline,
+                                  "write power per window of simulated time here (CSV; implies --power)");
+  sub.add_option("--power-window-us", o->power_window_us,
+                 "window length for --power-timeline, us of simulated time (default 1000)")
+      ->needs(timeline);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
@@ -64,6 +93,10 @@ std::function<int()> setup(CLI::App& sub) {
     o->req.progress = !o->quiet;
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
+    if (!o->power_timeline.empty()) {
+      o->power = true;
+      o->req.stat_windows = {window_ticks(o->power_window_us), edflow::power::counters_read()};
+    }
     auto result = edflow::davis::run_platform(o->req);
     if (o->power)
       result.report["power"] = edflow::power::power_section(
@@ -73,6 +106,8 @@ std::function<int()> setup(CLI::App& sub) {
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
     if (!o->quiet && result.report.contains("power"))
       std::cout << edflow::power::power_summary(result.report["power"]);
+    // After the report: a timeline that cannot be made does not lose the run.
+    if (!o->power_timeline.empty() && result.ok) write_power_timeline(*o, result);
     if (!result.ok) {
       std::cerr << "edflow-vp: error: " << result.error << "\n";
       return 1;

@@ -1,5 +1,6 @@
 #include "power/activity.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <stdexcept>
@@ -103,48 +104,107 @@ double value(const nlohmann::json& group, const char* name) {
   return (*it)["value"].get<double>();
 }
 
+// One group's counters into the activity, by the names the models use; a
+// FIFO is known by its "pushes" counter.
+template <class Value>
+void add_group(Activity& a, const std::string& path, bool fifo, const Value& value,
+               const SliceAccessWidth& width) {
+  if (has(path, "host")) return;  // the host PC is off chip
+  if (path == "top.sensor") a.events_in += static_cast<uint64_t>(value("items_in"));
+  const std::string m = module_of(path, fifo);
+  a.add(m, Action::FifoPush, value("pushes"));
+  a.add(m, Action::FifoPop, value("pops"));
+  a.add(m, Action::RegisterAccess, value("reads") + value("writes"));
+  a.add(m, Action::AxiBeat, value("beats"));
+  a.add(m, Action::Compare, value("compares"));
+  a.add(m, Action::Add16, value("adds"));
+  const double computed = value("sad_ops_computed");
+  const double sads = computed != 0 ? computed : value("sad_ops");
+  a.add(m, Action::SadDsp, sads);
+  a.add(m, Action::SadLut, sads);
+  a.add(m, Action::AerHandshake, value("row_words") + value("col_words"));
+  if (m == "usb") {
+    a.add(m, Action::UsbByte, value("bytes"));
+    a.add(m, Action::UsbPacket, value("packets"));
+  }
+  if (has(path, "rw_slices")) {  // ABMOF slice RAMs, per scale
+    const double w = width.abmof_scale.at(std::min<size_t>(scale_of(path), 7));
+    a.add(m, Action::BramRead, w * value("words_read"));
+    a.add(m, Action::BramWrite, w * value("words_written"));
+    a.add(m, Action::BramClear, w * value("words_cleared"));
+  } else if (m.rfind("sfast", 0) == 0) {  // rwSAE: ring reads, read-modify-write, clear
+    const double w = width.sfast;
+    a.add(m, Action::BramRead, w * (value("ring_pixels_read") + value("words_written")));
+    a.add(m, Action::BramWrite, w * value("words_written"));
+    a.add(m, Action::BramClear, w * value("words_cleared"));
+  }
+  a.flow_vectors += static_cast<uint64_t>(value("valid_vectors"));
+}
+
+void drop_empty_rows(Activity& a) {
+  for (auto it = a.modules.begin(); it != a.modules.end();) {
+    bool any = false;
+    for (double v : it->second) any = any || v != 0;
+    it = any ? std::next(it) : a.modules.erase(it);
+  }
+}
+
 }  // namespace
+
+const std::set<std::string>& counters_read() {
+  static const std::set<std::string> names{
+      "items_in",   "pushes",          "pops",          "reads",         "writes",
+      "beats",      "compares",        "adds",          "sad_ops",       "sad_ops_computed",
+      "row_words",  "col_words",       "bytes",         "packets",       "words_read",
+      "words_written", "words_cleared", "ring_pixels_read", "valid_vectors"};
+  return names;
+}
 
 Activity activity_from_stats(const nlohmann::json& stats, double seconds,
                              const SliceAccessWidth& width) {
   Activity a;
   a.seconds = seconds;
-  for (auto& [path, g] : stats.items()) {
-    if (has(path, "host")) continue;  // the host PC is off chip
-    const std::string m = module_of(path, g.contains("pushes"));
-    a.add(m, Action::FifoPush, value(g, "pushes"));
-    a.add(m, Action::FifoPop, value(g, "pops"));
-    a.add(m, Action::RegisterAccess, value(g, "reads") + value(g, "writes"));
-    a.add(m, Action::AxiBeat, value(g, "beats"));
-    a.add(m, Action::Compare, value(g, "compares"));
-    a.add(m, Action::Add16, value(g, "adds"));
-    const double sads = g.contains("sad_ops_computed") ? value(g, "sad_ops_computed")
-                                                       : value(g, "sad_ops");
-    a.add(m, Action::SadDsp, sads);
-    a.add(m, Action::SadLut, sads);
-    a.add(m, Action::AerHandshake, value(g, "row_words") + value(g, "col_words"));
-    if (m == "usb") {
-      a.add(m, Action::UsbByte, value(g, "bytes"));
-      a.add(m, Action::UsbPacket, value(g, "packets"));
-    }
-    if (has(path, "rw_slices")) {  // ABMOF slice RAMs, per scale
-      const double w = width.abmof_scale.at(std::min<size_t>(scale_of(path), 7));
-      a.add(m, Action::BramRead, w * value(g, "words_read"));
-      a.add(m, Action::BramWrite, w * value(g, "words_written"));
-      a.add(m, Action::BramClear, w * value(g, "words_cleared"));
-    } else if (m.rfind("sfast", 0) == 0) {  // rwSAE: ring reads, read-modify-write, clear
-      const double w = width.sfast;
-      a.add(m, Action::BramRead, w * (value(g, "ring_pixels_read") + value(g, "words_written")));
-      a.add(m, Action::BramWrite, w * value(g, "words_written"));
-      a.add(m, Action::BramClear, w * value(g, "words_cleared"));
-    }
-    a.flow_vectors += static_cast<uint64_t>(value(g, "valid_vectors"));
+  for (auto& [path, g] : stats.items())
+    add_group(a, path, g.contains("pushes"), [&g](const char* n) { return value(g, n); }, width);
+  drop_empty_rows(a);
+  return a;
+}
+
+WindowedActivity::WindowedActivity(const sim::WindowedStats& stats, const SliceAccessWidth& width)
+    : stats_(stats), width_(width) {
+  for (auto& g : stats_.groups) {
+    cursor_.emplace_back(g.counters.size(), 0);
+    bool fifo = false;
+    for (auto& c : g.counters) fifo = fifo || c.name == "pushes";
+    fifo_.push_back(fifo);
   }
-  for (auto it = a.modules.begin(); it != a.modules.end();) {  // drop empty rows
+}
+
+Activity WindowedActivity::next(double seconds, bool last) {
+  Activity a;
+  a.seconds = seconds;
+  std::vector<double> counts;
+  for (size_t gi = 0; gi < stats_.groups.size(); ++gi) {
+    const auto& g = stats_.groups[gi];
+    auto& cur = cursor_[gi];
+    counts.assign(g.counters.size(), 0.0);
     bool any = false;
-    for (double v : it->second) any = any || v != 0;
-    it = any ? std::next(it) : a.modules.erase(it);
+    for (size_t ci = 0; ci < g.counters.size(); ++ci) {
+      const auto& b = g.counters[ci].buckets;
+      for (; cur[ci] < b.size() && (last || b[cur[ci]].first <= window_); ++cur[ci])
+        counts[ci] += static_cast<double>(b[cur[ci]].second);
+      any = any || counts[ci] != 0;
+    }
+    if (!any) continue;
+    const auto value = [&](const char* name) {
+      for (size_t ci = 0; ci < g.counters.size(); ++ci)
+        if (g.counters[ci].name == name) return counts[ci];
+      return 0.0;
+    };
+    add_group(a, g.path, fifo_[gi], value, width_);
   }
+  ++window_;
+  drop_empty_rows(a);
   return a;
 }
 

@@ -8,9 +8,13 @@
 #include <array>
 #include <cstddef>
 #include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
+
+#include "sim/stat_windows.h"
 
 namespace edflow::power {
 
@@ -62,7 +66,31 @@ struct SliceAccessWidth {
 // counter names the models use; see power.md "Counter conventions".
 // Unknown groups are ignored: a missing counter means no activity of that
 // kind, never an error.
+// The platform's sensor ("top.sensor") gives events_in, valid_vectors the
+// flow vectors.
 Activity activity_from_stats(const nlohmann::json& stats, double seconds,
                              const SliceAccessWidth& width);
+
+// The counter names the mapping reads: what a timed run must bucket per
+// window (sim::WindowSpec::names) for power over time.
+const std::set<std::string>& counters_read();
+
+// The same mapping, window after window, over a timed run's counters
+// bucketed by the simulated time of each action (sim/stat_windows.h).
+class WindowedActivity {
+ public:
+  WindowedActivity(const sim::WindowedStats& stats, const SliceAccessWidth& width);
+  // The counts of the next window (the first call: window 0), spanning
+  // `seconds`; the last window also takes every later bucket (actions at the
+  // run's very end).
+  Activity next(double seconds, bool last);
+
+ private:
+  const sim::WindowedStats& stats_;
+  SliceAccessWidth width_;
+  uint64_t window_ = 0;
+  std::vector<std::vector<size_t>> cursor_;  // per group, per counter: its next bucket
+  std::vector<bool> fifo_;                   // per group: a FIFO (it has "pushes")
+};
 
 }  // namespace edflow::power

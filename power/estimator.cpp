@@ -1,5 +1,7 @@
 #include "power/estimator.h"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -37,6 +39,8 @@ PowerEstimate estimate_power(const TechProfile& p, const ResourceTable& res, con
   e.profile = p.name;
   e.seconds = a.seconds;
   e.clock_mhz = clock_mhz;
+  e.events_in = a.events_in;
+  e.flow_vectors = a.flow_vectors;
   for (auto& r : res.rows) {  // IP rows first keep the table order
     auto& m = row(e.modules, r.module);
     m.idle_w = idle_of(p, r.r, clock_mhz);
@@ -114,21 +118,53 @@ nlohmann::json PowerEstimate::to_json() const {
   return j;
 }
 
+void PowerTimeSeries::add_window(const Activity& window) {
+  starts_.push_back(end_);
+  windows_.push_back(estimate_power(profile_, resources_, window, clock_mhz_));
+  end_ += window.seconds;
+}
+
 void PowerTimeSeries::add_snapshot(const Activity& cumulative) {
-  const Activity d = cumulative.minus(last_);
-  starts_.push_back(last_.seconds);
-  windows_.push_back(estimate_power(profile_, resources_, d, clock_mhz_));
+  add_window(cumulative.minus(last_));
   last_ = cumulative;
 }
 
+// Columns: the window (t_start_s, t_end_s), its events and flow vectors, the
+// totals (W: total on-chip dynamic, EDFLOW IP dynamic, activity part,
+// device static; J: the window's energy, dynamic + static), the fixed blocks
+// the model has no activity for (PS7, clocking, other PL: W), then per
+// module (the resource table's rows, then any other module with activity)
+// <module>.static_w, <module>.clock_w (clock tree and idle control) and
+// <module>.activity_w (the actions counted in the window).
 std::string PowerTimeSeries::csv() const {
-  std::string out = "t_start_s,t_end_s,total_dynamic_w,edflow_dynamic_w,aer_w,sfast_w,abmof_w,usb_w,activity_w\n";
+  std::vector<std::string> modules;
+  for (auto& r : resources_.rows) modules.push_back(r.module);
+  std::vector<std::string> extra;
+  for (auto& w : windows_)
+    for (auto& m : w.modules)
+      if (std::find(modules.begin(), modules.end(), m.module) == modules.end() &&
+          std::find(extra.begin(), extra.end(), m.module) == extra.end())
+        extra.push_back(m.module);
+  std::sort(extra.begin(), extra.end());
+  modules.insert(modules.end(), extra.begin(), extra.end());
+
+  std::string out =
+      "t_start_s,t_end_s,events_in,flow_vectors,total_dynamic_w,edflow_dynamic_w,activity_w,static_w,"
+      "energy_j,ps7_w,clocking_w,other_pl_w";
+  for (auto& m : modules) out += fmt::format(",{0}.static_w,{0}.clock_w,{0}.activity_w", m);
+  out += "\n";
   for (size_t i = 0; i < windows_.size(); ++i) {
     const auto& w = windows_[i];
-    out += fmt::format("{:.9g},{:.9g},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f},{:.6f}\n", starts_[i],
-                       starts_[i] + w.seconds, w.total_dynamic_w, w.edflow_dynamic_w,
-                       w.at("aer").dynamic_w(), w.at("sfast").dynamic_w(), w.at("abmof").dynamic_w(),
-                       w.at("usb").dynamic_w(), w.activity_w);
+    out += fmt::format("{:.9g},{:.9g},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}",
+                       starts_[i], starts_[i] + w.seconds, w.events_in, w.flow_vectors,
+                       w.total_dynamic_w, w.edflow_dynamic_w, w.activity_w, w.device_static_w,
+                       (w.total_dynamic_w + w.device_static_w) * w.seconds, w.ps7_w, w.clocking_w,
+                       w.other_pl_w);
+    for (auto& m : modules) {
+      const auto& p = w.at(m);
+      out += fmt::format(",{:.9g},{:.9g},{:.9g}", p.static_w, p.idle_w, p.action_w);
+    }
+    out += "\n";
   }
   return out;
 }

@@ -26,6 +26,7 @@ struct ModulePower {
 struct PowerEstimate {
   std::string profile;
   double seconds = 0, clock_mhz = 0;
+  uint64_t events_in = 0, flow_vectors = 0;  // of the activity estimated
   std::vector<ModulePower> modules;  // IPs ("aer", "sfast", "abmof", "usb", ...), then "ip.pe"
   double fixed_w = 0;                // PS7 + clocking + other PL (profile, x calibration.fixed)
   double ps7_w = 0, clocking_w = 0, other_pl_w = 0;  // its parts
@@ -42,15 +43,19 @@ struct PowerEstimate {
 PowerEstimate estimate_power(const TechProfile& profile, const ResourceTable& resources,
                              const Activity& activity, double clock_mhz);
 
-// Power over time: feed cumulative snapshots at window ends (for example
-// activity_from_stats of the StatRegistry every N us); each window's
-// estimate comes from the counts' deltas. CSV for pandas.
+// Power over time, one estimate per window: feed the counts of each window
+// in turn (add_window: a timed run's bucketed counters, run_timeline.h) or
+// cumulative snapshots at window ends (add_snapshot: each window is the
+// delta to the previous one). CSV for pandas, one row per window; see
+// csv() for the columns.
 class PowerTimeSeries {
  public:
   PowerTimeSeries(const TechProfile& profile, const ResourceTable& resources, double clock_mhz)
       : profile_(profile), resources_(resources), clock_mhz_(clock_mhz) {}
+  void add_window(const Activity& window);  // starts where the previous one ended
   void add_snapshot(const Activity& cumulative);
   const std::vector<PowerEstimate>& windows() const { return windows_; }
+  const std::vector<double>& starts() const { return starts_; }
   std::string csv() const;
 
  private:
@@ -58,6 +63,7 @@ class PowerTimeSeries {
   ResourceTable resources_;
   double clock_mhz_;
   Activity last_;
+  double end_ = 0;
   std::vector<double> starts_;
   std::vector<PowerEstimate> windows_;
 };

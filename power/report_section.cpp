@@ -24,32 +24,34 @@ void design_from_config(const nlohmann::json& effective, DesignConfig& cfg) {
   take("edflow.fifo.ip_input", "resources.ip_fifo_depth");
 }
 
-nlohmann::json power_section(const nlohmann::json& stats, double seconds,
-                             const nlohmann::json& effective, const std::string& profile_name) {
+RunPowerModel run_power_model(const nlohmann::json& effective, const std::string& profile_name) {
   DesignConfig cfg;
   design_from_config(effective, cfg);
-  const TechProfile profile = load_profile(profile_path(profile_name));
-  double clock_mhz = 100.0;
-  if (auto it = effective.find("clock_mhz"); it != effective.end()) clock_mhz = (*it)["value"].get<double>();
-  const auto resources = estimate_resources(cfg, profile.calibration);
+  RunPowerModel m;
+  m.profile = load_profile(profile_path(profile_name));
+  if (auto it = effective.find("clock_mhz"); it != effective.end()) m.clock_mhz = (*it)["value"].get<double>();
+  m.resources = estimate_resources(cfg, m.profile.calibration);
   const memory::MultiscaleSliceMemory mem(cfg.memory);
-  SliceAccessWidth width;
   for (int s = 0; s < cfg.memory.scales && s < 8; ++s)
-    width.abmof_scale[static_cast<size_t>(s)] =
+    m.width.abmof_scale[static_cast<size_t>(s)] =
         static_cast<double>(mem.abmof_scale(s).primitives_per_access());
-  if (const auto* r = mem.sfast_ram()) width.sfast = static_cast<double>(r->primitives_per_access());
-  Activity a = activity_from_stats(stats, seconds, width);
-  if (auto it = stats.find("top.sensor"); it != stats.end() && it->contains("items_in"))
-    a.events_in = (*it)["items_in"]["value"].get<uint64_t>();
-  const auto estimate = estimate_power(profile, resources, a, clock_mhz);
+  if (const auto* r = mem.sfast_ram()) m.width.sfast = static_cast<double>(r->primitives_per_access());
+  return m;
+}
+
+nlohmann::json power_section(const nlohmann::json& stats, double seconds,
+                             const nlohmann::json& effective, const std::string& profile_name) {
+  const RunPowerModel m = run_power_model(effective, profile_name);
+  const Activity a = activity_from_stats(stats, seconds, m.width);
+  const auto estimate = estimate_power(m.profile, m.resources, a, m.clock_mhz);
   nlohmann::json j;
-  j["profile"] = profile.to_json();
-  j["resources"] = resources.to_json();
+  j["profile"] = m.profile.to_json();
+  j["resources"] = m.resources.to_json();
   j["power"] = estimate.to_json();
   j["activity"] = nlohmann::json::object();
-  for (auto& [m, counts] : a.modules)
+  for (auto& [mod, counts] : a.modules)
     for (size_t i = 0; i < kActions; ++i)
-      if (counts[i] != 0) j["activity"][m][action_name(static_cast<Action>(i))] = counts[i];
+      if (counts[i] != 0) j["activity"][mod][action_name(static_cast<Action>(i))] = counts[i];
   return j;
 }
 

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "power/activity.h"
+#include "power/profile.h"
 #include "power/resources.h"
 
 namespace edflow::power {
@@ -16,6 +18,16 @@ namespace edflow::power {
 // size (abmof.sensor_width/height), aer.dvs_fifo_depth, edflow.fifo.ip_input.
 // Parameters the run does not have keep their as-built defaults.
 void design_from_config(const nlohmann::json& effective, DesignConfig& cfg);
+
+// What a run's activity is priced with: the profile, the resources and the
+// primitives per slice access of the run's design, and its clock.
+struct RunPowerModel {
+  TechProfile profile;
+  ResourceTable resources;
+  SliceAccessWidth width;
+  double clock_mhz = 100.0;
+};
+RunPowerModel run_power_model(const nlohmann::json& effective_config, const std::string& profile);
 
 // stats: sim::StatRegistry::instance().to_json() (the report's "stats").
 nlohmann::json power_section(const nlohmann::json& stats, double simulated_seconds,

@@ -11,6 +11,7 @@
 #include "sim/interrupt.h"
 #include "sim/progress.h"
 #include "sim/run.h"
+#include "sim/stats.h"
 
 namespace edflow::davis {
 
@@ -53,6 +54,11 @@ RunResult run_platform(const RunRequest& req) {
   sim::Progress progress(req.progress && sim::Progress::stderr_is_terminal());
   sim::install_interrupt_handler();
 
+  // Counters created during elaboration bucket per window from here on.
+  struct WindowsOn {
+    explicit WindowsOn(const sim::WindowSpec& s) { sim::StatRegistry::instance().enable_windows(s); }
+    ~WindowsOn() { sim::StatRegistry::instance().disable_windows(); }
+  } windows_on(req.stat_windows);
   Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
   auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, {req.console, req.console_script, req.bridge_port});
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
@@ -93,6 +99,7 @@ RunResult run_platform(const RunRequest& req) {
                                       {"max", top.host().latency().max()}}}};
   RunResult result;
   result.report = sim::build_report(in);
+  if (req.stat_windows.length) result.windows = sim::StatRegistry::instance().windowed();
   if (auto err = top.sensor().error()) {
     try {
       std::rethrow_exception(err);

@@ -8,6 +8,7 @@
 
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
+#include "sim/stat_windows.h"
 
 namespace edflow::davis {
 
@@ -26,12 +27,14 @@ struct RunRequest {
   std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
   std::string tool_version;
+  sim::WindowSpec stat_windows;          // length > 0: bucket these counters per window (power over time)
 };
 
 struct RunResult {
   nlohmann::json report;
   bool ok = true;          // false: deadlock or input error
   std::string error;       // one line, when !ok
+  sim::WindowedStats windows;  // the bucketed counters, when stat_windows was given
 };
 
 RunResult run_platform(const RunRequest& req);
