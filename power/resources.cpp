@@ -133,16 +133,34 @@ Resources sfast_raw(const DesignConfig& cfg) {
   return sum({p.rw_sae, p.ranker, p.detector, p.condition2, p.pre_process, p.control});
 }
 
+// Every memory the public sources show on the AER path (docs/power.md,
+// "AER BRAM18K: 9 against 10"):
+// - testAERDVSSM (the DAVIS logic, §5.3.3): DVSAERStateMachine writes the
+//   dvsAerFifo (EVENT_WIDTH = 15 bits; depth DVSAER_FIFO_SIZE, whose
+//   Settings_DAVIS346b.vhd is not public: 2048 here), the
+//   MultiplexerStateMachine reads it; its APS, IMU and external-input FIFO
+//   ports are tied off and the USB logic FIFO is commented out;
+// - EVMUXDataToXYTSStream: HLS, no RAM in its generated RTL;
+// - the four fifo_generator FIFOs of the block design (brd_bd.tcl) into
+//   SFAST: x and y 1024 x 16, ts 1024 x 64, pol 1024 x 8.
+// Not in the AER row: the USB FIFO (16384 x 16 in, 8 out: 16 BRAM18K).
+std::vector<AerMemory> aer_memories(const DesignConfig& cfg) {
+  std::vector<AerMemory> out{{"dvs_fifo", cfg.dvs_fifo_depth, cfg.aer_fifo_width},
+                             {"x_fifo", cfg.ip_fifo_depth, 16},
+                             {"y_fifo", cfg.ip_fifo_depth, 16},
+                             {"ts_fifo", cfg.ip_fifo_depth, 64},
+                             {"pol_fifo", cfg.ip_fifo_depth, 8}};
+  for (auto& m : out) m.bram18k = map_to_bram18k(m.depth, m.width, PortMode::SimpleDual).primitives();
+  return out;
+}
+
 ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal) {
   ResourceTable t;
   // AER: the DAVIS controller is fixed VHDL logic: LUT/FF as Table 6.5
-  // reports them (not a prediction). Its BRAMs are its FIFOs, mapped by the
-  // same rule: the DVS event FIFO and the x/y/ts/pol FIFOs into the IPs
-  // (16/16/64/1 bits wide, as the HLS stream types).
+  // reports them (not a prediction). Its BRAMs are its memories, mapped by
+  // the same rule (aer_memories).
   Resources aer{2147, 4845, 0, 0};
-  aer.bram18k = map_to_bram18k(cfg.dvs_fifo_depth, cfg.aer_fifo_width, PortMode::SimpleDual).primitives();
-  for (int w : {16, 16, 64, 1})
-    aer.bram18k += map_to_bram18k(cfg.ip_fifo_depth, w, PortMode::SimpleDual).primitives();
+  for (const auto& m : aer_memories(cfg)) aer.bram18k += m.bram18k;
   t.rows.push_back({"aer", aer});
 
   auto s = sfast_parts(cfg);

@@ -30,8 +30,9 @@ struct DesignConfig {
                         8, 20};
   Param<bool> sad_in_dsp{true, "resources.sad_in_dsp",
                          "bind the |RB-TB| subtract to DSP48 (as built: AddSub_DSP)", false, true};
-  Param<int> aer_fifo_width{16, "resources.aer_fifo_width",
-                            "assumption: bits per word of the DAVIS DVS event FIFO", 1, 72};
+  Param<int> aer_fifo_width{15, "resources.aer_fifo_width",
+                            "bits per word of the DAVIS DVS event FIFO (EVENT_WIDTH of the DAVIS "
+                            "logic: 15)", 1, 72};
   Param<int> ip_fifo_depth{1024, "resources.ip_fifo_depth",
                            "depth of the x/y/ts/pol FIFOs into the IPs (as built 1024)", 16, 1 << 16};
   Param<int> dvs_fifo_depth{2048, "aer.dvs_fifo_depth", "DAVIS controller DVS event FIFO depth", 1,
@@ -67,6 +68,16 @@ struct ResourceTable {
 };
 
 ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal);
+
+// The memories of the AER block (the DAVIS controller and the FIFOs that
+// carry its events into the IPs), each mapped to BRAM18K by the rule of
+// models/memory. resources.cpp names where each comes from.
+struct AerMemory {
+  std::string name;
+  int depth = 0, width = 0;
+  int64_t bram18k = 0;
+};
+std::vector<AerMemory> aer_memories(const DesignConfig& cfg);
 
 // The raw (uncalibrated) LUT/FF formula totals, for fitting the factors.
 Resources abmof_raw(const DesignConfig& cfg);

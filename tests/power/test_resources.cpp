@@ -30,10 +30,11 @@ TEST(Resources, Table65) {
   // BRAM18K from the memory mapping alone: exact for the IPs.
   EXPECT_EQ(t.at("sfast").bram18k, 32);
   EXPECT_EQ(t.at("abmof").bram18k, 348);
-  // AER: its FIFOs map to 9 (DVS 2048x16: 2; x, y: 1 each; ts 64 bit: 4;
-  // pol: 1); Table 6.5 has 10. The tenth is not explained by the FIFOs the
-  // public sources name (finding, docs/power.md).
+  // AER: the memories the public sources name map to 9 (DVS FIFO 2048 x 15:
+  // 2; x, y 1024 x 16: 1 each; ts 1024 x 64: 4; pol 1024 x 8: 1); Table 6.5
+  // has 10. The tenth is not in the public sources (finding, docs/power.md).
   EXPECT_EQ(t.at("aer").bram18k, 9);
+  EXPECT_EQ(thesis::kTable65[0].bram18k - t.at("aer").bram18k, 1);
   // PE rows add up to their IP.
   Resources pes;
   for (const char* m : {"abmof.rw_slices", "abmof.col_sad", "abmof.row_summer",
@@ -41,6 +42,28 @@ TEST(Resources, Table65) {
     pes += t.at(m);
   EXPECT_NEAR(pes.lut, t.at("abmof").lut, 1e-6);
   EXPECT_EQ(pes.dsp, t.at("abmof").dsp);
+}
+
+// The AER block's memories one by one, and how the DVS FIFO's (unpublished)
+// depth would move the count: no power-of-two depth gives Table 6.5's 10.
+TEST(Resources, AerMemoriesOneByOne) {
+  DesignConfig c;
+  const auto m = aer_memories(c);
+  ASSERT_EQ(m.size(), 5u);
+  const std::vector<std::pair<std::string, int64_t>> want{
+      {"dvs_fifo", 2}, {"x_fifo", 1}, {"y_fifo", 1}, {"ts_fifo", 4}, {"pol_fifo", 1}};
+  int64_t total = 0;
+  for (size_t i = 0; i < m.size(); ++i) {
+    EXPECT_EQ(m[i].name, want[i].first);
+    EXPECT_EQ(m[i].bram18k, want[i].second) << m[i].name;
+    total += m[i].bram18k;
+  }
+  EXPECT_EQ(total, table(c).at("aer").bram18k);
+  for (int depth : {512, 1024, 2048, 4096, 8192}) {
+    c.dvs_fifo_depth = depth;
+    const int64_t dvs = aer_memories(c)[0].bram18k;
+    EXPECT_NE(dvs + 7, 10) << depth;  // 1, 1, 2, 4, 8 (+ 7): never 10
+  }
 }
 
 // DSP = sum over scales of NPC x (2r+1) x b, + 4 outside the SADs.
