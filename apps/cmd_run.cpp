@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -36,13 +37,23 @@ edflow::sim::Tick window_ticks(double us) {
   return static_cast<edflow::sim::Tick>(std::llround(us * 1e6));
 }
 
-void write_power_timeline(const RunOptions& o, const edflow::davis::RunResult& r) {
-  const auto series = edflow::power::run_power_timeline(
-      r.windows, r.report["run"]["simulated_time_s"].get<double>(), r.report["config"],
-      o.power_profile);
-  std::ofstream f(o.power_timeline);
-  if (!(f << series.csv()))
-    throw std::runtime_error("--power-timeline: cannot write " + o.power_timeline);
+// Power per window of the run (--power-timeline), noted in the report's
+// power section; an error (too many windows) is kept for after the report.
+std::optional<edflow::power::PowerTimeSeries> power_timeline(const RunOptions& o,
+                                                             edflow::davis::RunResult& r,
+                                                             std::string* error) {
+  try {
+    auto series = edflow::power::run_power_timeline(
+        r.windows, r.report["run"]["simulated_time_s"].get<double>(), r.report["config"],
+        o.power_profile);
+    r.report["power"]["timeline"] = {{"path", o.power_timeline},
+                                     {"window_us", o.power_window_us},
+                                     {"windows", series.windows().size()}};
+    return series;
+  } catch (const std::invalid_argument& e) {
+    *error = e.what();
+    return std::nullopt;
+  }
 }
 
 std::function<int()> setup(CLI::App& sub) {
@@ -102,12 +113,25 @@ std::function<int()> setup(CLI::App& sub) {
       result.report["power"] = edflow::power::power_section(
           result.report["stats"], result.report["run"]["simulated_time_s"].get<double>(),
           result.report["config"], o->power_profile);
+    std::string timeline_error;
+    std::optional<edflow::power::PowerTimeSeries> timeline;
+    if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);
     if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
     if (!o->quiet && result.report.contains("power"))
       std::cout << edflow::power::power_summary(result.report["power"]);
-    // After the report: a timeline that cannot be made does not lose the run.
-    if (!o->power_timeline.empty() && result.ok) write_power_timeline(*o, result);
+    if (timeline) {
+      std::ofstream f(o->power_timeline);
+      if (!(f << timeline->csv()))
+        throw std::runtime_error("--power-timeline: cannot write " + o->power_timeline);
+      if (!o->quiet)
+        std::cout << fmt::format("  power timeline: {} windows of {:g} us -> {}\n",
+                                 timeline->windows().size(), o->power_window_us, o->power_timeline);
+    }
+    if (!timeline_error.empty()) {  // the report is written: the run is not lost
+      std::cerr << "edflow-vp: error: " << timeline_error << "\n";
+      return 1;
+    }
     if (!result.ok) {
       std::cerr << "edflow-vp: error: " << result.error << "\n";
       return 1;

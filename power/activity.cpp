@@ -86,7 +86,10 @@ std::string module_of(const std::string& path, bool fifo) {
     return pe.empty() ? t[i] : t[i] + "." + pe;
   }
   if (has(path, "usb")) return "usb";
-  if (has(path, "dvs") || has(path, "aer") || has(path, "multiplexer") || has(path, "sensor"))
+  // The x/y/ts/pol FIFOs into the IPs (top.edflow.ip_input) are the AER
+  // block's, as their BRAMs are (resources.cpp, aer_memories).
+  if (has(path, "dvs") || has(path, "aer") || has(path, "multiplexer") || has(path, "sensor") ||
+      has(path, "ip_input"))
     return "aer";
   return "platform";
 }

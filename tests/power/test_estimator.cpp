@@ -128,6 +128,7 @@ TEST(Estimator, ReadsTheStatsSectionOfAReport) {
       {"top.edflow.abmof.s0.columns", {{"pushes", {{"value", 31}}}, {"pops", {{"value", 31}}}}},
       {"top.usb", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
       {"top.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.edflow.ip_input", {{"pushes", {{"value", 7}}}, {"pops", {{"value", 7}}}}},
       {"top.dvs_state_machine", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
       {"top.host", {{"packets", {{"value", 4}}}}}};
   const auto a = activity_from_stats(stats, 1e-3, SliceAccessWidth{});
@@ -138,7 +139,7 @@ TEST(Estimator, ReadsTheStatsSectionOfAReport) {
   EXPECT_EQ(a.count("sfast.rw_sae", Action::BramWrite), 8);
   EXPECT_EQ(a.count("usb", Action::UsbByte), 4096);
   EXPECT_EQ(a.total(Action::UsbPacket), 4);  // the host's packets are not counted twice
-  EXPECT_EQ(a.count("aer", Action::FifoPush), 5);
+  EXPECT_EQ(a.count("aer", Action::FifoPush), 5 + 7);  // the FIFOs into the IPs are AER's
   EXPECT_EQ(a.count("aer", Action::AerHandshake), 8);
   EXPECT_EQ(a.count("abmof.streams", Action::FifoPop), 31);
 }

@@ -131,6 +131,8 @@ TEST(RunPowerTimeline, WindowsAddUpToTheWholeRun) {
   const Csv c = parse_csv(text);
   const double T = r["run"]["simulated_time_s"].get<double>();
   ASSERT_EQ(c.rows, static_cast<size_t>(std::ceil(T / 7e-3)));
+  EXPECT_EQ(r["power"]["timeline"]["windows"].get<size_t>(), c.rows);
+  EXPECT_EQ(r["power"]["timeline"]["window_us"].get<double>(), 7000);
   EXPECT_DOUBLE_EQ(c.col.at("t_start_s").front(), 0.0);
   EXPECT_NEAR(c.col.at("t_end_s").back(), T, 1e-12);
   std::vector<double> dt;
