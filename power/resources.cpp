@@ -140,7 +140,7 @@ Resources sfast_raw(const DesignConfig& cfg) {
 //   Settings_DAVIS346b.vhd is not public: 2048 here), the
 //   MultiplexerStateMachine reads it; its APS, IMU and external-input FIFO
 //   ports are tied off and the USB logic FIFO is commented out;
-// - EVMUXDataToXYTSStream: HLS, no RAM in its generated RTL;
+// - EVMUXDataToXYTSStream: HLS, no RAM (HLS_SYN_MEM=0 in its RTL);
 // - the four fifo_generator FIFOs of the block design (brd_bd.tcl) into
 //   SFAST: x and y 1024 x 16, ts 1024 x 64, pol 1024 x 8.
 // Not in the AER row: the USB FIFO (16384 x 16 in, 8 out: 16 BRAM18K).
