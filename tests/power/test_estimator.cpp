@@ -11,6 +11,7 @@
 #include "power/report_section.h"
 #include "power/reference_activity.h"
 #include "power/reference_timeline.h"
+#include "power/run_timeline.h"
 #include "power/thesis_figures.h"
 
 using namespace edflow::power;
@@ -199,4 +200,46 @@ TEST(ReferenceTimeline, WindowsSumToTheWholeRun) {
   for (auto& x : w) energy += x.activity_w * x.seconds;
   const auto all = power_of(whole.activity(0.010));
   EXPECT_NEAR(energy, all.activity_w * 0.010, 1e-9 * energy);
+}
+
+// A timed run's bucketed counters, priced window by window: each window has
+// the actions of its own time, an action at the run's very end falls in the
+// last window, and a run that was not bucketed or overflowed is refused.
+TEST(Estimator, TimedRunWindowsHoldTheirOwnActions) {
+  edflow::sim::WindowedStats w;
+  w.length = 1'000'000'000;  // 1 ms
+  w.max_windows = 100;
+  w.groups = {{"top.edflow.abmof_s0_rw_slices", {{"words_read", {{0, 10}, {2, 5}, {3, 1}}}}},
+              {"top.dvs_fifo", {{"pushes", {{1, 4}}}, {"pops", {{1, 3}, {2, 1}}}}},
+              {"top.sensor", {{"items_in", {{0, 2}, {1, 2}}}}}};
+  const auto series = run_power_timeline(w, 3e-3, nlohmann::json::object(), "xc7z100-1");
+  ASSERT_EQ(series.windows().size(), 3u);
+  EXPECT_DOUBLE_EQ(series.starts()[2], 2e-3);
+  const auto bram = [&](size_t k) {
+    return series.windows()[k].at("abmof.rw_slices").per_action_w[static_cast<size_t>(Action::BramRead)];
+  };
+  EXPECT_GT(bram(0), 0);
+  EXPECT_EQ(bram(1), 0);
+  EXPECT_NEAR(bram(2), bram(0) * 6 / 10, 1e-12);  // window 2 and the action at 3 ms
+  EXPECT_EQ(series.windows()[0].at("aer").action_w, 0);
+  EXPECT_GT(series.windows()[1].at("aer").per_action_w[static_cast<size_t>(Action::FifoPush)], 0);
+  EXPECT_EQ(series.windows()[0].events_in, 2u);
+  EXPECT_EQ(series.windows()[1].events_in, 2u);
+  EXPECT_EQ(series.windows()[2].events_in, 0u);
+  // Constant parts are the same in every window.
+  EXPECT_EQ(series.windows()[0].idle_w, series.windows()[2].idle_w);
+
+  w.overflow = true;
+  try {
+    run_power_timeline(w, 3e-3, nlohmann::json::object(), "xc7z100-1");
+    ADD_FAILURE() << "an overflowed run was priced";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("longer --power-window-us"), std::string::npos) << e.what();
+  }
+  w.overflow = false;
+  EXPECT_THROW(run_power_timeline(w, 0.2, nlohmann::json::object(), "xc7z100-1"),
+               std::invalid_argument);  // 200 windows of 1 ms: more than the 100 kept
+  w.length = 0;
+  EXPECT_THROW(run_power_timeline(w, 3e-3, nlohmann::json::object(), "xc7z100-1"),
+               std::invalid_argument);
 }
