@@ -116,6 +116,9 @@ std::function<int()> setup(CLI::App& sub) {
       result.report["power"] = edflow::power::power_section(
           result.report["stats"], result.report["run"]["simulated_time_s"].get<double>(),
           result.report["config"], o->power_profile);
+    if (o->power)  // a design too large for the part is a finding of the run
+      for (const auto& f : result.report["power"]["utilisation"].value("findings", nlohmann::json::array()))
+        result.report["findings"].push_back(f);
     std::string timeline_error;
     std::optional<edflow::power::PowerTimeSeries> timeline;
     if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);

@@ -90,6 +90,7 @@ TechProfile parse_profile(const std::string& toml_text, const std::string& where
   p.ps7_w = r.number("fixed_dynamic_w", "ps7");
   p.clocking_w = r.number("fixed_dynamic_w", "clocking");
   p.other_pl_w = r.number("fixed_dynamic_w", "other_pl");
+  p.device = per_resource(r, "device");
   auto& c = p.calibration;
   c.activity = r.number("calibration", "activity");
   c.idle = r.number("calibration", "idle");
@@ -120,6 +121,7 @@ nlohmann::json TechProfile::to_json() const {
   j["name"] = name;
   j["technology"] = technology;
   for (size_t i = 0; i < kActions; ++i) j["energy_pj"][action_name(static_cast<Action>(i))] = energy_pj[i];
+  j["device"] = {{"lut", device.lut}, {"ff", device.ff}, {"bram18k", device.bram18k}, {"dsp", device.dsp}};
   j["calibration"] = {{"activity", calibration.activity}, {"idle", calibration.idle},
                       {"fixed", calibration.fixed},       {"lut_abmof", calibration.lut_abmof},
                       {"ff_abmof", calibration.ff_abmof}, {"lut_sfast", calibration.lut_sfast},

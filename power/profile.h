@@ -32,6 +32,7 @@ struct TechProfile {
   PerResource static_uw;        // [static_uw], leakage per resource used
   double device_static_w = 0;   // [static_uw] device_w: leakage of the whole die
   double ps7_w = 0, clocking_w = 0, other_pl_w = 0;  // [fixed_dynamic_w]
+  PerResource device;           // [device]: what the part has (0: no limit, an ASIC)
   Calibration calibration;      // [calibration]
   nlohmann::json to_json() const;
 };

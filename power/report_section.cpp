@@ -39,6 +39,33 @@ RunPowerModel run_power_model(const nlohmann::json& effective, const std::string
   return m;
 }
 
+// The modelled modules' resources against what the part has; a resource
+// they alone overrun is a finding (the rest of the design, USB FIFO, AXI
+// interconnect, VGA, needs more still).
+static nlohmann::json utilisation(const nlohmann::json& resources, const TechProfile& p) {
+  nlohmann::json u = nlohmann::json::object(), findings = nlohmann::json::array();
+  const std::pair<const char*, double> avail[] = {
+      {"lut", p.device.lut}, {"ff", p.device.ff}, {"bram18k", p.device.bram18k}, {"dsp", p.device.dsp}};
+  for (auto [key, available] : avail) {
+    if (available <= 0) continue;
+    double used = 0;
+    for (auto& [m, r] : resources.items())
+      if (m.find('.') == std::string::npos) used += r.value(key, 0.0);
+    u[key] = {{"used", used}, {"available", available}, {"share", used / available}};
+    if (used > available)
+      findings.push_back({{"code", "power.exceeds_device"},
+                          {"place", "top"},
+                          {"message", fmt::format("the modelled IPs need {:.0f} {} but the {} has {:.0f} "
+                                                  "({:.0f} %): the design does not fit",
+                                                  used, key, p.name, available, 100 * used / available)},
+                          {"t_us", -1},
+                          {"event_index", -1},
+                          {"occurrences", 1}});
+  }
+  if (!findings.empty()) u["findings"] = findings;
+  return u;
+}
+
 nlohmann::json power_section(const nlohmann::json& stats, double seconds,
                              const nlohmann::json& effective, const std::string& profile_name) {
   const RunPowerModel m = run_power_model(effective, profile_name);
@@ -48,6 +75,7 @@ nlohmann::json power_section(const nlohmann::json& stats, double seconds,
   j["profile"] = m.profile.to_json();
   j["resources"] = m.resources.to_json();
   j["power"] = estimate.to_json();
+  j["utilisation"] = utilisation(m.resources.to_json(), m.profile);
   j["activity"] = nlohmann::json::object();
   for (auto& [mod, counts] : a.modules)
     for (size_t i = 0; i < kActions; ++i)
@@ -77,6 +105,16 @@ std::string power_summary(const nlohmann::json& s) {
                        has_r ? std::to_string((*r)["dsp"].get<int64_t>()) : "");
   }
   out += fmt::format("  {:<30} {:>9.4f}\n", "PS7 + clocking + other PL", p["fixed_w"].get<double>());
+  if (s.contains("utilisation")) {
+    std::string line;
+    for (auto& [k, u] : s["utilisation"].items())
+      if (k != "findings")
+        line += fmt::format("{}{} {:.0f}/{:.0f} ({:.0f} %)", line.empty() ? "" : ", ", k,
+                            u["used"].get<double>(), u["available"].get<double>(), 100 * u["share"].get<double>());
+    if (!line.empty()) out += "  device use by the modelled IPs: " + line + "\n";
+    for (auto& f : s["utilisation"].value("findings", nlohmann::json::array()))
+      out += "  FINDING: " + f["message"].get<std::string>() + "\n";
+  }
   return out;
 }
 

@@ -79,3 +79,12 @@ TEST(Profile, ShippedCalibrationIsTheFitAndEveryFactorIsPlausible) {
     EXPECT_LE(shipped_v, 2.0);
   }
 }
+
+TEST(Profile, DeviceCapacityIsAnEntryToo) {
+  const auto fpga = load_profile(profile_path("xc7z100-1"));
+  EXPECT_DOUBLE_EQ(fpga.device.bram18k, 1510);  // 755 RAMB36 (DS190)
+  EXPECT_DOUBLE_EQ(fpga.device.dsp, 2020);
+  EXPECT_DOUBLE_EQ(load_profile(profile_path("asic-28nm")).device.bram18k, 0);  // no limit
+  const auto text = std::regex_replace(shipped("xc7z100-1"), std::regex("\nbram18k = 1510"), "");
+  EXPECT_NE(error_of(text).find("device.bram18k is missing"), std::string::npos) << error_of(text);
+}

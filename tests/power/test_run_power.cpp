@@ -219,3 +219,26 @@ TEST(RunPowerTimeline, BadWindowLengthIsAClearError) {
   EXPECT_FALSE(fs::exists(never));
   fs::remove(err);
 }
+
+// "On a 1280x720 sensor, what breaks first?": the slice memories no longer
+// fit the XC7Z100's 1510 BRAM18K, and the report says so as a finding;
+// the as-built design fits, with its use of the part in the report.
+TEST(RunPower, DesignLargerThanThePartIsAFinding) {
+  const json big = run("--sensor 1280x720 --generate random:events=2000,width=1280,height=720");
+  ASSERT_FALSE(big.is_discarded());
+  const json& u = big["power"]["utilisation"];
+  EXPECT_EQ(u["bram18k"]["available"], 1510);
+  EXPECT_GT(u["bram18k"]["used"].get<double>(), 1510);
+  bool found = false;
+  for (const auto& f : big["findings"]) found = found || f["code"] == "power.exceeds_device";
+  EXPECT_TRUE(found) << big["findings"].dump();
+
+  const json small = run("--generate random:events=2000");
+  ASSERT_FALSE(small.is_discarded());
+  EXPECT_EQ(small["power"]["utilisation"]["bram18k"]["used"], 389);  // 348 + 32 + 9 (Table 6.5: 390)
+  for (const auto& f : small["findings"]) EXPECT_NE(f["code"], "power.exceeds_device");
+  // An ASIC has no capacity to exceed.
+  const json asic = run("--power-profile asic-28nm --sensor 1280x720 --generate random:events=2000,width=1280,height=720");
+  ASSERT_FALSE(asic.is_discarded());
+  EXPECT_FALSE(asic["power"]["utilisation"].contains("bram18k"));
+}
