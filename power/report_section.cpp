@@ -22,6 +22,7 @@ void design_from_config(const nlohmann::json& effective, DesignConfig& cfg) {
   take("abmof.sensor_height", "memory.sensor_height");
   take("aer.dvs_fifo_depth", "aer.dvs_fifo_depth");
   take("edflow.fifo.ip_input", "resources.ip_fifo_depth");
+  take("memory.ports", "memory.ports");  // the slice RAMs' port mode the run used
 }
 
 nlohmann::json power_section(const nlohmann::json& stats, double seconds,

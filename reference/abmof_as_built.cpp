@@ -70,7 +70,7 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
   SliceStep step;
   step.rotated = rotator_.on_event(e.x & 1023u, e.y & 1023u, e.t_us, log_);
   step.slot = rotator_.write_slot();
-  if (step.rotated && clear_ == SliceClear::Full) {
+  if (step.rotated && clear_ == SliceClear::Full && !external_clear_) {
     // The thesis clears the spare slice in the background during the last
     // slice; modelled as one clear of the new slice t at the rotation. Safe
     // in a pipeline: events still in flight neither write nor read it.
@@ -89,7 +89,7 @@ void AbmofAsBuilt::rw_slices(int scale, const Event& e, uint8_t slot, bool match
   const int columns = block_[static_cast<size_t>(scale)] + 2 * MatchPatch::kRadius;
   // Two words per pipeline step: one step without matching, b + 2r with it.
   int cleared = 0;  // SliceClear::Full: done at the rotation (rotate_slice)
-  if (clear_ == SliceClear::Incremental) {
+  if (clear_ == SliceClear::Incremental && !external_clear_) {
     cleared = matched ? 2 * columns : 2;
     slices_.clear_next_words(scale, static_cast<uint8_t>(slot + 3), cleared);
   }

@@ -137,6 +137,13 @@ class AbmofAsBuilt {
   SliceStep rotate_slice(const Event& e);
   // rwSlices<s>: write + background clear for one scale.
   void rw_slices(int scale, const Event& e, uint8_t slot, bool matched, ScaleWork* work);
+  // The timed model's clear state machine (abmof.slice_clear=background)
+  // empties the spare slices: from now on rotate_slice and rw_slices clear
+  // nothing, and clear_slice_words applies what the state machine cleared.
+  void set_external_clear() { external_clear_ = true; }
+  void clear_slice_words(int scale, uint8_t slot, int64_t words) {
+    slices_.clear_first_words(scale, slot, words);
+  }
   // rwSlices<s> reads: RB from slot+1 and SA from slot+2, as a copy.
   MatchPatch read_patch(int scale, const Event& e, uint8_t slot, InitOffset init) const;
   // Mean time of slice slot+1 minus that of slot+2 (see AbmofResult).
@@ -154,6 +161,7 @@ class AbmofAsBuilt {
  private:
   bool dense_;
   SliceClear clear_;
+  bool external_clear_ = false;
   std::array<int, 3> block_{};
   DensityCheckConfig check_;
   std::array<ScaleMatcher, 3> matchers_;

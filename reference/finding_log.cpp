@@ -36,6 +36,12 @@ constexpr std::array<QuirkInfo, static_cast<size_t>(Quirk::kCount)> kQuirks{{
     {"abmof.invalid_scale_seeds_next", "edflow.abmof.init_offset",
      "a scale whose blocks were all rejected (offset code 0x3f) still seeds the next scale with "
      "an initial offset of +8 px"},
+    {"abmof.rotation_before_clear", "edflow.abmof.rw_slices",
+     "with the background clear state machine (§6.4.1) a slice rotation came before the spare "
+     "slice was cleared: the new slice t starts with dirty words (stale counts)"},
+    {"abmof.rotation_stalled_for_clear", "edflow.abmof.rw_slices",
+     "with the background clear state machine (§6.4.1) a slice rotation came before the spare "
+     "slice was cleared and waited for the clear (RWSlices stalled)"},
 }};
 }  // namespace
 

@@ -28,6 +28,8 @@ enum class Quirk : uint8_t {
   AbmofFeedbackSum16BitWrap,   // vector count / radius sum wrapped at 16 bits
   AbmofResultBitsUnassigned,   // result word bits 16..11 are never assigned
   AbmofInvalidScaleSeedsNext,  // a scale without minimum (0x3f) still seeds the next (+8 px)
+  AbmofRotationBeforeClear,    // background clear (thesis variant): the spare slice was not clean yet
+  AbmofRotationStalledForClear,  // ... and the rotation waited for the clear (stall_early_rotation)
   kCount
 };
 

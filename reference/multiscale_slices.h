@@ -55,6 +55,9 @@ class MultiscaleSlices {
   // The thesis's background clear (§6.4.1: a slice cleared in 4086 cycles,
   // so it is empty when it becomes slice t): every word of slot at scale.
   void clear_slot(int scale, uint8_t slot);
+  // The first n words of slot at scale, in the order a clear state machine
+  // sweeps the [x][word] address space (a clear cut short by a rotation).
+  void clear_first_words(int scale, uint8_t slot, int64_t n);
   // readBlockCols<s>: RB from ref_slot around (x >> s, y >> s) and SA from
   // tag_slot around it moved by init; block side b, radius MatchPatch::kRadius.
   // Addresses wrap in 10 bits as in the hardware; a pixel outside the arrays

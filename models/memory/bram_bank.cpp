@@ -5,7 +5,9 @@
 namespace edflow::memory {
 
 BramBank::BramBank(BramBankSpec spec)
-    : spec_(std::move(spec)), mapping_(map_to_bram18k(spec_.depth, spec_.width, spec_.ports)) {}
+    : spec_(std::move(spec)),
+      mapping_(map_to_bram18k(spec_.depth, spec_.width, spec_.ports)),
+      used_(kWindow) {}
 
 int BramBank::port_mask(Access kind) const {
   switch (spec_.ports) {
@@ -23,10 +25,17 @@ uint64_t BramBank::access(uint64_t cycle, Access kind, int64_t address) {
   const int able = port_mask(kind);
   uint64_t c = cycle;
   for (;;) {
-    auto& taken = used_[c];
-    const int free = able & ~taken;
+    // A held port (the clear state machine) is busy until the hold ends.
+    if (held_at(c) && (able & ~write_mask()) == 0) {
+      c = hold_until_;
+      continue;
+    }
+    int blocked = held_at(c) ? write_mask() : 0;
+    Slot& s = used_[c % kWindow];
+    if (s.cycle != c) s = {c, 0};
+    const int free = able & ~(s.taken | blocked);
     if (free) {
-      taken = static_cast<uint8_t>(taken | (free & -free));  // lowest free port
+      s.taken = static_cast<uint8_t>(s.taken | (free & -free));  // lowest free port
       break;
     }
     ++c;
@@ -40,17 +49,24 @@ uint64_t BramBank::access(uint64_t cycle, Access kind, int64_t address) {
     case Access::Write: ++counts_.writes; break;
     case Access::Clear: ++counts_.clears; break;
   }
-  if (c > latest_) latest_ = c;
-  forget_before(latest_);
   return c;
 }
 
-// Accesses arrive nearly in cycle order (PEs run ahead by at most a
-// quantum); keep a window of cycles so the map stays small.
-void BramBank::forget_before(uint64_t cycle) {
-  constexpr uint64_t kWindow = 1 << 16;
-  if (used_.size() < 2 * kWindow || cycle < kWindow) return;
-  used_.erase(used_.begin(), used_.lower_bound(cycle - kWindow));
+void BramBank::hold(uint64_t from, uint64_t until, int words_per_cycle) {
+  if (hold_until_ > hold_from_)
+    throw std::logic_error("BRAM " + spec_.name + ": a hold begins before the last one was released");
+  hold_from_ = from;
+  hold_until_ = until;
+  hold_words_per_cycle_ = words_per_cycle;
+}
+
+uint64_t BramBank::release(uint64_t at) {
+  const uint64_t end = at < hold_until_ ? at : hold_until_;
+  const uint64_t words =
+      end > hold_from_ ? (end - hold_from_) * static_cast<uint64_t>(hold_words_per_cycle_) : 0;
+  counts_.clears += words;
+  hold_from_ = hold_until_ = 0;
+  return words;
 }
 
 uint64_t BramBank::primitive_accesses(Access kind) const {

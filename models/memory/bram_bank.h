@@ -8,10 +8,14 @@
 // Ports: Single has one read-write port; SimpleDual one write port (A) and
 // one read port (B); TrueDual two read-write ports (7-series RAMB18E1,
 // UG473; HLS RAM_1P / RAM_S2P / RAM_T2P). A clear is a write of zeros.
+//
+// A state machine that owns the write ports for a stretch of cycles (the
+// background clear of §6.4.1) holds them with hold(): an access that needs
+// a held port waits for the end of the hold.
 #pragma once
 #include <array>
 #include <cstdint>
-#include <map>
+#include <vector>
 #include <string>
 
 #include "models/memory/bram18k.h"
@@ -47,19 +51,35 @@ class BramBank {
   // std::out_of_range for an address outside the bank (a model bug).
   uint64_t access(uint64_t cycle, Access kind, int64_t address = 0);
 
+  // The write ports are taken every cycle of [from, until), writing
+  // words_per_cycle zeros a cycle; release(at) ends the hold at `at` (the
+  // clear restarts elsewhere, or finished) and counts the words cleared.
+  void hold(uint64_t from, uint64_t until, int words_per_cycle);
+  uint64_t release(uint64_t at);
+  bool held_at(uint64_t cycle) const { return cycle >= hold_from_ && cycle < hold_until_; }
+
   const BramBankCounts& counts() const { return counts_; }
   // 18 Kb primitive activations so far (word accesses x primitives per access).
   uint64_t primitive_accesses(Access kind) const;
 
  private:
   int port_mask(Access kind) const;  // which ports can do it
-  void forget_before(uint64_t cycle);
+  int write_mask() const { return port_mask(Access::Write); }
 
+  // Ports taken per cycle, in a ring of cycles: a PE's accesses lie within
+  // a few hundred cycles of each other, so a ring of kWindow cycles is
+  // exact (an entry whose cycle tag differs is free).
+  static constexpr size_t kWindow = 1 << 13;
+  struct Slot {
+    uint64_t cycle = UINT64_MAX;
+    uint8_t taken = 0;  // bit per port
+  };
   BramBankSpec spec_;
   Bram18kMapping mapping_;
   BramBankCounts counts_;
-  std::map<uint64_t, uint8_t> used_;  // cycle -> ports already taken (bit per port)
-  uint64_t latest_ = 0;
+  std::vector<Slot> used_;
+  uint64_t hold_from_ = 0, hold_until_ = 0;
+  int hold_words_per_cycle_ = 0;
 };
 
 }  // namespace edflow::memory

@@ -21,6 +21,7 @@ struct EdflowContext {
   const ref::AbmofConfig& abmof_config;
   SfastRegisters& sfast_regs;
   AbmofRegisters& abmof_regs;
+  const SliceMemoryTiming& memory;
 
   // Quirks found by the next call belong to this event.
   void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "common/param.h"
+#include "models/memory/bram18k.h"
 
 namespace edflow::pe {
 
@@ -38,9 +39,13 @@ struct AbmofTiming {
   Param<int> rotator_rotation_ii{38, "abmof.timing.rotator_rotation_ii",
                                  "rotateSliceAllScales cycles on a rotation (area reset loop)", 1,
                                  10000};
-  Param<int> rw_idle_cycles{2, "abmof.timing.rw_idle_cycles",
-                            "rwSlices cycles for an event without matching (write + clear)", 1, 100};
-  // Overheads fitted to the HLS estimates: rwSlices 37/25/18 = (b + 2r) + o.
+  // rwSlices costs its slice-RAM accesses (RwSlices, port accounting) plus
+  // these. As built: 2 cycles without matching (the read-modify-write of
+  // the event's word), 37/25/18 = (b + 2r) column reads + o with it.
+  Param<int> rw_idle_overhead{0, "abmof.timing.rw_idle_overhead",
+                              "rwSlices cycles beyond its slice-RAM accesses for an event without "
+                              "matching (as built 0: read, then write, of the event's word = 2)",
+                              0, 100};
   Param<int> rw_overhead_fine{6, "abmof.timing.rw_overhead_fine", "rwSlices extra cycles, scale 0", 0, 1000};
   Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000};
   Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000};
@@ -71,7 +76,7 @@ struct AbmofTiming {
   template <class F>
   void visit(F&& f) const {
     f(radius), f(npc_medium), f(npc_coarse), f(rotator_ii), f(rotator_rotation_ii),
-        f(rw_idle_cycles), f(rw_overhead_fine), f(rw_overhead_medium), f(rw_overhead_coarse),
+        f(rw_idle_overhead), f(rw_overhead_fine), f(rw_overhead_medium), f(rw_overhead_coarse),
         f(reorder), f(reorder_overhead_fine), f(reorder_overhead_medium), f(colsad_overhead_fine),
         f(colsad_overhead_medium), f(colsad_overhead_coarse), f(rowsum_overhead_fine),
         f(rowsum_overhead_medium), f(rowsum_overhead_coarse), f(findmin_overhead), f(feedback_ii),
@@ -81,6 +86,35 @@ struct AbmofTiming {
   int reorder_overhead(int s) const { return s == 0 ? reorder_overhead_fine.get() : reorder_overhead_medium.get(); }
   int colsad_overhead(int s) const { return s == 0 ? colsad_overhead_fine : s == 1 ? colsad_overhead_medium : colsad_overhead_coarse; }
   int rowsum_overhead(int s) const { return s == 0 ? rowsum_overhead_fine : s == 1 ? rowsum_overhead_medium : rowsum_overhead_coarse; }
+};
+
+// How the spare slice is emptied (§6.4.1): as built rwSlices clears a few
+// words per event (incremental); the thesis's dedicated state machine
+// clears the whole spare slice through both ports after each rotation
+// (background, models/memory/slice_clear.h).
+enum class SliceClearMode { Incremental, Background };
+
+// The slice RAMs as RWSlices uses them (models/memory/multiscale_slice_memory.h).
+struct SliceMemoryTiming {
+  Param<memory::PortMode> ports{memory::PortMode::TrueDual, "memory.ports",
+                                "BRAM port mode of the slice RAMs (as built true_dual, RAM_T2P); "
+                                "RWSlices waits for a free port, so fewer ports cost cycles",
+                                memory::PortMode::Single, memory::PortMode::TrueDual};
+  Param<SliceClearMode> slice_clear{
+      SliceClearMode::Incremental, "abmof.slice_clear",
+      "incremental (as built: rwSlices clears 2 words per event and scale) or background "
+      "(thesis §6.4.1: a state machine clears the spare slice after each rotation; supersedes "
+      "abmof.clear)",
+      SliceClearMode::Incremental, SliceClearMode::Background};
+  Param<bool> stall_early_rotation{false, "abmof.stall_early_rotation",
+                                   "background clear: a rotation before the clear finished waits "
+                                   "for it (true) or takes the slice with its dirty words (false)",
+                                   false, true};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(ports), f(slice_clear), f(stall_early_rotation);
+  }
 };
 
 struct EdflowFifoDepths {
@@ -105,3 +139,8 @@ struct EdflowFifoDepths {
 };
 
 }  // namespace edflow::pe
+
+template <>
+struct edflow::EnumNames<edflow::pe::SliceClearMode> {
+  static constexpr std::array<const char*, 2> names{"incremental", "background"};
+};

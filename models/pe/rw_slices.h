@@ -1,9 +1,26 @@
 // ABMOF PE 3, RWSlices (§6.4.3, Fig. 6.13; HLS rwSlicesScale<s>), one per
-// scale: the only PE touching slice RAM. Adds the event to slice t at its
-// scale, clears words of the spare slice (incremental clear, as built), and
-// for a matched event reads the reference block RB from t-1 and the search
-// area SA from t-2 column by column (b + 2r columns), streaming them on.
+// scale: the only PE touching its scale's slice RAM. Adds the event to
+// slice t (a read-modify-write of the event's word), clears words of the
+// spare slice (incremental clear, as built), and for a matched event reads
+// the reference block RB from t-1 and the search area SA from t-2 column
+// by column (b + 2r columns, two 128-bit words of 32 pixels each), streaming
+// them on.
+//
+// Its cycles are those of its slice-RAM accesses: the four slices are
+// separate BRAM banks (ARRAY_PARTITION complete on the slice index,
+// models/memory/multiscale_slice_memory.h) and every access is served by
+// BramBank::access at the first cycle a port is free (memory.ports), plus
+// the fitted overheads of edflow_timing.h for what is not memory access.
+// With abmof.slice_clear=background the thesis's clear state machine
+// (§6.4.1) holds the spare slice's write ports after each rotation; this PE
+// owns the banks, so it accounts the clear itself, as a deterministic
+// function of the time the rotation reaches it.
 #pragma once
+#include <optional>
+#include <vector>
+
+#include "models/memory/bram_bank.h"
+#include "models/memory/slice_clear.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -15,13 +32,38 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
            sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<PatchToken>& out, EdflowContext& ctx,
            int scale);
 
+  const memory::BramBank& bank(int slice) const { return banks_.at(static_cast<size_t>(slice)); }
+
  private:
+  struct BankStats {
+    sim::Counter &reads, &writes, &clears, &wait_cycles, &conflicts;
+  };
   Cost process(EdflowToken& t, PatchToken& out) override;
+  // One word access to slice `slot` wanted at `cycle`; returns the cycle served.
+  uint64_t serve(int slot, uint64_t cycle, memory::Access kind, int64_t address);
+  // Two words of column col (rows row0 .. row0 + 31 wrap into two words).
+  uint64_t read_column(int slot, uint64_t cycle, int64_t col, int64_t row0);
+  // Background clear: the rotation to write slot `slot` reaches this scale
+  // at `cycle`; returns the cycle it takes effect (later when stalling).
+  uint64_t rotate(const EdflowToken& t, uint64_t cycle);
+  int64_t address(int64_t col, int64_t row) const;
+
   EdflowContext& ctx_;
   int scale_;
+  int64_t side_ = 0;              // columns of a slice at this scale
+  int64_t words_per_column_ = 0;  // 128-bit words along y
+  int clear_words_per_cycle_ = 1;
+  std::vector<memory::BramBank> banks_;  // one per slice slot
+  std::vector<BankStats> bank_stats_;
+  std::optional<memory::BackgroundClear> clear_;
   sim::Counter& words_read_;
   sim::Counter& words_written_;
   sim::Counter& words_cleared_;
+  sim::Counter& wait_cycles_;
+  sim::Counter& conflicts_;
+  sim::Counter& early_rotations_;
+  sim::Counter& dirty_words_;
+  sim::Counter& stall_cycles_;
 };
 
 }  // namespace edflow::pe

@@ -43,7 +43,11 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
       log_(std::move(findings)),
       sfast_(cfg.sfast, &log_),
       abmof_(cfg.abmof, &log_),
-      ctx_{sfast_, abmof_, log_, cfg.sfast_timing, cfg.abmof_timing, cfg.abmof, sfast_regs_, abmof_regs_} {
+      ctx_{sfast_, abmof_, log_, cfg.sfast_timing, cfg.abmof_timing, cfg.abmof, sfast_regs_, abmof_regs_,
+           cfg.memory} {
+  // The thesis's clear state machine, modelled in RwSlices, empties the
+  // spare slices instead of the reference's own clearing.
+  if (cfg.memory.slice_clear == pe::SliceClearMode::Background) abmof_.set_external_clear();
   build_sfast();
   build_abmof();
 }

@@ -28,6 +28,7 @@ struct EdflowConfig {
   ref::AbmofConfig abmof;
   pe::SfastTiming sfast_timing;
   pe::AbmofTiming abmof_timing;
+  pe::SliceMemoryTiming memory;
   pe::EdflowFifoDepths fifo;
 
   template <class F>
@@ -36,6 +37,7 @@ struct EdflowConfig {
     abmof.visit(f);
     sfast_timing.visit(f);
     abmof_timing.visit(f);
+    memory.visit(f);
     fifo.visit(f);
   }
   // The thesis's variant of the algorithm and its timing formulas.
