@@ -41,3 +41,24 @@ TEST(BramBank, CountsPrimitiveActivations) {
   EXPECT_EQ(b.primitive_accesses(Access::Write), 0u);
   EXPECT_THROW(b.access(2, Access::Read, 8192), std::out_of_range);
 }
+
+TEST(BramBank, AHoldTakesTheWritePortsUntilReleased) {
+  // The background clear state machine (§6.4.1) writes zeros through both
+  // ports of a true dual-port bank: every access waits for the hold's end.
+  BramBank tdp({"tdp", 8192, 128, PortMode::TrueDual});
+  tdp.hold(100, 4196, 2);
+  EXPECT_EQ(tdp.access(99, Access::Read), 99u);
+  EXPECT_EQ(tdp.access(100, Access::Read), 4196u);
+  EXPECT_EQ(tdp.counts().wait_cycles, 4096u);
+  EXPECT_EQ(tdp.release(1100), 2000u);  // cut short after 1000 cycles: 2000 words
+  EXPECT_EQ(tdp.counts().clears, 2000u);
+  EXPECT_EQ(tdp.access(1100, Access::Write), 1100u);
+
+  // Simple dual port: the clear has the one write port; reads go on.
+  BramBank sdp({"sdp", 512, 128, PortMode::SimpleDual});
+  sdp.hold(0, 512, 1);
+  EXPECT_EQ(sdp.access(10, Access::Read), 10u);
+  EXPECT_EQ(sdp.access(10, Access::Write), 512u);
+  EXPECT_EQ(sdp.release(10000), 512u);  // ran to its end
+  EXPECT_THROW({ sdp.hold(0, 10, 1); sdp.hold(5, 10, 1); }, std::logic_error);
+}

@@ -9,3 +9,5 @@ edflow_add_test(platform_limits_test SOURCES aer_usb_limits_test.cpp LIBS edflow
 add_dependencies(platform_limits_test edflow-vp)
 edflow_add_test(platform_timing_grid_test SOURCES timing_grid_test.cpp LIBS edflow_test_support fmt::fmt)
 add_dependencies(platform_timing_grid_test edflow-vp)
+edflow_add_test(platform_slice_memory_test SOURCES slice_memory_test.cpp LIBS edflow_test_support)
+add_dependencies(platform_slice_memory_test edflow-vp)
