@@ -25,12 +25,14 @@ uint64_t BramBank::access(uint64_t cycle, Access kind, int64_t address) {
   const int able = port_mask(kind);
   uint64_t c = cycle;
   for (;;) {
-    // A held port (the clear state machine) is busy until the hold ends.
-    if (held_at(c) && (able & ~write_mask()) == 0) {
+    // The held write ports (the clear state machine) are busy until the
+    // hold ends: an access able to use only those waits for the end; a read
+    // at simple dual port still has its read port.
+    const int blocked = held_at(c) ? write_mask() : 0;
+    if ((able & ~blocked) == 0) {
       c = hold_until_;
       continue;
     }
-    int blocked = held_at(c) ? write_mask() : 0;
     Slot& s = used_[c % kWindow];
     if (s.cycle != c) s = {c, 0};
     const int free = able & ~(s.taken | blocked);

@@ -15,8 +15,8 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "models/memory/bram18k.h"
 
@@ -66,10 +66,12 @@ class BramBank {
   int port_mask(Access kind) const;  // which ports can do it
   int write_mask() const { return port_mask(Access::Write); }
 
-  // Ports taken per cycle, in a ring of cycles: a PE's accesses lie within
-  // a few hundred cycles of each other, so a ring of kWindow cycles is
-  // exact (an entry whose cycle tag differs is free).
-  static constexpr size_t kWindow = 1 << 13;
+  // Ports taken per cycle, in a ring of cycles: the accesses of the PE that
+  // owns a bank lie within a few hundred cycles of each other (a hold at
+  // most 8192 ahead), so a ring of kWindow cycles is exact and O(1) (an
+  // entry whose cycle tag differs is free). Accesses more than kWindow
+  // cycles apart are not compared.
+  static constexpr size_t kWindow = 1 << 14;
   struct Slot {
     uint64_t cycle = UINT64_MAX;
     uint8_t taken = 0;  // bit per port
