@@ -152,9 +152,10 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
       end = std::max(end, serve(slot, r + 1, memory::Access::Write, address(xs, ys)));
       step_end = r;
     }
-    // Incremental clear of the spare slice t+3: two words per step, at the
+    // Incremental clear of the spare slice t+3: two words per step (as
+    // built 2 per step exactly; any rest in the last step), at the
     // addresses of the reference's counter.
-    for (int w = 0; w < 2 && cleared < clears; ++w, ++cleared) {
+    for (int w = 0; (w < 2 || k == steps - 1) && cleared < clears; ++w, ++cleared) {
       const int64_t a = (counter - clears + cleared) & (banks_[0].spec().depth - 1);
       step_end = std::max(step_end, serve(slot + 3, want, memory::Access::Clear, a));
     }
