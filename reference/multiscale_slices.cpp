@@ -55,7 +55,7 @@ void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {
 void MultiscaleSlices::clear_first_words(int scale, uint8_t slot, int64_t n) {
   // Word w of a slot is column w / words_per_column, rows 32 (w % wpc) ..:
   // the first n words are the slot's first 32 n bytes here.
-  const int64_t words = static_cast<int64_t>(side(scale)) * words_per_column(scale);
+  const int64_t words = geo_.words(scale);
   const int64_t k = std::clamp<int64_t>(n, 0, words);
   std::memset(&mem_[scale][index(scale, slot, 0, 0)], 0, static_cast<size_t>(k) * 32);
 }

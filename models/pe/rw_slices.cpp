@@ -10,8 +10,12 @@ namespace edflow::pe {
 
 namespace {
 
-memory::SliceRam slice_ram(const SliceMemoryTiming& m, int scale) {
-  memory::SliceMemoryConfig c;  // the as-built 512 x 512 hardware slice
+// The slice RAMs of the geometry the reference computes on (512 x 512 as
+// built, slice_geometry.h), with the configured port mode.
+memory::SliceRam slice_ram(const SliceMemoryTiming& m, const ref::SliceGeometry& g, int scale) {
+  memory::SliceMemoryConfig c;
+  c.sensor_width = g.width();
+  c.sensor_height = g.height();
   c.ports = m.ports.get();
   return memory::MultiscaleSliceMemory(c).abmof_scale(scale);
 }
@@ -39,14 +43,15 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
       stall_cycles_(stat_group().counter(
           "rotation_stall_cycles", "cycles",
           "background clear with stall_early_rotation: cycles rotations waited for the clear")) {
-  const memory::SliceRam ram = slice_ram(ctx.memory, scale);
+  const ref::SliceGeometry& geo = ctx.abmof.slices().geometry();
+  const memory::SliceRam ram = slice_ram(ctx.memory, geo, scale);
   // [slice][x][word], partitioned on the slice: a bank is [1][x][word].
-  side_ = ram.array.bank_dims().at(1);
+  width_ = ram.array.bank_dims().at(1);
   words_per_column_ = ram.array.bank_dims().at(2);
+  height_ = words_per_column_ * 32;
   // The timed banks must be the slices the reference computes on.
-  require(side_ == ref::MultiscaleSlices::side(scale) &&
-              words_per_column_ == ref::MultiscaleSlices::words_per_column(scale),
-          "memory", "slice RAM layout differs from the reference's 512 x 512 slices");
+  require(width_ == geo.width(scale) && words_per_column_ == geo.words_per_column(scale), "memory",
+          "slice RAM layout differs from the reference's slices");
   banks_ = ram.array.make_banks();
   for (size_t b = 0; b < banks_.size(); ++b) {
     const std::string p = "slice" + std::to_string(b) + "_";
@@ -66,7 +71,7 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
 int64_t RwSlices::address(int64_t col, int64_t row) const {
   // The BRAM address has log2(depth) bits: out-of-range indices wrap, as
   // in the hardware (the reference notes them as findings).
-  const int64_t c = col & (side_ - 1), w = (row & (side_ - 1)) / 32;
+  const int64_t c = col & (width_ - 1), w = (row & (height_ - 1)) / 32;
   return c * words_per_column_ + w;
 }
 

@@ -50,7 +50,8 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
 
   EdflowContext& ctx_;
   int scale_;
-  int64_t side_ = 0;              // columns of a slice at this scale
+  int64_t width_ = 0;             // columns of a slice at this scale
+  int64_t height_ = 0;            // rows (words_per_column_ x 32)
   int64_t words_per_column_ = 0;  // 128-bit words along y
   int clear_words_per_cycle_ = 1;
   std::vector<memory::BramBank> banks_;  // one per slice slot
