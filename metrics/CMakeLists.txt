@@ -1,10 +1,10 @@
 # metrics: flow accuracy against ground truth, slice times, the EFAST corner
-# variant, and the runs through edflow_reference's ABMOF that feed them.
+# variant (its function is in reference/efast.*), and the runs through
+# edflow_reference's ABMOF that feed them.
 find_package(Boost REQUIRED)
 add_library(edflow_metrics STATIC
   flow_accuracy.cpp
   slice_clock.cpp
-  efast.cpp
   param_set.cpp
   flow_run.cpp)
 target_link_libraries(edflow_metrics PUBLIC edflow_common edflow_synth edflow_reference Boost::headers

@@ -7,6 +7,7 @@
 #include "models/pe/edflow_registers.h"
 #include "models/pe/edflow_timing.h"
 #include "reference/abmof_as_built.h"
+#include "reference/efast.h"
 #include "reference/finding_log.h"
 #include "reference/sfast_as_built.h"
 
@@ -21,6 +22,9 @@ struct EdflowContext {
   const ref::AbmofConfig& abmof_config;
   SfastRegisters& sfast_regs;
   AbmofRegisters& abmof_regs;
+  // The EFAST corner detector, when it replaces SFAST (else null).
+  ref::Efast* efast;
+  const EfastTiming& efast_timing;
 
   // Quirks found by the next call belong to this event.
   void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }

@@ -83,6 +83,36 @@ struct AbmofTiming {
   int rowsum_overhead(int s) const { return s == 0 ? rowsum_overhead_fine : s == 1 ? rowsum_overhead_medium : rowsum_overhead_coarse; }
 };
 
+// Cycle costs of the EFAST corner PEs (chapter 4), from the loops of its
+// HLS dataflow region (wzygzlm/hls_fastCorner parseEventsHW, the IP
+// EFAST_process_data of EDFLOW_Vivado_prj): every event passes the region
+// twice, first testing the inner circle (16 pixels), then the outer one
+// (20 pixels) if the inner held a streak, else an empty pass. At the
+// defaults that is 10 or 19 cycles in the slowest PE, the thesis's "either
+// 100 ns or 200 ns (depending on the local context)" at 100 MHz (§4.4.3).
+struct EfastTiming {
+  Param<int> read_npc{2, "efast.timing.read_npc",
+                      "SAE pixels rwSAE reads per cycle (HLS rwSAEStream<2>: a BRAM has at most "
+                      "two ports, §4.3.3)",
+                      1, 20};
+  Param<int> write_cycles{1, "efast.timing.write_cycles",
+                          "rwSAE loop steps writing the event's timestamp (the inner pass's last "
+                          "step)",
+                          1, 100};
+  Param<int> rank_npc{2, "efast.timing.rank_npc",
+                      "circle pixels sortedIdxStream ranks per cycle (HLS sortedIdxStream<2>)", 1,
+                      20};
+  Param<int> check_npc{4, "efast.timing.check_npc",
+                       "streak start positions checkIdx tests per cycle (HLS checkIdx<4>)", 1, 20};
+  Param<int> combine_cycles{1, "efast.timing.combine_cycles",
+                            "feedbackInterleaveStage / combineOutputStream cycles per pass", 1, 100};
+
+  template <class F>
+  void visit(F&& f) const {
+    f(read_npc), f(write_cycles), f(rank_npc), f(check_npc), f(combine_cycles);
+  }
+};
+
 struct EdflowFifoDepths {
   Param<int> ip_input{1024, "edflow.fifo.ip_input", "x/y/ts/pol FIFO into the IPs (as built 1024)", 1, 1 << 20};
   Param<int> ip_throttle{1001, "edflow.fifo.ip_throttle",

@@ -10,6 +10,7 @@
 
 #include "models/bus/dvs_event.h"
 #include "reference/abmof_as_built.h"
+#include "reference/efast.h"
 #include "reference/sfast_as_built.h"
 #include "reference/sfast_ranker.h"
 
@@ -27,6 +28,8 @@ struct EdflowToken {
   ref::RingValues outer, inner;
   ref::RingRanks ranks;
   ref::SfastResult sfast;
+  // EFAST (edflow.corner_detector = efast, in place of SFAST)
+  ref::EfastStep efast;
   // ABMOF
   uint32_t abmof_config = 0;
   bool corner = false;     // SFAST's flag, ABMOF's select

@@ -11,6 +11,7 @@ void PlatformConfig::validate() const {
           "must be even: the FIFO holds 16-bit words");
   require(edflow.fifo.ip_throttle < edflow.fifo.ip_input, "edflow.fifo.ip_throttle",
           "must be below edflow.fifo.ip_input");
+  edflow.efast_sae.validate();
 }
 
 static bus::UsbLinkTiming usb_timing(const UsbConfig& u) {

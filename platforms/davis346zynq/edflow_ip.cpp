@@ -3,6 +3,10 @@
 #include "models/pe/col_sad.h"
 #include "models/pe/density_check_and_feedback.h"
 #include "models/pe/dvs_interface.h"
+#include "models/pe/efast_check_idx.h"
+#include "models/pe/efast_output_combine.h"
+#include "models/pe/efast_rw_sae.h"
+#include "models/pe/efast_sorted_idx.h"
 #include "models/pe/final_corner_checking.h"
 #include "models/pe/find_stream_min.h"
 #include "models/pe/get_init_offset.h"
@@ -35,6 +39,13 @@ EdflowConfig EdflowConfig::thesis() {
   return c;
 }
 
+ref::EfastConfig EdflowConfig::efast_config() const {
+  ref::EfastConfig c;  // the streak lengths of §4.2
+  c.width = efast_sae.sensor_width;
+  c.height = efast_sae.sensor_height;
+  return c;
+}
+
 EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
                    const sim::ClockDomain& clk, FindingSink findings)
     : sc_module(name),
@@ -43,8 +54,11 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
       log_(std::move(findings)),
       sfast_(cfg.sfast, &log_),
       abmof_(cfg.abmof, &log_),
-      ctx_{sfast_, abmof_, log_, cfg.sfast_timing, cfg.abmof_timing, cfg.abmof, sfast_regs_, abmof_regs_} {
-  build_sfast();
+      efast_(cfg.efast() ? std::make_unique<ref::Efast>(cfg.efast_config()) : nullptr),
+      ctx_{sfast_,       abmof_,      log_,        cfg.sfast_timing, cfg.abmof_timing,
+           cfg.abmof,    sfast_regs_, abmof_regs_, efast_.get(),     cfg.efast_timing} {
+  if (cfg.efast()) build_efast();
+  else build_sfast();
   build_abmof();
 }
 
@@ -90,6 +104,21 @@ void EdflowIp::build_sfast() {
   sfast_regs_.threshold.bind_writer(detector.local());
   sfast_regs_.events_out.bind_writer(combine.local());
   sfast_regs_.corners.bind_writer(combine.local());
+}
+
+// The EFAST corner PEs in SFAST's place, on the same streams: the IP input
+// FIFO in, ABMOF's packet stream out (depths as SFAST's internal streams).
+void EdflowIp::build_efast() {
+  const int d = cfg_.fifo.sfast_stream;
+  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
+  auto& f1 = fifo<pe::EdflowToken>("efast.rw_to_rank", d);
+  auto& f2 = fifo<pe::EdflowToken>("efast.rank_to_check", d);
+  auto& f3 = fifo<pe::EdflowToken>("efast.check_to_combine", d);
+  auto& out = fifo<pe::EdflowToken>("abmof_input", cfg_.fifo.abmof_input);
+  first_ = &add<pe::EfastRwSae>("efast_rw_sae", *input_, f1);
+  add<pe::EfastSortedIdx>("efast_sorted_idx", f1, f2);
+  add<pe::EfastCheckIdx>("efast_check_idx", f2, f3);
+  add<pe::EfastOutputCombine>("efast_output_combine", f3, out);
 }
 
 void EdflowIp::build_abmof() {
@@ -143,6 +172,17 @@ nlohmann::json EdflowIp::status_json() const {
           {"abmof", {{"delta_ts", a.delta_ts}, {"area_threshold", a.area_threshold},
                      {"feedback_threshold", a.feedback_threshold}, {"vector_count", a.vector_count},
                      {"radius_sum", a.radius_sum}, {"average_target", a.average_target}}}};
+}
+
+nlohmann::json EdflowIp::efast_json() const {
+  if (!efast_) return nullptr;
+  const auto sae = memory::efast_sae_array(cfg_.efast_sae);
+  return {{"corners", efast_->corners()},
+          {"sae", {{"rams", sae.banks()},
+                   {"words_per_ram", sae.bank_depth()},
+                   {"word_bits", sae.word_bits()},
+                   {"bram18k", sae.bram18k()},
+                   {"utilisation", memory::efast_sae_utilisation(sae)}}}};
 }
 
 }  // namespace edflow::davis

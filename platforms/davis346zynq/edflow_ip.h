@@ -5,6 +5,8 @@
 // ABMOF (§6.4.3, Fig. 6.12): DVSInterface -> SliceRotator -> per scale,
 // coarse (2) to fine (0): RWSlices [-> reOrderStream] -> ColSad ->
 // RowSummer -> FindStreamMin [-> getInitOffset] -> DensityCheckAndFeedback.
+// With edflow.corner_detector = efast the EFAST corner PEs of chapter 4
+// (rwSAE -> sortedIdx -> checkIdx -> combine) take SFAST's place.
 #pragma once
 #include <memory>
 #include <string>
@@ -13,7 +15,9 @@
 #include <nlohmann/json.hpp>
 
 #include "models/pe/edflow_context.h"
+#include "models/memory/efast_sae_memory.h"
 #include "models/pe/edflow_token.h"
+#include "reference/efast.h"
 #include "reference/finding_log.h"
 #include "sim/pe.h"
 
@@ -23,15 +27,36 @@ class DvsInterface;
 
 namespace edflow::davis {
 
+// The corner PE in front of ABMOF: SFAST (§6.4.2, the camera as built) or
+// EFAST (chapter 4), for comparisons.
+enum class CornerDetector : uint8_t { Sfast, Efast };
+
+}  // namespace edflow::davis
+template <>
+struct edflow::EnumNames<edflow::davis::CornerDetector> {
+  static constexpr std::array<const char*, 2> names{"sfast", "efast"};
+};
+namespace edflow::davis {
+
 struct EdflowConfig {
+  Param<CornerDetector> corner_detector{
+      CornerDetector::Sfast, "edflow.corner_detector",
+      "corner PE before ABMOF: sfast (as built, §6.4.2) or efast (chapter 4: timestamp surface, "
+      "100-200 ns per event, §4.4.3)",
+      CornerDetector::Sfast, CornerDetector::Efast};
   ref::SfastConfig sfast;
   ref::AbmofConfig abmof;
   pe::SfastTiming sfast_timing;
   pe::AbmofTiming abmof_timing;
   pe::EdflowFifoDepths fifo;
+  memory::EfastSaeLayout efast_sae;  // also the EFAST function's sensor size
+  pe::EfastTiming efast_timing;
 
   template <class F>
   void visit(F&& f) const {
+    f(corner_detector);
+    efast_sae.visit(f);
+    efast_timing.visit(f);
     sfast.visit(f);
     abmof.visit(f);
     sfast_timing.visit(f);
@@ -40,6 +65,8 @@ struct EdflowConfig {
   }
   // The thesis's variant of the algorithm and its timing formulas.
   static EdflowConfig thesis();
+  bool efast() const { return corner_detector == CornerDetector::Efast; }
+  ref::EfastConfig efast_config() const;
 };
 
 class EdflowIp : public sc_core::sc_module {
@@ -57,6 +84,8 @@ class EdflowIp : public sc_core::sc_module {
   const ref::FindingLog& finding_log() const { return log_; }
   uint64_t skipped() const;
   nlohmann::json status_json() const;
+  // EFAST's corner count and timestamp-surface memory; null with SFAST.
+  nlohmann::json efast_json() const;
 
  private:
   template <class T>
@@ -64,6 +93,7 @@ class EdflowIp : public sc_core::sc_module {
   template <class P, class In, class Out, class... Args>
   P& add(const char* name, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out, Args&&... args);
   void build_sfast();
+  void build_efast();
   void build_abmof();
 
   const EdflowConfig& cfg_;
@@ -73,6 +103,7 @@ class EdflowIp : public sc_core::sc_module {
   ref::AbmofAsBuilt abmof_;
   pe::SfastRegisters sfast_regs_;
   pe::AbmofRegisters abmof_regs_;
+  std::unique_ptr<ref::Efast> efast_;  // only with edflow.corner_detector = efast
   pe::EdflowContext ctx_;
   std::vector<std::unique_ptr<sim::FifoBase>> fifos_;
   std::vector<std::unique_ptr<sim::Pe>> pes_;

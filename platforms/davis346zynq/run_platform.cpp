@@ -84,7 +84,10 @@ RunResult run_platform(const RunRequest& req) {
                         {"before_window", rc.before_window}, {"outside_crop", rc.outside_crop},
                         {"outside_sensor", rc.outside_sensor}, {"rate_dropped", rc.rate_dropped},
                         {"rate_delayed", rc.rate_delayed}};
-  if (auto* ip = top.edflow()) in.extra["registers"] = ip->status_json();
+  if (auto* ip = top.edflow()) {
+    in.extra["registers"] = ip->status_json();
+    if (cfg.edflow.efast()) in.extra["efast"] = ip->efast_json();
+  }
   if (ps) in.extra["ps"] = ps->report();
   in.extra["host"] = {{"events", top.host().events()},
                       {"latency_us", {{"p50", top.host().latency().percentile(0.5)},

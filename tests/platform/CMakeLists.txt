@@ -9,3 +9,6 @@ edflow_add_test(platform_limits_test SOURCES aer_usb_limits_test.cpp LIBS edflow
 add_dependencies(platform_limits_test edflow-vp)
 edflow_add_test(platform_timing_grid_test SOURCES timing_grid_test.cpp LIBS edflow_test_support fmt::fmt)
 add_dependencies(platform_timing_grid_test edflow-vp)
+edflow_add_test(platform_efast_test SOURCES efast_platform_test.cpp
+                LIBS edflow_test_support edflow_platform edflow_io nlohmann_json::nlohmann_json)
+add_dependencies(platform_efast_test edflow-vp)

@@ -1,19 +1,19 @@
-#include "metrics/efast.h"
+#include "reference/efast.h"
 
 #include <algorithm>
 #include <array>
 #include <limits>
 #include <stdexcept>
 
-namespace edflow::metrics {
+namespace edflow::ref {
 namespace {
 
 // Bresenham circles of radius 3 and 4, clockwise from (0, r); a streak is a
 // run of consecutive entries, wrapping around.
-constexpr std::array<std::pair<int, int>, 16> kCircle3{{
+constexpr std::array<std::pair<int, int>, kEfastInnerCircle> kCircle3{{
     {0, 3}, {1, 3}, {2, 2}, {3, 1}, {3, 0}, {3, -1}, {2, -2}, {1, -3},
     {0, -3}, {-1, -3}, {-2, -2}, {-3, -1}, {-3, 0}, {-3, 1}, {-2, 2}, {-1, 3}}};
-constexpr std::array<std::pair<int, int>, 20> kCircle4{{
+constexpr std::array<std::pair<int, int>, kEfastOuterCircle> kCircle4{{
     {0, 4}, {1, 4}, {2, 3}, {3, 2}, {4, 1}, {4, 0}, {4, -1}, {3, -2}, {2, -3}, {1, -4},
     {0, -4}, {-1, -4}, {-2, -3}, {-3, -2}, {-4, -1}, {-4, 0}, {-4, 1}, {-3, 2}, {-2, 3}, {-1, 4}}};
 constexpr int kBorder = 4;  // the outer circle's radius
@@ -42,16 +42,19 @@ bool Efast::streak_on(Offsets circle, int x, int y, int pol, int min_len, int ma
   return false;
 }
 
-bool Efast::process(const Event& e) {
+EfastStep Efast::step(const Event& e) {
+  EfastStep r;
   const int x = e.x, y = e.y, pol = e.p ? 1 : 0;
-  if (x >= cfg_.width || y >= cfg_.height) return false;
+  if (x >= cfg_.width || y >= cfg_.height) return r;
   sae_[(size_t(pol) * cfg_.height + y) * cfg_.width + x] = e.t_us;
-  if (x < kBorder || x >= cfg_.width - kBorder || y < kBorder || y >= cfg_.height - kBorder) return false;
-  const bool corner =
-      streak_on(kCircle3, x, y, pol, cfg_.inner_min_streak, cfg_.inner_max_streak) &&
-      streak_on(kCircle4, x, y, pol, cfg_.outer_min_streak, cfg_.outer_max_streak);
-  corners_ += corner ? 1 : 0;
-  return corner;
+  r.written = true;
+  if (x < kBorder || x >= cfg_.width - kBorder || y < kBorder || y >= cfg_.height - kBorder) return r;
+  r.inner_checked = true;
+  r.inner = streak_on(kCircle3, x, y, pol, cfg_.inner_min_streak, cfg_.inner_max_streak);
+  r.outer_checked = r.inner;
+  r.corner = r.inner && streak_on(kCircle4, x, y, pol, cfg_.outer_min_streak, cfg_.outer_max_streak);
+  corners_ += r.corner ? 1 : 0;
+  return r;
 }
 
-}  // namespace edflow::metrics
+}  // namespace edflow::ref
