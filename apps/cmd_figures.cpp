@@ -102,6 +102,20 @@ std::vector<Row> measure(const std::string& stream) {
   }
   rows.push_back({"SFAST cycles per event (slowest PE)", "6", sf_b, sf_t, "cycles", "mostly non-corners"});
   rows.push_back({"SFAST peak throughput", "16.6 Meps", 100.0 / sf_b, 100.0 / sf_t, "Meps", "at 100 MHz"});
+  // EFAST in SFAST's place (chapter 4): its per-event cost does not depend
+  // on the variant, so one run fills both columns.
+  // The recording at its own pace, so the timestamps (which decide the
+  // circle tests) are the sensor's; the PE's work per event does not need
+  // a saturated run.
+  const std::string efast_in = stream.empty() ? sparse : " --input " + stream + std::string(kIdealIo);
+  json ef = run_scenario(efast_in + " --set edflow.corner_detector=efast");
+  const std::string ef_pe = "top.edflow.efast_rw_sae";
+  const double ef_cycles = work_cycles(ef, ef_pe);
+  const double both = ef["stats"][ef_pe]["outer_passes"]["value"].get<double>() /
+                      ef["stats"][ef_pe]["items_in"]["value"].get<double>();
+  rows.push_back({"EFAST time per event (rwSAE, the slowest PE)", "0.1-0.2 us (§4.4.3)",
+                  ef_cycles * period_ps(ef) / 1e6, ef_cycles * period_ps(ef) / 1e6, "us",
+                  fmt::format("10 or 19 cycles; {:.0f} % of events on both circles", 100 * both)});
   if (!stream.empty()) {
     const std::string replay = " --input " + stream + " --time-scale 1000" + std::string(kIdealIo);
     json rb = run_scenario(replay), rt = run_scenario(replay + " --variant thesis");
@@ -110,6 +124,12 @@ std::vector<Row> measure(const std::string& stream) {
     rows.push_back({"ABMOF+SFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(rb), per_event(rt), "us",
                     fmt::format("{:.0f} % corners as built", 100 * corners / rb["run"]["events_in"].get<double>())});
+    const std::string with_efast = replay + " --set edflow.corner_detector=efast";
+    json eb = run_scenario(with_efast), et = run_scenario(with_efast + " --variant thesis");
+    const double ef_corners = eb["stats"]["top.edflow.efast_output_combine"]["corners"]["value"].get<double>();
+    rows.push_back({"ABMOF+EFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
+                    per_event(eb), per_event(et), "us",
+                    fmt::format("{:.0f} % corners (replayed 1000x faster)", 100 * ef_corners / eb["run"]["events_in"].get<double>())});
   }
   return rows;
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "models/memory/efast_sae_memory.h"
 #include "power/calibrate.h"
 #include "power/estimator.h"
 #include "power/operating_point.h"
@@ -97,10 +98,30 @@ void print_power(const PowerEstimate& busy, const PowerEstimate& quiet, bool md)
                                  busy.energy_per_event_j * 1e9, busy.energy_per_flow_vector_j * 1e9));
 }
 
+// EFAST's timestamp surface (chapter 4): not part of the design above (the
+// camera runs SFAST); what edflow.corner_detector = efast would add.
+nlohmann::json efast_sae_json(const edflow::memory::BankedArray& sae) {
+  return {{"rams", sae.banks()},
+          {"words_per_ram", sae.bank_depth()},
+          {"word_bits", sae.word_bits()},
+          {"bram18k", sae.bram18k()},
+          {"utilisation", edflow::memory::efast_sae_utilisation(sae)}};
+}
+
+void print_efast_sae(const edflow::memory::BankedArray& sae, bool md) {
+  std::cout << fmt::format(
+      "{}EFAST timestamp surface (edflow.corner_detector=efast, in place of SFAST): {} RAMs x {} words "
+      "x {} bit -> {} BRAM18K ({:.1f} % used); for the as-built layout the HLS report of EFAST_process_data says 456{}\n",
+      md ? "\n" : "", sae.banks(), sae.bank_depth(), sae.word_bits(), sae.bram18k(),
+      100 * edflow::memory::efast_sae_utilisation(sae), md ? "." : "");
+}
+
 int run(const Options& o) {
   DesignConfig cfg;
+  edflow::memory::EfastSaeLayout efast_layout;
   edflow::sim::ConfigBinder binder;
   binder.bind(cfg);
+  binder.bind(efast_layout);
   if (!o.config.empty()) binder.load_toml(o.config);
   for (auto& a : o.assignments) binder.set_assignment(a);
   const TechProfile profile = load_profile(profile_path(o.profile));
@@ -117,17 +138,20 @@ int run(const Options& o) {
   }
   if (!o.timeline.empty()) return timeline(o, cfg, profile);
   const auto res = estimate_resources(cfg, profile.calibration);
+  const auto efast_sae = edflow::memory::efast_sae_array(efast_layout);
   const auto busy = estimate_power(profile, res, operating_activity(cfg, busy_point()), o.clock_mhz);
   const auto quiet = estimate_power(profile, res, operating_activity(cfg, quiet_point()), o.clock_mhz);
   if (o.json) {
     std::cout << nlohmann::json{{"resources", res.to_json()}, {"busy", busy.to_json()},
-                                {"quiet", quiet.to_json()}, {"profile", profile.to_json()}}
+                                {"quiet", quiet.to_json()}, {"profile", profile.to_json()},
+                                {"efast_sae", efast_sae_json(efast_sae)}}
                      .dump(2)
               << "\n";
     return 0;
   }
   if (!o.markdown) std::cout << "profile " << profile.name << ", clock " << o.clock_mhz << " MHz\n";
   print_resources(res, o.markdown);
+  print_efast_sae(efast_sae, o.markdown);
   print_power(busy, quiet, o.markdown);
   return 0;
 }
