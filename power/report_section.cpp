@@ -1,5 +1,7 @@
 #include "power/report_section.h"
 
+#include <stdexcept>
+
 #include <fmt/format.h>
 
 #include "power/estimator.h"
@@ -26,6 +28,14 @@ void design_from_config(const nlohmann::json& effective, DesignConfig& cfg) {
 
 nlohmann::json power_section(const nlohmann::json& stats, double seconds,
                              const nlohmann::json& effective, const std::string& profile_name) {
+  // The estimate covers SFAST + ABMOF (Table 6.5, Fig. 6.20); EFAST's PEs
+  // and timestamp surface have no LUT/FF or energy model, so say so rather
+  // than price a design that is not there.
+  if (auto it = effective.find("edflow.corner_detector");
+      it != effective.end() && (*it)["value"] == "efast")
+    throw std::invalid_argument(
+        "--power: the power model covers SFAST + ABMOF; EFAST (edflow.corner_detector=efast) has "
+        "no resource or power model (its BRAM18K are in the report's output.efast.sae)");
   DesignConfig cfg;
   design_from_config(effective, cfg);
   const TechProfile profile = load_profile(profile_path(profile_name));

@@ -172,3 +172,9 @@ TEST(EfastPlatform, AnUnknownCornerDetectorIsAClearError) {
   EXPECT_NE(s.out.find("edflow.corner_detector"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find("sfast, efast"), std::string::npos) << s.out;
 }
+
+TEST(EfastPlatform, PowerIsNotModelledForEfastAndSaysSo) {
+  const Shell s = shell(kTool + " run --quiet --power --generate random:events=1000" + kIdealIo);
+  EXPECT_NE(s.code, 0);
+  EXPECT_NE(s.out.find("no resource or power model"), std::string::npos) << s.out;
+}

@@ -58,7 +58,9 @@ json run_platform(const std::string& name, const std::string& extra, const fs::p
 
 void expect_golden(const std::string& name, const json& sfast_status, const json& abmof_status,
                    const std::string& extra = "") {
-  const fs::path rows = fs::temp_directory_path() / ("edflow_golden_" + name + ".rows.csv");
+  // The pid too: /tmp is shared with other checkouts running this test at once.
+  const fs::path rows =
+      fs::temp_directory_path() / ("edflow_golden_" + name + "_" + std::to_string(::getpid()) + ".rows.csv");
   const json report = run_platform(name, extra, rows);
   ASSERT_FALSE(report.is_discarded());
   const auto got = lines_of(rows);
