@@ -127,9 +127,10 @@ TEST(EfastPlatform, CostsOneHundredOrTwoHundredNanosecondsPerEvent) {
   ASSERT_EQ(r["config"]["clock_mhz"]["value"].get<double>(), 100.0);
   // rwSAE and sortedIdx set the pace: 10 cycles for an event whose inner
   // circle holds no streak, 19 for one tested on both circles, 2 at the border.
+  // On average (border events are 1 % of demo01) inside the thesis's range.
   for (const char* pe : {"efast_rw_sae", "efast_sorted_idx"}) {
     const double ns = ns_per_event(r, pe);
-    EXPECT_GE(ns, 20.0) << pe;
+    EXPECT_GE(ns, 100.0) << pe;
     EXPECT_LE(ns, 200.0) << pe;
   }
   for (const char* pe : {"efast_check_idx", "efast_output_combine"})
