@@ -93,8 +93,8 @@ struct AbmofTiming {
 struct EfastTiming {
   Param<int> read_npc{2, "efast.timing.read_npc",
                       "SAE pixels rwSAE reads per cycle (HLS rwSAEStream<2>: a BRAM has at most "
-                      "two ports, §4.3.3)",
-                      1, 20};
+                      "two ports, §4.3.3; at most the ports of efast.sae.ports)",
+                      1, 2};
   Param<int> write_cycles{1, "efast.timing.write_cycles",
                           "rwSAE loop steps writing the event's timestamp (the inner pass's last "
                           "step)",

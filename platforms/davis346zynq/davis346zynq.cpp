@@ -12,6 +12,12 @@ void PlatformConfig::validate() const {
   require(edflow.fifo.ip_throttle < edflow.fifo.ip_input, "edflow.fifo.ip_throttle",
           "must be below edflow.fifo.ip_input");
   edflow.efast_sae.validate();
+  // rwSAE reads read_npc circle pixels a cycle from one polarity's RAM: one
+  // per BRAM port (§4.3.3: "at most two read ports").
+  require(edflow.efast_timing.read_npc <= memory::ports_per_cycle(edflow.efast_sae.ports),
+          "efast.timing.read_npc",
+          "must not exceed the ports of efast.sae.ports (" +
+              std::to_string(memory::ports_per_cycle(edflow.efast_sae.ports)) + " a cycle)");
 }
 
 static bus::UsbLinkTiming usb_timing(const UsbConfig& u) {

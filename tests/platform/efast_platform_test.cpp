@@ -179,3 +179,11 @@ TEST(EfastPlatform, PowerIsNotModelledForEfastAndSaysSo) {
   EXPECT_NE(s.code, 0);
   EXPECT_NE(s.out.find("no resource or power model"), std::string::npos) << s.out;
 }
+
+TEST(EfastPlatform, ReadingMorePixelsACycleThanTheSaePortsIsAClearError) {
+  const Shell s = shell(kTool + " run --quiet --generate random:events=10 --set edflow.corner_detector=efast"
+                                " --set efast.sae.ports=single --set efast.timing.read_npc=2");
+  EXPECT_NE(s.code, 0);
+  EXPECT_NE(s.out.find("efast.timing.read_npc"), std::string::npos) << s.out;
+  EXPECT_NE(s.out.find("efast.sae.ports"), std::string::npos) << s.out;
+}
