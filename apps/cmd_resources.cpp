@@ -11,6 +11,7 @@
 
 #include "apps/command.h"
 #include "models/memory/efast_sae_memory.h"
+#include "platforms/davis346zynq/edflow_ip.h"
 #include "power/calibrate.h"
 #include "power/estimator.h"
 #include "power/operating_point.h"
@@ -100,14 +101,6 @@ void print_power(const PowerEstimate& busy, const PowerEstimate& quiet, bool md)
 
 // EFAST's timestamp surface (chapter 4): not part of the design above (the
 // camera runs SFAST); what edflow.corner_detector = efast would add.
-nlohmann::json efast_sae_json(const edflow::memory::BankedArray& sae) {
-  return {{"rams", sae.banks()},
-          {"words_per_ram", sae.bank_depth()},
-          {"word_bits", sae.word_bits()},
-          {"bram18k", sae.bram18k()},
-          {"utilisation", edflow::memory::efast_sae_utilisation(sae)}};
-}
-
 void print_efast_sae(const edflow::memory::BankedArray& sae, bool md) {
   std::cout << fmt::format(
       "{}EFAST timestamp surface (edflow.corner_detector=efast, in place of SFAST): {} RAMs x {} words "
@@ -144,7 +137,7 @@ int run(const Options& o) {
   if (o.json) {
     std::cout << nlohmann::json{{"resources", res.to_json()}, {"busy", busy.to_json()},
                                 {"quiet", quiet.to_json()}, {"profile", profile.to_json()},
-                                {"efast_sae", efast_sae_json(efast_sae)}}
+                                {"efast_sae", edflow::davis::efast_sae_json(efast_layout)}}
                      .dump(2)
               << "\n";
     return 0;

@@ -174,15 +174,18 @@ nlohmann::json EdflowIp::status_json() const {
                      {"radius_sum", a.radius_sum}, {"average_target", a.average_target}}}};
 }
 
+nlohmann::json efast_sae_json(const memory::EfastSaeLayout& layout) {
+  const auto sae = memory::efast_sae_array(layout);
+  return {{"rams", sae.banks()},
+          {"words_per_ram", sae.bank_depth()},
+          {"word_bits", sae.word_bits()},
+          {"bram18k", sae.bram18k()},
+          {"utilisation", memory::efast_sae_utilisation(sae)}};
+}
+
 nlohmann::json EdflowIp::efast_json() const {
   if (!efast_) return nullptr;
-  const auto sae = memory::efast_sae_array(cfg_.efast_sae);
-  return {{"corners", efast_->corners()},
-          {"sae", {{"rams", sae.banks()},
-                   {"words_per_ram", sae.bank_depth()},
-                   {"word_bits", sae.word_bits()},
-                   {"bram18k", sae.bram18k()},
-                   {"utilisation", memory::efast_sae_utilisation(sae)}}}};
+  return {{"corners", efast_->corners()}, {"sae", efast_sae_json(cfg_.efast_sae)}};
 }
 
 }  // namespace edflow::davis

@@ -69,6 +69,9 @@ struct EdflowConfig {
   ref::EfastConfig efast_config() const;
 };
 
+// EFAST's timestamp surface for reports: RAMs, words, word bits, BRAM18K.
+nlohmann::json efast_sae_json(const memory::EfastSaeLayout& layout);
+
 class EdflowIp : public sc_core::sc_module {
  public:
   EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
