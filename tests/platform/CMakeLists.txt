@@ -15,3 +15,6 @@ edflow_add_test(platform_sweep_test SOURCES sweep_test.cpp LIBS nlohmann_json::n
 add_dependencies(platform_sweep_test edflow-vp)
 edflow_add_test(platform_slice_memory_test SOURCES slice_memory_test.cpp LIBS edflow_test_support)
 add_dependencies(platform_slice_memory_test edflow-vp)
+edflow_add_test(platform_efast_test SOURCES efast_platform_test.cpp
+                LIBS edflow_test_support edflow_platform edflow_io nlohmann_json::nlohmann_json)
+add_dependencies(platform_efast_test edflow-vp)
