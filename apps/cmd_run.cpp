@@ -38,6 +38,15 @@ std::function<int()> setup(CLI::App& sub) {
                  "run the PS firmware with console keystrokes at simulated times from this file");
   sub.add_option("--bridge", o->req.bridge_port,
                  "run the PS firmware and serve the AXI4-Lite bridge on this loopback port (0: any)");
+  sub.add_option("--play-mode", o->req.play_mode,
+                 "play mode at boot: live (the sensor replays --input) or sd (SD-card playback: the "
+                 "PS pushes the card's files, --input by default, into the PL)")
+      ->check(CLI::IsMember({"live", "sd"}));
+  sub.add_option("--sd-file", o->req.sd_files,
+                 "a file on the virtual SD card (repeatable: file 0, 1, ...; console 'x' selects)");
+  sub.add_option("--usb-control", o->req.usb_control,
+                 "host USB EP0 vendor requests at simulated times from this file "
+                 "(at 150 ms write sfast.config 0x504 / at 2 ms read abmof.area_threshold)");
   sub.add_option("--set", o->req.assignments, "parameter override name=value (repeatable)");
   sub.add_option("--rows", o->req.rows_output,
                  "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");

@@ -1,7 +1,7 @@
 # The PS console firmware (thesis A.5) in plain C11 over hal.h: the same
 # sources build for a real Zynq with another HAL table. No simulator types.
 enable_language(C)
-add_library(edflow_firmware STATIC console.c firmware_main.c hal_dispatch.c pl_ips.c uart_io.c)
+add_library(edflow_firmware STATIC console.c firmware_main.c hal_dispatch.c pl_ips.c playback.c uart_io.c)
 set_target_properties(edflow_firmware PROPERTIES C_STANDARD 11 C_STANDARD_REQUIRED ON
                       C_EXTENSIONS OFF)
 target_compile_options(edflow_firmware PRIVATE -Wall -Wextra -Wshadow -pedantic -Werror=implicit-function-declaration)

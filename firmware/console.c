@@ -156,8 +156,7 @@ static void command_key(struct fw_state* s, char c) {
   switch (c) {
     case 'a': show_play_mode(s); break;
     case 'b':
-      s->play_mode = !s->play_mode;
-      hal_reg_write(EDFLOW_STREAM_SWITCH_CONFIG, s->play_mode);
+      fw_set_play_mode(s, !s->play_mode);
       show_play_mode(s);
       break;
     case 'c': uart_puts("Display mode: "); uart_puts(display_name(s->display_mode)); uart_puts("\n"); break;

@@ -43,6 +43,8 @@ struct fw_state {
   uint32_t display_mode;
   uint32_t events_per_packet;
   uint32_t sd_file;
+  uint64_t sd_next;     /* next event of the file to push in playback */
+  uint32_t sd_packets;  /* packets pushed so far */
   /* statistics */
   uint64_t next_sample_us, next_feedback_us;
   uint64_t last_sample_us, last_events_in, last_corners;
@@ -58,6 +60,11 @@ void fw_init(struct fw_state* s);
 void fw_key(struct fw_state* s, char c);
 /* Periodic work due at now_us; returns the us until the next is due. */
 uint32_t fw_tick(struct fw_state* s, uint64_t now_us);
+/* Play mode 0 live, 1 playback from SD card file sd_file (its first event on). */
+void fw_set_play_mode(struct fw_state* s, uint32_t mode);
+/* In playback, reads and pushes one packet of events_per_packet events;
+ * returns how many (0: not playing, or the file ended: back to live). */
+int fw_playback_packet(struct fw_state* s);
 /* The whole firmware: init, then keys and ticks forever (never returns). */
 void edflow_firmware_main(void);
 

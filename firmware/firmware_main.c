@@ -10,9 +10,11 @@
 void fw_init(struct fw_state* s) {
   memset(s, 0, sizeof *s);
   s->events_per_packet = 1000u; /* assumption: the thesis gives no default */
-  /* The PL's reset state, made explicit: live input, output to jAER, SFAST
-   * detecting corners and passing every event. */
-  hal_reg_write(EDFLOW_STREAM_SWITCH_CONFIG, 0u);
+  /* The play mode the camera booted in (the stream switch register: live
+   * unless the boot configuration chose playback); the rest of the PL's
+   * reset state made explicit: output to jAER, SFAST detecting corners and
+   * passing every event. */
+  s->play_mode = hal_reg_read(EDFLOW_STREAM_SWITCH_CONFIG) & 1u;
   hal_reg_write(EDFLOW_STREAM_DUPLICATE_CONFIG, FW_DISPLAY_JAER);
   s->last_sample_us = hal_time_us();
   s->last_events_in = ip_read64(EDFLOW_SFAST_EVENTS_IN_LO, EDFLOW_SFAST_EVENTS_IN_HI);
@@ -84,7 +86,12 @@ void edflow_firmware_main(void) {
   fw_init(&s);
   for (;;) {
     int c;
+    uint32_t wait_us;
     while ((c = hal_uart_getc()) >= 0) fw_key(&s, (char)c);
-    hal_idle_us(fw_tick(&s, hal_time_us()));
+    wait_us = fw_tick(&s, hal_time_us());
+    /* In playback the PS streams packet after packet, looking at keys and
+     * statistics between packets. */
+    if (fw_playback_packet(&s) > 0) wait_us = 0u;
+    hal_idle_us(wait_us);
   }
 }

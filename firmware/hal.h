@@ -28,6 +28,12 @@ struct edflow_hal {
    * the UART (WFI with the RX interrupt enabled). */
   void (*idle_us)(void* ctx, uint32_t us);
   uint64_t (*time_us)(void* ctx); /* free-running time since reset, us */
+  /* Reads up to n events of SD card file `file` from event `first` on, as
+   * the 64-bit words of eventsGeneratorViaFile (address in bits 31:0,
+   * timestamp in us in bits 63:32). Returns how many (0: end of the file),
+   * or -1 if there is no such file. Blocks for the card's read time. May be
+   * NULL: a board without an SD card. */
+  int32_t (*sd_read)(void* ctx, uint32_t file, uint64_t first, uint64_t* words, uint32_t n);
   void* ctx;
 };
 
@@ -40,6 +46,7 @@ void hal_uart_putc(char c);
 void hal_sleep_us(uint32_t us);
 void hal_idle_us(uint32_t us);
 uint64_t hal_time_us(void);
+int32_t hal_sd_read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n);
 
 #ifdef __cplusplus
 }

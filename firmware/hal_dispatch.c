@@ -14,3 +14,6 @@ void hal_uart_putc(char c) { g_hal->uart_putc(g_hal->ctx, c); }
 void hal_sleep_us(uint32_t us) { g_hal->sleep_us(g_hal->ctx, us); }
 void hal_idle_us(uint32_t us) { g_hal->idle_us(g_hal->ctx, us); }
 uint64_t hal_time_us(void) { return g_hal->time_us(g_hal->ctx); }
+int32_t hal_sd_read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n) {
+  return g_hal->sd_read ? g_hal->sd_read(g_hal->ctx, file, first, words, n) : -1;
+}

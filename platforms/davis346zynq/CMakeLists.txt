@@ -4,7 +4,8 @@ file(GLOB EDFLOW_PS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ps_*.c
      ${CMAKE_CURRENT_SOURCE_DIR}/*register*.cpp)
 add_library(edflow_platform STATIC
   davis346zynq.cpp dvs_state_machine.cpp edflow_ip.cpp host_sink.cpp multiplexer_state_machine.cpp
-  output_packer.cpp stream_generator.cpp
+  events_generator.cpp output_packer.cpp sd_card.cpp stream_generator.cpp
+  usb_control_endpoint.cpp usb_control_script.cpp
   run_platform.cpp sensor_replay.cpp usb_word_format.cpp
   ${EDFLOW_PS_SOURCES})
 target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io

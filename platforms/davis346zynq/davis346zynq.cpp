@@ -59,6 +59,29 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
   usb_fifo_.bind(packer_.local(), usb_.local());
 }
 
+void Davis346Zynq::enable_playback(sim::LocalClock& ps) {
+  if (generator_) return;
+  // The generator's input register, as the queue of the PS's writes it
+  // takes the latest of (events_generator.h). Its output streams into the
+  // switch: assumption, as deep as the x/y/ts/pol FIFOs.
+  const sim::Tick p = clk_.period();
+  generator_input_ = std::make_unique<sim::TimedFifo<GeneratorInput>>("events_generator.input",
+                                                                      size_t{1} << 18, p, p);
+  playback_fifo_ = std::make_unique<sim::TimedFifo<PlaybackItem>>(
+      "events_generator.out", static_cast<size_t>(cfg_.edflow.fifo.ip_input.get()), p, p);
+  generator_ = std::make_unique<EventsGeneratorViaFile>("events_generator", clk_, *generator_input_,
+                                                        *playback_fifo_);
+  generator_input_->bind(ps, generator_->local());
+  playback_fifo_->bind(generator_->local(), mux_.local());
+  pl_regs_.generator_input = generator_input_.get();
+  mux_.attach_playback(*playback_fifo_, pl_regs_.play_source);
+  pl_regs_.play_source.bind_reader(mux_.local());
+}
+
+void Davis346Zynq::end_playback(sim::Tick t) {
+  if (generator_input_ && !generator_input_->closed()) generator_input_->close(t);
+}
+
 sim::TimedFifo<pe::EdflowToken>& Davis346Zynq::packer_input() {
   return edflow_ ? edflow_->output() : *bypass_;
 }

@@ -15,9 +15,11 @@
 #include "models/bus/usb_bulk_link.h"
 #include "platforms/davis346zynq/dvs_state_machine.h"
 #include "platforms/davis346zynq/edflow_ip.h"
+#include "platforms/davis346zynq/events_generator.h"
 #include "platforms/davis346zynq/host_sink.h"
 #include "platforms/davis346zynq/multiplexer_state_machine.h"
 #include "platforms/davis346zynq/output_packer.h"
+#include "platforms/davis346zynq/pl_registers.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "platforms/davis346zynq/sensor_replay.h"
 #include "sim/report.h"
@@ -56,6 +58,18 @@ class Davis346Zynq : public sc_core::sc_module {
   HostSink& host() { return host_; }
   OutputPacker& packer() { return packer_; }
   EdflowIp* edflow() { return edflow_ ? &*edflow_ : nullptr; }
+  MultiplexerStateMachine& multiplexer() { return mux_; }
+  const PlatformConfig& config() const { return cfg_; }
+  // The registers of the PL blocks around the IPs (play and display mode...).
+  PlControlRegisters& pl_registers() { return pl_regs_; }
+
+  // SD-card playback (thesis A.5): adds eventsGeneratorViaFile, fed by the
+  // PS whose clock is `ps`, as input 1 of the stream switch. Before the run.
+  void enable_playback(sim::LocalClock& ps);
+  // The PS will push no more events: the generator's input is closed at t.
+  void end_playback(sim::Tick t);
+  bool playback_enabled() const { return generator_ != nullptr; }
+  EventsGeneratorViaFile* generator() { return generator_.get(); }
 
  private:
   void on_finding(const Finding& f);
@@ -76,6 +90,11 @@ class Davis346Zynq : public sc_core::sc_module {
   MultiplexerStateMachine mux_;
   OutputPacker packer_;
   bus::UsbBulkLink usb_;
+  PlControlRegisters pl_regs_;
+  // Playback path, built by enable_playback only (a live run has none).
+  std::unique_ptr<sim::TimedFifo<GeneratorInput>> generator_input_;
+  std::unique_ptr<sim::TimedFifo<PlaybackItem>> playback_fifo_;
+  std::unique_ptr<EventsGeneratorViaFile> generator_;
 };
 
 }  // namespace edflow::davis

@@ -15,6 +15,7 @@ class EventsGeneratorRegisterFile : public bus::RegisterFile {
 
  private:
   sim::Counter& pushed_;
+  sim::Counter& ignored_;
 };
 
 }  // namespace edflow::davis

@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "platforms/davis346zynq/register_map.h"
+
 namespace edflow::davis {
 
 MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& name,
@@ -14,11 +16,21 @@ MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& 
       in_(dvs_fifo),
       out_(ip_fifo),
       throttled_(stat_group().counter("throttled_time", "ps",
-                                      "time paused: IP input FIFO above its full level")) {
+                                      "time paused: IP input FIFO above its full level")),
+      live_(stat_group().counter("live_events", "events", "events passed from the DVS FIFO")),
+      playback_(stat_group().counter("playback_events", "events",
+                                     "events passed from the SD-card playback generator")) {
   SC_THREAD(run);
 }
 
+void MultiplexerStateMachine::attach_playback(sim::TimedFifo<PlaybackItem>& playback,
+                                              sim::TimedRegister<uint32_t>& mode) {
+  playback_in_ = &playback;
+  mode_ = &mode;
+}
+
 void MultiplexerStateMachine::run() {
+  if (playback_in_) return run_switch();
   for (;;) {
     throttled_ += pause_until_level_at_most(out_, throttle_level_);
     auto e = accept(in_);
@@ -26,7 +38,74 @@ void MultiplexerStateMachine::run() {
     pe::EdflowToken tok;
     tok.e = *e;
     emit(out_, std::move(tok), 1);
+    ++live_;
     retire(1);
+  }
+  finish(out_);
+}
+
+bool MultiplexerStateMachine::playback_selected(sim::Tick t) {
+  return (mode_->read(t) & 1u) == kSwitchPlayback;
+}
+
+void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
+  start_item_at(at);
+  pe::EdflowToken tok;
+  tok.e = e;
+  emit(out_, std::move(tok), 1);
+  retire(1);
+}
+
+// The next event of input 0 (the held one first); false when it is over.
+bool MultiplexerStateMachine::next_live(DvsEvent* e, sim::Tick* at) {
+  if (held_) {
+    *e = *held_;
+    *at = std::max(held_at_, ready());
+    held_.reset();
+    return true;
+  }
+  auto p = in_.pop(ready());
+  if (!p) return false;
+  *e = p->item;
+  *at = p->time;
+  return true;
+}
+
+void MultiplexerStateMachine::run_switch() {
+  bool live_open = true, playback_open = true;
+  while (live_open || playback_open) {
+    throttled_ += pause_until_level_at_most(out_, throttle_level_);
+    // Input 1 while selected, and once input 0 is over (a mode change can
+    // then only come through input 1).
+    if (playback_open && (!live_open || playback_selected(ready()))) {
+      auto p = playback_in_->pop(ready());
+      if (!p) {
+        playback_open = false;
+        continue;
+      }
+      if (p->item.mode_change) {  // re-read the mode from the write on
+        local().advance_to(p->time);
+        continue;
+      }
+      if (first_playback_at_ == sim::kNever) first_playback_at_ = p->time;
+      forward(p->item.e, p->time);
+      ++playback_;
+      continue;
+    }
+    DvsEvent e;
+    sim::Tick at = 0;
+    if (!next_live(&e, &at)) {
+      live_open = false;
+      continue;
+    }
+    if (playback_open && playback_selected(at)) {  // switched while waiting
+      held_ = e;
+      held_at_ = at;
+      local().advance_to(at);
+      continue;
+    }
+    forward(e, at);
+    ++live_;
   }
   finish(out_);
 }

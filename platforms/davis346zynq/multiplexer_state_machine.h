@@ -9,10 +9,25 @@
 // machine too; here it stalls the output packer instead, and the stall
 // reaches this PE through the IP FIFOs (the order in which FIFOs fill is
 // the same; the time the controller notices is later by their depth).
+//
+// With SD-card playback attached it is also the eventStreamSwitch in
+// front of the IPs (thesis A.5 play mode; merged into this PE, which
+// already writes the IPs' input FIFO): the play mode register
+// (stream_switch.config) selects input 0, the DVS FIFO, or input 1, the
+// events generator's output. The input not selected is not read: in
+// playback the DVS FIFO fills and the DVS state machine drops events, as
+// on the camera. The mode is read at each event's time. Blocked on the
+// live input, the switch notices a change to playback at the next live
+// event (that event waits, unread, for the switch back to live); blocked
+// on the playback input, the PS's mode-change item wakes it at the write.
 #pragma once
-#include "models/pe/edflow_token.h"
+#include <optional>
+
 #include "models/bus/dvs_event.h"
+#include "models/pe/edflow_token.h"
+#include "platforms/davis346zynq/events_generator.h"
 #include "sim/pe.h"
+#include "sim/timed_register.h"
 
 namespace edflow::davis {
 
@@ -23,12 +38,32 @@ class MultiplexerStateMachine : public sim::Pe {
                           size_t throttle_level, sim::TimedFifo<DvsEvent>& dvs_fifo,
                           sim::TimedFifo<pe::EdflowToken>& ip_fifo);
 
+  // Before the run: adds input 1 (playback) and the play mode register.
+  void attach_playback(sim::TimedFifo<PlaybackItem>& playback, sim::TimedRegister<uint32_t>& mode);
+
+  uint64_t live_events() const { return live_.value(); }
+  uint64_t playback_events() const { return playback_.value(); }
+  // When the first played event entered the IPs (kNever: none did).
+  sim::Tick first_playback_at() const { return first_playback_at_; }
+
  private:
   void run();
+  void run_switch();
+  bool playback_selected(sim::Tick t);
+  bool next_live(DvsEvent* e, sim::Tick* at);
+  void forward(const DvsEvent& e, sim::Tick at);
+
   size_t throttle_level_;
   sim::TimedFifo<DvsEvent>& in_;
   sim::TimedFifo<pe::EdflowToken>& out_;
+  sim::TimedFifo<PlaybackItem>* playback_in_ = nullptr;
+  sim::TimedRegister<uint32_t>* mode_ = nullptr;
+  std::optional<DvsEvent> held_;  // a live event that came after a switch to playback
+  sim::Tick held_at_ = 0;
+  sim::Tick first_playback_at_ = sim::kNever;
   sim::Counter& throttled_;
+  sim::Counter& live_;
+  sim::Counter& playback_;
 };
 
 }  // namespace edflow::davis

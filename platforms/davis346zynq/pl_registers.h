@@ -5,10 +5,10 @@
 // times). Offsets and meanings: register_map.cpp.
 #pragma once
 #include <cstdint>
-#include <deque>
-#include <utility>
 
+#include "platforms/davis346zynq/generator_word.h"
 #include "platforms/davis346zynq/register_map.h"
+#include "sim/timed_fifo.h"
 #include "sim/timed_register.h"
 
 namespace edflow::davis {
@@ -21,9 +21,10 @@ struct PlControlRegisters {
   // EVMUXDataToXYTSStream status: row and column address words seen.
   sim::TimedRegister<uint64_t> mux_rows{"event_mux.rows", 0};
   sim::TimedRegister<uint64_t> mux_columns{"event_mux.columns", 0};
-  // eventsGeneratorViaFile: the 64-bit event words the PS pushed, with the
-  // time each push completed, in order, for the PL generator to replay.
-  std::deque<std::pair<sim::Tick, uint64_t>> generated;
+  // eventsGeneratorViaFile's input register (a one-deep FIFO written by the
+  // PS), when SD-card playback is attached (Davis346Zynq::enable_playback);
+  // the stream switch also posts its mode changes there.
+  sim::TimedFifo<GeneratorInput>* generator_input = nullptr;
 };
 
 }  // namespace edflow::davis

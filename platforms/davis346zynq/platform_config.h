@@ -61,10 +61,16 @@ struct UsbConfig {
                              "it stalls (back-pressure into the pipeline)",
                              false, true};
 
+  Param<int> control_stage_microframes{
+      1, "usb.control_stage_microframes",
+      "assumption: microframes (125 us at high speed, thesis A.4) from one stage of an EP0 control "
+      "transfer to the next (the host schedules one stage per microframe)",
+      1, 8000};
+
   template <class F>
   void visit(F&& f) const {
     f(fifo_depth), f(throttle_level), f(max_packet_bytes), f(bandwidth_mbyte_s),
-        f(packet_overhead_bytes), f(drop_when_full);
+        f(packet_overhead_bytes), f(drop_when_full), f(control_stage_microframes);
   }
 };
 

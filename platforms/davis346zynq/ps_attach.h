@@ -5,9 +5,14 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "io/event_stream.h"
+#include "io/replay_filter.h"
 
 #include "platforms/davis346zynq/ps_bridge.h"
 #include "platforms/davis346zynq/ps_subsystem.h"
+#include "platforms/davis346zynq/usb_control_endpoint.h"
 
 namespace edflow::davis {
 
@@ -17,7 +22,18 @@ struct PsRunOptions {
   bool console = false;     // the A.5 menu on this terminal (stdin/stdout), paced to real time
   std::string script;       // a console script file (ps_console_script.h)
   int bridge_port = -1;     // >= 0: open the socket bridge there (0: any free port)
-  bool wanted() const { return console || !script.empty() || bridge_port >= 0; }
+  // SD-card playback: the card's files (file 0, 1, ...), read through the
+  // run's reader and replay options; boot_playback: the camera starts in
+  // playback mode (the stream switch set before the firmware boots).
+  std::vector<std::string> sd_files;
+  bool boot_playback = false;
+  io::ReaderOptions reader;
+  io::ReplayOptions replay;
+  std::string usb_control;  // host EP0 vendor requests at simulated times (usb_control_script.h)
+  bool wanted() const {
+    return console || !script.empty() || bridge_port >= 0 || !sd_files.empty() || boot_playback ||
+           !usb_control.empty();
+  }
 };
 
 class PsAttachment {
@@ -32,10 +48,15 @@ class PsAttachment {
   // false): the firmware still finds its registers, nothing reads them.
   std::unique_ptr<pe::SfastRegisters> own_sfast_;
   std::unique_ptr<pe::AbmofRegisters> own_abmof_;
-  PlControlRegisters pl_;
+  void end_playback_when_idle(Davis346Zynq& top);
+
   sim::ClockDomain pl_clk_;
+  PlControlRegisters* pl_ = nullptr;  // the camera's (play and display mode)
+  Davis346Zynq* top_ = nullptr;
+  std::unique_ptr<SdCard> sd_;
   std::unique_ptr<PsSubsystem> sub_;
   std::unique_ptr<PsBridge> bridge_;
+  std::unique_ptr<UsbControlEndpoint> usb_ep0_;
 };
 
 // nullptr when opt asks for neither a console nor a script.

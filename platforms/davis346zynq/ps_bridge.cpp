@@ -33,7 +33,7 @@ PsBridge::PsBridge(PsProcessor& ps, uint16_t port, bool any_address) : ps_(ps) {
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
   port_ = ntohs(a.sin_port);
   ::fcntl(listen_fd_, F_SETFL, O_NONBLOCK);
-  ps_.set_idle_hook([this](PsProcessor&) { poll(); });
+  ps_.add_idle_hook([this](PsProcessor&) { poll(); });
   ps_.set_idle_cap_us(1000);
   ps_.set_realtime(true);
 }

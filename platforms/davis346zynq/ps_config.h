@@ -23,9 +23,20 @@ struct PsConfig {
   Param<int> uart_fifo{64, "ps.uart_fifo", "UART RX and TX FIFO depth, bytes (Zynq UART: 64)", 1,
                        4096};
 
+  Param<double> sd_packet_us{200.0, "ps.sd_packet_us",
+                              "assumption: fixed cost of one playback packet read from the SD card "
+                              "(as built the firmware opens, seeks, reads and closes the file through "
+                              "FatFs for every packet), us",
+                              0.0, 1e7};
+  Param<double> sd_mbyte_s{10.0, "ps.sd_mbyte_s",
+                           "assumption: SD card read bandwidth, MB/s (SDIO default speed, 4 bits at "
+                           "25 MHz: 12.5 MB/s less command overhead); 8 bytes per event",
+                           0.001, 1e4};
+
   template <class F>
   void visit(F&& f) const {
-    f(axi_latency_ns), f(interconnect_cycles), f(slave_cycles), f(uart_baud), f(uart_fifo);
+    f(axi_latency_ns), f(interconnect_cycles), f(slave_cycles), f(uart_baud), f(uart_fifo),
+        f(sd_packet_us), f(sd_mbyte_s);
   }
 };
 

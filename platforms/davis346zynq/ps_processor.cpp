@@ -8,6 +8,7 @@
 #include "firmware/firmware.h"
 #include "firmware/hal.h"
 #include "models/bus/axi_lite_initiator.h"
+#include "platforms/davis346zynq/register_map.h"
 #include "sim/pe.h"
 
 namespace edflow::davis {
@@ -15,6 +16,7 @@ namespace edflow::davis {
 namespace {
 
 PsProcessor& ps(void* ctx) { return *static_cast<PsProcessor*>(ctx); }
+const uint64_t kEventsGeneratorBase = events_generator_block().base;
 
 uint32_t hal_read(void* ctx, uint32_t addr) {
   uint32_t v = 0;
@@ -27,6 +29,9 @@ void hal_putc(void* ctx, char c) { ps(ctx).uart_putc(c); }
 void hal_sleep(void* ctx, uint32_t us) { ps(ctx).sleep_us(us); }
 void hal_idle(void* ctx, uint32_t us) { ps(ctx).idle_us(us); }
 uint64_t hal_time(void* ctx) { return ps(ctx).time_us(); }
+int32_t hal_sd(void* ctx, uint32_t file, uint64_t first, uint64_t* words, uint32_t n) {
+  return ps(ctx).sd_read(file, first, words, n);
+}
 
 }  // namespace
 
@@ -42,13 +47,15 @@ PsProcessor::PsProcessor(const sc_core::sc_module_name& name, const PsConfig& cf
       writes_(stats_.counter("writes", "accesses", "AXI4-Lite writes by the firmware")),
       bus_errors_(stats_.counter("bus_errors", "accesses",
                                  "accesses answered with an error (a data abort on the real PS)")),
-      bus_time_(stats_.counter("bus_time", "ps", "simulated time the firmware spent in bus accesses")) {
+      bus_time_(stats_.counter("bus_time", "ps", "simulated time the firmware spent in bus accesses")),
+      push_time_(stats_.counter("playback_push_time", "ps",
+                                "of which writes to eventsGeneratorViaFile (SD-card playback)")) {
   SC_THREAD(run);
 }
 
 void PsProcessor::run() {
   static edflow_hal table;  // one PS per process (SystemC: one elaboration)
-  table = {hal_read, hal_write, hal_getc, hal_putc, hal_sleep, hal_idle, hal_time, this};
+  table = {hal_read, hal_write, hal_getc, hal_putc, hal_sleep, hal_idle, hal_time, hal_sd, this};
   edflow_hal_install(&table);
   wall_start_ = std::chrono::steady_clock::now();
   edflow_firmware_main();
@@ -64,6 +71,7 @@ bool PsProcessor::transfer(bool is_write, uint32_t addr, uint32_t* data) {
   const auto r =
       bus::axi_lite_transfer(out, is_write, addr, is_write ? *data : 0, delay, &at, &clock_);
   bus_time_ += at - start;
+  if ((addr & 0xFFFF0000u) == kEventsGeneratorBase) push_time_ += at - start;
   advance_to(at);
   if (is_write) ++writes_;
   else ++reads_;
@@ -91,6 +99,14 @@ int PsProcessor::uart_getc() {
 }
 
 void PsProcessor::uart_putc(char c) { advance_to(uart_.putc(c, clock_.now())); }
+
+int32_t PsProcessor::sd_read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n) {
+  if (!sd_) return -1;
+  sim::Tick cost = 0;
+  const int32_t got = sd_->read(file, first, words, n, &cost);
+  advance_to(clock_.now() + cost);
+  return got;
+}
 
 bool PsProcessor::pl_finished() {
   for (auto* pe : sim::Pe::all())
@@ -120,12 +136,14 @@ void PsProcessor::sleep_us(uint32_t us) {
 }
 
 void PsProcessor::idle_us(uint32_t us) {
-  if (idle_hook_) idle_hook_(*this);
+  for (auto& h : idle_hooks_) h(*this);
   if (idle_cap_us_ && us > idle_cap_us_) us = idle_cap_us_;
   const sim::Tick until = clock_.now() + static_cast<sim::Tick>(us) * sim::kPsPerUs;
-  // The RX interrupt ends the wait early when a byte arrives.
-  const sim::Tick rx = uart_.next_rx_arrival();
-  advance_to(std::max(clock_.now(), std::min(until, rx)));
+  // The RX interrupt ends the wait early when a byte arrives, and so does
+  // other work due at a known time.
+  sim::Tick wake = uart_.next_rx_arrival();
+  for (auto& w : wake_sources_) wake = std::min(wake, w());
+  advance_to(std::max(clock_.now(), std::min(until, wake)));
   if (pl_finished()) park();
 }
 

@@ -18,12 +18,14 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_initiator_socket.h>
 
 #include "platforms/davis346zynq/ps_config.h"
+#include "platforms/davis346zynq/sd_card.h"
 #include "platforms/davis346zynq/ps_uart.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
@@ -41,8 +43,14 @@ class PsProcessor : public sc_core::sc_module {
   // Pace simulated time to wall-clock time (interactive console).
   void set_realtime(bool on) { realtime_ = on; }
   // Called at every idle point with the PS's time: external masters (the
-  // socket bridge) run their accesses through this PS there.
-  void set_idle_hook(std::function<void(PsProcessor&)> h) { idle_hook_ = std::move(h); }
+  // socket bridge, the USB control endpoint) run their accesses through
+  // this PS there. Several hooks run in the order added.
+  void add_idle_hook(std::function<void(PsProcessor&)> h) { idle_hooks_.push_back(std::move(h)); }
+  // A source of work at a known time (a USB control transfer completing):
+  // an idle wait ends then, as it ends when a UART byte arrives.
+  void add_wake_source(std::function<sim::Tick()> next) { wake_sources_.push_back(std::move(next)); }
+  // The SD card the playback firmware reads (nullptr: none).
+  void set_sd_card(SdCard* sd) { sd_ = sd; }
   // Idle at most this long (0: as long as the firmware asks).
   void set_idle_cap_us(uint32_t us) { idle_cap_us_ = us; }
   bool parked() const { return parked_; }
@@ -60,6 +68,9 @@ class PsProcessor : public sc_core::sc_module {
   void sleep_us(uint32_t us);
   void idle_us(uint32_t us);
   uint64_t time_us() const { return clock_.now() / sim::kPsPerUs; }
+  int32_t sd_read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n);
+  // Bus time of the playback pushes (writes to eventsGeneratorViaFile).
+  sim::Tick push_bus_time() const { return push_time_.value(); }
 
  private:
   void run();
@@ -76,13 +87,16 @@ class PsProcessor : public sc_core::sc_module {
   bool parked_ = false;
   uint32_t idle_cap_us_ = 0;
   std::chrono::steady_clock::time_point wall_start_;
-  std::function<void(PsProcessor&)> idle_hook_;
+  std::vector<std::function<void(PsProcessor&)>> idle_hooks_;
+  std::vector<std::function<sim::Tick()>> wake_sources_;
+  SdCard* sd_ = nullptr;
   sc_core::sc_event never_;
   sim::StatGroup stats_;
   sim::Counter& reads_;
   sim::Counter& writes_;
   sim::Counter& bus_errors_;
   sim::Counter& bus_time_;
+  sim::Counter& push_time_;
 };
 
 }  // namespace edflow::davis

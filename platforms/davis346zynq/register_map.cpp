@@ -80,7 +80,8 @@ const BlockSpec& stream_switch_block() {
       "stream_switch", "eventStreamSwitch", 0x43C20000, 0x10000,
       "selects the event source of the EDFLOW IPs: the play mode (thesis A.5)",
       {{"config", 0x10, kSwitchLive, Access::RW,
-        "assumption: 0 live (input 0, the DVS), 1 playback (input 1, events from file)"}}};
+        "bit 0 (as the firmware's source reads it): 0 live (input 0, the DVS), 1 playback (input 1, "
+        "eventsGeneratorViaFile)"}}};
   return b;
 }
 
@@ -89,7 +90,8 @@ const BlockSpec& stream_duplicate_block() {
       "stream_duplicate", "eventStreamDuplicate", 0x43C40000, 0x10000,
       "copies the ABMOF output to USB (out 0) and VGA (out 1): the display mode (thesis A.5)",
       {{"config", 0x10, kDisplayJaer, Access::RW,
-        "assumption: 0 jAER (USB only), 1 VGA only, 2 mixed (both)"}}};
+        "bits 1:0 (as the firmware's source reads them): 0 jAER (USB only), 1 VGA only, 2 both, "
+        "3 none; the VGA path is not modelled (see docs/register_map.md)"}}};
   return b;
 }
 
@@ -98,9 +100,12 @@ const BlockSpec& events_generator_block() {
       "events_generator", "eventsGeneratorViaFile", 0x43C10000, 0x10000,
       "events the PS pushes from the SD card, one 64-bit word each (thesis A.5 playback)",
       {{"event_lo", 0x10, 0, Access::RW,
-        "assumption: bits 9:0 x, bits 19:10 y, bit 20 polarity"},
-       {"event_hi", 0x14, 0, Access::RW, "assumption: timestamp, us (32 bits)"},
-       {"event_vld", 0x18, 0, Access::WSC, "write 1: push the event in event_lo/event_hi"}}};
+        "event address as the HLS source decodes it (jAER AEDAT 2.0): x bits 21:12, y bits 30:22, "
+        "polarity bit 11"},
+       {"event_hi", 0x14, 0, Access::RW, "event timestamp, us (32 bits; passed on unchanged)"},
+       {"event_vld", 0x18, 0, Access::WSC,
+        "write 1: push the event in event_lo/event_hi (a push before the generator took the "
+        "previous one replaces it: that event is lost)"}}};
   return b;
 }
 

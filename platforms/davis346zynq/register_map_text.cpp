@@ -45,6 +45,46 @@ std::string register_map_markdown() {
       s += fmt::format("| `{:#04x}` | {} | {} | {} | {} |\n", r.offset, r.name,
                        bus::access_name(r.access), r.reset, r.description);
   }
+  s += R"(
+## What the mode registers drive
+
+- **Play mode** (`stream_switch.config`, console `a`/`b`, thesis A.5): bit 0 selects the
+  event source of the IPs. 0: the DVS through the DAVIS controller. 1: SD-card playback:
+  the firmware reads a packet of "events per packet" events (console `u`/`w`, default 1000)
+  from SD card file `x`, and pushes each into `events_generator` (`event_lo`, `event_hi`,
+  `event_vld`: three writes per event, as the public firmware does). The input not selected
+  is not read: during playback the DVS FIFO fills and the DVS state machine drops live
+  events. Timestamps are the file's (the generator passes bits 63:32 on unchanged). At the
+  end of the file the firmware returns to live mode. Modelled only when the run has an SD
+  card (`edflow-vp run --play-mode sd` or `--sd-file`); otherwise the register is stored and
+  reads back, and a switch to playback finds no card (the console says so). Timing: the PS's
+  AXI4-Lite writes as for any access, plus `ps.sd_packet_us` per packet and 8 bytes per
+  event at `ps.sd_mbyte_s` for the card (assumptions; the thesis gives none).
+- **Display mode** (`stream_duplicate.config`, console `c`/`d`): stored and read back; it
+  drives nothing. The VGA path (EventStreamToConstantCntFrameStream, VDMA, video timing
+  controller, thesis §5.3.4) is not modelled and the USB output is not gated by this
+  register: events go to USB in every display mode. The report says so
+  (`output.ps.display_mode.vga_modelled: false`).
+- **Events per packet and SD card file** (console `w`, `x`): firmware variables, used by
+  the playback loop.
+
+## USB endpoint 0 vendor requests
+
+The host reaches the same registers through control transfers on endpoint 0 (thesis
+§5.3.5; `edflow-vp run --usb-control FILE`, lines `at 150 ms write sfast.config 0x704` or
+`at 300 ms read abmof.area_threshold`, a register by `block.register` name or address).
+Setup packet (assumption: the thesis gives no codes): bmRequestType 0x40, bRequest 0xB0 for
+a write; 0xC0, 0xB1 for a read; wValue = address bits 15:0, wIndex = address bits 31:16,
+wLength 4; the value in the data stage. The transfer starts at the first 125 us microframe
+at or after its time; setup, data and status stages come `usb.control_stage_microframes`
+apart. A write reaches the register at the status stage (it takes effect when the transfer
+completes); a read takes it at the data stage. An address without a register, or a write
+to a read-only register, is answered STALL in the data stage, as is an AXI error response.
+Each transfer is reported in `output.ps.usb_control`. The accesses go through the PS's
+master port at its idle points (the PS wakes for them), as the socket bridge's do
+([bridge.md](bridge.md)), so they pay `ps.axi_latency_ns` and may wait for the end of a
+playback packet (as built the USB controller would be a PL master of its own).
+)";
   return s;
 }
 

@@ -35,14 +35,37 @@ nlohmann::json platform_parameters() {
   return binder.effective();
 }
 
+namespace {
+
+// The sensor of a camera in SD-card playback with nothing live to replay:
+// no events, the SD recording's sensor description.
+class NoLiveEvents final : public io::EventReader {
+ public:
+  explicit NoLiveEvents(io::StreamInfo info) : info_(std::move(info)) {}
+  size_t read(std::span<Event>) override { return 0; }
+  const io::StreamInfo& info() const override { return info_; }
+  const io::ReaderCounts& counts() const override { return counts_; }
+
+ private:
+  io::StreamInfo info_;
+  io::ReaderCounts counts_;
+};
+
+}  // namespace
+
 RunResult run_platform(const RunRequest& req) {
   PlatformConfig cfg;
   sim::ConfigBinder binder;
   PsConfig ps_cfg;
   configure(cfg, ps_cfg, binder, req);
 
+  if (req.play_mode != "live" && req.play_mode != "sd")
+    throw std::invalid_argument("--play-mode: '" + req.play_mode + "' is not live or sd");
+  const bool sd_holds_input = req.play_mode == "sd" && req.sd_files.empty();
+  std::vector<std::string> sd_files = sd_holds_input ? std::vector<std::string>{req.input} : req.sd_files;
   std::unique_ptr<io::EventReader> source;
   if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
+  else if (sd_holds_input) source = std::make_unique<NoLiveEvents>(io::open_reader(req.input, req.reader)->info());
   else source = io::open_reader(req.input, req.reader);
   auto reader = std::make_unique<io::ReplayFilter>(std::move(source), req.replay);
   std::unique_ptr<io::EventWriter> host_out;
@@ -54,7 +77,16 @@ RunResult run_platform(const RunRequest& req) {
   sim::install_interrupt_handler();
 
   Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
-  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, {req.console, req.console_script, req.bridge_port});
+  PsRunOptions ps_opt;
+  ps_opt.console = req.console;
+  ps_opt.script = req.console_script;
+  ps_opt.bridge_port = req.bridge_port;
+  ps_opt.sd_files = sd_files;
+  ps_opt.boot_playback = req.play_mode == "sd";
+  ps_opt.reader = req.reader;
+  ps_opt.replay = req.replay;
+  ps_opt.usb_control = req.usb_control;
+  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
   if (!req.rows_output.empty()) {
     rows.reset(std::fopen(req.rows_output.c_str(), "w"));
@@ -74,7 +106,7 @@ RunResult run_platform(const RunRequest& req) {
   in.input_format = io::to_string(reader->info().format);
   in.config = binder.effective();
   in.config["variant"] = req.variant;
-  in.events_in = top.sensor().events_read();
+  in.events_in = top.sensor().events_read() + (top.generator() ? top.generator()->events() : 0);
   in.interrupted = top.sensor().stopped_by_interrupt();
   in.outcome = outcome;
   in.drops = top.drops();
@@ -86,6 +118,15 @@ RunResult run_platform(const RunRequest& req) {
                         {"rate_delayed", rc.rate_delayed}};
   if (auto* ip = top.edflow()) in.extra["registers"] = ip->status_json();
   if (ps) in.extra["ps"] = ps->report();
+  if (top.playback_enabled()) {
+    const sim::Tick first = top.multiplexer().first_playback_at();
+    in.extra["play_mode"] = {
+        {"boot", req.play_mode},
+        {"live_events", top.multiplexer().live_events()},
+        {"playback_events", top.multiplexer().playback_events()},
+        {"first_playback_us", first == sim::kNever ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(static_cast<double>(first) / sim::kPsPerUs)}};
+  }
   in.extra["host"] = {{"events", top.host().events()},
                       {"latency_us", {{"p50", top.host().latency().percentile(0.5)},
                                       {"p95", top.host().latency().percentile(0.95)},

@@ -23,6 +23,13 @@ struct RunRequest {
   bool console = false;                  // the A.5 firmware console on this terminal
   std::string console_script;            // console keystrokes at simulated times (file)
   int bridge_port = -1;                  // >= 0: AXI4-Lite socket bridge (docs/bridge.md)
+  // Play mode at boot (thesis A.5): "live" (the sensor replays `input`) or
+  // "sd" (SD-card playback: the PS pushes the card's files into the PL).
+  std::string play_mode = "live";
+  // The SD card's files (file 0, 1, ...). Empty with play_mode "sd": the
+  // card holds `input` and the sensor sees nothing.
+  std::vector<std::string> sd_files;
+  std::string usb_control;               // host control transfers on EP0 (usb_control_script.h)
   std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
   std::string tool_version;

@@ -130,3 +130,35 @@ TEST_F(Console, FeedbackModeWritesTheProposedK) {
   EXPECT_EQ(board.writes[0].second, (733u << 8) | 1u);
   EXPECT_EQ(board.writes[1].second, (733u << 8) | 8u);
 }
+
+// SD-card playback: a packet read from the card becomes, per event, the
+// word in two writes and a write of the valid flag (as the public
+// firmware's Set_input_V + Set_input_V_vld); the end of the file goes back
+// to live mode.
+TEST_F(Console, PlaybackPushesPacketsThenReturnsToLive) {
+  static std::vector<uint64_t> file;
+  file = {0x0000000100403800ull, 0x0000000200801000ull, 0x0000000300C00800ull};
+  hal.sd_read = [](void*, uint32_t f, uint64_t first, uint64_t* w, uint32_t n) -> int32_t {
+    if (f != 0) return -1;
+    uint32_t k = 0;
+    for (; k < n && first + k < file.size(); ++k) w[k] = file[first + k];
+    return static_cast<int32_t>(k);
+  };
+  type("w2\r");
+  type("b");
+  EXPECT_EQ(board.regs[EDFLOW_STREAM_SWITCH_CONFIG], 1u);
+  board.writes.clear();
+  EXPECT_EQ(fw_playback_packet(&s), 2);
+  ASSERT_EQ(board.writes.size(), 6u);
+  EXPECT_EQ(board.writes[0], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_LO}, 0x00403800u));
+  EXPECT_EQ(board.writes[1], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_HI}, 1u));
+  EXPECT_EQ(board.writes[2], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_VLD}, 1u));
+  EXPECT_EQ(fw_playback_packet(&s), 1);
+  EXPECT_EQ(fw_playback_packet(&s), 0);  // end of file
+  EXPECT_EQ(board.regs[EDFLOW_STREAM_SWITCH_CONFIG], 0u);
+  EXPECT_NE(board.out.find("end of file, play mode: live"), std::string::npos);
+  type("x5\rb");  // no file 5 on the card
+  EXPECT_EQ(fw_playback_packet(&s), 0);
+  EXPECT_NE(board.out.find("SD card file 5 not found"), std::string::npos);
+  EXPECT_EQ(s.play_mode, 0u);
+}

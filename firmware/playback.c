@@ -1,0 +1,51 @@
+/* SD-card playback (thesis A.5 "Play mode", §5.4: the camera "can read
+ * files from the SD card directly and then sequence them into the real
+ * live event stream"). As in the public DAVIS346Zynq firmware, the PS
+ * reads a packet of events from the file, then pushes them one by one
+ * into eventsGeneratorViaFile: the 64-bit word in two writes and a write
+ * of its valid flag (the HLS driver's Set_input_V + Set_input_V_vld). The
+ * stream switch (play mode register) selects that generator instead of the
+ * DVS. At the end of the file the firmware goes back to live mode (as
+ * built it loops over the file forever; a run has to end). */
+#include "firmware/edflow_regs.h"
+#include "firmware/firmware.h"
+#include "firmware/hal.h"
+#include "firmware/uart_io.h"
+
+static uint64_t g_packet[FW_PACKET_MAX]; /* bare metal: a static buffer in DDR */
+
+void fw_set_play_mode(struct fw_state* s, uint32_t mode) {
+  s->play_mode = mode ? 1u : 0u;
+  if (s->play_mode) s->sd_next = 0; /* a playback starts at the file's first event */
+  hal_reg_write(EDFLOW_STREAM_SWITCH_CONFIG, s->play_mode);
+}
+
+static void stop_playback(struct fw_state* s, const char* why) {
+  fw_set_play_mode(s, 0u);
+  uart_puts("SD card file ");
+  uart_put_u64(s->sd_file);
+  uart_puts(why);
+  uart_puts(", play mode: live\n");
+}
+
+int fw_playback_packet(struct fw_state* s) {
+  int32_t n, i;
+  if (!s->play_mode) return 0;
+  n = hal_sd_read(s->sd_file, s->sd_next, g_packet, s->events_per_packet);
+  if (n < 0) {
+    stop_playback(s, " not found");
+    return 0;
+  }
+  if (n == 0) {
+    stop_playback(s, ": end of file");
+    return 0;
+  }
+  for (i = 0; i < n; ++i) {
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_LO, (uint32_t)g_packet[i]);
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_HI, (uint32_t)(g_packet[i] >> 32));
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_VLD, 1u);
+  }
+  s->sd_next += (uint64_t)n;
+  ++s->sd_packets;
+  return n;
+}
