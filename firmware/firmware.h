@@ -44,6 +44,7 @@ struct fw_state {
   uint32_t events_per_packet;
   uint32_t sd_file;
   uint64_t sd_next;     /* next event of the file to push in playback */
+  uint32_t sd_ts_offset_us; /* added to the file's timestamps: when playback started */
   uint32_t sd_packets;  /* packets pushed so far */
   /* statistics */
   uint64_t next_sample_us, next_feedback_us;

@@ -6,7 +6,13 @@
  * of its valid flag (the HLS driver's Set_input_V + Set_input_V_vld). The
  * stream switch (play mode register) selects that generator instead of the
  * DVS. At the end of the file the firmware goes back to live mode (as
- * built it loops over the file forever; a run has to end). */
+ * built it loops over the file forever; a run has to end).
+ *
+ * Timestamps: the file's, moved onto the camera's time base ("sequence
+ * them into the real live event stream", §5.4): a playback started at
+ * time T (us since reset) adds T, so the stream the IPs see goes on from
+ * the live events before it. A camera that boots in playback starts at 0:
+ * the file's own timestamps. */
 #include "firmware/edflow_regs.h"
 #include "firmware/firmware.h"
 #include "firmware/hal.h"
@@ -16,7 +22,10 @@ static uint64_t g_packet[FW_PACKET_MAX]; /* bare metal: a static buffer in DDR *
 
 void fw_set_play_mode(struct fw_state* s, uint32_t mode) {
   s->play_mode = mode ? 1u : 0u;
-  if (s->play_mode) s->sd_next = 0; /* a playback starts at the file's first event */
+  if (s->play_mode) { /* a playback starts at the file's first event, now */
+    s->sd_next = 0;
+    s->sd_ts_offset_us = (uint32_t)hal_time_us();
+  }
   hal_reg_write(EDFLOW_STREAM_SWITCH_CONFIG, s->play_mode);
 }
 
@@ -42,7 +51,7 @@ int fw_playback_packet(struct fw_state* s) {
   }
   for (i = 0; i < n; ++i) {
     hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_LO, (uint32_t)g_packet[i]);
-    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_HI, (uint32_t)(g_packet[i] >> 32));
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_HI, (uint32_t)(g_packet[i] >> 32) + s->sd_ts_offset_us);
     hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_VLD, 1u);
   }
   s->sd_next += (uint64_t)n;

@@ -19,7 +19,9 @@ MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& 
                                       "time paused: IP input FIFO above its full level")),
       live_(stat_group().counter("live_events", "events", "events passed from the DVS FIFO")),
       playback_(stat_group().counter("playback_events", "events",
-                                     "events passed from the SD-card playback generator")) {
+                                     "events passed from the SD-card playback generator")),
+      clamped_(stat_group().counter("timestamps_clamped", "events",
+                                    "events older than the last one passed: given its timestamp")) {
   SC_THREAD(run);
 }
 
@@ -52,6 +54,11 @@ void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
   start_item_at(at);
   pe::EdflowToken tok;
   tok.e = e;
+  if (tok.e.ev.t_us < last_ts_) {
+    tok.e.ev.t_us = last_ts_;
+    ++clamped_;
+  }
+  last_ts_ = tok.e.ev.t_us;
   emit(out_, std::move(tok), 1);
   retire(1);
 }

@@ -20,6 +20,11 @@
 // live input, the switch notices a change to playback at the next live
 // event (that event waits, unread, for the switch back to live); blocked
 // on the playback input, the PS's mode-change item wakes it at the write.
+// The DAVIS controller's multiplexer makes the timestamps (§5.3.3): what
+// reaches the IPs never goes back in time. An event older than the last one
+// passed (the DVS FIFO's backlog after a playback, live events while a
+// playback's timestamps ran ahead of real time) takes the last timestamp,
+// and is counted (timestamps_clamped).
 #pragma once
 #include <optional>
 
@@ -64,6 +69,8 @@ class MultiplexerStateMachine : public sim::Pe {
   sim::Counter& throttled_;
   sim::Counter& live_;
   sim::Counter& playback_;
+  sim::Counter& clamped_;
+  int64_t last_ts_ = 0;
 };
 
 }  // namespace edflow::davis
