@@ -45,7 +45,8 @@ struct fw_state {
   uint32_t sd_file;
   uint64_t sd_next;     /* next event of the file to push in playback */
   uint32_t sd_ts_offset_us; /* added to the file's timestamps: when playback started */
-  uint32_t sd_packets;  /* packets pushed so far */
+  uint32_t sd_packets;  /* packets read so far */
+  uint32_t packet_len, packet_pos; /* the packet in the buffer, the next event of it */
   /* statistics */
   uint64_t next_sample_us, next_feedback_us;
   uint64_t last_sample_us, last_events_in, last_corners;
@@ -63,9 +64,12 @@ void fw_key(struct fw_state* s, char c);
 uint32_t fw_tick(struct fw_state* s, uint64_t now_us);
 /* Play mode 0 live, 1 playback from SD card file sd_file (its first event on). */
 void fw_set_play_mode(struct fw_state* s, uint32_t mode);
-/* In playback, reads and pushes one packet of events_per_packet events;
- * returns how many (0: not playing, or the file ended: back to live). */
-int fw_playback_packet(struct fw_state* s);
+/* In playback, pushes the events that are due, reading packets of
+ * events_per_packet events from the card as needed; returns the us until
+ * the next is due, or FW_NOT_PLAYING (not playing, or the file ended and
+ * the camera went back to live). */
+#define FW_NOT_PLAYING 0xFFFFFFFFu
+uint32_t fw_playback_step(struct fw_state* s);
 /* The whole firmware: init, then keys and ticks forever (never returns). */
 void edflow_firmware_main(void);
 

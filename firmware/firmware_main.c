@@ -86,12 +86,13 @@ void edflow_firmware_main(void) {
   fw_init(&s);
   for (;;) {
     int c;
-    uint32_t wait_us;
+    uint32_t wait_us, play_us;
     while ((c = hal_uart_getc()) >= 0) fw_key(&s, (char)c);
     wait_us = fw_tick(&s, hal_time_us());
-    /* In playback the PS streams packet after packet, looking at keys and
-     * statistics between packets. */
-    if (fw_playback_packet(&s) > 0) wait_us = 0u;
+    /* In playback the PS pushes each event when it is due, and waits for
+     * the next like for the next statistics sample. */
+    play_us = fw_playback_step(&s);
+    if (play_us < wait_us) wait_us = play_us;
     hal_idle_us(wait_us);
   }
 }

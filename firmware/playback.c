@@ -12,7 +12,10 @@
  * them into the real live event stream", §5.4): a playback started at
  * time T (us since reset) adds T, so the stream the IPs see goes on from
  * the live events before it. A camera that boots in playback starts at 0:
- * the file's own timestamps. */
+ * the file's own timestamps. Each event is pushed when its timestamp on
+ * that time base is due (the public firmware pushes as fast as it can; a
+ * paced sequencer keeps the stream live-like, and the console and USB are
+ * served while it waits). */
 #include "firmware/edflow_regs.h"
 #include "firmware/firmware.h"
 #include "firmware/hal.h"
@@ -24,6 +27,7 @@ void fw_set_play_mode(struct fw_state* s, uint32_t mode) {
   s->play_mode = mode ? 1u : 0u;
   if (s->play_mode) { /* a playback starts at the file's first event, now */
     s->sd_next = 0;
+    s->packet_len = s->packet_pos = 0;
     s->sd_ts_offset_us = (uint32_t)hal_time_us();
   }
   hal_reg_write(EDFLOW_STREAM_SWITCH_CONFIG, s->play_mode);
@@ -37,24 +41,31 @@ static void stop_playback(struct fw_state* s, const char* why) {
   uart_puts(", play mode: live\n");
 }
 
-int fw_playback_packet(struct fw_state* s) {
-  int32_t n, i;
-  if (!s->play_mode) return 0;
-  n = hal_sd_read(s->sd_file, s->sd_next, g_packet, s->events_per_packet);
-  if (n < 0) {
-    stop_playback(s, " not found");
-    return 0;
-  }
-  if (n == 0) {
-    stop_playback(s, ": end of file");
-    return 0;
-  }
-  for (i = 0; i < n; ++i) {
-    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_LO, (uint32_t)g_packet[i]);
-    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_HI, (uint32_t)(g_packet[i] >> 32) + s->sd_ts_offset_us);
-    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_VLD, 1u);
-  }
+/* The next packet from the card; 0 when the playback stopped. */
+static int32_t read_packet(struct fw_state* s) {
+  const int32_t n = hal_sd_read(s->sd_file, s->sd_next, g_packet, s->events_per_packet);
+  if (n < 0) stop_playback(s, " not found");
+  else if (n == 0) stop_playback(s, ": end of file");
+  if (n <= 0) return 0;
   s->sd_next += (uint64_t)n;
+  s->packet_len = (uint32_t)n;
+  s->packet_pos = 0;
   ++s->sd_packets;
   return n;
+}
+
+uint32_t fw_playback_step(struct fw_state* s) {
+  while (s->play_mode) {
+    uint64_t due, now;
+    if (s->packet_pos == s->packet_len && read_packet(s) == 0) break;
+    due = (g_packet[s->packet_pos] >> 32) + s->sd_ts_offset_us;
+    now = hal_time_us();
+    if (due > now) return due - now > 0xFFFFFFFFu ? 0xFFFFFFFFu : (uint32_t)(due - now);
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_LO, (uint32_t)g_packet[s->packet_pos]);
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_HI,
+                  (uint32_t)(g_packet[s->packet_pos] >> 32) + s->sd_ts_offset_us);
+    hal_reg_write(EDFLOW_EVENTS_GENERATOR_EVENT_VLD, 1u);
+    ++s->packet_pos;
+  }
+  return FW_NOT_PLAYING;
 }

@@ -131,11 +131,11 @@ TEST_F(Console, FeedbackModeWritesTheProposedK) {
   EXPECT_EQ(board.writes[1].second, (733u << 8) | 8u);
 }
 
-// SD-card playback: a packet read from the card becomes, per event, the
+// SD-card playback: packets read from the card become, per event, the
 // word in two writes and a write of the valid flag (as the public
-// firmware's Set_input_V + Set_input_V_vld); the end of the file goes back
-// to live mode.
-TEST_F(Console, PlaybackPushesPacketsThenReturnsToLive) {
+// firmware's Set_input_V + Set_input_V_vld), each when its timestamp is
+// due; the end of the file goes back to live mode.
+TEST_F(Console, PlaybackPushesEventsWhenDueThenReturnsToLive) {
   static std::vector<uint64_t> file;
   file = {0x0000000100403800ull, 0x0000000200801000ull, 0x0000000300C00800ull};
   hal.sd_read = [](void*, uint32_t f, uint64_t first, uint64_t* w, uint32_t n) -> int32_t {
@@ -145,20 +145,27 @@ TEST_F(Console, PlaybackPushesPacketsThenReturnsToLive) {
     return static_cast<int32_t>(k);
   };
   type("w2\r");
+  board.now_us = 1000;  // playback starts at 1 ms: timestamps + 1000
   type("b");
   EXPECT_EQ(board.regs[EDFLOW_STREAM_SWITCH_CONFIG], 1u);
   board.writes.clear();
-  EXPECT_EQ(fw_playback_packet(&s), 2);
+  EXPECT_EQ(fw_playback_step(&s), 1u) << "the first event is due at 1001 us";
+  EXPECT_TRUE(board.writes.empty());
+  board.now_us = 1002;
+  EXPECT_EQ(fw_playback_step(&s), 1u);  // two pushed, the third due at 1003
   ASSERT_EQ(board.writes.size(), 6u);
   EXPECT_EQ(board.writes[0], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_LO}, 0x00403800u));
-  EXPECT_EQ(board.writes[1], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_HI}, 1u));
+  EXPECT_EQ(board.writes[1], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_HI}, 1001u));
   EXPECT_EQ(board.writes[2], std::make_pair(uint32_t{EDFLOW_EVENTS_GENERATOR_EVENT_VLD}, 1u));
-  EXPECT_EQ(fw_playback_packet(&s), 1);
-  EXPECT_EQ(fw_playback_packet(&s), 0);  // end of file
+  EXPECT_EQ(s.sd_packets, 2u) << "packets of 2: the second read when the first was pushed";
+  board.now_us = 2000;
+  EXPECT_EQ(fw_playback_step(&s), FW_NOT_PLAYING);  // the last event, then the end of the file
+  ASSERT_EQ(board.writes.size(), 10u);
+  EXPECT_EQ(board.writes[9], std::make_pair(uint32_t{EDFLOW_STREAM_SWITCH_CONFIG}, 0u));
   EXPECT_EQ(board.regs[EDFLOW_STREAM_SWITCH_CONFIG], 0u);
   EXPECT_NE(board.out.find("end of file, play mode: live"), std::string::npos);
   type("x5\rb");  // no file 5 on the card
-  EXPECT_EQ(fw_playback_packet(&s), 0);
+  EXPECT_EQ(fw_playback_step(&s), FW_NOT_PLAYING);
   EXPECT_NE(board.out.find("SD card file 5 not found"), std::string::npos);
   EXPECT_EQ(s.play_mode, 0u);
 }
