@@ -137,8 +137,16 @@ TEST(Playback, ScriptSwitchTakesEffectFromItsTime) {
   const auto& b = j["rows"];
   size_t first = 0;
   while (first + 1 < std::min(a.size(), b.size()) && a[first + 1] == b[first + 1]) ++first;
-  ASSERT_GT(first, 1000u) << "output changed before the switch";
   ASSERT_LT(first + 1, a.size()) << "the switch had no effect";
+  // Rows follow the input 1:1 up to the first difference: its event came
+  // after the switch (allow 1 ms of pipeline).
+  auto reader = io::open_reader(kDemo);
+  std::vector<Event> buf(4096);
+  std::vector<int64_t> t;
+  while (size_t k = reader->read(buf))
+    for (size_t i = 0; i < k; ++i) t.push_back(buf[i].t_us);
+  ASSERT_LT(first, t.size());
+  EXPECT_GE(t[first] - t.front(), static_cast<int64_t>(kSwitchUs) - 1000) << "output changed before the switch";
   // While the switch takes input 1 the DVS FIFO is not read: it fills and
   // the DVS state machine drops live events, as on the camera.
   uint64_t dvs_drops = 0;
