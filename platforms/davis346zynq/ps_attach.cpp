@@ -92,6 +92,7 @@ nlohmann::json PsAttachment::report() const {
   if (sd_) {
     const auto& gen = sub_->events_generator();
     j["playback"] = {{"sd_files", sd_->files()},
+                     {"error", sd_->error().empty() ? nlohmann::json(nullptr) : nlohmann::json(sd_->error())},
                      {"packets", sd_->packets()},
                      {"events_read", sd_->events()},
                      {"events_pushed", gen.pushed()},

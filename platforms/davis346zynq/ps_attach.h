@@ -42,6 +42,8 @@ class PsAttachment {
   PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz, const PsRunOptions& opt);
   PsSubsystem& subsystem() { return *sub_; }
   nlohmann::json report() const;
+  // Why the SD card could not be read on (empty: it could).
+  std::string sd_error() const { return sd_ ? sd_->error() : std::string(); }
 
  private:
   // Register sets for a camera without the EDFLOW IPs (edflow.enabled =

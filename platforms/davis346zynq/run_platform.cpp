@@ -62,6 +62,8 @@ RunResult run_platform(const RunRequest& req) {
   if (req.play_mode != "live" && req.play_mode != "sd")
     throw std::invalid_argument("--play-mode: '" + req.play_mode + "' is not live or sd");
   const bool sd_holds_input = req.play_mode == "sd" && req.sd_files.empty();
+  if (sd_holds_input && req.input.empty())
+    throw std::invalid_argument("--play-mode sd: the SD card needs a recording: --input FILE or --sd-file FILE");
   std::vector<std::string> sd_files = sd_holds_input ? std::vector<std::string>{req.input} : req.sd_files;
   std::unique_ptr<io::EventReader> source;
   if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
@@ -143,6 +145,11 @@ RunResult run_platform(const RunRequest& req) {
       result.report["run"]["status"] = "input_error";
       result.report["run"]["error"] = result.error;
     }
+  } else if (ps && !ps->sd_error().empty()) {
+    result.ok = false;
+    result.error = "SD card file " + ps->sd_error();
+    result.report["run"]["status"] = "input_error";
+    result.report["run"]["error"] = result.error;
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();

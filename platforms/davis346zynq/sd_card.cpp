@@ -30,8 +30,24 @@ void SdCard::open(uint32_t file) {
 int32_t SdCard::read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n, sim::Tick* cost) {
   *cost = 0;
   if (file >= paths_.size()) return -1;
-  if (!open_ || open_file_ != file || position_ > first) open(file);
   uint32_t got = 0;
+  try {
+    if (!open_ || open_file_ != file || position_ > first) open(file);
+    fill(first, words, n, &got);
+  } catch (const std::exception& e) {
+    if (error_.empty()) error_ = paths_[file] + ": " + e.what();
+    open_.reset();
+    return -1;
+  }
+  ++packets_;
+  events_ += got;
+  *cost = packet_cost_ + static_cast<sim::Tick>(std::llround(8.0 * got * ps_per_byte_));
+  busy_ += *cost;
+  return static_cast<int32_t>(got);
+}
+
+void SdCard::fill(uint64_t first, uint64_t* words, uint32_t n, uint32_t* count) {
+  uint32_t& got = *count;
   while (got < n) {
     // Skip to `first`, then take up to n events.
     const uint64_t skip = first > position_ ? first - position_ : 0;
@@ -46,11 +62,6 @@ int32_t SdCard::read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n,
     position_ += k;
     got += static_cast<uint32_t>(k);
   }
-  ++packets_;
-  events_ += got;
-  *cost = packet_cost_ + static_cast<sim::Tick>(std::llround(8.0 * got * ps_per_byte_));
-  busy_ += *cost;
-  return static_cast<int32_t>(got);
 }
 
 }  // namespace edflow::davis

@@ -36,9 +36,13 @@ class SdCard {
   uint64_t packets() const { return packets_.value(); }
   uint64_t events() const { return events_.value(); }
   sim::Tick busy() const { return busy_.value(); }
+  // A file that cannot be read on (corrupt, or an event the generator word
+  // cannot hold) ends the playback; the run reports this error.
+  const std::string& error() const { return error_; }
 
  private:
   void open(uint32_t file);
+  void fill(uint64_t first, uint64_t* words, uint32_t n, uint32_t* got);
 
   std::vector<std::string> paths_;
   io::ReaderOptions reader_opts_;
@@ -49,6 +53,7 @@ class SdCard {
   uint32_t open_file_ = 0;
   uint64_t position_ = 0;  // events of the open file read so far
   std::vector<Event> buf_;
+  std::string error_;
   sim::StatGroup stats_;
   sim::Counter& packets_;
   sim::Counter& events_;

@@ -40,7 +40,7 @@ uint64_t events_in(const std::string& path) {
 
 // One run in its own process: the report and the per-event rows.
 json run(const std::string& name, const std::function<void(davis::RunRequest&)>& setup,
-         const std::string& script = "") {
+         const std::string& script = "", bool expect_ok = true) {
   auto r = test::run_isolated([&] {
     davis::RunRequest req;
     req.progress = false;
@@ -58,7 +58,7 @@ json run(const std::string& name, const std::function<void(davis::RunRequest&)>&
     return out;
   }, 300);
   EXPECT_TRUE(r.ok) << r.error;
-  EXPECT_TRUE(r.value.value("ok", false)) << r.value.value("error", std::string());
+  if (expect_ok) EXPECT_TRUE(r.value.value("ok", false)) << r.value.value("error", std::string());
   return r.value;
 }
 
@@ -184,4 +184,24 @@ TEST(GeneratorWord, AsBuiltBitPositions) {
   EXPECT_EQ(davis::decode_generator_word(w), e);
   EXPECT_THROW(davis::encode_generator_word(Event{0, 1024, 0, 0}, 7), std::invalid_argument);
   EXPECT_THROW(davis::encode_generator_word(Event{int64_t{1} << 32, 0, 0, 0}, 7), std::invalid_argument);
+}
+
+TEST(Playback, UnreadableSdFileEndsTheRunWithAnErrorNamingIt) {
+  const std::string bad = std::string(EDFLOW_BINARY_DIR) + "/playback_bad_" + std::to_string(::getpid()) + ".csv";
+  {
+    std::ofstream f(bad);
+    f << "# sensor_size 346 260\nt_us,x,y,p\n";
+    for (int i = 0; i < 3000; ++i) f << i * 10 << "," << i % 346 << "," << i % 260 << "," << i % 2 << "\n";
+    f << "30000,12,oops,1\n";  // a bad line after the first packets
+  }
+  const json j = run("playback_bad", [&](davis::RunRequest& q) {
+    q.input = bad;
+    q.play_mode = "sd";
+  }, "", false);
+  std::filesystem::remove(bad);
+  EXPECT_FALSE(j["ok"].get<bool>());
+  const std::string err = j["error"].get<std::string>();
+  EXPECT_NE(err.find("playback_bad_"), std::string::npos) << err;
+  EXPECT_EQ(j["report"]["run"]["status"], "input_error");
+  EXPECT_EQ(j["report"]["output"]["ps"]["playback"]["events_pushed"], 3000) << "the events before the bad line";
 }
