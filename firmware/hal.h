@@ -31,8 +31,8 @@ struct edflow_hal {
   /* Reads up to n events of SD card file `file` from event `first` on, as
    * the 64-bit words of eventsGeneratorViaFile (address in bits 31:0,
    * timestamp in us in bits 63:32). Returns how many (0: end of the file),
-   * or -1 if there is no such file. Blocks for the card's read time. May be
-   * NULL: a board without an SD card. */
+   * -1 if there is no such file, -2 if it cannot be read. Blocks for the
+   * card's read time. May be NULL: a board without an SD card. */
   int32_t (*sd_read)(void* ctx, uint32_t file, uint64_t first, uint64_t* words, uint32_t n);
   void* ctx;
 };

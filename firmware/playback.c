@@ -44,7 +44,8 @@ static void stop_playback(struct fw_state* s, const char* why) {
 /* The next packet from the card; 0 when the playback stopped. */
 static int32_t read_packet(struct fw_state* s) {
   const int32_t n = hal_sd_read(s->sd_file, s->sd_next, g_packet, s->events_per_packet);
-  if (n < 0) stop_playback(s, " not found");
+  if (n == -1) stop_playback(s, " not found");
+  else if (n < 0) stop_playback(s, " cannot be read");
   else if (n == 0) stop_playback(s, ": end of file");
   if (n <= 0) return 0;
   s->sd_next += (uint64_t)n;

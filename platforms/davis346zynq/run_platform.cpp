@@ -147,7 +147,7 @@ RunResult run_platform(const RunRequest& req) {
     }
   } else if (ps && !ps->sd_error().empty()) {
     result.ok = false;
-    result.error = "SD card file " + ps->sd_error();
+    result.error = "SD card: " + ps->sd_error();
     result.report["run"]["status"] = "input_error";
     result.report["run"]["error"] = result.error;
   } else if (outcome.deadlock) {

@@ -35,9 +35,9 @@ int32_t SdCard::read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n,
     if (!open_ || open_file_ != file || position_ > first) open(file);
     fill(first, words, n, &got);
   } catch (const std::exception& e) {
-    if (error_.empty()) error_ = paths_[file] + ": " + e.what();
+    if (error_.empty()) error_ = e.what();  // the readers' messages name the file and place
     open_.reset();
-    return -1;
+    return -2;
   }
   ++packets_;
   events_ += got;

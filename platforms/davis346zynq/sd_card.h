@@ -30,7 +30,8 @@ class SdCard {
 
   size_t files() const { return paths_.size(); }
   // Up to n event words of file `file` from event `first` on (see
-  // hal.h sd_read); -1 if there is no such file. *cost: the read time.
+  // hal.h sd_read); -1 if there is no such file, -2 if it cannot be read
+  // on (error()). *cost: the read time.
   int32_t read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n, sim::Tick* cost);
   const sim::StatGroup& stats() const { return stats_; }
   uint64_t packets() const { return packets_.value(); }

@@ -58,7 +58,9 @@ json run(const std::string& name, const std::function<void(davis::RunRequest&)>&
     return out;
   }, 300);
   EXPECT_TRUE(r.ok) << r.error;
-  if (expect_ok) EXPECT_TRUE(r.value.value("ok", false)) << r.value.value("error", std::string());
+  if (expect_ok) {
+    EXPECT_TRUE(r.value.value("ok", false)) << r.value.value("error", std::string());
+  }
   return r.value;
 }
 
@@ -192,7 +194,7 @@ TEST(Playback, UnreadableSdFileEndsTheRunWithAnErrorNamingIt) {
     std::ofstream f(bad);
     f << "# sensor_size 346 260\nt_us,x,y,p\n";
     for (int i = 0; i < 3000; ++i) f << i * 10 << "," << i % 346 << "," << i % 260 << "," << i % 2 << "\n";
-    f << "30000,12,oops,1\n";  // a bad line after the first packets
+    f << "30000,12,oops,1\n";  // a bad line at line 3003
   }
   const json j = run("playback_bad", [&](davis::RunRequest& q) {
     q.input = bad;
@@ -202,6 +204,8 @@ TEST(Playback, UnreadableSdFileEndsTheRunWithAnErrorNamingIt) {
   EXPECT_FALSE(j["ok"].get<bool>());
   const std::string err = j["error"].get<std::string>();
   EXPECT_NE(err.find("playback_bad_"), std::string::npos) << err;
+  EXPECT_NE(err.find("line 3003"), std::string::npos) << err;
   EXPECT_EQ(j["report"]["run"]["status"], "input_error");
-  EXPECT_EQ(j["report"]["output"]["ps"]["playback"]["events_pushed"], 3000) << "the events before the bad line";
+  const auto& console = j["report"]["output"]["ps"]["console"];
+  EXPECT_NE(console.dump().find("SD card file 0 cannot be read, play mode: live"), std::string::npos);
 }
