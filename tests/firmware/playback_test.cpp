@@ -209,3 +209,21 @@ TEST(Playback, UnreadableSdFileEndsTheRunWithAnErrorNamingIt) {
   const auto& console = j["report"]["output"]["ps"]["console"];
   EXPECT_NE(console.dump().find("SD card file 0 cannot be read, play mode: live"), std::string::npos);
 }
+
+// The smart-FIFO rule (DESIGN.md): decoupling changes speed, not results,
+// with the switch between the two sources too.
+TEST(Playback, SameRowsAndStatisticsWithoutDecoupling) {
+  auto switched = [](const std::string& name, const char* quantum) {
+    return run(name, [quantum](davis::RunRequest& q) {
+      q.input = kSample;
+      q.sd_files = {kSample};
+      q.assignments = {std::string("quantum_us=") + quantum};
+    }, "at 50 ms toggle play_mode\n");
+  };
+  const json a = switched("playback_q0", "0");
+  const json b = switched("playback_q1000", "1000");
+  EXPECT_GT(a["report"]["output"]["play_mode"]["playback_events"].get<uint64_t>(), 0u);
+  EXPECT_EQ(a["rows"], b["rows"]);
+  EXPECT_EQ(a["report"]["stats"], b["report"]["stats"]);
+  EXPECT_EQ(a["report"]["drops"], b["report"]["drops"]);
+}
