@@ -47,6 +47,12 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--usb-control", o->req.usb_control,
                  "host USB EP0 vendor requests at simulated times from this file "
                  "(at 150 ms write sfast.config 0x504 / at 2 ms read abmof.area_threshold)");
+  sub.add_option("--vga-frames", o->req.vga_frames,
+                 "write the VGA path's frames (PNG, vga.frame_ms each) here while the display mode "
+                 "sends events to VGA (console 'd')");
+  sub.add_option("--vga-mode", o->req.vga_mode, "VGA frame content: slice (event counts), ts "
+                                                "(latest timestamp) or flow (EDFLOW result)")
+      ->check(CLI::IsMember({"slice", "ts", "flow"}));
   sub.add_option("--set", o->req.assignments, "parameter override name=value (repeatable)");
   sub.add_option("--rows", o->req.rows_output,
                  "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");

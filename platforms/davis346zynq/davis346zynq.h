@@ -30,6 +30,10 @@ struct PlatformConfig {
   KernelConfig kernel;
   AerConfig aer;
   UsbConfig usb;
+  Param<double> vga_frame_ms{10.0, "vga.frame_ms",
+                             "duration of one VGA frame of EventStreamToConstantCntFrameStream, ms "
+                             "(thesis §5.3.4: 10 ms by default, a register setting)",
+                             0.001, 1e6};
   Param<bool> edflow_enabled{true, "edflow.enabled", "the EDFLOW IPs (SFAST + ABMOF) are in the path",
                              false, true};
   EdflowConfig edflow;
@@ -39,6 +43,7 @@ struct PlatformConfig {
     kernel.visit(f);
     aer.visit(f);
     usb.visit(f);
+    f(vga_frame_ms);
     f(edflow_enabled);
     edflow.visit(f);
   }

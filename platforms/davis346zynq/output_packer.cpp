@@ -32,6 +32,7 @@ void OutputPacker::run() {
     auto tok = accept(in_);
     if (!tok) break;
     flow_latency_.sample(accepted_at() - tok->e.sensor_time);
+    if (tap_) tap_(*tok, accepted_at());
     if (rows_) {
       const auto& r = tok->result;
       std::fprintf(rows_, "%llu,%d,%u,%d,%d,", static_cast<unsigned long long>(tok->e.index),

@@ -5,6 +5,7 @@
 // event (II 3). It pauses while the USB FIFO is above its programmable
 // full level; with usb.drop_when_full it drops words instead of stalling.
 #pragma once
+#include <functional>
 #include <cstdio>
 
 #include "models/bus/usb_types.h"
@@ -26,6 +27,9 @@ class OutputPacker : public sim::Pe {
   // Writes one row per event in the golden layout
   // (i,sfast_corner,abmof_word,rotation,valid,ofx,ofy) to `rows`.
   void record_rows(std::FILE* rows) { rows_ = rows; }
+  // Called with each event leaving the IPs and the time it does (the
+  // stream duplicate's VGA output, vga_output.h).
+  void set_tap(std::function<void(const pe::EdflowToken&, sim::Tick)> tap) { tap_ = std::move(tap); }
   const sim::Distribution& flow_latency() const { return flow_latency_; }
 
  private:
@@ -37,6 +41,7 @@ class OutputPacker : public sim::Pe {
   sim::TimedFifo<bus::UsbWord>& usb_;
   UsbWordPacker packer_;
   std::FILE* rows_ = nullptr;
+  std::function<void(const pe::EdflowToken&, sim::Tick)> tap_;
   sim::Counter& words_;
   sim::Counter& dropped_words_;
   sim::Counter& throttled_;

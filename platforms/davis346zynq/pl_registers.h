@@ -5,6 +5,8 @@
 // times). Offsets and meanings: register_map.cpp.
 #pragma once
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 #include "platforms/davis346zynq/generator_word.h"
 #include "platforms/davis346zynq/register_map.h"
@@ -18,6 +20,8 @@ struct PlControlRegisters {
   sim::TimedRegister<uint32_t> play_source{"stream_switch.config", kSwitchLive};
   // eventStreamDuplicate 0x10: the display mode (kDisplayJaer/Vga/Mixed).
   sim::TimedRegister<uint32_t> display{"stream_duplicate.config", kDisplayJaer};
+  // Its writes with their times, in order, for the VGA tap (vga_output.h).
+  std::vector<std::pair<sim::Tick, uint32_t>> display_history;
   // EVMUXDataToXYTSStream status: row and column address words seen.
   sim::TimedRegister<uint64_t> mux_rows{"event_mux.rows", 0};
   sim::TimedRegister<uint64_t> mux_columns{"event_mux.columns", 0};

@@ -79,16 +79,19 @@ void PsAttachment::end_playback_when_idle(Davis346Zynq& top) {
 
 nlohmann::json PsAttachment::report() const {
   nlohmann::json j = sub_->report();
-  // The display mode register is stored and reads back, but drives nothing:
-  // the VGA path (EventStreamToConstantCntFrameStream, VDMA, video timing,
-  // thesis §5.3.4) is not modelled, and the USB output is not gated by it.
+  // The display mode register is stored and reads back; it drives the VGA
+  // frames of --vga-frames (vga_output.h). The rest of the VGA path (VDMA,
+  // video timing, DAC, thesis §5.3.4) is not modelled, and the USB output
+  // is not gated by it.
   const uint32_t display = pl_->display.last();
   j["display_mode"] = {{"register", display},
                        {"mode", display == kDisplayJaer ? "jAER"
                                 : display == kDisplayVga ? "VGA"
                                 : display == kDisplayMixed ? "jAER and VGA" : "none"},
                        {"vga_modelled", false},
-                       {"note", "the VGA output path is not modelled; events go to USB in every display mode"}};
+                       {"note", "the VGA output is not modelled beyond the frames of --vga-frames "
+                                "(EventStreamToConstantCntFrameStream); events go to USB in every "
+                                "display mode"}};
   if (sd_) {
     const auto& gen = sub_->events_generator();
     j["playback"] = {{"sd_files", sd_->files()},

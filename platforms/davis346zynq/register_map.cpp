@@ -91,7 +91,7 @@ const BlockSpec& stream_duplicate_block() {
       "copies the ABMOF output to USB (out 0) and VGA (out 1): the display mode (thesis A.5)",
       {{"config", 0x10, kDisplayJaer, Access::RW,
         "bits 1:0 (as the firmware's source reads them): 0 jAER (USB only), 1 VGA only, 2 both, "
-        "3 none; the VGA path is not modelled (see docs/register_map.md)"}}};
+        "3 none; drives the VGA frames only (see below)"}}};
   return b;
 }
 

@@ -60,11 +60,14 @@ std::string register_map_markdown() {
   reads back, and a switch to playback finds no card (the console says so). Timing: the PS's
   AXI4-Lite writes as for any access, plus `ps.sd_packet_us` per packet and 8 bytes per
   event at `ps.sd_mbyte_s` for the card (assumptions; the thesis gives none).
-- **Display mode** (`stream_duplicate.config`, console `c`/`d`): stored and read back; it
-  drives nothing. The VGA path (EventStreamToConstantCntFrameStream, VDMA, video timing
-  controller, thesis §5.3.4) is not modelled and the USB output is not gated by this
-  register: events go to USB in every display mode. The report says so
-  (`output.ps.display_mode.vga_modelled: false`).
+- **Display mode** (`stream_duplicate.config`, console `c`/`d`): stored and read back. With
+  `edflow-vp run --vga-frames DIR` (`--vga-mode slice|ts|flow`) the events it sends to VGA
+  (1 VGA, 2 both) go to EventStreamToConstantCntFrameStream (thesis §5.3.4), which writes
+  a PNG frame every `vga.frame_ms` (default 10 ms): event counts (0x14 per event), the most
+  recent timestamp, or the EDFLOW flow (hue: direction, brightness: length). The rest of
+  the VGA path (VDMA, video timing controller, DAC) is not modelled, and the USB output is
+  not gated by this register: events go to USB in every display mode (reported as
+  `output.ps.display_mode`; the frames in `output.vga`).
 - **Events per packet and SD card file** (console `w`, `x`): firmware variables, used by
   the playback loop.
 

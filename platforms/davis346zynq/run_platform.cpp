@@ -1,5 +1,6 @@
 #include "platforms/davis346zynq/run_platform.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -7,6 +8,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
+#include "platforms/davis346zynq/vga_output.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
@@ -89,6 +91,17 @@ RunResult run_platform(const RunRequest& req) {
   ps_opt.replay = req.replay;
   ps_opt.usb_control = req.usb_control;
   auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
+  std::unique_ptr<VgaOutput> vga;
+  if (!req.vga_frames.empty()) {
+    const io::StreamInfo info = reader->info();
+    const auto frame_us = static_cast<int64_t>(std::llround(cfg.vga_frame_ms * 1000.0));
+    vga = std::make_unique<VgaOutput>(
+        std::make_unique<EventStreamToConstantCntFrameStream>(req.vga_frames, info.width ? info.width : 346,
+                                                              info.height ? info.height : 260, frame_us,
+                                                              parse_vga_frame_mode(req.vga_mode)),
+        top.pl_registers(), ps ? &ps->subsystem().ps().local() : nullptr, frame_us);
+    top.packer().set_tap([&vga](const pe::EdflowToken& tok, sim::Tick t) { vga->tap(tok, t); });
+  }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
   if (!req.rows_output.empty()) {
     rows.reset(std::fopen(req.rows_output.c_str(), "w"));
@@ -100,6 +113,7 @@ RunResult run_platform(const RunRequest& req) {
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
   top.host().close();
+  if (vga) vga->finish();
 
   sim::ReportInput in;
   in.command = "run";
@@ -120,6 +134,7 @@ RunResult run_platform(const RunRequest& req) {
                         {"rate_delayed", rc.rate_delayed}};
   if (auto* ip = top.edflow()) in.extra["registers"] = ip->status_json();
   if (ps) in.extra["ps"] = ps->report();
+  if (vga) in.extra["vga"] = vga->report();
   if (top.playback_enabled()) {
     const sim::Tick first = top.multiplexer().first_playback_at();
     in.extra["play_mode"] = {

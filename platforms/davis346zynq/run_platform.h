@@ -30,6 +30,8 @@ struct RunRequest {
   // card holds `input` and the sensor sees nothing.
   std::vector<std::string> sd_files;
   std::string usb_control;               // host control transfers on EP0 (usb_control_script.h)
+  std::string vga_frames;                // directory for the VGA path's frames (PNG), optional
+  std::string vga_mode = "slice";        // slice | ts | flow (EventStreamToConstantCntFrameStream)
   std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
   std::string tool_version;

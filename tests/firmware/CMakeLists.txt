@@ -7,3 +7,4 @@ edflow_add_test(firmware_playback_test SOURCES playback_test.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+edflow_add_test(firmware_vga_test SOURCES vga_test.cpp LIBS edflow_platform edflow_test_support)
