@@ -1,5 +1,6 @@
 #include "platforms/davis346zynq/run_platform.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
 #include "reference/slice_geometry.h"
+#include "platforms/davis346zynq/vga_output.h"
 #include "sim/config_binder.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
@@ -65,6 +67,23 @@ static std::optional<Finding> sensor_mismatch(const io::StreamInfo& info, const 
               " rebuilds the IPs for it";
   return f;
 }
+namespace {
+
+// The sensor of a camera in SD-card playback with nothing live to replay:
+// no events, the SD recording's sensor description.
+class NoLiveEvents final : public io::EventReader {
+ public:
+  explicit NoLiveEvents(io::StreamInfo info) : info_(std::move(info)) {}
+  size_t read(std::span<Event>) override { return 0; }
+  const io::StreamInfo& info() const override { return info_; }
+  const io::ReaderCounts& counts() const override { return counts_; }
+
+ private:
+  io::StreamInfo info_;
+  io::ReaderCounts counts_;
+};
+
+}  // namespace
 
 RunResult run_platform(const RunRequest& req) {
   PlatformConfig cfg;
@@ -72,8 +91,15 @@ RunResult run_platform(const RunRequest& req) {
   PsConfig ps_cfg;
   configure(cfg, ps_cfg, binder, req);
 
+  if (req.play_mode != "live" && req.play_mode != "sd")
+    throw std::invalid_argument("--play-mode: '" + req.play_mode + "' is not live or sd");
+  const bool sd_holds_input = req.play_mode == "sd" && req.sd_files.empty();
+  if (sd_holds_input && req.input.empty())
+    throw std::invalid_argument("--play-mode sd: the SD card needs a recording: --input FILE or --sd-file FILE");
+  std::vector<std::string> sd_files = sd_holds_input ? std::vector<std::string>{req.input} : req.sd_files;
   std::unique_ptr<io::EventReader> source;
   if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
+  else if (sd_holds_input) source = std::make_unique<NoLiveEvents>(io::open_reader(req.input, req.reader)->info());
   else source = io::open_reader(req.input, req.reader);
   auto reader = std::make_unique<io::ReplayFilter>(std::move(source), req.replay);
   std::unique_ptr<io::EventWriter> host_out;
@@ -90,7 +116,27 @@ RunResult run_platform(const RunRequest& req) {
     ~WindowsOn() { sim::StatRegistry::instance().disable_windows(); }
   } windows_on(req.stat_windows);
   Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
-  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, {req.console, req.console_script, req.bridge_port});
+  PsRunOptions ps_opt;
+  ps_opt.console = req.console;
+  ps_opt.script = req.console_script;
+  ps_opt.bridge_port = req.bridge_port;
+  ps_opt.sd_files = sd_files;
+  ps_opt.boot_playback = req.play_mode == "sd";
+  ps_opt.reader = req.reader;
+  ps_opt.replay = req.replay;
+  ps_opt.usb_control = req.usb_control;
+  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
+  std::unique_ptr<VgaOutput> vga;
+  if (!req.vga_frames.empty()) {
+    const io::StreamInfo info = reader->info();
+    const auto frame_us = static_cast<int64_t>(std::llround(cfg.vga_frame_ms * 1000.0));
+    vga = std::make_unique<VgaOutput>(
+        std::make_unique<EventStreamToConstantCntFrameStream>(req.vga_frames, info.width ? info.width : 346,
+                                                              info.height ? info.height : 260, frame_us,
+                                                              parse_vga_frame_mode(req.vga_mode)),
+        top.pl_registers(), ps ? &ps->subsystem().ps().local() : nullptr, frame_us);
+    top.packer().set_tap([&vga](const pe::EdflowToken& tok, sim::Tick t) { vga->tap(tok, t); });
+  }
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
   if (!req.rows_output.empty()) {
     rows.reset(std::fopen(req.rows_output.c_str(), "w"));
@@ -102,6 +148,7 @@ RunResult run_platform(const RunRequest& req) {
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
   top.host().close();
+  if (vga) vga->finish();
 
   sim::ReportInput in;
   in.command = "run";
@@ -110,7 +157,7 @@ RunResult run_platform(const RunRequest& req) {
   in.input_format = io::to_string(reader->info().format);
   in.config = binder.effective();
   in.config["variant"] = req.variant;
-  in.events_in = top.sensor().events_read();
+  in.events_in = top.sensor().events_read() + (top.generator() ? top.generator()->events() : 0);
   in.interrupted = top.sensor().stopped_by_interrupt();
   in.outcome = outcome;
   in.drops = top.drops();
@@ -126,6 +173,16 @@ RunResult run_platform(const RunRequest& req) {
     if (cfg.edflow.efast()) in.extra["efast"] = ip->efast_json();
   }
   if (ps) in.extra["ps"] = ps->report();
+  if (vga) in.extra["vga"] = vga->report();
+  if (top.playback_enabled()) {
+    const sim::Tick first = top.multiplexer().first_playback_at();
+    in.extra["play_mode"] = {
+        {"boot", req.play_mode},
+        {"live_events", top.multiplexer().live_events()},
+        {"playback_events", top.multiplexer().playback_events()},
+        {"first_playback_us", first == sim::kNever ? nlohmann::json(nullptr)
+                                                   : nlohmann::json(static_cast<double>(first) / sim::kPsPerUs)}};
+  }
   in.extra["host"] = {{"events", top.host().events()},
                       {"latency_us", {{"p50", top.host().latency().percentile(0.5)},
                                       {"p95", top.host().latency().percentile(0.95)},
@@ -143,6 +200,11 @@ RunResult run_platform(const RunRequest& req) {
       result.report["run"]["status"] = "input_error";
       result.report["run"]["error"] = result.error;
     }
+  } else if (ps && !ps->sd_error().empty()) {
+    result.ok = false;
+    result.error = "SD card: " + ps->sd_error();
+    result.report["run"]["status"] = "input_error";
+    result.report["run"]["error"] = result.error;
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();
