@@ -1,10 +1,10 @@
 edflow_add_test(firmware_console_test SOURCES console_test.cpp LIBS edflow_firmware)
 edflow_add_test(firmware_ps_script_test SOURCES ps_script_test.cpp LIBS edflow_platform edflow_test_support)
-edflow_add_test(firmware_platform_console_test SOURCES platform_console_test.cpp
+edflow_add_test(firmware_platform_console_test SOURCES platform_console_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_bridge_test SOURCES bridge_test.cpp LIBS edflow_platform edflow_test_support)
-edflow_add_test(firmware_playback_test SOURCES playback_test.cpp
+edflow_add_test(firmware_playback_test SOURCES playback_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
-edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp
+edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_vga_test SOURCES vga_test.cpp LIBS edflow_platform edflow_test_support)

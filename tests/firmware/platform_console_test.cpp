@@ -5,15 +5,9 @@
 // and change the hardware's output after it.
 #include <gtest/gtest.h>
 
-#include <filesystem>
-#include <fstream>
-#include <unistd.h>
-#include <sstream>
 
-#include "common/event.h"
-#include "io/event_stream.h"
 #include "platforms/davis346zynq/run_platform.h"
-#include "tests/support/isolated.h"
+#include "tests/firmware/camera_run.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -23,46 +17,12 @@ namespace {
 const std::string kInput = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 constexpr int64_t kChangeUs = 200'000;  // the script's time
 
-std::vector<std::string> lines_of(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
-}
-
 // Runs the camera (with a script if given) and returns the report and rows.
 json run(const std::string& name, const std::string& script) {
-  auto r = test::run_isolated([&] {
-    davis::RunRequest req;
+  return test::run_camera(name, [&](davis::RunRequest& req, const std::string& stem) {
     req.input = kInput;
-    req.progress = false;
-    // ctest runs each test in its own process and every process computes
-    // the baseline: the pid keeps their files apart.
-    const std::string stem = std::string(EDFLOW_BINARY_DIR) + "/" + name + "_" + std::to_string(::getpid());
-    req.rows_output = stem + ".rows.csv";
-    if (!script.empty()) {
-      req.console_script = stem + ".script";
-      std::ofstream(req.console_script) << script;
-    }
-    auto res = davis::run_platform(req);
-    json out{{"ok", res.ok}, {"report", res.report}, {"rows", lines_of(req.rows_output)}};
-    std::filesystem::remove(req.rows_output);
-    if (!script.empty()) std::filesystem::remove(req.console_script);
-    return out;
-  }, 300);
-  EXPECT_TRUE(r.ok) << r.error;
-  return r.value;
-}
-
-// Event times relative to the first event, in the rows' order.
-std::vector<int64_t> event_times() {
-  auto reader = io::open_reader(kInput);
-  std::vector<int64_t> t;
-  std::vector<Event> buf(4096);
-  while (size_t n = reader->read(buf))
-    for (size_t i = 0; i < n; ++i) t.push_back(buf[i].t_us);
-  for (auto& v : t) v -= t.front() == 0 ? 0 : t.front();
-  return t;
+    if (!script.empty()) test::write_file(req.console_script = stem + ".script", script);
+  });
 }
 
 const json& baseline() {
@@ -93,7 +53,7 @@ void expect_changes_from_script_time(const json& changed, const char* what, bool
   ASSERT_TRUE(changed["ok"].get<bool>());
   const auto [first, n] = compare(baseline(), changed, same_count);
   ASSERT_NE(first, SIZE_MAX) << what << ": the change had no effect on the hardware";
-  const auto t = event_times();
+  const auto t = test::event_times(kInput);
   ASSERT_LT(first, t.size());
   // Events reach SFAST a few us after the sensor: allow 1 ms of pipeline.
   EXPECT_GE(t[first], kChangeUs - 1000) << what << ": output changed before the console command";

@@ -12,6 +12,7 @@
 #include "io/event_stream.h"
 #include "platforms/davis346zynq/generator_word.h"
 #include "platforms/davis346zynq/run_platform.h"
+#include "tests/firmware/camera_run.h"
 #include "tests/support/isolated.h"
 
 using namespace edflow;
@@ -22,13 +23,6 @@ namespace {
 const std::string kData = std::string(EDFLOW_SHARED_DIR) + "/data/";
 const std::string kSample = kData + "davis346-sample.aedat4";
 const std::string kDemo = kData + "davis346-emlb-demo01.aedat4";
-
-std::vector<std::string> lines_of(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
-}
 
 uint64_t events_in(const std::string& path) {
   auto r = io::open_reader(path);
@@ -41,27 +35,14 @@ uint64_t events_in(const std::string& path) {
 // One run in its own process: the report and the per-event rows.
 json run(const std::string& name, const std::function<void(davis::RunRequest&)>& setup,
          const std::string& script = "", bool expect_ok = true) {
-  auto r = test::run_isolated([&] {
-    davis::RunRequest req;
-    req.progress = false;
-    const std::string stem = std::string(EDFLOW_BINARY_DIR) + "/" + name + "_" + std::to_string(::getpid());
-    req.rows_output = stem + ".rows.csv";
-    if (!script.empty()) {
-      req.console_script = stem + ".script";
-      std::ofstream(req.console_script) << script;
-    }
+  json out = test::run_camera(name, [&](davis::RunRequest& req, const std::string& stem) {
+    if (!script.empty()) test::write_file(req.console_script = stem + ".script", script);
     setup(req);
-    auto res = davis::run_platform(req);
-    json out{{"ok", res.ok}, {"error", res.error}, {"report", res.report}, {"rows", lines_of(req.rows_output)}};
-    std::filesystem::remove(req.rows_output);
-    if (!script.empty()) std::filesystem::remove(req.console_script);
-    return out;
-  }, 300);
-  EXPECT_TRUE(r.ok) << r.error;
+  });
   if (expect_ok) {
-    EXPECT_TRUE(r.value.value("ok", false)) << r.value.value("error", std::string());
+    EXPECT_TRUE(out.value("ok", false)) << out.value("error", std::string());
   }
-  return r.value;
+  return out;
 }
 
 const json& live_sample() {

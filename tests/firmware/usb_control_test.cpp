@@ -12,7 +12,7 @@
 #include "platforms/davis346zynq/run_platform.h"
 #include "platforms/davis346zynq/usb_control_endpoint.h"
 #include "platforms/davis346zynq/usb_control_script.h"
-#include "tests/support/isolated.h"
+#include "tests/firmware/camera_run.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -21,43 +21,11 @@ namespace {
 
 const std::string kInput = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 
-std::vector<std::string> lines_of(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> v;
-  for (std::string l; std::getline(in, l);) v.push_back(l);
-  return v;
-}
-
 json run(const std::string& name, const std::string& usb_script) {
-  auto r = test::run_isolated([&] {
-    davis::RunRequest req;
+  return test::run_camera(name, [&](davis::RunRequest& req, const std::string& stem) {
     req.input = kInput;
-    req.progress = false;
-    const std::string stem = std::string(EDFLOW_BINARY_DIR) + "/" + name + "_" + std::to_string(::getpid());
-    req.rows_output = stem + ".rows.csv";
-    if (!usb_script.empty()) {
-      req.usb_control = stem + ".usb";
-      std::ofstream(req.usb_control) << usb_script;
-    }
-    auto res = davis::run_platform(req);
-    json out{{"ok", res.ok}, {"report", res.report}, {"rows", lines_of(req.rows_output)}};
-    std::filesystem::remove(req.rows_output);
-    if (!usb_script.empty()) std::filesystem::remove(req.usb_control);
-    return out;
-  }, 300);
-  EXPECT_TRUE(r.ok) << r.error;
-  return r.value;
-}
-
-std::vector<int64_t> event_times() {
-  auto reader = io::open_reader(kInput);
-  std::vector<int64_t> t;
-  std::vector<Event> buf(4096);
-  while (size_t n = reader->read(buf))
-    for (size_t i = 0; i < n; ++i) t.push_back(buf[i].t_us);
-  const int64_t t0 = t.empty() ? 0 : t.front();
-  for (auto& v : t) v -= t0;
-  return t;
+    if (!usb_script.empty()) test::write_file(req.usb_control = stem + ".usb", usb_script);
+  });
 }
 
 }  // namespace
@@ -92,7 +60,7 @@ TEST(UsbControl, VendorWriteChangesOutputFromItsCompletion) {
       ++n;
     }
   ASSERT_NE(first, SIZE_MAX) << "the vendor write had no effect";
-  const auto t = event_times();
+  const auto t = test::event_times(kInput);
   ASSERT_LT(first, t.size());
   // Events reach SFAST a few us after the sensor: allow 1 ms of pipeline.
   EXPECT_GE(t[first], static_cast<int64_t>(done) - 1000) << "output changed before the transfer completed";
