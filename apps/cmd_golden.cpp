@@ -1,6 +1,7 @@
-// `edflow-vp golden --input FILE [--out rows.csv]`: runs a recording through
-// the untimed as-built pipeline (SFAST then ABMOF, reference/) and writes one
-// row per input event in the golden files' layout
+// `edflow-vp golden --input FILE [--out rows.csv] [--set name=value]...`:
+// runs a recording through the untimed as-built pipeline (SFAST then ABMOF,
+// reference/; --set changes its parameters) and writes one row per input
+// event in the golden files' layout
 // `i,sfast_corner,abmof_word,rotation,valid,ofx,ofy`, so it can be diffed
 // against ../shared/golden/*.hls.csv.gz; prints the final status registers,
 // the findings and the effective configuration (text, or JSON with --json).
@@ -19,6 +20,7 @@
 #include "io/event_stream.h"
 #include "reference/edflow_reference.h"
 #include "reference/slice_geometry.h"
+#include "sim/config_binder.h"
 
 namespace {
 
@@ -31,6 +33,7 @@ struct GoldenArgs {
   bool json = false;
   bool keep_time = false;  // do not rebase timestamps to the first event
   std::string sensor;      // WxH the IPs are built for (default the DAVIS346)
+  std::vector<std::string> sets;  // name=value of the untimed SFAST/ABMOF parameters
 };
 
 struct Totals {
@@ -136,6 +139,12 @@ int run(const GoldenArgs& a) {
     cfg.abmof.sensor_width = size.width;
     cfg.abmof.sensor_height = size.height;
   }
+  // The untimed blocks' parameters by the names `run --set` uses, so a
+  // what-if (e.g. abmof.scales=2) can be compared with the timed camera.
+  edflow::sim::ConfigBinder binder;
+  binder.bind(cfg.sfast);
+  binder.bind(cfg.abmof);
+  for (const auto& s : a.sets) binder.set_assignment(s);
   auto reader = edflow::io::open_reader(a.input);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
   if (!a.out.empty()) {
@@ -179,6 +188,9 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
       sub.add_flag("--json", a->json, "print the report as JSON instead of text");
       sub.add_option("--sensor", a->sensor, "WxH: build the IPs for this sensor (as `run --sensor`)");
+      sub.add_option("--set", a->sets,
+                     "name=value: a parameter of the untimed SFAST or ABMOF, by its `run` name "
+                     "(e.g. abmof.scales=2); repeatable");
       sub.add_flag("--keep-time", a->keep_time,
                    "use the file's timestamps as they are (default: relative to the first event, as "
                    "the golden files)");

@@ -5,10 +5,18 @@
 
 namespace edflow::power {
 
+namespace {
+ref::EdflowConfig reference_config(const DesignConfig& cfg) {
+  ref::EdflowConfig c;
+  c.abmof.scales = cfg.memory.scales.get();
+  return c;
+}
+}  // namespace
+
 ReferenceTimeline::ReferenceTimeline(const DesignConfig& cfg, const TechProfile& profile,
                                      double window_us, double clock_mhz)
     : mem_(cfg.memory),
-      ref_(std::make_unique<ref::EdflowReference>()),
+      ref_(std::make_unique<ref::EdflowReference>(reference_config(cfg))),
       activity_(mem_, cfg.sfast_ring),
       series_(profile, estimate_resources(cfg, profile.calibration), clock_mhz),
       window_us_(window_us) {

@@ -3,8 +3,9 @@
 // cumulative snapshot is taken at every window end of event time, so
 // PowerTimeSeries turns the deltas into one estimate per window. The timed
 // platform can feed the same PowerTimeSeries from StatRegistry snapshots.
-// The reference runs as built (its own defaults); cfg sets the memory
-// mapping, the resources and so the energy per access.
+// The reference runs as built (its own defaults) but with cfg's scales
+// (abmof.scales), so it does the work of the slice RAMs that are priced;
+// cfg sets the memory mapping, the resources and so the energy per access.
 #pragma once
 #include <memory>
 

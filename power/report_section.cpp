@@ -22,6 +22,7 @@ void design_from_config(const nlohmann::json& effective, DesignConfig& cfg) {
     if (name.rfind("match.", 0) == 0) take(name, name);
   take("abmof.sensor_width", "memory.sensor_width");
   take("abmof.sensor_height", "memory.sensor_height");
+  take("abmof.scales", "abmof.scales");  // the slice RAMs and ColSads of the scales built
   take("aer.dvs_fifo_depth", "aer.dvs_fifo_depth");
   take("edflow.fifo.ip_input", "resources.ip_fifo_depth");
   take("memory.ports", "memory.ports");  // the slice RAMs' port mode the run used

@@ -18,7 +18,7 @@ namespace edflow::power {
 
 struct DesignConfig {
   ref::BlockMatchConfig match;           // match.block_fine/medium/coarse, match.npc_fine
-  memory::SliceMemoryConfig memory;      // memory.sensor_width/height, scales, slices, ports
+  memory::SliceMemoryConfig memory;      // memory.sensor_width/height, abmof.scales, slices, ports
   Param<int> npc_medium{1, "resources.npc_medium", "ColSad columns per step at scale 1 (as built 1)",
                         1, 31};
   Param<int> npc_coarse{1, "resources.npc_coarse", "ColSad columns per step at scale 2 (as built 1)",

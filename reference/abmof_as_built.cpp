@@ -49,7 +49,8 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
                 ScaleMatcher(summer_config(cfg.match, 2, cfg.match.block_coarse))},
       internal_area_threshold_(cfg.rotation.area_threshold),
       rotator_(cfg.rotation, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
-      slices_(cfg.polarity, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
+      slices_(cfg.polarity, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height),
+              cfg.scales),
       feedback_(cfg.feedback),
       log_(log) {
   for (int s = 0; s < 3; ++s) {
@@ -59,6 +60,7 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
     check_.sad_limit[s] =
         static_cast<int>(15.0 * block_[s] * block_[s] * cfg.match.sad_limit_fraction + 1e-9);
   }
+  check_.scales = cfg.scales;
   check_.sensor_width = cfg.sensor_width;
   check_.sensor_height = cfg.sensor_height;
 }
@@ -75,7 +77,7 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
     // The thesis clears the spare slice in the background during the last
     // slice; modelled as one clear of the new slice t at the rotation. Safe
     // in a pipeline: events still in flight neither write nor read it.
-    for (int s = 0; s < MultiscaleSlices::kScales; ++s) {
+    for (int s = 0; s < slices_.scales(); ++s) {
       slices_.clear_slot(s, step.slot);
       step.full_clear_words += static_cast<uint32_t>(slices_.geometry().words(s));
     }
@@ -130,8 +132,8 @@ AbmofResult AbmofAsBuilt::process(const Event& e, bool corner) {
   bool matched = dense_ || corner;
   res.work.rotated = rotation;
   res.work.matched = matched;
-  InitOffset init{};
-  for (int s = 2; s >= 0; --s) {
+  InitOffset init{};  // the coarsest scale searches around the event itself
+  for (int s = scales() - 1; s >= 0; --s) {
     auto& work = res.work.scale[static_cast<size_t>(s)];
     rw_slices(s, e, step.slot, matched, &work);
     if (!matched) continue;

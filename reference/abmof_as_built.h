@@ -1,7 +1,8 @@
 // ABMOF as built (HLS: EVABMOFStreamWithControl, abmofAccel.cpp), stage by
 // stage: truncateStreamWithControl (select = SFAST's corner flag) ->
-// rotateSliceAllScales (SliceRotator) -> per scale, coarse (2) to fine (0):
-// rwSlices (MultiscaleSlices: write, clear, read RB/SA), [reOrderStream],
+// rotateSliceAllScales (SliceRotator) -> per scale, coarse (2, or
+// abmof.scales - 1) to fine (0): rwSlices (MultiscaleSlices: write, clear,
+// read RB/SA), [reOrderStream],
 // colStreamToColSum + accumulateStream + findStreamMin (ScaleMatcher), then
 // getInitOffsetForNextScale -> feedbackAndCombineOutputStream
 // (check_and_combine, FeedbackControl, encode_result_word).
@@ -71,13 +72,22 @@ struct AbmofConfig {
   Param<int> sensor_height{260, "abmof.sensor_height",
                            "pixels along y: border and slice memory (260 -> 512 rows, as built)",
                            16, 4096};
+  // §3.2.4, §6.4.3: coarse to fine, each coarser scale seeding the next
+  // finer one's initial offset. The HLS IP is built for 3; with n < 3 the
+  // search starts at scale n-1 with a zero initial offset and the scales
+  // n..2 (their slice RAMs and matching PEs) do not exist. The area grid
+  // counts scale-0 pixels, so the rotations do not depend on n.
+  Param<int> scales{3, "abmof.scales",
+                    "ABMOF scales, coarse (n-1) to fine (0): 3 as built; 1 and 2 are what-ifs of "
+                    "the thesis's multi-scale design (§3.2.4, §6.4.3)",
+                    1, MultiscaleSlices::kScales};
 
   template <class F>
   void visit(F&& f) const {
     rotation.visit(f);
     match.visit(f);
     feedback.visit(f);
-    f(polarity), f(clear), f(sensor_width), f(sensor_height);
+    f(polarity), f(clear), f(sensor_width), f(sensor_height), f(scales);
   }
   static SliceRotatorConfig as_built_rotation();  // ABMOF compares t in uint32
   static AbmofConfig thesis();
@@ -155,6 +165,9 @@ class AbmofAsBuilt {
   // Mean time of slice slot+1 minus that of slot+2 (see AbmofResult).
   double slice_interval_us(uint8_t slot) const;
   const ScaleMatcher& matcher(int scale) const { return matchers_[static_cast<size_t>(scale)]; }
+  // abmof.scales: the scales 0 .. scales() - 1 exist; the search starts at
+  // scales() - 1 (scale entries above it stay empty in every result).
+  int scales() const { return slices_.scales(); }
   FlowDecision decide(const Event& e, const std::array<ScaleMatch, 3>& m,
                       const std::array<InitOffset, 3>& init) const;
   uint16_t feedback_and_output(const FlowDecision& d, bool rotation, AbmofResult* res);

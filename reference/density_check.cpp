@@ -7,7 +7,7 @@ FlowDecision check_and_combine(const DensityCheckConfig& cfg, uint32_t x, uint32
                                const std::array<InitOffset, 3>& init) {
   FlowDecision d;
   bool ok = true;
-  for (int s = 0; s < 3; ++s) {
+  for (int s = 0; s < cfg.scales; ++s) {
     const int h = cfg.block[s] / 2 + MatchPatch::kRadius;
     const int cx = static_cast<int>(x >> s) + init[s].dx;
     const int cy = static_cast<int>(y >> s) + init[s].dy;
@@ -18,10 +18,11 @@ FlowDecision check_and_combine(const DensityCheckConfig& cfg, uint32_t x, uint32
     ok = ok && d.inside[s] && sad < static_cast<uint32_t>(cfg.sad_limit[s]) && m[s].found();
   }
   d.valid = ok;
-  if (ok) {
-    d.ofx = 4 * m[2].dx() + 2 * m[1].dx() + m[0].dx();
-    d.ofy = 4 * m[2].dy() + 2 * m[1].dy() + m[0].dy();
-  }
+  if (ok)  // 4 OF2 + 2 OF1 + OF0 with every scale
+    for (int s = 0; s < cfg.scales; ++s) {
+      d.ofx += (1 << s) * m[s].dx();
+      d.ofy += (1 << s) * m[s].dy();
+    }
   return d;
 }
 

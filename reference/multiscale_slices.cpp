@@ -2,12 +2,15 @@
 
 #include <algorithm>
 #include <cstring>
+#include <string>
 
 namespace edflow::ref {
 
-MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometry)
-    : polarity_(polarity), geo_(geometry) {
-  for (int s = 0; s < kScales; ++s)
+MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometry, int scales)
+    : polarity_(polarity), geo_(geometry), scales_(scales) {
+  require(scales >= 1 && scales <= kScales, "abmof.scales",
+          "the slice memory has 1 to " + std::to_string(kScales) + " scales");
+  for (int s = 0; s < scales_; ++s)
     mem_[s].assign(static_cast<size_t>(kSlices) * static_cast<size_t>(geo_.width(s)) *
                        static_cast<size_t>(geo_.height(s)),
                    0);

@@ -43,11 +43,14 @@ namespace edflow::ref {
 class MultiscaleSlices {
  public:
   static constexpr int kSlices = 4;
-  static constexpr int kScales = 3;
+  static constexpr int kScales = 3;  // as built, and the most the result word holds
 
+  // scales: the scales 0 .. scales - 1 that exist (abmof.scales); the
+  // missing coarser ones have no memory.
   explicit MultiscaleSlices(SlicePolarity polarity = SlicePolarity::Ignore,
-                            SliceGeometry geometry = {});
+                            SliceGeometry geometry = {}, int scales = kScales);
   const SliceGeometry& geometry() const { return geo_; }
+  int scales() const { return scales_; }
 
   // writePixScale<s>: +1 (saturating at 15) at (x >> s, y >> s) of slot;
   // x, y are the event addresses (10 bits as built).
@@ -84,6 +87,7 @@ class MultiscaleSlices {
 
   SlicePolarity polarity_;
   SliceGeometry geo_;
+  int scales_;
   std::array<std::vector<uint8_t>, kScales> mem_;
   std::array<uint32_t, kScales> clear_count_{};  // ap_uint<13> resetCntScale<s>
 };

@@ -26,7 +26,12 @@ struct SliceMemoryConfig {
   Param<int> sensor_width{346, "memory.sensor_width", "pixels along x the slices cover", 16, 4096};
   Param<int> sensor_height{260, "memory.sensor_height", "pixels along y the slices cover", 16,
                            4096};
-  Param<int> scales{3, "memory.scales", "ABMOF scales (each halves x and y)", 1, 5};
+  // The run's abmof.scales (ref::AbmofConfig), same name and range: the
+  // slice RAMs of scales 0 .. n-1; SFAST's copy stays at scale 2.
+  Param<int> scales{3, "abmof.scales",
+                    "ABMOF scales, each halving x and y (3 as built; 1 and 2 drop the coarser "
+                    "scales' slice RAMs)",
+                    1, 3};
   Param<int> slices{4, "memory.slices",
                     "slices per scale (t, t-d1, t-d2, spare; §6.4.1: the spare makes "
                     "rotation free)",

@@ -1,6 +1,7 @@
 // ABMOF PE 7, DensityCheckAndFeedbackControl (§6.4.3; HLS
-// feedbackAndCombineOutputStream): the density and SAD checks on all three
-// scales, the vector 4 OF2 + 2 OF1 + OF0, the feedback sums (and, in the
+// feedbackAndCombineOutputStream): the density and SAD checks on every
+// scale (three as built, abmof.scales), the vector 4 OF2 + 2 OF1 + OF0
+// (sum 2^s OF_s over the scales there are), the feedback sums (and, in the
 // thesis variant, the area-count threshold step), and the 11-bit result
 // word (a rotation word wins over a corner's flow).
 #pragma once

@@ -135,7 +135,11 @@ void EdflowIp::build_abmof() {
   abmof_regs_.delta_ts.bind_writer(rotator.local());
   abmof_regs_.area_threshold.bind_writer(rotator.local());
   sim::TimedFifo<pe::EdflowToken>* next = &a2;
-  for (int s = 2; s >= 0; --s) {
+  // Only the scales that exist (abmof.scales): with n < 3 the chain starts
+  // at scale n-1, whose initial offset is 0, and the PEs and FIFOs of the
+  // coarser scales are not built. The reOrderStream and getInitOffset PEs
+  // belong to their scale as in the HLS (scales 1 and 0; scales above 0).
+  for (int s = abmof_.scales() - 1; s >= 0; --s) {
     const std::string sc = "abmof.s" + std::to_string(s) + ".";
     const std::string pn = "abmof_s" + std::to_string(s) + "_";
     auto& cols = fifo<pe::PatchToken>(sc + "columns", col);

@@ -3,8 +3,9 @@
 // as-built HLS streams. SFAST (§6.4.2): preProcessStream -> rwSAE ->
 // StreakRanker -> StreakDetector -> finalCornerChecking -> combine.
 // ABMOF (§6.4.3, Fig. 6.12): DVSInterface -> SliceRotator -> per scale,
-// coarse (2) to fine (0): RWSlices [-> reOrderStream] -> ColSad ->
-// RowSummer -> FindStreamMin [-> getInitOffset] -> DensityCheckAndFeedback.
+// coarse (2, or abmof.scales - 1) to fine (0): RWSlices [-> reOrderStream]
+// -> ColSad -> RowSummer -> FindStreamMin [-> getInitOffset] ->
+// DensityCheckAndFeedback.
 // With edflow.corner_detector = efast the EFAST corner PEs of chapter 4
 // (rwSAE -> sortedIdx -> checkIdx -> combine) take SFAST's place.
 #pragma once

@@ -18,3 +18,5 @@ add_dependencies(platform_slice_memory_test edflow-vp)
 edflow_add_test(platform_efast_test SOURCES efast_platform_test.cpp
                 LIBS edflow_test_support edflow_platform edflow_io nlohmann_json::nlohmann_json)
 add_dependencies(platform_efast_test edflow-vp)
+edflow_add_test(platform_scales_test SOURCES scales_test.cpp LIBS edflow_test_support fmt::fmt)
+add_dependencies(platform_scales_test edflow-vp)

@@ -70,3 +70,27 @@ TEST(TimingGrid, TimeScalesWithTheClock) {
   EXPECT_DOUBLE_EQ(work_cycles(a, "abmof_s0_col_sad"), work_cycles(b, "abmof_s0_col_sad"));
   EXPECT_NEAR(us_per_event(a) / us_per_event(b), 2.0, 0.05);
 }
+
+// abmof.scales: each scale's PEs are stages of one pipeline (scale n-1
+// works on event k+1 while scale 0 works on event k), so the flow rate is
+// set by the slowest PE of the scales present, not by the sum of their
+// costs (the sum is one event's latency). Each coarser scale is made slower
+// than the finer one so every scale shows: NPC 5 at scale 0 (ColSad
+// 7 ceil(25/5) = 35, RWSlices 25 + 2r + 6 = 37), b = 13 at scale 1 (ColSad
+// and RowSummer 7 x 13 = 91), b = 15 at scale 2 (7 x 15 = 105).
+TEST(TimingGrid, TheSlowestPeOfTheScalesPresentSetsTheFlowRate) {
+  const std::string grid = "--set match.npc_fine=5 --set match.block_coarse=15 ";
+  const double bottleneck[] = {37, 91, 105};            // cycles per flow event, n = 1, 2, 3
+  const double colsad[] = {7.0 * 5, 7.0 * 13, 7.0 * 15};  // per scale
+  for (int n = 1; n <= 3; ++n) {
+    SCOPED_TRACE(n);
+    const json r = run(grid + fmt::format("--set abmof.scales={}", n));
+    ASSERT_FALSE(r.is_discarded());
+    EXPECT_NEAR(us_per_event(r) * 100, bottleneck[n - 1], 1.0);  // 100 MHz
+    for (int s = 0; s < 3; ++s) {
+      const std::string pe = fmt::format("abmof_s{}_col_sad", s);
+      ASSERT_EQ(r["stats"].contains("top.edflow." + pe), s < n) << pe;
+      if (s < n) EXPECT_DOUBLE_EQ(work_cycles(r, pe), colsad[s]) << pe;
+    }
+  }
+}

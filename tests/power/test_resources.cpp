@@ -80,7 +80,7 @@ TEST(Resources, DspFollowsNpcBlockSizeRadiusAndScales) {
   c.search_radius = 2;
   EXPECT_EQ(dsp(c), 3 * 5 * 25 + 5 * 13 + 5 * 7 + 4);
   c = {};
-  c.memory.scales = 2;
+  c.memory.scales = 2;  // abmof.scales
   EXPECT_EQ(dsp(c), 669 - 49);
   c = {};
   c.sad_in_dsp = false;
@@ -113,4 +113,28 @@ TEST(Resources, BramFollowsResolutionScalesAndPorts) {
   c.memory.ports = edflow::memory::PortMode::SimpleDual;
   EXPECT_EQ(table(c).at("abmof").bram18k, 348 - 16);
   EXPECT_EQ(table(c).at("sfast").bram18k, 16);
+}
+
+// abmof.scales = n keeps the scales 0 .. n-1: their slice RAMs (4 slices of
+// 64, 15, 8 BRAM18K at scales 0, 1, 2: 256, 60, 32) and their ColSad's SAD
+// DSPs (NPC x (2r+1) x b: 525, 91, 49); SFAST's own copy of scale 2 and the
+// 4 DSPs outside the SADs stay.
+TEST(Resources, ScalesRemoveTheirSliceRamsAndSadDsps) {
+  const int64_t bram[] = {256, 60, 32}, dsp[] = {3 * 7 * 25, 7 * 13, 7 * 7};
+  int64_t want_bram = 0, want_dsp = 4;
+  for (int n = 1; n <= 3; ++n) {
+    SCOPED_TRACE(n);
+    want_bram += bram[n - 1];
+    want_dsp += dsp[n - 1];
+    DesignConfig c;
+    c.memory.scales = n;
+    const auto t = table(c);
+    EXPECT_EQ(t.at("abmof").bram18k, want_bram);
+    EXPECT_EQ(t.at("abmof.rw_slices").bram18k, want_bram);
+    EXPECT_EQ(t.at("abmof").dsp, want_dsp);
+    EXPECT_EQ(t.at("abmof.col_sad").dsp, want_dsp - 4);
+    EXPECT_EQ(t.at("sfast").bram18k, 32);
+  }
+  EXPECT_EQ(want_bram, 348);  // Table 6.5
+  EXPECT_EQ(want_dsp, 669);
 }

@@ -242,3 +242,32 @@ TEST(RunPower, DesignLargerThanThePartIsAFinding) {
   ASSERT_FALSE(asic.is_discarded());
   EXPECT_FALSE(asic["power"]["utilisation"].contains("bram18k"));
 }
+
+// abmof.scales reaches --power and `edflow-vp resources` alike: the slice
+// RAMs and SAD DSPs of the scales built (256 + 60 + 32 BRAM18K, 525 + 91 +
+// 49 DSPs, + 4 outside the SADs), and the run's slice-RAM activity comes
+// only from the scales there are.
+TEST(RunPower, ScalesChangeBramAndDspByTheirShare) {
+  const int64_t bram[] = {256, 316, 348}, dsp[] = {529, 620, 669};
+  for (int n = 1; n <= 3; ++n) {
+    SCOPED_TRACE(n);
+    const std::string set = " --set abmof.scales=" + std::to_string(n);
+    const json r = run("--generate random:events=2000" + set);
+    ASSERT_FALSE(r.is_discarded());
+    const auto& res = r["power"]["resources"]["abmof"];
+    EXPECT_EQ(res["bram18k"].get<int64_t>(), bram[n - 1]);
+    EXPECT_EQ(res["dsp"].get<int64_t>(), dsp[n - 1]);
+    for (int s = 0; s < 3; ++s)
+      EXPECT_EQ(r["stats"].contains("top.edflow.abmof_s" + std::to_string(s) + "_rw_slices"), s < n);
+
+    const fs::path out = temp("resources.json");
+    const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp resources --json" + set +
+                            " > " + out.string();
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const json est = json::parse(slurp(out), nullptr, false);
+    fs::remove(out);
+    ASSERT_FALSE(est.is_discarded());
+    EXPECT_EQ(est["resources"]["abmof"]["bram18k"].get<int64_t>(), bram[n - 1]);
+    EXPECT_EQ(est["resources"]["abmof"]["dsp"].get<int64_t>(), dsp[n - 1]);
+  }
+}
