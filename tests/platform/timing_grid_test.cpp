@@ -86,7 +86,7 @@ TEST(TimingGrid, TheSlowestPeOfTheScalesPresentSetsTheFlowRate) {
     SCOPED_TRACE(n);
     const json r = run(grid + fmt::format("--set abmof.scales={}", n));
     ASSERT_FALSE(r.is_discarded());
-    EXPECT_NEAR(us_per_event(r) * 100, bottleneck[n - 1], 1.0);  // 100 MHz
+    EXPECT_NEAR(us_per_event(r) * 100, bottleneck[n - 1], 0.5);  // 100 MHz
     for (int s = 0; s < 3; ++s) {
       const std::string pe = fmt::format("abmof_s{}_col_sad", s);
       ASSERT_EQ(r["stats"].contains("top.edflow." + pe), s < n) << pe;
