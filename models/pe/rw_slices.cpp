@@ -43,6 +43,10 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
       stall_cycles_(stat_group().counter(
           "rotation_stall_cycles", "cycles",
           "background clear with stall_early_rotation: cycles rotations waited for the clear")) {
+  // Only the scales that exist have slice RAM (abmof.scales).
+  require(scale >= 0 && scale < ctx.abmof.scales(), "abmof.scales",
+          "RWSlices of scale " + std::to_string(scale) + " but the ABMOF has " +
+              std::to_string(ctx.abmof.scales()) + " scale(s)");
   const ref::SliceGeometry& geo = ctx.abmof.slices().geometry();
   const memory::SliceRam ram = slice_ram(ctx.memory, geo, scale);
   // [slice][x][word], partitioned on the slice: a bank is [1][x][word].
