@@ -7,13 +7,15 @@ BlockRegistry& BlockRegistry::instance() {
   return r;
 }
 
-size_t BlockRegistry::block(BlockedProcess b) {
+size_t BlockRegistry::block(const std::string& process, const std::string& fifo,
+                            const char* reason, Tick local_time) {
+  const Slot s{&process, &fifo, reason, local_time, true};
   for (size_t i = 0; i < slots_.size(); ++i)
     if (!slots_[i].used) {
-      slots_[i] = {std::move(b), true};
+      slots_[i] = s;
       return i;
     }
-  slots_.push_back({std::move(b), true});
+  slots_.push_back(s);
   return slots_.size() - 1;
 }
 
@@ -24,7 +26,7 @@ void BlockRegistry::unblock(size_t token) {
 std::vector<BlockedProcess> BlockRegistry::blocked() const {
   std::vector<BlockedProcess> out;
   for (auto& s : slots_)
-    if (s.used) out.push_back(s.b);
+    if (s.used) out.push_back({*s.process, *s.fifo, s.reason, s.local_time});
   return out;
 }
 

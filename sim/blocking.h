@@ -20,15 +20,21 @@ struct BlockedProcess {
 class BlockRegistry {
  public:
   static BlockRegistry& instance();
-  // Returns a token for unblock().
-  size_t block(BlockedProcess b);
+  // Returns a token for unblock(). The names are kept by reference, not
+  // copied: a FIFO blocks its reader or writer on most items, and the
+  // process and the FIFO that own these strings outlive the run.
+  size_t block(const std::string& process, const std::string& fifo, const char* reason,
+               Tick local_time);
   void unblock(size_t token);
   std::vector<BlockedProcess> blocked() const;
   void clear() { slots_.clear(); }
 
  private:
   struct Slot {
-    BlockedProcess b;
+    const std::string* process = nullptr;
+    const std::string* fifo = nullptr;
+    const char* reason = "";
+    Tick local_time = 0;
     bool used = false;
   };
   std::vector<Slot> slots_;

@@ -30,7 +30,9 @@ void Counter::to_json(json& out) const {
 }
 
 std::vector<std::pair<double, uint64_t>> Distribution::histogram() const {
-  std::vector<std::pair<uint64_t, uint64_t>> raw(values_.begin(), values_.end());
+  std::vector<std::pair<uint64_t, uint64_t>> raw;
+  raw.reserve(values_.size());
+  values_.for_each([&](uint64_t v, uint64_t n) { raw.emplace_back(v, n); });
   std::sort(raw.begin(), raw.end());
   std::vector<std::pair<double, uint64_t>> out;
   out.reserve(raw.size());
@@ -38,10 +40,11 @@ std::vector<std::pair<double, uint64_t>> Distribution::histogram() const {
   return out;
 }
 
-double Distribution::percentile(double q) const {
-  if (count_ == 0) return 0.0;
-  const auto h = histogram();
-  const double target = q * static_cast<double>(count_);
+// The q-quantile of a sorted histogram of count samples.
+static double quantile_of(const std::vector<std::pair<double, uint64_t>>& h, uint64_t count,
+                          double q) {
+  if (count == 0) return 0.0;
+  const double target = q * static_cast<double>(count);
   uint64_t seen = 0;
   for (auto& [v, n] : h) {
     seen += n;
@@ -50,16 +53,18 @@ double Distribution::percentile(double q) const {
   return h.back().first;
 }
 
+double Distribution::percentile(double q) const { return quantile_of(histogram(), count_, q); }
+
 void Distribution::to_json(json& out) const {
   out = header(info());
   out["count"] = count_;
   out["mean"] = mean();
   out["min"] = min();
   out["max"] = max();
-  out["p50"] = percentile(0.50);
-  out["p95"] = percentile(0.95);
-  out["p99"] = percentile(0.99);
-  const auto h = histogram();
+  const auto h = histogram();  // sorted once for the three percentiles and the bins
+  out["p50"] = quantile_of(h, count_, 0.50);
+  out["p95"] = quantile_of(h, count_, 0.95);
+  out["p99"] = quantile_of(h, count_, 0.99);
   // Keep the report readable: the exact histogram when it is small.
   if (h.size() <= 64) {
     json bins = json::array();

@@ -14,7 +14,6 @@
 // answered exactly with the other side's horizon (see LocalClock).
 #pragma once
 #include <algorithm>
-#include <deque>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -25,6 +24,7 @@
 #include "sim/blocking.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
+#include "sim/tick_queue.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -319,7 +319,7 @@ class TimedFifo : public FifoBase {
   }
 
   void wait_blocked(sc_core::sc_event& ev, bool& flag, const char* why, LocalClock& who) {
-    const size_t token = BlockRegistry::instance().block({who.owner(), path_, why, who.now()});
+    const size_t token = BlockRegistry::instance().block(who.owner(), path_, why, who.now());
     flag = true;
     sc_core::wait(ev);
     BlockRegistry::instance().unblock(token);
@@ -339,7 +339,7 @@ class TimedFifo : public FifoBase {
   LocalClock* reader_ = nullptr;
 
   uint64_t n_push_ = 0, n_pop_ = 0;
-  std::deque<Tick> pending_writes_, pending_reads_;
+  TickQueue pending_writes_, pending_reads_;
   size_t next_account_ = kAccountBatch;
   Tick last_push_ = 0, last_pop_ = 0, close_time_ = 0, acct_time_ = 0;
   size_t level_ = 0;
