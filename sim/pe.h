@@ -53,10 +53,10 @@ class Pe : public sc_core::sc_module {
   // Takes the next item; nullopt at the end of the stream.
   template <class T>
   std::optional<T> accept(TimedFifo<T>& in) {
-    auto p = in.pop(ready());
-    if (!p) return std::nullopt;
-    begin_item(p->time);
-    return std::move(p->item);
+    Tick when = 0;
+    std::optional<T> x = in.pop_item(ready(), when);  // returned without a further move
+    if (x) begin_item(when);
+    return x;
   }
 
   // A source's item (no input FIFO): it starts at t, or when the PE is ready.
@@ -78,13 +78,13 @@ class Pe : public sc_core::sc_module {
   // it may only delay the item's start.
   template <class T>
   std::optional<T> accept_also(TimedFifo<T>& in) {
-    auto p = in.pop(accept_);
-    if (!p) return std::nullopt;
-    if (p->time > accept_) {
-      starved_ += p->time - accept_;
-      accept_ = p->time;
+    Tick when = 0;
+    std::optional<T> x = in.pop_item(accept_, when);
+    if (x && when > accept_) {
+      starved_ += when - accept_;
+      accept_ = when;
     }
-    return std::move(p->item);
+    return x;
   }
 
   // Writes a result latency_cycles after the item was accepted (plus any

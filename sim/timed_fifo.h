@@ -127,25 +127,19 @@ class TimedFifo : public FifoBase {
   // Blocking read at local time t; nullopt when the writer closed the FIFO
   // and every item was read.
   std::optional<Popped> pop(Tick t) {
-    if (n_pop_ == n_push_) {
-      if (closed_) return std::nullopt;
-      reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
-      reader_->set_awaiting(nullptr);
-      if (n_pop_ == n_push_) return std::nullopt;
+    Slot* s = take(t);
+    if (!s) return std::nullopt;
+    return std::optional<Popped>(std::in_place, std::move(s->item), s->read);
+  }
+  // The same, the read time into `when`: the item is moved once, from its
+  // slot into the optional the caller keeps (a PE's accept()), where pop()
+  // would need a second move out of Popped.
+  std::optional<T> pop_item(Tick t, Tick& when) {
+    std::optional<T> out;
+    if (Slot* s = take(t)) {
+      out.emplace(std::move(s->item));
+      when = s->read;
     }
-    Slot& s = ring_[n_pop_ % depth_];
-    const Tick r = std::max({t, s.written + latency_, last_pop_});
-    reader_starved_ += r - t;
-    pending_reads_.push_back(r);
-    s.read = r;
-    last_pop_ = r;
-    ++n_pop_;
-    ++pops_;
-    std::optional<Popped> out(std::in_place, std::move(s.item), r);
-    if (writer_waiting_) notify(pop_event_, writer_waiting_);
-    reader_->signal_progress();
-    maybe_account();
     return out;
   }
 
@@ -240,6 +234,31 @@ class TimedFifo : public FifoBase {
       throw std::invalid_argument("FIFO " + path + ": depth " + std::to_string(depth) +
                                   " is outside [1, 16777216]");
     return depth;
+  }
+
+  // The read of pop(): waits for an item, does the timing and accounting
+  // and returns its slot (the item still in it, to be moved out before the
+  // process next yields), or nullptr at the end of the stream.
+  Slot* take(Tick t) {
+    if (n_pop_ == n_push_) {
+      if (closed_) return nullptr;
+      reader_->set_awaiting(this);
+      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
+      reader_->set_awaiting(nullptr);
+      if (n_pop_ == n_push_) return nullptr;
+    }
+    Slot& s = ring_[n_pop_ % depth_];
+    const Tick r = std::max({t, s.written + latency_, last_pop_});
+    reader_starved_ += r - t;
+    pending_reads_.push_back(r);
+    s.read = r;
+    last_pop_ = r;
+    ++n_pop_;
+    ++pops_;
+    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    reader_->signal_progress();
+    maybe_account();
+    return &s;
   }
 
   Tick slot_free_time() const {
