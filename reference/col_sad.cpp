@@ -6,6 +6,10 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define EDFLOW_COL_SAD_AVX2 1
+#endif
 
 namespace edflow::ref {
 
@@ -99,6 +103,60 @@ ColSadBatch::ColSadBatch(const MatchPatch& p, int b) : p_(p), b_(b), signed_(p.s
   }
 }
 
+namespace {
+#if defined(EDFLOW_COL_SAD_AVX2)
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+ColSadBatch::Kernel g_kernel =
+    cpu_has_avx2() ? ColSadBatch::Kernel::Avx2 : ColSadBatch::Kernel::Portable;
+
+// The 32 lanes l .. l+31 of the search column in one register: one vpsadbw
+// gives four 64-bit partial sums (of 8 lanes each) per offset where SSE2
+// needs two psadbw and an add. Compiled for AVX2 only here, so the rest of
+// the build keeps its baseline instruction set.
+__attribute__((target("avx2"))) inline unsigned hsum_sad256(__m256i s) {
+  const __m128i h = _mm_add_epi64(_mm256_castsi256_si128(s), _mm256_extracti128_si256(s, 1));
+  return static_cast<unsigned>(_mm_cvtsi128_si32(h) + _mm_cvtsi128_si32(_mm_srli_si128(h, 8)));
+}
+
+__attribute__((target("avx2"))) void column_avx2(const uint8_t* t, const uint8_t* tn,
+                                                 const uint8_t* lane_mask, const uint8_t* ref,
+                                                 const uint8_t* ref_nz, const uint8_t* tag_nz_count,
+                                                 bool signed_counts, ColumnSads* out) {
+  const __m256i m = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(lane_mask));
+  const __m256i bias = _mm256_set1_epi8(signed_counts ? static_cast<char>(0x80) : 0);
+  const __m256i r = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ref));
+  const __m256i n = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(ref_nz));
+  const __m256i zero = _mm256_setzero_si256();
+  for (int l = 0; l < kOffsets; ++l) {
+    // Lanes l .. l+31 of a 48-lane column: inside the array for l <= 6.
+    __m256i tt = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(t + l));
+    tt = _mm256_xor_si256(_mm256_and_si256(tt, m), bias);
+    const __m256i z = _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(tn + l)), n);
+    out->sad[l] = static_cast<uint16_t>(hsum_sad256(_mm256_sad_epu8(tt, r)));
+    out->overlap[l] = static_cast<uint8_t>(hsum_sad256(_mm256_sad_epu8(z, zero)));
+    out->tag_nonzero[l] = tag_nz_count[l];
+  }
+}
+#else
+ColSadBatch::Kernel g_kernel = ColSadBatch::Kernel::Portable;
+#endif
+}  // namespace
+
+ColSadBatch::Kernel ColSadBatch::kernel() { return g_kernel; }
+
+bool ColSadBatch::set_kernel(Kernel k) {
+#if defined(EDFLOW_COL_SAD_AVX2)
+  if (k == Kernel::Avx2 && !cpu_has_avx2()) return false;
+#else
+  if (k == Kernel::Avx2) return false;
+#endif
+  g_kernel = k;
+  return true;
+}
+
 #if defined(__SSE2__)
 namespace {
 inline unsigned hsum_sad(__m128i s) {  // the two 64-bit psadbw sums
@@ -109,6 +167,13 @@ inline unsigned hsum_sad(__m128i s) {  // the two 64-bit psadbw sums
 void ColSadBatch::column(int kx, int i, ColumnSads* out) const {
   const uint8_t* t = p_.tag[kx + i];
   const uint8_t* tn = tag_nz_[kx + i];
+  out->ref_nonzero = ref_nz_count_[kx];
+#if defined(EDFLOW_COL_SAD_AVX2)
+  if (g_kernel == Kernel::Avx2) {
+    column_avx2(t, tn, lane_mask_, ref_[kx], ref_nz_[kx], tag_nz_count_[kx + i], signed_, out);
+    return;
+  }
+#endif
   const __m128i m0 = _mm_load_si128(reinterpret_cast<const __m128i*>(lane_mask_));
   const __m128i m1 = _mm_load_si128(reinterpret_cast<const __m128i*>(lane_mask_ + 16));
   const __m128i bias = _mm_set1_epi8(signed_ ? static_cast<char>(0x80) : 0);
@@ -117,7 +182,6 @@ void ColSadBatch::column(int kx, int i, ColumnSads* out) const {
   const __m128i n0 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_nz_[kx]));
   const __m128i n1 = _mm_load_si128(reinterpret_cast<const __m128i*>(ref_nz_[kx] + 16));
   const __m128i zero = _mm_setzero_si128();
-  out->ref_nonzero = ref_nz_count_[kx];
   for (int l = 0; l < kOffsets; ++l) {
     // Lanes l .. l+31 of a 48-lane column: inside the array for l <= 6.
     __m128i t0 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(t + l));

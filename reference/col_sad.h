@@ -28,14 +28,22 @@ void col_sad(const uint8_t* ref_col, const uint8_t* tag_col, int b, bool signed_
 // The same results for every (reference column, search column) pair of one
 // patch, fast: what is per column (non-zero masks, sliding non-zero counts,
 // the lanes past b masked off) is prepared once per patch instead of once
-// per pair (7 times), and each pair is 2 x 16 byte lanes of SSE2 psadbw.
-// Equal to col_sad on every pair (tests/reference/test_col_sad_batch.cpp);
-// lanes past b need not be zero. Scalar fallback without SSE2.
+// per pair (7 times), and each pair is one 32-byte AVX2 vpsadbw per offset
+// when the CPU has AVX2 (checked once at run time), else 2 x 16 byte lanes
+// of SSE2 psadbw. Equal to col_sad on every pair with either kernel
+// (tests/reference/test_col_sad_batch.cpp); lanes past b need not be zero.
+// Scalar fallback without SSE2.
 class ColSadBatch {
  public:
   ColSadBatch(const MatchPatch& p, int b);  // b: the block side (<= kMaxBlock)
   // Column kx of RB against column kx + i of SA.
   void column(int kx, int i, ColumnSads* out) const;
+
+  // The kernel column() runs, for every batch of the process.
+  enum class Kernel { Portable, Avx2 };  // Portable: SSE2, or scalar without it
+  static Kernel kernel();
+  // Selects a kernel (tests compare both); false if the CPU lacks it.
+  static bool set_kernel(Kernel k);
 
  private:
   static constexpr int kLanes = MatchPatch::kRefStride;
