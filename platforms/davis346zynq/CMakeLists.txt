@@ -5,11 +5,12 @@ file(GLOB EDFLOW_PS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ps_*.c
 add_library(edflow_platform STATIC
   davis346zynq.cpp dvs_state_machine.cpp edflow_ip.cpp host_sink.cpp multiplexer_state_machine.cpp
   event_stream_to_frame.cpp events_generator.cpp output_packer.cpp sd_card.cpp stream_generator.cpp
-  usb_control_endpoint.cpp usb_control_script.cpp vga_output.cpp
+  png_file.cpp usb_control_endpoint.cpp usb_control_script.cpp vga_output.cpp
   run_platform.cpp sensor_replay.cpp usb_word_format.cpp
   ${EDFLOW_PS_SOURCES})
-# The VGA frames (event_stream_to_frame.cpp) are PNG files: OpenCV's
-# imgcodecs beside the core and imgproc modules synth/ finds.
-find_library(EDFLOW_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
+# The VGA frames (event_stream_to_frame.cpp) are PNG files written with
+# libpng (png_file.cpp), not OpenCV's imgcodecs: that one loads ~120 more
+# shared libraries (GDAL, GDCM, ...) at every start of edflow-vp.
+find_package(PNG REQUIRED)
 target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io edflow_opencv
-                      ${EDFLOW_OPENCV_IMGCODECS} PRIVATE edflow_warnings)
+                      PRIVATE PNG::PNG edflow_warnings)

@@ -6,8 +6,9 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+
+#include "platforms/davis346zynq/png_file.h"
 
 namespace edflow::davis {
 
@@ -39,7 +40,7 @@ void EventStreamToConstantCntFrameStream::write_frame() {
   cv::Mat out = frame_;
   if (mode_ == VgaFrameMode::Flow) cv::cvtColor(frame_, out, cv::COLOR_HSV2BGR);
   const std::string path = fmt::format("{}/frame_{:06d}.png", dir_, frames_);
-  if (!cv::imwrite(path, out)) throw std::runtime_error("cannot write the VGA frame " + path);
+  if (!write_png(path, out)) throw std::runtime_error("cannot write the VGA frame " + path);
   ++frames_;
   frame_.setTo(cv::Scalar::all(0));
 }

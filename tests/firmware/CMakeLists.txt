@@ -7,4 +7,8 @@ edflow_add_test(firmware_playback_test SOURCES playback_test.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
-edflow_add_test(firmware_vga_test SOURCES vga_test.cpp LIBS edflow_platform edflow_test_support)
+# The test reads the frames back with OpenCV's imgcodecs (the platform
+# writes them with libpng): an independent decoder.
+find_library(EDFLOW_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
+edflow_add_test(firmware_vga_test SOURCES vga_test.cpp
+                LIBS edflow_platform edflow_test_support ${EDFLOW_OPENCV_IMGCODECS})
