@@ -135,8 +135,13 @@ __attribute__((target("avx2"))) void column_avx2(const uint8_t* t, const uint8_t
     __m256i tt = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(t + l));
     tt = _mm256_xor_si256(_mm256_and_si256(tt, m), bias);
     const __m256i z = _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(tn + l)), n);
-    out->sad[l] = static_cast<uint16_t>(hsum_sad256(_mm256_sad_epu8(tt, r)));
-    out->overlap[l] = static_cast<uint8_t>(hsum_sad256(_mm256_sad_epu8(z, zero)));
+    // One horizontal sum for both: the SAD is at most 32 x 255 < 2^16, so
+    // the overlap count shifted to bits 16+ cannot be reached by a carry.
+    const __m256i both = _mm256_add_epi64(_mm256_sad_epu8(tt, r),
+                                          _mm256_slli_epi64(_mm256_sad_epu8(z, zero), 16));
+    const unsigned v = hsum_sad256(both);
+    out->sad[l] = static_cast<uint16_t>(v & 0xffff);
+    out->overlap[l] = static_cast<uint8_t>(v >> 16);
     out->tag_nonzero[l] = tag_nz_count[l];
   }
 }
