@@ -93,13 +93,18 @@ ColSadBatch::ColSadBatch(const MatchPatch& p, int b) : p_(p), b_(b), signed_(p.s
     ref_nz_count_[x] = static_cast<uint8_t>(n);
   }
   for (int x = 0; x < area; ++x) {
-    uint8_t prefix[MatchPatch::kTagStride + 1];
-    prefix[0] = 0;
-    for (int j = 0; j < MatchPatch::kTagStride; ++j) {
-      tag_nz_[x][j] = p.tag[x][j] != 0;
-      prefix[j + 1] = static_cast<uint8_t>(prefix[j] + tag_nz_[x][j]);
+    uint8_t* nz = tag_nz_[x];
+    // The mask alone (vectorised by the compiler), then the window of b
+    // lanes slid down by one lane per offset: b + 2 x 6 additions where a
+    // prefix sum over all 48 lanes was serial.
+    for (int j = 0; j < MatchPatch::kTagStride; ++j) nz[j] = p.tag[x][j] != 0;
+    unsigned c = 0;
+    for (int j = 0; j < b_; ++j) c += nz[j];
+    tag_nz_count_[x][0] = static_cast<uint8_t>(c);
+    for (int l = 1; l < kOffsets; ++l) {
+      c = c - nz[l - 1] + nz[l - 1 + b_];
+      tag_nz_count_[x][l] = static_cast<uint8_t>(c);
     }
-    for (int l = 0; l < kOffsets; ++l) tag_nz_count_[x][l] = static_cast<uint8_t>(prefix[l + b_] - prefix[l]);
   }
 }
 
