@@ -14,7 +14,6 @@
 // answered exactly with the other side's horizon (see LocalClock).
 #pragma once
 #include <algorithm>
-#include <deque>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -25,6 +24,7 @@
 #include "sim/blocking.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
+#include "sim/tick_queue.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -127,25 +127,19 @@ class TimedFifo : public FifoBase {
   // Blocking read at local time t; nullopt when the writer closed the FIFO
   // and every item was read.
   std::optional<Popped> pop(Tick t) {
-    if (n_pop_ == n_push_) {
-      if (closed_) return std::nullopt;
-      reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
-      reader_->set_awaiting(nullptr);
-      if (n_pop_ == n_push_) return std::nullopt;
+    Slot* s = take(t);
+    if (!s) return std::nullopt;
+    return std::optional<Popped>(std::in_place, std::move(s->item), s->read);
+  }
+  // The same, the read time into `when`: the item is moved once, from its
+  // slot into the optional the caller keeps (a PE's accept()), where pop()
+  // would need a second move out of Popped.
+  std::optional<T> pop_item(Tick t, Tick& when) {
+    std::optional<T> out;
+    if (Slot* s = take(t)) {
+      out.emplace(std::move(s->item));
+      when = s->read;
     }
-    Slot& s = ring_[n_pop_ % depth_];
-    const Tick r = std::max({t, s.written + latency_, last_pop_});
-    reader_starved_ += r - t;
-    pending_reads_.push_back(r);
-    s.read = r;
-    last_pop_ = r;
-    ++n_pop_;
-    ++pops_;
-    std::optional<Popped> out(std::in_place, std::move(s.item), r);
-    if (writer_waiting_) notify(pop_event_, writer_waiting_);
-    reader_->signal_progress();
-    maybe_account();
     return out;
   }
 
@@ -242,6 +236,31 @@ class TimedFifo : public FifoBase {
     return depth;
   }
 
+  // The read of pop(): waits for an item, does the timing and accounting
+  // and returns its slot (the item still in it, to be moved out before the
+  // process next yields), or nullptr at the end of the stream.
+  Slot* take(Tick t) {
+    if (n_pop_ == n_push_) {
+      if (closed_) return nullptr;
+      reader_->set_awaiting(this);
+      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
+      reader_->set_awaiting(nullptr);
+      if (n_pop_ == n_push_) return nullptr;
+    }
+    Slot& s = ring_[n_pop_ % depth_];
+    const Tick r = std::max({t, s.written + latency_, last_pop_});
+    reader_starved_ += r - t;
+    pending_reads_.push_back(r);
+    s.read = r;
+    last_pop_ = r;
+    ++n_pop_;
+    ++pops_;
+    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    reader_->signal_progress();
+    maybe_account();
+    return &s;
+  }
+
   Tick slot_free_time() const {
     if (n_push_ < depth_) return 0;
     return ring_[(n_push_ - depth_) % depth_].read + free_latency_;
@@ -319,7 +338,7 @@ class TimedFifo : public FifoBase {
   }
 
   void wait_blocked(sc_core::sc_event& ev, bool& flag, const char* why, LocalClock& who) {
-    const size_t token = BlockRegistry::instance().block({who.owner(), path_, why, who.now()});
+    const size_t token = BlockRegistry::instance().block(who.owner(), path_, why, who.now());
     flag = true;
     sc_core::wait(ev);
     BlockRegistry::instance().unblock(token);
@@ -339,7 +358,7 @@ class TimedFifo : public FifoBase {
   LocalClock* reader_ = nullptr;
 
   uint64_t n_push_ = 0, n_pop_ = 0;
-  std::deque<Tick> pending_writes_, pending_reads_;
+  TickQueue pending_writes_, pending_reads_;
   size_t next_account_ = kAccountBatch;
   Tick last_push_ = 0, last_pop_ = 0, close_time_ = 0, acct_time_ = 0;
   size_t level_ = 0;
