@@ -90,6 +90,20 @@ struct Job {
   json row;
 };
 
+// "name=value name=value": the configuration's row label.
+std::string label_of(const Job& j) {
+  std::string label;
+  for (const auto& s : j.sets) label += (label.empty() ? "" : " ") + s;
+  return label;
+}
+
+// A CSV field: quoted, inner quotes doubled (RFC 4180).
+std::string csv_field(const std::string& v) {
+  std::string out = "\"";
+  for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -177,8 +191,7 @@ void print_table(const std::vector<Job>& jobs, bool power) {
   std::vector<std::vector<std::string>> rows;
   for (const Job& j : jobs) {
     const json& r = j.row;
-    std::string label;
-    for (const auto& s : j.sets) label += (label.empty() ? "" : " ") + s;
+    const std::string label = label_of(j);
     std::vector<std::string> c = {label.empty() ? "(defaults)" : label, r.value("status", "?")};
     if (r.contains("flow_vectors")) {
       c.insert(c.end(), {cell(r, base, "flow_vectors", "{:.0f}"), cell(r, base, "corners", "{:.0f}"),
@@ -221,14 +234,12 @@ void write_csv(const std::string& path, const std::vector<Job>& jobs) {
   for (const auto& k : keys) out << "," << k;
   out << "\n";
   for (const Job& j : jobs) {
-    std::string label;
-    for (const auto& s : j.sets) label += (label.empty() ? "" : " ") + s;
-    out << '"' << label << '"';
+    out << csv_field(label_of(j));
     for (const auto& k : keys) {
       out << ",";
       if (!j.row.contains(k)) continue;
       const json& v = j.row[k];
-      if (v.is_string()) out << '"' << v.get<std::string>() << '"';
+      if (v.is_string()) out << csv_field(v.get<std::string>());
       else out << v.dump();
     }
     out << "\n";
@@ -295,9 +306,7 @@ int sweep(const Options& o) {
       j.row = {{"status", "failed"}, {"error", last_line(j.log)}};
     }
     if (!o.quiet) {
-      std::string label;
-      for (const auto& s : j.sets) label += (label.empty() ? "" : " ") + s;
-      std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label, j.row.value("status", "?"));
+      std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label_of(j), j.row.value("status", "?"));
     }
   }
   print_table(jobs, o.power);
