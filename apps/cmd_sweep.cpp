@@ -160,11 +160,9 @@ json summarise(const json& r) {
   row["writer_blocked_us"] = blocked_ps / 1e6;
   row["latency_p99_us"] = r["output"]["host"]["latency_us"]["p99"];
   if (r.contains("power")) {
-    double bram = 0, dsp = 0;
-    for (const auto& [m, res] : r["power"]["resources"].items())
-      if (m.find('.') == std::string::npos) bram += res.value("bram18k", 0.0), dsp += res.value("dsp", 0.0);
-    row["bram18k"] = bram;
-    row["dsp48"] = dsp;
+    const auto& total = r["power"]["resources_total"];  // the modelled IPs
+    row["bram18k"] = total["bram18k"];
+    row["dsp48"] = total["dsp"];
     const auto& p = r["power"]["power"];
     row["edflow_dynamic_w"] = p["edflow_dynamic_w"];
     row["total_w"] = p.value("total_dynamic_w", 0.0) + p.value("static_w", 0.0);

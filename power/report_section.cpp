@@ -1,6 +1,7 @@
 #include "power/report_section.h"
 
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -51,25 +52,27 @@ RunPowerModel run_power_model(const nlohmann::json& effective, const std::string
   return m;
 }
 
-// The modelled modules' resources against what the part has; a resource
-// they alone overrun is a finding (the rest of the design, USB FIFO, AXI
-// interconnect, VGA, needs more still).
-static nlohmann::json utilisation(const nlohmann::json& resources, const TechProfile& p) {
+// The modelled modules' resources (ResourceTable::total) against what the
+// part has; a resource they alone overrun is a finding (the rest of the
+// design, USB FIFO, AXI interconnect, VGA, needs more still).
+// Only the resources the profile has a limit for.
+static nlohmann::json utilisation(const ResourceTable& resources, const TechProfile& p) {
   nlohmann::json u = nlohmann::json::object(), findings = nlohmann::json::array();
-  const std::pair<const char*, double> avail[] = {
-      {"lut", p.device.lut}, {"ff", p.device.ff}, {"bram18k", p.device.bram18k}, {"dsp", p.device.dsp}};
-  for (auto [key, available] : avail) {
+  const Resources used = resources.total();
+  const std::tuple<const char*, double, double> rows[] = {
+      {"lut", used.lut, p.device.lut},
+      {"ff", used.ff, p.device.ff},
+      {"bram18k", static_cast<double>(used.bram18k), p.device.bram18k},
+      {"dsp", static_cast<double>(used.dsp), p.device.dsp}};
+  for (auto [key, n, available] : rows) {
     if (available <= 0) continue;
-    double used = 0;
-    for (auto& [m, r] : resources.items())
-      if (m.find('.') == std::string::npos) used += r.value(key, 0.0);
-    u[key] = {{"used", used}, {"available", available}, {"share", used / available}};
-    if (used > available)
+    u[key] = {{"used", n}, {"available", available}, {"share", n / available}};
+    if (n > available)
       findings.push_back({{"code", "power.exceeds_device"},
                           {"place", "top"},
                           {"message", fmt::format("the modelled IPs need {:.0f} {} but the {} has {:.0f} "
                                                   "({:.0f} %): the design does not fit",
-                                                  used, key, p.name, available, 100 * used / available)},
+                                                  n, key, p.name, available, 100 * n / available)},
                           {"t_us", -1},
                           {"event_index", -1},
                           {"occurrences", 1}});
@@ -86,8 +89,10 @@ nlohmann::json power_section(const nlohmann::json& stats, double seconds,
   nlohmann::json j;
   j["profile"] = m.profile.to_json();
   j["resources"] = m.resources.to_json();
+  const Resources total = m.resources.total();  // the IP rows, once for every reader
+  j["resources_total"] = {{"lut", total.lut}, {"ff", total.ff}, {"bram18k", total.bram18k}, {"dsp", total.dsp}};
   j["power"] = estimate.to_json();
-  j["utilisation"] = utilisation(m.resources.to_json(), m.profile);
+  j["utilisation"] = utilisation(m.resources, m.profile);
   j["activity"] = nlohmann::json::object();
   for (auto& [mod, counts] : a.modules)
     for (size_t i = 0; i < kActions; ++i)
