@@ -132,18 +132,13 @@ int run(const GoldenArgs& a) {
   EdflowConfig cfg = EdflowConfig::variant(a.variant);
   cfg.sfast_register = a.sfast_register;
   cfg.abmof_register = a.abmof_register;
-  if (!a.sensor.empty()) {
-    const auto size = parse_sensor_size(a.sensor, "--sensor");
-    cfg.sfast.sensor_width = size.width;
-    cfg.sfast.sensor_height = size.height;
-    cfg.abmof.sensor_width = size.width;
-    cfg.abmof.sensor_height = size.height;
-  }
   // The untimed blocks' parameters by the names `run --set` uses, so a
   // what-if (e.g. abmof.scales=2) can be compared with the timed camera.
   edflow::sim::ConfigBinder binder;
   binder.bind(cfg.sfast);
   binder.bind(cfg.abmof);
+  if (!a.sensor.empty())
+    for (const auto& s : sensor_assignments(a.sensor, "--sensor")) binder.set_assignment(s);
   for (const auto& s : a.sets) binder.set_assignment(s);
   auto reader = edflow::io::open_reader(a.input);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);

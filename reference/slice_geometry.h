@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace edflow::ref {
 
@@ -63,6 +64,18 @@ inline SensorSize parse_sensor_size(const std::string& text, const std::string& 
       s.height < 1)
     throw std::invalid_argument(what + ": '" + text + "' is not WIDTHxHEIGHT, e.g. 1280x720");
   return s;
+}
+
+// "--sensor WxH" of run and golden: the assignments that build both IPs for
+// that sensor (sfast/abmof.sensor_width/height; the geometry follows).
+inline std::vector<std::string> sensor_assignments(const std::string& text, const std::string& what) {
+  const SensorSize s = parse_sensor_size(text, what);
+  std::vector<std::string> out;
+  for (const char* ip : {"sfast", "abmof"}) {
+    out.push_back(std::string(ip) + ".sensor_width=" + std::to_string(s.width));
+    out.push_back(std::string(ip) + ".sensor_height=" + std::to_string(s.height));
+  }
+  return out;
 }
 
 }  // namespace edflow::ref

@@ -22,6 +22,7 @@
 
 #include "bench/platform/bench_inputs.h"
 #include "bench/platform/bench_kernels.h"
+#include "reference/slice_geometry.h"
 
 namespace {
 
@@ -190,10 +191,7 @@ int main(int argc, char** argv) {
       // (run --sensor): identical events, so the ratio is what the larger
       // arrays cost (memory footprint, clearing), not different content.
       const std::string f = synthetic_stream({5e6, 346, 260, 1'000'000 / scale, 7, w, h}, b.work);
-      std::vector<std::string> sets;
-      for (const char* ip : {"sfast", "abmof"})
-        sets.insert(sets.end(), {fmt::format("{}.sensor_width={}", ip, w), fmt::format("{}.sensor_height={}", ip, h)});
-      Child c = b.platform(f, sets);
+      Child c = b.platform(f, edflow::ref::sensor_assignments(fmt::format("{}x{}", w, h), "bench"));
       json t = throughput(c, fmt::format("5 Meps synthetic at {}x{}", w, h));
       t["corners"] = c.ok ? c.report["output"]["registers"]["sfast"]["corners"] : json();
       const double per_event = c.cpu_s / std::max(1.0, t["events"].get<double>());

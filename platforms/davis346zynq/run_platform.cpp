@@ -27,15 +27,10 @@ static void configure(PlatformConfig& cfg, PsConfig& ps, sim::ConfigBinder& bind
   binder.bind(cfg);
   binder.bind(ps);
   if (!req.config_file.empty()) binder.load_toml(req.config_file);
-  if (!req.sensor.empty()) {
-    // Re-building the IPs for another sensor: both IPs' sensor size, from
-    // which their slice memories and address widths follow (slice_geometry.h).
-    const auto size = ref::parse_sensor_size(req.sensor, "--sensor");
-    for (const char* ip : {"sfast", "abmof"}) {
-      binder.set_assignment(std::string(ip) + ".sensor_width=" + std::to_string(size.width));
-      binder.set_assignment(std::string(ip) + ".sensor_height=" + std::to_string(size.height));
-    }
-  }
+  // Re-building the IPs for another sensor: slice memories and address
+  // widths follow from their sensor size (slice_geometry.h).
+  if (!req.sensor.empty())
+    for (auto& a : ref::sensor_assignments(req.sensor, "--sensor")) binder.set_assignment(a);
   for (auto& a : req.assignments) binder.set_assignment(a);
   cfg.validate();
 }
@@ -128,11 +123,13 @@ RunResult run_platform(const RunRequest& req) {
   auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
   std::unique_ptr<VgaOutput> vga;
   if (!req.vga_frames.empty()) {
+    // The frame covers the sensor: the file's, else the one the IPs are built for.
     const io::StreamInfo info = reader->info();
+    const int width = info.width ? info.width : cfg.edflow.abmof.sensor_width.get();
+    const int height = info.height ? info.height : cfg.edflow.abmof.sensor_height.get();
     const auto frame_us = static_cast<int64_t>(std::llround(cfg.vga_frame_ms * 1000.0));
     vga = std::make_unique<VgaOutput>(
-        std::make_unique<EventStreamToConstantCntFrameStream>(req.vga_frames, info.width ? info.width : 346,
-                                                              info.height ? info.height : 260, frame_us,
+        std::make_unique<EventStreamToConstantCntFrameStream>(req.vga_frames, width, height, frame_us,
                                                               parse_vga_frame_mode(req.vga_mode)),
         top.pl_registers(), ps ? &ps->subsystem().ps().local() : nullptr, frame_us);
     top.packer().set_tap([&vga](const pe::EdflowToken& tok, sim::Tick t) { vga->tap(tok, t); });
@@ -191,20 +188,20 @@ RunResult run_platform(const RunRequest& req) {
   RunResult result;
   result.report = sim::build_report(in);
   if (req.stat_windows.length) result.windows = sim::StatRegistry::instance().windowed();
+  const auto input_error = [&result](const std::string& what) {
+    result.ok = false;
+    result.error = what;
+    result.report["run"]["status"] = "input_error";
+    result.report["run"]["error"] = what;
+  };
   if (auto err = top.sensor().error()) {
     try {
       std::rethrow_exception(err);
     } catch (const std::exception& e) {
-      result.ok = false;
-      result.error = e.what();
-      result.report["run"]["status"] = "input_error";
-      result.report["run"]["error"] = result.error;
+      input_error(e.what());
     }
   } else if (ps && !ps->sd_error().empty()) {
-    result.ok = false;
-    result.error = "SD card: " + ps->sd_error();
-    result.report["run"]["status"] = "input_error";
-    result.report["run"]["error"] = result.error;
+    input_error("SD card: " + ps->sd_error());
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();
