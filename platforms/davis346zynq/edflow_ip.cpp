@@ -61,9 +61,8 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
   // The thesis's clear state machine, modelled in RwSlices, empties the
   // spare slices instead of the reference's own clearing.
   if (cfg.memory.slice_clear == pe::SliceClearMode::Background) abmof_.set_external_clear();
-  if (cfg.efast()) build_efast();
-  else build_sfast();
-  build_abmof();
+  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
+  build_abmof(cfg.efast() ? build_efast() : build_sfast());
 }
 
 EdflowIp::~EdflowIp() = default;
@@ -87,9 +86,8 @@ P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out
   return ref;
 }
 
-void EdflowIp::build_sfast() {
+sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_sfast() {
   const int d = cfg_.fifo.sfast_stream;
-  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
   auto& f1 = fifo<pe::EdflowToken>("sfast.pre_to_rw", d);
   auto& f2 = fifo<pe::EdflowToken>("sfast.rw_to_rank", d);
   auto& f3 = fifo<pe::EdflowToken>("sfast.rank_to_detect", d);
@@ -108,13 +106,13 @@ void EdflowIp::build_sfast() {
   sfast_regs_.threshold.bind_writer(detector.local());
   sfast_regs_.events_out.bind_writer(combine.local());
   sfast_regs_.corners.bind_writer(combine.local());
+  return out;
 }
 
 // The EFAST corner PEs in SFAST's place, on the same streams: the IP input
 // FIFO in, ABMOF's packet stream out (depths as SFAST's internal streams).
-void EdflowIp::build_efast() {
+sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_efast() {
   const int d = cfg_.fifo.sfast_stream;
-  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
   auto& f1 = fifo<pe::EdflowToken>("efast.rw_to_rank", d);
   auto& f2 = fifo<pe::EdflowToken>("efast.rank_to_check", d);
   auto& f3 = fifo<pe::EdflowToken>("efast.check_to_combine", d);
@@ -123,10 +121,10 @@ void EdflowIp::build_efast() {
   add<pe::EfastSortedIdx>("efast_sorted_idx", f1, f2);
   add<pe::EfastCheckIdx>("efast_check_idx", f2, f3);
   add<pe::EfastOutputCombine>("efast_output_combine", f3, out);
+  return out;
 }
 
-void EdflowIp::build_abmof() {
-  auto& in = *static_cast<sim::TimedFifo<pe::EdflowToken>*>(fifos_.back().get());
+void EdflowIp::build_abmof(sim::TimedFifo<pe::EdflowToken>& in) {
   const int ev = cfg_.fifo.abmof_event, col = cfg_.fifo.abmof_column;
   auto& a1 = fifo<pe::EdflowToken>("abmof.select", ev);
   auto& a2 = fifo<pe::EdflowToken>("abmof.rotated", ev);

@@ -98,9 +98,11 @@ class EdflowIp : public sc_core::sc_module {
   sim::TimedFifo<T>& fifo(const std::string& name, int depth);
   template <class P, class In, class Out, class... Args>
   P& add(const char* name, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out, Args&&... args);
-  void build_sfast();
-  void build_efast();
-  void build_abmof();
+  // The corner detector from the IP input FIFO; returns its output stream,
+  // ABMOF's packet stream.
+  sim::TimedFifo<pe::EdflowToken>& build_sfast();
+  sim::TimedFifo<pe::EdflowToken>& build_efast();
+  void build_abmof(sim::TimedFifo<pe::EdflowToken>& in);
 
   const EdflowConfig& cfg_;
   const sim::ClockDomain& clk_;
