@@ -110,11 +110,11 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_flag("--power", o->power, "estimate power and resources from the run's activity");
   sub.add_option("--power-profile", o->power_profile,
                  "technology profile for --power (power/profiles: xc7z100-1, asic-28nm, or a path)");
-  auto* timeline = sub.add_option("--power-timeline", o->power_timeline,
-                                  "write power per window of simulated time here (CSV; implies --power)");
+  auto* timeline_option = sub.add_option("--power-timeline", o->power_timeline,
+                                         "write power per window of simulated time here (CSV; implies --power)");
   sub.add_option("--power-window-us", o->power_window_us,
                  "window length for --power-timeline, us of simulated time (default 1000)")
-      ->needs(timeline);
+      ->needs(timeline_option);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
@@ -127,13 +127,14 @@ std::function<int()> setup(CLI::App& sub) {
       o->req.stat_windows = {window_ticks(o->power_window_us), edflow::power::counters_read()};
     }
     auto result = edflow::davis::run_platform(o->req);
-    if (o->power)
-      result.report["power"] = edflow::power::power_section(
+    if (o->power) {
+      auto& power = result.report["power"] = edflow::power::power_section(
           result.report["stats"], result.report["run"]["simulated_time_s"].get<double>(),
           result.report["config"], o->power_profile);
-    if (o->power)  // a design too large for the part is a finding of the run
-      for (const auto& f : result.report["power"]["utilisation"].value("findings", nlohmann::json::array()))
+      // A design too large for the part is a finding of the run.
+      for (const auto& f : power["utilisation"].value("findings", nlohmann::json::array()))
         result.report["findings"].push_back(f);
+    }
     std::string timeline_error;
     std::optional<edflow::power::PowerTimeSeries> timeline;
     if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);
