@@ -51,12 +51,23 @@ class BramBank {
   // std::out_of_range for an address outside the bank (a model bug).
   uint64_t access(uint64_t cycle, Access kind, int64_t address = 0);
 
+  // n accesses of one kind the caller scheduled itself (a closed form of
+  // where access() would have served them), `conflicts` of them waiting
+  // `wait_cycles` in all. The caller must have proven that no port of this
+  // bank was shared with an access it did not count, and that no hold
+  // covers them (held_during): the ring of taken ports is not updated.
+  void account(Access kind, uint64_t n, uint64_t conflicts = 0, uint64_t wait_cycles = 0);
+
   // The write ports are taken every cycle of [from, until), writing
   // words_per_cycle zeros a cycle; release(at) ends the hold at `at` (the
   // clear restarts elsewhere, or finished) and counts the words cleared.
   void hold(uint64_t from, uint64_t until, int words_per_cycle);
   uint64_t release(uint64_t at);
   bool held_at(uint64_t cycle) const { return cycle >= hold_from_ && cycle < hold_until_; }
+  // A hold takes some cycle of [from, until].
+  bool held_during(uint64_t from, uint64_t until) const {
+    return hold_until_ > hold_from_ && hold_from_ <= until && hold_until_ > from;
+  }
 
   const BramBankCounts& counts() const { return counts_; }
   // 18 Kb primitive activations so far (word accesses x primitives per access).

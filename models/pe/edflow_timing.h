@@ -110,10 +110,18 @@ struct SliceMemoryTiming {
                                    "background clear: a rotation before the clear finished waits "
                                    "for it (true) or takes the slice with its dirty words (false)",
                                    false, true};
+  // Same results either way (tests/platform/slice_memory_test.cpp): the
+  // closed form is the per-access path's arithmetic where no port can be
+  // contended (rw_slices.cpp, RwSlices::closed_form).
+  Param<bool> per_access_ports{false, "memory.per_access_ports",
+                               "RWSlices serves every slice-RAM access through the BRAM port "
+                               "accounting (the simple, slow path) instead of the closed form "
+                               "it uses where no port can be contended; same results (for tests)",
+                               false, true};
 
   template <class F>
   void visit(F&& f) const {
-    f(ports), f(slice_clear), f(stall_early_rotation);
+    f(ports), f(slice_clear), f(stall_early_rotation), f(per_access_ports);
   }
 };
 

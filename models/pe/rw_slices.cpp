@@ -68,6 +68,7 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
   }
   // Both ports write zeros at true dual port, the one write port otherwise.
   clear_words_per_cycle_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
+  closed_form_ = ctx.memory.ports == memory::PortMode::TrueDual && !ctx.memory.per_access_ports;
   if (ctx.memory.slice_clear == SliceClearMode::Background)
     clear_.emplace(ram.words_per_slice(), clear_words_per_cycle_, ctx.memory.stall_early_rotation);
 }
@@ -80,19 +81,24 @@ int64_t RwSlices::address(int64_t col, int64_t row) const {
 }
 
 uint64_t RwSlices::serve(int slot, uint64_t cycle, memory::Access kind, int64_t addr) {
-  auto& bank = banks_[static_cast<size_t>(slot & 3)];
-  auto& st = bank_stats_[static_cast<size_t>(slot & 3)];
-  const uint64_t at = bank.access(cycle, kind, addr);
-  switch (kind) {
-    case memory::Access::Read: ++st.reads, ++words_read_; break;
-    case memory::Access::Write: ++st.writes, ++words_written_; break;
-    case memory::Access::Clear: ++st.clears, ++words_cleared_; break;
-  }
-  if (at != cycle) {
-    st.wait_cycles += at - cycle, wait_cycles_ += at - cycle;
-    ++st.conflicts, ++conflicts_;
-  }
+  const uint64_t at = banks_[static_cast<size_t>(slot & 3)].access(cycle, kind, addr);
+  count(slot, kind, 1, at != cycle ? 1 : 0, at - cycle);
   return at;
+}
+
+void RwSlices::count(int slot, memory::Access kind, uint64_t n, uint64_t conflicts,
+                     uint64_t wait_cycles) {
+  // Nothing is added for n = 0: a windowed counter would open a window.
+  auto& st = bank_stats_[static_cast<size_t>(slot & 3)];
+  if (n) switch (kind) {
+      case memory::Access::Read: st.reads += n, words_read_ += n; break;
+      case memory::Access::Write: st.writes += n, words_written_ += n; break;
+      case memory::Access::Clear: st.clears += n, words_cleared_ += n; break;
+    }
+  if (conflicts) {
+    st.wait_cycles += wait_cycles, wait_cycles_ += wait_cycles;
+    st.conflicts += conflicts, conflicts_ += conflicts;
+  }
 }
 
 uint64_t RwSlices::read_column(int slot, uint64_t cycle, int64_t col, int64_t row0) {
@@ -129,63 +135,120 @@ uint64_t RwSlices::rotate(const EdflowToken& t, uint64_t cycle) {
   return at;
 }
 
-Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
-  const auto s = static_cast<size_t>(scale_);
-  auto& work = t.result.work.scale[s];
-  ctx_.at(t.e);
-  const uint64_t start = accepted_at() / clock_domain().period();
-  const uint64_t t0 = clear_ && t.step.rotated ? rotate(t, start) : start;
-  ctx_.abmof.rw_slices(scale_, t.e.ev, t.step.slot, t.matched, &work);
-
+RwSlices::Schedule RwSlices::per_access(const Plan& p) {
   // One pipeline step per column (one step without matching). Step k
   // issues its accesses at t0 + k, or when the previous step got all of
   // its ports: a step that must share a port with itself stalls the
   // pipeline by a cycle (§6.4.3; two words per column on one port).
-  const int slot = t.step.slot;
-  const bool matched = t.matched;
-  const int columns = matched ? ctx_.block(scale_) + 2 * ctx_.abmof_timing.radius : 0;
-  const int steps = matched ? columns : 1;
-  const int64_t h = ctx_.block(scale_) / 2 + ctx_.abmof_timing.radius;
-  const ref::InitOffset init = t.init[s];
-  const auto xs = static_cast<int64_t>((t.e.ev.x & 1023u) >> scale_);
-  const auto ys = static_cast<int64_t>((t.e.ev.y & 1023u) >> scale_);
-  // The reference's free-running clear counter after this event's clears.
-  const int64_t counter = ctx_.abmof.slices().clear_counter(scale_);
-  const int clears = work.words_cleared;
-  uint64_t want = t0, end = t0, first = t0;
+  const int64_t depth_mask = banks_[0].spec().depth - 1;
+  uint64_t want = p.t0, end = p.t0, first = p.t0;
   int cleared = 0;
-  for (int k = 0; k < steps; ++k) {
+  for (int k = 0; k < p.steps; ++k) {
     uint64_t step_end = want;
     if (k == 0) {  // the event's word in slice t: read, then write a cycle later
-      const uint64_t r = serve(slot, want, memory::Access::Read, address(xs, ys));
-      end = std::max(end, serve(slot, r + 1, memory::Access::Write, address(xs, ys)));
+      const uint64_t r = serve(p.slot, want, memory::Access::Read, address(p.xs, p.ys));
+      end = std::max(end, serve(p.slot, r + 1, memory::Access::Write, address(p.xs, p.ys)));
       step_end = r;
     }
     // Incremental clear of the spare slice t+3: two words per step (as
     // built 2 per step exactly; any rest in the last step), at the
     // addresses of the reference's counter.
-    for (int w = 0; (w < 2 || k == steps - 1) && cleared < clears; ++w, ++cleared) {
-      const int64_t a = (counter - clears + cleared) & (banks_[0].spec().depth - 1);
-      step_end = std::max(step_end, serve(slot + 3, want, memory::Access::Clear, a));
+    for (int w = 0; (w < 2 || k == p.steps - 1) && cleared < p.clears; ++w, ++cleared) {
+      const int64_t a = (p.counter - p.clears + cleared) & depth_mask;
+      step_end = std::max(step_end, serve(p.slot + 3, want, memory::Access::Clear, a));
     }
-    if (matched) {  // column k of RB (slice t-1) and of SA (t-2, moved by init)
-      const uint64_t rb = read_column(slot + 1, want, xs - h + k, ys - h);
-      const uint64_t sa = read_column(slot + 2, want, xs + init.dx - h + k, ys + init.dy - h);
+    if (p.matched) {  // column k of RB (slice t-1) and of SA (t-2, moved by init)
+      const uint64_t rb = read_column(p.slot + 1, want, p.xs - p.h + k, p.ys - p.h);
+      const uint64_t sa =
+          read_column(p.slot + 2, want, p.xs + p.init.dx - p.h + k, p.ys + p.init.dy - p.h);
       step_end = std::max({step_end, rb, sa});
       if (k == 0) first = step_end;
     }
     end = std::max(end, step_end);
-    want = std::max(t0 + static_cast<uint64_t>(k) + 1, step_end + 1);
+    want = std::max(p.t0 + static_cast<uint64_t>(k) + 1, step_end + 1);
   }
-  if (!matched) {
+  return {end, first};
+}
+
+std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
+  // per_access() at true dual port, worked out. The four slots are four
+  // banks of two ports each. Step k < L = steps - 1 asks at most two
+  // accesses of each bank (two clears of t+3, two words of a column of
+  // t-1 and of t-2; the read of the event's word in t at step 0, its
+  // write a cycle later alone), so each is served when wanted and step k
+  // runs at t0 + k. The last step's m remaining clears go two a cycle:
+  // clear j waits j / 2 cycles.
+  //
+  // No access of an earlier event can take a port here: an event's
+  // accesses all lie in [t0, end], its II is end - start + 1 plus a
+  // non-negative overhead, and Stage::step retires it for at least that
+  // II, so the next event starts after this one's end. A hold (background
+  // clear) is not part of that argument: a touched bank held during the
+  // event takes the per-access path.
+  if (!closed_form_) return std::nullopt;
+  const uint64_t last = static_cast<uint64_t>(p.steps - 1);
+  const uint64_t clears = static_cast<uint64_t>(p.clears);
+  const uint64_t m = clears - std::min(clears, 2 * last);  // clears of the last step
+  const uint64_t q = m / 2;
+  const uint64_t last_end = p.t0 + last + (m > 0 ? (m + 1) / 2 - 1 : 0);
+  const uint64_t end = std::max(p.t0 + 1, last_end);
+  const auto held = [&](int slot, uint64_t until) {
+    return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, until);
+  };
+  if (held(p.slot, p.t0 + 1) || (clears && held(p.slot + 3, last_end)) ||
+      (p.matched && (held(p.slot + 1, p.t0 + last) || held(p.slot + 2, p.t0 + last))))
+    return std::nullopt;
+
+  const auto add = [&](int slot, memory::Access kind, uint64_t n, uint64_t conflicts,
+                       uint64_t wait) {
+    banks_[static_cast<size_t>(slot & 3)].account(kind, n, conflicts, wait);
+    count(slot, kind, n, conflicts, wait);
+  };
+  add(p.slot, memory::Access::Read, 1, 0, 0);
+  add(p.slot, memory::Access::Write, 1, 0, 0);
+  // sum_{j<m} floor(j / 2) = q (q - 1), plus q for odd m.
+  add(p.slot + 3, memory::Access::Clear, clears, m > 2 ? m - 2 : 0, q * (q - 1) + (m & 1) * q);
+  if (p.matched) {
+    const uint64_t words = 2 * static_cast<uint64_t>(p.steps);
+    add(p.slot + 1, memory::Access::Read, words, 0, 0);
+    add(p.slot + 2, memory::Access::Read, words, 0, 0);
+  }
+  return Schedule{end, last > 0 ? p.t0 : last_end};
+}
+
+Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
+  const auto s = static_cast<size_t>(scale_);
+  auto& work = t.result.work.scale[s];
+  ctx_.at(t.e);
+  const uint64_t start = accepted_at() / clock_domain().period();
+  Plan p;
+  p.t0 = clear_ && t.step.rotated ? rotate(t, start) : start;
+  ctx_.abmof.rw_slices(scale_, t.e.ev, t.step.slot, t.matched, &work);
+
+  p.slot = t.step.slot;
+  p.matched = t.matched;
+  p.steps = p.matched ? ctx_.block(scale_) + 2 * ctx_.abmof_timing.radius : 1;
+  p.h = ctx_.block(scale_) / 2 + ctx_.abmof_timing.radius;
+  p.init = t.init[s];
+  p.xs = static_cast<int64_t>((t.e.ev.x & 1023u) >> scale_);
+  p.ys = static_cast<int64_t>((t.e.ev.y & 1023u) >> scale_);
+  // The reference's free-running clear counter after this event's clears.
+  p.counter = ctx_.abmof.slices().clear_counter(scale_);
+  p.clears = work.words_cleared;
+  const std::optional<Schedule> fast = closed_form(p);
+  const Schedule sched = fast ? *fast : per_access(p);
+
+  if (!p.matched) {
     out.t = std::move(t);
-    const uint64_t c = end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
+    const uint64_t c =
+        sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
     return {c, c};
   }
-  out.patch = std::make_unique<ref::MatchPatch>(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, init));
+  out.patch = std::make_unique<ref::MatchPatch>(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init));
   out.t = std::move(t);
-  const uint64_t c = end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
-  const uint64_t lead = first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
+  const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
+  const uint64_t lead =
+      sched.first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
   return {c, lead, true, true};
 }
 

@@ -38,9 +38,31 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   struct BankStats {
     sim::Counter &reads, &writes, &clears, &wait_cycles, &conflicts;
   };
+  // One event's slice-RAM work (process): the pipeline steps and words.
+  struct Plan {
+    int slot = 0;          // slice t
+    uint64_t t0 = 0;       // cycle of step 0
+    int steps = 1;         // b + 2r matched, 1 otherwise
+    bool matched = false;  // RB and SA columns are read
+    int clears = 0;        // spare-slice words cleared
+    int64_t counter = 0;   // the reference's clear counter after them
+    int64_t xs = 0, ys = 0, h = 0;
+    ref::InitOffset init;
+  };
+  struct Schedule {
+    uint64_t end = 0;    // last cycle an access was served
+    uint64_t first = 0;  // cycle step 0 got all its ports
+  };
   Cost process(EdflowToken& t, PatchToken& out) override;
+  // Every access through BramBank::access (any port mode, holds).
+  Schedule per_access(const Plan& p);
+  // The same schedule in closed form where no port can be contended
+  // (true dual port, no hold on the banks touched); nullopt otherwise.
+  std::optional<Schedule> closed_form(const Plan& p);
   // One word access to slice `slot` wanted at `cycle`; returns the cycle served.
   uint64_t serve(int slot, uint64_t cycle, memory::Access kind, int64_t address);
+  // Counts n accesses to slice `slot` in the PE's statistics.
+  void count(int slot, memory::Access kind, uint64_t n, uint64_t conflicts, uint64_t wait_cycles);
   // Two words of column col (rows row0 .. row0 + 31 wrap into two words).
   uint64_t read_column(int slot, uint64_t cycle, int64_t col, int64_t row0);
   // Background clear: the rotation to write slot `slot` reaches this scale
@@ -54,6 +76,7 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   int64_t height_ = 0;            // rows (words_per_column_ x 32)
   int64_t words_per_column_ = 0;  // 128-bit words along y
   int clear_words_per_cycle_ = 1;
+  bool closed_form_ = false;  // true dual port and not memory.per_access_ports
   std::vector<memory::BramBank> banks_;  // one per slice slot
   std::vector<BankStats> bank_stats_;
   std::optional<memory::BackgroundClear> clear_;
