@@ -38,16 +38,24 @@ void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t 
 void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
   // One counter width for every scale (ap_uint<13> as built: the words of a
   // scale-0 slice), so the smaller scales are swept several times a period.
-  const uint32_t words = static_cast<uint32_t>(geo_.words_per_column(scale));
-  const uint32_t s = static_cast<uint32_t>(geo_.width(scale));
+  // Counter value c clears word c % words(scale) of the slot in [x][word]
+  // order, column (c / wpc) % width, rows 32 (c % wpc) ..: the words of
+  // successive values are successive 32-byte runs of the slot here, so n
+  // values clear a run that wraps at most at the end of the slot (the
+  // period, words(0), is a multiple of words(scale)).
+  const auto words = static_cast<uint32_t>(geo_.words(scale));
   const auto period = static_cast<uint32_t>(geo_.words(0));
-  for (int k = 0; k < n; ++k) {
-    uint32_t col = (clear_count_[scale] / words) % s;
-    uint32_t word = clear_count_[scale] % words;
-    uint8_t* p = &mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(word * 32))];
-    std::memset(p, 0, 32);
-    clear_count_[scale] = (clear_count_[scale] + 1) % period;
+  uint8_t* base = &mem_[scale][index(scale, slot, 0, 0)];
+  uint32_t w = clear_count_[scale] % words;
+  for (int left = n; left > 0;) {
+    const uint32_t run = std::min(static_cast<uint32_t>(left), words - w);
+    std::memset(base + static_cast<size_t>(w) * 32, 0, static_cast<size_t>(run) * 32);
+    left -= static_cast<int>(run);
+    w = (w + run) % words;
   }
+  if (n > 0)
+    clear_count_[scale] =
+        static_cast<uint32_t>((uint64_t{clear_count_[scale]} + static_cast<uint64_t>(n)) % period);
 }
 
 void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {
@@ -75,10 +83,14 @@ bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int ro
     std::memset(dst, 0, static_cast<size_t>(n));
     return false;
   }
+  const uint8_t* src = &mem_[scale][index(scale, slot, static_cast<int>(col), lo)];
+  if (lo == row0 && hi == row0 + n) {  // the usual case: the whole column is inside
+    std::memcpy(dst, src, static_cast<size_t>(n));
+    return true;
+  }
   std::memset(dst, 0, static_cast<size_t>(n));
-  std::memcpy(dst + (lo - row0), &mem_[scale][index(scale, slot, static_cast<int>(col), lo)],
-              static_cast<size_t>(hi - lo));
-  return lo == row0 && hi == row0 + n;
+  std::memcpy(dst + (lo - row0), src, static_cast<size_t>(hi - lo));
+  return false;
 }
 
 MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x,

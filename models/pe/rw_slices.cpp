@@ -176,8 +176,9 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
   // accesses of each bank (two clears of t+3, two words of a column of
   // t-1 and of t-2; the read of the event's word in t at step 0, its
   // write a cycle later alone), so each is served when wanted and step k
-  // runs at t0 + k. The last step's m remaining clears go two a cycle:
-  // clear j waits j / 2 cycles.
+  // runs at t0 + k. The last step's remaining clears fit its two ports
+  // when there are at most two (as built: 2 per step, or none with a full
+  // or background clear); more would queue, which is left to per_access.
   //
   // No access of an earlier event can take a port here: an event's
   // accesses all lie in [t0, end], its II is end - start + 1 plus a
@@ -188,10 +189,9 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
   if (!closed_form_) return std::nullopt;
   const uint64_t last = static_cast<uint64_t>(p.steps - 1);
   const uint64_t clears = static_cast<uint64_t>(p.clears);
-  const uint64_t m = clears - std::min(clears, 2 * last);  // clears of the last step
-  const uint64_t q = m / 2;
-  const uint64_t last_end = p.t0 + last + (m > 0 ? (m + 1) / 2 - 1 : 0);
-  const uint64_t end = std::max(p.t0 + 1, last_end);
+  if (clears > 2 * (last + 1)) return std::nullopt;
+  const uint64_t last_end = p.t0 + last;
+  const uint64_t end = std::max(p.t0 + 1, last_end);  // the write of step 0, or the last step
   const auto held = [&](int slot, uint64_t until) {
     return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, until);
   };
@@ -199,21 +199,20 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
       (p.matched && (held(p.slot + 1, p.t0 + last) || held(p.slot + 2, p.t0 + last))))
     return std::nullopt;
 
-  const auto add = [&](int slot, memory::Access kind, uint64_t n, uint64_t conflicts,
-                       uint64_t wait) {
-    banks_[static_cast<size_t>(slot & 3)].account(kind, n, conflicts, wait);
-    count(slot, kind, n, conflicts, wait);
+  // Every access served when wanted: counts only, no waits.
+  const auto add = [&](int slot, memory::Access kind, uint64_t n) {
+    banks_[static_cast<size_t>(slot & 3)].account(kind, n);
+    count(slot, kind, n, 0, 0);
   };
-  add(p.slot, memory::Access::Read, 1, 0, 0);
-  add(p.slot, memory::Access::Write, 1, 0, 0);
-  // sum_{j<m} floor(j / 2) = q (q - 1), plus q for odd m.
-  add(p.slot + 3, memory::Access::Clear, clears, m > 2 ? m - 2 : 0, q * (q - 1) + (m & 1) * q);
+  add(p.slot, memory::Access::Read, 1);
+  add(p.slot, memory::Access::Write, 1);
+  add(p.slot + 3, memory::Access::Clear, clears);
   if (p.matched) {
-    const uint64_t words = 2 * static_cast<uint64_t>(p.steps);
-    add(p.slot + 1, memory::Access::Read, words, 0, 0);
-    add(p.slot + 2, memory::Access::Read, words, 0, 0);
+    const uint64_t words = 2 * static_cast<uint64_t>(p.steps);  // two per column
+    add(p.slot + 1, memory::Access::Read, words);
+    add(p.slot + 2, memory::Access::Read, words);
   }
-  return Schedule{end, last > 0 ? p.t0 : last_end};
+  return Schedule{end, p.t0};  // step 0 got its ports at once
 }
 
 Cost RwSlices::process(EdflowToken& t, PatchToken& out) {

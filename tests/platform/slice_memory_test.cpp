@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -176,5 +177,50 @@ TEST(SliceMemory, BackgroundClearIsTheSameWithoutDecoupling) {
     for (int s = 0; s < 3; ++s) EXPECT_EQ(pe(a, rw(s)), pe(b, rw(s))) << "stall " << stall << " scale " << s;
     EXPECT_EQ(a["run"]["simulated_time_s"], b["run"]["simulated_time_s"]) << stall;
     EXPECT_EQ(a["output"], b["output"]) << stall;
+  }
+}
+
+namespace {
+
+// A report without what names the run or the settings: the statistics of
+// every PE and FIFO, the output, findings and the simulated time.
+json outcome(json r) {
+  for (const char* k : {"command", "config", "created"}) r.erase(k);
+  const json simulated = r["run"]["simulated_time_s"];
+  r.erase("run");
+  r["simulated_time_s"] = simulated;
+  return r;
+}
+
+}  // namespace
+
+// RWSlices works the port accounting out in closed form where no port can
+// be contended (true dual port, no hold on the banks it touches) and serves
+// every access through BramBank::access otherwise, or always with
+// memory.per_access_ports=true. Both must give the same report, to the
+// per-bank counts, wait cycles, conflicts and every event's time, at every
+// port mode and clear mode: on a dense synthetic stream (every event
+// matched at every scale) and on the recording.
+TEST(SliceMemory, ClosedFormPortAccountingEqualsPerAccess) {
+  const std::string dense =
+      "--generate random:rate_meps=2,events=4000 --set match.dense=true" + kFrequent;
+  std::vector<std::string> runs;
+  for (const char* ports : {"true_dual", "simple_dual", "single"})
+    for (const char* clear : {"", " --set abmof.slice_clear=background",
+                              " --set abmof.slice_clear=background --set abmof.stall_early_rotation=true"})
+      runs.push_back(dense + " --set memory.ports=" + ports + clear);
+  runs.push_back("--input " + kDemo);
+  for (const char* stall : {"false", "true"})
+    runs.push_back("--input " + kDemo + kFrequent +
+                   " --set abmof.slice_clear=background --set abmof.stall_early_rotation=" + stall);
+  for (const std::string& args : runs) {
+    SCOPED_TRACE(args);
+    const json fast = edflow::test::run_edflow(args);
+    const json slow = edflow::test::run_edflow(args + " --set memory.per_access_ports=true");
+    ASSERT_FALSE(fast.is_discarded());
+    ASSERT_FALSE(slow.is_discarded());
+    EXPECT_GT(value(fast, rw(0), "words_read"), 0u);
+    const json a = outcome(fast), b = outcome(slow);
+    EXPECT_EQ(a, b) << json::diff(a, b).dump().substr(0, 2000);
   }
 }

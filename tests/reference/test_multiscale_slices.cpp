@@ -1,4 +1,7 @@
 // Unit tests of the multiscale slice memory: saturation, clearing, patches.
+#include <array>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "reference/multiscale_slices.h"
@@ -39,6 +42,33 @@ TEST(MultiscaleSlices, ClearSweepsColumnsWordByWord) {
   // A full sweep of scale 0 is 8192 words: 4096 events at 2 words each.
   m.clear_next_words(0, 3, 8192 - 34);
   EXPECT_EQ(m.clear_counter(0), 0u);
+}
+
+// clear_next_words clears runs of words at once; word by word, counter
+// value c is column (c / wpc) % width, word c % wpc of the scale. Fill
+// every scale's spare slot, clear irregular amounts (across the end of the
+// slot and of the 13-bit period) and check each pixel against that rule.
+TEST(MultiscaleSlices, ClearRunsMatchTheWordByWordCounter) {
+  MultiscaleSlices m;
+  const SliceGeometry& g = m.geometry();
+  std::array<uint32_t, 3> c{};
+  for (int n : {1, 2, 62, 31, 300, 2047, 5000, 8191, 3, 9000}) {
+    for (int s = 0; s < 3; ++s) {
+      for (int x = 0; x < g.width(s); x += 3)
+        for (int y = 0; y < g.height(s); y += 5) m.accumulate(s, 3, x << s, y << s, true, nullptr);
+      std::vector<uint8_t> cleared(static_cast<size_t>(g.words(s)), 0);
+      const auto words = static_cast<uint32_t>(g.words_per_column(s));
+      for (int k = 0; k < n; ++k, c[s] = (c[s] + 1) % static_cast<uint32_t>(g.words(0)))
+        cleared[((c[s] / words) % static_cast<uint32_t>(g.width(s))) * words + c[s] % words] = 1;
+      m.clear_next_words(s, 3, n);
+      ASSERT_EQ(m.clear_counter(s), c[s]);
+      for (int x = 0; x < g.width(s); x += 3)
+        for (int y = 0; y < g.height(s); y += 5)
+          ASSERT_EQ(m.pixel(s, 3, x, y) == 0,
+                    cleared[static_cast<size_t>(x) * words + static_cast<size_t>(y) / 32] == 1)
+              << "scale " << s << " n " << n << " pixel " << x << "," << y;
+    }
+  }
 }
 
 TEST(MultiscaleSlices, PatchGeometryFollowsTheInitialOffset) {
