@@ -243,7 +243,9 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
         sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
     return {c, c};
   }
-  out.patch = std::make_unique<ref::MatchPatch>(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init));
+  // new T(prvalue) builds the 2.8 kB patch in place (guaranteed elision);
+  // make_unique would copy it from a temporary.
+  out.patch.reset(new ref::MatchPatch(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init)));
   out.t = std::move(t);
   const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
   const uint64_t lead =
