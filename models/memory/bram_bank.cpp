@@ -7,7 +7,7 @@ namespace edflow::memory {
 BramBank::BramBank(BramBankSpec spec)
     : spec_(std::move(spec)),
       mapping_(map_to_bram18k(spec_.depth, spec_.width, spec_.ports)),
-      used_(kWindow) {}
+      used_(kBlocks) {}
 
 int BramBank::port_mask(Access kind) const {
   switch (spec_.ports) {
@@ -33,11 +33,13 @@ uint64_t BramBank::access(uint64_t cycle, Access kind, int64_t address) {
       c = hold_until_;
       continue;
     }
-    Slot& s = used_[c % kWindow];
-    if (s.cycle != c) s = {c, 0};
-    const int free = able & ~(s.taken | blocked);
+    Block& b = used_[(c >> kBlockBits) % kBlocks];
+    if (b.tag != c >> kBlockBits) b = {c >> kBlockBits, {0, 0}};
+    const uint64_t bit = uint64_t{1} << (c & ((uint64_t{1} << kBlockBits) - 1));
+    const int taken = ((b.taken[0] & bit) ? 0b01 : 0) | ((b.taken[1] & bit) ? 0b10 : 0);
+    const int free = able & ~(taken | blocked);
     if (free) {
-      s.taken = static_cast<uint8_t>(s.taken | (free & -free));  // lowest free port
+      b.taken[(free & 1) ? 0 : 1] |= bit;  // the lowest free port
       break;
     }
     ++c;

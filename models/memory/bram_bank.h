@@ -80,17 +80,22 @@ class BramBank {
   // Ports taken per cycle, in a ring of cycles: the accesses of the PE that
   // owns a bank lie within a few hundred cycles of each other (a hold at
   // most 8192 ahead), so a ring of kWindow cycles is exact and O(1) (an
-  // entry whose cycle tag differs is free). Accesses more than kWindow
-  // cycles apart are not compared.
+  // entry whose cycle tag differs is free). Accesses more than kWindow - 64
+  // cycles apart are not compared. The ring holds blocks of 64 cycles, a
+  // bit per cycle and port: one event's accesses touch one or two 32-byte
+  // blocks of an 8 kB ring rather than a 16-byte slot per cycle of 256 kB
+  // (the cache misses were most of the cost of access()).
   static constexpr size_t kWindow = 1 << 14;
-  struct Slot {
-    uint64_t cycle = UINT64_MAX;
-    uint8_t taken = 0;  // bit per port
+  static constexpr int kBlockBits = 6;  // 64 cycles a block
+  static constexpr size_t kBlocks = kWindow >> kBlockBits;
+  struct Block {
+    uint64_t tag = UINT64_MAX;            // cycle >> kBlockBits
+    std::array<uint64_t, 2> taken{0, 0};  // per port, bit per cycle of the block
   };
   BramBankSpec spec_;
   Bram18kMapping mapping_;
   BramBankCounts counts_;
-  std::vector<Slot> used_;
+  std::vector<Block> used_;
   uint64_t hold_from_ = 0, hold_until_ = 0;
   int hold_words_per_cycle_ = 0;
 };
