@@ -68,7 +68,8 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
   }
   // Both ports write zeros at true dual port, the one write port otherwise.
   clear_words_per_cycle_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
-  closed_form_ = ctx.memory.ports == memory::PortMode::TrueDual && !ctx.memory.per_access_ports;
+  ports_per_kind_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
+  closed_form_ = !ctx.memory.per_access_ports;
   if (ctx.memory.slice_clear == SliceClearMode::Background)
     clear_.emplace(ram.words_per_slice(), clear_words_per_cycle_, ctx.memory.stall_early_rotation);
 }
@@ -171,14 +172,18 @@ RwSlices::Schedule RwSlices::per_access(const Plan& p) {
 }
 
 std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
-  // per_access() at true dual port, worked out. The four slots are four
-  // banks of two ports each. Step k < L = steps - 1 asks at most two
-  // accesses of each bank (two clears of t+3, two words of a column of
-  // t-1 and of t-2; the read of the event's word in t at step 0, its
-  // write a cycle later alone), so each is served when wanted and step k
-  // runs at t0 + k. The last step's remaining clears fit its two ports
-  // when there are at most two (as built: 2 per step, or none with a full
-  // or background clear); more would queue, which is left to per_access.
+  // per_access() worked out. The four slots are four banks; each access
+  // kind has P ports in a bank (2 at true dual port; 1 at single port, and
+  // at simple dual: one read port, one write port). In one step a bank gets
+  // at most two accesses, all of one kind: two clears of t+3, two words of
+  // a column of t-1 and of t-2; the event's word in t is read at step 0
+  // and written a cycle after the read, alone. So a bank's two accesses
+  // take ceil(2 / P) cycles, the second waiting a cycle when P = 1, and
+  // every step takes the same D cycles: ceil(2 / P) when matched (the
+  // column words), ceil(clears / P) otherwise (the one step's clears,
+  // at least 1). As built the clears are 2 per step (none with a full or
+  // background clear); more than two in a step would queue, which is left
+  // to per_access.
   //
   // No access of an earlier event can take a port here: an event's
   // accesses all lie in [t0, end], its II is end - start + 1 plus a
@@ -187,32 +192,35 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
   // clear) is not part of that argument: a touched bank held during the
   // event takes the per-access path.
   if (!closed_form_) return std::nullopt;
-  const uint64_t last = static_cast<uint64_t>(p.steps - 1);
+  const uint64_t steps = static_cast<uint64_t>(p.steps);
   const uint64_t clears = static_cast<uint64_t>(p.clears);
-  if (clears > 2 * (last + 1)) return std::nullopt;
-  const uint64_t last_end = p.t0 + last;
+  if (clears > 2 * steps) return std::nullopt;
+  const uint64_t ports = ports_per_kind_;
+  const uint64_t d = p.matched ? (2 + ports - 1) / ports
+                               : std::max<uint64_t>(1, (clears + ports - 1) / ports);
+  const uint64_t last_end = p.t0 + steps * d - 1;
   const uint64_t end = std::max(p.t0 + 1, last_end);  // the write of step 0, or the last step
-  const auto held = [&](int slot, uint64_t until) {
-    return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, until);
+  const auto held = [&](int slot) {
+    return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, end);
   };
-  if (held(p.slot, p.t0 + 1) || (clears && held(p.slot + 3, last_end)) ||
-      (p.matched && (held(p.slot + 1, p.t0 + last) || held(p.slot + 2, p.t0 + last))))
+  if (held(p.slot) || (clears && held(p.slot + 3)) ||
+      (p.matched && (held(p.slot + 1) || held(p.slot + 2))))
     return std::nullopt;
 
-  // Every access served when wanted: counts only, no waits.
-  const auto add = [&](int slot, memory::Access kind, uint64_t n) {
-    banks_[static_cast<size_t>(slot & 3)].account(kind, n);
-    count(slot, kind, n, 0, 0);
+  // A step's second access to a bank waits a cycle at one port.
+  const auto add = [&](int slot, memory::Access kind, uint64_t n, uint64_t pairs) {
+    const uint64_t waits = ports == 1 ? pairs : 0;
+    banks_[static_cast<size_t>(slot & 3)].account(kind, n, waits, waits);
+    count(slot, kind, n, waits, waits);
   };
-  add(p.slot, memory::Access::Read, 1);
-  add(p.slot, memory::Access::Write, 1);
-  add(p.slot + 3, memory::Access::Clear, clears);
+  add(p.slot, memory::Access::Read, 1, 0);
+  add(p.slot, memory::Access::Write, 1, 0);
+  add(p.slot + 3, memory::Access::Clear, clears, clears / 2);  // two a step from step 0
   if (p.matched) {
-    const uint64_t words = 2 * static_cast<uint64_t>(p.steps);  // two per column
-    add(p.slot + 1, memory::Access::Read, words);
-    add(p.slot + 2, memory::Access::Read, words);
+    add(p.slot + 1, memory::Access::Read, 2 * steps, steps);  // two words a column
+    add(p.slot + 2, memory::Access::Read, 2 * steps, steps);
   }
-  return Schedule{end, p.t0};  // step 0 got its ports at once
+  return Schedule{end, p.t0 + d - 1};  // step 0 got its ports
 }
 
 Cost RwSlices::process(EdflowToken& t, PatchToken& out) {

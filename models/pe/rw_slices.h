@@ -8,8 +8,10 @@
 //
 // Its cycles are those of its slice-RAM accesses: the four slices are
 // separate BRAM banks (ARRAY_PARTITION complete on the slice index,
-// models/memory/multiscale_slice_memory.h) and every access is served by
-// BramBank::access at the first cycle a port is free (memory.ports), plus
+// models/memory/multiscale_slice_memory.h) and every access is served at
+// the first cycle a port is free (memory.ports): by BramBank::access, or by
+// the same arithmetic in closed form where it is proven (per event, not per
+// word; memory.per_access_ports forces the former), plus
 // the fitted overheads of edflow_timing.h for what is not memory access.
 // With abmof.slice_clear=background the thesis's clear state machine
 // (§6.4.1) holds the spare slice's write ports after each rotation; this PE
@@ -56,8 +58,8 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   Cost process(EdflowToken& t, PatchToken& out) override;
   // Every access through BramBank::access (any port mode, holds).
   Schedule per_access(const Plan& p);
-  // The same schedule in closed form where no port can be contended
-  // (true dual port, no hold on the banks touched); nullopt otherwise.
+  // The same schedule in closed form where it is proven (no hold on the
+  // banks touched, at most two clears a step); nullopt otherwise.
   std::optional<Schedule> closed_form(const Plan& p);
   // One word access to slice `slot` wanted at `cycle`; returns the cycle served.
   uint64_t serve(int slot, uint64_t cycle, memory::Access kind, int64_t address);
@@ -76,7 +78,8 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   int64_t height_ = 0;            // rows (words_per_column_ x 32)
   int64_t words_per_column_ = 0;  // 128-bit words along y
   int clear_words_per_cycle_ = 1;
-  bool closed_form_ = false;  // true dual port and not memory.per_access_ports
+  uint64_t ports_per_kind_ = 2;  // ports a read, or a write, can use in a bank
+  bool closed_form_ = false;     // not memory.per_access_ports
   std::vector<memory::BramBank> banks_;  // one per slice slot
   std::vector<BankStats> bank_stats_;
   std::optional<memory::BackgroundClear> clear_;
