@@ -62,3 +62,28 @@ TEST(BramBank, AHoldTakesTheWritePortsUntilReleased) {
   EXPECT_EQ(sdp.release(10000), 512u);  // ran to its end
   EXPECT_THROW({ sdp.hold(0, 10, 1); sdp.hold(5, 10, 1); }, std::logic_error);
 }
+
+// The taken ports are kept in blocks of 64 cycles of a ring: a wait that
+// crosses into the next block, a hold ending inside a block, and a cycle a
+// whole ring later (the block reused) behave as cycle by cycle.
+TEST(BramBank, PortsAcrossBlocksOfTheRing) {
+  BramBank b({"sp", 1024, 32, PortMode::Single});
+  EXPECT_EQ(b.access(63, Access::Read), 63u);
+  EXPECT_EQ(b.access(63, Access::Read), 64u);  // waits into the next block
+  EXPECT_EQ(b.access(64, Access::Write), 65u);
+  EXPECT_EQ(b.access(62, Access::Read), 62u);  // earlier cycles of the block stay free
+  EXPECT_EQ(b.access(63, Access::Read), 66u);
+  EXPECT_EQ(b.counts().wait_cycles, 1u + 1u + 3u);
+  // A ring later (16384 cycles): the block holds newer cycles, all free.
+  EXPECT_EQ(b.access(63 + (1 << 14), Access::Read), 63u + (1 << 14));
+  EXPECT_EQ(b.access(64 + (1 << 14), Access::Read), 64u + (1 << 14));
+  EXPECT_EQ(b.access(63 + (1 << 14), Access::Read), 65u + (1 << 14));
+
+  BramBank t({"tdp", 1024, 32, PortMode::TrueDual});
+  t.hold(1000, 1090, 2);  // ends at cycle 1090, inside a block
+  EXPECT_EQ(t.access(1000, Access::Read), 1090u);
+  EXPECT_EQ(t.access(1000, Access::Read), 1090u);  // the second port
+  EXPECT_EQ(t.access(1000, Access::Clear), 1091u);
+  EXPECT_EQ(t.counts().conflicts, 3u);
+  EXPECT_EQ(t.counts().wait_cycles, 90u + 90u + 91u);
+}
