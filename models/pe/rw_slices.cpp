@@ -1,6 +1,7 @@
 #include "models/pe/rw_slices.h"
 
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "models/memory/multiscale_slice_memory.h"
@@ -192,6 +193,14 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
   // clear) is not part of that argument: a touched bank held during the
   // event takes the per-access path.
   if (!closed_form_) return std::nullopt;
+  // The argument above, checked: were it broken (a change to Stage's
+  // retire), the closed form would miss port conflicts with the previous
+  // event, which the per-access ring would see.
+  if (p.t0 <= last_end_ && events_ > 0)
+    throw std::logic_error(std::string(name()) + ": an event starts at cycle " +
+                           std::to_string(p.t0) + ", before the previous one's slice-RAM "
+                           "accesses ended (" + std::to_string(last_end_) +
+                           "); the closed-form port accounting needs memory.per_access_ports=true");
   const uint64_t steps = static_cast<uint64_t>(p.steps);
   const uint64_t clears = static_cast<uint64_t>(p.clears);
   if (clears > 2 * steps) return std::nullopt;
@@ -244,6 +253,8 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
   p.clears = work.words_cleared;
   const std::optional<Schedule> fast = closed_form(p);
   const Schedule sched = fast ? *fast : per_access(p);
+  last_end_ = sched.end;
+  ++events_;
 
   if (!p.matched) {
     out.t = std::move(t);

@@ -80,6 +80,8 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   int clear_words_per_cycle_ = 1;
   uint64_t ports_per_kind_ = 2;  // ports a read, or a write, can use in a bank
   bool closed_form_ = false;     // not memory.per_access_ports
+  uint64_t last_end_ = 0;        // the previous event's last access
+  uint64_t events_ = 0;
   std::vector<memory::BramBank> banks_;  // one per slice slot
   std::vector<BankStats> bank_stats_;
   std::optional<memory::BackgroundClear> clear_;
