@@ -51,12 +51,23 @@ class BramBank {
   // std::out_of_range for an address outside the bank (a model bug).
   uint64_t access(uint64_t cycle, Access kind, int64_t address = 0);
 
+  // n accesses of one kind the caller scheduled itself (a closed form of
+  // where access() would have served them), `conflicts` of them waiting
+  // `wait_cycles` in all. The caller must have proven that no port of this
+  // bank was shared with an access it did not count, and that no hold
+  // covers them (held_during): the ring of taken ports is not updated.
+  void account(Access kind, uint64_t n, uint64_t conflicts = 0, uint64_t wait_cycles = 0);
+
   // The write ports are taken every cycle of [from, until), writing
   // words_per_cycle zeros a cycle; release(at) ends the hold at `at` (the
   // clear restarts elsewhere, or finished) and counts the words cleared.
   void hold(uint64_t from, uint64_t until, int words_per_cycle);
   uint64_t release(uint64_t at);
   bool held_at(uint64_t cycle) const { return cycle >= hold_from_ && cycle < hold_until_; }
+  // A hold takes some cycle of [from, until].
+  bool held_during(uint64_t from, uint64_t until) const {
+    return hold_until_ > hold_from_ && hold_from_ <= until && hold_until_ > from;
+  }
 
   const BramBankCounts& counts() const { return counts_; }
   // 18 Kb primitive activations so far (word accesses x primitives per access).
@@ -69,17 +80,22 @@ class BramBank {
   // Ports taken per cycle, in a ring of cycles: the accesses of the PE that
   // owns a bank lie within a few hundred cycles of each other (a hold at
   // most 8192 ahead), so a ring of kWindow cycles is exact and O(1) (an
-  // entry whose cycle tag differs is free). Accesses more than kWindow
-  // cycles apart are not compared.
+  // entry whose cycle tag differs is free). Accesses more than kWindow - 64
+  // cycles apart are not compared. The ring holds blocks of 64 cycles, a
+  // bit per cycle and port: one event's accesses touch one or two 32-byte
+  // blocks of an 8 kB ring rather than a 16-byte slot per cycle of 256 kB
+  // (the cache misses were most of the cost of access()).
   static constexpr size_t kWindow = 1 << 14;
-  struct Slot {
-    uint64_t cycle = UINT64_MAX;
-    uint8_t taken = 0;  // bit per port
+  static constexpr int kBlockBits = 6;  // 64 cycles a block
+  static constexpr size_t kBlocks = kWindow >> kBlockBits;
+  struct Block {
+    uint64_t tag = UINT64_MAX;            // cycle >> kBlockBits
+    std::array<uint64_t, 2> taken{0, 0};  // per port, bit per cycle of the block
   };
   BramBankSpec spec_;
   Bram18kMapping mapping_;
   BramBankCounts counts_;
-  std::vector<Slot> used_;
+  std::vector<Block> used_;
   uint64_t hold_from_ = 0, hold_until_ = 0;
   int hold_words_per_cycle_ = 0;
 };
