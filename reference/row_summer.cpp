@@ -2,27 +2,24 @@
 
 namespace edflow::ref {
 
-void RowSummer::reset() {
-  for (int l = 0; l < kOffsets; ++l) sad_[l] = tag_nz_[l] = overlap_[l] = 0;
-  ref_nz_before_last_ = ref_nz_last_ = 0;
-}
+void RowSummer::reset() { sums_ = RowSums{}; }
 
 void RowSummer::add_column(int kx, const ColumnSads& c) {
   for (int l = 0; l < kOffsets; ++l) {
-    sad_[l] += c.sad[l];
-    tag_nz_[l] += c.tag_nonzero[l];
-    overlap_[l] += c.overlap[l];
+    sums_.sad[l] += c.sad[l];
+    sums_.tag_nz[l] += c.tag_nonzero[l];
+    sums_.overlap[l] += c.overlap[l];
   }
-  int last_group_start = ((cfg_.block - 1) / cfg_.npc) * cfg_.npc;
-  (kx >= last_group_start ? ref_nz_last_ : ref_nz_before_last_) += c.ref_nonzero;
+  (kx >= last_group_start(cfg_.block, cfg_.npc) ? sums_.ref_nz_last : sums_.ref_nz_before_last) +=
+      c.ref_nonzero;
 }
 
 bool RowSummer::ref_too_sparse(int l, FindingLog* log) const {
-  uint32_t exact = ref_nz_before_last_ + ref_nz_last_;
+  uint32_t exact = sums_.ref_nz_before_last + sums_.ref_nz_last;
   if (!cfg_.zero_count_in_inner_loop) return exact < static_cast<uint32_t>(cfg_.min_valid);
   // accumulateStreamScale0/1 add the group's count once per y offset: 7 times
   // for every earlier group, l + 1 times for the last group when checking l.
-  uint32_t counted = kOffsets * ref_nz_before_last_ + static_cast<uint32_t>(l + 1) * ref_nz_last_;
+  uint32_t counted = kOffsets * sums_.ref_nz_before_last + static_cast<uint32_t>(l + 1) * sums_.ref_nz_last;
   bool rejected = counted < static_cast<uint32_t>(cfg_.min_valid);
   if (exact != counted) note(log, Quirk::AbmofZeroCountInInnerLoop);
   if (!rejected && exact < static_cast<uint32_t>(cfg_.min_valid))
@@ -34,13 +31,13 @@ RowMin RowSummer::finish(FindingLog* log) {
   RowMin m;
   const uint32_t minv = static_cast<uint32_t>(cfg_.min_valid);
   for (int l = 0; l < kOffsets; ++l) {
-    uint32_t tnz = tag_nz_[l], ov = overlap_[l];
+    uint32_t tnz = sums_.tag_nz[l], ov = sums_.overlap[l];
     if (tnz > 511 || ov > 511) {
       note(log, Quirk::AbmofValidCount9BitWrap);
       if (cfg_.valid_count_9bit) tnz &= 511, ov &= 511;
     }
     bool outlier = ref_too_sparse(l, log) || tnz < minv || ov < minv;
-    block_sad_[l] = outlier ? kInvalidSad : static_cast<uint16_t>(sad_[l]);
+    block_sad_[l] = outlier ? kInvalidSad : static_cast<uint16_t>(sums_.sad[l]);
     if (l == 0 || block_sad_[l] < m.sad) {  // strict: the first minimum wins
       m.sad = block_sad_[l];
       m.y_index = static_cast<uint8_t>(l);

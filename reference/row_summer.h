@@ -25,6 +25,21 @@ struct RowSummerConfig {
   bool valid_count_9bit = true;         // as built
 };
 
+// What RowSummer accumulates over the b columns of one x offset: the block
+// SAD, TB non-zero and overlap sums per y offset, and the RB non-zero
+// pixels split at the last NPC column group (for the as-built quirk).
+struct RowSums {
+  uint32_t sad[kOffsets];
+  uint32_t tag_nz[kOffsets];
+  uint32_t overlap[kOffsets];
+  uint32_t ref_nz_before_last;  // RB non-zero pixels in all but the last column group
+  uint32_t ref_nz_last;         // ... in the last group
+};
+
+// The first column of the last NPC group (reOrderStreamScale* hands out
+// NPC columns per step): columns from here on are the last group.
+inline int last_group_start(int block, int npc) { return ((block - 1) / npc) * npc; }
+
 struct RowMin {
   uint16_t sad = kInvalidSad;  // minimum block SAD over y offsets (0x7fff: all rejected)
   uint8_t y_index = 0;         // its y offset index 0..2r, first minimum wins
@@ -35,6 +50,10 @@ class RowSummer {
   explicit RowSummer(const RowSummerConfig& cfg) : cfg_(cfg) {}
   void reset();
   void add_column(int kx, const ColumnSads& c);
+  // All b add_column calls of an x offset at once (the fused kernel's
+  // sums, reference/block_sums.h), replacing what was accumulated.
+  void load(const RowSums& s) { sums_ = s; }
+  const RowSums& sums() const { return sums_; }
   // Block SADs after the checks (0x7fff where rejected), then the minimum.
   RowMin finish(FindingLog* log);
   const uint16_t* block_sads() const { return block_sad_; }
@@ -42,11 +61,7 @@ class RowSummer {
  private:
   bool ref_too_sparse(int l, FindingLog* log) const;
   RowSummerConfig cfg_;
-  uint32_t sad_[kOffsets]{};
-  uint32_t tag_nz_[kOffsets]{};
-  uint32_t overlap_[kOffsets]{};
-  uint32_t ref_nz_before_last_ = 0;  // RB non-zero pixels in all but the last column group
-  uint32_t ref_nz_last_ = 0;         // ... in the last group
+  RowSums sums_{};
   uint16_t block_sad_[kOffsets]{};
 };
 

@@ -3,17 +3,23 @@
 namespace edflow::ref {
 
 ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const {
+  RowSums sums[kOffsets];
+  block_sums(patch, cfg_, sums);
+  return finish(sums, log, work);
+}
+
+ScaleMatch ScaleMatcher::match_simple(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const {
+  RowSums sums[kOffsets];
+  block_sums_simple(patch, cfg_, sums);
+  return finish(sums, log, work);
+}
+
+ScaleMatch ScaleMatcher::finish(const RowSums sums[kOffsets], FindingLog* log, ScaleWork* work) const {
   const int b = cfg_.block;
   RowSummer rows(cfg_);
   FindStreamMin fmin;
-  ColumnSads c;
-  const ColSadBatch cols(patch, b);  // col_sad on every pair, prepared once per patch
   for (int i = 0; i < kOffsets; ++i) {
-    rows.reset();
-    for (int kx = 0; kx < b; ++kx) {
-      cols.column(kx, i, &c);
-      rows.add_column(kx, c);
-    }
+    rows.load(sums[i]);
     fmin.push(i, rows.finish(log));
   }
   // reOrderStreamScale0 hands out NPC columns at a time: at the last x

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 
+#include "reference/block_sums.h"
 #include "reference/find_stream_min.h"
 #include "reference/finding_log.h"
 #include "reference/match_patch.h"
@@ -24,10 +25,16 @@ struct ScaleWork {
 class ScaleMatcher {
  public:
   explicit ScaleMatcher(const RowSummerConfig& cfg) : cfg_(cfg) {}
+  // The fused kernel's sums (reference/block_sums.h) through RowSummer's
+  // checks and FindStreamMin.
   ScaleMatch match(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const;
+  // The same, column by column as the PEs pass them (col_sad, then
+  // RowSummer::add_column): what match() is tested against.
+  ScaleMatch match_simple(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const;
   const RowSummerConfig& config() const { return cfg_; }
 
  private:
+  ScaleMatch finish(const RowSums sums[kOffsets], FindingLog* log, ScaleWork* work) const;
   RowSummerConfig cfg_;
 };
 

@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "io/event_stream.h"
-#include "reference/row_summer.h"
 #include "reference/scale_matcher.h"
 #include "reference/sfast_as_built.h"
 
@@ -73,26 +72,13 @@ nlohmann::json sad_block_match(double density, int repeats) {
       }
   });
   sads /= static_cast<uint64_t>(repeats);
-  // The same match through the simple col_sad on every column pair (the
-  // kernel's definition), so the fast path's gain is measured in one run.
+  // The same match through the per-column path (col_sad per pair, then
+  // RowSummer::add_column: the kernel's definition), so the fused kernel's
+  // gain is measured in one run.
   uint64_t sink_simple = 0;
   const double t_simple = best_of(repeats, [&] {
     for (int v = 0; v < vectors; ++v)
-      for (int s = 0; s < 3; ++s) {
-        const ref::MatchPatch& p = patches[s][v % kPatches];
-        ref::RowSummer rows(ref::RowSummerConfig{kBlocks[s], kMinValid[s], s < 2, 3, true});
-        ref::FindStreamMin fmin;
-        ref::ColumnSads c;
-        for (int i = 0; i < ref::kOffsets; ++i) {
-          rows.reset();
-          for (int kx = 0; kx < kBlocks[s]; ++kx) {
-            ref::col_sad(p.ref[kx], p.tag[kx + i], kBlocks[s], false, &c);
-            rows.add_column(kx, c);
-          }
-          fmin.push(i, rows.finish(nullptr));
-        }
-        sink_simple += fmin.result().min_sad;
-      }
+      for (int s = 0; s < 3; ++s) sink_simple += matchers[s].match_simple(patches[s][v % kPatches], nullptr, nullptr).min_sad;
   });
   return {{"vectors_per_s", vectors / t},
           {"simple_col_sad_vectors_per_s", vectors / t_simple},

@@ -1,0 +1,36 @@
+// ColSad and RowSummer's accumulation fused for one scale (§6.4.3 PEs 4-5;
+// HLS colStreamToColSumScale* + the sums of accumulateStreamScale*): the
+// RowSums of every x offset of a patch, computed in one pass instead of
+// (2r+1) b ColumnSads stored and added again by RowSummer::add_column.
+//
+// Per x offset, the 7 y-offset SADs are accumulated in registers over the b
+// columns (one masked unaligned search-column load and one vpsadbw/psadbw
+// per column and offset; two columns per register when b <= 16) and reduced
+// once; the non-zero and overlap counts come from per-column bitmasks and
+// popcount: overlap(i, l) = sum over kx of popcount(RB[kx] & (SA[kx+i] >> l)).
+// The patch is prepared once (masks, the int8 bias of signed counts).
+//
+// Equal to b col_sad + RowSummer::add_column calls per x offset with either
+// kernel (tests/reference/test_block_sums.cpp); lanes past the block need
+// not be zero. The kernel is chosen once at run time: AVX2 when the CPU has
+// it, else SSE2 (scalar col_sad without SSE2).
+#pragma once
+#include "reference/match_patch.h"
+#include "reference/row_summer.h"
+
+namespace edflow::ref {
+
+// sums[i]: the x offset i (-3 + i) of the patch, for cfg.block and cfg.npc.
+void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]);
+
+// The same sums the way the hardware forms them (col_sad per column pair,
+// RowSummer::add_column), the definition the fast kernels are tested against.
+void block_sums_simple(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]);
+
+enum class BlockSumKernel { Portable, Avx2 };  // Portable: SSE2, or scalar without it
+BlockSumKernel block_sum_kernel();
+// Selects a kernel for every later call (tests compare both); false if the
+// CPU lacks it.
+bool set_block_sum_kernel(BlockSumKernel k);
+
+}  // namespace edflow::ref
