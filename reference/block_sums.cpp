@@ -52,7 +52,8 @@ struct Prepared {
   alignas(32) uint8_t tag_biased[MatchPatch::kMaxArea][kTag];  // signed counts only
   const uint8_t (*tag)[kTag];  // SA as the SADs read it: p.tag, or tag_biased
   uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
-  uint64_t tag_mask[MatchPatch::kMaxArea];   // bit y: SA[x][y] != 0, y < 48
+  // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l
+  uint32_t tag_window[MatchPatch::kMaxArea][kOffsets];
 };
 
 EDFLOW_INLINE __m128i load(const uint8_t* a) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(a)); }
@@ -84,7 +85,8 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
   const int area = b + 2 * MatchPatch::kRadius;
   for (int x = 0; x < area; ++x) {
     const __m128i v0 = load(p.tag[x]), v1 = load(p.tag[x] + 16), v2 = load(p.tag[x] + 32);
-    q->tag_mask[x] = nonzero_bits(v0) | uint64_t{nonzero_bits(v1)} << 16 | uint64_t{nonzero_bits(v2)} << 32;
+    const uint64_t nz = nonzero_bits(v0) | uint64_t{nonzero_bits(v1)} << 16 | uint64_t{nonzero_bits(v2)} << 32;
+    for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = static_cast<uint32_t>(nz >> l) & block_bits;
     if (sgn) {
       store(q->tag_biased[x], _mm_xor_si128(v0, bias));
       store(q->tag_biased[x] + 16, _mm_xor_si128(v1, bias));
@@ -107,11 +109,9 @@ EDFLOW_INLINE void ref_counts(const Prepared& q, const RowSummerConfig& cfg, Row
 // TB non-zero pixels of window l of every search column, summed over the b
 // columns of each x offset: a window of columns slid by one per x offset.
 EDFLOW_INLINE void tag_counts(const Prepared& q, int b, RowSums sums[kOffsets]) {
-  const uint64_t block_bits = (uint64_t{1} << b) - 1;
   uint8_t n[MatchPatch::kMaxArea][kOffsets];
   for (int x = 0; x < b + 2 * MatchPatch::kRadius; ++x)
-    for (int l = 0; l < kOffsets; ++l)
-      n[x][l] = static_cast<uint8_t>(std::popcount((q.tag_mask[x] >> l) & block_bits));
+    for (int l = 0; l < kOffsets; ++l) n[x][l] = static_cast<uint8_t>(std::popcount(q.tag_window[x][l]));
   uint32_t sum[kOffsets] = {};
   for (int kx = 0; kx < b; ++kx)
     for (int l = 0; l < kOffsets; ++l) sum[l] += n[kx][l];
@@ -123,15 +123,13 @@ EDFLOW_INLINE void tag_counts(const Prepared& q, int b, RowSums sums[kOffsets]) 
   }
 }
 
-// Pixels non-zero in both RB column kx and SA column kx + i at y offset l;
-// RB's mask has no bits past b, so the search mask needs none.
-EDFLOW_INLINE void overlap_counts(const Prepared& q, int b, int i, RowSums* s) {
-  uint32_t ov[kOffsets] = {};
-  for (int kx = 0; kx < b; ++kx) {
-    const uint64_t r = q.ref_mask[kx], t = q.tag_mask[kx + i];
-    for (int l = 0; l < kOffsets; ++l) ov[l] += static_cast<uint32_t>(std::popcount(r & (t >> l)));
-  }
-  for (int l = 0; l < kOffsets; ++l) s->overlap[l] = ov[l];
+// Pixels non-zero in both RB column kx and its TB windows in SA column
+// kx + i, added per y offset. Called from the SAD loops, so the scalar
+// popcounts run beside the vector SADs.
+EDFLOW_INLINE void add_overlap(const Prepared& q, int kx, int i, uint32_t ov[kOffsets]) {
+  const uint32_t r = q.ref_mask[kx];
+  const uint32_t* t = q.tag_window[kx + i];
+  for (int l = 0; l < kOffsets; ++l) ov[l] += static_cast<uint32_t>(std::popcount(r & t[l]));
 }
 
 // The 7 totals of accumulators holding two 64-bit partial sums each (< 2^32).
@@ -161,7 +159,9 @@ void sums_sse2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOf
   for (int i = 0; i < kOffsets; ++i) {
     __m128i acc[kOffsets];
     for (auto& a : acc) a = _mm_setzero_si128();
+    uint32_t ov[kOffsets] = {};
     for (int kx = 0; kx < b; ++kx) {
+      add_overlap(q, kx, i, ov);
       const uint8_t* t = q.tag[kx + i];
       const __m128i r0 = _mm_load_si128(reinterpret_cast<const __m128i*>(q.ref[kx]));
       const __m128i r1 = _mm_load_si128(reinterpret_cast<const __m128i*>(q.ref[kx] + 16));
@@ -172,7 +172,7 @@ void sums_sse2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOf
       }
     }
     reduce7(acc, sums[i].sad);
-    overlap_counts(q, b, i, &sums[i]);
+    for (int l = 0; l < kOffsets; ++l) sums[i].overlap[l] = ov[l];
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
   }
@@ -221,8 +221,10 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   for (int i = 0; i < kOffsets; ++i) {
     __m256i acc[kOffsets];
     for (auto& a : acc) a = _mm256_setzero_si256();
+    uint32_t ov[kOffsets] = {};
     if (kWide) {
       for (int kx = 0; kx < b; ++kx) {
+        add_overlap(q, kx, i, ov);
         const uint8_t* t = q.tag[kx + i];
         const __m256i r = _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx]));
         for (int l = 0; l < kOffsets; ++l)
@@ -231,6 +233,8 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
     } else {
       for (int kx = 0; kx < b; kx += 2) {
         const bool pair = kx + 1 < b;
+        add_overlap(q, kx, i, ov);
+        if (pair) add_overlap(q, kx + 1, i, ov);
         const __m256i mk = pair ? m : m_lo;
         const uint8_t* t0 = q.tag[kx + i];
         const uint8_t* t1 = q.tag[kx + i + (pair ? 1 : 0)];  // inside SA; masked off when alone
@@ -240,7 +244,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
       }
     }
     reduce7_avx2(acc, sums[i].sad);
-    overlap_counts(q, b, i, &sums[i]);
+    for (int l = 0; l < kOffsets; ++l) sums[i].overlap[l] = ov[l];
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
   }
