@@ -1,5 +1,7 @@
 #include "reference/row_summer.h"
 
+#include <algorithm>
+
 namespace edflow::ref {
 
 void RowSummer::reset() { sums_ = RowSums{}; }
@@ -28,22 +30,21 @@ bool RowSummer::ref_too_sparse(int l, FindingLog* log) const {
 }
 
 RowMin RowSummer::finish(FindingLog* log) {
-  RowMin m;
   const uint32_t minv = static_cast<uint32_t>(cfg_.min_valid);
+  // (SAD << 3) | y index: the smallest key is the first minimum over y, found
+  // without a data-dependent branch per offset.
+  uint32_t best = ~0u;
   for (int l = 0; l < kOffsets; ++l) {
     uint32_t tnz = sums_.tag_nz[l], ov = sums_.overlap[l];
     if (tnz > 511 || ov > 511) {
       note(log, Quirk::AbmofValidCount9BitWrap);
       if (cfg_.valid_count_9bit) tnz &= 511, ov &= 511;
     }
-    bool outlier = ref_too_sparse(l, log) || tnz < minv || ov < minv;
+    const bool outlier = ref_too_sparse(l, log) | (tnz < minv) | (ov < minv);
     block_sad_[l] = outlier ? kInvalidSad : static_cast<uint16_t>(sums_.sad[l]);
-    if (l == 0 || block_sad_[l] < m.sad) {  // strict: the first minimum wins
-      m.sad = block_sad_[l];
-      m.y_index = static_cast<uint8_t>(l);
-    }
+    best = std::min(best, uint32_t{block_sad_[l]} << 3 | static_cast<uint32_t>(l));
   }
-  return m;
+  return RowMin{static_cast<uint16_t>(best >> 3), static_cast<uint8_t>(best & 7)};
 }
 
 }  // namespace edflow::ref
