@@ -52,9 +52,18 @@ struct Prepared {
   alignas(32) uint8_t tag_biased[MatchPatch::kMaxArea][kTag];  // signed counts only
   const uint8_t (*tag)[kTag];  // SA as the SADs read it: p.tag, or tag_biased
   uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
-  // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l
-  uint32_t tag_window[MatchPatch::kMaxArea][kOffsets];
+  // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l; zero for
+  // the columns past SA the packing below reaches.
+  uint32_t tag_window[MatchPatch::kMaxArea + 3][kOffsets];
+  // The overlap masks of kPack(b) columns side by side in one word (the sum
+  // of their popcounts is the popcount of the word): RB columns g kPack ..,
+  // and the TB windows of SA columns x, x + 1, .. in the same fields.
+  uint64_t ref_packed[MatchPatch::kMaxBlock];
+  uint64_t tag_packed[MatchPatch::kMaxArea][kOffsets];
 };
+
+// Columns per packed overlap word: 2 x 32 bits, or 4 x 16 when b <= 16.
+constexpr int pack_for(bool wide) { return wide ? 2 : 4; }
 
 EDFLOW_INLINE __m128i load(const uint8_t* a) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(a)); }
 EDFLOW_INLINE void store(uint8_t* a, __m128i v) { _mm_storeu_si128(reinterpret_cast<__m128i*>(a), v); }
@@ -94,6 +103,20 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
     }
   }
   q->tag = sgn ? q->tag_biased : p.tag;
+  const int pack = pack_for(b > 16), width = 64 / pack;
+  for (int x = area; x < area + pack - 1; ++x)
+    for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = 0;
+  for (int g = 0; g * pack < b; ++g) {
+    uint64_t r = 0;
+    for (int j = 0; j < pack && g * pack + j < b; ++j) r |= uint64_t{q->ref_mask[g * pack + j]} << (width * j);
+    q->ref_packed[g] = r;
+  }
+  for (int x = 0; x < area; ++x)
+    for (int l = 0; l < kOffsets; ++l) {
+      uint64_t t = 0;
+      for (int j = 0; j < pack; ++j) t |= uint64_t{q->tag_window[x + j][l]} << (width * j);
+      q->tag_packed[x][l] = t;
+    }
 }
 
 // RB non-zero pixels per column group, the same for every x offset.
@@ -123,12 +146,14 @@ EDFLOW_INLINE void tag_counts(const Prepared& q, int b, RowSums sums[kOffsets]) 
   }
 }
 
-// Pixels non-zero in both RB column kx and its TB windows in SA column
-// kx + i, added per y offset. Called from the SAD loops, so the scalar
-// popcounts run beside the vector SADs.
-EDFLOW_INLINE void add_overlap(const Prepared& q, int kx, int i, uint32_t ov[kOffsets]) {
-  const uint32_t r = q.ref_mask[kx];
-  const uint32_t* t = q.tag_window[kx + i];
+// Pixels non-zero in both RB and TB, added per y offset for the kPack
+// columns of group g at x offset i (RB's masks have no bits past b, so the
+// windows need none). Called from the SAD loops, so the scalar popcounts
+// run beside the vector SADs.
+template <int kPack>
+EDFLOW_INLINE void add_overlap(const Prepared& q, int g, int i, uint32_t ov[kOffsets]) {
+  const uint64_t r = q.ref_packed[g];
+  const uint64_t* t = q.tag_packed[g * kPack + i];
   for (int l = 0; l < kOffsets; ++l) ov[l] += static_cast<uint32_t>(std::popcount(r & t[l]));
 }
 
@@ -161,7 +186,8 @@ void sums_sse2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOf
     for (auto& a : acc) a = _mm_setzero_si128();
     uint32_t ov[kOffsets] = {};
     for (int kx = 0; kx < b; ++kx) {
-      add_overlap(q, kx, i, ov);
+      constexpr int kPack = pack_for(kWide);
+      if (kx % kPack == 0) add_overlap<kPack>(q, kx / kPack, i, ov);
       const uint8_t* t = q.tag[kx + i];
       const __m128i r0 = _mm_load_si128(reinterpret_cast<const __m128i*>(q.ref[kx]));
       const __m128i r1 = _mm_load_si128(reinterpret_cast<const __m128i*>(q.ref[kx] + 16));
@@ -224,7 +250,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
     uint32_t ov[kOffsets] = {};
     if (kWide) {
       for (int kx = 0; kx < b; ++kx) {
-        add_overlap(q, kx, i, ov);
+        if (kx % 2 == 0) add_overlap<2>(q, kx / 2, i, ov);
         const uint8_t* t = q.tag[kx + i];
         const __m256i r = _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx]));
         for (int l = 0; l < kOffsets; ++l)
@@ -233,8 +259,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
     } else {
       for (int kx = 0; kx < b; kx += 2) {
         const bool pair = kx + 1 < b;
-        add_overlap(q, kx, i, ov);
-        if (pair) add_overlap(q, kx + 1, i, ov);
+        if (kx % 4 == 0) add_overlap<4>(q, kx / 4, i, ov);
         const __m256i mk = pair ? m : m_lo;
         const uint8_t* t0 = q.tag[kx + i];
         const uint8_t* t1 = q.tag[kx + i + (pair ? 1 : 0)];  // inside SA; masked off when alone
