@@ -49,8 +49,10 @@ struct Prepared {
   // RB masked to the b lanes of the block, plus a zero column after the
   // last (the partner of an odd last column when two share a register).
   alignas(32) uint8_t ref[MatchPatch::kMaxBlock + 1][MatchPatch::kRefStride];
-  alignas(32) uint8_t tag_biased[MatchPatch::kMaxArea][kTag];  // signed counts only
-  const uint8_t (*tag)[kTag];  // SA as the SADs read it: p.tag, or tag_biased
+  // SA (+ bias) on 64-byte rows: the 32-byte window loads at lanes l .. l+31
+  // (l <= 6) never cross a cache line, where half of them do on the
+  // patch's 48-byte rows.
+  alignas(64) uint8_t tag[MatchPatch::kMaxArea][64];
   uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
   // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l; zero for
   // the columns past SA the packing below reaches.
@@ -96,13 +98,10 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
     const __m128i v0 = load(p.tag[x]), v1 = load(p.tag[x] + 16), v2 = load(p.tag[x] + 32);
     const uint64_t nz = nonzero_bits(v0) | uint64_t{nonzero_bits(v1)} << 16 | uint64_t{nonzero_bits(v2)} << 32;
     for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = static_cast<uint32_t>(nz >> l) & block_bits;
-    if (sgn) {
-      store(q->tag_biased[x], _mm_xor_si128(v0, bias));
-      store(q->tag_biased[x] + 16, _mm_xor_si128(v1, bias));
-      store(q->tag_biased[x] + 32, _mm_xor_si128(v2, bias));
-    }
+    store(q->tag[x], _mm_xor_si128(v0, bias));
+    store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
+    store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
   }
-  q->tag = sgn ? q->tag_biased : p.tag;
   const int pack = pack_for(b > 16), width = 64 / pack;
   for (int x = area; x < area + pack - 1; ++x)
     for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = 0;
