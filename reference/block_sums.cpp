@@ -42,7 +42,7 @@ namespace {
 
 #define EDFLOW_INLINE inline __attribute__((always_inline))
 
-constexpr int kTag = MatchPatch::kTagStride;
+constexpr int kRow = 64;  // bytes per prepared SA column (one cache line)
 
 // The patch as the kernels read it, prepared once per scale and event.
 struct Prepared {
@@ -52,7 +52,7 @@ struct Prepared {
   // SA (+ bias) on 64-byte rows: the 32-byte window loads at lanes l .. l+31
   // (l <= 6) never cross a cache line, where half of them do on the
   // patch's 48-byte rows.
-  alignas(64) uint8_t tag[MatchPatch::kMaxArea][64];
+  alignas(kRow) uint8_t tag[MatchPatch::kMaxArea][kRow];
   uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
   // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l; zero for
   // the columns past SA the packing below reaches.

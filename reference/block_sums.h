@@ -20,7 +20,8 @@
 
 namespace edflow::ref {
 
-// sums[i]: the x offset i (-3 + i) of the patch, for cfg.block and cfg.npc.
+// sums[i]: the x offset i (-3 + i) of the patch, for cfg.block (1 ..
+// MatchPatch::kMaxBlock) and cfg.npc.
 void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]);
 
 // The same sums the way the hardware forms them (col_sad per column pair,
