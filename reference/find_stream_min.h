@@ -22,10 +22,10 @@ class FindStreamMin {
  public:
   void reset() { best_ = ScaleMatch{}; }
   void push(int x_index, const RowMin& row) {
-    if (row.sad < best_.min_sad) {
-      best_.min_sad = row.sad;
-      best_.code = static_cast<uint8_t>((row.y_index << 3) | x_index);
-    }
+    // Selects rather than branches: which x offset wins depends on the data.
+    const bool smaller = row.sad < best_.min_sad;
+    best_.min_sad = smaller ? row.sad : best_.min_sad;
+    best_.code = smaller ? static_cast<uint8_t>((row.y_index << 3) | x_index) : best_.code;
   }
   const ScaleMatch& result() const { return best_; }
 
