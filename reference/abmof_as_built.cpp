@@ -103,8 +103,15 @@ void AbmofAsBuilt::rw_slices(int scale, const Event& e, uint8_t slot, bool match
 
 MatchPatch AbmofAsBuilt::read_patch(int scale, const Event& e, uint8_t slot,
                                     InitOffset init) const {
-  return slices_.read_patch(scale, static_cast<uint8_t>(slot + 1), static_cast<uint8_t>(slot + 2),
-                            e.x, e.y, init, block_[static_cast<size_t>(scale)], log_);
+  MatchPatch p;
+  read_patch(scale, e, slot, init, p);
+  return p;
+}
+
+void AbmofAsBuilt::read_patch(int scale, const Event& e, uint8_t slot, InitOffset init,
+                              MatchPatch& into) const {
+  slices_.read_patch(scale, static_cast<uint8_t>(slot + 1), static_cast<uint8_t>(slot + 2), e.x, e.y,
+                     init, block_[static_cast<size_t>(scale)], log_, into);
 }
 
 FlowDecision AbmofAsBuilt::decide(const Event& e, const std::array<ScaleMatch, 3>& m,

@@ -162,6 +162,8 @@ class AbmofAsBuilt {
   }
   // rwSlices<s> reads: RB from slot+1 and SA from slot+2, as a copy.
   MatchPatch read_patch(int scale, const Event& e, uint8_t slot, InitOffset init) const;
+  // The same into `into`, which must be as a fresh MatchPatch.
+  void read_patch(int scale, const Event& e, uint8_t slot, InitOffset init, MatchPatch& into) const;
   // Mean time of slice slot+1 minus that of slot+2 (see AbmofResult).
   double slice_interval_us(uint8_t slot) const;
   const ScaleMatcher& matcher(int scale) const { return matchers_[static_cast<size_t>(scale)]; }

@@ -84,8 +84,15 @@ bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int ro
 MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x,
                                         uint32_t y, InitOffset init, int block,
                                         FindingLog* log) const {
-  constexpr int r = MatchPatch::kRadius;
   MatchPatch p;
+  read_patch(scale, ref_slot, tag_slot, x, y, init, block, log, p);
+  return p;
+}
+
+void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x,
+                                  uint32_t y, InitOffset init, int block, FindingLog* log,
+                                  MatchPatch& p) const {
+  constexpr int r = MatchPatch::kRadius;
   p.block = block;
   p.signed_counts = polarity_ == SlicePolarity::Signed;
   const int h = block / 2 + r;  // half width of the column the hardware reads
@@ -106,7 +113,6 @@ MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag
   }
   p.out_of_range = !ok;
   if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);
-  return p;
 }
 
 }  // namespace edflow::ref

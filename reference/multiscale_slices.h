@@ -69,6 +69,10 @@ class MultiscaleSlices {
   // reads 0 and sets out_of_range (the C model reads out of bounds there).
   MatchPatch read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
                         InitOffset init, int block, FindingLog* log) const;
+  // The same into p, which must be as a fresh MatchPatch (its lanes beyond
+  // the block are read as 0): a pooled patch, reset when taken.
+  void read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
+                  InitOffset init, int block, FindingLog* log, MatchPatch& p) const;
 
   uint8_t pixel(int scale, uint8_t slot, int col, int row) const {
     return mem_[scale][index(scale, slot, col, row)];

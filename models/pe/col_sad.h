@@ -15,26 +15,21 @@ namespace edflow::pe {
 class ColSad : public Stage<PatchToken, EdflowToken> {
  public:
   ColSad(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-         sim::TimedFifo<PatchToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx,
-         int scale)
+         InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
         sad_ops_(stat_group().counter("sad_ops", "ops", "4-bit absolute differences entering a block SAD")),
         sad_ops_computed_(stat_group().counter("sad_ops_computed", "ops",
                                                "absolute differences computed, with the NPC padding lanes")) {}
 
  private:
-  Cost process(PatchToken& p, EdflowToken& out) override {
+  Cost process(PatchToken& p, EdflowToken&) override {
     const auto s = static_cast<size_t>(scale_);
-    if (!p.t.matched) {
-      out = std::move(p.t);
-      return {1, 1};
-    }
-    auto& work = p.t.result.work.scale[s];
-    ctx_.at(p.t.e);
-    p.t.match[s] = ctx_.abmof.matcher(scale_).match(*p.patch, &ctx_.log, &work);
+    if (!p.t->matched) return {1, 1};  // Stage hands the token on, the patch back to its pool
+    auto& work = p.t->result.work.scale[s];
+    ctx_.at(p.t->e);
+    p.t->match[s] = ctx_.abmof.matcher(scale_).match(*p.patch, &ctx_.log, &work);
     sad_ops_ += work.sad_ops;
     sad_ops_computed_ += work.sad_ops_computed;
-    out = std::move(p.t);
     const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.colsad_overhead(scale_));
     return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
   }

@@ -4,9 +4,7 @@ namespace edflow::pe {
 
 DensityCheckAndFeedback::DensityCheckAndFeedback(const sc_core::sc_module_name& n,
                                                  const sim::ClockDomain& clk,
-                                                 sim::TimedFifo<EdflowToken>& in,
-                                                 sim::TimedFifo<EdflowToken>& out,
-                                                 EdflowContext& ctx)
+                                                 InFifo& in, OutFifo& out, EdflowContext& ctx)
     : Stage(n, clk, in, out),
       ctx_(ctx),
       valid_(stat_group().counter("valid_vectors", "events", "matched events with a valid flow vector")),

@@ -13,8 +13,7 @@ namespace edflow::pe {
 class DensityCheckAndFeedback : public Stage<EdflowToken> {
  public:
   DensityCheckAndFeedback(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                          sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                          EdflowContext& ctx);
+                          InFifo& in, OutFifo& out, EdflowContext& ctx);
   uint64_t valid() const { return valid_.value(); }
 
  private:

@@ -12,7 +12,7 @@ namespace edflow::pe {
 class DvsInterface : public Stage<EdflowToken> {
  public:
   DvsInterface(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-               sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+               InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         selected_(stat_group().counter("selected", "events", "events sent to block matching")),
         skipped_(stat_group().counter("skipped_half_full", "events",

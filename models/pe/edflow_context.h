@@ -5,6 +5,7 @@
 #pragma once
 #include "models/bus/dvs_event.h"
 #include "models/pe/edflow_registers.h"
+#include "models/pe/edflow_token.h"
 #include "models/pe/edflow_timing.h"
 #include "reference/abmof_as_built.h"
 #include "reference/efast.h"
@@ -26,6 +27,8 @@ struct EdflowContext {
   // The EFAST corner detector, when it replaces SFAST (else null).
   ref::Efast* efast;
   const EfastTiming& efast_timing;
+  // The matched events' pixel patches, by handle (RWSlices -> ColSad).
+  PatchPool& patches;
 
   // Quirks found by the next call belong to this event.
   void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }

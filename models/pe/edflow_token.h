@@ -2,6 +2,8 @@
 // configuration sampled when it entered each IP, and each stage's result.
 // The RWSlices -> ColSad hop also carries the pixels read from slice memory
 // (PatchToken), so matching can run after later events were accumulated.
+// Both travel by handle (token_pool.h): the FIFOs hold TokenRef (8 B) and
+// PatchToken (16 B), each PE works on the pooled record in place.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -9,10 +11,12 @@
 #include <optional>
 
 #include "models/bus/dvs_event.h"
+#include "models/pe/token_pool.h"
 #include "reference/abmof_as_built.h"
 #include "reference/efast.h"
 #include "reference/sfast_as_built.h"
 #include "reference/sfast_ranker.h"
+#include "sim/timed_fifo.h"
 
 namespace edflow::pe {
 
@@ -42,17 +46,27 @@ struct EdflowToken {
   ref::AbmofResult result;
 };
 
+// The per-event records of a platform, and their handle.
+using TokenPool = Pool<EdflowToken>;
+using TokenRef = TokenPool::Ref;
+// The matched events' pixels, pooled per IP (RWSlices takes one per scale,
+// it goes back when ColSad is done with it).
+using PatchPool = Pool<ref::MatchPatch>;
+using PatchRef = PatchPool::Ref;
+
 struct PatchToken {
-  EdflowToken t;
-  // Only for matched events. On the heap: the token moves through 2-3
-  // FIFOs per scale, and a pointer moves where a 2.8 KB patch would be
-  // copied 3 times per hop.
-  std::unique_ptr<ref::MatchPatch> patch;
+  TokenRef t;
+  PatchRef patch;  // only for matched events
 };
 
+// The streams between the PEs: an event stream carries token handles, a
+// column stream the token with its patch.
+using TokenFifo = sim::TimedFifo<TokenRef>;
+using PatchFifo = sim::TimedFifo<PatchToken>;
+
 inline sim::Tick& stream_end(EdflowToken& t) { return t.stream_end; }
-inline sim::Tick& stream_end(PatchToken& t) { return t.t.stream_end; }
+inline sim::Tick& stream_end(PatchToken& t) { return t.t->stream_end; }
 inline const DvsEvent& event_of(const EdflowToken& t) { return t.e; }
-inline const DvsEvent& event_of(const PatchToken& t) { return t.t.e; }
+inline const DvsEvent& event_of(const PatchToken& t) { return t.t->e; }
 
 }  // namespace edflow::pe

@@ -14,7 +14,7 @@ namespace edflow::pe {
 class EfastCheckIdx : public Stage<EdflowToken> {
  public:
   EfastCheckIdx(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+                InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         inner_streaks_(stat_group().counter("inner_streaks", "events",
                                             "events whose inner circle held a streak")) {}

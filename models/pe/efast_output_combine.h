@@ -14,8 +14,7 @@ namespace edflow::pe {
 class EfastOutputCombine : public Stage<EdflowToken> {
  public:
   EfastOutputCombine(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                     sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                     EdflowContext& ctx)
+                     InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         corners_(stat_group().counter("corners", "events", "events flagged as corners")) {}
 

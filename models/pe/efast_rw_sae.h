@@ -16,7 +16,7 @@ namespace edflow::pe {
 class EfastRwSae : public Stage<EdflowToken> {
  public:
   EfastRwSae(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-             sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+             InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         reads_(stat_group().counter("sae_pixels_read", "words", "SAE reads of circle pixels")),
         writes_(stat_group().counter("sae_words_written", "words", "SAE timestamp writes")),

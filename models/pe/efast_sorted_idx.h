@@ -15,8 +15,7 @@ namespace edflow::pe {
 class EfastSortedIdx : public Stage<EdflowToken> {
  public:
   EfastSortedIdx(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                 sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                 EdflowContext& ctx)
+                 InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         compares_(stat_group().counter("compares", "ops",
                                        "32-bit timestamp comparisons (circle size squared)")) {}

@@ -10,8 +10,7 @@ namespace edflow::pe {
 class FinalCornerChecking : public Stage<EdflowToken> {
  public:
   FinalCornerChecking(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                      sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                      EdflowContext& ctx)
+                      InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx) {}
 
  private:

@@ -11,8 +11,7 @@ namespace edflow::pe {
 class GetInitOffset : public Stage<EdflowToken> {
  public:
   GetInitOffset(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                EdflowContext& ctx, int scale)
+                InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale) {}
 
  private:

@@ -11,13 +11,12 @@ namespace edflow::pe {
 class ReorderStream : public Stage<PatchToken> {
  public:
   ReorderStream(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                sim::TimedFifo<PatchToken>& in, sim::TimedFifo<PatchToken>& out, EdflowContext& ctx,
-                int scale)
+                InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale) {}
 
  private:
   Cost process(PatchToken& p, PatchToken&) override {
-    if (!p.t.matched) return {1, 1};
+    if (!p.t->matched) return {1, 1};
     const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.reorder_overhead(scale_));
     return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
   }

@@ -10,8 +10,7 @@ namespace edflow::pe {
 class RowSummer : public Stage<EdflowToken> {
  public:
   RowSummer(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-            sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx,
-            int scale)
+            InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
         adds_(stat_group().counter("adds", "ops", "column SADs added into block SADs")) {}
 

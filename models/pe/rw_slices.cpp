@@ -23,8 +23,7 @@ memory::SliceRam slice_ram(const SliceMemoryTiming& m, const ref::SliceGeometry&
 }  // namespace
 
 RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                   sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<PatchToken>& out,
-                   EdflowContext& ctx, int scale)
+                   InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
     : Stage(n, clk, in, out),
       ctx_(ctx),
       scale_(scale),
@@ -178,12 +177,11 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
     want = std::max(t0 + static_cast<uint64_t>(k) + 1, step_end + 1);
   }
   if (!matched) {
-    out.t = std::move(t);
     const uint64_t c = end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
     return {c, c};
   }
-  out.patch = std::make_unique<ref::MatchPatch>(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, init));
-  out.t = std::move(t);
+  out.patch = ctx_.patches.make();  // out.t is t's handle (Stage)
+  ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, init, *out.patch);
   const uint64_t c = end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
   const uint64_t lead = first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
   return {c, lead, true, true};

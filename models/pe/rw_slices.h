@@ -29,8 +29,7 @@ namespace edflow::pe {
 class RwSlices : public Stage<EdflowToken, PatchToken> {
  public:
   RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-           sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<PatchToken>& out, EdflowContext& ctx,
-           int scale);
+           InFifo& in, OutFifo& out, EdflowContext& ctx, int scale);
 
   const memory::BramBank& bank(int slice) const { return banks_.at(static_cast<size_t>(slice)); }
 

@@ -11,8 +11,7 @@ namespace edflow::pe {
 class SfastOutputCombine : public Stage<EdflowToken> {
  public:
   SfastOutputCombine(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                     sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                     EdflowContext& ctx)
+                     InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         corners_(stat_group().counter("corners", "events", "events flagged as corners")),
         filtered_(stat_group().counter("filtered", "events", "non-corners not passed on (filter mode)")) {}

@@ -11,7 +11,7 @@ namespace edflow::pe {
 class SfastRwSae : public Stage<EdflowToken> {
  public:
   SfastRwSae(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-             sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+             InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         ring_reads_(stat_group().counter("ring_pixels_read", "words", "BRAM reads of ring pixels")),
         writes_(stat_group().counter("words_written", "words", "event pixel read-modify-writes")),

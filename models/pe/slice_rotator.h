@@ -12,7 +12,7 @@ namespace edflow::pe {
 class SliceRotator : public Stage<EdflowToken> {
  public:
   SliceRotator(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-               sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+               InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         rotations_(stat_group().counter("rotations", "events", "slice rotations")) {}
 

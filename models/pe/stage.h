@@ -2,6 +2,7 @@
 // of every EDFLOW PE. The derived PE says what one item costs (II and
 // latency in cycles, data dependent) and does its part of the function.
 #pragma once
+#include <type_traits>
 #include <utility>
 
 #include "models/pe/edflow_token.h"
@@ -17,12 +18,22 @@ struct Cost {
                             // `latency` on, until the PE is done with it
 };
 
+// What a stream of In carries (edflow_token.h): an event token by handle,
+// a column-stream item as itself (it holds handles).
+template <class T> struct StreamItem { using type = T; };
+template <> struct StreamItem<EdflowToken> { using type = TokenRef; };
+template <class T> using StreamOf = sim::TimedFifo<typename StreamItem<T>::type>;
+
+inline EdflowToken& item_of(TokenRef& r) { return *r; }
+inline PatchToken& item_of(PatchToken& p) { return p; }
+
 template <class In, class Out = In>
 class Stage : public sim::Pe {
  public:
+  using InFifo = StreamOf<In>;
+  using OutFifo = StreamOf<Out>;
   SC_HAS_PROCESS(Stage);
-  Stage(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-        sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out)
+  Stage(const sc_core::sc_module_name& name, const sim::ClockDomain& clk, InFifo& in, OutFifo& out)
       : Pe(name, clk), in_(in), out_(out),
         work_(stat_group().counter("work_time", "ps",
                                    "time the PE's own work took (its cycle formula), without waiting "
@@ -31,18 +42,23 @@ class Stage : public sim::Pe {
   }
 
  protected:
-  // Does the PE's work on `in`, writing its result into `out`.
+  // Does the PE's work on `in`, writing its result into `out`. The token is
+  // the same pooled record on both sides: a PE that changes the item's type
+  // only adds (RWSlices) or drops (ColSad) the pixel patch.
   virtual Cost process(In& in, Out& out) = 0;
-  sim::TimedFifo<In>& input() { return in_; }
+  InFifo& input() { return in_; }
 
  private:
   void run() {
     while (auto x = accept(in_)) {
       if constexpr (std::is_same_v<In, Out>) {  // work in place
-        step(*x, *x);
+        step(item_of(*x), item_of(*x), *x);
+      } else if constexpr (std::is_same_v<In, EdflowToken> && std::is_same_v<Out, PatchToken>) {
+        PatchToken o{std::move(*x), {}};  // the token gains a patch
+        step(*o.t, o, o);
       } else {
-        Out o{};
-        step(*x, o);
+        static_assert(std::is_same_v<In, PatchToken> && std::is_same_v<Out, EdflowToken>);
+        step(*x, *x->t, x->t);  // the token goes on; its patch back to the pool with *x
       }
     }
     finish(out_);
@@ -50,7 +66,9 @@ class Stage : public sim::Pe {
 
   // A column-streaming input is done one cycle after its last column came;
   // a streaming output hands the end time on, a whole output waits for it.
-  void step(In& x, Out& o) {
+  // `item` is what goes into the output FIFO, the handle of `o`; an item
+  // that leaves the stream is given back with it.
+  void step(In& x, Out& o, typename StreamItem<Out>::type& item) {
     const sim::Tick upstream_end = stream_end(x);
     const Cost c = process(x, o);
     work_ += cycles(c.ii);
@@ -59,13 +77,13 @@ class Stage : public sim::Pe {
     const uint64_t busy = (end - accepted_at()) / clock_domain().period();
     if (c.emit) {
       stream_end(o) = c.streaming ? end : 0;
-      emit(out_, std::move(o), c.streaming ? c.latency : std::max(c.latency, busy));
+      emit(out_, std::move(item), c.streaming ? c.latency : std::max(c.latency, busy));
     }
     retire(busy);
   }
 
-  sim::TimedFifo<In>& in_;
-  sim::TimedFifo<Out>& out_;
+  InFifo& in_;
+  OutFifo& out_;
   sim::Counter& work_;
 };
 

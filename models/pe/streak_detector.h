@@ -11,8 +11,7 @@ namespace edflow::pe {
 class StreakDetector : public Stage<EdflowToken> {
  public:
   StreakDetector(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                 sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out,
-                 EdflowContext& ctx)
+                 InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx) {}
 
  private:

@@ -16,7 +16,7 @@ inline uint64_t ring_cycles(uint8_t ring_size, int npc) {
 class StreakRanker : public Stage<EdflowToken> {
  public:
   StreakRanker(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-               sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<EdflowToken>& out, EdflowContext& ctx)
+               InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         compares_(stat_group().counter("compares", "ops", "4-bit comparisons (ring size squared)")) {}
 

@@ -41,7 +41,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr)
                                  : std::nullopt),
       bypass_(cfg.edflow_enabled ? std::nullopt
-                                 : std::optional<sim::TimedFifo<pe::EdflowToken>>(
+                                 : std::optional<pe::TokenFifo>(
                                        std::in_place, child(*this, "ip_input"),
                                        static_cast<size_t>(cfg.edflow.fifo.ip_input.get()),
                                        clk_.period(), clk_.period())),
@@ -51,7 +51,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       sensor_("sensor", clk_, input, aer_requests_, progress),
       dvs_sm_("dvs_state_machine", clk_, cfg.aer, aer_requests_, dvs_fifo_),
       mux_("multiplexer", clk_, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()), dvs_fifo_,
-           edflow_ ? edflow_->input() : *bypass_),
+           edflow_ ? edflow_->input() : *bypass_, tokens_),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
@@ -89,7 +89,7 @@ void Davis346Zynq::end_playback(sim::Tick t) {
   if (generator_input_ && !generator_input_->closed()) generator_input_->close(t);
 }
 
-sim::TimedFifo<pe::EdflowToken>& Davis346Zynq::packer_input() {
+pe::TokenFifo& Davis346Zynq::packer_input() {
   return edflow_ ? edflow_->output() : *bypass_;
 }
 

@@ -78,16 +78,19 @@ class Davis346Zynq : public sc_core::sc_module {
 
  private:
   void on_finding(const Finding& f);
-  sim::TimedFifo<pe::EdflowToken>& packer_input();
+  pe::TokenFifo& packer_input();
 
   const PlatformConfig& cfg_;
   sim::ClockDomain clk_;
   sim::ClockDomain ulpi_clk_{60.0};
   std::vector<Finding> findings_;
+  // Every event's record from the multiplexer to the output packer; the
+  // streams in between carry its handle (models/pe/token_pool.h).
+  pe::TokenPool tokens_;
   sim::TimedFifo<DvsEvent> aer_requests_;
   sim::TimedFifo<DvsEvent> dvs_fifo_;
   std::optional<EdflowIp> edflow_;
-  std::optional<sim::TimedFifo<pe::EdflowToken>> bypass_;  // without EDFLOW
+  std::optional<pe::TokenFifo> bypass_;  // without EDFLOW
   sim::TimedFifo<bus::UsbWord> usb_fifo_;
   HostSink host_;
   SensorReplay sensor_;

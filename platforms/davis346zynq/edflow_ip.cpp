@@ -57,11 +57,11 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
       efast_(cfg.efast() ? std::make_unique<ref::Efast>(cfg.efast_config()) : nullptr),
       ctx_{sfast_,       abmof_,      log_,        cfg.sfast_timing, cfg.abmof_timing,
            cfg.abmof,    sfast_regs_, abmof_regs_, cfg.memory,       efast_.get(),
-           cfg.efast_timing} {
+           cfg.efast_timing, patches_} {
   // The thesis's clear state machine, modelled in RwSlices, empties the
   // spare slices instead of the reference's own clearing.
   if (cfg.memory.slice_clear == pe::SliceClearMode::Background) abmof_.set_external_clear();
-  input_ = &fifo<pe::EdflowToken>("ip_input", cfg_.fifo.ip_input);
+  input_ = &fifo<pe::TokenRef>("ip_input", cfg_.fifo.ip_input);
   build_abmof(cfg.efast() ? build_efast() : build_sfast());
 }
 
@@ -86,14 +86,14 @@ P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out
   return ref;
 }
 
-sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_sfast() {
+pe::TokenFifo& EdflowIp::build_sfast() {
   const int d = cfg_.fifo.sfast_stream;
-  auto& f1 = fifo<pe::EdflowToken>("sfast.pre_to_rw", d);
-  auto& f2 = fifo<pe::EdflowToken>("sfast.rw_to_rank", d);
-  auto& f3 = fifo<pe::EdflowToken>("sfast.rank_to_detect", d);
-  auto& f4 = fifo<pe::EdflowToken>("sfast.detect_to_check", d);
-  auto& f5 = fifo<pe::EdflowToken>("sfast.check_to_combine", d);
-  auto& out = fifo<pe::EdflowToken>("abmof_input", cfg_.fifo.abmof_input);
+  auto& f1 = fifo<pe::TokenRef>("sfast.pre_to_rw", d);
+  auto& f2 = fifo<pe::TokenRef>("sfast.rw_to_rank", d);
+  auto& f3 = fifo<pe::TokenRef>("sfast.rank_to_detect", d);
+  auto& f4 = fifo<pe::TokenRef>("sfast.detect_to_check", d);
+  auto& f5 = fifo<pe::TokenRef>("sfast.check_to_combine", d);
+  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
   first_ = &add<pe::SfastPreProcessStream>("sfast_pre_process_stream", *input_, f1);
   add<pe::SfastRwSae>("sfast_rw_sae", f1, f2);
   add<pe::StreakRanker>("sfast_streak_ranker", f2, f3);
@@ -111,12 +111,12 @@ sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_sfast() {
 
 // The EFAST corner PEs in SFAST's place, on the same streams: the IP input
 // FIFO in, ABMOF's packet stream out (depths as SFAST's internal streams).
-sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_efast() {
+pe::TokenFifo& EdflowIp::build_efast() {
   const int d = cfg_.fifo.sfast_stream;
-  auto& f1 = fifo<pe::EdflowToken>("efast.rw_to_rank", d);
-  auto& f2 = fifo<pe::EdflowToken>("efast.rank_to_check", d);
-  auto& f3 = fifo<pe::EdflowToken>("efast.check_to_combine", d);
-  auto& out = fifo<pe::EdflowToken>("abmof_input", cfg_.fifo.abmof_input);
+  auto& f1 = fifo<pe::TokenRef>("efast.rw_to_rank", d);
+  auto& f2 = fifo<pe::TokenRef>("efast.rank_to_check", d);
+  auto& f3 = fifo<pe::TokenRef>("efast.check_to_combine", d);
+  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
   first_ = &add<pe::EfastRwSae>("efast_rw_sae", *input_, f1);
   add<pe::EfastSortedIdx>("efast_sorted_idx", f1, f2);
   add<pe::EfastCheckIdx>("efast_check_idx", f2, f3);
@@ -124,15 +124,15 @@ sim::TimedFifo<pe::EdflowToken>& EdflowIp::build_efast() {
   return out;
 }
 
-void EdflowIp::build_abmof(sim::TimedFifo<pe::EdflowToken>& in) {
+void EdflowIp::build_abmof(pe::TokenFifo& in) {
   const int ev = cfg_.fifo.abmof_event, col = cfg_.fifo.abmof_column;
-  auto& a1 = fifo<pe::EdflowToken>("abmof.select", ev);
-  auto& a2 = fifo<pe::EdflowToken>("abmof.rotated", ev);
+  auto& a1 = fifo<pe::TokenRef>("abmof.select", ev);
+  auto& a2 = fifo<pe::TokenRef>("abmof.rotated", ev);
   dvs_interface_ = &add<pe::DvsInterface>("abmof_dvs_interface", in, a1);
   auto& rotator = add<pe::SliceRotator>("abmof_slice_rotator", a1, a2);
   abmof_regs_.delta_ts.bind_writer(rotator.local());
   abmof_regs_.area_threshold.bind_writer(rotator.local());
-  sim::TimedFifo<pe::EdflowToken>* next = &a2;
+  pe::TokenFifo* next = &a2;
   // Only the scales that exist (abmof.scales): with n < 3 the chain starts
   // at scale n-1, whose initial offset is 0, and the PEs and FIFOs of the
   // coarser scales are not built. The reOrderStream and getInitOffset PEs
@@ -142,26 +142,26 @@ void EdflowIp::build_abmof(sim::TimedFifo<pe::EdflowToken>& in) {
     const std::string pn = "abmof_s" + std::to_string(s) + "_";
     auto& cols = fifo<pe::PatchToken>(sc + "columns", col);
     add<pe::RwSlices>((pn + "rw_slices").c_str(), *next, cols, s);
-    sim::TimedFifo<pe::PatchToken>* to_sad = &cols;
+    pe::PatchFifo* to_sad = &cols;
     if (s < 2 && cfg_.abmof_timing.reorder) {
       auto& re = fifo<pe::PatchToken>(sc + "reordered", col);
       add<pe::ReorderStream>((pn + "reorder_stream").c_str(), cols, re, s);
       to_sad = &re;
     }
-    auto& sums = fifo<pe::EdflowToken>(sc + "col_sums", ev);
-    auto& blocks = fifo<pe::EdflowToken>(sc + "block_sads", ev);
-    auto& mins = fifo<pe::EdflowToken>(sc + "of_ret", ev);
+    auto& sums = fifo<pe::TokenRef>(sc + "col_sums", ev);
+    auto& blocks = fifo<pe::TokenRef>(sc + "block_sads", ev);
+    auto& mins = fifo<pe::TokenRef>(sc + "of_ret", ev);
     add<pe::ColSad>((pn + "col_sad").c_str(), *to_sad, sums, s);
     add<pe::RowSummer>((pn + "row_summer").c_str(), sums, blocks, s);
     add<pe::FindStreamMin>((pn + "find_stream_min").c_str(), blocks, mins, s);
     next = &mins;
     if (s > 0) {
-      auto& off = fifo<pe::EdflowToken>(sc + "offset", ev);
+      auto& off = fifo<pe::TokenRef>(sc + "offset", ev);
       add<pe::GetInitOffset>((pn + "get_init_offset").c_str(), mins, off, s);
       next = &off;
     }
   }
-  output_ = &fifo<pe::EdflowToken>("abmof_output", cfg_.fifo.output);
+  output_ = &fifo<pe::TokenRef>("abmof_output", cfg_.fifo.output);
   last_ = &add<pe::DensityCheckAndFeedback>("abmof_density_check_and_feedback", *next, *output_);
   for (auto* r : {&abmof_regs_.vector_count, &abmof_regs_.radius_sum, &abmof_regs_.feedback_threshold,
                   &abmof_regs_.average_target})

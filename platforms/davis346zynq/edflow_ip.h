@@ -81,8 +81,8 @@ class EdflowIp : public sc_core::sc_module {
            const sim::ClockDomain& clk, FindingSink findings);
   ~EdflowIp() override;
 
-  sim::TimedFifo<pe::EdflowToken>& input() { return *input_; }
-  sim::TimedFifo<pe::EdflowToken>& output() { return *output_; }
+  pe::TokenFifo& input() { return *input_; }
+  pe::TokenFifo& output() { return *output_; }
   sim::Pe& first() { return *first_; }
   sim::Pe& last() { return *last_; }
   pe::SfastRegisters& sfast_registers() { return sfast_regs_; }
@@ -100,9 +100,9 @@ class EdflowIp : public sc_core::sc_module {
   P& add(const char* name, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out, Args&&... args);
   // The corner detector from the IP input FIFO; returns its output stream,
   // ABMOF's packet stream.
-  sim::TimedFifo<pe::EdflowToken>& build_sfast();
-  sim::TimedFifo<pe::EdflowToken>& build_efast();
-  void build_abmof(sim::TimedFifo<pe::EdflowToken>& in);
+  pe::TokenFifo& build_sfast();
+  pe::TokenFifo& build_efast();
+  void build_abmof(pe::TokenFifo& in);
 
   const EdflowConfig& cfg_;
   const sim::ClockDomain& clk_;
@@ -112,11 +112,12 @@ class EdflowIp : public sc_core::sc_module {
   pe::SfastRegisters sfast_regs_;
   pe::AbmofRegisters abmof_regs_;
   std::unique_ptr<ref::Efast> efast_;  // only with edflow.corner_detector = efast
+  pe::PatchPool patches_;
   pe::EdflowContext ctx_;
   std::vector<std::unique_ptr<sim::FifoBase>> fifos_;
   std::vector<std::unique_ptr<sim::Pe>> pes_;
-  sim::TimedFifo<pe::EdflowToken>* input_ = nullptr;
-  sim::TimedFifo<pe::EdflowToken>* output_ = nullptr;
+  pe::TokenFifo* input_ = nullptr;
+  pe::TokenFifo* output_ = nullptr;
   sim::Pe* first_ = nullptr;
   sim::Pe* last_ = nullptr;
   pe::DvsInterface* dvs_interface_ = nullptr;

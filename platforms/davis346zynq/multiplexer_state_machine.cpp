@@ -10,11 +10,12 @@ namespace edflow::davis {
 MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& name,
                                                  const sim::ClockDomain& clk, size_t throttle_level,
                                                  sim::TimedFifo<DvsEvent>& dvs_fifo,
-                                                 sim::TimedFifo<pe::EdflowToken>& ip_fifo)
+                                                 pe::TokenFifo& ip_fifo, pe::TokenPool& tokens)
     : Pe(name, clk),
       throttle_level_(throttle_level),
       in_(dvs_fifo),
       out_(ip_fifo),
+      tokens_(tokens),
       throttled_(stat_group().counter("throttled_time", "ps",
                                       "time paused: IP input FIFO above its full level")),
       live_(stat_group().counter("live_events", "events", "events passed from the DVS FIFO")),
@@ -37,8 +38,8 @@ void MultiplexerStateMachine::run() {
     throttled_ += pause_until_level_at_most(out_, throttle_level_);
     auto e = accept(in_);
     if (!e) break;
-    pe::EdflowToken tok;
-    tok.e = *e;
+    pe::TokenRef tok = tokens_.make();
+    tok->e = *e;
     emit(out_, std::move(tok), 1);
     ++live_;
     retire(1);
@@ -52,13 +53,13 @@ bool MultiplexerStateMachine::playback_selected(sim::Tick t) {
 
 void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
   start_item_at(at);
-  pe::EdflowToken tok;
-  tok.e = e;
-  if (tok.e.ev.t_us < last_ts_) {
-    tok.e.ev.t_us = last_ts_;
+  pe::TokenRef tok = tokens_.make();
+  tok->e = e;
+  if (tok->e.ev.t_us < last_ts_) {
+    tok->e.ev.t_us = last_ts_;
     ++clamped_;
   }
-  last_ts_ = tok.e.ev.t_us;
+  last_ts_ = tok->e.ev.t_us;
   emit(out_, std::move(tok), 1);
   retire(1);
 }

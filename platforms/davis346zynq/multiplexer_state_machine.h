@@ -41,7 +41,7 @@ class MultiplexerStateMachine : public sim::Pe {
   SC_HAS_PROCESS(MultiplexerStateMachine);
   MultiplexerStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                           size_t throttle_level, sim::TimedFifo<DvsEvent>& dvs_fifo,
-                          sim::TimedFifo<pe::EdflowToken>& ip_fifo);
+                          pe::TokenFifo& ip_fifo, pe::TokenPool& tokens);
 
   // Before the run: adds input 1 (playback) and the play mode register.
   void attach_playback(sim::TimedFifo<PlaybackItem>& playback, sim::TimedRegister<uint32_t>& mode);
@@ -60,7 +60,8 @@ class MultiplexerStateMachine : public sim::Pe {
 
   size_t throttle_level_;
   sim::TimedFifo<DvsEvent>& in_;
-  sim::TimedFifo<pe::EdflowToken>& out_;
+  pe::TokenFifo& out_;
+  pe::TokenPool& tokens_;  // each event passed gets its record from here
   sim::TimedFifo<PlaybackItem>* playback_in_ = nullptr;
   sim::TimedRegister<uint32_t>* mode_ = nullptr;
   std::optional<DvsEvent> held_;  // a live event that came after a switch to playback

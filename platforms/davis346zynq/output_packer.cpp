@@ -8,7 +8,7 @@ namespace edflow::davis {
 
 OutputPacker::OutputPacker(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                            const UsbConfig& cfg, bool with_result,
-                           sim::TimedFifo<pe::EdflowToken>& in, sim::TimedFifo<bus::UsbWord>& usb_fifo)
+                           pe::TokenFifo& in, sim::TimedFifo<bus::UsbWord>& usb_fifo)
     : Pe(name, clk),
       cfg_(cfg),
       with_result_(with_result),
@@ -29,8 +29,9 @@ void OutputPacker::run() {
   for (;;) {
     if (!cfg_.drop_when_full)
       throttled_ += pause_until_level_at_most(usb_, static_cast<size_t>(cfg_.throttle_level.get()));
-    auto tok = accept(in_);
-    if (!tok) break;
+    auto ref = accept(in_);
+    if (!ref) break;
+    const pe::EdflowToken* tok = ref->get();  // the event's record, back to its pool after this event
     flow_latency_.sample(accepted_at() - tok->e.sensor_time);
     if (tap_) tap_(*tok, accepted_at());
     if (rows_) {

@@ -20,7 +20,7 @@ class OutputPacker : public sim::Pe {
  public:
   SC_HAS_PROCESS(OutputPacker);
   OutputPacker(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-               const UsbConfig& cfg, bool with_result, sim::TimedFifo<pe::EdflowToken>& in,
+               const UsbConfig& cfg, bool with_result, pe::TokenFifo& in,
                sim::TimedFifo<bus::UsbWord>& usb_fifo);
 
   uint64_t words_dropped() const { return dropped_words_.value(); }
@@ -37,7 +37,7 @@ class OutputPacker : public sim::Pe {
 
   const UsbConfig& cfg_;
   bool with_result_;
-  sim::TimedFifo<pe::EdflowToken>& in_;
+  pe::TokenFifo& in_;
   sim::TimedFifo<bus::UsbWord>& usb_;
   UsbWordPacker packer_;
   std::FILE* rows_ = nullptr;
