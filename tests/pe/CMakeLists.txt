@@ -1,0 +1,1 @@
+edflow_add_test(pe_token_pool_test SOURCES test_token_pool.cpp LIBS edflow_models)
