@@ -2,10 +2,10 @@
 // PEs (EdflowToken, ~330 B) and the matched events' pixel patches
 // (ref::MatchPatch, 2.8 KB) live in a pool, and the FIFOs between the PEs
 // carry an 8-byte handle. A hop moves a pointer where it used to copy the
-// whole record into the FIFO slot and out of it again. The hardware's
-// streams carry only what a stage needs (§6.4.3); the token is the model's
-// record of one event, not a bus word, so how it is stored changes no
-// timing and no result.
+// whole record into the FIFO slot and out of it again. The token is the
+// model's record of one event (what the HLS streams carry and each stage's
+// results), not a bus word: how it is stored changes no timing and no
+// result.
 //
 // A handle owns its item alone (move-only, like unique_ptr): an item is in
 // at most one FIFO entry or PE at a time. Destroying the handle puts the
