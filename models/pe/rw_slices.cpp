@@ -24,8 +24,7 @@ memory::SliceRam slice_ram(const SliceMemoryTiming& m, const ref::SliceGeometry&
 }  // namespace
 
 RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
-                   sim::TimedFifo<EdflowToken>& in, sim::TimedFifo<PatchToken>& out,
-                   EdflowContext& ctx, int scale)
+                   InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
     : Stage(n, clk, in, out),
       ctx_(ctx),
       scale_(scale),
@@ -257,15 +256,12 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
   ++events_;
 
   if (!p.matched) {
-    out.t = std::move(t);
     const uint64_t c =
         sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
     return {c, c};
   }
-  // new T(prvalue) builds the 2.8 kB patch in place (guaranteed elision);
-  // make_unique would copy it from a temporary.
-  out.patch.reset(new ref::MatchPatch(ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init)));
-  out.t = std::move(t);
+  out.patch = ctx_.patches.make();  // out.t is t's handle (Stage)
+  ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init, *out.patch);
   const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
   const uint64_t lead =
       sched.first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
