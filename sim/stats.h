@@ -12,6 +12,7 @@
 
 #include "sim/stat_windows.h"
 #include "sim/time.h"
+#include "sim/value_counts.h"
 
 namespace edflow::sim {
 
@@ -53,58 +54,6 @@ class Counter : public Stat {
   std::unique_ptr<WindowedCount> windows_;
 };
 
-// The exact count per distinct value of a Distribution: an open-addressing
-// table (linear probing, power-of-two size) in one array, because the
-// per-item statistics of every PE and link sample into it on the hot path
-// and std::unordered_map allocated a node per new value and chased it per
-// sample. Order is irrelevant: histogram() sorts.
-class ValueCounts {
- public:
-  // Adds one sample of v; returns its count's slot (valid until the next
-  // new value).
-  uint64_t* bump(uint64_t v) {
-    if ((size_ + 1) * 4 > slots_.size() * 3) grow();
-    Slot* s = find_slot(v);
-    if (!s->used) {
-      s->used = true;
-      s->value = v;
-      ++size_;
-    }
-    ++s->count;
-    return &s->count;
-  }
-  size_t size() const { return size_; }
-  // Calls f(value, count) for every value seen, in no particular order.
-  template <class F>
-  void for_each(F&& f) const {
-    for (auto& s : slots_)
-      if (s.used) f(s.value, s.count);
-  }
-
- private:
-  struct Slot {
-    uint64_t value = 0;
-    uint64_t count = 0;
-    bool used = false;
-  };
-  Slot* find_slot(uint64_t v) {
-    const size_t mask = slots_.size() - 1;
-    // Fibonacci hashing: tick values are multiples of a clock period, so
-    // their low bits alone would collide.
-    size_t i = static_cast<size_t>((v * 0x9E3779B97F4A7C15ull) >> 32) & mask;
-    while (slots_[i].used && slots_[i].value != v) i = (i + 1) & mask;
-    return &slots_[i];
-  }
-  void grow() {
-    std::vector<Slot> old(slots_.empty() ? 16 : slots_.size() * 2);
-    old.swap(slots_);
-    for (auto& s : old)
-      if (s.used) *find_slot(s.value) = s;
-  }
-  std::vector<Slot> slots_;
-  size_t size_ = 0;
-};
-
 // A distribution of integer samples (ticks, counts) with exact per-value
 // counts, so percentiles are exact. Reported values are raw / scale (for
 // example ticks / clock period = cycles).
@@ -116,12 +65,7 @@ class Distribution : public Stat {
     sum_ += v;
     if (v < min_) min_ = v;
     if (v > max_) max_ = v;
-    if (v == last_value_ && last_slot_) {
-      ++*last_slot_;  // runs of one value (a constant II) skip the lookup
-    } else {
-      last_value_ = v;
-      last_slot_ = values_.bump(v);
-    }
+    values_.add(v);
   }
   uint64_t count() const { return count_; }
   double mean() const { return count_ ? static_cast<double>(sum_) / count_ / scale_ : 0.0; }
@@ -138,11 +82,7 @@ class Distribution : public Stat {
   unsigned __int128 sum_ = 0;
   uint64_t min_ = UINT64_MAX;
   uint64_t max_ = 0;
-  uint64_t last_value_ = UINT64_MAX;
-  // Points into values_; a new value may move the table, so it is reset
-  // on every new value (bump returns the fresh slot).
-  uint64_t* last_slot_ = nullptr;
-  ValueCounts values_;
+  GridValueCounts values_;
 };
 
 // Time spent at each level of an occupancy (a FIFO's fill level): time

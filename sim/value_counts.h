@@ -1,0 +1,187 @@
+// Exact counts per distinct value: what makes a Distribution's percentiles
+// and histogram exact (sim/stats.h). Every PE and link samples its II and
+// latency here on every item, so this is on the simulator's hot path.
+//
+// ValueCounts is the simple definition: one open-addressing table. On a
+// full platform run its slots were the single most missed load (~60 such
+// tables, each a few thousand slots, touched at random), so
+// GridValueCounts puts the common case in front of it: II and latency
+// samples are tick values that are mostly small multiples of one step (a
+// clock period, a link's byte time), and those are counted in a dense
+// array indexed by the multiple, which stays in cache. The rest (a starved
+// PE's II follows the input gaps) goes to the table. Both give the same
+// counts; tests/sim/test_value_counts.cpp checks it.
+#pragma once
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <numeric>
+#include <vector>
+
+namespace edflow::sim {
+
+// Count per distinct value in one array of 16-byte slots (count 0 = empty),
+// linear probing, power-of-two size, at most 3/4 full.
+class ValueCounts {
+ public:
+  // Adds n >= 1 samples of v; returns its count (valid until the next new
+  // value, which may move the table).
+  uint64_t* add(uint64_t v, uint64_t n = 1) {
+    if ((size_ + 1) * 4 > slots_.size() * 3) grow();
+    Slot* s = find_slot(v);
+    if (s->count == 0) {
+      s->value = v;
+      ++size_;
+    }
+    s->count += n;
+    return &s->count;
+  }
+  size_t size() const { return size_; }
+  // Calls f(value, count) for every value seen, in no particular order.
+  template <class F>
+  void for_each(F&& f) const {
+    for (auto& s : slots_)
+      if (s.count) f(s.value, s.count);
+  }
+  void clear() {
+    slots_.clear();
+    size_ = 0;
+  }
+
+ private:
+  struct Slot {
+    uint64_t value = 0;
+    uint64_t count = 0;
+  };
+  Slot* find_slot(uint64_t v) {
+    const size_t mask = slots_.size() - 1;
+    // Fibonacci hashing: tick values are multiples of a clock period, so
+    // their low bits alone would collide.
+    size_t i = static_cast<size_t>((v * 0x9E3779B97F4A7C15ull) >> 32) & mask;
+    while (slots_[i].count && slots_[i].value != v) i = (i + 1) & mask;
+    return &slots_[i];
+  }
+  void grow() {
+    std::vector<Slot> old(slots_.empty() ? 16 : slots_.size() * 2);
+    old.swap(slots_);
+    for (auto& s : old)
+      if (s.count) *find_slot(s.value) = s;
+  }
+  std::vector<Slot> slots_;
+  size_t size_ = 0;
+};
+
+// The same counts, with the values k * step (k < kDenseSlots) in a dense
+// array. The step is learnt, as the greatest common divisor of the first
+// kLearnValues distinct values (until then everything is in the table): a
+// PE's II in ticks is a multiple of its clock period, a link's of its byte
+// time. A value off the grid or beyond it still goes to the table, so a
+// step learnt too coarse costs only speed, never exactness; and once
+// kLearnValues further distinct values below the array's end have missed
+// the grid, the step is refined to their common divisor (it only shrinks,
+// so this happens a few times at most). A distribution with fewer distinct
+// values never learns: its table is small and stays in cache anyway.
+class GridValueCounts {
+ public:
+  static constexpr size_t kDenseSlots = 1024;
+  static constexpr size_t kLearnValues = 16;
+
+  void add(uint64_t v) {
+    // v is on the grid iff its low `shift_` bits are zero and the odd part
+    // of the step divides v >> shift_; the multiply by the odd part's
+    // inverse mod 2^64 then gives the quotient exactly, and any other v
+    // gives a product above UINT64_MAX / odd >= kDenseSlots (exact
+    // division by multiplication: Granlund and Montgomery, PLDI 1994).
+    // Before the step is learnt dense_ is empty and every value misses.
+    if ((v & low_mask_) == 0) {
+      const uint64_t k = (v >> shift_) * inverse_;
+      if (k < dense_.size()) {
+        ++dense_[k];
+        return;
+      }
+    }
+    add_sparse(v);
+  }
+
+  uint64_t step() const { return step_; }
+  size_t size() const {
+    size_t n = sparse_.size();
+    for (uint64_t c : dense_) n += c != 0;
+    return n;
+  }
+  template <class F>
+  void for_each(F&& f) const {
+    for (size_t k = 0; k < dense_.size(); ++k)
+      if (dense_[k]) f(k * step_, dense_[k]);
+    sparse_.for_each(f);
+  }
+
+ private:
+  void add_sparse(uint64_t v) {
+    if (v == last_value_ && last_count_) {
+      ++*last_count_;  // runs of one value skip the lookup
+      return;
+    }
+    const size_t known = sparse_.size();
+    last_value_ = v;
+    last_count_ = sparse_.add(v);
+    if (sparse_.size() == known) return;  // not a new value
+    if (step_ == 0 ? sparse_.size() >= kLearnValues : v < dense_end_ && ++off_grid_ >= kLearnValues)
+      learn();
+  }
+
+  // Sets the step to the common divisor of the current one and of the
+  // table's values below the array's end (all of them the first time),
+  // and redistributes every count.
+  void learn() {
+    uint64_t g = step_;
+    sparse_.for_each([&](uint64_t v, uint64_t) {
+      if (step_ == 0 || v < dense_end_) g = std::gcd(g, v);
+    });
+    if (g == 0) g = 1;
+    const uint64_t old_step = step_;
+    std::vector<uint64_t> old_dense;
+    old_dense.swap(dense_);
+    ValueCounts old_sparse = std::move(sparse_);
+    sparse_.clear();
+    set_step(g);
+    auto put = [&](uint64_t v, uint64_t n) {
+      if (v % step_ == 0 && v / step_ < dense_.size()) dense_[v / step_] += n;
+      else sparse_.add(v, n);
+    };
+    for (size_t k = 0; k < old_dense.size(); ++k)
+      if (old_dense[k]) put(k * old_step, old_dense[k]);
+    old_sparse.for_each(put);
+    off_grid_ = 0;
+    last_count_ = nullptr;
+  }
+
+  void set_step(uint64_t step) {
+    step_ = step;
+    shift_ = static_cast<unsigned>(std::countr_zero(step_));
+    low_mask_ = (uint64_t{1} << shift_) - 1;
+    const uint64_t odd = step_ >> shift_;
+    uint64_t inv = odd;  // Newton's iteration: 3, 6, 12, 24, 48, 96 correct bits
+    for (int i = 0; i < 5; ++i) inv *= 2 - odd * inv;
+    inverse_ = inv;
+    if (step_ > UINT64_MAX / kDenseSlots) {
+      dense_end_ = UINT64_MAX;  // no array fits the exactness bound: all in the table
+      return;
+    }
+    dense_.assign(kDenseSlots, 0);
+    dense_end_ = step_ * kDenseSlots;
+  }
+
+  std::vector<uint64_t> dense_;
+  uint64_t low_mask_ = 0;
+  unsigned shift_ = 0;
+  uint64_t inverse_ = 1;
+  uint64_t step_ = 0;       // 0: not learnt yet
+  uint64_t dense_end_ = 0;  // step_ * kDenseSlots: values below it belong in the array
+  size_t off_grid_ = 0;     // new values below dense_end_ in the table since the last learn()
+  ValueCounts sparse_;
+  uint64_t last_value_ = 0;
+  uint64_t* last_count_ = nullptr;  // into sparse_; reset when it is rebuilt
+};
+
+}  // namespace edflow::sim

@@ -1,0 +1,120 @@
+// The exact per-value counts behind a Distribution (sim/value_counts.h):
+// the grid fast path (GridValueCounts) gives the same counts as the simple
+// table (ValueCounts) and as a std::map, on streams shaped like the
+// platform's (II on a clock grid with a tail of input gaps, a link's byte
+// time that is no clock period, values off any grid, zeros, huge values),
+// and a Distribution's percentiles and histogram come from those counts.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <random>
+
+#include "sim/stats.h"
+#include "sim/value_counts.h"
+
+using namespace edflow::sim;
+
+namespace {
+
+using Counts = std::map<uint64_t, uint64_t>;
+
+template <class C>
+Counts collect(const C& c) {
+  Counts out;
+  c.for_each([&](uint64_t v, uint64_t n) {
+    EXPECT_EQ(out.count(v), 0u) << "value " << v << " listed twice";
+    out[v] += n;
+  });
+  EXPECT_EQ(out.size(), c.size());
+  return out;
+}
+
+// Feeds the same stream to the three and compares them.
+template <class Gen>
+uint64_t check_agree(Gen&& next, size_t n) {
+  Counts ref;
+  ValueCounts simple;
+  GridValueCounts grid;
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t v = next();
+    ++ref[v];
+    simple.add(v);
+    grid.add(v);
+  }
+  EXPECT_EQ(collect(simple), ref);
+  EXPECT_EQ(collect(grid), ref);
+  return grid.step();
+}
+
+}  // namespace
+
+TEST(ValueCounts, GridAndTableAgreeOnAClockGridWithATailOfGaps) {
+  std::mt19937_64 rng(1);
+  const uint64_t period = 10'000;  // 100 MHz in ps
+  size_t i = 0;
+  auto next = [&] {
+    if (i++ < 1000) return period * (1 + rng() % 40);  // the step is learnt here
+    const uint64_t r = rng() % 100;
+    if (r < 60) return period * (1 + rng() % 40);           // busy: small II
+    if (r < 70) return period * (1 + rng() % 3000);         // beyond the dense array
+    if (r < 95) return period * 1 + (rng() % 7) * 16'667;   // off the grid
+    return rng() % 1'000'000'000;                           // input gaps, any value
+  };
+  // The values off the clock grid below the array's end refine the step
+  // down to gcd(10,000, 16,667) = 1: no fast path left, still exact.
+  EXPECT_EQ(check_agree(next, 200'000), 1u);
+}
+
+TEST(ValueCounts, LearnsAByteTimeThatIsNoClockPeriod) {
+  std::mt19937_64 rng(2);
+  auto next = [&] { return 50'000 * (1 + rng() % 120); };  // a link: 50 ns per byte
+  EXPECT_EQ(check_agree(next, 50'000), 50'000u);
+}
+
+TEST(ValueCounts, AStepLearntTooCoarseIsRefinedAndStaysExact) {
+  std::mt19937_64 rng(3);
+  size_t i = 0;
+  // The first values are all multiples of 40,000: that is the step learnt.
+  auto coarse = [&] { return 40'000 * (1 + rng() % 50); };
+  EXPECT_EQ(check_agree(coarse, 1000), 40'000u);
+  // Then odd multiples of 10,000 too: the step is refined (the counts
+  // already in the array move with it).
+  auto finer = [&] { return i++ < 1000 ? coarse() : 10'000 * (rng() % 600); };
+  EXPECT_EQ(check_agree(finer, 30'000), 10'000u);
+  // Values far beyond the array never refine it.
+  i = 0;
+  auto gaps = [&] { return i++ < 1000 ? coarse() : 40'000 * 5000 + rng() % 1'000'000; };
+  EXPECT_EQ(check_agree(gaps, 30'000), 40'000u);
+}
+
+TEST(ValueCounts, ZerosHugeValuesAndFewDistinctValues) {
+  std::mt19937_64 rng(4);
+  auto huge = [&] {
+    const uint64_t r = rng() % 4;
+    return r == 0 ? 0 : r == 1 ? UINT64_MAX - rng() % 20 : (uint64_t{1} << 62) * (rng() % 3);
+  };
+  check_agree(huge, 10'000);
+  auto few = [&] { return 10'000 * (rng() % 5); };  // never learns: under 16 values
+  EXPECT_EQ(check_agree(few, 10'000), 0u);
+  auto odd_step = [&] { return 16'667 * (rng() % 2000); };  // an odd step, most beyond the array
+  EXPECT_EQ(check_agree(odd_step, 50'000), 16'667u);
+}
+
+TEST(ValueCounts, DistributionPercentilesComeFromTheExactCounts) {
+  StatGroup g("test.value_counts.dist");
+  Distribution& d = g.distribution("ii", "cycles", "", 10'000.0);
+  // 1..100 cycles once each, then 5000 cycles (off the dense array) 10 times.
+  for (uint64_t k = 1; k <= 100; ++k) d.sample(k * 10'000);
+  for (int i = 0; i < 10; ++i) d.sample(5000 * 10'000);
+  EXPECT_EQ(d.count(), 110u);
+  EXPECT_DOUBLE_EQ(d.min(), 1.0);
+  EXPECT_DOUBLE_EQ(d.max(), 5000.0);
+  EXPECT_DOUBLE_EQ(d.percentile(0.50), 55.0);
+  EXPECT_DOUBLE_EQ(d.percentile(0.95), 5000.0);
+  const auto h = d.histogram();
+  ASSERT_EQ(h.size(), 101u);
+  EXPECT_TRUE(std::is_sorted(h.begin(), h.end()));
+  EXPECT_EQ(h.front(), (std::pair<double, uint64_t>{1.0, 1}));
+  EXPECT_EQ(h.back(), (std::pair<double, uint64_t>{5000.0, 10}));
+}
