@@ -1,7 +1,7 @@
 // Who is blocked on what: the data a deadlock report needs. When the kernel
 // runs out of activity while processes are still blocked, the pipeline has
 // deadlocked (a FIFO too shallow for a dataflow cycle, a PE that never
-// drains), and this registry names the FIFOs and processes involved.
+// drains), and this names the FIFOs and processes involved.
 #pragma once
 #include <string>
 #include <vector>
@@ -17,27 +17,9 @@ struct BlockedProcess {
   Tick local_time = 0;  // its local time when it blocked
 };
 
-class BlockRegistry {
- public:
-  static BlockRegistry& instance();
-  // Returns a token for unblock(). The names are kept by reference, not
-  // copied: a FIFO blocks its reader or writer on most items, and the
-  // process and the FIFO that own these strings outlive the run.
-  size_t block(const std::string& process, const std::string& fifo, const char* reason,
-               Tick local_time);
-  void unblock(size_t token);
-  std::vector<BlockedProcess> blocked() const;
-  void clear() { slots_.clear(); }
-
- private:
-  struct Slot {
-    const std::string* process = nullptr;
-    const std::string* fifo = nullptr;
-    const char* reason = "";
-    Tick local_time = 0;
-    bool used = false;
-  };
-  std::vector<Slot> slots_;
-};
+// The processes blocked on a FIFO now, FIFO by FIFO. A FIFO blocks its
+// reader or writer on most items, so blocking only sets a flag and a time
+// in the FIFO; the list is built from them when a deadlock is reported.
+std::vector<BlockedProcess> blocked_processes();
 
 }  // namespace edflow::sim

@@ -11,7 +11,7 @@
 #include <string>
 
 #include <systemc>
-#include <tlm_utils/tlm_quantumkeeper.h>
+#include <tlm>
 
 #include "sim/time.h"
 
@@ -62,14 +62,20 @@ class LocalClock {
   }
   bool finished() const { return finished_; }
 
-  // Yields to the kernel if local time is more than the global quantum
-  // ahead. A process may lag behind the kernel after it was blocked; then
-  // there is nothing to wait for.
+  // Yields to the kernel once local time reaches the next quantum boundary.
+  // A process may lag behind the kernel after it was blocked; then there is
+  // nothing to wait for. This is tlm_utils::tlm_quantumkeeper's set(),
+  // need_sync() and sync() (wait out the local offset, then the next sync
+  // point is the kernel's time plus the global quantum's remainder), with
+  // the sync point kept here so that the common case, local time still
+  // before it, asks the kernel nothing: the quantumkeeper read
+  // sc_time_stamp() on every item.
   void maybe_sync() {
+    if (now_ < next_sync_) return;  // need_sync() would say no: now_ - k + k < next_sync_
     const Tick k = kernel_now();
     if (now_ <= k) return;
-    qk_.set(to_sc_time(now_ - k));
-    if (qk_.need_sync()) qk_.sync();
+    sc_core::wait(to_sc_time(now_ - k));
+    next_sync_ = kernel_now() + tlm::tlm_global_quantum::instance().compute_local_quantum().value();
   }
 
   // Blocks the calling process until this clock's owner makes progress
@@ -99,7 +105,7 @@ class LocalClock {
   bool finished_ = false;
   bool progress_wanted_ = false;
   sc_core::sc_event progress_;
-  tlm_utils::tlm_quantumkeeper qk_;
+  Tick next_sync_ = 0;  // the quantumkeeper's next sync point; 0 until the first sync
 };
 
 }  // namespace edflow::sim

@@ -29,7 +29,7 @@ RunOutcome run_to_completion(Tick quantum) {
   for (auto* pe : Pe::all())
     if (!pe->finished()) out.deadlock = true;
   if (out.deadlock) {
-    out.blocked = BlockRegistry::instance().blocked();
+    out.blocked = blocked_processes();
     for (auto& b : out.blocked) out.deadlock_time = std::max(out.deadlock_time, b.local_time);
   }
   for (auto* f : FifoBase::all()) f->finalize(out.end_time);

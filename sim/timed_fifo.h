@@ -44,6 +44,8 @@ class FifoBase : public ArrivalBound {
   virtual void finalize(Tick end) = 0;
   // The latest write or read time so far.
   virtual Tick last_activity() const = 0;
+  // Appends its writer and reader if they are blocked on it now.
+  virtual void add_blocked(std::vector<BlockedProcess>& out) const = 0;
   static const std::vector<FifoBase*>& all();
 };
 
@@ -101,7 +103,8 @@ class TimedFifo : public FifoBase {
   // By reference: the item is copied once, into its slot.
   Tick push(const T& item, Tick t) { return push(T(item), t); }
   Tick push(T&& item, Tick t) {
-    while (n_push_ >= n_pop_ + depth_) wait_blocked(pop_event_, writer_waiting_, "full", *writer_);
+    while (n_push_ >= n_pop_ + depth_)
+      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
     const Tick w = std::max({t, slot_free_time(), last_push_});
     writer_blocked_ += w - t;
     store(std::move(item), w);
@@ -221,6 +224,10 @@ class TimedFifo : public FifoBase {
     acct_time_ = std::max(acct_time_, end);
   }
   Tick last_activity() const override { return std::max(last_push_, last_pop_); }
+  void add_blocked(std::vector<BlockedProcess>& out) const override {
+    if (writer_waiting_) out.push_back({writer_->owner(), path_, "full", writer_blocked_at_});
+    if (reader_waiting_) out.push_back({reader_->owner(), path_, "empty", reader_blocked_at_});
+  }
 
  private:
   struct Slot {
@@ -243,7 +250,8 @@ class TimedFifo : public FifoBase {
     if (n_pop_ == n_push_) {
       if (closed_) return nullptr;
       reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
+      while (n_pop_ == n_push_ && !closed_)
+        wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
       reader_->set_awaiting(nullptr);
       if (n_pop_ == n_push_) return nullptr;
     }
@@ -337,11 +345,12 @@ class TimedFifo : public FifoBase {
     return lo;
   }
 
-  void wait_blocked(sc_core::sc_event& ev, bool& flag, const char* why, LocalClock& who) {
-    const size_t token = BlockRegistry::instance().block(who.owner(), path_, why, who.now());
+  // Blocks on ev until notify() clears the flag; the flag and the time are
+  // what a deadlock report reads (add_blocked).
+  void wait_blocked(sc_core::sc_event& ev, bool& flag, Tick& since, const LocalClock& who) {
     flag = true;
+    since = who.now();
     sc_core::wait(ev);
-    BlockRegistry::instance().unblock(token);
   }
 
   static void notify(sc_core::sc_event& ev, bool& flag) {
@@ -364,6 +373,7 @@ class TimedFifo : public FifoBase {
   size_t level_ = 0;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
+  Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
   sc_core::sc_event push_event_, pop_event_;
 
   StatGroup stats_;
