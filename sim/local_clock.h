@@ -13,6 +13,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "sim/deferred_wakes.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -28,6 +29,8 @@ class ArrivalBound {
 class LocalClock {
  public:
   explicit LocalClock(std::string owner) : owner_(std::move(owner)) {}
+  uint64_t dbg_sync_ = 0, dbg_prog_ = 0;
+  ~LocalClock() { fprintf(stderr, "WAITS clock %-50s sync_waits %8lu progress_waits %8lu\n", owner_.c_str(), (unsigned long)dbg_sync_, (unsigned long)dbg_prog_); }
 
   const std::string& owner() const { return owner_; }
   Tick now() const { return now_; }
@@ -56,6 +59,7 @@ class LocalClock {
 
   // Called when the process is done: its horizon becomes infinite.
   void finish() {
+    DeferredWakes::flush();
     now_ = kNever;
     finished_ = true;
     signal_progress();
@@ -74,6 +78,8 @@ class LocalClock {
     if (now_ < next_sync_) return;  // need_sync() would say no: now_ - k + k < next_sync_
     const Tick k = kernel_now();
     if (now_ <= k) return;
+    DeferredWakes::yielding();
+    ++dbg_sync_;
     sc_core::wait(to_sc_time(now_ - k));
     next_sync_ = kernel_now() + tlm::tlm_global_quantum::instance().compute_local_quantum().value();
   }
@@ -82,12 +88,16 @@ class LocalClock {
   // (advances its time or acts on one of its FIFOs).
   void wait_for_progress() {
     progress_wanted_ = true;
+    DeferredWakes::yielding();
+    ++dbg_prog_;
     sc_core::wait(progress_);
   }
   // The same, but gives up after a kernel-time timeout; answers are exact
   // either way, the timeout only keeps chains of lookahead live.
   void wait_for_progress(const sc_core::sc_time& timeout) {
     progress_wanted_ = true;
+    DeferredWakes::yielding();
+    ++dbg_prog_;
     sc_core::wait(timeout, progress_);
   }
   void signal_progress() {

@@ -22,6 +22,7 @@
 #include <systemc>
 
 #include "sim/blocking.h"
+#include "sim/deferred_wakes.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
 #include "sim/tick_queue.h"
@@ -31,7 +32,7 @@ namespace edflow::sim {
 
 // What every FIFO offers regardless of its item type: reports, the
 // end-of-run accounting, and the list of all FIFOs.
-class FifoBase : public ArrivalBound {
+class FifoBase : public ArrivalBound, public DeferredWake {
  public:
   FifoBase();
   ~FifoBase() override;
@@ -81,6 +82,9 @@ class TimedFifo : public FifoBase {
 
   TimedFifo(const TimedFifo&) = delete;
   TimedFifo& operator=(const TimedFifo&) = delete;
+  ~TimedFifo() override {
+    if (wake_deferred_) DeferredWakes::forget(this);
+  }
 
   void bind(LocalClock& writer, LocalClock& reader) {
     writer_ = &writer;
@@ -218,7 +222,9 @@ class TimedFifo : public FifoBase {
   }
 
   // Closes the occupancy accounting at the end of the run.
+  uint64_t dbg_w_ = 0, dbg_r_ = 0;
   void finalize(Tick end) override {
+    fprintf(stderr, "WAITS fifo %-50s pushes %8lu writer_waits %8lu reader_waits %8lu\n", path_.c_str(), (unsigned long)n_push_, (unsigned long)dbg_w_, (unsigned long)dbg_r_);
     account(true);
     if (end > acct_time_) occupancy_.add(level_, end - acct_time_);
     acct_time_ = std::max(acct_time_, end);
@@ -263,7 +269,11 @@ class TimedFifo : public FifoBase {
     last_pop_ = r;
     ++n_pop_;
     ++pops_;
-    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    if (writer_waiting_) {
+      // A writer woken now could write a batch (deferred_wakes.h).
+      if (n_push_ - n_pop_ <= depth_ / 2) notify(pop_event_, writer_waiting_);
+      else defer_wake();
+    }
     reader_->signal_progress();
     maybe_account();
     return &s;
@@ -282,7 +292,10 @@ class TimedFifo : public FifoBase {
     ++n_push_;
     ++pushes_;
     pending_writes_.push_back(w);
-    if (reader_waiting_) notify(push_event_, reader_waiting_);
+    if (reader_waiting_) {
+      if (n_push_ - n_pop_ >= depth_ - depth_ / 2) notify(push_event_, reader_waiting_);
+      else defer_wake();
+    }
     writer_->signal_progress();
     maybe_account();
   }
@@ -350,7 +363,20 @@ class TimedFifo : public FifoBase {
   void wait_blocked(sc_core::sc_event& ev, bool& flag, Tick& since, const LocalClock& who) {
     flag = true;
     since = who.now();
+    DeferredWakes::yielding();
+    (&flag == &writer_waiting_ ? dbg_w_ : dbg_r_)++;
     sc_core::wait(ev);
+  }
+
+  void defer_wake() {
+    if (wake_deferred_) return;
+    wake_deferred_ = true;
+    DeferredWakes::defer(this);
+  }
+  void wake_deferred() override {
+    wake_deferred_ = false;
+    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    if (reader_waiting_) notify(push_event_, reader_waiting_);
   }
 
   static void notify(sc_core::sc_event& ev, bool& flag) {
@@ -373,6 +399,7 @@ class TimedFifo : public FifoBase {
   size_t level_ = 0;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
+  bool wake_deferred_ = false;  // in DeferredWakes' list
   Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
   sc_core::sc_event push_event_, pop_event_;
 
