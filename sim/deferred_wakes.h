@@ -37,6 +37,10 @@ class DeferredWake {
 
 class DeferredWakes {
  public:
+  // Off: every FIFO wakes its blocked side on every item, the simple path
+  // (tests/sim/decoupling_test.cpp runs both and compares).
+  static void set_enabled(bool on) { enabled_ref() = on; }
+  static bool enabled() { return enabled_ref(); }
   static void defer(DeferredWake* w) { list().push_back(w); }
   // The running process is about to wait: issue the deferred wakes if
   // nothing else could run at the current time.
@@ -60,6 +64,10 @@ class DeferredWakes {
   }
 
  private:
+  static bool& enabled_ref() {
+    static bool on = true;
+    return on;
+  }
   static std::vector<DeferredWake*>& list() {
     static std::vector<DeferredWake*> l;
     return l;

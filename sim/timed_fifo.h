@@ -271,7 +271,8 @@ class TimedFifo : public FifoBase {
     ++pops_;
     if (writer_waiting_) {
       // A writer woken now could write a batch (deferred_wakes.h).
-      if (n_push_ - n_pop_ <= depth_ / 2) notify(pop_event_, writer_waiting_);
+      if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
+        notify(pop_event_, writer_waiting_);
       else defer_wake();
     }
     reader_->signal_progress();
@@ -293,7 +294,8 @@ class TimedFifo : public FifoBase {
     ++pushes_;
     pending_writes_.push_back(w);
     if (reader_waiting_) {
-      if (n_push_ - n_pop_ >= depth_ - depth_ / 2) notify(push_event_, reader_waiting_);
+      if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
+        notify(push_event_, reader_waiting_);
       else defer_wake();
     }
     writer_->signal_progress();

@@ -1,6 +1,7 @@
 // Temporal decoupling must not change the timing: the same pipeline run
 // with quantum zero and with large quanta gives identical statistics and
-// identical per-item times. Also: a deadlocked pipeline is reported, named,
+// identical per-item times; so must deferring FIFO wake-ups
+// (sim/deferred_wakes.h) against waking on every item. Also: a deadlocked pipeline is reported, named,
 // and never hangs.
 #include <gtest/gtest.h>
 
@@ -24,7 +25,8 @@ uint64_t mix(uint64_t x) {  // a fixed pseudo-random function of the item
 
 // source (bursty, drops when full) -> stage A -> stage B -> sink that samples
 // its input level before each read (the ABMOF skip rule needs that).
-json pipeline(Tick quantum) {
+json pipeline(Tick quantum, bool deferred_wakes = true) {
+  sim::DeferredWakes::set_enabled(deferred_wakes);
   sim::ClockDomain clk(100.0);
   std::vector<Tick> times;
   Tick t = 0;
@@ -54,13 +56,27 @@ json pipeline(Tick quantum) {
   return j;
 }
 
-json run(Tick quantum) {
-  auto r = test::run_isolated([quantum] { return pipeline(quantum); }, 120);
+json run(Tick quantum, bool deferred_wakes = true) {
+  auto r = test::run_isolated([=] { return pipeline(quantum, deferred_wakes); }, 120);
   EXPECT_TRUE(r.ok) << r.error;
   return r.value;
 }
 
 }  // namespace
+
+TEST(Decoupling, DeferredWakesGiveTheSameResultsAsWakingOnEveryItem) {
+  for (Tick q : {Tick{0}, Tick{100} * kCycle, Tick{1'000'000'000'000}}) {
+    const json simple = run(q, false), batched = run(q, true);
+    ASSERT_FALSE(simple["deadlock"].get<bool>());
+    EXPECT_FALSE(batched["deadlock"].get<bool>()) << "quantum " << q;
+    EXPECT_EQ(batched["got"], simple["got"]) << "quantum " << q;
+    EXPECT_EQ(batched["levels"], simple["levels"]) << "quantum " << q;
+    EXPECT_EQ(batched["dropped"], simple["dropped"]) << "quantum " << q;
+    const json patch = json::diff(simple["stats"], batched["stats"]);
+    EXPECT_TRUE(patch.empty()) << "quantum " << q << ": " << patch.dump().substr(0, 2000);
+    EXPECT_EQ(batched["end"], simple["end"]);
+  }
+}
 
 TEST(Decoupling, LargeQuantaGiveIdenticalStatistics) {
   const json ref = run(0);
