@@ -11,8 +11,9 @@
 #include <string>
 
 #include <systemc>
-#include <tlm_utils/tlm_quantumkeeper.h>
+#include <tlm>
 
+#include "sim/deferred_wakes.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -28,6 +29,8 @@ class ArrivalBound {
 class LocalClock {
  public:
   explicit LocalClock(std::string owner) : owner_(std::move(owner)) {}
+  uint64_t dbg_sync_ = 0, dbg_prog_ = 0;
+  ~LocalClock() { fprintf(stderr, "WAITS clock %-50s sync_waits %8lu progress_waits %8lu\n", owner_.c_str(), (unsigned long)dbg_sync_, (unsigned long)dbg_prog_); }
 
   const std::string& owner() const { return owner_; }
   Tick now() const { return now_; }
@@ -56,32 +59,45 @@ class LocalClock {
 
   // Called when the process is done: its horizon becomes infinite.
   void finish() {
+    DeferredWakes::flush();
     now_ = kNever;
     finished_ = true;
     signal_progress();
   }
   bool finished() const { return finished_; }
 
-  // Yields to the kernel if local time is more than the global quantum
-  // ahead. A process may lag behind the kernel after it was blocked; then
-  // there is nothing to wait for.
+  // Yields to the kernel once local time reaches the next quantum boundary.
+  // A process may lag behind the kernel after it was blocked; then there is
+  // nothing to wait for. This is tlm_utils::tlm_quantumkeeper's set(),
+  // need_sync() and sync() (wait out the local offset, then the next sync
+  // point is the kernel's time plus the global quantum's remainder), with
+  // the sync point kept here so that the common case, local time still
+  // before it, asks the kernel nothing: the quantumkeeper read
+  // sc_time_stamp() on every item.
   void maybe_sync() {
+    if (now_ < next_sync_) return;  // need_sync() would say no: now_ - k + k < next_sync_
     const Tick k = kernel_now();
     if (now_ <= k) return;
-    qk_.set(to_sc_time(now_ - k));
-    if (qk_.need_sync()) qk_.sync();
+    DeferredWakes::yielding();
+    ++dbg_sync_;
+    sc_core::wait(to_sc_time(now_ - k));
+    next_sync_ = kernel_now() + tlm::tlm_global_quantum::instance().compute_local_quantum().value();
   }
 
   // Blocks the calling process until this clock's owner makes progress
   // (advances its time or acts on one of its FIFOs).
   void wait_for_progress() {
     progress_wanted_ = true;
+    DeferredWakes::yielding();
+    ++dbg_prog_;
     sc_core::wait(progress_);
   }
   // The same, but gives up after a kernel-time timeout; answers are exact
   // either way, the timeout only keeps chains of lookahead live.
   void wait_for_progress(const sc_core::sc_time& timeout) {
     progress_wanted_ = true;
+    DeferredWakes::yielding();
+    ++dbg_prog_;
     sc_core::wait(timeout, progress_);
   }
   void signal_progress() {
@@ -99,7 +115,7 @@ class LocalClock {
   bool finished_ = false;
   bool progress_wanted_ = false;
   sc_core::sc_event progress_;
-  tlm_utils::tlm_quantumkeeper qk_;
+  Tick next_sync_ = 0;  // the quantumkeeper's next sync point; 0 until the first sync
 };
 
 }  // namespace edflow::sim

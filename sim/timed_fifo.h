@@ -22,6 +22,7 @@
 #include <systemc>
 
 #include "sim/blocking.h"
+#include "sim/deferred_wakes.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
 #include "sim/tick_queue.h"
@@ -31,7 +32,7 @@ namespace edflow::sim {
 
 // What every FIFO offers regardless of its item type: reports, the
 // end-of-run accounting, and the list of all FIFOs.
-class FifoBase : public ArrivalBound {
+class FifoBase : public ArrivalBound, public DeferredWake {
  public:
   FifoBase();
   ~FifoBase() override;
@@ -44,6 +45,8 @@ class FifoBase : public ArrivalBound {
   virtual void finalize(Tick end) = 0;
   // The latest write or read time so far.
   virtual Tick last_activity() const = 0;
+  // Appends its writer and reader if they are blocked on it now.
+  virtual void add_blocked(std::vector<BlockedProcess>& out) const = 0;
   static const std::vector<FifoBase*>& all();
 };
 
@@ -79,6 +82,9 @@ class TimedFifo : public FifoBase {
 
   TimedFifo(const TimedFifo&) = delete;
   TimedFifo& operator=(const TimedFifo&) = delete;
+  ~TimedFifo() override {
+    if (wake_deferred_) DeferredWakes::forget(this);
+  }
 
   void bind(LocalClock& writer, LocalClock& reader) {
     writer_ = &writer;
@@ -101,7 +107,8 @@ class TimedFifo : public FifoBase {
   // By reference: the item is copied once, into its slot.
   Tick push(const T& item, Tick t) { return push(T(item), t); }
   Tick push(T&& item, Tick t) {
-    while (n_push_ >= n_pop_ + depth_) wait_blocked(pop_event_, writer_waiting_, "full", *writer_);
+    while (n_push_ >= n_pop_ + depth_)
+      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
     const Tick w = std::max({t, slot_free_time(), last_push_});
     writer_blocked_ += w - t;
     store(std::move(item), w);
@@ -215,12 +222,18 @@ class TimedFifo : public FifoBase {
   }
 
   // Closes the occupancy accounting at the end of the run.
+  uint64_t dbg_w_ = 0, dbg_r_ = 0;
   void finalize(Tick end) override {
+    fprintf(stderr, "WAITS fifo %-50s pushes %8lu writer_waits %8lu reader_waits %8lu\n", path_.c_str(), (unsigned long)n_push_, (unsigned long)dbg_w_, (unsigned long)dbg_r_);
     account(true);
     if (end > acct_time_) occupancy_.add(level_, end - acct_time_);
     acct_time_ = std::max(acct_time_, end);
   }
   Tick last_activity() const override { return std::max(last_push_, last_pop_); }
+  void add_blocked(std::vector<BlockedProcess>& out) const override {
+    if (writer_waiting_) out.push_back({writer_->owner(), path_, "full", writer_blocked_at_});
+    if (reader_waiting_) out.push_back({reader_->owner(), path_, "empty", reader_blocked_at_});
+  }
 
  private:
   struct Slot {
@@ -243,7 +256,8 @@ class TimedFifo : public FifoBase {
     if (n_pop_ == n_push_) {
       if (closed_) return nullptr;
       reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_) wait_blocked(push_event_, reader_waiting_, "empty", *reader_);
+      while (n_pop_ == n_push_ && !closed_)
+        wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
       reader_->set_awaiting(nullptr);
       if (n_pop_ == n_push_) return nullptr;
     }
@@ -255,7 +269,12 @@ class TimedFifo : public FifoBase {
     last_pop_ = r;
     ++n_pop_;
     ++pops_;
-    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    if (writer_waiting_) {
+      // A writer woken now could write a batch (deferred_wakes.h).
+      if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
+        notify(pop_event_, writer_waiting_);
+      else defer_wake();
+    }
     reader_->signal_progress();
     maybe_account();
     return &s;
@@ -274,7 +293,11 @@ class TimedFifo : public FifoBase {
     ++n_push_;
     ++pushes_;
     pending_writes_.push_back(w);
-    if (reader_waiting_) notify(push_event_, reader_waiting_);
+    if (reader_waiting_) {
+      if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
+        notify(push_event_, reader_waiting_);
+      else defer_wake();
+    }
     writer_->signal_progress();
     maybe_account();
   }
@@ -337,11 +360,25 @@ class TimedFifo : public FifoBase {
     return lo;
   }
 
-  void wait_blocked(sc_core::sc_event& ev, bool& flag, const char* why, LocalClock& who) {
-    const size_t token = BlockRegistry::instance().block(who.owner(), path_, why, who.now());
+  // Blocks on ev until notify() clears the flag; the flag and the time are
+  // what a deadlock report reads (add_blocked).
+  void wait_blocked(sc_core::sc_event& ev, bool& flag, Tick& since, const LocalClock& who) {
     flag = true;
+    since = who.now();
+    DeferredWakes::yielding();
+    (&flag == &writer_waiting_ ? dbg_w_ : dbg_r_)++;
     sc_core::wait(ev);
-    BlockRegistry::instance().unblock(token);
+  }
+
+  void defer_wake() {
+    if (wake_deferred_) return;
+    wake_deferred_ = true;
+    DeferredWakes::defer(this);
+  }
+  void wake_deferred() override {
+    wake_deferred_ = false;
+    if (writer_waiting_) notify(pop_event_, writer_waiting_);
+    if (reader_waiting_) notify(push_event_, reader_waiting_);
   }
 
   static void notify(sc_core::sc_event& ev, bool& flag) {
@@ -364,6 +401,8 @@ class TimedFifo : public FifoBase {
   size_t level_ = 0;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
+  bool wake_deferred_ = false;  // in DeferredWakes' list
+  Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
   sc_core::sc_event push_event_, pop_event_;
 
   StatGroup stats_;
