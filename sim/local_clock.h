@@ -29,8 +29,6 @@ class ArrivalBound {
 class LocalClock {
  public:
   explicit LocalClock(std::string owner) : owner_(std::move(owner)) {}
-  uint64_t dbg_sync_ = 0, dbg_prog_ = 0;
-  ~LocalClock() { fprintf(stderr, "WAITS clock %-50s sync_waits %8lu progress_waits %8lu\n", owner_.c_str(), (unsigned long)dbg_sync_, (unsigned long)dbg_prog_); }
 
   const std::string& owner() const { return owner_; }
   Tick now() const { return now_; }
@@ -79,7 +77,6 @@ class LocalClock {
     const Tick k = kernel_now();
     if (now_ <= k) return;
     DeferredWakes::yielding();
-    ++dbg_sync_;
     sc_core::wait(to_sc_time(now_ - k));
     next_sync_ = kernel_now() + tlm::tlm_global_quantum::instance().compute_local_quantum().value();
   }
@@ -89,7 +86,6 @@ class LocalClock {
   void wait_for_progress() {
     progress_wanted_ = true;
     DeferredWakes::yielding();
-    ++dbg_prog_;
     sc_core::wait(progress_);
   }
   // The same, but gives up after a kernel-time timeout; answers are exact
@@ -97,7 +93,6 @@ class LocalClock {
   void wait_for_progress(const sc_core::sc_time& timeout) {
     progress_wanted_ = true;
     DeferredWakes::yielding();
-    ++dbg_prog_;
     sc_core::wait(timeout, progress_);
   }
   void signal_progress() {

@@ -222,9 +222,7 @@ class TimedFifo : public FifoBase {
   }
 
   // Closes the occupancy accounting at the end of the run.
-  uint64_t dbg_w_ = 0, dbg_r_ = 0;
   void finalize(Tick end) override {
-    fprintf(stderr, "WAITS fifo %-50s pushes %8lu writer_waits %8lu reader_waits %8lu\n", path_.c_str(), (unsigned long)n_push_, (unsigned long)dbg_w_, (unsigned long)dbg_r_);
     account(true);
     if (end > acct_time_) occupancy_.add(level_, end - acct_time_);
     acct_time_ = std::max(acct_time_, end);
@@ -366,7 +364,6 @@ class TimedFifo : public FifoBase {
     flag = true;
     since = who.now();
     DeferredWakes::yielding();
-    (&flag == &writer_waiting_ ? dbg_w_ : dbg_r_)++;
     sc_core::wait(ev);
   }
 

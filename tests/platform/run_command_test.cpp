@@ -65,6 +65,9 @@ TEST(RunCommand, SampleRecordingGivesReportFromModelActivity) {
   EXPECT_GE(sm["ii_cycles"]["min"].get<double>(), 5.0);
   EXPECT_GT(j["fifos"]["top.usb_fifo"]["occupancy"]["max"].get<int>(), 0);
   EXPECT_TRUE(j["config"].contains("aer.dvs_fifo_depth"));
+  // --quiet: a completed run writes nothing on the terminal (no debug
+  // output left in the models, no progress line).
+  EXPECT_EQ(r.err, "");
   fs::remove(report);
 }
 
