@@ -22,9 +22,12 @@ double run_chain(uint64_t items, int stages, Tick quantum, size_t depth) {
     std::vector<Tick> times(items);
     for (uint64_t i = 0; i < items; ++i) times[i] = i * 8 * kCycle;
     std::vector<std::unique_ptr<sim::TimedFifo<uint64_t>>> fifos;
-    for (int s = 0; s <= stages; ++s)
-      fifos.push_back(std::make_unique<sim::TimedFifo<uint64_t>>("f" + std::to_string(s), depth,
-                                                                 kCycle, kCycle));
+    for (int s = 0; s <= stages; ++s) {
+      // Appended, not "f" + to_string: GCC 12 warns falsely (-Wrestrict) on that.
+      std::string name = "f";
+      name += std::to_string(s);
+      fifos.push_back(std::make_unique<sim::TimedFifo<uint64_t>>(name, depth, kCycle, kCycle));
+    }
     test::SourcePe src("src", clk, times, *fifos[0]);
     std::vector<std::unique_ptr<test::StagePe>> pes;
     for (int s = 0; s < stages; ++s)
