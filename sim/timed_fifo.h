@@ -179,7 +179,10 @@ class TimedFifo : public FifoBase {
 
   // Reader side: is the FIFO empty at t (nothing written by t unread)?
   bool empty_at_reader(Tick t) {
-    if (count_written_by(t) > 0) return false;
+    // Write times only go up: the oldest unread item alone says whether one
+    // was written by t (a writer running ahead leaves many after t, which a
+    // search over all of them would walk on every call).
+    if (n_pop_ < n_push_ && ring_[n_pop_ % depth_].written <= t) return false;
     return level_at_reader(t) == 0;
   }
 

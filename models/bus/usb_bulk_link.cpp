@@ -6,11 +6,10 @@ namespace edflow::bus {
 
 UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                          const UsbLinkTiming& timing, sim::TimedFifo<UsbWord>& fifo,
-                         sim::Tick fifo_latency, UsbHost& host, FindingSink findings)
+                         UsbHost& host, FindingSink findings)
     : Pe(name, clk),
       timing_(timing),
       fifo_(fifo),
-      fifo_latency_(fifo_latency),
       host_(host),
       findings_(std::move(findings)),
       ps_per_byte_(static_cast<sim::Tick>(1e6 / timing.bandwidth_mbyte_s + 0.5)),
@@ -44,24 +43,12 @@ void UsbBulkLink::end_packet() {
   local().advance_to(arrival);
 }
 
-// Whether a word is in the FIFO at t (the packet goes on), decided from
-// the front word alone: write times are monotone, so the FIFO holds a word
-// at t exactly when its oldest unread word was written by t. That word's
-// earliest read is its write time plus the FIFO latency. The packer runs
-// ahead of the link, so the FIFO often holds words written after t, which
-// TimedFifo::empty_at_reader would search; with no word unread it decides
-// (waiting for the packer's horizon if need be).
-bool UsbBulkLink::next_word_written_by(sim::Tick t) {
-  if (fifo_.pushed() > fifo_.popped()) return fifo_.earliest_arrival(0) - fifo_latency_ <= t;
-  return !fifo_.empty_at_reader(t);
-}
-
 void UsbBulkLink::run() {
   const size_t max_words = static_cast<size_t>(timing_.max_packet_bytes / 2);
   while (auto w = accept(fifo_)) {
     packet_.push_back(*w);
     retire_after(2 * ps_per_byte_);
-    if (packet_.size() >= max_words || !next_word_written_by(ready())) end_packet();
+    if (packet_.size() >= max_words || fifo_.empty_at_reader(ready())) end_packet();
   }
   if (!packet_.empty()) end_packet();
   finish();

@@ -22,11 +22,9 @@ struct UsbLinkTiming {
 class UsbBulkLink : public sim::Pe {
  public:
   SC_HAS_PROCESS(UsbBulkLink);
-  // fifo_latency: the write-to-read latency `fifo` was built with (the
-  // link reads a word's write time back from its earliest read).
   UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-              const UsbLinkTiming& timing, sim::TimedFifo<UsbWord>& fifo,
-              sim::Tick fifo_latency, UsbHost& host, FindingSink findings);
+              const UsbLinkTiming& timing, sim::TimedFifo<UsbWord>& fifo, UsbHost& host,
+              FindingSink findings);
 
   uint64_t packets() const { return packets_.value(); }
   uint64_t bytes() const { return bytes_.value(); }
@@ -34,11 +32,9 @@ class UsbBulkLink : public sim::Pe {
  private:
   void run();
   void end_packet();
-  bool next_word_written_by(sim::Tick t);
 
   UsbLinkTiming timing_;
   sim::TimedFifo<UsbWord>& fifo_;
-  sim::Tick fifo_latency_;
   UsbHost& host_;
   FindingSink findings_;
   sim::Tick ps_per_byte_;

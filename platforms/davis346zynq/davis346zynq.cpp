@@ -45,7 +45,6 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
                                        std::in_place, child(*this, "ip_input"),
                                        static_cast<size_t>(cfg.edflow.fifo.ip_input.get()),
                                        clk_.period(), clk_.period())),
-      // Written to read: one packer cycle; the link is given the same latency below.
       usb_fifo_(child(*this, "usb_fifo"), static_cast<size_t>(cfg.usb.fifo_depth.get()), clk_.period(),
                 clk_.period()),
       host_(child(*this, "host"), std::move(host_output)),
@@ -54,7 +53,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       mux_("multiplexer", clk_, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()), dvs_fifo_,
            edflow_ ? edflow_->input() : *bypass_, tokens_),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
-      usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, clk_.period(), host_,
+      usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
   aer_requests_.bind(sensor_.local(), dvs_sm_.local());
   dvs_fifo_.bind(dvs_sm_.local(), mux_.local());

@@ -96,7 +96,7 @@ json run_link(const std::vector<Tick>& times, const bus::UsbLinkTiming& timing, 
     sim::TimedFifo<bus::UsbWord> fifo("top.usb_fifo", 1 << 16, kLatency, kLatency);
     Recorder host;
     WordSource src("src", clk, times, fifo);
-    bus::UsbBulkLink link("usb", ulpi, timing, fifo, kLatency, host, nullptr);
+    bus::UsbBulkLink link("usb", ulpi, timing, fifo, host, nullptr);
     fifo.bind(src.local(), link.local());
     const auto out = sim::run_to_completion(quantum);
     return json{{"deadlock", out.deadlock}, {"packets", host.packets}, {"in_order", host.in_order}};
