@@ -90,7 +90,9 @@ TEST(TimingGrid, TheSlowestPeOfTheScalesPresentSetsTheFlowRate) {
     for (int s = 0; s < 3; ++s) {
       const std::string pe = fmt::format("abmof_s{}_col_sad", s);
       ASSERT_EQ(r["stats"].contains("top.edflow." + pe), s < n) << pe;
-      if (s < n) EXPECT_DOUBLE_EQ(work_cycles(r, pe), colsad[s]) << pe;
+      if (s < n) {
+        EXPECT_DOUBLE_EQ(work_cycles(r, pe), colsad[s]) << pe;
+      }
     }
   }
 }
