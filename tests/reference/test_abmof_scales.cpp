@@ -5,16 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "reference/abmof_as_built.h"
+#include "tests/reference/scale_match_at.h"
 
 namespace edflow::ref {
 namespace {
 
-ScaleMatch at(int dx, int dy, uint16_t sad = 10) {
-  ScaleMatch m;
-  m.min_sad = sad;
-  m.code = static_cast<uint8_t>(((dy + 3) << 3) | (dx + 3));
-  return m;
-}
+using test::at;
 
 TEST(AbmofScales, VectorIsTheWeightedSumOverTheScalesThatExist) {
   DensityCheckConfig cfg;
