@@ -1,5 +1,8 @@
 #include "reference/sfast_streak.h"
 
+#include <algorithm>
+#include <bit>
+
 namespace edflow::ref {
 
 namespace {
@@ -11,7 +14,8 @@ bool arc_in_top(const RingRanks& r, int start, int len) {
 }
 }  // namespace
 
-StreakResult detect_streak(const RingRanks& r, int threshold, int min_len, int max_len, int npc) {
+StreakResult detect_streak_simple(const RingRanks& r, int threshold, int min_len, int max_len,
+                                  int npc) {
   StreakResult res;
   int n = r.size;
   if (n == 0) return res;  // border or t = 0 event: size 0, the checker stops at once
@@ -32,6 +36,36 @@ StreakResult detect_streak(const RingRanks& r, int threshold, int min_len, int m
       res.size = static_cast<uint8_t>(best_size);
       res.start = static_cast<uint8_t>(best_start);
     }
+  }
+  return res;
+}
+
+StreakResult detect_streak(const RingRanks& r, int threshold, int min_len, int max_len, int npc) {
+  StreakResult res;
+  const int n = r.size;
+  if (n == 0) return res;  // border or t = 0 event: size 0, the checker stops at once
+  if (max_len > n - 1) max_len = n - 1;
+  // top[k]: bit p set when position p ranks >= k (ranks past n count as n).
+  uint32_t top[kMaxRingSize + 2] = {};
+  for (int p = 0; p < n; ++p) top[std::min<int>(r.rank[p], n)] |= 1u << p;
+  for (int k = n - 1; k >= 0; --k) top[k] |= top[k + 1];
+  // The simple loop keeps, per step, the longest length with an arc there
+  // and then the first step holding the longest overall: so the answer is
+  // the longest passing length, its first step, that step's last start.
+  for (int len = max_len; len >= min_len; --len) {
+    if (r.sorted[n - len] <= r.sorted[n - len - 1] + threshold) continue;  // no gap
+    const uint32_t in_top = top[n - len];
+    const uint32_t twice = in_top | in_top << n;  // bit p + m is position (p + m) % n
+    uint32_t starts = in_top;                     // arcs p .. p+len-1 inside the top
+    for (int m = 1; m < len && starts; ++m) starts &= twice >> m;
+    if (!starts) continue;
+    const int lo = std::countr_zero(starts) / npc * npc;  // the first step with an arc
+    const int hi = std::min(lo + npc, n);
+    const uint32_t in_step = starts & ((1u << hi) - 1u) & ~((1u << lo) - 1u);
+    res.corner = true;
+    res.size = static_cast<uint8_t>(len);
+    res.start = static_cast<uint8_t>(31 - std::countl_zero(in_step));
+    return res;
   }
   return res;
 }

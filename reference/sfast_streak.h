@@ -18,10 +18,20 @@ struct StreakResult {
   bool corner = false;  // some streak length passed
   uint8_t size = 0;     // longest passing streak (0 if none)
   uint8_t start = 0;    // its start position, chosen as the hardware does
+  bool operator==(const StreakResult&) const = default;
 };
 
-// Streak lengths min_len..max_len; npc start positions per hardware step.
+// Streak lengths min_len..max_len (min_len >= 1); npc (>= 1) start
+// positions per hardware step. The ring positions as bitmasks: the longest
+// length whose gap passes and whose arc exists wins, in the first step
+// holding such an arc, at its last position there (the priorities above).
 StreakResult detect_streak(const RingRanks& r, int threshold, int min_len, int max_len,
                            int npc = 4);
+
+// The same the hardware's way: step by step, every length, every start
+// position of the step and every pixel of its arc. The definition
+// detect_streak is tested against (tests/reference/test_sfast_fast_paths.cpp).
+StreakResult detect_streak_simple(const RingRanks& r, int threshold, int min_len, int max_len,
+                                  int npc = 4);
 
 }  // namespace edflow::ref
