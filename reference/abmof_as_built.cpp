@@ -145,7 +145,8 @@ AbmofResult AbmofAsBuilt::process(const Event& e, bool corner) {
     rw_slices(s, e, step.slot, matched, &work);
     if (!matched) continue;
     res.init[static_cast<size_t>(s)] = init;
-    MatchPatch patch = read_patch(s, e, step.slot, init);
+    MatchPatch& patch = patch_[static_cast<size_t>(s)];  // refilled in place, no 2.8 kB reset
+    read_patch(s, e, step.slot, init, patch);
     res.scale[static_cast<size_t>(s)] = matchers_[static_cast<size_t>(s)].match(patch, log_, &work);
     if (s > 0) init = get_init_offset_for_next_scale(res.scale[static_cast<size_t>(s)], init, log_);
   }

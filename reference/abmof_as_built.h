@@ -162,7 +162,8 @@ class AbmofAsBuilt {
   }
   // rwSlices<s> reads: RB from slot+1 and SA from slot+2, as a copy.
   MatchPatch read_patch(int scale, const Event& e, uint8_t slot, InitOffset init) const;
-  // The same into `into`, which must be as a fresh MatchPatch.
+  // The same into `into`: a fresh MatchPatch or one read_patch filled before
+  // (MultiscaleSlices::read_patch).
   void read_patch(int scale, const Event& e, uint8_t slot, InitOffset init, MatchPatch& into) const;
   // Mean time of slice slot+1 minus that of slot+2 (see AbmofResult).
   double slice_interval_us(uint8_t slot) const;
@@ -192,6 +193,9 @@ class AbmofAsBuilt {
   MultiscaleSlices slices_;
   FeedbackControl feedback_;
   FindingLog* log_;
+  // process(): one patch per scale, refilled at every match (same block, so
+  // read_patch never has columns of a larger block to zero).
+  std::array<MatchPatch, 3> patch_{};
 };
 
 }  // namespace edflow::ref

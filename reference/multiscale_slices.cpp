@@ -10,9 +10,12 @@ MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometr
     : polarity_(polarity), geo_(geometry), scales_(scales) {
   require(scales >= 1 && scales <= kScales, "abmof.scales",
           "the slice memory has 1 to " + std::to_string(kScales) + " scales");
+  // kReadPad bytes past the last slot: read_column loads whole patch lanes
+  // (up to kTagStride) from a column's first row and masks what lies past it.
   for (int s = 0; s < scales_; ++s)
     mem_[s].assign(static_cast<size_t>(kSlices) * static_cast<size_t>(geo_.width(s)) *
-                       static_cast<size_t>(geo_.height(s)),
+                           static_cast<size_t>(geo_.height(s)) +
+                       kReadPad,
                    0);
 }
 
@@ -71,25 +74,41 @@ void MultiscaleSlices::clear_first_words(int scale, uint8_t slot, int64_t n) {
   std::memset(&mem_[scale][index(scale, slot, 0, 0)], 0, static_cast<size_t>(k) * 32);
 }
 
+namespace {
+// kKeep + kMaxLanes - n: n bytes 0xff, then zeros (the lanes of a patch
+// column that hold pixels).
+constexpr int kMaxLanes = MatchPatch::kTagStride;
+constexpr auto kKeep = [] {
+  std::array<uint8_t, 2 * kMaxLanes> k{};
+  for (int i = 0; i < kMaxLanes; ++i) k[static_cast<size_t>(i)] = 0xff;
+  return k;
+}();
+
+// dst[j] = src[j] for j < n, 0 up to kLanes: whole-lane loads and stores
+// (vectorised), no call per column.
+template <int kLanes>
+inline void copy_lanes(uint8_t* __restrict dst, const uint8_t* __restrict src, int n) {
+  const uint8_t* keep = kKeep.data() + (kMaxLanes - n);
+  for (int j = 0; j < kLanes; ++j) dst[j] = src[j] & keep[j];
+}
+}  // namespace
+
+template <int kLanes>
 bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int row0, int n,
                                    uint8_t* dst) const {
   const int s = geo_.height(scale);
-  if (col >= static_cast<uint32_t>(geo_.width(scale))) {
-    std::memset(dst, 0, static_cast<size_t>(n));
-    return false;
-  }
-  int lo = std::max(row0, 0), hi = std::min(row0 + n, s);
-  if (lo >= hi) {
-    std::memset(dst, 0, static_cast<size_t>(n));
-    return false;
-  }
-  const uint8_t* src = &mem_[scale][index(scale, slot, static_cast<int>(col), lo)];
-  if (lo == row0 && hi == row0 + n) {  // the usual case: the whole column is inside
-    std::memcpy(dst, src, static_cast<size_t>(n));
+  if (col < static_cast<uint32_t>(geo_.width(scale)) && row0 >= 0 && row0 + n <= s) {
+    // The usual case: the whole column is inside (the bytes loaded past it,
+    // at most kLanes - n, are the next column or the padding, masked off).
+    copy_lanes<kLanes>(dst, &mem_[scale][index(scale, slot, static_cast<int>(col), row0)], n);
     return true;
   }
-  std::memset(dst, 0, static_cast<size_t>(n));
-  std::memcpy(dst + (lo - row0), src, static_cast<size_t>(hi - lo));
+  std::memset(dst, 0, kLanes);
+  if (col >= static_cast<uint32_t>(geo_.width(scale))) return false;
+  const int lo = std::max(row0, 0), hi = std::min(row0 + n, s);
+  if (lo < hi)
+    std::memcpy(dst + (lo - row0), &mem_[scale][index(scale, slot, static_cast<int>(col), lo)],
+                static_cast<size_t>(hi - lo));
   return false;
 }
 
@@ -105,6 +124,12 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
                                   uint32_t y, InitOffset init, int block, FindingLog* log,
                                   MatchPatch& p) const {
   constexpr int r = MatchPatch::kRadius;
+  const int area = block + 2 * r;
+  // Every lane of the columns the block uses is written below; the columns
+  // past them are zeroed only as far as the patch's last read reached.
+  const int old_block = p.block, old_area = old_block > 0 ? old_block + 2 * r : 0;
+  for (int kx = block; kx < old_block; ++kx) std::memset(p.ref[kx], 0, sizeof p.ref[kx]);
+  for (int tx = area; tx < old_area; ++tx) std::memset(p.tag[tx], 0, sizeof p.tag[tx]);
   p.block = block;
   p.signed_counts = polarity_ == SlicePolarity::Signed;
   const int h = block / 2 + r;  // half width of the column the hardware reads
@@ -116,12 +141,12 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
     // scale 2 at x - h + (k + r): the same column unless the address wraps.
     uint32_t col = scale == 2 ? static_cast<uint32_t>(xs - h + kx + r) & mask
                               : (static_cast<uint32_t>(xs - h + kx) & mask) + r;
-    ok &= read_column(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
+    ok &= read_column<MatchPatch::kRefStride>(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
   }
   const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);
-  for (int tx = 0; tx < block + 2 * r; ++tx) {
+  for (int tx = 0; tx < area; ++tx) {
     uint32_t col = static_cast<uint32_t>(xs - h + tx + init.dx) & mask;
-    ok &= read_column(scale, tag_slot, col, yw - h, block + 2 * r, p.tag[tx]);
+    ok &= read_column<MatchPatch::kTagStride>(scale, tag_slot, col, yw - h, area, p.tag[tx]);
   }
   p.out_of_range = !ok;
   if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);

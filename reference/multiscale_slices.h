@@ -69,8 +69,10 @@ class MultiscaleSlices {
   // reads 0 and sets out_of_range (the C model reads out of bounds there).
   MatchPatch read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
                         InitOffset init, int block, FindingLog* log) const;
-  // The same into p, which must be as a fresh MatchPatch (its lanes beyond
-  // the block are read as 0): a pooled patch, reset when taken.
+  // The same into p, which must be a fresh MatchPatch or one that read_patch
+  // filled before (a pooled or reused patch, not reset in between): the
+  // columns past the new block are zeroed as far as the old one reached, so
+  // p ends equal to a fresh read, byte for byte.
   void read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
                   InitOffset init, int block, FindingLog* log, MatchPatch& p) const;
 
@@ -85,9 +87,12 @@ class MultiscaleSlices {
     return (static_cast<size_t>(slot & 3) * w + static_cast<size_t>(col)) * h +
            static_cast<size_t>(row);
   }
-  // Copies column col, rows row0..row0+n-1 of slot into dst; false if any
-  // pixel was outside the array (those read 0).
+  // Copies column col, rows row0..row0+n-1 of slot into the kLanes lanes of
+  // dst, zero past n (n <= kLanes); false if any pixel was outside the array
+  // (those read 0).
+  template <int kLanes>
   bool read_column(int scale, uint8_t slot, uint32_t col, int row0, int n, uint8_t* dst) const;
+  static constexpr size_t kReadPad = 64;  // bytes after each scale's array (read_column)
 
   SlicePolarity polarity_;
   SliceGeometry geo_;

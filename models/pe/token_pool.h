@@ -113,6 +113,11 @@ class Pool {
     return Ref(n);
   }
 
+  // An item as its last holder left it (T{} when new): for an item its
+  // taker overwrites anyway, such as the MatchPatch RWSlices refills with
+  // read_patch, which then need not be reset (2.8 kB) first.
+  Ref reuse() { return Ref(arena_->take()); }
+
   // Items handed out and not yet given back.
   size_t live() const { return arena_->live; }
   // Items the pool has storage for (the most ever live, rounded up to a chunk).

@@ -110,5 +110,31 @@ TEST(PatchPool, PatchReadIntoARecycledPatchEqualsAFreshRead) {
   EXPECT_EQ(small->tag[0][20], 0);
 }
 
+// reuse() hands a patch out as it came back (no 2.8 kB reset): read_patch
+// into it still gives a fresh read's bytes, after a larger block's read.
+TEST(PatchPool, ReusedPatchKeepsItsContentAndRefillsToAFreshRead) {
+  ref::MultiscaleSlices m;
+  for (int x = 0; x < 200; ++x)
+    for (int y = 0; y < 200; ++y)
+      for (int k = 0; k < (x + 3 * y) % 4; ++k) m.accumulate(1, 2, x, y, true, nullptr);
+  PatchPool pool;
+  const ref::MatchPatch* slot = nullptr;
+  {
+    PatchRef big = pool.reuse();
+    m.read_patch(1, 2, 2, 120, 90, ref::InitOffset{2, -3}, 31, nullptr, *big);
+    slot = big.get();
+  }
+  PatchRef again = pool.reuse();
+  ASSERT_EQ(again.get(), slot);  // the same item, last in first out
+  EXPECT_EQ(again->block, 31);   // as it was given back
+  m.read_patch(1, 2, 2, 60, 70, ref::InitOffset{}, 9, nullptr, *again);
+  const ref::MatchPatch fresh = m.read_patch(1, 2, 2, 60, 70, ref::InitOffset{}, 9, nullptr);
+  EXPECT_EQ(again->block, fresh.block);
+  EXPECT_EQ(again->out_of_range, fresh.out_of_range);
+  EXPECT_EQ(std::memcmp(again->ref, fresh.ref, sizeof fresh.ref), 0);
+  EXPECT_EQ(std::memcmp(again->tag, fresh.tag, sizeof fresh.tag), 0);
+  EXPECT_EQ(again->ref[20][3], 0);  // a column of the old block, zeroed
+}
+
 }  // namespace
 }  // namespace edflow::pe
