@@ -32,6 +32,16 @@ inline constexpr std::array<RingOffset, kOuterRingSize> kOuterRing{{{0, 2},
                                                                     {-2, 1},
                                                                     {-1, 2}}};
 
+// No offset of either circle reaches further than this along x or y.
+inline constexpr int kRingRadius = 2;
+constexpr bool within_radius(const auto& ring) {
+  for (const RingOffset& o : ring)
+    if (o.dx < -kRingRadius || o.dx > kRingRadius || o.dy < -kRingRadius || o.dy > kRingRadius)
+      return false;
+  return true;
+}
+static_assert(within_radius(kInnerRing) && within_radius(kOuterRing));
+
 // Ring pixel values (4-bit counts) in ring order; size 8 or 12.
 struct RingValues {
   std::array<uint8_t, kMaxRingSize> v{};

@@ -1,7 +1,6 @@
 #include "reference/sfast_slice.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace edflow::ref {
 
@@ -40,12 +39,12 @@ RingValues SfastSlice::read_ring(uint32_t x, uint32_t y, uint8_t slot,
   RingValues out;
   out.size = static_cast<uint8_t>(ring.size());
   uint32_t cx = (x & mask_) >> 2, cy = (y & mask_) >> 2;
-  // Inside the array by the ring's radius (every event the border rule lets
-  // through): no wrap and no range check, the pixels at fixed distances.
-  uint32_t r = 0;
-  for (const RingOffset& o : ring)
-    r = std::max({r, static_cast<uint32_t>(std::abs(o.dx)), static_cast<uint32_t>(std::abs(o.dy))});
-  if (cx >= r && cx + r < static_cast<uint32_t>(cols_) && cy >= r &&
+  // One of the two circles (within kRingRadius), inside the array by that
+  // radius (every event the border rule lets through): no wrap and no range
+  // check, the pixels at fixed distances from the centre.
+  constexpr uint32_t r = kRingRadius;
+  const bool circle = ring.data() == kOuterRing.data() || ring.data() == kInnerRing.data();
+  if (circle && cx >= r && cx + r < static_cast<uint32_t>(cols_) && cy >= r &&
       cy + r < static_cast<uint32_t>(rows_)) {
     const uint8_t* centre = &px_[at(slot, cy, cx)];
     for (size_t k = 0; k < ring.size(); ++k)
