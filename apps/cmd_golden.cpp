@@ -6,11 +6,13 @@
 // against ../shared/golden/*.hls.csv.gz; prints the final status registers,
 // the findings and the effective configuration (text, or JSON with --json).
 #include <cstdio>
+#include <iterator>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -54,18 +56,23 @@ json config_json(const EdflowConfig& c) {
   return {{"sfast", s}, {"abmof", a}, {"sfast_register", c.sfast_register}, {"abmof_register", c.abmof_register}};
 }
 
+// One row, formatted with formats compiled at build time (FMT_COMPILE: no
+// format parsed per row) into a stack buffer and written with one fwrite;
+// the same bytes as printf's %lld/%d/%u, which took a fifth of a run.
 void write_row(std::FILE* f, const EdflowRow& r) {
+  fmt::memory_buffer b;
+  const auto index = static_cast<long long>(r.index);
+  const int corner = int(r.sfast.corner);
   if (!r.abmof_ran) {  // SFAST filter mode dropped the event: ABMOF saw nothing
-    std::fprintf(f, "%lld,%d,,,,,\n", static_cast<long long>(r.index), int(r.sfast.corner));
-    return;
+    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},,,,,\n"), index, corner);
+  } else if (const AbmofResult& a = r.abmof; a.valid) {
+    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},{},0,1,{},{}\n"), index, corner,
+                   unsigned(a.word), a.ofx, a.ofy);
+  } else {
+    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},{},{},0,,\n"), index, corner,
+                   unsigned(a.word), int(a.rotation));
   }
-  const AbmofResult& a = r.abmof;
-  if (a.valid)
-    std::fprintf(f, "%lld,%d,%u,0,1,%d,%d\n", static_cast<long long>(r.index), int(r.sfast.corner),
-                 unsigned(a.word), a.ofx, a.ofy);
-  else
-    std::fprintf(f, "%lld,%d,%u,%d,0,,\n", static_cast<long long>(r.index), int(r.sfast.corner),
-                 unsigned(a.word), int(a.rotation));
+  std::fwrite(b.data(), 1, b.size(), f);
 }
 
 void add(Totals& t, const EdflowRow& r) {
