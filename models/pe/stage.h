@@ -10,6 +10,8 @@
 
 namespace edflow::pe {
 
+class StageChain;
+
 struct Cost {
   uint64_t ii = 1;          // cycles the PE is busy with the item
   uint64_t latency = 1;     // cycles from accepting to writing the result
@@ -27,42 +29,86 @@ template <class T> using StreamOf = sim::TimedFifo<typename StreamItem<T>::type>
 inline EdflowToken& item_of(TokenRef& r) { return *r; }
 inline PatchToken& item_of(PatchToken& p) { return p; }
 
+// What a StageChain (stage_chain.h) drives of a Stage, whatever its item
+// types. Its thread runs the stage on its own (the simple path), runs the
+// whole chain when the stage is a chain's head, and ends at once when the
+// stage is a later member of a chain (the head's thread runs it).
+class StageBase : public sim::Pe {
+ public:
+  SC_HAS_PROCESS(StageBase);
+  StageBase(const sc_core::sc_module_name& name, const sim::ClockDomain& clk);
+
+  // The FIFOs it reads and writes, for wiring checks.
+  virtual const sim::FifoBase& input_fifo() const = 0;
+  virtual const sim::FifoBase& output_fifo() const = 0;
+
+ protected:
+  friend class StageChain;
+  // Takes the next input item (blocking) and does it; at the end of the
+  // stream finishes (closes the output) and returns false.
+  virtual bool advance() = 0;
+  // An item is in the input FIFO, unread.
+  virtual bool has_input() const = 0;
+  // A question about the input's timing (its level at t) needs the stages
+  // before this one to run ahead of it: only a chain's head may ask it.
+  void require_chain_head(const char* question) const;
+
+ private:
+  void run();
+  StageChain* chain_ = nullptr;  // set while the platform is built
+  bool chain_head_ = false;
+};
+
 template <class In, class Out = In>
-class Stage : public sim::Pe {
+class Stage : public StageBase {
  public:
   using InFifo = StreamOf<In>;
   using OutFifo = StreamOf<Out>;
-  SC_HAS_PROCESS(Stage);
   Stage(const sc_core::sc_module_name& name, const sim::ClockDomain& clk, InFifo& in, OutFifo& out)
-      : Pe(name, clk), in_(in), out_(out),
+      : StageBase(name, clk), in_(in), out_(out),
         work_(stat_group().counter("work_time", "ps",
                                    "time the PE's own work took (its cycle formula), without waiting "
-                                   "for streamed input or output room")) {
-    SC_THREAD(run);
-  }
+                                   "for streamed input or output room")) {}
+
+  const sim::FifoBase& input_fifo() const override { return in_; }
+  const sim::FifoBase& output_fifo() const override { return out_; }
 
  protected:
   // Does the PE's work on `in`, writing its result into `out`. The token is
   // the same pooled record on both sides: a PE that changes the item's type
   // only adds (RWSlices) or drops (ColSad) the pixel patch.
   virtual Cost process(In& in, Out& out) = 0;
-  InFifo& input() { return in_; }
+  // The input stream, for questions about its timing (DvsInterface's
+  // half-full check): such a stage must head its chain.
+  InFifo& input() {
+    require_chain_head("the level of its input FIFO");
+    return in_;
+  }
 
  private:
-  void run() {
-    while (auto x = accept(in_)) {
-      if constexpr (std::is_same_v<In, Out>) {  // work in place
-        step(item_of(*x), item_of(*x), *x);
-      } else if constexpr (std::is_same_v<In, EdflowToken> && std::is_same_v<Out, PatchToken>) {
-        PatchToken o{std::move(*x), {}};  // the token gains a patch
-        step(*o.t, o, o);
-      } else {
-        static_assert(std::is_same_v<In, PatchToken> && std::is_same_v<Out, EdflowToken>);
-        step(*x, *x->t, x->t);  // the token goes on; its patch back to the pool with *x
-      }
+  bool advance() override {
+    auto x = accept(in_);
+    if (!x) {
+      finish(out_);
+      return false;
     }
-    finish(out_);
+    // Everything the stage does for the item happens at or after it was
+    // accepted: saying so lets a process waiting for its horizon (the
+    // firmware reading a status register) go on while the stage itself
+    // waits in the item's work (for a config register the firmware writes).
+    local().advance_to(accepted_at());
+    if constexpr (std::is_same_v<In, Out>) {  // work in place
+      step(item_of(*x), item_of(*x), *x);
+    } else if constexpr (std::is_same_v<In, EdflowToken> && std::is_same_v<Out, PatchToken>) {
+      PatchToken o{std::move(*x), {}};  // the token gains a patch
+      step(*o.t, o, o);
+    } else {
+      static_assert(std::is_same_v<In, PatchToken> && std::is_same_v<Out, EdflowToken>);
+      step(*x, *x->t, x->t);  // the token goes on; its patch back to the pool with *x
+    }
+    return true;
   }
+  bool has_input() const override { return in_.pushed() > in_.popped(); }
 
   // A column-streaming input is done one cycle after its last column came;
   // a streaming output hands the end time on, a whole output waits for it.

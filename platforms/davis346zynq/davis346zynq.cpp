@@ -38,7 +38,8 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
                     clk_.period(), clk_.period()),
       dvs_fifo_(child(*this, "dvs_fifo"), static_cast<size_t>(cfg.aer.dvs_fifo_depth.get()),
                 clk_.period(), clk_.period()),
-      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr)
+      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr,
+                                                                   cfg.kernel.fuse_stages)
                                  : std::nullopt),
       bypass_(cfg.edflow_enabled ? std::nullopt
                                  : std::optional<pe::TokenFifo>(

@@ -17,6 +17,7 @@
 #include "models/pe/sfast_pre_process_stream.h"
 #include "models/pe/sfast_rw_sae.h"
 #include "models/pe/slice_rotator.h"
+#include "models/pe/stage_chain.h"
 #include "models/pe/streak_detector.h"
 #include "models/pe/streak_ranker.h"
 
@@ -47,7 +48,7 @@ ref::EfastConfig EdflowConfig::efast_config() const {
 }
 
 EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
-                   const sim::ClockDomain& clk, FindingSink findings)
+                   const sim::ClockDomain& clk, FindingSink findings, bool fuse_stages)
     : sc_module(name),
       cfg_(cfg),
       clk_(clk),
@@ -57,7 +58,8 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
       efast_(cfg.efast() ? std::make_unique<ref::Efast>(cfg.efast_config()) : nullptr),
       ctx_{sfast_,       abmof_,      log_,        cfg.sfast_timing, cfg.abmof_timing,
            cfg.abmof,    sfast_regs_, abmof_regs_, cfg.memory,       efast_.get(),
-           cfg.efast_timing, patches_} {
+           cfg.efast_timing, patches_},
+      fuse_stages_(fuse_stages) {
   // The thesis's clear state machine, modelled in RwSlices, empties the
   // spare slices instead of the reference's own clearing.
   if (cfg.memory.slice_clear == pe::SliceClearMode::Background) abmof_.set_external_clear();
@@ -82,8 +84,14 @@ P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out
   in.set_reader(p->local());
   out.set_writer(p->local());
   auto& ref = *p;
+  chain_stages_.push_back(&ref);
   pes_.push_back(std::move(p));
   return ref;
+}
+
+void EdflowIp::end_chain() {
+  if (fuse_stages_) chains_.push_back(std::make_unique<pe::StageChain>(std::move(chain_stages_)));
+  chain_stages_.clear();
 }
 
 pe::TokenFifo& EdflowIp::build_sfast() {
@@ -106,6 +114,15 @@ pe::TokenFifo& EdflowIp::build_sfast() {
   sfast_regs_.threshold.bind_writer(detector.local());
   sfast_regs_.events_out.bind_writer(combine.local());
   sfast_regs_.corners.bind_writer(combine.local());
+  // SFAST keeps one thread per PE. The firmware polls its status
+  // (sfast.events_in, sfast.corners: a read at t waits until the writer's
+  // horizon passes t) while DVSInterface, behind it, waits for the
+  // firmware's horizon to read abmof.config. When ABMOF lags, SFAST's
+  // events up to t only reach their status registers if SFAST can hold
+  // them meanwhile; one thread per PE gives every internal FIFO as room,
+  // one chain thread only the ends, and the firmware run
+  // (tests/firmware/ps_script_test.cpp's script on demo01) stalls.
+  chain_stages_.clear();
   return out;
 }
 
@@ -121,6 +138,7 @@ pe::TokenFifo& EdflowIp::build_efast() {
   add<pe::EfastSortedIdx>("efast_sorted_idx", f1, f2);
   add<pe::EfastCheckIdx>("efast_check_idx", f2, f3);
   add<pe::EfastOutputCombine>("efast_output_combine", f3, out);
+  end_chain();  // no EFAST PE reads a register or its input's level
   return out;
 }
 
@@ -128,6 +146,9 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
   const int ev = cfg_.fifo.abmof_event, col = cfg_.fifo.abmof_column;
   auto& a1 = fifo<pe::TokenRef>("abmof.select", ev);
   auto& a2 = fifo<pe::TokenRef>("abmof.rotated", ev);
+  // ABMOF is its own chain, headed by DVSInterface: it reads abmof.config
+  // and, in the thesis variant, the level of SFAST's output FIFO, which
+  // SFAST's chain must be free to fill ahead of it.
   dvs_interface_ = &add<pe::DvsInterface>("abmof_dvs_interface", in, a1);
   auto& rotator = add<pe::SliceRotator>("abmof_slice_rotator", a1, a2);
   abmof_regs_.delta_ts.bind_writer(rotator.local());
@@ -166,6 +187,7 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
   for (auto* r : {&abmof_regs_.vector_count, &abmof_regs_.radius_sum, &abmof_regs_.feedback_threshold,
                   &abmof_regs_.average_target})
     r->bind_writer(last_->local());
+  end_chain();
 }
 
 uint64_t EdflowIp::skipped() const { return dvs_interface_->skipped(); }

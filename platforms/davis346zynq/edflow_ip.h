@@ -24,6 +24,8 @@
 
 namespace edflow::pe {
 class DvsInterface;
+class StageBase;
+class StageChain;
 }
 
 namespace edflow::davis {
@@ -77,8 +79,10 @@ nlohmann::json efast_sae_json(const memory::EfastSaeLayout& layout);
 
 class EdflowIp : public sc_core::sc_module {
  public:
+  // fuse_stages: each stage chain on one thread (models/pe/stage_chain.h),
+  // else one thread per PE.
   EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
-           const sim::ClockDomain& clk, FindingSink findings);
+           const sim::ClockDomain& clk, FindingSink findings, bool fuse_stages);
   ~EdflowIp() override;
 
   pe::TokenFifo& input() { return *input_; }
@@ -103,6 +107,10 @@ class EdflowIp : public sc_core::sc_module {
   pe::TokenFifo& build_sfast();
   pe::TokenFifo& build_efast();
   void build_abmof(pe::TokenFifo& in);
+  // The stages added since the last call become one chain (or stay one
+  // thread each). A chain must start at each stage that asks a
+  // time-dependent question: stage_chain.h.
+  void end_chain();
 
   const EdflowConfig& cfg_;
   const sim::ClockDomain& clk_;
@@ -116,6 +124,9 @@ class EdflowIp : public sc_core::sc_module {
   pe::EdflowContext ctx_;
   std::vector<std::unique_ptr<sim::FifoBase>> fifos_;
   std::vector<std::unique_ptr<sim::Pe>> pes_;
+  bool fuse_stages_;
+  std::vector<pe::StageBase*> chain_stages_;  // of the chain being built
+  std::vector<std::unique_ptr<pe::StageChain>> chains_;
   pe::TokenFifo* input_ = nullptr;
   pe::TokenFifo* output_ = nullptr;
   sim::Pe* first_ = nullptr;

@@ -81,10 +81,15 @@ struct KernelConfig {
                            "temporal decoupling quantum; 0 turns decoupling off (results are "
                            "the same, only speed changes)",
                            0.0, 1e9};
+  Param<bool> fuse_stages{true, "fuse_stages",
+                          "run each EDFLOW stage chain (SFAST or EFAST, ABMOF) on one thread in item "
+                          "order (models/pe/stage_chain.h); false: one thread per PE (results are the "
+                          "same, only speed changes)",
+                          false, true};
 
   template <class F>
   void visit(F&& f) const {
-    f(clock_mhz), f(quantum_us);
+    f(clock_mhz), f(quantum_us), f(fuse_stages);
   }
 };
 

@@ -1,1 +1,2 @@
 edflow_add_test(pe_token_pool_test SOURCES test_token_pool.cpp LIBS edflow_models)
+edflow_add_test(pe_stage_chain_test SOURCES stage_chain_test.cpp LIBS edflow_models edflow_test_support)

@@ -20,3 +20,5 @@ edflow_add_test(platform_efast_test SOURCES efast_platform_test.cpp
 add_dependencies(platform_efast_test edflow-vp)
 edflow_add_test(platform_scales_test SOURCES scales_test.cpp LIBS edflow_test_support fmt::fmt)
 add_dependencies(platform_scales_test edflow-vp)
+edflow_add_test(platform_fused_stages_test SOURCES fused_stages_test.cpp ../firmware/camera_run.cpp
+                LIBS edflow_platform edflow_io edflow_test_support)

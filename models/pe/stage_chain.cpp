@@ -1,0 +1,73 @@
+#include "models/pe/stage_chain.h"
+
+#include <stdexcept>
+#include <string>
+
+namespace edflow::pe {
+
+StageBase::StageBase(const sc_core::sc_module_name& name, const sim::ClockDomain& clk)
+    : Pe(name, clk) {
+  SC_THREAD(run);
+}
+
+void StageBase::run() {
+  if (!chain_) {
+    while (advance()) {
+    }
+  } else if (chain_head_) {
+    chain_->run();
+  }
+  // A later member of a chain: the head's thread runs it.
+}
+
+void StageBase::require_chain_head(const char* question) const {
+  if (chain_ && !chain_head_)
+    throw std::logic_error(std::string(name()) + " asks " + question +
+                           " but is not the head of its stage chain (models/pe/stage_chain.h)");
+}
+
+StageChain::StageChain(std::vector<StageBase*> stages) : stages_(std::move(stages)) {
+  if (stages_.empty()) throw std::invalid_argument("a stage chain needs at least one stage");
+  for (size_t k = 0; k < stages_.size(); ++k) {
+    StageBase& s = *stages_[k];
+    if (s.chain_) throw std::invalid_argument(std::string(s.name()) + " is already in a stage chain");
+    if (k > 0 && &s.input_fifo() != &stages_[k - 1]->output_fifo())
+      throw std::invalid_argument(std::string(s.name()) + " reads " + s.input_fifo().path() +
+                                  ", not what " + stages_[k - 1]->name() + " writes (" +
+                                  stages_[k - 1]->output_fifo().path() + ")");
+    s.chain_ = this;
+    s.chain_head_ = k == 0;
+    s.local().set_awaiting(&s.input_fifo());  // it starts out waiting for its first input
+  }
+}
+
+// One item through a stage (false: the end of the stream). Its horizon is
+// its own time while it works (it may still write before its input's next
+// arrival) and its input's next arrival again once it is done: its next
+// act is that read, whether the thread is still busy with later stages
+// (the head) or not yet back to it (a later stage). The head needs this as
+// much as the others: the firmware polling its status register
+// (sfast.events_in) waits for its horizon while the thread runs the rest
+// of the chain, and the head, once it takes its next item, may wait for
+// the firmware in turn (sfast.config).
+bool StageChain::step(StageBase& s) {
+  s.local().set_awaiting(nullptr);
+  const bool more = s.advance();
+  s.local().set_awaiting(&s.input_fifo());
+  return more;
+}
+
+void StageChain::run() {
+  StageBase& head = *stages_.front();
+  while (step(head))
+    for (size_t k = 1; k < stages_.size() && stages_[k]->has_input(); ++k) step(*stages_[k]);
+  for (size_t k = 1; k < stages_.size(); ++k) {
+    StageBase& s = *stages_[k];
+    s.local().set_awaiting(nullptr);
+    if (s.advance())  // item order leaves nothing behind in an inner FIFO
+      throw std::logic_error(std::string(s.name()) + ": an item was left in " +
+                             s.input_fifo().path() + " at the end of the stream");
+  }
+}
+
+}  // namespace edflow::pe
