@@ -90,8 +90,15 @@ P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out
 }
 
 void EdflowIp::end_chain() {
-  if (fuse_stages_) chains_.push_back(std::make_unique<pe::StageChain>(std::move(chain_stages_)));
+  planned_.push_back(std::move(chain_stages_));
   chain_stages_.clear();
+}
+
+void EdflowIp::end_of_elaboration() {
+  if (!fuse_stages_) return;
+  for (size_t i = 0; i < planned_.size(); ++i)
+    if (!(i == 0 && sfast_planned_ && sfast_status_read_))
+      chains_.push_back(std::make_unique<pe::StageChain>(planned_[i]));
 }
 
 pe::TokenFifo& EdflowIp::build_sfast() {
@@ -114,15 +121,17 @@ pe::TokenFifo& EdflowIp::build_sfast() {
   sfast_regs_.threshold.bind_writer(detector.local());
   sfast_regs_.events_out.bind_writer(combine.local());
   sfast_regs_.corners.bind_writer(combine.local());
-  // SFAST keeps one thread per PE. The firmware polls its status
-  // (sfast.events_in, sfast.corners: a read at t waits until the writer's
-  // horizon passes t) while DVSInterface, behind it, waits for the
-  // firmware's horizon to read abmof.config. When ABMOF lags, SFAST's
-  // events up to t only reach their status registers if SFAST can hold
-  // them meanwhile; one thread per PE gives every internal FIFO as room,
-  // one chain thread only the ends, and the firmware run
-  // (tests/firmware/ps_script_test.cpp's script on demo01) stalls.
-  chain_stages_.clear();
+  // One chain: only its head, preProcessStream, reads a register
+  // (sfast.config). But when the bus reads SFAST's status, SFAST keeps one
+  // thread per PE: the firmware polls sfast.events_in and sfast.corners (a
+  // read at t waits until the writer's horizon passes t) while
+  // DVSInterface, behind SFAST, waits for the firmware's horizon to read
+  // abmof.config. When ABMOF lags, the events up to t only reach SFAST's
+  // status registers if SFAST can hold them meanwhile: one thread per PE
+  // gives each internal FIFO as room, a chain only its ends, and the
+  // firmware run of tests/platform/fused_stages_test.cpp stalls.
+  end_chain();
+  sfast_planned_ = true;
   return out;
 }
 

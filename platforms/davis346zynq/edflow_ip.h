@@ -92,6 +92,10 @@ class EdflowIp : public sc_core::sc_module {
   pe::SfastRegisters& sfast_registers() { return sfast_regs_; }
   pe::AbmofRegisters& abmof_registers() { return abmof_regs_; }
   const ref::FindingLog& finding_log() const { return log_; }
+  // A process on the AXI4-Lite bus (the PS firmware, the host's EP0
+  // requests through it) reads SFAST's status registers: SFAST then keeps
+  // one thread per PE (edflow_ip.cpp). Before the simulation starts.
+  void status_read_by_bus() { sfast_status_read_ = true; }
   uint64_t skipped() const;
   nlohmann::json status_json() const;
   // EFAST's corner count and timestamp-surface memory; null with SFAST.
@@ -111,6 +115,9 @@ class EdflowIp : public sc_core::sc_module {
   // thread each). A chain must start at each stage that asks a
   // time-dependent question: stage_chain.h.
   void end_chain();
+  // The chains are made once the platform is complete, when it is known
+  // whether the bus reads SFAST's status.
+  void end_of_elaboration() override;
 
   const EdflowConfig& cfg_;
   const sim::ClockDomain& clk_;
@@ -126,6 +133,9 @@ class EdflowIp : public sc_core::sc_module {
   std::vector<std::unique_ptr<sim::Pe>> pes_;
   bool fuse_stages_;
   std::vector<pe::StageBase*> chain_stages_;  // of the chain being built
+  std::vector<std::vector<pe::StageBase*>> planned_;  // the chains to make, SFAST's first
+  bool sfast_planned_ = false;
+  bool sfast_status_read_ = false;
   std::vector<std::unique_ptr<pe::StageChain>> chains_;
   pe::TokenFifo* input_ = nullptr;
   pe::TokenFifo* output_ = nullptr;

@@ -40,6 +40,7 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
   sub_ = std::make_unique<PsSubsystem>("ps_subsystem", cfg, pl_clk_, sfast, abmof, pl,
                                        opt.console ? &std::cout : nullptr);
   if (ip) {
+    ip->status_read_by_bus();
     const std::string base = ip->name();
     bind_config_reader(sfast.config, base + ".sfast_pre_process_stream");
     bind_config_reader(abmof.config, base + ".abmof_dvs_interface");
