@@ -24,6 +24,13 @@
 // the input level; EdflowIp (platforms/davis346zynq/edflow_ip.cpp) starts
 // a chain at each stage that reads a config register.
 //
+// The rule is needed, not enough: a chain holds fewer items in flight than
+// its stages on their own threads (one per inner FIFO's depth), since only
+// its ends block. A process that waits for a chain stage's horizon while,
+// by another path, the chain waits for it can then stall where the
+// threads would not: EdflowIp keeps SFAST on its threads when the PS polls
+// SFAST's status and DVSInterface, behind SFAST, waits for the PS.
+//
 // Between items every stage is, as a stage on its own thread blocked in
 // take() would be, waiting for its input: its horizon keeps the lookahead
 // through that FIFO (its next item cannot be read before it arrives), so
