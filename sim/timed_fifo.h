@@ -109,7 +109,7 @@ class TimedFifo : public FifoBase {
   Tick push(T&& item, Tick t) {
     while (n_push_ >= n_pop_ + depth_)
       wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
-    const Tick w = std::max({t, slot_free_time(), last_push_});
+    const Tick w = slot_free_from(std::max(t, last_push_));
     writer_blocked_ += w - t;
     store(std::move(item), w);
     return w;
@@ -119,7 +119,7 @@ class TimedFifo : public FifoBase {
   bool try_push(T item, Tick t) {
     for (;;) {
       if (n_push_ < n_pop_ + depth_) {
-        if (slot_free_time() > t) break;
+        if (slot_free_from(t) > t) break;
         store(std::move(item), std::max(t, last_push_));
         return true;
       }
@@ -181,8 +181,9 @@ class TimedFifo : public FifoBase {
   bool empty_at_reader(Tick t) {
     // Write times only go up: the oldest unread item alone says whether one
     // was written by t (a writer running ahead leaves many after t, which a
-    // search over all of them would walk on every call).
-    if (n_pop_ < n_push_ && ring_[n_pop_ % depth_].written <= t) return false;
+    // search over all of them would walk on every call). Written after t, it
+    // also says no later write can come by t: the answer needs no waiting.
+    if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written > t;
     return level_at_reader(t) == 0;
   }
 
@@ -207,7 +208,9 @@ class TimedFifo : public FifoBase {
       const uint64_t unread = n_push_ - n_pop_;
       if (unread <= limit) {
         const uint64_t allowed = limit - unread;  // reads still allowed after the time found
-        if (n_pop_ <= allowed) return from;
+        // Reads only go up: once the latest is by `from`, so is the one needed
+        // (which sits ~limit reads back in the ring, cold in the cache).
+        if (n_pop_ <= allowed || last_pop_ <= from) return from;
         const Tick need = ring_[(n_pop_ - allowed - 1) % depth_].read;
         return std::max(from, need);
       }
@@ -281,9 +284,13 @@ class TimedFifo : public FifoBase {
     return &s;
   }
 
-  Tick slot_free_time() const {
-    if (n_push_ < depth_) return 0;
-    return ring_[(n_push_ - depth_) % depth_].read + free_latency_;
+  // The earliest time from t on at which the next write's slot is free: its
+  // last occupant, item n_push_ - depth, was read free_latency before. Read
+  // times only go up, so when even the latest read is that far before t the
+  // occupant's own read time (last touched depth items ago) is not loaded.
+  Tick slot_free_from(Tick t) const {
+    if (n_push_ < depth_ || last_pop_ + free_latency_ <= t) return t;
+    return std::max(t, ring_[(n_push_ - depth_) % depth_].read + free_latency_);
   }
 
   void store(T&& item, Tick w) {
@@ -351,9 +358,20 @@ class TimedFifo : public FifoBase {
   }
 
   // Index of the first read item whose read time is after t (reads are
-  // monotone; only the last depth reads are still in the ring).
+  // monotone; only the last depth reads are still in the ring). The reads
+  // after t are the newest few, if any: probed from the newest back in
+  // doubling steps (recent slots, in the cache), then bisected.
   uint64_t first_read_after(Tick t) const {
+    if (last_pop_ <= t) return n_pop_;
     uint64_t lo = n_push_ > depth_ ? n_push_ - depth_ : 0, hi = n_pop_;
+    for (uint64_t step = 1; lo < hi; step *= 2) {  // items [hi, n_pop_) were read after t
+      const uint64_t probe = hi - std::min(step, hi - lo);
+      if (ring_[probe % depth_].read <= t) {
+        lo = probe + 1;
+        break;
+      }
+      hi = probe;
+    }
     while (lo < hi) {
       const uint64_t mid = lo + (hi - lo) / 2;
       if (ring_[mid % depth_].read <= t) lo = mid + 1; else hi = mid;
