@@ -14,6 +14,7 @@
 // answered exactly with the other side's horizon (see LocalClock).
 #pragma once
 #include <algorithm>
+#include <bit>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,7 +69,8 @@ class TimedFifo : public FifoBase {
         depth_(check_depth(path_, depth)),
         latency_(latency),
         free_latency_(free_latency),
-        ring_(depth),
+        ring_(std::bit_ceil(depth)),
+        mask_(ring_.size() - 1),
         stats_(path_),
         pushes_(stats_.counter("pushes", "items", "items written", &last_push_)),
         pops_(stats_.counter("pops", "items", "items read", &last_pop_)),
@@ -183,7 +185,7 @@ class TimedFifo : public FifoBase {
     // was written by t (a writer running ahead leaves many after t, which a
     // search over all of them would walk on every call). Written after t, it
     // also says no later write can come by t: the answer needs no waiting.
-    if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written > t;
+    if (n_pop_ < n_push_) return slot(n_pop_).written > t;
     return level_at_reader(t) == 0;
   }
 
@@ -211,7 +213,7 @@ class TimedFifo : public FifoBase {
         // Reads only go up: once the latest is by `from`, so is the one needed
         // (which sits ~limit reads back in the ring, cold in the cache).
         if (n_pop_ <= allowed || last_pop_ <= from) return from;
-        const Tick need = ring_[(n_pop_ - allowed - 1) % depth_].read;
+        const Tick need = slot(n_pop_ - allowed - 1).read;
         return std::max(from, need);
       }
       if (reader_->finished()) return kNever;
@@ -221,7 +223,7 @@ class TimedFifo : public FifoBase {
 
   // ArrivalBound: the earliest time a next item could be readable.
   Tick earliest_arrival(int depth) const override {
-    if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written + latency_;
+    if (n_pop_ < n_push_) return slot(n_pop_).written + latency_;
     if (closed_ || !writer_) return kNever;
     const Tick h = writer_->horizon(depth);
     return h == kNever ? kNever : h + latency_;
@@ -246,6 +248,9 @@ class TimedFifo : public FifoBase {
     Tick read = 0;
   };
 
+  Slot& slot(uint64_t n) { return ring_[n & mask_]; }
+  const Slot& slot(uint64_t n) const { return ring_[n & mask_]; }
+
   static size_t check_depth(const std::string& path, size_t depth) {
     if (depth == 0 || depth > (1u << 24))
       throw std::invalid_argument("FIFO " + path + ": depth " + std::to_string(depth) +
@@ -265,7 +270,7 @@ class TimedFifo : public FifoBase {
       reader_->set_awaiting(nullptr);
       if (n_pop_ == n_push_) return nullptr;
     }
-    Slot& s = ring_[n_pop_ % depth_];
+    Slot& s = slot(n_pop_);
     const Tick r = std::max({t, s.written + latency_, last_pop_});
     reader_starved_ += r - t;
     pending_reads_.push_back(r);
@@ -290,11 +295,11 @@ class TimedFifo : public FifoBase {
   // occupant's own read time (last touched depth items ago) is not loaded.
   Tick slot_free_from(Tick t) const {
     if (n_push_ < depth_ || last_pop_ + free_latency_ <= t) return t;
-    return std::max(t, ring_[(n_push_ - depth_) % depth_].read + free_latency_);
+    return std::max(t, slot(n_push_ - depth_).read + free_latency_);
   }
 
   void store(T&& item, Tick w) {
-    Slot& s = ring_[n_push_ % depth_];
+    Slot& s = slot(n_push_);
     s.item = std::move(item);
     s.written = w;
     last_push_ = w;
@@ -352,7 +357,7 @@ class TimedFifo : public FifoBase {
     uint64_t lo = n_pop_, hi = n_push_;
     while (lo < hi) {
       const uint64_t mid = lo + (hi - lo) / 2;
-      if (ring_[mid % depth_].written <= t) lo = mid + 1; else hi = mid;
+      if (slot(mid).written <= t) lo = mid + 1; else hi = mid;
     }
     return static_cast<size_t>(lo - n_pop_);
   }
@@ -366,7 +371,7 @@ class TimedFifo : public FifoBase {
     uint64_t lo = n_push_ > depth_ ? n_push_ - depth_ : 0, hi = n_pop_;
     for (uint64_t step = 1; lo < hi; step *= 2) {  // items [hi, n_pop_) were read after t
       const uint64_t probe = hi - std::min(step, hi - lo);
-      if (ring_[probe % depth_].read <= t) {
+      if (slot(probe).read <= t) {
         lo = probe + 1;
         break;
       }
@@ -374,7 +379,7 @@ class TimedFifo : public FifoBase {
     }
     while (lo < hi) {
       const uint64_t mid = lo + (hi - lo) / 2;
-      if (ring_[mid % depth_].read <= t) lo = mid + 1; else hi = mid;
+      if (slot(mid).read <= t) lo = mid + 1; else hi = mid;
     }
     return lo;
   }
@@ -408,7 +413,11 @@ class TimedFifo : public FifoBase {
   size_t depth_;
   Tick latency_;
   Tick free_latency_;
+  // Item n in slot n & mask_: the ring is the depth rounded up to a power of
+  // two, so finding a slot is a mask, not a division (several per item).
+  // Slots beyond the depth only hold items already read.
   std::vector<Slot> ring_;
+  uint64_t mask_;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
 
