@@ -40,8 +40,7 @@ void OutputPacker::run() {
                    tok->corner ? 1 : 0, r.word, r.rotation ? 1 : 0, r.valid ? 1 : 0);
       if (r.valid) std::fprintf(rows_, "%d,%d\n", r.ofx, r.ofy); else std::fputs(",\n", rows_);
     }
-    const auto words = packer_.pack(tok->e.ev, with_result_ ? std::optional<uint16_t>(tok->result.word)
-                                                            : std::nullopt);
+    const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
     for (uint8_t k = 0; k < words.n; ++k) {
       bus::UsbWord w{words.w[k], k == words.column ? tok->e.sensor_time : 0};
       if (cfg_.drop_when_full) {

@@ -5,7 +5,7 @@
 
 namespace edflow::davis {
 
-UsbWordPacker::Words UsbWordPacker::pack(const Event& e, std::optional<uint16_t> result) {
+UsbWordPacker::Words UsbWordPacker::pack(const Event& e, bool with_result, uint16_t result) {
   Words out;
   auto put = [&out](uint16_t w) { out.w[out.n++] = w; };
   const int64_t wrap = e.t_us >> 15;
@@ -29,7 +29,7 @@ UsbWordPacker::Words UsbWordPacker::pack(const Event& e, std::optional<uint16_t>
   last_row_ = e.y;
   out.column = out.n;
   put(static_cast<uint16_t>((e.p ? 0x3000 : 0x2000) | (e.x & 0xFFF)));
-  if (result) put(static_cast<uint16_t>(0x6000 | (*result & 0x7FF)));
+  if (with_result) put(static_cast<uint16_t>(0x6000 | (result & 0x7FF)));
   started_ = true;
   return out;
 }

@@ -10,7 +10,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <optional>
 
 #include "common/event.h"
 
@@ -28,8 +27,10 @@ class UsbWordPacker {
     uint8_t n = 0;
     uint8_t column = 0;  // index of the column word: the event itself
   };
-  // result: append the result word (the platform with EDFLOW does).
-  Words pack(const Event& e, std::optional<uint16_t> result);
+  // with_result: append the word with `result` (the platform with EDFLOW
+  // does). Not a std::optional: built on the stack and reloaded as one
+  // register, it cost a store-forwarding stall on every event.
+  Words pack(const Event& e, bool with_result, uint16_t result);
 
  private:
   bool started_ = false;
