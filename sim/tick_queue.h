@@ -16,6 +16,16 @@ class TickQueue {
   size_t size() const { return tail_ - head_; }
   Tick front() const { return ring_[head_ & mask_]; }
   void pop_front() { ++head_; }
+  // The pending times for a loop that keeps its position in a register:
+  // time i from the front is data[(first + i) & mask].
+  struct View {
+    const Tick* data;
+    size_t mask, first, size;
+    Tick operator[](size_t i) const { return data[(first + i) & mask]; }
+  };
+  View view() const { return {ring_.data(), mask_, head_, size()}; }
+  // Removes the n oldest times (n <= size()).
+  void drop(size_t n) { head_ += n; }
   void push_back(Tick t) {
     if (size() == ring_.size()) grow();
     ring_[tail_++ & mask_] = t;

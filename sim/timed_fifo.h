@@ -320,18 +320,41 @@ class TimedFifo : public FifoBase {
   // a write or read is added only once the other side's horizon shows that
   // nothing earlier can still come; at the end everything is added.
   void account(bool all) {
-    for (;;) {
-      const bool w = !pending_writes_.empty(), r = !pending_reads_.empty();
-      if (w && r) {
-        if (pending_reads_.front() <= pending_writes_.front()) apply(false); else apply(true);
-      } else if (r && (all || writer_done() || writer_->horizon() >= pending_reads_.front())) {
-        apply(false);
-      } else if (w && (all || reader_->finished() || reader_->horizon() > pending_writes_.front())) {
-        apply(true);
+    merge_pending();
+    // Now at most one side has times pending.
+    while (!pending_reads_.empty() &&
+           (all || writer_done() || writer_->horizon() >= pending_reads_.front()))
+      apply(false);
+    while (!pending_writes_.empty() &&
+           (all || reader_->finished() || reader_->horizon() > pending_writes_.front()))
+      apply(true);
+  }
+  // While both sides have times pending the earlier goes in, whatever the
+  // horizons. The level, the time and the positions are kept in locals: the
+  // histogram's stores are of the same type as the FIFO's counters, so
+  // with members the compiler reloaded them all after every store.
+  void merge_pending() {
+    const TickQueue::View w = pending_writes_.view(), r = pending_reads_.view();
+    size_t level = level_, iw = 0, ir = 0;
+    Tick at = acct_time_;
+    while (iw < w.size && ir < r.size) {
+      const Tick tw = w[iw], tr = r[ir];
+      const bool read = tr <= tw;
+      const Tick t = read ? tr : tw;
+      occupancy_.add(level, t - at);
+      at = t;
+      if (read) {
+        --level;
+        ++ir;
       } else {
-        return;
+        ++level;
+        ++iw;
       }
     }
+    pending_writes_.drop(iw);
+    pending_reads_.drop(ir);
+    level_ = level;
+    acct_time_ = at;
   }
   // The merge asks the other side's horizon, which walks the pipeline's
   // lookahead chain; batching it keeps that off the per-item path.
