@@ -80,11 +80,15 @@ class ValueCounts {
 // kLearnValues further distinct values below the array's end have missed
 // the grid, the step is refined to their common divisor (it only shrinks,
 // so this happens a few times at most). A distribution with fewer distinct
-// values never learns: its table is small and stays in cache anyway.
+// values learns once they have cost kLearnLookups table lookups (values
+// taking turns, such as the output packer's per-word latency of 1-4
+// cycles: the table is small, but a lookup is a hash and a probe loop
+// against the array's mask and multiply).
 class GridValueCounts {
  public:
   static constexpr size_t kDenseSlots = 1024;
   static constexpr size_t kLearnValues = 16;
+  static constexpr size_t kLearnLookups = 4096;
 
   void add(uint64_t v) {
     // v is on the grid iff its low `shift_` bits are zero and the odd part
@@ -125,7 +129,10 @@ class GridValueCounts {
     const size_t known = sparse_.size();
     last_value_ = v;
     last_count_ = sparse_.add(v);
-    if (sparse_.size() == known) return;  // not a new value
+    if (sparse_.size() == known) {  // not a new value
+      if (step_ == 0 && ++lookups_ >= kLearnLookups) learn();
+      return;
+    }
     if (step_ == 0 ? sparse_.size() >= kLearnValues : v < dense_end_ && ++off_grid_ >= kLearnValues)
       learn();
   }
@@ -179,6 +186,7 @@ class GridValueCounts {
   uint64_t step_ = 0;       // 0: not learnt yet
   uint64_t dense_end_ = 0;  // step_ * kDenseSlots: values below it belong in the array
   size_t off_grid_ = 0;     // new values below dense_end_ in the table since the last learn()
+  size_t lookups_ = 0;      // lookups of known values in the table before the first learn()
   ValueCounts sparse_;
   uint64_t last_value_ = 0;
   uint64_t* last_count_ = nullptr;  // into sparse_; reset when it is rebuilt

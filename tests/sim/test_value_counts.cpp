@@ -95,8 +95,12 @@ TEST(ValueCounts, ZerosHugeValuesAndFewDistinctValues) {
     return r == 0 ? 0 : r == 1 ? UINT64_MAX - rng() % 20 : (uint64_t{1} << 62) * (rng() % 3);
   };
   check_agree(huge, 10'000);
-  auto few = [&] { return 10'000 * (rng() % 5); };  // never learns: under 16 values
-  EXPECT_EQ(check_agree(few, 10'000), 0u);
+  // Under 16 values: learnt once they cost 4096 table lookups, and not before.
+  auto few = [&] { return 10'000 * (rng() % 5); };
+  EXPECT_EQ(check_agree(few, 1'000), 0u);
+  EXPECT_EQ(check_agree(few, 10'000), 10'000u);
+  auto turns = [&, k = 0]() mutable { return 10'000 * (1 + k++ % 4); };  // a packer's 1-4 cycles
+  EXPECT_EQ(check_agree(turns, 100'000), 10'000u);
   auto odd_step = [&] { return 16'667 * (rng() % 2000); };  // an odd step, most beyond the array
   EXPECT_EQ(check_agree(odd_step, 50'000), 16'667u);
 }
