@@ -14,6 +14,7 @@
 // answered exactly with the other side's horizon (see LocalClock).
 #pragma once
 #include <algorithm>
+#include <bit>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -68,7 +69,8 @@ class TimedFifo : public FifoBase {
         depth_(check_depth(path_, depth)),
         latency_(latency),
         free_latency_(free_latency),
-        ring_(depth),
+        ring_(std::bit_ceil(depth)),
+        mask_(ring_.size() - 1),
         stats_(path_),
         pushes_(stats_.counter("pushes", "items", "items written", &last_push_)),
         pops_(stats_.counter("pops", "items", "items read", &last_pop_)),
@@ -109,7 +111,7 @@ class TimedFifo : public FifoBase {
   Tick push(T&& item, Tick t) {
     while (n_push_ >= n_pop_ + depth_)
       wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
-    const Tick w = std::max({t, slot_free_time(), last_push_});
+    const Tick w = slot_free_from(std::max(t, last_push_));
     writer_blocked_ += w - t;
     store(std::move(item), w);
     return w;
@@ -119,7 +121,7 @@ class TimedFifo : public FifoBase {
   bool try_push(T item, Tick t) {
     for (;;) {
       if (n_push_ < n_pop_ + depth_) {
-        if (slot_free_time() > t) break;
+        if (slot_free_from(t) > t) break;
         store(std::move(item), std::max(t, last_push_));
         return true;
       }
@@ -181,8 +183,9 @@ class TimedFifo : public FifoBase {
   bool empty_at_reader(Tick t) {
     // Write times only go up: the oldest unread item alone says whether one
     // was written by t (a writer running ahead leaves many after t, which a
-    // search over all of them would walk on every call).
-    if (n_pop_ < n_push_ && ring_[n_pop_ % depth_].written <= t) return false;
+    // search over all of them would walk on every call). Written after t, it
+    // also says no later write can come by t: the answer needs no waiting.
+    if (n_pop_ < n_push_) return slot(n_pop_).written > t;
     return level_at_reader(t) == 0;
   }
 
@@ -207,8 +210,10 @@ class TimedFifo : public FifoBase {
       const uint64_t unread = n_push_ - n_pop_;
       if (unread <= limit) {
         const uint64_t allowed = limit - unread;  // reads still allowed after the time found
-        if (n_pop_ <= allowed) return from;
-        const Tick need = ring_[(n_pop_ - allowed - 1) % depth_].read;
+        // Reads only go up: once the latest is by `from`, so is the one needed
+        // (which sits ~limit reads back in the ring, cold in the cache).
+        if (n_pop_ <= allowed || last_pop_ <= from) return from;
+        const Tick need = slot(n_pop_ - allowed - 1).read;
         return std::max(from, need);
       }
       if (reader_->finished()) return kNever;
@@ -218,7 +223,7 @@ class TimedFifo : public FifoBase {
 
   // ArrivalBound: the earliest time a next item could be readable.
   Tick earliest_arrival(int depth) const override {
-    if (n_pop_ < n_push_) return ring_[n_pop_ % depth_].written + latency_;
+    if (n_pop_ < n_push_) return slot(n_pop_).written + latency_;
     if (closed_ || !writer_) return kNever;
     const Tick h = writer_->horizon(depth);
     return h == kNever ? kNever : h + latency_;
@@ -243,6 +248,9 @@ class TimedFifo : public FifoBase {
     Tick read = 0;
   };
 
+  Slot& slot(uint64_t n) { return ring_[n & mask_]; }
+  const Slot& slot(uint64_t n) const { return ring_[n & mask_]; }
+
   static size_t check_depth(const std::string& path, size_t depth) {
     if (depth == 0 || depth > (1u << 24))
       throw std::invalid_argument("FIFO " + path + ": depth " + std::to_string(depth) +
@@ -262,7 +270,7 @@ class TimedFifo : public FifoBase {
       reader_->set_awaiting(nullptr);
       if (n_pop_ == n_push_) return nullptr;
     }
-    Slot& s = ring_[n_pop_ % depth_];
+    Slot& s = slot(n_pop_);
     const Tick r = std::max({t, s.written + latency_, last_pop_});
     reader_starved_ += r - t;
     pending_reads_.push_back(r);
@@ -281,13 +289,17 @@ class TimedFifo : public FifoBase {
     return &s;
   }
 
-  Tick slot_free_time() const {
-    if (n_push_ < depth_) return 0;
-    return ring_[(n_push_ - depth_) % depth_].read + free_latency_;
+  // The earliest time from t on at which the next write's slot is free: its
+  // last occupant, item n_push_ - depth, was read free_latency before. Read
+  // times only go up, so when even the latest read is that far before t the
+  // occupant's own read time (last touched depth items ago) is not loaded.
+  Tick slot_free_from(Tick t) const {
+    if (n_push_ < depth_ || last_pop_ + free_latency_ <= t) return t;
+    return std::max(t, slot(n_push_ - depth_).read + free_latency_);
   }
 
   void store(T&& item, Tick w) {
-    Slot& s = ring_[n_push_ % depth_];
+    Slot& s = slot(n_push_);
     s.item = std::move(item);
     s.written = w;
     last_push_ = w;
@@ -308,18 +320,41 @@ class TimedFifo : public FifoBase {
   // a write or read is added only once the other side's horizon shows that
   // nothing earlier can still come; at the end everything is added.
   void account(bool all) {
-    for (;;) {
-      const bool w = !pending_writes_.empty(), r = !pending_reads_.empty();
-      if (w && r) {
-        if (pending_reads_.front() <= pending_writes_.front()) apply(false); else apply(true);
-      } else if (r && (all || writer_done() || writer_->horizon() >= pending_reads_.front())) {
-        apply(false);
-      } else if (w && (all || reader_->finished() || reader_->horizon() > pending_writes_.front())) {
-        apply(true);
+    merge_pending();
+    // Now at most one side has times pending.
+    while (!pending_reads_.empty() &&
+           (all || writer_done() || writer_->horizon() >= pending_reads_.front()))
+      apply(false);
+    while (!pending_writes_.empty() &&
+           (all || reader_->finished() || reader_->horizon() > pending_writes_.front()))
+      apply(true);
+  }
+  // While both sides have times pending the earlier goes in, whatever the
+  // horizons. The level, the time and the positions are kept in locals: the
+  // histogram's stores are of the same type as the FIFO's counters, so
+  // with members the compiler reloaded them all after every store.
+  void merge_pending() {
+    const TickQueue::View w = pending_writes_.view(), r = pending_reads_.view();
+    size_t level = level_, iw = 0, ir = 0;
+    Tick at = acct_time_;
+    while (iw < w.size && ir < r.size) {
+      const Tick tw = w[iw], tr = r[ir];
+      const bool read = tr <= tw;
+      const Tick t = read ? tr : tw;
+      occupancy_.add(level, t - at);
+      at = t;
+      if (read) {
+        --level;
+        ++ir;
       } else {
-        return;
+        ++level;
+        ++iw;
       }
     }
+    pending_writes_.drop(iw);
+    pending_reads_.drop(ir);
+    level_ = level;
+    acct_time_ = at;
   }
   // The merge asks the other side's horizon, which walks the pipeline's
   // lookahead chain; batching it keeps that off the per-item path.
@@ -345,18 +380,29 @@ class TimedFifo : public FifoBase {
     uint64_t lo = n_pop_, hi = n_push_;
     while (lo < hi) {
       const uint64_t mid = lo + (hi - lo) / 2;
-      if (ring_[mid % depth_].written <= t) lo = mid + 1; else hi = mid;
+      if (slot(mid).written <= t) lo = mid + 1; else hi = mid;
     }
     return static_cast<size_t>(lo - n_pop_);
   }
 
   // Index of the first read item whose read time is after t (reads are
-  // monotone; only the last depth reads are still in the ring).
+  // monotone; only the last depth reads are still in the ring). The reads
+  // after t are the newest few, if any: probed from the newest back in
+  // doubling steps (recent slots, in the cache), then bisected.
   uint64_t first_read_after(Tick t) const {
+    if (last_pop_ <= t) return n_pop_;
     uint64_t lo = n_push_ > depth_ ? n_push_ - depth_ : 0, hi = n_pop_;
+    for (uint64_t step = 1; lo < hi; step *= 2) {  // items [hi, n_pop_) were read after t
+      const uint64_t probe = hi - std::min(step, hi - lo);
+      if (slot(probe).read <= t) {
+        lo = probe + 1;
+        break;
+      }
+      hi = probe;
+    }
     while (lo < hi) {
       const uint64_t mid = lo + (hi - lo) / 2;
-      if (ring_[mid % depth_].read <= t) lo = mid + 1; else hi = mid;
+      if (slot(mid).read <= t) lo = mid + 1; else hi = mid;
     }
     return lo;
   }
@@ -390,7 +436,11 @@ class TimedFifo : public FifoBase {
   size_t depth_;
   Tick latency_;
   Tick free_latency_;
+  // Item n in slot n & mask_: the ring is the depth rounded up to a power of
+  // two, so finding a slot is a mask, not a division (several per item).
+  // Slots beyond the depth only hold items already read.
   std::vector<Slot> ring_;
+  uint64_t mask_;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
 
