@@ -6,13 +6,11 @@
 // against ../shared/golden/*.hls.csv.gz; prints the final status registers,
 // the findings and the effective configuration (text, or JSON with --json).
 #include <cstdio>
-#include <iterator>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
@@ -21,6 +19,7 @@
 #if __has_include("io/event_stream.h") && __has_include("reference/edflow_reference.h")
 #include "io/event_stream.h"
 #include "reference/edflow_reference.h"
+#include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
 #include "sim/config_binder.h"
 
@@ -54,25 +53,6 @@ json config_json(const EdflowConfig& c) {
   c.sfast.visit([&](const auto& p) { s[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
   c.abmof.visit([&](const auto& p) { a[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
   return {{"sfast", s}, {"abmof", a}, {"sfast_register", c.sfast_register}, {"abmof_register", c.abmof_register}};
-}
-
-// One row, formatted with formats compiled at build time (FMT_COMPILE: no
-// format parsed per row) into a stack buffer and written with one fwrite;
-// the same bytes as printf's %lld/%d/%u, which took a fifth of a run.
-void write_row(std::FILE* f, const EdflowRow& r) {
-  fmt::memory_buffer b;
-  const auto index = static_cast<long long>(r.index);
-  const int corner = int(r.sfast.corner);
-  if (!r.abmof_ran) {  // SFAST filter mode dropped the event: ABMOF saw nothing
-    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},,,,,\n"), index, corner);
-  } else if (const AbmofResult& a = r.abmof; a.valid) {
-    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},{},0,1,{},{}\n"), index, corner,
-                   unsigned(a.word), a.ofx, a.ofy);
-  } else {
-    fmt::format_to(std::back_inserter(b), FMT_COMPILE("{},{},{},{},0,,\n"), index, corner,
-                   unsigned(a.word), int(a.rotation));
-  }
-  std::fwrite(b.data(), 1, b.size(), f);
 }
 
 void add(Totals& t, const EdflowRow& r) {
@@ -152,7 +132,7 @@ int run(const GoldenArgs& a) {
   if (!a.out.empty()) {
     out.reset(std::fopen(a.out.c_str(), "w"));
     if (!out) throw std::runtime_error("cannot write " + a.out);
-    std::fputs("i,sfast_corner,abmof_word,rotation,valid,ofx,ofy\n", out.get());
+    std::fputs(edflow::ref::kGoldenRowHeader, out.get());
   }
   auto ref = std::make_unique<EdflowReference>(cfg);
   Totals t;
@@ -168,7 +148,7 @@ int run(const GoldenArgs& a) {
       batch[i].t_us -= t0;
       EdflowRow r = ref->process(batch[i]);
       add(t, r);
-      if (out) write_row(out.get(), r);
+      if (out) edflow::ref::write_golden_row(out.get(), r.index, r.sfast.corner, r.abmof_ran ? &r.abmof : nullptr);
     }
   }
   json j = report(a, cfg, *ref, t);

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "reference/golden_row.h"
+
 namespace edflow::davis {
 
 OutputPacker::OutputPacker(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
@@ -34,12 +36,7 @@ void OutputPacker::run() {
     const pe::EdflowToken* tok = ref->get();  // the event's record, back to its pool after this event
     flow_latency_.sample(accepted_at() - tok->e.sensor_time);
     if (tap_) tap_(*tok, accepted_at());
-    if (rows_) {
-      const auto& r = tok->result;
-      std::fprintf(rows_, "%llu,%d,%u,%d,%d,", static_cast<unsigned long long>(tok->e.index),
-                   tok->corner ? 1 : 0, r.word, r.rotation ? 1 : 0, r.valid ? 1 : 0);
-      if (r.valid) std::fprintf(rows_, "%d,%d\n", r.ofx, r.ofy); else std::fputs(",\n", rows_);
-    }
+    if (rows_) ref::write_golden_row(rows_, static_cast<int64_t>(tok->e.index), tok->corner, &tok->result);
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
     for (uint8_t k = 0; k < words.n; ++k) {
       bus::UsbWord w{words.w[k], k == words.column ? tok->e.sensor_time : 0};

@@ -9,6 +9,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
+#include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
 #include "platforms/davis346zynq/vga_output.h"
 #include "sim/config_binder.h"
@@ -138,7 +139,7 @@ RunResult run_platform(const RunRequest& req) {
   if (!req.rows_output.empty()) {
     rows.reset(std::fopen(req.rows_output.c_str(), "w"));
     if (!rows) throw std::runtime_error("cannot write " + req.rows_output);
-    std::fputs("i,sfast_corner,abmof_word,rotation,valid,ofx,ofy\n", rows.get());
+    std::fputs(ref::kGoldenRowHeader, rows.get());
     top.packer().record_rows(rows.get());
   }
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
