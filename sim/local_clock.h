@@ -44,7 +44,11 @@ class LocalClock {
     }
     return now_;
   }
-  void set_awaiting(const ArrivalBound* a) { awaiting_ = a; }
+  // Waiting for a (non-null) may raise the horizon: that is progress.
+  void set_awaiting(const ArrivalBound* a) {
+    awaiting_ = a;
+    if (a) signal_progress();
+  }
 
   // Moves local time forward (never back) and lets waiters see the progress.
   void advance_to(Tick t) {
@@ -89,11 +93,19 @@ class LocalClock {
     sc_core::wait(progress_);
   }
   // The same, but gives up after a kernel-time timeout; answers are exact
-  // either way, the timeout only keeps chains of lookahead live.
-  void wait_for_progress(const sc_core::sc_time& timeout) {
+  // either way (the caller re-asks), the timeout only keeps chains of
+  // lookahead live: a rise of this horizon through the FIFO it awaits (its
+  // writer's progress, or the writer's writer's) signals no event here.
+  // 100 us, not 1 us: while a process computes far ahead (a dense block
+  // match: ~1 ms of local time before it syncs) the kernel has nothing
+  // else due, so each waiter's timeout was one thread switch per kernel
+  // microsecond (dense stream: 4 waiters, ~150 k polls each over its
+  // 150 ms). Waiting longer delays no answer in simulated time: the times
+  // come from the FIFO formulas and horizons, never from the kernel's.
+  void wait_for_horizon() {
     progress_wanted_ = true;
     DeferredWakes::yielding();
-    sc_core::wait(timeout, progress_);
+    sc_core::wait(sc_core::sc_time(100, sc_core::SC_US), progress_);
   }
   void signal_progress() {
     if (progress_wanted_) {

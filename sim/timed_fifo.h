@@ -127,7 +127,7 @@ class TimedFifo : public FifoBase {
       }
       // The slot's occupant is unread: can the reader free it by t?
       if (reader_->finished() || reader_->horizon() + free_latency_ > t) break;
-      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+      reader_->wait_for_horizon();
     }
     ++rejected_;
     return false;
@@ -166,7 +166,7 @@ class TimedFifo : public FifoBase {
       const bool exact = closed_ || writer_->finished() || n_push_ - n_pop_ == depth_ ||
                          writer_->horizon() > t;
       if (exact) return count_written_by(t);
-      writer_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+      writer_->wait_for_horizon();
     }
   }
 
@@ -196,7 +196,7 @@ class TimedFifo : public FifoBase {
     for (;;) {
       if (n_push_ == n_pop_ || reader_->finished() || reader_->horizon() > t)
         return static_cast<size_t>(n_push_ - n_pop_ + (n_pop_ - first_read_after(t)));
-      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+      reader_->wait_for_horizon();
     }
   }
 
@@ -217,7 +217,7 @@ class TimedFifo : public FifoBase {
         return std::max(from, need);
       }
       if (reader_->finished()) return kNever;
-      reader_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+      reader_->wait_for_horizon();
     }
   }
 

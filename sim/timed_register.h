@@ -48,7 +48,7 @@ class TimedRegister {
     // the reader's horizon (the firmware polling a status) go on.
     if (reader_) reader_->advance_to(t);
     while (writer_ && !writer_->finished() && writer_->horizon() < t)
-      writer_->wait_for_progress(sc_core::sc_time(1, sc_core::SC_US));
+      writer_->wait_for_horizon();
     while (!pending_.empty() && pending_.front().first < t) {
       value_ = pending_.front().second;
       pending_.pop_front();
