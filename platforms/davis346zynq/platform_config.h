@@ -82,9 +82,10 @@ struct KernelConfig {
                            "the same, only speed changes)",
                            0.0, 1e9};
   Param<bool> fuse_stages{true, "fuse_stages",
-                          "run each EDFLOW stage chain (SFAST or EFAST, ABMOF) on one thread in item "
-                          "order (models/pe/stage_chain.h); false: one thread per PE (results are the "
-                          "same, only speed changes)",
+                          "run each EDFLOW stage chain (ABMOF; SFAST or EFAST, but SFAST keeps a thread "
+                          "per PE while the PS is attached) on one thread in item order "
+                          "(models/pe/stage_chain.h); false: one thread per PE (results are the same, "
+                          "only speed changes)",
                           false, true};
 
   template <class F>
