@@ -10,6 +10,7 @@
 #include "sim/run.h"
 #include "sim/stats.h"
 #include "tests/support/isolated.h"
+#include "tests/support/same_run.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -163,11 +164,7 @@ TEST(StageChain, GivesTheTimesAndStatisticsOfOneThreadPerStage) {
     EXPECT_LT(fused["got"].size(), 20000u);
     EXPECT_GT(fused["stats"]["c"]["backpressure_time"]["value"].get<uint64_t>(), 0u)
         << fused["stats"]["c"].dump();
-    EXPECT_EQ(fused["got"], threads["got"]) << "quantum " << q;
-    EXPECT_EQ(fused["levels"], threads["levels"]) << "quantum " << q;
-    const json patch = json::diff(threads["stats"], fused["stats"]);
-    EXPECT_TRUE(patch.empty()) << "quantum " << q << ": " << patch.dump().substr(0, 2000);
-    EXPECT_EQ(fused["end"], threads["end"]);
+    test::expect_same_run(threads, fused, {"got", "levels"}, "quantum " + std::to_string(q));
   }
 }
 

@@ -9,6 +9,7 @@
 #include "sim/stats.h"
 #include "tests/sim/test_pes.h"
 #include "tests/support/isolated.h"
+#include "tests/support/same_run.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -69,12 +70,7 @@ TEST(Decoupling, DeferredWakesGiveTheSameResultsAsWakingOnEveryItem) {
     const json simple = run(q, false), batched = run(q, true);
     ASSERT_FALSE(simple["deadlock"].get<bool>());
     EXPECT_FALSE(batched["deadlock"].get<bool>()) << "quantum " << q;
-    EXPECT_EQ(batched["got"], simple["got"]) << "quantum " << q;
-    EXPECT_EQ(batched["levels"], simple["levels"]) << "quantum " << q;
-    EXPECT_EQ(batched["dropped"], simple["dropped"]) << "quantum " << q;
-    const json patch = json::diff(simple["stats"], batched["stats"]);
-    EXPECT_TRUE(patch.empty()) << "quantum " << q << ": " << patch.dump().substr(0, 2000);
-    EXPECT_EQ(batched["end"], simple["end"]);
+    test::expect_same_run(simple, batched, {"got", "levels", "dropped"}, "quantum " + std::to_string(q));
   }
 }
 
@@ -85,12 +81,7 @@ TEST(Decoupling, LargeQuantaGiveIdenticalStatistics) {
   ASSERT_GT(ref["got"].size(), 10000u);
   for (Tick q : {Tick{100} * kCycle, Tick{1'000'000'000}, Tick{1'000'000'000'000}}) {
     const json j = run(q);
-    EXPECT_EQ(j["got"], ref["got"]) << "quantum " << q;
-    EXPECT_EQ(j["levels"], ref["levels"]) << "quantum " << q;
-    EXPECT_EQ(j["dropped"], ref["dropped"]) << "quantum " << q;
-    const json patch = json::diff(ref["stats"], j["stats"]);
-    EXPECT_TRUE(patch.empty()) << "quantum " << q << ": " << patch.dump().substr(0, 2000);
-    EXPECT_EQ(j["end"], ref["end"]);
+    test::expect_same_run(ref, j, {"got", "levels", "dropped"}, "quantum " + std::to_string(q));
   }
 }
 
