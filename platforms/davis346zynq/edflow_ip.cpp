@@ -89,16 +89,16 @@ P& EdflowIp::add(const char* n, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out
   return ref;
 }
 
-void EdflowIp::end_chain() {
-  planned_.push_back(std::move(chain_stages_));
+void EdflowIp::end_chain(bool threads_when_status_read) {
+  planned_.push_back({std::move(chain_stages_), threads_when_status_read});
   chain_stages_.clear();
 }
 
 void EdflowIp::end_of_elaboration() {
   if (!fuse_stages_) return;
-  for (size_t i = 0; i < planned_.size(); ++i)
-    if (!(i == 0 && sfast_planned_ && sfast_status_read_))
-      chains_.push_back(std::make_unique<pe::StageChain>(planned_[i]));
+  for (PlannedChain& p : planned_)
+    if (!(p.threads_when_status_read && status_read_))
+      chains_.push_back(std::make_unique<pe::StageChain>(std::move(p.stages)));
 }
 
 pe::TokenFifo& EdflowIp::build_sfast() {
@@ -130,8 +130,7 @@ pe::TokenFifo& EdflowIp::build_sfast() {
   // status registers if SFAST can hold them meanwhile: one thread per PE
   // gives each internal FIFO as room, a chain only its ends, and the
   // firmware run of tests/platform/fused_stages_test.cpp stalls.
-  end_chain();
-  sfast_planned_ = true;
+  end_chain(/*threads_when_status_read=*/true);
   return out;
 }
 

@@ -95,7 +95,7 @@ class EdflowIp : public sc_core::sc_module {
   // A process on the AXI4-Lite bus (the PS firmware, the host's EP0
   // requests through it) reads SFAST's status registers: SFAST then keeps
   // one thread per PE (edflow_ip.cpp). Before the simulation starts.
-  void status_read_by_bus() { sfast_status_read_ = true; }
+  void status_read_by_bus() { status_read_ = true; }
   uint64_t skipped() const;
   nlohmann::json status_json() const;
   // EFAST's corner count and timestamp-surface memory; null with SFAST.
@@ -114,7 +114,7 @@ class EdflowIp : public sc_core::sc_module {
   // The stages added since the last call become one chain (or stay one
   // thread each). A chain must start at each stage that asks a
   // time-dependent question: stage_chain.h.
-  void end_chain();
+  void end_chain(bool threads_when_status_read = false);
   // The chains are made once the platform is complete, when it is known
   // whether the bus reads SFAST's status.
   void end_of_elaboration() override;
@@ -133,9 +133,12 @@ class EdflowIp : public sc_core::sc_module {
   std::vector<std::unique_ptr<sim::Pe>> pes_;
   bool fuse_stages_;
   std::vector<pe::StageBase*> chain_stages_;  // of the chain being built
-  std::vector<std::vector<pe::StageBase*>> planned_;  // the chains to make, SFAST's first
-  bool sfast_planned_ = false;
-  bool sfast_status_read_ = false;
+  struct PlannedChain {
+    std::vector<pe::StageBase*> stages;
+    bool threads_when_status_read;  // one thread per PE if the bus reads the IP's status
+  };
+  std::vector<PlannedChain> planned_;
+  bool status_read_ = false;
   std::vector<std::unique_ptr<pe::StageChain>> chains_;
   pe::TokenFifo* input_ = nullptr;
   pe::TokenFifo* output_ = nullptr;
