@@ -12,6 +12,15 @@
 
 namespace edflow::ref {
 
+const char* block_sum_kernel_name(BlockSumKernel k) {
+  switch (k) {
+    case BlockSumKernel::Portable: return "portable";
+    case BlockSumKernel::Avx2: return "avx2";
+    case BlockSumKernel::Avx512: return "avx512";
+  }
+  return "?";
+}
+
 void block_sums_simple(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
   const int b = cfg.block;
   RowSummer rows(cfg);
@@ -44,8 +53,26 @@ namespace {
 
 constexpr int kRow = 64;  // bytes per prepared SA column (one cache line)
 
-// The patch as the kernels read it, prepared once per scale and event.
-struct Prepared {
+// The non-zero masks of RB, from which every kernel counts.
+struct RefMasks {
+  uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
+  // The overlap masks of kPack(b) columns side by side in one word (the sum
+  // of their popcounts is the popcount of the word): RB columns g kPack ..
+  uint64_t ref_packed[MatchPatch::kMaxBlock];
+};
+
+// ... and of SA, as the SSE2 and AVX2 kernels count them.
+struct Masks : RefMasks {
+  // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l; zero for
+  // the columns past SA the packing below reaches.
+  uint32_t tag_window[MatchPatch::kMaxArea + 3][kOffsets];
+  // The TB windows of SA columns x, x + 1, .. in the fields of ref_packed.
+  uint64_t tag_packed[MatchPatch::kMaxArea][kOffsets];
+};
+
+// The patch as the SSE2 and AVX2 kernels read it, prepared once per scale
+// and event.
+struct Prepared : Masks {
   // RB masked to the b lanes of the block, plus a zero column after the
   // last (the partner of an odd last column when two share a register).
   alignas(32) uint8_t ref[MatchPatch::kMaxBlock + 1][MatchPatch::kRefStride];
@@ -53,15 +80,6 @@ struct Prepared {
   // (l <= 6) never cross a cache line, where half of them do on the
   // patch's 48-byte rows.
   alignas(kRow) uint8_t tag[MatchPatch::kMaxArea][kRow];
-  uint32_t ref_mask[MatchPatch::kMaxBlock];  // bit y: RB[kx][y] != 0, y < b
-  // bit y: SA[x][y + l] != 0, y < b: the TB window of y offset l; zero for
-  // the columns past SA the packing below reaches.
-  uint32_t tag_window[MatchPatch::kMaxArea + 3][kOffsets];
-  // The overlap masks of kPack(b) columns side by side in one word (the sum
-  // of their popcounts is the popcount of the word): RB columns g kPack ..,
-  // and the TB windows of SA columns x, x + 1, .. in the same fields.
-  uint64_t ref_packed[MatchPatch::kMaxBlock];
-  uint64_t tag_packed[MatchPatch::kMaxArea][kOffsets];
 };
 
 // Columns per packed overlap word: 2 x 32 bits, or 4 x 16 when b <= 16.
@@ -72,6 +90,31 @@ EDFLOW_INLINE void store(uint8_t* a, __m128i v) { _mm_storeu_si128(reinterpret_c
 // Bit j set where lane j of v is not zero.
 EDFLOW_INLINE uint32_t nonzero_bits(__m128i v) {
   return ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()))) & 0xffffu;
+}
+
+// The packed overlap words of RB from ref_mask.
+EDFLOW_INLINE void pack_ref(int b, RefMasks* q) {
+  const int pack = pack_for(b > 16), width = 64 / pack;
+  for (int g = 0; g * pack < b; ++g) {
+    uint64_t r = 0;
+    for (int j = 0; j < pack && g * pack + j < b; ++j) r |= uint64_t{q->ref_mask[g * pack + j]} << (width * j);
+    q->ref_packed[g] = r;
+  }
+}
+
+// The packed overlap words from ref_mask and tag_window (x < area).
+EDFLOW_INLINE void pack_masks(int b, Masks* q) {
+  pack_ref(b, q);
+  const int area = b + 2 * MatchPatch::kRadius;
+  const int pack = pack_for(b > 16), width = 64 / pack;
+  for (int x = area; x < area + pack - 1; ++x)
+    for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = 0;
+  for (int x = 0; x < area; ++x)
+    for (int l = 0; l < kOffsets; ++l) {
+      uint64_t t = 0;
+      for (int j = 0; j < pack; ++j) t |= uint64_t{q->tag_window[x + j][l]} << (width * j);
+      q->tag_packed[x][l] = t;
+    }
 }
 
 // Signed counts: x ^ 0x80 maps int8 onto uint8 keeping |a - b|, so one
@@ -102,24 +145,11 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
     store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
     store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
   }
-  const int pack = pack_for(b > 16), width = 64 / pack;
-  for (int x = area; x < area + pack - 1; ++x)
-    for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = 0;
-  for (int g = 0; g * pack < b; ++g) {
-    uint64_t r = 0;
-    for (int j = 0; j < pack && g * pack + j < b; ++j) r |= uint64_t{q->ref_mask[g * pack + j]} << (width * j);
-    q->ref_packed[g] = r;
-  }
-  for (int x = 0; x < area; ++x)
-    for (int l = 0; l < kOffsets; ++l) {
-      uint64_t t = 0;
-      for (int j = 0; j < pack; ++j) t |= uint64_t{q->tag_window[x + j][l]} << (width * j);
-      q->tag_packed[x][l] = t;
-    }
+  pack_masks(b, q);
 }
 
 // RB non-zero pixels per column group, the same for every x offset.
-EDFLOW_INLINE void ref_counts(const Prepared& q, const RowSummerConfig& cfg, RowSums* s) {
+EDFLOW_INLINE void ref_counts(const RefMasks& q, const RowSummerConfig& cfg, RowSums* s) {
   const int last = last_group_start(cfg.block, cfg.npc);
   uint32_t before = 0, in_last = 0;
   for (int kx = 0; kx < cfg.block; ++kx)
@@ -130,7 +160,7 @@ EDFLOW_INLINE void ref_counts(const Prepared& q, const RowSummerConfig& cfg, Row
 
 // TB non-zero pixels of window l of every search column, summed over the b
 // columns of each x offset: a window of columns slid by one per x offset.
-EDFLOW_INLINE void tag_counts(const Prepared& q, int b, RowSums sums[kOffsets]) {
+EDFLOW_INLINE void tag_counts(const Masks& q, int b, RowSums sums[kOffsets]) {
   uint8_t n[MatchPatch::kMaxArea][kOffsets];
   for (int x = 0; x < b + 2 * MatchPatch::kRadius; ++x)
     for (int l = 0; l < kOffsets; ++l) n[x][l] = static_cast<uint8_t>(std::popcount(q.tag_window[x][l]));
@@ -150,7 +180,7 @@ EDFLOW_INLINE void tag_counts(const Prepared& q, int b, RowSums sums[kOffsets]) 
 // windows need none). Called from the SAD loops, so the scalar popcounts
 // run beside the vector SADs.
 template <int kPack>
-EDFLOW_INLINE void add_overlap(const Prepared& q, int g, int i, uint32_t ov[kOffsets]) {
+EDFLOW_INLINE void add_overlap(const Masks& q, int g, int i, uint32_t ov[kOffsets]) {
   const uint64_t r = q.ref_packed[g];
   const uint64_t* t = q.tag_packed[g * kPack + i];
   for (int l = 0; l < kOffsets; ++l) ov[l] += static_cast<uint32_t>(std::popcount(r & t[l]));
@@ -274,7 +304,159 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   }
 }
 
-BlockSumKernel g_kernel = cpu_has_avx2() ? BlockSumKernel::Avx2 : BlockSumKernel::Portable;
+bool cpu_has_avx512() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+         __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq") &&
+         __builtin_cpu_supports("popcnt");
+}
+
+#define EDFLOW_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,popcnt")))
+
+// The lanes of y offsets 0-6 in a register of 8 64-bit counts or masks
+// (zero-masking, also because GCC 12 warns on the unmasked shifts' undefined
+// source operand).
+constexpr __mmask8 kYLanes = (1u << kOffsets) - 1;
+
+// The patch for the AVX-512 kernel: kLanes (>= b) lanes per column, the
+// columns back to back, so one 64-byte load holds 64 / kLanes of them.
+template <int kLanes>
+struct Shifted : RefMasks {
+  static constexpr int kCols = 64 / kLanes;
+  static constexpr int kPack = pack_for(kLanes > 16);  // columns per overlap word
+  // RB (+ bias) masked to lanes < b, zero columns from b to the end of the
+  // last group of kCols.
+  alignas(64) uint8_t ref[(MatchPatch::kMaxBlock + kCols) * kLanes];
+  // win[l]: the TB window of y offset l of every SA column x (SA lanes
+  // l .. l+b-1, + bias, lanes >= b zero) at x kLanes, so the inner loop needs
+  // no shift, mask or insert. 32 spare bytes: each column is written 32
+  // lanes wide.
+  alignas(64) uint8_t win[kOffsets][MatchPatch::kMaxArea * kLanes + 32];
+  // Masks::tag_window and tag_packed with the 7 y offsets in the lanes of
+  // one register (lane 7 zero), counted with vpopcntq.
+  alignas(64) uint64_t window[MatchPatch::kMaxArea + kPack - 1][8];
+  alignas(64) uint64_t tag_packed[MatchPatch::kMaxArea][8];
+};
+
+// The lanes < b of from (+ bias, zero past b) at to, 32 bytes; returns
+// their non-zero bits.
+EDFLOW_AVX512 EDFLOW_INLINE uint32_t put_column(const uint8_t* from, __mmask32 in_block, __m256i bias, uint8_t* to) {
+  const __m256i v = _mm256_maskz_loadu_epi8(in_block, from);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), _mm256_xor_si256(v, bias));
+  return _cvtmask32_u32(_mm256_test_epi8_mask(v, v));
+}
+
+// One 32-lane masked load per RB column and per SA column and y offset
+// for the bytes the kernel reads, written in ascending x, so the zero lanes
+// a 32-byte store puts past a narrower column are overwritten by the next
+// one. The TB windows' bits from one 64-lane load per SA column: lane l
+// holds its non-zero bits >> l, cut to b.
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shifted<kLanes>* q) {
+  constexpr int kPack = Shifted<kLanes>::kPack, kWidth = 64 / kPack;
+  const uint64_t block_bits = (uint64_t{1} << b) - 1;
+  const __mmask32 in_block = _cvtu32_mask32(static_cast<uint32_t>(block_bits));
+  const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(p.signed_counts ? static_cast<char>(0x80) : 0));
+  for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
+  _mm512_storeu_si512(q->ref + b * kLanes, _mm512_setzero_si512());
+  pack_ref(b, q);
+  const int area = b + 2 * MatchPatch::kRadius;
+  const __mmask64 in_column = _cvtu64_mask64((uint64_t{1} << MatchPatch::kTagStride) - 1);
+  const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
+  const __m512i cut = _mm512_set1_epi64(static_cast<long long>(block_bits));
+  for (int x = 0; x < area; ++x) {
+    for (int l = 0; l < kOffsets; ++l) put_column(p.tag[x] + l, in_block, bias, q->win[l] + x * kLanes);
+    const __m512i col = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
+    const __m512i nz = _mm512_set1_epi64(static_cast<long long>(_cvtmask64_u64(_mm512_test_epi8_mask(col, col))));
+    _mm512_store_si512(q->window[x], _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut));
+  }
+  for (int x = area; x < area + kPack - 1; ++x) _mm512_store_si512(q->window[x], _mm512_setzero_si512());
+  for (int x = 0; x < area; ++x) {
+    __m512i t = _mm512_load_si512(q->window[x]);
+    for (int j = 1; j < kPack; ++j)
+      t = _mm512_or_si512(t, _mm512_maskz_slli_epi64(kYLanes, _mm512_load_si512(q->window[x + j]), kWidth * j));
+    _mm512_store_si512(q->tag_packed[x], t);
+  }
+}
+
+// The low 32 bits of lanes 0-6.
+EDFLOW_AVX512 EDFLOW_INLINE void store7(__m512i v, uint32_t out[kOffsets]) {
+  alignas(64) uint64_t t[8];
+  _mm512_store_si512(t, v);
+  for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(t[l]);
+}
+
+// tag_counts with the 7 y offsets in the lanes of one register.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i count(const uint64_t* window) {
+  return _mm512_popcnt_epi64(_mm512_load_si512(window));
+}
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE void tag_counts_avx512(const Shifted<kLanes>& q, int b, RowSums sums[kOffsets]) {
+  __m512i sum = _mm512_setzero_si512();
+  for (int kx = 0; kx < b; ++kx) sum = _mm512_add_epi64(sum, count(q.window[kx]));
+  for (int i = 0; i < kOffsets; ++i) {
+    store7(sum, sums[i].tag_nz);
+    if (i + 1 < kOffsets) sum = _mm512_sub_epi64(_mm512_add_epi64(sum, count(q.window[b + i])), count(q.window[i]));
+  }
+}
+
+// add_overlap for the 7 y offsets at once: one vpopcntq. With half as many
+// SAD instructions as AVX2, the 7 scalar popcounts per group would be the
+// bottleneck.
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE void add_overlap_avx512(const Shifted<kLanes>& q, int g, int i, __m512i* ov) {
+  constexpr int kPack = Shifted<kLanes>::kPack;
+  const __m512i t = _mm512_load_si512(q.tag_packed[g * kPack + i]);
+  const __m512i r = _mm512_set1_epi64(static_cast<long long>(q.ref_packed[g]));
+  *ov = _mm512_add_epi64(*ov, _mm512_popcnt_epi64(_mm512_and_si512(r, t)));
+}
+
+// AVX-512: one 64-lane vpsadbw per kCols = 64 / kLanes columns and y
+// offset (kLanes 32 when b > 16, 16 when b > 8, else 8; vpsadbw sums each
+// 8 lanes, so any of these splits keeps the columns apart). Column group g
+// of RB against SA columns g kCols + i ..: an unaligned load from win; in
+// the last group the search lanes of columns >= b are masked off at the
+// load (RB is zero there), as the AVX2 kernel masks its odd last column.
+template <int kLanes>
+EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
+  constexpr int kCols = Shifted<kLanes>::kCols, kPack = Shifted<kLanes>::kPack;
+  const int b = cfg.block;
+  Shifted<kLanes> q;
+  prepare_shifted(p, b, &q);
+  const int groups = (b + kCols - 1) / kCols;
+  const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
+  const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
+  ref_counts(q, cfg, &sums[0]);
+  tag_counts_avx512(q, b, sums);
+  for (int i = 0; i < kOffsets; ++i) {
+    __m512i acc[kOffsets];
+    for (auto& a : acc) a = _mm512_setzero_si512();
+    __m512i ov = _mm512_setzero_si512();
+    for (int g = 0; g < groups; ++g) {
+      for (int kx = g * kCols; kx < (g + 1) * kCols && kx < b; kx += kPack) add_overlap_avx512(q, kx / kPack, i, &ov);
+      const __mmask64 k = g + 1 < groups ? _cvtu64_mask64(~uint64_t{0}) : last;
+      const __m512i r = _mm512_load_si512(q.ref + g * 64);
+      const int at = (g * kCols + i) * kLanes;
+      for (int l = 0; l < kOffsets; ++l)
+        acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(_mm512_maskz_loadu_epi8(k, q.win[l] + at), r));
+    }
+    // The zero-masking extracts: GCC 12's plain ones warn (-Wuninitialized
+    // on their undefined source operand), as for kYLanes.
+    const auto all = static_cast<__mmask8>(0xff);
+    __m256i h[kOffsets];
+    for (int l = 0; l < kOffsets; ++l)
+      h[l] = _mm256_add_epi64(_mm512_maskz_extracti64x4_epi64(all, acc[l], 0),
+                              _mm512_maskz_extracti64x4_epi64(all, acc[l], 1));
+    reduce7_avx2(h, sums[i].sad);
+    store7(ov, sums[i].overlap);
+    sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
+    sums[i].ref_nz_last = sums[0].ref_nz_last;
+  }
+}
+
+BlockSumKernel g_kernel = cpu_has_avx512() ? BlockSumKernel::Avx512
+                          : cpu_has_avx2() ? BlockSumKernel::Avx2
+                                           : BlockSumKernel::Portable;
 #else
 BlockSumKernel g_kernel = BlockSumKernel::Portable;
 #endif
@@ -284,6 +466,10 @@ BlockSumKernel g_kernel = BlockSumKernel::Portable;
 void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
   const bool wide = cfg.block > 16;
 #if defined(EDFLOW_BLOCK_SUMS_AVX2)
+  if (g_kernel == BlockSumKernel::Avx512) {
+    if (wide) return sums_avx512<32>(p, cfg, sums);
+    return cfg.block > 8 ? sums_avx512<16>(p, cfg, sums) : sums_avx512<8>(p, cfg, sums);
+  }
   if (g_kernel == BlockSumKernel::Avx2) return wide ? sums_avx2<true>(p, cfg, sums) : sums_avx2<false>(p, cfg, sums);
 #endif
   wide ? sums_sse2<true>(p, cfg, sums) : sums_sse2<false>(p, cfg, sums);
@@ -294,8 +480,9 @@ BlockSumKernel block_sum_kernel() { return g_kernel; }
 bool set_block_sum_kernel(BlockSumKernel k) {
 #if defined(EDFLOW_BLOCK_SUMS_AVX2)
   if (k == BlockSumKernel::Avx2 && !cpu_has_avx2()) return false;
+  if (k == BlockSumKernel::Avx512 && !cpu_has_avx512()) return false;
 #else
-  if (k == BlockSumKernel::Avx2) return false;
+  if (k != BlockSumKernel::Portable) return false;
 #endif
   g_kernel = k;
   return true;

@@ -4,16 +4,25 @@
 // (2r+1) b ColumnSads stored and added again by RowSummer::add_column.
 //
 // Per x offset, the 7 y-offset SADs are accumulated in registers over the b
-// columns (one masked unaligned search-column load and one vpsadbw/psadbw
-// per column and offset; two columns per register when b <= 16) and reduced
-// once; the non-zero and overlap counts come from per-column bitmasks and
-// popcount: overlap(i, l) = sum over kx of popcount(RB[kx] & (SA[kx+i] >> l)).
+// columns (SSE2, AVX2: one masked unaligned search-column load and one
+// vpsadbw/psadbw per column and offset; two columns per register when b <=
+// 16) and reduced once; the non-zero and overlap counts come from
+// per-column bitmasks and popcount:
+// overlap(i, l) = sum over kx of popcount(RB[kx] & (SA[kx+i] >> l)).
 // The patch is prepared once (masks, the int8 bias of signed counts).
 //
-// Equal to b col_sad + RowSummer::add_column calls per x offset with either
+// The AVX-512 kernel prepares each search column's 7 y-offset windows once
+// (lanes l .. l+b-1, masked to b, at 32, 16 or 8 lanes per column for b >
+// 16, > 8, else), so one 64-byte load and one vpsadbw serve 2, 4 or 8
+// columns with no per-offset shift, mask or insert (the last group's
+// columns past b masked at the load); the overlap and TB counts of the 7 y
+// offsets are one vpopcntq each.
+//
+// Equal to b col_sad + RowSummer::add_column calls per x offset with every
 // kernel (tests/reference/test_block_sums.cpp); lanes past the block need
-// not be zero. The kernel is chosen once at run time: AVX2 when the CPU has
-// it, else SSE2 (scalar col_sad without SSE2).
+// not be zero. The kernel is chosen once at run time: AVX-512 (F, BW, VL,
+// VPOPCNTDQ) when the CPU has it, else AVX2, else SSE2 (scalar col_sad
+// without SSE2).
 #pragma once
 #include "reference/match_patch.h"
 #include "reference/row_summer.h"
@@ -28,8 +37,9 @@ void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kO
 // RowSummer::add_column), the definition the fast kernels are tested against.
 void block_sums_simple(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]);
 
-enum class BlockSumKernel { Portable, Avx2 };  // Portable: SSE2, or scalar without it
+enum class BlockSumKernel { Portable, Avx2, Avx512 };  // Portable: SSE2, or scalar without it
 BlockSumKernel block_sum_kernel();
+const char* block_sum_kernel_name(BlockSumKernel k);  // "portable", "avx2", "avx512"
 // Selects a kernel for every later call (tests compare both); false if the
 // CPU lacks it.
 bool set_block_sum_kernel(BlockSumKernel k);

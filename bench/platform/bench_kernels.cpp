@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "io/event_stream.h"
+#include "reference/block_sums.h"
 #include "reference/scale_matcher.h"
 #include "reference/sfast_as_built.h"
 
@@ -62,7 +63,7 @@ nlohmann::json sad_block_match(double density, int repeats) {
   }
   uint64_t sink = 0, sads = 0;
   const int vectors = 4000;
-  const double t = best_of(repeats, [&] {
+  auto match_all = [&] {
     for (int v = 0; v < vectors; ++v)
       for (int s = 0; s < 3; ++s) {
         ref::ScaleWork w;
@@ -70,8 +71,15 @@ nlohmann::json sad_block_match(double density, int repeats) {
         sink += m.min_sad;
         sads += w.sad_ops;
       }
-  });
-  sads /= static_cast<uint64_t>(repeats);
+  };
+  const double t = best_of(repeats, match_all);
+  const uint64_t sads_per_run = sads / static_cast<uint64_t>(repeats), checksum = sink;
+  // The same with each kernel the CPU has, so they compare in one run.
+  nlohmann::json by_kernel;
+  const ref::BlockSumKernel dflt = ref::block_sum_kernel();
+  for (auto k : {ref::BlockSumKernel::Portable, ref::BlockSumKernel::Avx2, ref::BlockSumKernel::Avx512})
+    if (ref::set_block_sum_kernel(k)) by_kernel[ref::block_sum_kernel_name(k)] = vectors / best_of(repeats, match_all);
+  ref::set_block_sum_kernel(dflt);
   // The same match through the per-column path (col_sad per pair, then
   // RowSummer::add_column: the kernel's definition), so the fused kernel's
   // gain is measured in one run.
@@ -81,13 +89,15 @@ nlohmann::json sad_block_match(double density, int repeats) {
       for (int s = 0; s < 3; ++s) sink_simple += matchers[s].match_simple(patches[s][v % kPatches], nullptr, nullptr).min_sad;
   });
   return {{"vectors_per_s", vectors / t},
+          {"kernel", ref::block_sum_kernel_name(dflt)},
+          {"vectors_per_s_by_kernel", by_kernel},
           {"simple_col_sad_vectors_per_s", vectors / t_simple},
-          {"same_result_as_simple", sink_simple == sink},
-          {"sads_per_vector", sads / vectors},
-          {"sads_per_s", static_cast<double>(sads) / t},
+          {"same_result_as_simple", sink_simple == checksum},
+          {"sads_per_vector", sads_per_run / vectors},
+          {"sads_per_s", static_cast<double>(sads_per_run) / t},
           {"ns_per_vector", 1e9 * t / vectors},
           {"density", density},
-          {"checksum", sink}};
+          {"checksum", checksum}};
 }
 
 nlohmann::json sfast_check(const std::string& recording) {

@@ -4,7 +4,7 @@
 // ScaleWork and every FindingLog quirk count. Every block size 1..31, NPC
 // 1..4, unsigned and signed counts, dense to empty patches, both as-built
 // counter settings, stale data outside the block; with each kernel the CPU
-// has (SSE2 and, where supported, AVX2).
+// has (SSE2 and, where supported, AVX2 and AVX-512).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -38,7 +38,8 @@ MatchPatch patch(int b, unsigned seed, bool signed_counts, int zero_share_pct, b
 std::vector<BlockSumKernel> kernels() {
   std::vector<BlockSumKernel> k{BlockSumKernel::Portable};
   const auto dflt = block_sum_kernel();
-  if (set_block_sum_kernel(BlockSumKernel::Avx2)) k.push_back(BlockSumKernel::Avx2);
+  for (auto fast : {BlockSumKernel::Avx2, BlockSumKernel::Avx512})
+    if (set_block_sum_kernel(fast)) k.push_back(fast);
   set_block_sum_kernel(dflt);
   return k;
 }
@@ -49,7 +50,7 @@ struct KernelScope {
   BlockSumKernel saved;
 };
 
-const char* name(BlockSumKernel k) { return k == BlockSumKernel::Avx2 ? "AVX2" : "portable"; }
+const char* name(BlockSumKernel k) { return block_sum_kernel_name(k); }
 
 void expect_sums_equal(const RowSums& a, const RowSums& e, int i) {
   for (int l = 0; l < kOffsets; ++l) {
@@ -164,13 +165,39 @@ TEST(BlockSums, FindsAKnownShiftWithEitherKernel) {
   }
 }
 
-TEST(BlockSums, AvxKernelOnlyWhereTheCpuHasIt) {
+// What the CPU reports, asked here independently of the kernel selection.
+bool cpu_has(BlockSumKernel k) {
+#if defined(__SSE2__) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  __builtin_cpu_init();
+  if (k == BlockSumKernel::Avx2) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
+  if (k == BlockSumKernel::Avx512)
+    return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq");
+  return true;
+#else
+  return k == BlockSumKernel::Portable;
+#endif
+}
+
+TEST(BlockSums, AvxKernelsOnlyWhereTheCpuHasThem) {
   const auto dflt = block_sum_kernel();
-  const bool has = set_block_sum_kernel(BlockSumKernel::Avx2);
-  EXPECT_EQ(block_sum_kernel(), has ? BlockSumKernel::Avx2 : dflt);
+  for (auto fast : {BlockSumKernel::Avx2, BlockSumKernel::Avx512}) {
+    SCOPED_TRACE(name(fast));
+    ASSERT_TRUE(set_block_sum_kernel(BlockSumKernel::Portable));
+    const bool has = set_block_sum_kernel(fast);
+    EXPECT_EQ(has, cpu_has(fast));
+    EXPECT_EQ(block_sum_kernel(), has ? fast : BlockSumKernel::Portable);
+  }
   EXPECT_TRUE(set_block_sum_kernel(BlockSumKernel::Portable));
   EXPECT_EQ(block_sum_kernel(), BlockSumKernel::Portable);
   set_block_sum_kernel(dflt);
+}
+
+// The default is the widest kernel the CPU has.
+TEST(BlockSums, DefaultIsTheWidestKernelTheCpuHas) {
+  const auto dflt = block_sum_kernel();
+  const auto k = kernels();
+  EXPECT_EQ(dflt, k.back()) << name(dflt) << " vs " << name(k.back());
 }
 
 }  // namespace
