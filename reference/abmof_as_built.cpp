@@ -85,6 +85,14 @@ SliceStep AbmofAsBuilt::rotate_slice(const Event& e) {
   return step;
 }
 
+void AbmofAsBuilt::prefetch(const Event& e, uint8_t slot, bool matched) const {
+  for (int s = 0; s < slices_.scales(); ++s) {
+    slices_.prefetch_pixel(s, slot, e.x, e.y);
+    if (matched)
+      slices_.prefetch_block(s, static_cast<uint8_t>(slot + 1), e.x, e.y, block_[static_cast<size_t>(s)]);
+  }
+}
+
 void AbmofAsBuilt::rw_slices(int scale, const Event& e, uint8_t slot, bool matched,
                              ScaleWork* work) {
   slices_.accumulate(scale, slot, e.x, e.y, e.p != 0, log_);

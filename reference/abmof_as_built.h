@@ -151,6 +151,9 @@ class AbmofAsBuilt {
   // event k+1 before event k reaches rwSlices. rw_slices must be called in
   // event order per scale (its clears precede the next event's write).
   SliceStep rotate_slice(const Event& e);
+  // A cache hint for what rw_slices and read_patch will touch of the event
+  // at every scale (MultiscaleSlices::prefetch_*); changes nothing.
+  void prefetch(const Event& e, uint8_t slot, bool matched) const;
   // rwSlices<s>: write + background clear for one scale.
   void rw_slices(int scale, const Event& e, uint8_t slot, bool matched, ScaleWork* work);
   // The timed model's clear state machine (abmof.slice_clear=background)

@@ -38,6 +38,30 @@ void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t 
   p = static_cast<uint8_t>(static_cast<int8_t>(v));
 }
 
+void MultiscaleSlices::prefetch_pixel(int scale, uint8_t slot, uint32_t x, uint32_t y) const {
+  const uint32_t mask = geo_.address_mask();
+  const uint32_t col = (x & mask) >> scale, row = (y & mask) >> scale;
+  if (col < static_cast<uint32_t>(geo_.width(scale)) && row < static_cast<uint32_t>(geo_.height(scale)))
+    __builtin_prefetch(&mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(row))], 1);
+}
+
+void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y,
+                                      int block) const {
+  // The columns of read_patch's RB loop; a column's rows span one or two lines.
+  const int h = block / 2 + MatchPatch::kRadius;
+  const uint32_t mask = geo_.address_mask();
+  const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
+  const int row0 = ys - block / 2, height = geo_.height(scale);
+  if (row0 < 0 || row0 + block > height) return;
+  for (int kx = 0; kx < block; ++kx) {
+    const uint32_t col = ref_column(scale, xs - h + kx);
+    if (col >= static_cast<uint32_t>(geo_.width(scale))) continue;
+    const uint8_t* p = &mem_[scale][index(scale, ref_slot, static_cast<int>(col), row0)];
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + block - 1);
+  }
+}
+
 void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
   // One counter width for every scale (ap_uint<13> as built: the words of a
   // scale-0 slice), so the smaller scales are swept several times a period.
@@ -137,10 +161,7 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   bool ok = true;
   for (int kx = 0; kx < block; ++kx) {
-    // Scales 0/1 address the column at x - h + k (address width) plus r;
-    // scale 2 at x - h + (k + r): the same column unless the address wraps.
-    uint32_t col = scale == 2 ? static_cast<uint32_t>(xs - h + kx + r) & mask
-                              : (static_cast<uint32_t>(xs - h + kx) & mask) + r;
+    const uint32_t col = ref_column(scale, xs - h + kx);
     ok &= read_column<MatchPatch::kRefStride>(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
   }
   const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);

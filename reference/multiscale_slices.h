@@ -76,6 +76,14 @@ class MultiscaleSlices {
   void read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x, uint32_t y,
                   InitOffset init, int block, FindingLog* log, MatchPatch& p) const;
 
+  // Cache hints that change no result: load the byte accumulate(scale,
+  // slot, x, y) will update, and the RB columns read_patch will copy from
+  // ref_slot around (x, y) (block side b). The ABMOF knows an event's
+  // address and slot at the rotator (§6.4.3, PE 2), several PEs before its
+  // rwSlices reads them; a pixel outside the arrays is not hinted.
+  void prefetch_pixel(int scale, uint8_t slot, uint32_t x, uint32_t y) const;
+  void prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y, int block) const;
+
   uint8_t pixel(int scale, uint8_t slot, int col, int row) const {
     return mem_[scale][index(scale, slot, col, row)];
   }
@@ -86,6 +94,14 @@ class MultiscaleSlices {
     const auto w = static_cast<size_t>(geo_.width(scale)), h = static_cast<size_t>(geo_.height(scale));
     return (static_cast<size_t>(slot & 3) * w + static_cast<size_t>(col)) * h +
            static_cast<size_t>(row);
+  }
+  // The slice column of RB column k, c = x - h + k: scales 0/1 address it
+  // at c (address width) plus r; scale 2 at c + r: the same column unless
+  // the address wraps.
+  uint32_t ref_column(int scale, int c) const {
+    const uint32_t mask = geo_.address_mask();
+    return scale == 2 ? static_cast<uint32_t>(c + MatchPatch::kRadius) & mask
+                      : (static_cast<uint32_t>(c) & mask) + MatchPatch::kRadius;
   }
   // Copies column col, rows row0..row0+n-1 of slot into the kLanes lanes of
   // dst, zero past n (n <= kLanes); false if any pixel was outside the array

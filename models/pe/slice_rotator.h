@@ -21,6 +21,7 @@ class SliceRotator : public Stage<EdflowToken> {
     ctx_.abmof.set_config(t.abmof_config);
     ctx_.at(t.e);
     t.step = ctx_.abmof.rotate_slice(t.e.ev);
+    ctx_.abmof.prefetch(t.e.ev, t.step.slot, t.matched);
     t.slice_interval_us = ctx_.abmof.slice_interval_us(t.step.slot);
     if (t.step.rotated) {
       ++rotations_;
