@@ -50,9 +50,13 @@ class FindingLog {
     event_index_ = index;
     t_us_ = t_us;
   }
-  void report(Quirk q) {
+  void report(Quirk q) { report(q, 1); }
+  // n occurrences at once, as n report(q) calls (none for n = 0).
+  void report(Quirk q, uint64_t n) {
     Slot& s = slots_[static_cast<size_t>(q)];
-    if (s.count++ == 0) {
+    const bool first = s.count == 0 && n > 0;
+    s.count += n;
+    if (first) {
       s.event_index = event_index_;
       s.t_us = t_us_;
       if (sink_) sink_(make(q, s));

@@ -56,6 +56,9 @@ class RowSummer {
   const RowSums& sums() const { return sums_; }
   // Block SADs after the checks (0x7fff where rejected), then the minimum.
   RowMin finish(FindingLog* log);
+  // The same, offset by offset with ref_too_sparse (the form finish is
+  // tested against: equal results, quirk counts and first-report order).
+  RowMin finish_simple(FindingLog* log);
   const uint16_t* block_sads() const { return block_sad_; }
 
  private:

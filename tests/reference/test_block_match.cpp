@@ -4,6 +4,8 @@
 
 #include <cstdlib>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "reference/scale_matcher.h"
 
@@ -178,6 +180,43 @@ TEST(ScaleMatcher, SadWorkCountsMatchTheThesis) {
   }
   EXPECT_EQ(total, 41307u);     // §6.6 footnote 3
   EXPECT_EQ(computed, 43757u);  // scale 0 computes 27 columns per offset (NPC 3)
+}
+
+// finish (the offsets' checks at once, quirks counted after the loop)
+// against finish_simple on random sums: the same block SADs, minimum,
+// quirk counts and order of first reports. Counts near the thresholds and
+// past 511 make every check and quirk happen.
+TEST(RowSummer, FinishEqualsSimple) {
+  std::mt19937 rng(8);
+  const auto near = [&](uint32_t limit) { return static_cast<uint32_t>(rng() % (limit + 1)); };
+  for (int i = 0; i < 4000; ++i) {
+    const RowSummerConfig cfg{static_cast<int>(1 + 2 * (rng() % 15)), static_cast<int>(rng() % 12),
+                              rng() % 2 == 0, static_cast<int>(1 + rng() % 3), rng() % 2 == 0};
+    RowSums s{};
+    const uint32_t wide = rng() % 4 == 0 ? 600 : 12;  // sometimes past 9 bits
+    for (int l = 0; l < kOffsets; ++l) {
+      s.sad[l] = near(3) == 0 ? 5 : near(4000);  // ties for the first minimum
+      s.tag_nz[l] = near(wide);
+      s.overlap[l] = near(wide);
+    }
+    s.ref_nz_before_last = rng() % 3 == 0 ? 0 : near(8);
+    s.ref_nz_last = rng() % 3 == 0 ? 0 : near(8);
+    std::vector<std::string> fast_order, simple_order;
+    FindingLog fast_log([&](const Finding& f) { fast_order.push_back(f.code); });
+    FindingLog simple_log([&](const Finding& f) { simple_order.push_back(f.code); });
+    RowSummer fast(cfg), simple(cfg);
+    fast.load(s);
+    simple.load(s);
+    const RowMin a = fast.finish(&fast_log), b = simple.finish_simple(&simple_log);
+    ASSERT_EQ(a.sad, b.sad) << i;
+    ASSERT_EQ(a.y_index, b.y_index) << i;
+    for (int l = 0; l < kOffsets; ++l) ASSERT_EQ(fast.block_sads()[l], simple.block_sads()[l]) << i;
+    for (Quirk q : {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
+                    Quirk::AbmofZeroCountChangedResult})
+      ASSERT_EQ(fast_log.count(q), simple_log.count(q)) << i;
+    ASSERT_EQ(fast_order, simple_order) << i;
+    EXPECT_EQ(fast.finish(nullptr).sad, a.sad);  // no log: the same result
+  }
 }
 
 }  // namespace
