@@ -69,20 +69,21 @@ void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
   // order, column (c / wpc) % width, rows 32 (c % wpc) ..: the words of
   // successive values are successive 32-byte runs of the slot here, so n
   // values clear a run that wraps at most at the end of the slot (the
-  // period, words(0), is a multiple of words(scale)).
+  // period, words(0), is a multiple of words(scale)). Both are powers of
+  // two (slice sides 2^k, slice_geometry.h): the modulos are masks.
   const auto words = static_cast<uint32_t>(geo_.words(scale));
   const auto period = static_cast<uint32_t>(geo_.words(0));
   uint8_t* base = &mem_[scale][index(scale, slot, 0, 0)];
-  uint32_t w = clear_count_[scale] % words;
+  uint32_t w = clear_count_[scale] & (words - 1);
   for (int left = n; left > 0;) {
     const uint32_t run = std::min(static_cast<uint32_t>(left), words - w);
     std::memset(base + static_cast<size_t>(w) * 32, 0, static_cast<size_t>(run) * 32);
     left -= static_cast<int>(run);
-    w = (w + run) % words;
+    w = (w + run) & (words - 1);
   }
   if (n > 0)
-    clear_count_[scale] =
-        static_cast<uint32_t>((uint64_t{clear_count_[scale]} + static_cast<uint64_t>(n)) % period);
+    clear_count_[scale] = static_cast<uint32_t>(
+        (uint64_t{clear_count_[scale]} + static_cast<uint64_t>(n)) & (period - 1));
 }
 
 void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {
