@@ -87,8 +87,10 @@ uint64_t RwSlices::serve(int slot, uint64_t cycle, memory::Access kind, int64_t 
   return at;
 }
 
-void RwSlices::count(int slot, memory::Access kind, uint64_t n, uint64_t conflicts,
-                     uint64_t wait_cycles) {
+// Inlined into its callers, where kind (and mostly n) are constants: the
+// closed form counts five kinds of access per event and scale.
+[[gnu::always_inline]] inline void RwSlices::count(int slot, memory::Access kind, uint64_t n,
+                                                   uint64_t conflicts, uint64_t wait_cycles) {
   // Nothing is added for n = 0: a windowed counter would open a window.
   auto& st = bank_stats_[static_cast<size_t>(slot & 3)];
   if (n) switch (kind) {
