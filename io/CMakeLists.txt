@@ -19,5 +19,15 @@ add_library(edflow_io STATIC ${io_sources} ${EDFLOW_IO_GEN}/io/aedat4_generated.
 target_include_directories(edflow_io PUBLIC ${CMAKE_SOURCE_DIR} ${EDFLOW_IO_GEN})
 target_link_libraries(edflow_io
   PUBLIC edflow_common
-  PRIVATE fmt::fmt flatbuffers::flatbuffers ZLIB::ZLIB PkgConfig::LZ4 PkgConfig::ZSTD PkgConfig::EDFLOW_HDF5
+  PRIVATE fmt::fmt flatbuffers::flatbuffers ZLIB::ZLIB PkgConfig::LZ4 PkgConfig::ZSTD ${CMAKE_DL_LIBS}
           edflow_warnings)
+
+# HDF5 is not linked but opened on first use (hdf5_reader.cpp says why), by
+# the soname of the library pkg-config names.
+find_library(EDFLOW_HDF5_LIBRARY ${EDFLOW_HDF5_LIBRARIES} HINTS ${EDFLOW_HDF5_LIBRARY_DIRS} REQUIRED NO_DEFAULT_PATH)
+execute_process(COMMAND ${CMAKE_OBJDUMP} -p ${EDFLOW_HDF5_LIBRARY} OUTPUT_VARIABLE hdf5_dump COMMAND_ERROR_IS_FATAL ANY)
+if(NOT hdf5_dump MATCHES "SONAME +([^\n]+)")
+  message(FATAL_ERROR "no SONAME in ${EDFLOW_HDF5_LIBRARY}")
+endif()
+set_source_files_properties(hdf5_reader.cpp PROPERTIES COMPILE_DEFINITIONS "EDFLOW_HDF5_SONAME=\"${CMAKE_MATCH_1}\"")
+target_include_directories(edflow_io SYSTEM PRIVATE ${EDFLOW_HDF5_INCLUDE_DIRS})

@@ -4,8 +4,20 @@
 // (ts in seconds when floating point), and MVSEC (`/davis/left/events`, an
 // N x 4 float array of x, y, t in seconds, p in -1/1). Read in hyperslabs of
 // a fixed size: constant memory for any file.
+//
+// The library is opened on first use (dlopen), not linked: Debian's libhdf5
+// needs ~35 more shared libraries (curl, GnuTLS, Kerberos, LDAP, ...) whose
+// loading and constructors cost every start of edflow-vp several ms, and few
+// runs read HDF5. Only hdf5.h's types and constants are used at compile time.
+#include <dlfcn.h>
 #include <fmt/format.h>
 #include <hdf5.h>
+// hdf5.h's flag macros (H5F_ACC_RDONLY) call H5check() and H5open(), which
+// are linked symbols; load_hdf5 makes both calls once instead.
+#undef H5CHECK
+#define H5CHECK
+#undef H5OPEN
+#define H5OPEN
 
 #include <array>
 #include <cmath>
@@ -20,6 +32,67 @@ namespace edflow::io {
 namespace {
 
 constexpr hsize_t kChunk = 1 << 16;
+
+// The HDF5 functions the reader calls, looked up by name in the library.
+#define EDFLOW_HDF5_FUNCTIONS(X)                                                                   \
+  X(H5check_version) X(H5open) X(H5Eset_auto2) X(H5Fopen) X(H5Fclose) X(H5Lexists) X(H5Oexists_by_name) \
+  X(H5Dopen2) X(H5Dclose) X(H5Dget_space) X(H5Dget_type) X(H5Dread) X(H5Sclose) X(H5Screate_simple)     \
+  X(H5Sget_simple_extent_ndims) X(H5Sget_simple_extent_dims) X(H5Sselect_hyperslab) X(H5Tclose)        \
+  X(H5Tget_class) X(H5Aexists_by_name) X(H5Aopen_by_name) X(H5Aread) X(H5Aclose)
+
+struct Hdf5Api {
+#define EDFLOW_HDF5_MEMBER(f) decltype(&::f) f = nullptr;
+  EDFLOW_HDF5_FUNCTIONS(EDFLOW_HDF5_MEMBER)
+#undef EDFLOW_HDF5_MEMBER
+  // What H5T_NATIVE_DOUBLE etc. expand to: H5open(), then these globals.
+  hid_t native_double = H5I_INVALID_HID, native_int64 = H5I_INVALID_HID, native_uint32 = H5I_INVALID_HID;
+};
+
+// Opens the library the build was configured with (EDFLOW_HDF5_SONAME, from
+// CMake); nullptr and the reason if it or one of its symbols is missing.
+const Hdf5Api* load_hdf5(std::string& error) {
+  // Global, and symbols looked up as the linker would: in a process that also
+  // links HDF5 (the HDF5 tests), the live H5T_NATIVE_*_g are the
+  // executable's copies (copy relocations), not the library's own.
+  if (!dlopen(EDFLOW_HDF5_SONAME, RTLD_NOW | RTLD_GLOBAL)) {
+    error = dlerror();
+    return nullptr;
+  }
+  static Hdf5Api api;
+  auto find = [&](const char* name) {
+    void* sym = dlsym(RTLD_DEFAULT, name);
+    if (!sym) error = fmt::format("{} has no symbol {}", EDFLOW_HDF5_SONAME, name);
+    return sym;
+  };
+#define EDFLOW_HDF5_LOOKUP(f) api.f = reinterpret_cast<decltype(api.f)>(find(#f));
+  EDFLOW_HDF5_FUNCTIONS(EDFLOW_HDF5_LOOKUP)
+#undef EDFLOW_HDF5_LOOKUP
+  const auto* native_double = static_cast<const hid_t*>(find("H5T_NATIVE_DOUBLE_g"));
+  const auto* native_int64 = static_cast<const hid_t*>(find("H5T_NATIVE_INT64_g"));
+  const auto* native_uint32 = static_cast<const hid_t*>(find("H5T_NATIVE_UINT32_g"));
+  if (!error.empty()) return nullptr;
+  // The header/library version check H5check() makes (aborts on a mismatch).
+  if (api.H5check_version(H5_VERS_MAJOR, H5_VERS_MINOR, H5_VERS_RELEASE) < 0 || api.H5open() < 0) {
+    error = "H5check_version or H5open failed";
+    return nullptr;
+  }
+  api.native_double = *native_double;
+  api.native_int64 = *native_int64;
+  api.native_uint32 = *native_uint32;
+  return &api;
+}
+
+// The library, loaded on the first call in the process.
+const Hdf5Api& hdf5(const std::string& path) {
+  static std::string error;
+  static const Hdf5Api* api = load_hdf5(error);
+  if (!api)
+    throw FormatError(path, "",
+                      fmt::format("reading HDF5 needs the HDF5 C library (Debian: libhdf5-dev, installed by "
+                                  "setup.sh): {}",
+                                  error));
+  return *api;
+}
 
 // Owns an HDF5 identifier.
 struct Id {
@@ -39,19 +112,12 @@ struct Id {
   bool ok() const { return id >= 0; }
 };
 
-bool exists(hid_t file, const std::string& path) {
-  // Check each level: H5Lexists fails on a path whose parent is missing.
-  size_t at = 0;
-  while ((at = path.find('/', at + 1)) != std::string::npos)
-    if (H5Lexists(file, path.substr(0, at).c_str(), H5P_DEFAULT) <= 0) return false;
-  return H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
-}
-
 class Hdf5Reader final : public ReaderBase {
  public:
-  Hdf5Reader(const std::string& path, const ReaderOptions& opts) : ReaderBase(Format::Hdf5, path, opts) {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become FormatError, not stderr dumps
-    file_ = Id(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  Hdf5Reader(const std::string& path, const ReaderOptions& opts)
+      : ReaderBase(Format::Hdf5, path, opts), h5_(hdf5(path)) {
+    h5_.H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors become FormatError, not stderr dumps
+    file_ = Id(h5_.H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), h5_.H5Fclose);
     if (!file_.ok()) throw FormatError(path, "offset 0", "not a readable HDF5 file (truncated or corrupt?)");
     if (!open_columns() && !open_matrix())
       throw FormatError(path, "",
@@ -85,6 +151,14 @@ class Hdf5Reader final : public ReaderBase {
   }
 
  private:
+  bool exists(hid_t file, const std::string& path) const {
+    // Check each level: H5Lexists fails on a path whose parent is missing.
+    size_t at = 0;
+    while ((at = path.find('/', at + 1)) != std::string::npos)
+      if (h5_.H5Lexists(file, path.substr(0, at).c_str(), H5P_DEFAULT) <= 0) return false;
+    return h5_.H5Lexists(file, path.c_str(), H5P_DEFAULT) > 0;
+  }
+
   bool open_columns() {
     for (const char* group : {"/events", "", "/CD/events"}) {
       for (const auto& names : {std::array<const char*, 4>{"x", "y", "t", "p"}, {"xs", "ys", "ts", "ps"}}) {
@@ -111,13 +185,13 @@ class Hdf5Reader final : public ReaderBase {
 
   bool open_matrix() {
     for (const char* path : {"/davis/left/events", "/davis/right/events", "/events"}) {
-      if (!exists(file_.id, path) || H5Oexists_by_name(file_.id, path, H5P_DEFAULT) <= 0) continue;
-      Id d(H5Dopen2(file_.id, path, H5P_DEFAULT), H5Dclose);
+      if (!exists(file_.id, path) || h5_.H5Oexists_by_name(file_.id, path, H5P_DEFAULT) <= 0) continue;
+      Id d(h5_.H5Dopen2(file_.id, path, H5P_DEFAULT), h5_.H5Dclose);
       if (!d.ok()) continue;
-      Id space(H5Dget_space(d.id), H5Sclose);
+      Id space(h5_.H5Dget_space(d.id), h5_.H5Sclose);
       hsize_t dims[2] = {0, 0};
-      if (H5Sget_simple_extent_ndims(space.id) != 2) continue;
-      H5Sget_simple_extent_dims(space.id, dims, nullptr);
+      if (h5_.H5Sget_simple_extent_ndims(space.id) != 2) continue;
+      h5_.H5Sget_simple_extent_dims(space.id, dims, nullptr);
       if (dims[1] != 4)
         throw FormatError(info_.source, path, fmt::format("{} columns, expected 4 (x, y, t, p)", dims[1]));
       total_ = dims[0];
@@ -130,29 +204,29 @@ class Hdf5Reader final : public ReaderBase {
   }
 
   Id open_1d(const std::string& path) {
-    Id d(H5Dopen2(file_.id, path.c_str(), H5P_DEFAULT), H5Dclose);
+    Id d(h5_.H5Dopen2(file_.id, path.c_str(), H5P_DEFAULT), h5_.H5Dclose);
     if (!d.ok()) throw FormatError(info_.source, path, "cannot open the dataset");
     return d;
   }
 
   hsize_t length_of(const Id& d, const std::string& path) {
-    Id space(H5Dget_space(d.id), H5Sclose);
-    if (H5Sget_simple_extent_ndims(space.id) != 1)
+    Id space(h5_.H5Dget_space(d.id), h5_.H5Sclose);
+    if (h5_.H5Sget_simple_extent_ndims(space.id) != 1)
       throw FormatError(info_.source, path, "expected a 1-D dataset");
     hsize_t len = 0;
-    H5Sget_simple_extent_dims(space.id, &len, nullptr);
+    h5_.H5Sget_simple_extent_dims(space.id, &len, nullptr);
     return len;
   }
 
-  static bool is_float(const Id& d) {
-    Id type(H5Dget_type(d.id), H5Tclose);
-    return H5Tget_class(type.id) == H5T_FLOAT;
+  bool is_float(const Id& d) const {
+    Id type(h5_.H5Dget_type(d.id), h5_.H5Tclose);
+    return h5_.H5Tget_class(type.id) == H5T_FLOAT;
   }
 
   int64_t read_scalar(const char* path) {
-    Id d(H5Dopen2(file_.id, path, H5P_DEFAULT), H5Dclose);
+    Id d(h5_.H5Dopen2(file_.id, path, H5P_DEFAULT), h5_.H5Dclose);
     int64_t v = 0;
-    if (!d.ok() || H5Dread(d.id, H5T_NATIVE_INT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
+    if (!d.ok() || h5_.H5Dread(d.id, h5_.native_int64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
       throw FormatError(info_.source, path, "cannot read the scalar");
     return v;
   }
@@ -162,9 +236,9 @@ class Hdf5Reader final : public ReaderBase {
     const char* names[2] = {"width", "height"};
     for (int i = 0; i < 2; ++i) {
       for (const std::string& obj : {std::string("/"), group_.empty() ? std::string("/") : group_}) {
-        if (H5Aexists_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT) <= 0) continue;
-        Id a(H5Aopen_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-        if (a.ok()) H5Aread(a.id, H5T_NATIVE_UINT32, &wh[i]);
+        if (h5_.H5Aexists_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT) <= 0) continue;
+        Id a(h5_.H5Aopen_by_name(file_.id, obj.c_str(), names[i], H5P_DEFAULT, H5P_DEFAULT), h5_.H5Aclose);
+        if (a.ok()) h5_.H5Aread(a.id, h5_.native_uint32, &wh[i]);
       }
     }
     set_size_from_file(wh[0], wh[1]);
@@ -181,13 +255,13 @@ class Hdf5Reader final : public ReaderBase {
     if (matrix_.ok())
       load_matrix(count);
     else {
-      read_column(cols_[0], x_.data(), H5T_NATIVE_DOUBLE, count);
-      read_column(cols_[1], y_.data(), H5T_NATIVE_DOUBLE, count);
+      read_column(cols_[0], x_.data(), h5_.native_double, count);
+      read_column(cols_[1], y_.data(), h5_.native_double, count);
       if (seconds_)
-        read_column(cols_[2], tf_.data(), H5T_NATIVE_DOUBLE, count);
+        read_column(cols_[2], tf_.data(), h5_.native_double, count);
       else
-        read_column(cols_[2], ti_.data(), H5T_NATIVE_INT64, count);
-      read_column(cols_[3], p_.data(), H5T_NATIVE_DOUBLE, count);
+        read_column(cols_[2], ti_.data(), h5_.native_int64, count);
+      read_column(cols_[3], p_.data(), h5_.native_double, count);
     }
     next_ += count;
     buf_len_ = static_cast<size_t>(count);
@@ -195,22 +269,22 @@ class Hdf5Reader final : public ReaderBase {
   }
 
   void read_column(const Id& d, void* dst, hid_t type, hsize_t count) {
-    Id file_space(H5Dget_space(d.id), H5Sclose);
+    Id file_space(h5_.H5Dget_space(d.id), h5_.H5Sclose);
     hsize_t start = next_;
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
-    Id mem(H5Screate_simple(1, &count, nullptr), H5Sclose);
-    if (H5Dread(d.id, type, mem.id, file_space.id, H5P_DEFAULT, dst) < 0)
+    h5_.H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, &start, nullptr, &count, nullptr);
+    Id mem(h5_.H5Screate_simple(1, &count, nullptr), h5_.H5Sclose);
+    if (h5_.H5Dread(d.id, type, mem.id, file_space.id, H5P_DEFAULT, dst) < 0)
       throw FormatError(info_.source, fmt::format("event {}", next_),
                         "cannot read the datasets (corrupt file?)");
   }
 
   void load_matrix(hsize_t count) {
     rows_.resize(count * 4);
-    Id file_space(H5Dget_space(matrix_.id), H5Sclose);
+    Id file_space(h5_.H5Dget_space(matrix_.id), h5_.H5Sclose);
     hsize_t start[2] = {next_, 0}, size[2] = {count, 4};
-    H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, size, nullptr);
-    Id mem(H5Screate_simple(2, size, nullptr), H5Sclose);
-    if (H5Dread(matrix_.id, H5T_NATIVE_DOUBLE, mem.id, file_space.id, H5P_DEFAULT, rows_.data()) < 0)
+    h5_.H5Sselect_hyperslab(file_space.id, H5S_SELECT_SET, start, nullptr, size, nullptr);
+    Id mem(h5_.H5Screate_simple(2, size, nullptr), h5_.H5Sclose);
+    if (h5_.H5Dread(matrix_.id, h5_.native_double, mem.id, file_space.id, H5P_DEFAULT, rows_.data()) < 0)
       throw FormatError(info_.source, fmt::format("event {}", next_),
                         "cannot read the event array (corrupt file?)");
     tf_.resize(count);
@@ -226,6 +300,7 @@ class Hdf5Reader final : public ReaderBase {
     }
   }
 
+  const Hdf5Api& h5_;
   Id file_, matrix_;
   std::array<Id, 4> cols_;
   std::string group_;
