@@ -16,7 +16,8 @@ DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
   SC_THREAD(run);
 }
 
-uint64_t DvsStateMachine::cycles_for(const DvsEvent& e) {
+// inline: called once per event from run(), where GCC left it a call.
+inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e) {
   const bool same_row = have_row_ && e.ev.y == row_ && e.ev.t_us == row_t_us_;
   ++col_words_;
   if (!same_row) {
