@@ -116,13 +116,15 @@ class LocalClock {
 
  private:
   static constexpr int kMaxLookaheadDepth = 256;
-  std::string owner_;
-  const ArrivalBound* awaiting_ = nullptr;
+  // What every item reads (advance_to, maybe_sync, horizon, signal_progress)
+  // first, in one line; the event (~100 bytes) after them.
   Tick now_ = 0;
+  Tick next_sync_ = 0;  // the quantumkeeper's next sync point; 0 until the first sync
+  const ArrivalBound* awaiting_ = nullptr;
   bool finished_ = false;
   bool progress_wanted_ = false;
+  std::string owner_;
   sc_core::sc_event progress_;
-  Tick next_sync_ = 0;  // the quantumkeeper's next sync point; 0 until the first sync
 };
 
 }  // namespace edflow::sim

@@ -14,8 +14,8 @@ const std::vector<Pe*>& Pe::all() { return registry(); }
 Pe::Pe(const sc_core::sc_module_name& name, const ClockDomain& clk)
     : sc_module(name),
       clk_(clk),
-      clock_(this->name()),
       stats_(this->name(), &accept_),  // a PE's actions happen at its item's accept time
+      period_(clk.period()),
       items_in_(stats_.counter("items_in", "items", "items accepted")),
       items_out_(stats_.counter("items_out", "items", "results written")),
       busy_(stats_.counter("busy_time", "ps", "time the initiation slot was occupied (sum of II)")),
@@ -25,7 +25,8 @@ Pe::Pe(const sc_core::sc_module_name& name, const ClockDomain& clk)
       ii_(stats_.distribution("ii", "cycles", "time between accepted items",
                               static_cast<double>(clk.period()))),
       latency_(stats_.distribution("latency", "cycles", "accept to result written",
-                                   static_cast<double>(clk.period()))) {
+                                   static_cast<double>(clk.period()))),
+      clock_(this->name()) {
   registry().push_back(this);
 }
 

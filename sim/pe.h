@@ -48,7 +48,8 @@ class Pe : public sc_core::sc_module {
  protected:
   Tick ready() const { return clock_.now(); }
   Tick accepted_at() const { return accept_; }
-  Tick cycles(uint64_t n) const { return clk_.cycles(n); }
+  Tick cycles(uint64_t n) const { return n * period_; }
+  Tick period() const { return period_; }
 
   // Takes the next item; nullopt at the end of the stream.
   template <class T>
@@ -120,8 +121,17 @@ class Pe : public sc_core::sc_module {
   Tick last_out_time() const { return accept_ + stall_; }
 
   const ClockDomain& clk_;
-  LocalClock clock_;
   StatGroup stats_;
+  // What accept, emit and retire touch on every item, together: the
+  // item's times, the clock period (a copy: the domain is another object's
+  // member, a load through clk_ on every cycles()), the counters (which
+  // are next to each other in stats_'s arena) and the local clock (its
+  // hot fields first), from a line's start: two lines.
+  alignas(64) Tick accept_ = 0;
+  Tick stall_ = 0;
+  Tick prev_accept_ = 0;
+  const Tick period_;
+  bool has_accepted_ = false;
   Counter& items_in_;
   Counter& items_out_;
   Counter& busy_;
@@ -129,10 +139,7 @@ class Pe : public sc_core::sc_module {
   Counter& backpressure_;
   Distribution& ii_;
   Distribution& latency_;
-  Tick accept_ = 0;
-  Tick prev_accept_ = 0;
-  Tick stall_ = 0;
-  bool has_accepted_ = false;
+  LocalClock clock_;
 };
 
 }  // namespace edflow::sim

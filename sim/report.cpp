@@ -62,7 +62,7 @@ static json pe_json(const Pe& pe, Tick span) {
 
 static json fifo_json(const FifoBase& f) {
   json occ;
-  f.occupancy().to_json(occ);
+  f.stats().to_json(f.occupancy(), occ);
   json j = {{"depth", f.depth()}, {"writer", f.writer_name()}, {"reader", f.reader_name()},
             {"occupancy", occ}};
   for (const char* c : {"pushes", "rejected", "writer_blocked_time", "reader_starved_time"})

@@ -1,6 +1,8 @@
 #include "sim/stats.h"
 
 #include <algorithm>
+#include <cstddef>
+#include <new>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -18,14 +20,8 @@ void WindowedCount::add_slow(uint64_t w, uint64_t n) {
   else buckets_.insert(it, {w, n});
 }
 
-Counter::Counter(StatInfo info, const Tick* when) : Stat(std::move(info)), when_(when) {
-  const auto& spec = StatRegistry::instance().windows();
-  if (when_ && spec.length && spec.names.count(this->info().name))
-    windows_ = std::make_unique<WindowedCount>(spec.length, spec.max_windows);
-}
-
-void Counter::to_json(json& out) const {
-  out = header(info());
+void Counter::to_json(const StatInfo& info, json& out) const {
+  out = header(info);
   out["value"] = value_;
 }
 
@@ -55,8 +51,8 @@ static double quantile_of(const std::vector<std::pair<double, uint64_t>>& h, uin
 
 double Distribution::percentile(double q) const { return quantile_of(histogram(), count_, q); }
 
-void Distribution::to_json(json& out) const {
-  out = header(info());
+void Distribution::to_json(const StatInfo& info, json& out) const {
+  out = header(info);
   out["count"] = count_;
   out["mean"] = mean();
   out["min"] = min();
@@ -80,8 +76,8 @@ double LevelHistogram::mean() const {
   return static_cast<double>(acc / total_);
 }
 
-void LevelHistogram::to_json(json& out) const {
-  out = header(info());
+void LevelHistogram::to_json(const StatInfo& info, json& out) const {
+  out = header(info);
   out["capacity"] = max_level();
   out["max"] = max_seen_;
   out["mean"] = mean();
@@ -97,16 +93,33 @@ void LevelHistogram::to_json(json& out) const {
   if (levels.size() <= 128) out["time_share_by_level"] = levels;
 }
 
+StatArena::~StatArena() {
+  for (auto& [p, size] : chunks_) ::operator delete(p, size, std::align_val_t{64});
+}
+
+void* StatArena::allocate(size_t size, size_t align) {
+  size_t at = (used_ + align - 1) / align * align;
+  if (chunks_.empty() || at + size > chunks_.back().second) {
+    const size_t n = std::max(kChunk, size);
+    chunks_.emplace_back(::operator new(n, std::align_val_t{64}), n);  // a line's start
+    at = 0;
+  }
+  used_ = at + size;
+  return static_cast<std::byte*>(chunks_.back().first) + at;
+}
+
 StatGroup::StatGroup(std::string path, const Tick* when) : path_(std::move(path)), when_(when) {
   StatRegistry::instance().add(this);
 }
-StatGroup::~StatGroup() { StatRegistry::instance().remove(this); }
 
-Stat& StatGroup::add(std::unique_ptr<Stat> s) {
-  if (find(s->info().name))
-    throw std::logic_error("statistic " + path_ + "." + s->info().name + " registered twice");
-  stats_.push_back(std::move(s));
-  return *stats_.back();
+StatGroup::~StatGroup() {
+  StatRegistry::instance().remove(this);
+  for (auto it = stats_.rbegin(); it != stats_.rend(); ++it) it->stat->~Stat();
+}
+
+void StatGroup::check_new(const std::string& name) const {
+  if (find(name))
+    throw std::logic_error("statistic " + path_ + "." + name + " registered twice");
 }
 
 Counter& StatGroup::counter(std::string name, std::string unit, std::string desc) {
@@ -114,31 +127,39 @@ Counter& StatGroup::counter(std::string name, std::string unit, std::string desc
 }
 
 Counter& StatGroup::counter(std::string name, std::string unit, std::string desc, const Tick* when) {
-  return static_cast<Counter&>(add(std::make_unique<Counter>(
-      StatInfo{std::move(name), std::move(unit), std::move(desc)}, when)));
+  const auto& spec = StatRegistry::instance().windows();
+  std::unique_ptr<WindowedCount> windows;
+  if (when && spec.length && spec.names.count(name))
+    windows = std::make_unique<WindowedCount>(spec.length, spec.max_windows);
+  return add<Counter>({std::move(name), std::move(unit), std::move(desc)}, when,
+                      std::move(windows));
 }
 
 Distribution& StatGroup::distribution(std::string name, std::string unit, std::string desc,
                                       double scale) {
-  return static_cast<Distribution&>(add(std::make_unique<Distribution>(
-      StatInfo{std::move(name), std::move(unit), std::move(desc)}, scale)));
+  return add<Distribution>({std::move(name), std::move(unit), std::move(desc)}, scale);
 }
 
 LevelHistogram& StatGroup::level_histogram(std::string name, std::string desc, size_t max_level,
                                            double tick_scale) {
-  return static_cast<LevelHistogram&>(add(std::make_unique<LevelHistogram>(
-      StatInfo{std::move(name), "items", std::move(desc)}, max_level, tick_scale)));
+  return add<LevelHistogram>({std::move(name), "items", std::move(desc)}, max_level, tick_scale);
 }
 
 const Stat* StatGroup::find(const std::string& name) const {
-  for (auto& s : stats_)
-    if (s->info().name == name) return s.get();
+  for (auto& e : stats_)
+    if (e.info.name == name) return e.stat;
   return nullptr;
 }
 
 void StatGroup::to_json(json& out) const {
   out = json::object();
-  for (auto& s : stats_) s->to_json(out[s->info().name]);
+  for (auto& e : stats_) e.stat->to_json(e.info, out[e.info.name]);
+}
+
+void StatGroup::to_json(const Stat& s, json& out) const {
+  for (auto& e : stats_)
+    if (e.stat == &s) return s.to_json(e.info, out);
+  throw std::logic_error("a statistic not in " + path_ + " reported as one of its");
 }
 
 StatRegistry& StatRegistry::instance() {
@@ -167,10 +188,10 @@ WindowedStats StatRegistry::windowed() const {
   out.max_windows = windows_.max_windows;
   for (auto& [path, g] : groups_) {
     WindowedStats::Group wg{path, {}};
-    for (auto& s : g->stats()) {
-      const auto* c = dynamic_cast<const Counter*>(s.get());
+    for (auto& e : g->stats()) {
+      const auto* c = dynamic_cast<const Counter*>(e.stat);
       if (!c || !c->windows()) continue;
-      wg.counters.push_back({c->info().name, c->windows()->buckets()});
+      wg.counters.push_back({e.info.name, c->windows()->buckets()});
       out.overflow = out.overflow || c->windows()->overflow();
     }
     if (!wg.counters.empty()) out.groups.push_back(std::move(wg));

@@ -5,7 +5,9 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <new>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -22,23 +24,24 @@ struct StatInfo {
   std::string desc;
 };
 
+// A statistic's value. Its name, unit and description are kept by its
+// group (StatGroup::Entry), not in the object: the objects are updated on
+// every item of every PE and FIFO, and with the strings in front the value
+// sat in a second cache line of its own allocation.
 class Stat {
  public:
-  explicit Stat(StatInfo info) : info_(std::move(info)) {}
   virtual ~Stat() = default;
-  const StatInfo& info() const { return info_; }
-  virtual void to_json(nlohmann::json& out) const = 0;
-
- private:
-  StatInfo info_;
+  virtual void to_json(const StatInfo& info, nlohmann::json& out) const = 0;
 };
 
 // A count of actions. `when`, if given, points at the simulated time of the
-// action being counted (its owner keeps it current); with windows enabled
-// (stat_windows.h) each increment is also added to that time's window.
+// action being counted (its owner keeps it current); with windows (given
+// by its group when enabled, stat_windows.h) each increment is also added
+// to that time's window.
 class Counter : public Stat {
  public:
-  explicit Counter(StatInfo info, const Tick* when = nullptr);
+  Counter(const Tick* when, std::unique_ptr<WindowedCount> windows)
+      : windows_(std::move(windows)), when_(when) {}
   void operator+=(uint64_t n) {
     value_ += n;
     if (windows_) windows_->add(*when_, n);
@@ -46,51 +49,51 @@ class Counter : public Stat {
   void operator++() { *this += 1; }
   uint64_t value() const { return value_; }
   const WindowedCount* windows() const { return windows_.get(); }
-  void to_json(nlohmann::json& out) const override;
+  void to_json(const StatInfo& info, nlohmann::json& out) const override;
 
  private:
+  // What every increment reads first, next to each other (32 bytes with
+  // the vtable pointer: two counters per cache line).
   uint64_t value_ = 0;
-  const Tick* when_;
   std::unique_ptr<WindowedCount> windows_;
+  const Tick* when_;
 };
 
 // A distribution of integer samples (ticks, counts) with exact per-value
 // counts, so percentiles are exact. Reported values are raw / scale (for
-// example ticks / clock period = cycles).
+// example ticks / clock period = cycles). The least and greatest sample
+// are read from the counts when reported, not kept up to date per sample.
 class Distribution : public Stat {
  public:
-  Distribution(StatInfo info, double scale) : Stat(std::move(info)), scale_(scale) {}
+  explicit Distribution(double scale) : scale_(scale) {}
   void sample(uint64_t v) {
     ++count_;
     sum_ += v;
-    if (v < min_) min_ = v;
-    if (v > max_) max_ = v;
     values_.add(v);
   }
   uint64_t count() const { return count_; }
   double mean() const { return count_ ? static_cast<double>(sum_) / count_ / scale_ : 0.0; }
-  double min() const { return count_ ? min_ / scale_ : 0.0; }
-  double max() const { return count_ ? max_ / scale_ : 0.0; }
+  double min() const { return count_ ? values_.min() / scale_ : 0.0; }
+  double max() const { return count_ ? values_.max() / scale_ : 0.0; }
   double percentile(double q) const;
   // The per-value counts, sorted by value (values in reported units).
   std::vector<std::pair<double, uint64_t>> histogram() const;
-  void to_json(nlohmann::json& out) const override;
+  void to_json(const StatInfo& info, nlohmann::json& out) const override;
 
  private:
-  double scale_;
+  // sample()'s fields first (values_ starts with its own hot ones).
   uint64_t count_ = 0;
   unsigned __int128 sum_ = 0;
-  uint64_t min_ = UINT64_MAX;
-  uint64_t max_ = 0;
   GridValueCounts values_;
+  double scale_;
 };
 
 // Time spent at each level of an occupancy (a FIFO's fill level): time
 // weighted, so the mean is the time average.
 class LevelHistogram : public Stat {
  public:
-  LevelHistogram(StatInfo info, size_t max_level, double tick_scale)
-      : Stat(std::move(info)), time_at_(max_level + 1, 0), tick_scale_(tick_scale) {}
+  LevelHistogram(size_t max_level, double tick_scale)
+      : time_at_(max_level + 1, 0), tick_scale_(tick_scale) {}
   void add(size_t level, Tick duration) {
     time_at_[level] += duration;
     total_ += duration;
@@ -102,7 +105,7 @@ class LevelHistogram : public Stat {
   Tick total_time() const { return total_; }
   Tick time_at(size_t level) const { return time_at_[level]; }
   double mean() const;
-  void to_json(nlohmann::json& out) const override;
+  void to_json(const StatInfo& info, nlohmann::json& out) const override;
 
  private:
   std::vector<Tick> time_at_;
@@ -111,10 +114,34 @@ class LevelHistogram : public Stat {
   double tick_scale_;
 };
 
+// Memory for one group's statistics, handed out in creation order from
+// chunks that never move (their owners keep references). A PE's counters
+// and distributions, made one after the other, so share a few cache lines
+// instead of taking one or two each in separate heap allocations.
+class StatArena {
+ public:
+  StatArena() = default;
+  StatArena(const StatArena&) = delete;
+  StatArena& operator=(const StatArena&) = delete;
+  // Frees the memory; the objects in it must have been destroyed.
+  ~StatArena();
+  void* allocate(size_t size, size_t align);
+
+ private:
+  static constexpr size_t kChunk = 1024;
+  std::vector<std::pair<void*, size_t>> chunks_;  // (start, size)
+  size_t used_ = 0;                               // bytes used of the last chunk
+};
+
 // The statistics of one block, under its hierarchical name. `when`: the
 // time of the action its counters count, by default (a PE's accepted item).
 class StatGroup {
  public:
+  struct Entry {
+    StatInfo info;
+    Stat* stat;  // in arena_
+  };
+
   explicit StatGroup(std::string path, const Tick* when = nullptr);
   ~StatGroup();
   StatGroup(const StatGroup&) = delete;
@@ -128,15 +155,26 @@ class StatGroup {
                              double scale = 1.0);
   LevelHistogram& level_histogram(std::string name, std::string desc, size_t max_level,
                                   double tick_scale);
-  const std::vector<std::unique_ptr<Stat>>& stats() const { return stats_; }
+  // In creation order: the order of the report.
+  const std::vector<Entry>& stats() const { return stats_; }
   const Stat* find(const std::string& name) const;
   void to_json(nlohmann::json& out) const;
+  // One of its statistics (s must be in this group), as in to_json.
+  void to_json(const Stat& s, nlohmann::json& out) const;
 
  private:
-  Stat& add(std::unique_ptr<Stat> s);
+  template <class S, class... Args>
+  S& add(StatInfo info, Args&&... args) {
+    check_new(info.name);
+    S* s = new (arena_.allocate(sizeof(S), alignof(S))) S(std::forward<Args>(args)...);
+    stats_.push_back({std::move(info), s});
+    return *s;
+  }
+  void check_new(const std::string& name) const;
   std::string path_;
   const Tick* when_;
-  std::vector<std::unique_ptr<Stat>> stats_;
+  std::vector<Entry> stats_;
+  StatArena arena_;
 };
 
 // Every live group, by path. One per process, like the SystemC hierarchy.

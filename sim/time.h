@@ -22,9 +22,18 @@ inline sc_core::sc_time to_sc_time(Tick t) { return sc_core::sc_time::from_value
 inline Tick kernel_now() { return sc_core::sc_time_stamp().value(); }
 
 // A block's clock: cycles of it converted to ticks in one place (STYLE.md 4).
+// Fixed once made: a PE keeps a copy of the period (sim/pe.h).
 class ClockDomain {
  public:
   explicit ClockDomain(double mhz = 100.0) { set_mhz(mhz); }
+  ClockDomain(const ClockDomain&) = delete;
+  ClockDomain& operator=(const ClockDomain&) = delete;
+  double mhz() const { return mhz_; }
+  Tick period() const { return period_; }
+  Tick cycles(uint64_t n) const { return n * period_; }
+  double to_cycles(Tick t) const { return static_cast<double>(t) / static_cast<double>(period_); }
+
+ private:
   void set_mhz(double mhz) {
     if (!(mhz > 0.0 && mhz <= 10'000.0))
       throw std::invalid_argument("clock frequency " + std::to_string(mhz) +
@@ -32,12 +41,6 @@ class ClockDomain {
     mhz_ = mhz;
     period_ = static_cast<Tick>(1e6 / mhz + 0.5);
   }
-  double mhz() const { return mhz_; }
-  Tick period() const { return period_; }
-  Tick cycles(uint64_t n) const { return n * period_; }
-  double to_cycles(Tick t) const { return static_cast<double>(t) / static_cast<double>(period_); }
-
- private:
   double mhz_ = 100.0;
   Tick period_ = 10'000;
 };

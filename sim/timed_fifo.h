@@ -65,13 +65,13 @@ class TimedFifo : public FifoBase {
   // latency: write to earliest read; free_latency: read to earliest reuse of
   // the slot by a write (a registered full flag: one cycle).
   TimedFifo(std::string path, size_t depth, Tick latency, Tick free_latency)
-      : path_(std::move(path)),
-        depth_(check_depth(path_, depth)),
+      : path_(check_depth(std::move(path), depth)),
+        stats_(path_),
+        depth_(depth),
+        mask_(std::bit_ceil(depth) - 1),
         latency_(latency),
         free_latency_(free_latency),
-        ring_(std::bit_ceil(depth)),
-        mask_(ring_.size() - 1),
-        stats_(path_),
+        ring_(mask_ + 1),
         pushes_(stats_.counter("pushes", "items", "items written", &last_push_)),
         pops_(stats_.counter("pops", "items", "items read", &last_pop_)),
         rejected_(stats_.counter("rejected", "items", "non-blocking writes refused: FIFO full")),
@@ -251,11 +251,12 @@ class TimedFifo : public FifoBase {
   Slot& slot(uint64_t n) { return ring_[n & mask_]; }
   const Slot& slot(uint64_t n) const { return ring_[n & mask_]; }
 
-  static size_t check_depth(const std::string& path, size_t depth) {
+  // The path, once the depth is known to be valid.
+  static std::string check_depth(std::string path, size_t depth) {
     if (depth == 0 || depth > (1u << 24))
       throw std::invalid_argument("FIFO " + path + ": depth " + std::to_string(depth) +
                                   " is outside [1, 16777216]");
-    return depth;
+    return path;
   }
 
   // The read of pop(): waits for an item, does the timing and accounting
@@ -432,36 +433,44 @@ class TimedFifo : public FifoBase {
     ev.notify(sc_core::SC_ZERO_TIME);
   }
 
+  // Cold: names, events, what a deadlock report reads; first because the
+  // counters below are made from stats_.
   std::string path_;
+  StatGroup stats_;
+  sc_core::sc_event push_event_, pop_event_;
+  Tick close_time_ = 0;
+  Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
+
+  // What push() and take() touch on every item, from a line's start: the
+  // positions, times and timing in the first line, the ring, the sides and
+  // the flags in the second, then the counters (next to each other in
+  // stats_'s arena) and the occupancy accounting.
+  alignas(64) uint64_t n_push_ = 0, n_pop_ = 0;
+  Tick last_push_ = 0, last_pop_ = 0;
   size_t depth_;
-  Tick latency_;
-  Tick free_latency_;
   // Item n in slot n & mask_: the ring is the depth rounded up to a power of
   // two, so finding a slot is a mask, not a division (several per item).
   // Slots beyond the depth only hold items already read.
-  std::vector<Slot> ring_;
   uint64_t mask_;
+  Tick latency_;
+  Tick free_latency_;
+  std::vector<Slot> ring_;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
-
-  uint64_t n_push_ = 0, n_pop_ = 0;
-  TickQueue pending_writes_, pending_reads_;
   size_t next_account_ = kAccountBatch;
-  Tick last_push_ = 0, last_pop_ = 0, close_time_ = 0, acct_time_ = 0;
-  size_t level_ = 0;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
   bool wake_deferred_ = false;  // in DeferredWakes' list
-  Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
-  sc_core::sc_event push_event_, pop_event_;
-
-  StatGroup stats_;
+  // In the order they are made: the order of the report.
   Counter& pushes_;
   Counter& pops_;
   Counter& rejected_;
   Counter& writer_blocked_;
   Counter& reader_starved_;
   LevelHistogram& occupancy_;
+  size_t level_ = 0;
+  Tick acct_time_ = 0;
+  TickQueue pending_writes_, pending_reads_;
 };
 
 }  // namespace edflow::sim

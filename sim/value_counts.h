@@ -12,6 +12,7 @@
 // PE's II follows the input gaps) goes to the table. Both give the same
 // counts; tests/sim/test_value_counts.cpp checks it.
 #pragma once
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -118,6 +119,17 @@ class GridValueCounts {
     for (size_t k = 0; k < dense_.size(); ++k)
       if (dense_[k]) f(k * step_, dense_[k]);
     sparse_.for_each(f);
+  }
+  // The least and the greatest value counted (0 if none).
+  uint64_t min() const {
+    uint64_t m = UINT64_MAX;
+    for_each([&](uint64_t v, uint64_t) { m = std::min(m, v); });
+    return size() ? m : 0;
+  }
+  uint64_t max() const {
+    uint64_t m = 0;
+    for_each([&](uint64_t v, uint64_t) { m = std::max(m, v); });
+    return m;
   }
 
  private:

@@ -120,7 +120,7 @@ class Stage : public StageBase {
     work_ += cycles(c.ii);
     sim::Tick end = accepted_at() + cycles(c.ii);
     if (upstream_end && upstream_end + cycles(1) > end) end = upstream_end + cycles(1);
-    const uint64_t busy = (end - accepted_at()) / clock_domain().period();
+    const uint64_t busy = (end - accepted_at()) / period();
     if (c.emit) {
       stream_end(o) = c.streaming ? end : 0;
       emit(out_, std::move(item), c.streaming ? c.latency : std::max(c.latency, busy));

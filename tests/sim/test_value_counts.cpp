@@ -105,6 +105,30 @@ TEST(ValueCounts, ZerosHugeValuesAndFewDistinctValues) {
   EXPECT_EQ(check_agree(odd_step, 50'000), 16'667u);
 }
 
+TEST(ValueCounts, RunsOfOneValueAreCountedInFullWhereverTheyEnd) {
+  // A latency: one value for a while, then another, on the clock grid and
+  // off it (the table counts a run off the grid without a lookup, also
+  // across the learning of the step); the counts are read in the middle
+  // of a run too (check_agree reads them after the last sample).
+  std::mt19937_64 rng(5);
+  uint64_t v = 0;
+  size_t left = 0;
+  auto runs = [&] {
+    if (left == 0) {
+      v = rng() % 8 ? 10'000 * (1 + rng() % 40) : rng() % 1'000'000;
+      left = 1 + rng() % 30;
+    }
+    --left;
+    return v;
+  };
+  check_agree(runs, 3);  // inside the first run
+  check_agree(runs, 100'000);
+  // Before and after the step is learnt, the same value all along.
+  auto one = [] { return uint64_t{30'000}; };
+  check_agree(one, 1);
+  check_agree(one, 10'000);
+}
+
 TEST(ValueCounts, DistributionPercentilesComeFromTheExactCounts) {
   StatGroup g("test.value_counts.dist");
   Distribution& d = g.distribution("ii", "cycles", "", 10'000.0);
@@ -121,4 +145,12 @@ TEST(ValueCounts, DistributionPercentilesComeFromTheExactCounts) {
   EXPECT_TRUE(std::is_sorted(h.begin(), h.end()));
   EXPECT_EQ(h.front(), (std::pair<double, uint64_t>{1.0, 1}));
   EXPECT_EQ(h.back(), (std::pair<double, uint64_t>{5000.0, 10}));
+  // The least and greatest are read from the counts: an empty one says 0.
+  Distribution& e = g.distribution("empty", "cycles", "", 10'000.0);
+  EXPECT_EQ(e.min(), 0.0);
+  EXPECT_EQ(e.max(), 0.0);
+  e.sample(0);
+  e.sample(UINT64_MAX);
+  EXPECT_EQ(e.min(), 0.0);
+  EXPECT_DOUBLE_EQ(e.max(), UINT64_MAX / 10'000.0);
 }
