@@ -119,8 +119,11 @@ class Stage : public StageBase {
     const Cost c = process(x, o);
     work_ += cycles(c.ii);
     sim::Tick end = accepted_at() + cycles(c.ii);
-    if (upstream_end && upstream_end + cycles(1) > end) end = upstream_end + cycles(1);
-    const uint64_t busy = (end - accepted_at()) / period();
+    uint64_t busy = c.ii;
+    if (upstream_end && upstream_end + cycles(1) > end) {
+      end = upstream_end + cycles(1);
+      busy = (end - accepted_at()) / period();  // only here: a divide per hop was ~1 % of a run
+    }
     if (c.emit) {
       stream_end(o) = c.streaming ? end : 0;
       emit(out_, std::move(item), c.streaming ? c.latency : std::max(c.latency, busy));
