@@ -123,8 +123,12 @@ class GridValueCounts {
   // The least and the greatest value counted (0 if none).
   uint64_t min() const {
     uint64_t m = UINT64_MAX;
-    for_each([&](uint64_t v, uint64_t) { m = std::min(m, v); });
-    return size() ? m : 0;
+    bool any = false;  // one walk: size() would walk the array again
+    for_each([&](uint64_t v, uint64_t) {
+      m = std::min(m, v);
+      any = true;
+    });
+    return any ? m : 0;
   }
   uint64_t max() const {
     uint64_t m = 0;
