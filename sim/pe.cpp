@@ -35,22 +35,4 @@ Pe::~Pe() {
   r.erase(std::remove(r.begin(), r.end(), this), r.end());
 }
 
-void Pe::begin_item(Tick t) {
-  if (t > ready()) starved_ += t - ready();
-  accept_ = t;
-  stall_ = 0;
-  ++items_in_;
-}
-
-void Pe::retire_after(Tick ii) {
-  if (has_accepted_) ii_.sample(accept_ - prev_accept_);
-  has_accepted_ = true;
-  prev_accept_ = accept_;
-  const Tick next = accept_ + ii + stall_;
-  busy_ += ii;
-  backpressure_ += stall_;
-  clock_.advance_to(next);
-  clock_.maybe_sync();
-}
-
 }  // namespace edflow::sim

@@ -104,7 +104,16 @@ class Pe : public sc_core::sc_module {
   // the stalls it suffered. Yields to the kernel if a quantum ahead.
   void retire(uint64_t ii_cycles) { retire_after(cycles(ii_cycles)); }
   // The same with the initiation interval in ticks (links timed by bandwidth).
-  void retire_after(Tick ii);
+  void retire_after(Tick ii) {
+    if (has_accepted_) ii_.sample(accept_ - prev_accept_);
+    has_accepted_ = true;
+    prev_accept_ = accept_;
+    const Tick next = accept_ + ii + stall_;
+    busy_ += ii;
+    backpressure_ += stall_;
+    clock_.advance_to(next);
+    clock_.maybe_sync();
+  }
 
   // No more input: closes the outputs and gives an infinite horizon.
   template <class... Fifos>
@@ -117,7 +126,15 @@ class Pe : public sc_core::sc_module {
   StatGroup& stat_group() { return stats_; }
 
  private:
-  void begin_item(Tick t);
+  // begin_item and retire_after are here, not in pe.cpp, so that a PE's
+  // item loop (Stage::advance) is one function: a call each was ~20
+  // instructions of a ~150-instruction hop (saving and restoring registers).
+  void begin_item(Tick t) {
+    if (t > ready()) starved_ += t - ready();
+    accept_ = t;
+    stall_ = 0;
+    ++items_in_;
+  }
   Tick last_out_time() const { return accept_ + stall_; }
 
   const ClockDomain& clk_;

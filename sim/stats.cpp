@@ -49,18 +49,19 @@ static double quantile_of(const std::vector<std::pair<double, uint64_t>>& h, uin
   return h.back().first;
 }
 
-double Distribution::percentile(double q) const { return quantile_of(histogram(), count_, q); }
+double Distribution::percentile(double q) const { return quantile_of(histogram(), count(), q); }
 
 void Distribution::to_json(const StatInfo& info, json& out) const {
   out = header(info);
-  out["count"] = count_;
-  out["mean"] = mean();
+  const uint64_t samples = count();  // a walk over the counts: once
+  out["count"] = samples;
+  out["mean"] = mean_of(samples);
   out["min"] = min();
   out["max"] = max();
   const auto h = histogram();  // sorted once for the three percentiles and the bins
-  out["p50"] = quantile_of(h, count_, 0.50);
-  out["p95"] = quantile_of(h, count_, 0.95);
-  out["p99"] = quantile_of(h, count_, 0.99);
+  out["p50"] = quantile_of(h, samples, 0.50);
+  out["p95"] = quantile_of(h, samples, 0.95);
+  out["p99"] = quantile_of(h, samples, 0.99);
   // Keep the report readable: the exact histogram when it is small.
   if (h.size() <= 64) {
     json bins = json::array();

@@ -61,28 +61,30 @@ class Counter : public Stat {
 
 // A distribution of integer samples (ticks, counts) with exact per-value
 // counts, so percentiles are exact. Reported values are raw / scale (for
-// example ticks / clock period = cycles). The least and greatest sample
-// are read from the counts when reported, not kept up to date per sample.
+// example ticks / clock period = cycles). The number of samples and the
+// least and greatest are read from the counts when reported, not kept up
+// to date per sample (every PE samples twice per item).
 class Distribution : public Stat {
  public:
   explicit Distribution(double scale) : scale_(scale) {}
   void sample(uint64_t v) {
-    ++count_;
     sum_ += v;
     values_.add(v);
   }
-  uint64_t count() const { return count_; }
-  double mean() const { return count_ ? static_cast<double>(sum_) / count_ / scale_ : 0.0; }
-  double min() const { return count_ ? values_.min() / scale_ : 0.0; }
-  double max() const { return count_ ? values_.max() / scale_ : 0.0; }
+  uint64_t count() const { return values_.total(); }
+  double mean() const { return mean_of(count()); }
+  double min() const { return values_.min() / scale_; }  // 0 if empty
+  double max() const { return values_.max() / scale_; }
   double percentile(double q) const;
   // The per-value counts, sorted by value (values in reported units).
   std::vector<std::pair<double, uint64_t>> histogram() const;
   void to_json(const StatInfo& info, nlohmann::json& out) const override;
 
  private:
+  double mean_of(uint64_t count) const {
+    return count ? static_cast<double>(sum_) / count / scale_ : 0.0;
+  }
   // sample()'s fields first (values_ starts with its own hot ones).
-  uint64_t count_ = 0;
   unsigned __int128 sum_ = 0;
   GridValueCounts values_;
   double scale_;

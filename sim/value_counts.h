@@ -92,18 +92,20 @@ class GridValueCounts {
   static constexpr size_t kLearnLookups = 4096;
 
   void add(uint64_t v) {
-    // v is on the grid iff its low `shift_` bits are zero and the odd part
-    // of the step divides v >> shift_; the multiply by the odd part's
-    // inverse mod 2^64 then gives the quotient exactly, and any other v
-    // gives a product above UINT64_MAX / odd >= kDenseSlots (exact
-    // division by multiplication: Granlund and Montgomery, PLDI 1994).
-    // Before the step is learnt dense_ is empty and every value misses.
-    if ((v & low_mask_) == 0) {
-      const uint64_t k = (v >> shift_) * inverse_;
-      if (k < dense_.size()) {
-        ++dense_[k];
-        return;
-      }
+    // v is on the grid iff rotr(v * inverse, shift) <= UINT64_MAX / step,
+    // with step = odd << shift and inverse the odd part's inverse mod 2^64;
+    // the rotation is then v / step exactly (Hacker's Delight 10-17, the
+    // test for zero remainder by a constant: v's low `shift` bits, nonzero
+    // off the grid, come out on top). UINT64_MAX / step >= kDenseSlots
+    // (set_step makes no array otherwise), so any k < dense_size_ is a
+    // quotient. One multiply, rotate and compare against a field: the
+    // separate low-bits test and dense_.size() (two loads, a subtract and a
+    // shift) were ~4 of ~11 instructions per sample. Before the step is
+    // learnt dense_size_ is 0 and every value misses.
+    const uint64_t k = std::rotr(v * inverse_, static_cast<int>(shift_));
+    if (k < dense_size_) {
+      ++dense_[k];
+      return;
     }
     add_sparse(v);
   }
@@ -119,6 +121,12 @@ class GridValueCounts {
     for (size_t k = 0; k < dense_.size(); ++k)
       if (dense_[k]) f(k * step_, dense_[k]);
     sparse_.for_each(f);
+  }
+  // The number of values counted, each as often as it was added.
+  uint64_t total() const {
+    uint64_t n = 0;
+    for_each([&](uint64_t, uint64_t c) { n += c; });
+    return n;
   }
   // The least and the greatest value counted (0 if none).
   uint64_t min() const {
@@ -182,21 +190,22 @@ class GridValueCounts {
   void set_step(uint64_t step) {
     step_ = step;
     shift_ = static_cast<unsigned>(std::countr_zero(step_));
-    low_mask_ = (uint64_t{1} << shift_) - 1;
     const uint64_t odd = step_ >> shift_;
     uint64_t inv = odd;  // Newton's iteration: 3, 6, 12, 24, 48, 96 correct bits
     for (int i = 0; i < 5; ++i) inv *= 2 - odd * inv;
     inverse_ = inv;
     if (step_ > UINT64_MAX / kDenseSlots) {
       dense_end_ = UINT64_MAX;  // no array fits the exactness bound: all in the table
+      dense_size_ = 0;
       return;
     }
     dense_.assign(kDenseSlots, 0);
+    dense_size_ = kDenseSlots;
     dense_end_ = step_ * kDenseSlots;
   }
 
   std::vector<uint64_t> dense_;
-  uint64_t low_mask_ = 0;
+  uint64_t dense_size_ = 0;  // dense_.size(), kept where add() reads it
   unsigned shift_ = 0;
   uint64_t inverse_ = 1;
   uint64_t step_ = 0;       // 0: not learnt yet

@@ -47,8 +47,13 @@ class StageBase : public sim::Pe {
   // Takes the next input item (blocking) and does it; at the end of the
   // stream finishes (closes the output) and returns false.
   virtual bool advance() = 0;
-  // An item is in the input FIFO, unread.
-  virtual bool has_input() const = 0;
+  // One step of its chain (StageChain::run): the head takes the chain's
+  // next item (false at the end of the stream), a later stage does the
+  // item in its input FIFO if there is one (false: there is none, the item
+  // left the stream before it). One virtual call per stage and item: the
+  // input check, the advance and the horizon's FIFO are the Stage's own.
+  virtual bool chain_step() = 0;
+  bool chain_head() const { return chain_head_; }
   // A question about the input's timing (its level at t) needs the stages
   // before this one to run ahead of it: only a chain's head may ask it.
   void require_chain_head(const char* question) const;
@@ -108,7 +113,23 @@ class Stage : public StageBase {
     }
     return true;
   }
-  bool has_input() const override { return in_.pushed() > in_.popped(); }
+  // The horizon while it works is its own time (it may still write before
+  // its input's next arrival), and its input's next arrival again once it
+  // is done: its next act is that read, whether the thread is still busy
+  // with later stages (the head) or not yet back to it (a later stage).
+  // The head needs this as much as the others: the firmware polling its
+  // status register (sfast.events_in) waits for its horizon while the
+  // thread runs the rest of the chain, and the head, once it takes its
+  // next item, may wait for the firmware in turn (sfast.config).
+  bool chain_step() override {
+    if (!chain_head() && !has_input()) return false;
+    local().set_awaiting(nullptr);
+    const bool more = Stage::advance();  // not virtual: inlined here
+    local().set_awaiting(&in_);
+    return more;
+  }
+  // An item is in the input FIFO, unread.
+  bool has_input() const { return in_.pushed() > in_.popped(); }
 
   // A column-streaming input is done one cycle after its last column came;
   // a streaming output hands the end time on, a whole output waits for it.

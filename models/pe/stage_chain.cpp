@@ -41,26 +41,11 @@ StageChain::StageChain(std::vector<StageBase*> stages) : stages_(std::move(stage
   }
 }
 
-// One item through a stage (false: the end of the stream). Its horizon is
-// its own time while it works (it may still write before its input's next
-// arrival) and its input's next arrival again once it is done: its next
-// act is that read, whether the thread is still busy with later stages
-// (the head) or not yet back to it (a later stage). The head needs this as
-// much as the others: the firmware polling its status register
-// (sfast.events_in) waits for its horizon while the thread runs the rest
-// of the chain, and the head, once it takes its next item, may wait for
-// the firmware in turn (sfast.config).
-bool StageChain::step(StageBase& s) {
-  s.local().set_awaiting(nullptr);
-  const bool more = s.advance();
-  s.local().set_awaiting(&s.input_fifo());
-  return more;
-}
-
 void StageChain::run() {
   StageBase& head = *stages_.front();
-  while (step(head))
-    for (size_t k = 1; k < stages_.size() && stages_[k]->has_input(); ++k) step(*stages_[k]);
+  while (head.chain_step())
+    for (size_t k = 1; k < stages_.size() && stages_[k]->chain_step(); ++k) {
+    }
   for (size_t k = 1; k < stages_.size(); ++k) {
     StageBase& s = *stages_[k];
     s.local().set_awaiting(nullptr);

@@ -58,7 +58,6 @@ class StageChain {
   void run();
 
  private:
-  static bool step(StageBase& s);
   std::vector<StageBase*> stages_;
 };
 

@@ -44,6 +44,7 @@ uint64_t check_agree(Gen&& next, size_t n) {
   }
   EXPECT_EQ(collect(simple), ref);
   EXPECT_EQ(collect(grid), ref);
+  EXPECT_EQ(grid.total(), n);  // a Distribution's count
   return grid.step();
 }
 
@@ -103,6 +104,29 @@ TEST(ValueCounts, ZerosHugeValuesAndFewDistinctValues) {
   EXPECT_EQ(check_agree(turns, 100'000), 10'000u);
   auto odd_step = [&] { return 16'667 * (rng() % 2000); };  // an odd step, most beyond the array
   EXPECT_EQ(check_agree(odd_step, 50'000), 16'667u);
+}
+
+TEST(ValueCounts, ValuesOffAnEvenStepMissTheGrid) {
+  // The grid test is one multiply and rotate (GridValueCounts::add): a
+  // value off the step 10,000 = 625 << 4 either has a low bit set (it
+  // comes out on top) or, a multiple of 16, is no multiple of 625. Fewer
+  // than 16 distinct such values below the array's end, so the step is
+  // not refined and every one of them must miss the array; the same
+  // values beyond the array's end, and a period above it, too.
+  std::mt19937_64 rng(6);
+  const uint64_t period = 10'000;
+  const uint64_t end = period * GridValueCounts::kDenseSlots;
+  const uint64_t off[] = {1, 8, 16, 5'000, 9'984, period * 3 + 2, period * 7 + 4'992};
+  size_t i = 0;
+  auto next = [&] {
+    if (i++ < 1000) return period * (1 + rng() % 40);  // the step is learnt here
+    const uint64_t r = rng() % 4;
+    if (r == 0) return period * (rng() % GridValueCounts::kDenseSlots);
+    if (r == 1) return off[rng() % std::size(off)];
+    if (r == 2) return end + off[rng() % std::size(off)];
+    return end * (1 + rng() % 3) + period * (rng() % 3);
+  };
+  EXPECT_EQ(check_agree(next, 50'000), period);
 }
 
 TEST(ValueCounts, RunsOfOneValueAreCountedInFullWhereverTheyEnd) {
