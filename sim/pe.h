@@ -126,9 +126,11 @@ class Pe : public sc_core::sc_module {
   StatGroup& stat_group() { return stats_; }
 
  private:
-  // begin_item and retire_after are here, not in pe.cpp, so that a PE's
-  // item loop (Stage::advance) is one function: a call each was ~20
-  // instructions of a ~150-instruction hop (saving and restoring registers).
+  // begin_item and retire_after are here, not in pe.cpp, so that they can
+  // be inlined into a PE's item loop (Stage::advance): begin_item's call
+  // and return were ~9 of its ~17 instructions per item. (Forcing it, and
+  // advance into chain_step, with always_inline cost 1.5 % more
+  // instructions: spills.)
   void begin_item(Tick t) {
     if (t > ready()) starved_ += t - ready();
     accept_ = t;

@@ -70,19 +70,32 @@ void Distribution::to_json(const StatInfo& info, json& out) const {
   }
 }
 
+size_t LevelHistogram::max_seen() const {
+  size_t top = time_at_.size() - 1;
+  while (top > 0 && time_at_[top] == 0) --top;
+  return std::max(top, max_noted_);
+}
+
+Tick LevelHistogram::total_time() const {
+  Tick total = 0;
+  for (Tick t : time_at_) total += t;
+  return total;
+}
+
 double LevelHistogram::mean() const {
-  if (total_ == 0) return 0.0;
+  const Tick total = total_time();
+  if (total == 0) return 0.0;
   long double acc = 0;
   for (size_t l = 0; l < time_at_.size(); ++l) acc += static_cast<long double>(l) * time_at_[l];
-  return static_cast<double>(acc / total_);
+  return static_cast<double>(acc / total);
 }
 
 void LevelHistogram::to_json(const StatInfo& info, json& out) const {
   out = header(info);
   out["capacity"] = max_level();
-  out["max"] = max_seen_;
+  out["max"] = max_seen();
   out["mean"] = mean();
-  const double total = static_cast<double>(total_);
+  const double total = static_cast<double>(total_time());
   out["time_full_share"] = total > 0 ? time_at_.back() / total : 0.0;
   out["time_empty_share"] = total > 0 ? time_at_.front() / total : 0.0;
   out["time_full_us"] = time_at_.back() / tick_scale_;

@@ -91,28 +91,27 @@ class Distribution : public Stat {
 };
 
 // Time spent at each level of an occupancy (a FIFO's fill level): time
-// weighted, so the mean is the time average.
+// weighted, so the mean is the time average. The total time and the
+// highest level held for a while are read from the times per level when
+// reported: add() runs for every FIFO write and read, and keeping them up
+// to date there was half its instructions.
 class LevelHistogram : public Stat {
  public:
   LevelHistogram(size_t max_level, double tick_scale)
       : time_at_(max_level + 1, 0), tick_scale_(tick_scale) {}
-  void add(size_t level, Tick duration) {
-    time_at_[level] += duration;
-    total_ += duration;
-    if (duration && level > max_seen_) max_seen_ = level;
-  }
-  void note_level(size_t level) { if (level > max_seen_) max_seen_ = level; }
+  void add(size_t level, Tick duration) { time_at_[level] += duration; }
+  void note_level(size_t level) { if (level > max_noted_) max_noted_ = level; }
   size_t max_level() const { return time_at_.size() - 1; }
-  size_t max_seen() const { return max_seen_; }
-  Tick total_time() const { return total_; }
+  // The highest level held for a nonzero time, or noted.
+  size_t max_seen() const;
+  Tick total_time() const;
   Tick time_at(size_t level) const { return time_at_[level]; }
   double mean() const;
   void to_json(const StatInfo& info, nlohmann::json& out) const override;
 
  private:
   std::vector<Tick> time_at_;
-  Tick total_ = 0;
-  size_t max_seen_ = 0;
+  size_t max_noted_ = 0;
   double tick_scale_;
 };
 
