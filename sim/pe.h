@@ -82,7 +82,7 @@ class Pe : public sc_core::sc_module {
     Tick when = 0;
     std::optional<T> x = in.pop_item(accept_, when);
     if (x && when > accept_) {
-      starved_ += when - accept_;
+      count(starved_, when - accept_);
       accept_ = when;
     }
     return x;
@@ -95,7 +95,7 @@ class Pe : public sc_core::sc_module {
     const Tick want = accept_ + stall_ + cycles(latency_cycles);
     const Tick w = out.push(std::forward<U>(item), want);
     stall_ += w - want;
-    ++items_out_;
+    count(items_out_, 1);
     latency_.sample(w - accept_);
     return w;
   }
@@ -109,8 +109,8 @@ class Pe : public sc_core::sc_module {
     has_accepted_ = true;
     prev_accept_ = accept_;
     const Tick next = accept_ + ii + stall_;
-    busy_ += ii;
-    backpressure_ += stall_;
+    count(busy_, ii);
+    count(backpressure_, stall_);
     clock_.advance_to(next);
     clock_.maybe_sync();
   }
@@ -125,6 +125,19 @@ class Pe : public sc_core::sc_module {
 
   StatGroup& stat_group() { return stats_; }
 
+  // Adds to one of the counters a PE updates on every item (its own and
+  // Stage's work_). Windows (stat_windows.h, for power over time) are on
+  // or off for all the counters made while the platform is built, so
+  // without them, the default, a count is a plain add and the compiler
+  // tests windowed_ once for the counts of one place: each counter's test
+  // of its windows pointer was ~3 instructions, five or six per item.
+  void count(Counter& c, uint64_t n) {
+    if (windowed_) [[unlikely]]
+      c += n;
+    else
+      c.add_unwindowed(n);
+  }
+
  private:
   // begin_item and retire_after are here, not in pe.cpp, so that they can
   // be inlined into a PE's item loop (Stage::advance): begin_item's call
@@ -132,10 +145,10 @@ class Pe : public sc_core::sc_module {
   // advance into chain_step, with always_inline cost 1.5 % more
   // instructions: spills.)
   void begin_item(Tick t) {
-    if (t > ready()) starved_ += t - ready();
+    if (t > ready()) count(starved_, t - ready());
     accept_ = t;
     stall_ = 0;
-    ++items_in_;
+    count(items_in_, 1);
   }
   Tick last_out_time() const { return accept_ + stall_; }
 
@@ -151,6 +164,7 @@ class Pe : public sc_core::sc_module {
   Tick prev_accept_ = 0;
   const Tick period_;
   bool has_accepted_ = false;
+  const bool windowed_;  // windows on when the PE was made: count() takes Counter's path
   Counter& items_in_;
   Counter& items_out_;
   Counter& busy_;

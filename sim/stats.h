@@ -47,6 +47,9 @@ class Counter : public Stat {
     if (windows_) windows_->add(*when_, n);
   }
   void operator++() { *this += 1; }
+  // The add alone, for an owner that knows the counter has no windows
+  // (Pe::count: one test for all of a PE's counters of one place).
+  void add_unwindowed(uint64_t n) { value_ += n; }
   uint64_t value() const { return value_; }
   const WindowedCount* windows() const { return windows_.get(); }
   void to_json(const StatInfo& info, nlohmann::json& out) const override;

@@ -138,7 +138,7 @@ class Stage : public StageBase {
   void step(In& x, Out& o, typename StreamItem<Out>::type& item) {
     const sim::Tick upstream_end = stream_end(x);
     const Cost c = process(x, o);
-    work_ += cycles(c.ii);
+    count(work_, cycles(c.ii));
     sim::Tick end = accepted_at() + cycles(c.ii);
     uint64_t busy = c.ii;
     if (upstream_end && upstream_end + cycles(1) > end) {
