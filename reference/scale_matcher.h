@@ -33,6 +33,15 @@ class ScaleMatcher {
   ScaleMatch match_simple(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const;
   const RowSummerConfig& config() const { return cfg_; }
 
+  // RowSummer's checks and FindStreamMin on the sums of the 7 x offsets:
+  // the 49 block SADs checked and their first minimum (x, then y) found at
+  // once, the quirks counted per scale. Where a quirk is seen for the first
+  // time in log it takes the row path below, so the first reports keep
+  // their order and counts.
+  ScaleMatch find_min(const RowSums sums[kOffsets], FindingLog* log) const;
+  // The same x offset by x offset (RowSummer::finish, FindStreamMin::push).
+  ScaleMatch find_min_by_rows(const RowSums sums[kOffsets], FindingLog* log) const;
+
  private:
   ScaleMatch finish(const RowSums sums[kOffsets], FindingLog* log, ScaleWork* work) const;
   RowSummerConfig cfg_;

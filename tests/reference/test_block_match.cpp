@@ -219,5 +219,82 @@ TEST(RowSummer, FinishEqualsSimple) {
   }
 }
 
+// ScaleMatcher::find_min (all 49 block SADs at once, quirks counted per
+// scale) against its definition, RowSummer::finish_simple per x offset into
+// FindStreamMin: the same match, quirk counts and order of first reports,
+// with fresh logs (every quirk new: the row path) and with logs kept across
+// scales (the counted path). Ties, SADs at and past 0x7fff and past 16 bits,
+// counts near the thresholds and past 9 bits; now and then rows whose RB
+// counts differ (not from block_sums: the row path). With the portable
+// form and, where the CPU has it, the AVX2 one.
+void expect_find_min_equals_rows() {
+  std::mt19937 rng(21);
+  const auto near = [&](uint32_t limit) { return static_cast<uint32_t>(rng() % (limit + 1)); };
+  std::vector<std::string> kept_fast_order, kept_simple_order;
+  FindingLog kept_fast([&](const Finding& f) { kept_fast_order.push_back(f.code); });
+  FindingLog kept_simple([&](const Finding& f) { kept_simple_order.push_back(f.code); });
+  int found = 0;
+  for (int n = 0; n < 6000; ++n) {
+    const RowSummerConfig cfg{static_cast<int>(1 + 2 * (rng() % 15)), static_cast<int>(rng() % 40),
+                              rng() % 2 == 0, static_cast<int>(1 + rng() % 3), rng() % 2 == 0};
+    RowSums sums[kOffsets]{};
+    const uint32_t wide = rng() % 4 == 0 ? 600 : 40;  // sometimes past 9 bits
+    const uint32_t before = rng() % 3 == 0 ? 0 : near(8), last = rng() % 3 == 0 ? 0 : near(8);
+    for (auto& s : sums) {
+      for (int l = 0; l < kOffsets; ++l) {
+        const uint32_t pick = near(15);
+        s.sad[l] = pick == 0 ? 5 : pick == 1 ? 0x7fff + near(2) : pick == 2 ? 0x10000 + near(9) : near(4000);
+        s.tag_nz[l] = near(wide);
+        s.overlap[l] = near(wide);
+      }
+      s.ref_nz_before_last = before;
+      s.ref_nz_last = last;
+    }
+    if (rng() % 16 == 0) sums[1 + rng() % 6].ref_nz_last += 1;
+    const bool keep = n % 2 == 1;
+    std::vector<std::string> fast_order, simple_order;
+    FindingLog fresh_fast([&](const Finding& f) { fast_order.push_back(f.code); });
+    FindingLog fresh_simple([&](const Finding& f) { simple_order.push_back(f.code); });
+    FindingLog& fast_log = keep ? kept_fast : fresh_fast;
+    FindingLog& simple_log = keep ? kept_simple : fresh_simple;
+    const ScaleMatcher matcher(cfg);
+    const ScaleMatch a = matcher.find_min(sums, &fast_log);
+    RowSummer rows(cfg);
+    FindStreamMin fmin;
+    for (int i = 0; i < kOffsets; ++i) {
+      rows.load(sums[i]);
+      fmin.push(i, rows.finish_simple(&simple_log));
+    }
+    const ScaleMatch e = fmin.result();
+    ASSERT_EQ(a.min_sad, e.min_sad) << n;
+    ASSERT_EQ(a.code, e.code) << n;
+    found += e.found();
+    for (Quirk q : {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
+                    Quirk::AbmofZeroCountChangedResult})
+      ASSERT_EQ(fast_log.count(q), simple_log.count(q)) << n;
+    ASSERT_EQ(fast_order, simple_order) << n;
+    ASSERT_EQ(kept_fast_order, kept_simple_order) << n;
+    const ScaleMatch r = matcher.find_min_by_rows(sums, nullptr), none = matcher.find_min(sums, nullptr);
+    ASSERT_EQ(r.code, e.code) << n;
+    ASSERT_EQ(none.code, e.code) << n;
+    ASSERT_EQ(none.min_sad, e.min_sad) << n;
+  }
+  EXPECT_GT(found, 1000);
+  EXPECT_LT(found, 5000);
+  for (Quirk q : {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
+                  Quirk::AbmofZeroCountChangedResult})
+    EXPECT_GT(kept_fast.count(q), 0u);
+}
+
+TEST(ScaleMatcher, FindMinEqualsRowSummerAndFindStreamMin) {
+  const BlockSumKernel dflt = block_sum_kernel();
+  for (auto kernel : {BlockSumKernel::Portable, BlockSumKernel::Avx2}) {
+    if (!set_block_sum_kernel(kernel)) continue;
+    SCOPED_TRACE(block_sum_kernel_name(kernel));
+    expect_find_min_equals_rows();
+  }
+  set_block_sum_kernel(dflt);
+}
+
 }  // namespace
 }  // namespace edflow::ref
