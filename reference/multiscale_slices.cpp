@@ -10,7 +10,7 @@ MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometr
     : polarity_(polarity), geo_(geometry), scales_(scales) {
   require(scales >= 1 && scales <= kScales, "abmof.scales",
           "the slice memory has 1 to " + std::to_string(kScales) + " scales");
-  // kReadPad bytes past the last slot: read_column loads whole patch lanes
+  // kReadPad bytes past the last slot: ColumnReader loads whole patch lanes
   // (up to kTagStride) from a column's first row and masks what lies past it.
   for (int s = 0; s < scales_; ++s)
     mem_[s].assign(static_cast<size_t>(kSlices) * static_cast<size_t>(geo_.width(s)) *
@@ -43,23 +43,6 @@ void MultiscaleSlices::prefetch_pixel(int scale, uint8_t slot, uint32_t x, uint3
   const uint32_t col = (x & mask) >> scale, row = (y & mask) >> scale;
   if (col < static_cast<uint32_t>(geo_.width(scale)) && row < static_cast<uint32_t>(geo_.height(scale)))
     __builtin_prefetch(&mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(row))], 1);
-}
-
-void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y,
-                                      int block) const {
-  // The columns of read_patch's RB loop; a column's rows span one or two lines.
-  const int h = block / 2 + MatchPatch::kRadius;
-  const uint32_t mask = geo_.address_mask();
-  const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
-  const int row0 = ys - block / 2, height = geo_.height(scale);
-  if (row0 < 0 || row0 + block > height) return;
-  for (int kx = 0; kx < block; ++kx) {
-    const uint32_t col = ref_column(scale, xs - h + kx);
-    if (col >= static_cast<uint32_t>(geo_.width(scale))) continue;
-    const uint8_t* p = &mem_[scale][index(scale, ref_slot, static_cast<int>(col), row0)];
-    __builtin_prefetch(p);
-    __builtin_prefetch(p + block - 1);
-  }
 }
 
 void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
@@ -108,33 +91,62 @@ constexpr auto kKeep = [] {
   for (int i = 0; i < kMaxLanes; ++i) k[static_cast<size_t>(i)] = 0xff;
   return k;
 }();
-
-// dst[j] = src[j] for j < n, 0 up to kLanes: whole-lane loads and stores
-// (vectorised), no call per column.
-template <int kLanes>
-inline void copy_lanes(uint8_t* __restrict dst, const uint8_t* __restrict src, int n) {
-  const uint8_t* keep = kKeep.data() + (kMaxLanes - n);
-  for (int j = 0; j < kLanes; ++j) dst[j] = src[j] & keep[j];
-}
 }  // namespace
 
+// Rows row0 .. row0 + n - 1 of every column of one slot at one scale, as
+// read_patch copies them into kLanes-lane patch columns: what is the same
+// for all of its columns worked out once.
 template <int kLanes>
-bool MultiscaleSlices::read_column(int scale, uint8_t slot, uint32_t col, int row0, int n,
-                                   uint8_t* dst) const {
-  const int s = geo_.height(scale);
-  if (col < static_cast<uint32_t>(geo_.width(scale)) && row0 >= 0 && row0 + n <= s) {
-    // The usual case: the whole column is inside (the bytes loaded past it,
-    // at most kLanes - n, are the next column or the padding, masked off).
-    copy_lanes<kLanes>(dst, &mem_[scale][index(scale, slot, static_cast<int>(col), row0)], n);
-    return true;
+struct MultiscaleSlices::ColumnReader {
+  const uint8_t* slot;  // column 0, row 0
+  uint32_t width;
+  int height, row0, n;
+  bool rows_inside;  // every row inside the array (the usual case)
+  alignas(16) uint8_t keep[kLanes];  // n bytes 0xff, then zeros
+
+  ColumnReader(const MultiscaleSlices& m, int scale, uint8_t slot_index, int first_row, int rows)
+      : slot(&m.mem_[scale][m.index(scale, slot_index, 0, 0)]),
+        width(static_cast<uint32_t>(m.geo_.width(scale))),
+        height(m.geo_.height(scale)), row0(first_row), n(rows),
+        rows_inside(first_row >= 0 && first_row + rows <= height) {
+    std::memcpy(keep, kKeep.data() + (kMaxLanes - rows), kLanes);
   }
-  std::memset(dst, 0, kLanes);
-  if (col >= static_cast<uint32_t>(geo_.width(scale))) return false;
-  const int lo = std::max(row0, 0), hi = std::min(row0 + n, s);
-  if (lo < hi)
-    std::memcpy(dst + (lo - row0), &mem_[scale][index(scale, slot, static_cast<int>(col), lo)],
-                static_cast<size_t>(hi - lo));
-  return false;
+
+  const uint8_t* column(uint32_t col) const { return slot + static_cast<size_t>(col) * static_cast<size_t>(height); }
+  // Column col into the kLanes lanes of dst, zero past n; false if any
+  // pixel was outside the array (those read 0).
+  bool read(uint32_t col, uint8_t* __restrict dst) const {
+    if (col < width && rows_inside) {
+      // Whole-lane loads and stores (vectorised; the bytes loaded past the
+      // rows, at most kLanes - n, are the next column or the padding after
+      // the array, masked off).
+      const uint8_t* __restrict src = column(col) + row0;
+      for (int j = 0; j < kLanes; ++j) dst[j] = src[j] & keep[j];
+      return true;
+    }
+    std::memset(dst, 0, kLanes);
+    if (col >= width) return false;
+    const int lo = std::max(row0, 0), hi = std::min(row0 + n, height);
+    if (lo < hi) std::memcpy(dst + (lo - row0), column(col) + lo, static_cast<size_t>(hi - lo));
+    return false;
+  }
+};
+
+void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y,
+                                      int block) const {
+  // The columns of read_patch's RB loop; a column's rows span one or two lines.
+  const int h = block / 2 + MatchPatch::kRadius;
+  const uint32_t mask = geo_.address_mask();
+  const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
+  const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
+  if (!rb.rows_inside) return;
+  for (int kx = 0; kx < block; ++kx) {
+    const uint32_t col = ref_column(scale, xs - h + kx);
+    if (col >= rb.width) continue;
+    const uint8_t* p = rb.column(col) + rb.row0;
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + block - 1);
+  }
 }
 
 MatchPatch MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot, uint32_t x,
@@ -161,15 +173,11 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
   const uint32_t mask = geo_.address_mask();
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   bool ok = true;
-  for (int kx = 0; kx < block; ++kx) {
-    const uint32_t col = ref_column(scale, xs - h + kx);
-    ok &= read_column<MatchPatch::kRefStride>(scale, ref_slot, col, ys - block / 2, block, p.ref[kx]);
-  }
+  const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
+  for (int kx = 0; kx < block; ++kx) ok &= rb.read(ref_column(scale, xs - h + kx), p.ref[kx]);
   const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);
-  for (int tx = 0; tx < area; ++tx) {
-    uint32_t col = static_cast<uint32_t>(xs - h + tx + init.dx) & mask;
-    ok &= read_column<MatchPatch::kTagStride>(scale, tag_slot, col, yw - h, area, p.tag[tx]);
-  }
+  const ColumnReader<MatchPatch::kTagStride> sa(*this, scale, tag_slot, yw - h, area);
+  for (int tx = 0; tx < area; ++tx) ok &= sa.read(static_cast<uint32_t>(xs - h + tx + init.dx) & mask, p.tag[tx]);
   p.out_of_range = !ok;
   if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);
 }

@@ -103,12 +103,11 @@ class MultiscaleSlices {
     return scale == 2 ? static_cast<uint32_t>(c + MatchPatch::kRadius) & mask
                       : (static_cast<uint32_t>(c) & mask) + MatchPatch::kRadius;
   }
-  // Copies column col, rows row0..row0+n-1 of slot into the kLanes lanes of
-  // dst, zero past n (n <= kLanes); false if any pixel was outside the array
-  // (those read 0).
+  // Copies rows row0..row0+n-1 of a slot's columns into the kLanes lanes of
+  // patch columns, zero past n (n <= kLanes) (multiscale_slices.cpp).
   template <int kLanes>
-  bool read_column(int scale, uint8_t slot, uint32_t col, int row0, int n, uint8_t* dst) const;
-  static constexpr size_t kReadPad = 64;  // bytes after each scale's array (read_column)
+  struct ColumnReader;
+  static constexpr size_t kReadPad = 64;  // bytes after each scale's array (ColumnReader)
 
   SlicePolarity polarity_;
   SliceGeometry geo_;
