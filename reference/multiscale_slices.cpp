@@ -28,6 +28,7 @@ void MultiscaleSlices::accumulate(int scale, uint8_t slot, uint32_t x, uint32_t 
     note(log, Quirk::AbmofWriteOutOfRange);
     return;
   }
+  if ((slot & 3) == swept_[scale].slot) swept_[scale].words = 0;
   uint8_t& p = mem_[scale][index(scale, slot, static_cast<int>(col), static_cast<int>(row))];
   if (polarity_ == SlicePolarity::Ignore) {
     if (p < 15) ++p;
@@ -54,19 +55,25 @@ void MultiscaleSlices::clear_next_words(int scale, uint8_t slot, int n) {
   // values clear a run that wraps at most at the end of the slot (the
   // period, words(0), is a multiple of words(scale)). Both are powers of
   // two (slice sides 2^k, slice_geometry.h): the modulos are masks.
+  if (n <= 0) return;
   const auto words = static_cast<uint32_t>(geo_.words(scale));
   const auto period = static_cast<uint32_t>(geo_.words(0));
-  uint8_t* base = &mem_[scale][index(scale, slot, 0, 0)];
-  uint32_t w = clear_count_[scale] & (words - 1);
-  for (int left = n; left > 0;) {
-    const uint32_t run = std::min(static_cast<uint32_t>(left), words - w);
-    std::memset(base + static_cast<size_t>(w) * 32, 0, static_cast<size_t>(run) * 32);
-    left -= static_cast<int>(run);
-    w = (w + run) & (words - 1);
+  Swept& swept = swept_[scale];
+  if (swept.slot != (slot & 3)) swept = Swept{static_cast<uint8_t>(slot & 3), 0};
+  if (swept.words < words) {
+    uint8_t* base = &mem_[scale][index(scale, slot, 0, 0)];
+    uint32_t w = clear_count_[scale] & (words - 1);
+    for (int left = n; left > 0;) {
+      const uint32_t run = std::min(static_cast<uint32_t>(left), words - w);
+      std::memset(base + static_cast<size_t>(w) * 32, 0, static_cast<size_t>(run) * 32);
+      left -= static_cast<int>(run);
+      w = (w + run) & (words - 1);
+    }
+    // n successive counter values clear n successive words (mod words).
+    swept.words = static_cast<uint32_t>(std::min<uint64_t>(words, uint64_t{swept.words} + static_cast<uint64_t>(n)));
   }
-  if (n > 0)
-    clear_count_[scale] = static_cast<uint32_t>(
-        (uint64_t{clear_count_[scale]} + static_cast<uint64_t>(n)) & (period - 1));
+  clear_count_[scale] = static_cast<uint32_t>(
+      (uint64_t{clear_count_[scale]} + static_cast<uint64_t>(n)) & (period - 1));
 }
 
 void MultiscaleSlices::clear_slot(int scale, uint8_t slot) {

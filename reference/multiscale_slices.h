@@ -114,6 +114,16 @@ class MultiscaleSlices {
   int scales_;
   std::array<std::vector<uint8_t>, kScales> mem_;
   std::array<uint32_t, kScales> clear_count_{};  // ap_uint<13> resetCntScale<s>
+  // The slot clear_next_words last cleared at each scale, and how many of
+  // its words it has cleared since an event was last added there (at most
+  // words(scale)): once that is all of them the slot is zero, and clearing
+  // it again changes nothing (the sweep goes round a small scale every few
+  // dense events, and every slice is swept many times between rotations).
+  struct Swept {
+    uint8_t slot = 0xff;
+    uint32_t words = 0;
+  };
+  std::array<Swept, kScales> swept_{};
 };
 
 }  // namespace edflow::ref

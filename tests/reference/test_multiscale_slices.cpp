@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+
 #include "reference/multiscale_slices.h"
 
 namespace edflow::ref {
@@ -69,6 +72,58 @@ TEST(MultiscaleSlices, ClearRunsMatchTheWordByWordCounter) {
               << "scale " << s << " n " << n << " pixel " << x << "," << y;
     }
   }
+}
+
+// clear_next_words skips the clears of a slot it has swept completely since
+// an event was last added there; against the plain definition (every clear
+// by the counter rule, every event added): random events into any slot,
+// clears of a spare slot that changes now and then, long runs of clears
+// alone (the skipped ones), on a 128 x 128 slice (periods of 512 words).
+TEST(MultiscaleSlices, SkippedClearsOfASweptSlotChangeNothing) {
+  SliceGeometry g;
+  g.x_bits = g.y_bits = 7;
+  g.address_bits = 8;
+  MultiscaleSlices m(SlicePolarity::Ignore, g);
+  std::array<std::array<std::vector<uint8_t>, 4>, 3> plain;  // [scale][slot], [x][y]
+  for (int s = 0; s < 3; ++s)
+    for (auto& slot : plain[s]) slot.assign(static_cast<size_t>(g.width(s) * g.height(s)), 0);
+  std::array<uint32_t, 3> counter{};
+  std::mt19937 rng(4);
+  uint8_t spare = 3;
+  int checks = 0;
+  for (int step = 0; step < 20000; ++step) {
+    if (rng() % 500 == 0) spare = static_cast<uint8_t>(rng() % 4);
+    const bool clears_only = (step / 1000) % 2 == 1;
+    if (!clears_only || rng() % 50 == 0) {
+      const uint8_t slot = static_cast<uint8_t>(rng() % 8 == 0 ? spare : rng() % 4);
+      const uint32_t x = rng() % 128, y = rng() % 128;
+      for (int s = 0; s < 3; ++s) {
+        m.accumulate(s, slot, x, y, true, nullptr);
+        uint8_t& p = plain[s][slot][(x >> s) * static_cast<uint32_t>(g.height(s)) + (y >> s)];
+        if (p < 15) ++p;
+      }
+    }
+    const int n = rng() % 4 == 0 ? static_cast<int>(rng() % 300) : 2;
+    for (int s = 0; s < 3; ++s) {
+      m.clear_next_words(s, spare, n);
+      const auto wpc = static_cast<uint32_t>(g.words_per_column(s));
+      for (int k = 0; k < n; ++k, counter[s] = (counter[s] + 1) % static_cast<uint32_t>(g.words(0))) {
+        const uint32_t col = (counter[s] / wpc) % static_cast<uint32_t>(g.width(s)), word = counter[s] % wpc;
+        std::fill_n(plain[s][spare].begin() + col * static_cast<uint32_t>(g.height(s)) + 32 * word, 32, 0);
+      }
+      ASSERT_EQ(m.clear_counter(s), counter[s]);
+    }
+    if (step % 97 == 0 || step == 19999) {
+      ++checks;
+      for (int s = 0; s < 3; ++s)
+        for (uint8_t slot = 0; slot < 4; ++slot)
+          for (int x = 0; x < g.width(s); ++x)
+            for (int y = 0; y < g.height(s); ++y)
+              ASSERT_EQ(m.pixel(s, slot, x, y), plain[s][slot][static_cast<size_t>(x * g.height(s) + y)])
+                  << "step " << step << " scale " << s << " slot " << int{slot} << " pixel " << x << "," << y;
+    }
+  }
+  EXPECT_GT(checks, 200);
 }
 
 TEST(MultiscaleSlices, PatchGeometryFollowsTheInitialOffset) {
