@@ -26,7 +26,6 @@
 #include "sim/deferred_wakes.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
-#include "sim/tick_queue.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -68,7 +67,7 @@ class TimedFifo : public FifoBase {
       : path_(check_depth(std::move(path), depth)),
         stats_(path_),
         depth_(depth),
-        mask_(std::bit_ceil(depth) - 1),
+        mask_(std::bit_ceil(std::max(depth, kMinRing)) - 1),
         latency_(latency),
         free_latency_(free_latency),
         ring_(mask_ + 1),
@@ -274,7 +273,6 @@ class TimedFifo : public FifoBase {
     Slot& s = slot(n_pop_);
     const Tick r = std::max({t, s.written + latency_, last_pop_});
     reader_starved_ += r - t;
-    pending_reads_.push_back(r);
     s.read = r;
     last_pop_ = r;
     ++n_pop_;
@@ -306,7 +304,6 @@ class TimedFifo : public FifoBase {
     last_push_ = w;
     ++n_push_;
     ++pushes_;
-    pending_writes_.push_back(w);
     if (reader_waiting_) {
       if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
         notify(push_event_, reader_waiting_);
@@ -319,27 +316,32 @@ class TimedFifo : public FifoBase {
   // Occupancy over time: writes and reads merged in time order (reads
   // first at equal times). The two sides run on their own local times, so
   // a write or read is added only once the other side's horizon shows that
-  // nothing earlier can still come; at the end everything is added.
+  // nothing earlier can still come; at the end everything is added. The
+  // times not added yet are those of items [acct_w_, n_push_) (written) and
+  // [acct_r_, n_pop_) (read), still in their slots: a slot's times are
+  // overwritten only by the item ring-size later (see account_batch()).
   void account(bool all) {
     merge_pending();
     // Now at most one side has times pending.
-    while (!pending_reads_.empty() &&
-           (all || writer_done() || writer_->horizon() >= pending_reads_.front()))
-      apply(false);
-    while (!pending_writes_.empty() &&
-           (all || reader_->finished() || reader_->horizon() > pending_writes_.front()))
-      apply(true);
+    while (acct_r_ < n_pop_ &&
+           (all || writer_done() || writer_->horizon() >= slot(acct_r_).read))
+      apply(slot(acct_r_++).read, false);
+    while (acct_w_ < n_push_ &&
+           (all || reader_->finished() || reader_->horizon() > slot(acct_w_).written))
+      apply(slot(acct_w_++).written, true);
   }
   // While both sides have times pending the earlier goes in, whatever the
   // horizons. The level, the time and the positions are kept in locals: the
   // histogram's stores are of the same type as the FIFO's counters, so
   // with members the compiler reloaded them all after every store.
   void merge_pending() {
-    const TickQueue::View w = pending_writes_.view(), r = pending_reads_.view();
-    size_t level = level_, iw = 0, ir = 0;
+    const Slot* ring = ring_.data();
+    const uint64_t mask = mask_, nw = n_push_, nr = n_pop_;
+    uint64_t iw = acct_w_, ir = acct_r_;
+    size_t level = level_;
     Tick at = acct_time_;
-    while (iw < w.size && ir < r.size) {
-      const Tick tw = w[iw], tr = r[ir];
+    while (iw < nw && ir < nr) {
+      const Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
       const bool read = tr <= tw;
       const Tick t = read ? tr : tw;
       occupancy_.add(level, t - at);
@@ -352,25 +354,37 @@ class TimedFifo : public FifoBase {
         ++iw;
       }
     }
-    pending_writes_.drop(iw);
-    pending_reads_.drop(ir);
+    acct_w_ = iw;
+    acct_r_ = ir;
     level_ = level;
     acct_time_ = at;
   }
   // The merge asks the other side's horizon, which walks the pipeline's
-  // lookahead chain; batching it keeps that off the per-item path.
+  // lookahead chain; batching it keeps that off the per-item path. A
+  // countdown of writes and reads, so the per-item cost is a decrement.
   void maybe_account() {
-    const size_t pending = pending_writes_.size() + pending_reads_.size();
-    if (pending < next_account_) return;
+    if (--until_account_ != 0) return;
     account(false);
-    next_account_ = pending_writes_.size() + pending_reads_.size() + kAccountBatch;
+    until_account_ = account_batch();
+  }
+  // Writes and reads until the next account: kAccountBatch, or fewer when
+  // the times pending on one side would otherwise be overwritten first (a
+  // write overwrites the write time of the item a ring's size before it, a
+  // read that item's read time). After account() one side has none pending
+  // and the other p <= depth; k more items leave at most p + k - 1 pending
+  // before the k-th, which must stay below the ring's size. When p is the
+  // ring's size (a depth that is a power of two, >= kMinRing) the FIFO is
+  // full of pending writes or empty after pending reads, so the next item
+  // is of the other side and safe: at least one more.
+  size_t account_batch() const {
+    const uint64_t pending = std::max(n_push_ - acct_w_, n_pop_ - acct_r_);
+    const uint64_t room = ring_.size() - pending;
+    return static_cast<size_t>(std::clamp<uint64_t>(room, 1, kAccountBatch));
   }
   static constexpr size_t kAccountBatch = 64;
+  static constexpr size_t kMinRing = 2 * kAccountBatch;
   bool writer_done() const { return closed_ || writer_->finished(); }
-  void apply(bool write) {
-    auto& q = write ? pending_writes_ : pending_reads_;
-    const Tick t = q.front();
-    q.pop_front();
+  void apply(Tick t, bool write) {
     occupancy_.add(level_, t - acct_time_);
     acct_time_ = t;
     if (write) ++level_; else --level_;
@@ -449,7 +463,9 @@ class TimedFifo : public FifoBase {
   Tick last_push_ = 0, last_pop_ = 0;
   size_t depth_;
   // Item n in slot n & mask_: the ring is the depth rounded up to a power of
-  // two, so finding a slot is a mask, not a division (several per item).
+  // two, so finding a slot is a mask, not a division (several per item),
+  // and at least kMinRing slots, so that the times the occupancy accounting
+  // still needs are not overwritten within a batch (account_batch()).
   // Slots beyond the depth only hold items already read.
   uint64_t mask_;
   Tick latency_;
@@ -457,7 +473,8 @@ class TimedFifo : public FifoBase {
   std::vector<Slot> ring_;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
-  size_t next_account_ = kAccountBatch;
+  // Writes and reads until the next account() (the ring holds two batches).
+  size_t until_account_ = kAccountBatch;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
   bool wake_deferred_ = false;  // in DeferredWakes' list
@@ -470,7 +487,7 @@ class TimedFifo : public FifoBase {
   LevelHistogram& occupancy_;
   size_t level_ = 0;
   Tick acct_time_ = 0;
-  TickQueue pending_writes_, pending_reads_;
+  uint64_t acct_w_ = 0, acct_r_ = 0;  // the first write and read not yet in the histogram
 };
 
 }  // namespace edflow::sim

@@ -1,6 +1,9 @@
 // The FIFO's time-dependent level queries (the programmable full flags and
 // empty checks of the DVS state machine, the output packer and the USB link)
-// against a count by hand from every item's write and read time.
+// and its occupancy histogram against a count by hand from every item's
+// write and read time.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "sim/run.h"
@@ -110,6 +113,29 @@ class ProbingReader : public sim::Pe {
   sim::TimedFifo<uint64_t>& in_;
 };
 
+// The occupancy histogram by its definition: every write and read in time
+// order, reads first at equal times, the time between them at the level
+// before. Counts the levels whose time, and the totals, that differ.
+uint64_t occupancy_wrong(const sim::LevelHistogram& h, const std::vector<Tick>& writes,
+                         const std::vector<Tick>& reads) {
+  std::vector<std::pair<Tick, int>> events;  // (time, +1 write / -1 read): reads sort first
+  for (Tick w : writes) events.emplace_back(w, +1);
+  for (Tick r : reads) events.emplace_back(r, -1);
+  std::sort(events.begin(), events.end());
+  std::vector<Tick> time_at(h.max_level() + 1, 0);
+  size_t level = 0, max_seen = 0;
+  Tick at = 0;
+  for (auto [t, step] : events) {
+    time_at.at(level) += t - at;
+    if (t > at) max_seen = std::max(max_seen, level);
+    at = t;
+    level += step;
+  }
+  uint64_t wrong = (h.total_time() != at) + (h.max_seen() != max_seen);
+  for (size_t l = 0; l < time_at.size(); ++l) wrong += h.time_at(l) != time_at[l];
+  return wrong;
+}
+
 // Runs the pair and counts the answers that differ from the count by hand.
 json probe(size_t depth, size_t limit, Tick quantum, bool writer_asks) {
   const uint64_t n = 3000;
@@ -143,6 +169,7 @@ json probe(size_t depth, size_t limit, Tick quantum, bool writer_asks) {
     empty_with_unread += level == 0 && a.read < n && wr[a.read] > a.t;
   }
   j["wrong"] = wrong;
+  j["occupancy_wrong"] = occupancy_wrong(f.occupancy(), wr, rd);
   j["asks"] = w.asks.size() + r.asks.size();
   j["reads_after_t"] = reads_after_t;
   j["empty_with_unread"] = empty_with_unread;
@@ -169,6 +196,7 @@ TEST(FifoLevelQueries, MatchACountByHand) {
         ASSERT_FALSE(j["deadlock"].get<bool>());
         ASSERT_EQ(j["reads"].get<uint64_t>(), 3000u);
         EXPECT_EQ(j["wrong"].get<uint64_t>(), 0u) << "of " << j["asks"];
+        EXPECT_EQ(j["occupancy_wrong"].get<uint64_t>(), 0u);
         if (writer_asks) {
           EXPECT_GT(j["reads_after_t"].get<uint64_t>(), 100u);
           EXPECT_GT(j["paused"].get<uint64_t>(), 100u);
@@ -177,4 +205,23 @@ TEST(FifoLevelQueries, MatchACountByHand) {
         }
       }
     }
+}
+
+// The occupancy accounting merges the write and read times still in the
+// ring's slots: exact at depths below, at and above its batch and ring
+// sizes (a power of two fills the ring with pending writes when full),
+// whichever side asks and so runs ahead, and with decoupling off and on.
+TEST(FifoLevelQueries, OccupancyMatchesItsDefinition) {
+  for (size_t depth : {1u, 2u, 5u, 32u, 64u, 100u, 128u})
+    for (Tick quantum : {Tick{0}, Tick{1'000'000'000}})
+      for (bool writer_asks : {true, false}) {
+        SCOPED_TRACE("depth " + std::to_string(depth) + ", quantum " + std::to_string(quantum) +
+                     (writer_asks ? ", writer asks" : ", reader asks"));
+        auto res = test::run_isolated([&] { return probe(depth, depth, quantum, writer_asks); }, 120);
+        ASSERT_TRUE(res.ok) << res.error;
+        const json& j = res.value;
+        ASSERT_FALSE(j["deadlock"].get<bool>());
+        ASSERT_EQ(j["reads"].get<uint64_t>(), 3000u);
+        EXPECT_EQ(j["occupancy_wrong"].get<uint64_t>(), 0u);
+      }
 }
