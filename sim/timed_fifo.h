@@ -363,7 +363,11 @@ class TimedFifo : public FifoBase {
   // lookahead chain; batching it keeps that off the per-item path. A
   // countdown of writes and reads, so the per-item cost is a decrement.
   void maybe_account() {
-    if (--until_account_ != 0) return;
+    if (--until_account_ == 0) account_batch_now();
+  }
+  // Out of line: inlined, the merge loop's registers were saved and
+  // restored on every push and read.
+  [[gnu::noinline]] void account_batch_now() {
     account(false);
     until_account_ = account_batch();
   }
