@@ -1,7 +1,7 @@
-// A PE's counters with windows (sim/stat_windows.h) on: Pe::count takes
-// the counters' own path then, so each increment lands in the window of
-// its item's accept time, and the totals are those of the same run
-// without windows (where Pe::count is a plain add).
+// A PE's and a FIFO's counters with windows (sim/stat_windows.h) on:
+// Pe::count and TimedFifo's count take the counters' own path then, so
+// each increment lands in the window of its action's time, and the totals
+// are those of the same run without windows (where both are plain adds).
 #include <gtest/gtest.h>
 
 #include <map>
@@ -21,6 +21,9 @@ constexpr Tick kCycle = 10'000;
 constexpr Tick kWindow = 50 * kCycle;
 const char* const kCounters[] = {"items_in", "items_out", "busy_time", "starved_time",
                                  "backpressure_time"};
+// A FIFO's counters with a time of their own (its blocked and starved
+// times have none, so no windows).
+const char* const kFifoCounters[] = {"pushes", "pops"};
 
 // source (bursty) -> stage (II 1-4, latency 2-10) -> shallow FIFO -> sink
 // with II 3 (so the stage is back-pressured and the sink starved at times).
@@ -28,6 +31,7 @@ json pipeline(bool windows) {
   if (windows) {
     sim::WindowSpec spec{kWindow, {}};
     for (const char* n : kCounters) spec.names.insert(n);
+    for (const char* n : kFifoCounters) spec.names.insert(n);
     sim::StatRegistry::instance().enable_windows(spec);
   }
   sim::ClockDomain clk(100.0);
@@ -76,11 +80,21 @@ TEST(PeWindows, CountsPerWindowAreExactAndTotalsUnchanged) {
       for (auto& b : windowed["windows"][pe][n]) sum += b[1].get<uint64_t>();
       EXPECT_EQ(sum, windowed["stats"][pe][n]["value"].get<uint64_t>()) << pe << "." << n;
     }
-  // The sink's items_in per window of its accept times, counted here.
+  for (const char* fifo : {"top.f0", "top.f1"})
+    for (const char* n : kFifoCounters) {
+      uint64_t sum = 0;
+      for (auto& b : windowed["windows"][fifo][n]) sum += b[1].get<uint64_t>();
+      EXPECT_EQ(sum, windowed["stats"][fifo][n]["value"].get<uint64_t>()) << fifo << "." << n;
+    }
+  // The sink's items_in per window of its accept times, counted here; its
+  // input FIFO's reads are those accepts.
   std::map<uint64_t, uint64_t> expect;
   for (auto& at : windowed["sink_accepts"]) ++expect[at.get<Tick>() / kWindow];
   std::map<uint64_t, uint64_t> got;
   for (auto& b : windowed["windows"]["sink"]["items_in"]) got[b[0]] = b[1];
   EXPECT_EQ(got, expect);
   EXPECT_GT(got.size(), 10u);
+  std::map<uint64_t, uint64_t> pops;
+  for (auto& b : windowed["windows"]["top.f1"]["pops"]) pops[b[0]] = b[1];
+  EXPECT_EQ(pops, expect);
 }
