@@ -16,7 +16,7 @@ Pe::Pe(const sc_core::sc_module_name& name, const ClockDomain& clk)
       clk_(clk),
       stats_(this->name(), &accept_),  // a PE's actions happen at its item's accept time
       period_(clk.period()),
-      windowed_(StatRegistry::instance().windows().length != 0),
+      windowed_(StatRegistry::instance().windows_on()),
       items_in_(stats_.counter("items_in", "items", "items accepted")),
       items_out_(stats_.counter("items_out", "items", "results written")),
       busy_(stats_.counter("busy_time", "ps", "time the initiation slot was occupied (sum of II)")),

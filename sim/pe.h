@@ -127,16 +127,9 @@ class Pe : public sc_core::sc_module {
 
   // Adds to one of the counters a PE updates on every item (its own and
   // Stage's work_). Windows (stat_windows.h, for power over time) are on
-  // or off for all the counters made while the platform is built, so
-  // without them, the default, a count is a plain add and the compiler
-  // tests windowed_ once for the counts of one place: each counter's test
-  // of its windows pointer was ~3 instructions, five or six per item.
-  void count(Counter& c, uint64_t n) {
-    if (windowed_) [[unlikely]]
-      c += n;
-    else
-      c.add_unwindowed(n);
-  }
+  // or off for all the counters made while the platform is built, so the
+  // PE keeps one flag (Counter::add).
+  void count(Counter& c, uint64_t n) { c.add(n, windowed_); }
 
  private:
   // begin_item and retire_after are here, not in pe.cpp, so that they can

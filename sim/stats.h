@@ -47,9 +47,17 @@ class Counter : public Stat {
     if (windows_) windows_->add(*when_, n);
   }
   void operator++() { *this += 1; }
-  // The add alone, for an owner that knows the counter has no windows
-  // (Pe::count: one test for all of a PE's counters of one place).
-  void add_unwindowed(uint64_t n) { value_ += n; }
+  // The same for an owner that knows whether windows were on when its
+  // counters were made (StatRegistry::windows_on()): without them a plain
+  // add. An owner updating several counters in one place (a PE's item, a
+  // FIFO's write or read) so tests its one flag once, where each counter's
+  // own test of its windows pointer was ~3 instructions.
+  void add(uint64_t n, bool windows_on) {
+    if (windows_on) [[unlikely]]
+      *this += n;
+    else
+      value_ += n;
+  }
   uint64_t value() const { return value_; }
   const WindowedCount* windows() const { return windows_.get(); }
   void to_json(const StatInfo& info, nlohmann::json& out) const override;
@@ -195,6 +203,8 @@ class StatRegistry {
   void enable_windows(WindowSpec spec) { windows_ = std::move(spec); }
   void disable_windows() { windows_ = {}; }
   const WindowSpec& windows() const { return windows_; }
+  // Counters made now may have windows (Counter::add).
+  bool windows_on() const { return windows_.length != 0; }
   // The bucketed counters of every live group.
   WindowedStats windowed() const;
 

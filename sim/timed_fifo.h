@@ -111,7 +111,7 @@ class TimedFifo : public FifoBase {
     while (n_push_ >= n_pop_ + depth_)
       wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
     const Tick w = slot_free_from(std::max(t, last_push_));
-    count(writer_blocked_, w - t);
+    writer_blocked_.add(w - t, windowed_);
     store(std::move(item), w);
     return w;
   }
@@ -272,11 +272,11 @@ class TimedFifo : public FifoBase {
     }
     Slot& s = slot(n_pop_);
     const Tick r = std::max({t, s.written + latency_, last_pop_});
-    count(reader_starved_, r - t);
+    reader_starved_.add(r - t, windowed_);
     s.read = r;
     last_pop_ = r;
     ++n_pop_;
-    count(pops_, 1);
+    pops_.add(1, windowed_);
     if (writer_waiting_) {
       // A writer woken now could write a batch (deferred_wakes.h).
       if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
@@ -303,7 +303,7 @@ class TimedFifo : public FifoBase {
     s.written = w;
     last_push_ = w;
     ++n_push_;
-    count(pushes_, 1);
+    pushes_.add(1, windowed_);
     if (reader_waiting_) {
       if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
         notify(push_event_, reader_waiting_);
@@ -446,16 +446,6 @@ class TimedFifo : public FifoBase {
     if (reader_waiting_) notify(push_event_, reader_waiting_);
   }
 
-  // Adds to one of the counters every write or read updates: without
-  // windows a plain add, where each counter's own test of its windows
-  // pointer was ~3 instructions, four counters per hop.
-  void count(Counter& c, uint64_t n) {
-    if (windowed_) [[unlikely]]
-      c += n;
-    else
-      c.add_unwindowed(n);
-  }
-
   static void notify(sc_core::sc_event& ev, bool& flag) {
     flag = false;
     ev.notify(sc_core::SC_ZERO_TIME);
@@ -493,8 +483,9 @@ class TimedFifo : public FifoBase {
   bool writer_waiting_ = false, reader_waiting_ = false;
   bool wake_deferred_ = false;  // in DeferredWakes' list
   // Windows (stat_windows.h) are on or off for every counter made while the
-  // platform is built, as for a PE's (Pe::count).
-  const bool windowed_ = StatRegistry::instance().windows().length != 0;
+  // platform is built: one flag for the counters of a write or read
+  // (Counter::add).
+  const bool windowed_ = StatRegistry::instance().windows_on();
   // In the order they are made: the order of the report.
   Counter& pushes_;
   Counter& pops_;

@@ -3,6 +3,7 @@
 // and its occupancy histogram against a count by hand from every item's
 // write and read time.
 #include <algorithm>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -177,6 +178,21 @@ json probe(size_t depth, size_t limit, Tick quantum, bool writer_asks) {
   return j;
 }
 
+std::string probe_label(size_t depth, Tick quantum, bool writer_asks) {
+  return "depth " + std::to_string(depth) + ", quantum " + std::to_string(quantum) +
+         (writer_asks ? ", writer asks" : ", reader asks");
+}
+
+// One probe run in its own process, which must read every item without a
+// deadlock (ASSERT_NO_FATAL_FAILURE at the caller).
+void run_probe(size_t depth, size_t limit, Tick quantum, bool writer_asks, json& out) {
+  auto res = test::run_isolated([&] { return probe(depth, limit, quantum, writer_asks); }, 120);
+  ASSERT_TRUE(res.ok) << res.error;
+  out = std::move(res.value);
+  ASSERT_FALSE(out["deadlock"].get<bool>());
+  ASSERT_EQ(out["reads"].get<uint64_t>(), 3000u);
+}
+
 }  // namespace
 
 // Every answer is exact for FIFO depths that are and are not powers of two,
@@ -188,13 +204,9 @@ TEST(FifoLevelQueries, MatchACountByHand) {
     for (Tick quantum : {Tick{0}, Tick{50} * kCycle, Tick{1'000'000'000}}) {
       const size_t limit = depth - 2;
       for (bool writer_asks : {true, false}) {
-        SCOPED_TRACE("depth " + std::to_string(depth) + ", quantum " + std::to_string(quantum) +
-                     (writer_asks ? ", writer asks" : ", reader asks"));
-        auto res = test::run_isolated([&] { return probe(depth, limit, quantum, writer_asks); }, 120);
-        ASSERT_TRUE(res.ok) << res.error;
-        const json& j = res.value;
-        ASSERT_FALSE(j["deadlock"].get<bool>());
-        ASSERT_EQ(j["reads"].get<uint64_t>(), 3000u);
+        SCOPED_TRACE(probe_label(depth, quantum, writer_asks));
+        json j;
+        ASSERT_NO_FATAL_FAILURE(run_probe(depth, limit, quantum, writer_asks, j));
         EXPECT_EQ(j["wrong"].get<uint64_t>(), 0u) << "of " << j["asks"];
         EXPECT_EQ(j["occupancy_wrong"].get<uint64_t>(), 0u);
         if (writer_asks) {
@@ -215,13 +227,9 @@ TEST(FifoLevelQueries, OccupancyMatchesItsDefinition) {
   for (size_t depth : {1u, 2u, 5u, 32u, 64u, 100u, 128u})
     for (Tick quantum : {Tick{0}, Tick{1'000'000'000}})
       for (bool writer_asks : {true, false}) {
-        SCOPED_TRACE("depth " + std::to_string(depth) + ", quantum " + std::to_string(quantum) +
-                     (writer_asks ? ", writer asks" : ", reader asks"));
-        auto res = test::run_isolated([&] { return probe(depth, depth, quantum, writer_asks); }, 120);
-        ASSERT_TRUE(res.ok) << res.error;
-        const json& j = res.value;
-        ASSERT_FALSE(j["deadlock"].get<bool>());
-        ASSERT_EQ(j["reads"].get<uint64_t>(), 3000u);
+        SCOPED_TRACE(probe_label(depth, quantum, writer_asks));
+        json j;
+        ASSERT_NO_FATAL_FAILURE(run_probe(depth, depth, quantum, writer_asks, j));
         EXPECT_EQ(j["occupancy_wrong"].get<uint64_t>(), 0u);
       }
 }

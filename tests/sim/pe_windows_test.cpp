@@ -1,7 +1,7 @@
 // A PE's and a FIFO's counters with windows (sim/stat_windows.h) on:
-// Pe::count and TimedFifo's count take the counters' own path then, so
-// each increment lands in the window of its action's time, and the totals
-// are those of the same run without windows (where both are plain adds).
+// Counter::add, which both use per item, takes the counters' own path
+// then, so each increment lands in the window of its action's time, and
+// the totals are those of the same run without windows (plain adds).
 #include <gtest/gtest.h>
 
 #include <map>
