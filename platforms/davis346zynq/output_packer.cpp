@@ -28,26 +28,33 @@ OutputPacker::OutputPacker(const sc_core::sc_module_name& name, const sim::Clock
 }
 
 void OutputPacker::run() {
+  // The usb.* parameters are fixed for a run (set before the platform is
+  // built): read once here, not through cfg_ per word, where every counter
+  // store in emit() made the compiler reload cfg_ and the flag behind it.
+  const bool drop = cfg_.drop_when_full;
+  const auto throttle = static_cast<size_t>(cfg_.throttle_level.get());
   for (;;) {
-    if (!cfg_.drop_when_full)
-      throttled_ += pause_until_level_at_most(usb_, static_cast<size_t>(cfg_.throttle_level.get()));
+    if (!drop) throttled_ += pause_until_level_at_most(usb_, throttle);
     auto ref = accept(in_);
     if (!ref) break;
     const pe::EdflowToken* tok = ref->get();  // the event's record, back to its pool after this event
-    flow_latency_.sample(accepted_at() - tok->e.sensor_time);
+    const sim::Tick born = tok->e.sensor_time;
+    flow_latency_.sample(accepted_at() - born);
     if (tap_) tap_(*tok, accepted_at());
     if (rows_) ref::write_golden_row(rows_, static_cast<int64_t>(tok->e.index), tok->corner, &tok->result);
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
-    for (uint8_t k = 0; k < words.n; ++k) {
-      bus::UsbWord w{words.w[k], k == words.column ? tok->e.sensor_time : 0};
-      if (cfg_.drop_when_full) {
+    const unsigned n = words.n, column = words.column;
+    if (drop) {
+      for (unsigned k = 0; k < n; ++k) {
+        const bus::UsbWord w{words.w[k], k == column ? born : 0};
         if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_; else ++dropped_words_;
-      } else {
-        emit(usb_, w, k + 1);
-        ++words_;
       }
+    } else {
+      // Word k leaves k + 1 cycles after the event was accepted (emit).
+      for (unsigned k = 0; k < n; ++k) emit(usb_, bus::UsbWord{words.w[k], k == column ? born : 0}, k + 1);
+      words_ += n;
     }
-    retire(std::max<uint64_t>(3, words.n));
+    retire(std::max<uint64_t>(3, n));
   }
   finish(usb_);
 }
