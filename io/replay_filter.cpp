@@ -46,6 +46,7 @@ ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptio
   inv_scale_ = 1.0 / opts_.time_scale;
   burst_ = opts_.burst_events > 0 ? opts_.burst_events : std::max(1.0, opts_.rate_cap_eps * 1e-3);
   tokens_ = burst_;
+  plain_ = !opts_.crop && !opts_.scale_coordinates && unscaled_ && opts_.rate_cap_eps == 0;
 }
 
 size_t ReplayFilter::read(std::span<Event> out) {
@@ -56,11 +57,55 @@ size_t ReplayFilter::read(std::span<Event> out) {
       next_ = 0;
       if (filled_ == 0) break;
     }
+    if (plain_ && started_) {
+      n = pass_plain(out, n);
+      continue;
+    }
     Event e = batch_[next_++];
     ++counts_.read;
     if (pass(e)) out[n++] = e;
   }
   counts_.passed += n;
+  return n;
+}
+
+// pass() for a plain replay, the common case (steps 1, 3 and 4 at scale 1),
+// over the rest of the batch or until `out` is full: the options and the
+// counts in locals, where through members every event's stores made the
+// compiler reload them. Returns the new fill of `out`.
+size_t ReplayFilter::pass_plain(std::span<Event> out, size_t n) {
+  const Event* in = batch_.data();
+  const int64_t t0 = t0_, from = opts_.from_us;
+  const bool windowed = opts_.to_us.has_value();
+  const int64_t to = windowed ? *opts_.to_us : 0;
+  const uint16_t width = info_.width, height = info_.height;
+  uint64_t before = 0, outside = 0;
+  size_t i = next_;
+  const size_t first = i;
+  bool end = false;
+  while (i < filled_ && n < out.size()) {
+    Event e = in[i++];
+    const int64_t rel = e.t_us - t0;
+    if (rel < from) {
+      ++before;
+      continue;
+    }
+    if (windowed && rel >= to) {
+      end = true;  // not part of the replay (pass(): read is not counted)
+      break;
+    }
+    if ((width && e.x >= width) || (height && e.y >= height)) {
+      ++outside;
+      continue;
+    }
+    e.t_us = rel - from;
+    out[n++] = e;
+  }
+  counts_.read += i - first - (end ? 1 : 0);
+  counts_.before_window += before;
+  counts_.outside_sensor += outside;
+  if (end) counts_.reached_window_end = done_ = true;
+  next_ = i;
   return n;
 }
 

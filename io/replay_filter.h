@@ -77,6 +77,7 @@ class ReplayFilter final : public EventReader {
 
  private:
   bool pass(Event& e);  // false: dropped (counted)
+  size_t pass_plain(std::span<Event> out, size_t n);
   bool rate_limit(Event& e);
 
   std::unique_ptr<EventReader> inner_;
@@ -89,6 +90,7 @@ class ReplayFilter final : public EventReader {
   int64_t t0_ = 0;
   uint16_t in_width_ = 0, in_height_ = 0;  // the size before the override
   bool unscaled_ = true;
+  bool plain_ = false;  // no crop, coordinate scaling, time scale or rate cap (pass_plain)
   double inv_scale_ = 1.0;
   double tokens_ = 0, last_refill_us_ = 0, burst_ = 0, next_free_us_ = 0;
 };

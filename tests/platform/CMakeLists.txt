@@ -22,3 +22,4 @@ edflow_add_test(platform_scales_test SOURCES scales_test.cpp LIBS edflow_test_su
 add_dependencies(platform_scales_test edflow-vp)
 edflow_add_test(platform_fused_stages_test SOURCES fused_stages_test.cpp ../firmware/camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+edflow_add_test(platform_replay_plain_path_test SOURCES replay_plain_path_test.cpp LIBS edflow_io)
