@@ -1,10 +1,5 @@
 #include "platforms/davis346zynq/multiplexer_state_machine.h"
 
-#include <stdexcept>
-#include <string>
-
-#include "platforms/davis346zynq/register_map.h"
-
 namespace edflow::davis {
 
 MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& name,
@@ -43,77 +38,6 @@ void MultiplexerStateMachine::run() {
     emit(out_, std::move(tok), 1);
     ++live_;
     retire(1);
-  }
-  finish(out_);
-}
-
-bool MultiplexerStateMachine::playback_selected(sim::Tick t) {
-  return (mode_->read(t) & 1u) == kSwitchPlayback;
-}
-
-void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
-  start_item_at(at);
-  pe::TokenRef tok = tokens_.make();
-  tok->e = e;
-  if (tok->e.ev.t_us < last_ts_) {
-    tok->e.ev.t_us = last_ts_;
-    ++clamped_;
-  }
-  last_ts_ = tok->e.ev.t_us;
-  emit(out_, std::move(tok), 1);
-  retire(1);
-}
-
-// The next event of input 0 (the held one first); false when it is over.
-bool MultiplexerStateMachine::next_live(DvsEvent* e, sim::Tick* at) {
-  if (held_) {
-    *e = *held_;
-    *at = std::max(held_at_, ready());
-    held_.reset();
-    return true;
-  }
-  auto p = in_.pop(ready());
-  if (!p) return false;
-  *e = p->item;
-  *at = p->time;
-  return true;
-}
-
-void MultiplexerStateMachine::run_switch() {
-  bool live_open = true, playback_open = true;
-  while (live_open || playback_open) {
-    throttled_ += pause_until_level_at_most(out_, throttle_level_);
-    // Input 1 while selected, and once input 0 is over (a mode change can
-    // then only come through input 1).
-    if (playback_open && (!live_open || playback_selected(ready()))) {
-      auto p = playback_in_->pop(ready());
-      if (!p) {
-        playback_open = false;
-        continue;
-      }
-      if (p->item.mode_change) {  // re-read the mode from the write on
-        local().advance_to(p->time);
-        continue;
-      }
-      if (first_playback_at_ == sim::kNever) first_playback_at_ = p->time;
-      forward(p->item.e, p->time);
-      ++playback_;
-      continue;
-    }
-    DvsEvent e;
-    sim::Tick at = 0;
-    if (!next_live(&e, &at)) {
-      live_open = false;
-      continue;
-    }
-    if (playback_open && playback_selected(at)) {  // switched while waiting
-      held_ = e;
-      held_at_ = at;
-      local().advance_to(at);
-      continue;
-    }
-    forward(e, at);
-    ++live_;
   }
   finish(out_);
 }
