@@ -17,29 +17,32 @@ DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
 }
 
 // inline: called once per event from run(), where GCC left it a call.
-inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e) {
+inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e, const Cycles& cyc) {
   const bool same_row = have_row_ && e.ev.y == row_ && e.ev.t_us == row_t_us_;
-  ++col_words_;
+  count(col_words_, 1);
   if (!same_row) {
     have_row_ = true;
     row_ = e.ev.y;
     row_t_us_ = e.ev.t_us;
     in_row_ = 1;
-    ++row_words_;
-    return static_cast<uint64_t>(cfg_.row_cycles + cfg_.col_cycles);
+    count(row_words_, 1);
+    return cyc.new_row;
   }
-  return static_cast<uint64_t>(++in_row_ == 2 ? cfg_.second_col_cycles : cfg_.col_cycles);
+  return ++in_row_ == 2 ? cyc.second_col : cyc.col;
 }
 
 void DvsStateMachine::run() {
+  const Cycles cyc{static_cast<uint64_t>(cfg_.row_cycles + cfg_.col_cycles),
+                   static_cast<uint64_t>(cfg_.second_col_cycles.get()),
+                   static_cast<uint64_t>(cfg_.col_cycles.get())};
   const size_t full_at = fifo_.depth() > static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              ? fifo_.depth() - static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              : 1;
   while (auto e = accept(aer_)) {
-    const uint64_t c = cycles_for(*e);
+    const uint64_t c = cycles_for(*e, cyc);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
     if (fifo_.at_least_at_writer(full_at, accepted_at()))
-      ++dropped_;
+      count(dropped_, 1);
     else
       emit(fifo_, *e, c);
     retire(c);

@@ -28,7 +28,12 @@ class DvsStateMachine : public sim::Pe {
 
  private:
   void run();
-  uint64_t cycles_for(const DvsEvent& e);
+  // The aer.* cycle counts, fixed for a run: read once when the run starts,
+  // not through cfg_ per event (reloaded after every counter store).
+  struct Cycles {
+    uint64_t new_row = 0, second_col = 0, col = 0;
+  };
+  uint64_t cycles_for(const DvsEvent& e, const Cycles& cyc);
 
   const AerConfig& cfg_;
   sim::TimedFifo<DvsEvent>& aer_;
