@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace edflow::bus {
 
 UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
@@ -18,12 +20,13 @@ UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDo
       oversize_(stat_group().counter("oversize_packets", "packets",
                                      "packets above the USB 2.0 high-speed bulk limit (512 B)")),
       packet_bytes_(stat_group().distribution("packet_bytes", "bytes", "payload per packet")) {
-  packet_.reserve(static_cast<size_t>(timing.max_packet_bytes / 2 + 1));
+  // At least one word: a limit below 2 bytes still sends each word.
+  packet_.resize(std::max<size_t>(1, static_cast<size_t>(timing.max_packet_bytes / 2)));
   SC_THREAD(run);
 }
 
-void UsbBulkLink::end_packet() {
-  const size_t n = packet_.size() * 2;
+void UsbBulkLink::end_packet(size_t words) {
+  const size_t n = words * 2;
   ++packets_;
   bytes_ += n;
   packet_bytes_.sample(n);
@@ -38,19 +41,28 @@ void UsbBulkLink::end_packet() {
                              n, kUsb2HighSpeedBulkMaxPacket, timing_.max_packet_bytes),
                  static_cast<int64_t>(arrival / sim::kPsPerUs), -1, 1});
   }
-  host_.on_packet(packet_, arrival);
-  packet_.clear();
+  host_.on_packet(std::span<const UsbWord>(packet_.data(), words), arrival);
   local().advance_to(arrival);
 }
 
 void UsbBulkLink::run() {
-  const size_t max_words = static_cast<size_t>(timing_.max_packet_bytes / 2);
+  // The packet's words go into a buffer of the packet's size limit, counted
+  // in a local: a vector's push_back and size() were a capacity test and a
+  // subtract and shift per word, with their fields reloaded after every
+  // store of the FIFO and the statistics.
+  const size_t max_words = packet_.size();
+  const sim::Tick word_time = 2 * ps_per_byte_;
+  UsbWord* const buf = packet_.data();
+  size_t n = 0;
   while (auto w = accept(fifo_)) {
-    packet_.push_back(*w);
-    retire_after(2 * ps_per_byte_);
-    if (packet_.size() >= max_words || fifo_.empty_at_reader(ready())) end_packet();
+    buf[n++] = *w;
+    retire_after(word_time);
+    if (n >= max_words || fifo_.empty_at_reader(ready())) {
+      end_packet(n);
+      n = 0;
+    }
   }
-  if (!packet_.empty()) end_packet();
+  if (n) end_packet(n);
   finish();
 }
 

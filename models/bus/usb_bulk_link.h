@@ -31,14 +31,14 @@ class UsbBulkLink : public sim::Pe {
 
  private:
   void run();
-  void end_packet();
+  void end_packet(size_t words);  // the first `words` of packet_
 
   UsbLinkTiming timing_;
   sim::TimedFifo<UsbWord>& fifo_;
   UsbHost& host_;
   FindingSink findings_;
   sim::Tick ps_per_byte_;
-  std::vector<UsbWord> packet_;
+  std::vector<UsbWord> packet_;  // max_packet_bytes / 2 words, filled from the start
   sim::Counter& packets_;
   sim::Counter& bytes_;
   sim::Counter& oversize_;
