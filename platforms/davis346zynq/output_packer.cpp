@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "platforms/davis346zynq/full_flag.h"
 #include "reference/golden_row.h"
 
 namespace edflow::davis {
@@ -34,7 +35,12 @@ void OutputPacker::run() {
   const bool drop = cfg_.drop_when_full;
   const auto throttle = static_cast<size_t>(cfg_.throttle_level.get());
   for (;;) {
-    if (!drop) throttled_ += pause_until_level_at_most(usb_, throttle);
+    if (!drop) {
+      // The full flag is mostly clear at once (full_flag.h); += 0 as the
+      // pause would add, for the counter's windows.
+      if (level_surely_at_most(usb_, throttle, ready())) throttled_ += 0;
+      else throttled_ += pause_until_level_at_most(usb_, throttle);
+    }
     auto ref = accept(in_);
     if (!ref) break;
     const pe::EdflowToken* tok = ref->get();  // the event's record, back to its pool after this event
