@@ -22,17 +22,22 @@ HostSink::~HostSink() {
 
 void HostSink::on_packet(std::span<const bus::UsbWord> words, sim::Tick arrival) {
   ++packets_;
+  // Counted once per packet (the group has no time, so its counters have no
+  // windows): per word, each counter's windows test and store.
+  uint64_t events = 0, results = 0;
   for (const auto& w : words) {
     const auto d = decoder_.feed(w.data);
-    if (d.is_result) ++results_;
+    results += d.is_result;
     if (!d.is_event) continue;
-    ++events_;
+    ++events;
     if (w.born && arrival >= w.born) latency_.sample(arrival - w.born);
     if (writer_) {
       pending_.push_back(d.ev);
       if (pending_.size() == pending_.capacity()) flush();
     }
   }
+  events_ += events;
+  results_ += results;
 }
 
 void HostSink::flush() {
