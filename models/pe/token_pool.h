@@ -87,14 +87,22 @@ class Pool {
     T* operator->() const { return &n_->item; }
     T* get() const { return n_ ? &n_->item : nullptr; }
     explicit operator bool() const { return n_ != nullptr; }
-    // Gives the item back to its pool now.
-    void reset() {
-      if (Node* n = std::exchange(n_, nullptr)) n->arena->give_back(n);
+    // Gives the item back to its pool now. Inlined: most calls are the
+    // destructors and move-assignments of moved-from (null) handles, one
+    // per FIFO hop, where the call to an out-of-line reset was the cost
+    // (~5 instructions, 7.6 M calls in a demo01 run); the release itself
+    // stays out of line.
+    [[gnu::always_inline]] void reset() {
+      if (n_) release();
     }
 
    private:
     friend class Pool;
     explicit Ref(Node* n) : n_(n) {}
+    [[gnu::noinline]] void release() {
+      Node* n = std::exchange(n_, nullptr);
+      n->arena->give_back(n);
+    }
     Node* n_ = nullptr;
   };
 
