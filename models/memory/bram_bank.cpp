@@ -56,16 +56,6 @@ uint64_t BramBank::access(uint64_t cycle, Access kind, int64_t address) {
   return c;
 }
 
-void BramBank::account(Access kind, uint64_t n, uint64_t conflicts, uint64_t wait_cycles) {
-  switch (kind) {
-    case Access::Read: counts_.reads += n; break;
-    case Access::Write: counts_.writes += n; break;
-    case Access::Clear: counts_.clears += n; break;
-  }
-  counts_.conflicts += conflicts;
-  counts_.wait_cycles += wait_cycles;
-}
-
 void BramBank::hold(uint64_t from, uint64_t until, int words_per_cycle) {
   if (hold_until_ > hold_from_)
     throw std::logic_error("BRAM " + spec_.name + ": a hold begins before the last one was released");

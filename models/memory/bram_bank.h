@@ -56,7 +56,16 @@ class BramBank {
   // `wait_cycles` in all. The caller must have proven that no port of this
   // bank was shared with an access it did not count, and that no hold
   // covers them (held_during): the ring of taken ports is not updated.
-  void account(Access kind, uint64_t n, uint64_t conflicts = 0, uint64_t wait_cycles = 0);
+  // Inline: RWSlices' closed form accounts five kinds per event and scale.
+  void account(Access kind, uint64_t n, uint64_t conflicts = 0, uint64_t wait_cycles = 0) {
+    switch (kind) {
+      case Access::Read: counts_.reads += n; break;
+      case Access::Write: counts_.writes += n; break;
+      case Access::Clear: counts_.clears += n; break;
+    }
+    counts_.conflicts += conflicts;
+    counts_.wait_cycles += wait_cycles;
+  }
 
   // The write ports are taken every cycle of [from, until), writing
   // words_per_cycle zeros a cycle; release(at) ends the hold at `at` (the

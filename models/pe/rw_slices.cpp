@@ -93,14 +93,16 @@ uint64_t RwSlices::serve(int slot, uint64_t cycle, memory::Access kind, int64_t 
                                                    uint64_t conflicts, uint64_t wait_cycles) {
   // Nothing is added for n = 0: a windowed counter would open a window.
   auto& st = bank_stats_[static_cast<size_t>(slot & 3)];
+  // Pe::count: a plain add unless stat windows are on (one flag for all).
+  const auto add = [this](sim::Counter& c, uint64_t k) { sim::Pe::count(c, k); };
   if (n) switch (kind) {
-      case memory::Access::Read: st.reads += n, words_read_ += n; break;
-      case memory::Access::Write: st.writes += n, words_written_ += n; break;
-      case memory::Access::Clear: st.clears += n, words_cleared_ += n; break;
+      case memory::Access::Read: add(st.reads, n), add(words_read_, n); break;
+      case memory::Access::Write: add(st.writes, n), add(words_written_, n); break;
+      case memory::Access::Clear: add(st.clears, n), add(words_cleared_, n); break;
     }
   if (conflicts) {
-    st.wait_cycles += wait_cycles, wait_cycles_ += wait_cycles;
-    st.conflicts += conflicts, conflicts_ += conflicts;
+    add(st.wait_cycles, wait_cycles), add(wait_cycles_, wait_cycles);
+    add(st.conflicts, conflicts), add(conflicts_, conflicts);
   }
 }
 
@@ -210,11 +212,12 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
                                : std::max<uint64_t>(1, (clears + ports - 1) / ports);
   const uint64_t last_end = p.t0 + steps * d - 1;
   const uint64_t end = std::max(p.t0 + 1, last_end);  // the write of step 0, or the last step
+  // Only the background clear holds a bank (rotate).
   const auto held = [&](int slot) {
     return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, end);
   };
-  if (held(p.slot) || (clears && held(p.slot + 3)) ||
-      (p.matched && (held(p.slot + 1) || held(p.slot + 2))))
+  if (clear_ && (held(p.slot) || (clears && held(p.slot + 3)) ||
+                 (p.matched && (held(p.slot + 1) || held(p.slot + 2)))))
     return std::nullopt;
 
   // A step's second access to a bank waits a cycle at one port.
