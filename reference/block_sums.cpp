@@ -70,8 +70,7 @@ struct Masks : RefMasks {
   uint64_t tag_packed[MatchPatch::kMaxArea][kOffsets];
 };
 
-// The patch as the SSE2 and AVX2 kernels read it, prepared once per scale
-// and event.
+// The patch as the SSE2 kernel reads it, prepared once per scale and event.
 struct Prepared : Masks {
   // RB masked to the b lanes of the block, plus a zero column after the
   // last (the partner of an odd last column when two share a register).
@@ -120,7 +119,10 @@ EDFLOW_INLINE void pack_masks(int b, Masks* q) {
 // Signed counts: x ^ 0x80 maps int8 onto uint8 keeping |a - b|, so one
 // unsigned byte SAD serves both; the lanes masked off are 0 on both sides.
 // Inlined into each kernel, so it is compiled for the kernel's instruction set.
-EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
+// kTagRows: store SA (+ bias) in q->tag (the SSE2 kernel's loads); the
+// AVX2 kernel reads its windows (AvxPrepared) instead.
+template <bool kTagRows = true, class Q>
+EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
   const bool sgn = p.signed_counts;
   const __m128i bias = _mm_set1_epi8(sgn ? static_cast<char>(0x80) : 0);
   const __m128i nb = _mm_set1_epi8(static_cast<char>(b));
@@ -141,9 +143,11 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
     const __m128i v0 = load(p.tag[x]), v1 = load(p.tag[x] + 16), v2 = load(p.tag[x] + 32);
     const uint64_t nz = nonzero_bits(v0) | uint64_t{nonzero_bits(v1)} << 16 | uint64_t{nonzero_bits(v2)} << 32;
     for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = static_cast<uint32_t>(nz >> l) & block_bits;
-    store(q->tag[x], _mm_xor_si128(v0, bias));
-    store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
-    store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
+    if constexpr (kTagRows) {
+      store(q->tag[x], _mm_xor_si128(v0, bias));
+      store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
+      store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
+    }
   }
   pack_masks(b, q);
 }
@@ -256,21 +260,84 @@ EDFLOW_AVX2 EDFLOW_INLINE void reduce7_avx2(const __m256i a[kOffsets], uint32_t*
   reduce7(h, out);
 }
 
+// The patch as the AVX2 kernel reads it: RB as for SSE2, and SA as the TB
+// windows of every column and y offset, masked to the block's lanes, as
+// the AVX-512 kernel has them (Shifted): the inner loop is one vpsadbw
+// with a memory operand and one vpaddq per column (pair) and offset, where
+// the mask of each load was a third instruction (1225 of them per call at
+// b = 25, against 217 window stores here).
+template <int kLanes>
+struct AvxPrepared : Masks {
+  alignas(32) uint8_t ref[MatchPatch::kMaxBlock + 1][MatchPatch::kRefStride];
+  // win[l] + x kLanes: SA column x, lanes l .. l + kLanes - 1 (+ bias),
+  // zero from lane b on; one zero column after SA (the partner of an odd
+  // last column at kLanes = 16, masked off there).
+  alignas(32) uint8_t win[kOffsets][(MatchPatch::kMaxArea + 1) * kLanes];
+};
+
+// The windows of AvxPrepared from the patch (its rows are 48 lanes, so a
+// window at l <= 6 of 32 lanes lies inside them).
+template <int kLanes, bool kSigned>
+EDFLOW_AVX2 EDFLOW_INLINE void put_windows(const MatchPatch& p, int b, AvxPrepared<kLanes>* q) {
+  const int area = b + 2 * MatchPatch::kRadius;
+  if constexpr (kLanes == 32) {
+    const __m256i lane = _mm256_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19,
+                                          20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31);
+    const __m256i m = _mm256_cmpgt_epi8(_mm256_set1_epi8(static_cast<char>(b)), lane);
+    const __m256i bias = _mm256_set1_epi8(static_cast<char>(0x80));
+    for (int x = 0; x < area; ++x)
+      for (int l = 0; l < kOffsets; ++l) {
+        __m256i v = load256(p.tag[x] + l);
+        if constexpr (kSigned) v = _mm256_xor_si256(v, bias);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), _mm256_and_si256(v, m));
+      }
+    for (int l = 0; l < kOffsets; ++l)
+      _mm256_store_si256(reinterpret_cast<__m256i*>(q->win[l] + area * kLanes), _mm256_setzero_si256());
+  } else {
+    const __m128i lane = _mm_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    const __m128i m = _mm_cmpgt_epi8(_mm_set1_epi8(static_cast<char>(b)), lane);
+    const __m128i bias = _mm_set1_epi8(static_cast<char>(0x80));
+    for (int x = 0; x < area; ++x)
+      for (int l = 0; l < kOffsets; ++l) {
+        __m128i v = load(p.tag[x] + l);
+        if constexpr (kSigned) v = _mm_xor_si128(v, bias);
+        _mm_store_si128(reinterpret_cast<__m128i*>(q->win[l] + x * kLanes), _mm_and_si128(v, m));
+      }
+    for (int l = 0; l < kOffsets; ++l)
+      _mm_store_si128(reinterpret_cast<__m128i*>(q->win[l] + area * kLanes), _mm_setzero_si128());
+  }
+}
+
+// The 7 offsets' SADs of RB column (pair) r against the windows of SA
+// column x (kLanes 16: x and x + 1, in one load), the latter masked by
+// keep if given. RB is the first source, so that the window is vpsadbw's
+// memory operand (the SAD is symmetric; the first source is a register).
+template <int kLanes, bool kMasked = false>
+EDFLOW_AVX2 EDFLOW_INLINE void add_sads(__m256i acc[kOffsets], __m256i r, const AvxPrepared<kLanes>& q, int x,
+                                        __m256i keep = __m256i{}) {
+  for (int l = 0; l < kOffsets; ++l) {
+    __m256i w = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(q.win[l] + x * kLanes));
+    if constexpr (kMasked) w = _mm256_and_si256(w, keep);
+    acc[l] = _mm256_add_epi64(acc[l], _mm256_sad_epu8(r, w));
+  }
+}
+
 // AVX2: one 32-lane vpsadbw per column and offset when b > 16; two columns
-// (kx, kx + 1) of 16 lanes per vpsadbw when b <= 16, the odd last column
-// paired with the zero column after RB (and masked off in the search column).
+// (kx, kx + 1) of 16 lanes per vpsadbw when b <= 16 (adjacent windows, one
+// load), the odd last column paired with the zero column after RB (and its
+// partner's lanes masked off).
 template <bool kWide>
 EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
+  constexpr int kLanes = kWide ? 32 : 16;
   const int b = cfg.block;
-  Prepared q;
-  prepare(p, b, &q);
-  const __m256i nb = _mm256_set1_epi8(static_cast<char>(b));
-  const __m256i lane = kWide ? _mm256_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18,
-                                                19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31)
-                             : _mm256_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 0, 1, 2, 3,
-                                                4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-  const __m256i m = _mm256_cmpgt_epi8(nb, lane);                               // lanes < b
-  const __m256i m_lo = _mm256_inserti128_si256(m, _mm_setzero_si128(), 1);  // the odd last column
+  AvxPrepared<kLanes> q;
+  prepare<false>(p, b, &q);
+  if (p.signed_counts)
+    put_windows<kLanes, true>(p, b, &q);
+  else
+    put_windows<kLanes, false>(p, b, &q);
+  // The low 16 lanes (the odd last column's; its partner's masked off).
+  const __m256i m_lo = _mm256_inserti128_si256(_mm256_set1_epi8(static_cast<char>(0xff)), _mm_setzero_si128(), 1);
   ref_counts(q, cfg, &sums[0]);
   tag_counts(q, b, sums);
   for (int i = 0; i < kOffsets; ++i) {
@@ -278,23 +345,21 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
     for (auto& a : acc) a = _mm256_setzero_si256();
     uint32_t ov[kOffsets] = {};
     if (kWide) {
-      for (int kx = 0; kx < b; ++kx) {
-        if (kx % 2 == 0) add_overlap<2>(q, kx / 2, i, ov);
-        const uint8_t* t = q.tag[kx + i];
-        const __m256i r = _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx]));
-        for (int l = 0; l < kOffsets; ++l)
-          acc[l] = _mm256_add_epi64(acc[l], _mm256_sad_epu8(_mm256_and_si256(load256(t + l), m), r));
+      // Two columns a step: one packed overlap word, half the loop control.
+      for (int kx = 0; kx < b; kx += 2) {
+        add_overlap<2>(q, kx / 2, i, ov);
+        add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx])), q, kx + i);
+        if (kx + 1 < b) add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx + 1])), q, kx + 1 + i);
       }
     } else {
-      for (int kx = 0; kx < b; kx += 2) {
-        const bool pair = kx + 1 < b;
+      int kx = 0;
+      for (; kx + 1 < b; kx += 2) {
         if (kx % 4 == 0) add_overlap<4>(q, kx / 4, i, ov);
-        const __m256i mk = pair ? m : m_lo;
-        const uint8_t* t0 = q.tag[kx + i];
-        const uint8_t* t1 = q.tag[kx + i + (pair ? 1 : 0)];  // inside SA; masked off when alone
-        const __m256i r = load_pair(q.ref[kx], q.ref[kx + 1]);
-        for (int l = 0; l < kOffsets; ++l)
-          acc[l] = _mm256_add_epi64(acc[l], _mm256_sad_epu8(_mm256_and_si256(load_pair(t0 + l, t1 + l), mk), r));
+        add_sads(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i);
+      }
+      if (kx < b) {  // the odd last column, with the zero column after RB
+        if (kx % 4 == 0) add_overlap<4>(q, kx / 4, i, ov);
+        add_sads<kLanes, true>(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i, m_lo);
       }
     }
     reduce7_avx2(acc, sums[i].sad);

@@ -4,9 +4,9 @@
 // (2r+1) b ColumnSads stored and added again by RowSummer::add_column.
 //
 // Per x offset, the 7 y-offset SADs are accumulated in registers over the b
-// columns (SSE2, AVX2: one masked unaligned search-column load and one
-// vpsadbw/psadbw per column and offset; two columns per register when b <=
-// 16) and reduced once; the non-zero and overlap counts come from
+// columns (SSE2: one masked unaligned search-column load and one psadbw per
+// column and offset; AVX2: one vpsadbw on a window of the column prepared
+// once, masked to b; two columns per register when b <= 16) and reduced once; the non-zero and overlap counts come from
 // per-column bitmasks and popcount:
 // overlap(i, l) = sum over kx of popcount(RB[kx] & (SA[kx+i] >> l)).
 // The patch is prepared once (masks, the int8 bias of signed counts).
