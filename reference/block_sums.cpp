@@ -92,8 +92,11 @@ EDFLOW_INLINE uint32_t nonzero_bits(__m128i v) {
 }
 
 // The packed overlap words of RB from ref_mask.
+// kPack = pack_for(b > 16), a constant of each kernel (so the packing loops
+// unroll).
+template <int kPack>
 EDFLOW_INLINE void pack_ref(int b, RefMasks* q) {
-  const int pack = pack_for(b > 16), width = 64 / pack;
+  constexpr int pack = kPack, width = 64 / pack;
   for (int g = 0; g * pack < b; ++g) {
     uint64_t r = 0;
     for (int j = 0; j < pack && g * pack + j < b; ++j) r |= uint64_t{q->ref_mask[g * pack + j]} << (width * j);
@@ -102,10 +105,11 @@ EDFLOW_INLINE void pack_ref(int b, RefMasks* q) {
 }
 
 // The packed overlap words from ref_mask and tag_window (x < area).
+template <int kPack>
 EDFLOW_INLINE void pack_masks(int b, Masks* q) {
-  pack_ref(b, q);
+  pack_ref<kPack>(b, q);
   const int area = b + 2 * MatchPatch::kRadius;
-  const int pack = pack_for(b > 16), width = 64 / pack;
+  constexpr int pack = kPack, width = 64 / pack;
   for (int x = area; x < area + pack - 1; ++x)
     for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = 0;
   for (int x = 0; x < area; ++x)
@@ -121,7 +125,7 @@ EDFLOW_INLINE void pack_masks(int b, Masks* q) {
 // Inlined into each kernel, so it is compiled for the kernel's instruction set.
 // kTagRows: store SA (+ bias) in q->tag (the SSE2 kernel's loads); the
 // AVX2 kernel reads its windows (AvxPrepared) instead.
-template <bool kTagRows = true, class Q>
+template <bool kTagRows, int kPack, class Q>
 EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
   const bool sgn = p.signed_counts;
   const __m128i bias = _mm_set1_epi8(sgn ? static_cast<char>(0x80) : 0);
@@ -149,7 +153,7 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
       store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
     }
   }
-  pack_masks(b, q);
+  pack_masks<kPack>(b, q);
 }
 
 // RB non-zero pixels per column group, the same for every x offset.
@@ -207,7 +211,7 @@ template <bool kWide>
 void sums_sse2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
   const int b = cfg.block;
   Prepared q;
-  prepare(p, b, &q);
+  prepare<true, pack_for(kWide)>(p, b, &q);
   const __m128i nb = _mm_set1_epi8(static_cast<char>(b));
   const __m128i m0 = _mm_cmpgt_epi8(nb, _mm_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
   const __m128i m1 = _mm_cmpgt_epi8(nb, _mm_setr_epi8(16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28,
@@ -331,7 +335,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   constexpr int kLanes = kWide ? 32 : 16;
   const int b = cfg.block;
   AvxPrepared<kLanes> q;
-  prepare<false>(p, b, &q);
+  prepare<false, pack_for(kWide)>(p, b, &q);
   if (p.signed_counts)
     put_windows<kLanes, true>(p, b, &q);
   else
@@ -424,7 +428,7 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
   const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(p.signed_counts ? static_cast<char>(0x80) : 0));
   for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
   _mm512_storeu_si512(q->ref + b * kLanes, _mm512_setzero_si512());
-  pack_ref(b, q);
+  pack_ref<kPack>(b, q);
   const int area = b + 2 * MatchPatch::kRadius;
   const __mmask64 in_column = _cvtu64_mask64((uint64_t{1} << MatchPatch::kTagStride) - 1);
   const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
