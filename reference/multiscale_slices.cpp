@@ -137,6 +137,18 @@ struct MultiscaleSlices::ColumnReader {
     if (lo < hi) std::memcpy(dst + (lo - row0), column(col) + lo, static_cast<size_t>(hi - lo));
     return false;
   }
+  // Columns first .. first + count - 1 into dst[0 ..], as read() would copy
+  // them, when they and their rows all lie inside the array (the usual
+  // case); false, and nothing copied, otherwise. One source pointer stepped
+  // by a column: read()'s per-column range test and address arithmetic
+  // were most of read_patch's instructions.
+  bool read_run(uint32_t first, int count, uint8_t (*__restrict dst)[kLanes]) const {
+    if (!rows_inside || first + static_cast<uint32_t>(count) > width) return false;
+    const uint8_t* __restrict src = column(first) + row0;
+    for (int c = 0; c < count; ++c, src += height)
+      for (int j = 0; j < kLanes; ++j) dst[c][j] = src[j] & keep[j];
+    return true;
+  }
 };
 
 void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y,
@@ -180,11 +192,20 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
   const uint32_t mask = geo_.address_mask();
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   bool ok = true;
+  // Each block's columns are successive slice columns unless the address
+  // wraps (at most once in a block): then the first and last are b - 1
+  // apart, and read_run copies them all when they are inside.
   const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
-  for (int kx = 0; kx < block; ++kx) ok &= rb.read(ref_column(scale, xs - h + kx), p.ref[kx]);
+  const uint32_t rb_first = ref_column(scale, xs - h);
+  if (ref_column(scale, xs - h + block - 1) != rb_first + static_cast<uint32_t>(block - 1) ||
+      !rb.read_run(rb_first, block, p.ref))
+    for (int kx = 0; kx < block; ++kx) ok &= rb.read(ref_column(scale, xs - h + kx), p.ref[kx]);
   const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);
   const ColumnReader<MatchPatch::kTagStride> sa(*this, scale, tag_slot, yw - h, area);
-  for (int tx = 0; tx < area; ++tx) ok &= sa.read(static_cast<uint32_t>(xs - h + tx + init.dx) & mask, p.tag[tx]);
+  const auto sa_column = [&](int tx) { return static_cast<uint32_t>(xs - h + tx + init.dx) & mask; };
+  if (sa_column(area - 1) != sa_column(0) + static_cast<uint32_t>(area - 1) ||
+      !sa.read_run(sa_column(0), area, p.tag))
+    for (int tx = 0; tx < area; ++tx) ok &= sa.read(sa_column(tx), p.tag[tx]);
   p.out_of_range = !ok;
   if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);
 }
