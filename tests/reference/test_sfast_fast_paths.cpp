@@ -84,6 +84,29 @@ TEST(SfastFastPaths, DetectStreakEqualsTheStepByStepLoop) {
   EXPECT_GT(later_step, 1000);  // and arcs beyond the first step
 }
 
+// detect_streak's rank test (one SSE2 compare of the 12 ranks, the bytes
+// after them masked off) on ranks of any byte value, above n and above 127
+// (signed compares would fail there).
+TEST(SfastFastPaths, DetectStreakOnAnyRankBytes) {
+  std::mt19937 rng(8888);
+  int corners = 0;
+  for (int trial = 0; trial < 40000; ++trial) {
+    RingRanks r;
+    r.size = static_cast<uint8_t>(1 + rng() % kMaxRingSize);
+    for (auto& v : r.rank) v = static_cast<uint8_t>(trial % 2 ? rng() % 256 : rng() % (r.size + 2));
+    for (auto& v : r.sorted) v = static_cast<uint8_t>(rng() % 256);
+    const int thr = static_cast<int>(rng() % 8);
+    const int min_len = 1 + static_cast<int>(rng() % 11);
+    const int max_len = 1 + static_cast<int>(rng() % 11);
+    const int npc = 1 + static_cast<int>(rng() % 6);
+    const StreakResult fast = detect_streak(r, thr, min_len, max_len, npc);
+    const StreakResult simple = detect_streak_simple(r, thr, min_len, max_len, npc);
+    ASSERT_EQ(fast, simple) << "trial " << trial;
+    corners += simple.corner;
+  }
+  EXPECT_GT(corners, 2000);
+}
+
 TEST(SfastFastPaths, RingReadEqualsThePixelsAtTheOffsets) {
   SfastSlice s;
   std::mt19937 rng(888);
