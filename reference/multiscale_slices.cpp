@@ -159,6 +159,16 @@ void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, u
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
   if (!rb.rows_inside) return;
+  const uint32_t first = ref_column(scale, xs - h);
+  if (ref_column(scale, xs - h + block - 1) == first + static_cast<uint32_t>(block - 1) &&
+      first + static_cast<uint32_t>(block) <= rb.width) {  // successive columns, as read_run
+    const uint8_t* p = rb.column(first) + rb.row0;
+    for (int kx = 0; kx < block; ++kx, p += rb.height) {
+      __builtin_prefetch(p);
+      __builtin_prefetch(p + block - 1);
+    }
+    return;
+  }
   for (int kx = 0; kx < block; ++kx) {
     const uint32_t col = ref_column(scale, xs - h + kx);
     if (col >= rb.width) continue;
