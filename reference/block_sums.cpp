@@ -326,6 +326,36 @@ EDFLOW_AVX2 EDFLOW_INLINE void add_sads(__m256i acc[kOffsets], __m256i r, const 
   }
 }
 
+// add_overlap for AVX2, the 7 offsets in two registers of four 64-bit
+// words (offsets 0-3 and 3-6, so that no load passes the 7 words): the
+// popcounts by nibble lookup (vpshufb), added per byte (at most 8 a group,
+// 16 groups: no byte overflows) and summed per word once per x offset
+// (ov_total). The 7 scalar popcounts per group, with their loads and adds,
+// were as many instructions as the SADs.
+struct OverlapBytes {
+  __m256i lo, hi;  // the kernel zeroes them (in its instruction set)
+};
+EDFLOW_AVX2 EDFLOW_INLINE __m256i popcount_bytes(__m256i v) {
+  const __m256i lut = _mm256_setr_epi8(0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 0, 1, 1, 2, 1, 2, 2, 3, 1, 2,
+                                       2, 3, 2, 3, 3, 4);
+  const __m256i nibble = _mm256_set1_epi8(0x0f);
+  return _mm256_add_epi8(_mm256_shuffle_epi8(lut, _mm256_and_si256(v, nibble)),
+                         _mm256_shuffle_epi8(lut, _mm256_and_si256(_mm256_srli_epi16(v, 4), nibble)));
+}
+template <int kPack>
+EDFLOW_AVX2 EDFLOW_INLINE void add_overlap_avx2(const Masks& q, int g, int i, OverlapBytes* ov) {
+  const __m256i r = _mm256_set1_epi64x(static_cast<long long>(q.ref_packed[g]));
+  const uint64_t* t = q.tag_packed[g * kPack + i];
+  ov->lo = _mm256_add_epi8(ov->lo, popcount_bytes(_mm256_and_si256(r, load256(reinterpret_cast<const uint8_t*>(t)))));
+  ov->hi = _mm256_add_epi8(ov->hi, popcount_bytes(_mm256_and_si256(r, load256(reinterpret_cast<const uint8_t*>(t + 3)))));
+}
+EDFLOW_AVX2 EDFLOW_INLINE void ov_total(const OverlapBytes& ov, uint32_t out[kOffsets]) {
+  alignas(32) uint64_t lo[4], hi[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(lo), _mm256_sad_epu8(ov.lo, _mm256_setzero_si256()));
+  _mm256_store_si256(reinterpret_cast<__m256i*>(hi), _mm256_sad_epu8(ov.hi, _mm256_setzero_si256()));
+  for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(l < 4 ? lo[l] : hi[l - 3]);
+}
+
 // AVX2: one 32-lane vpsadbw per column and offset when b > 16; two columns
 // (kx, kx + 1) of 16 lanes per vpsadbw when b <= 16 (adjacent windows, one
 // load), the odd last column paired with the zero column after RB (and its
@@ -347,27 +377,27 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   for (int i = 0; i < kOffsets; ++i) {
     __m256i acc[kOffsets];
     for (auto& a : acc) a = _mm256_setzero_si256();
-    uint32_t ov[kOffsets] = {};
+    OverlapBytes ov{_mm256_setzero_si256(), _mm256_setzero_si256()};
     if (kWide) {
       // Two columns a step: one packed overlap word, half the loop control.
       for (int kx = 0; kx < b; kx += 2) {
-        add_overlap<2>(q, kx / 2, i, ov);
+        add_overlap_avx2<2>(q, kx / 2, i, &ov);
         add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx])), q, kx + i);
         if (kx + 1 < b) add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx + 1])), q, kx + 1 + i);
       }
     } else {
       int kx = 0;
       for (; kx + 1 < b; kx += 2) {
-        if (kx % 4 == 0) add_overlap<4>(q, kx / 4, i, ov);
+        if (kx % 4 == 0) add_overlap_avx2<4>(q, kx / 4, i, &ov);
         add_sads(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i);
       }
       if (kx < b) {  // the odd last column, with the zero column after RB
-        if (kx % 4 == 0) add_overlap<4>(q, kx / 4, i, ov);
+        if (kx % 4 == 0) add_overlap_avx2<4>(q, kx / 4, i, &ov);
         add_sads<kLanes, true>(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i, m_lo);
       }
     }
     reduce7_avx2(acc, sums[i].sad);
-    for (int l = 0; l < kOffsets; ++l) sums[i].overlap[l] = ov[l];
+    ov_total(ov, sums[i].overlap);
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
   }
