@@ -356,6 +356,34 @@ EDFLOW_AVX2 EDFLOW_INLINE void ov_total(const OverlapBytes& ov, uint32_t out[kOf
   for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(l < 4 ? lo[l] : hi[l - 3]);
 }
 
+// tag_counts for AVX2: the 7 windows of a column (and the next column's
+// first, unused) popcounted in one register (nibble lookup, bytes summed
+// per 32-bit word by two multiply-adds), the sliding sum over x offsets
+// kept in a register and stored with lanes 0-6 masked. The scalar form
+// was ~1000 instructions per call at b = 25.
+EDFLOW_AVX2 EDFLOW_INLINE void tag_counts_avx2(const Masks& q, int b, RowSums sums[kOffsets]) {
+  const int area = b + 2 * MatchPatch::kRadius;
+  alignas(32) uint32_t n[MatchPatch::kMaxArea][8];
+  const __m256i ones8 = _mm256_set1_epi8(1), ones16 = _mm256_set1_epi16(1);
+  // Row x + 1 of tag_window follows row x (its first word is lane 7):
+  // rows up to area are inside the array.
+  static_assert(sizeof(Masks::tag_window) / sizeof(Masks::tag_window[0]) > MatchPatch::kMaxArea);
+  for (int x = 0; x < area; ++x) {
+    const __m256i bytes = popcount_bytes(load256(reinterpret_cast<const uint8_t*>(q.tag_window[x])));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(n[x]),
+                       _mm256_madd_epi16(_mm256_maddubs_epi16(bytes, ones8), ones16));
+  }
+  const auto at = [&n](int x) { return reinterpret_cast<const __m256i*>(n[x]); };
+  __m256i sum = _mm256_setzero_si256();
+  for (int kx = 0; kx < b; ++kx) sum = _mm256_add_epi32(sum, _mm256_load_si256(at(kx)));
+  const __m256i lanes = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, -1, 0);
+  for (int i = 0; i < kOffsets; ++i) {
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(sums[i].tag_nz), lanes, sum);
+    if (i + 1 < kOffsets)
+      sum = _mm256_sub_epi32(_mm256_add_epi32(sum, _mm256_load_si256(at(b + i))), _mm256_load_si256(at(i)));
+  }
+}
+
 // AVX2: one 32-lane vpsadbw per column and offset when b > 16; two columns
 // (kx, kx + 1) of 16 lanes per vpsadbw when b <= 16 (adjacent windows, one
 // load), the odd last column paired with the zero column after RB (and its
@@ -373,7 +401,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   // The low 16 lanes (the odd last column's; its partner's masked off).
   const __m256i m_lo = _mm256_inserti128_si256(_mm256_set1_epi8(static_cast<char>(0xff)), _mm_setzero_si128(), 1);
   ref_counts(q, cfg, &sums[0]);
-  tag_counts(q, b, sums);
+  tag_counts_avx2(q, b, sums);
   for (int i = 0; i < kOffsets; ++i) {
     __m256i acc[kOffsets];
     for (auto& a : acc) a = _mm256_setzero_si256();
