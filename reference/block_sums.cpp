@@ -124,8 +124,10 @@ EDFLOW_INLINE void pack_masks(int b, Masks* q) {
 // unsigned byte SAD serves both; the lanes masked off are 0 on both sides.
 // Inlined into each kernel, so it is compiled for the kernel's instruction set.
 // kTagRows: store SA (+ bias) in q->tag (the SSE2 kernel's loads); the
-// AVX2 kernel reads its windows (AvxPrepared) instead.
-template <bool kTagRows, int kPack, class Q>
+// AVX2 kernel reads its windows (AvxPrepared) instead. kTagMasks: SA's
+// masks (tag_window, tag_packed) too; the AVX2 kernel forms tag_window
+// itself (tag_masks_avx2).
+template <bool kTagRows, int kPack, bool kTagMasks = true, class Q>
 EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
   const bool sgn = p.signed_counts;
   const __m128i bias = _mm_set1_epi8(sgn ? static_cast<char>(0x80) : 0);
@@ -142,6 +144,7 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
   }
   store(q->ref[b], _mm_setzero_si128());
   store(q->ref[b] + 16, _mm_setzero_si128());
+  if constexpr (!kTagMasks) return;
   const int area = b + 2 * MatchPatch::kRadius;
   for (int x = 0; x < area; ++x) {
     const __m128i v0 = load(p.tag[x]), v1 = load(p.tag[x] + 16), v2 = load(p.tag[x] + 32);
@@ -356,6 +359,32 @@ EDFLOW_AVX2 EDFLOW_INLINE void ov_total(const OverlapBytes& ov, uint32_t out[kOf
   for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(l < 4 ? lo[l] : hi[l - 3]);
 }
 
+// prepare's SA masks for AVX2: the column's non-zero bits (48 lanes) from
+// two compares, its 7 windows (bits l .. l + b - 1) by one variable shift
+// of four 64-bit copies each, the low words gathered and stored at once:
+// the eighth word lands on the next row's first, which the next column
+// (or pack_masks past SA) overwrites. The scalar shifts and inserts were
+// ~42 instructions a column.
+template <int kPack>
+EDFLOW_AVX2 EDFLOW_INLINE void tag_masks_avx2(const MatchPatch& p, int b, Masks* q) {
+  const int area = b + 2 * MatchPatch::kRadius;
+  const __m256i cut = _mm256_set1_epi64x(static_cast<long long>((uint64_t{1} << b) - 1));
+  const __m256i shift_lo = _mm256_setr_epi64x(0, 1, 2, 3), shift_hi = _mm256_setr_epi64x(4, 5, 6, 7);
+  const __m256i low_words = _mm256_setr_epi32(0, 2, 4, 6, 0, 2, 4, 6);
+  for (int x = 0; x < area; ++x) {
+    const __m256i v = load256(p.tag[x]);
+    const __m128i w = load(p.tag[x] + 32);
+    const uint64_t nz =
+        uint64_t{~static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, _mm256_setzero_si256())))} |
+        uint64_t{nonzero_bits(w)} << 32;
+    const __m256i n = _mm256_set1_epi64x(static_cast<long long>(nz));
+    const __m256i lo = _mm256_permutevar8x32_epi32(_mm256_and_si256(_mm256_srlv_epi64(n, shift_lo), cut), low_words);
+    const __m256i hi = _mm256_permutevar8x32_epi32(_mm256_and_si256(_mm256_srlv_epi64(n, shift_hi), cut), low_words);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->tag_window[x]), _mm256_permute2x128_si256(lo, hi, 0x20));
+  }
+  pack_masks<kPack>(b, q);
+}
+
 // tag_counts for AVX2: the 7 windows of a column (and the next column's
 // first, unused) popcounted in one register (nibble lookup, bytes summed
 // per 32-bit word by two multiply-adds), the sliding sum over x offsets
@@ -393,7 +422,8 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   constexpr int kLanes = kWide ? 32 : 16;
   const int b = cfg.block;
   AvxPrepared<kLanes> q;
-  prepare<false, pack_for(kWide)>(p, b, &q);
+  prepare<false, pack_for(kWide), false>(p, b, &q);
+  tag_masks_avx2<pack_for(kWide)>(p, b, &q);
   if (p.signed_counts)
     put_windows<kLanes, true>(p, b, &q);
   else
