@@ -4,6 +4,10 @@
 #include <cstring>
 #include <string>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
 namespace edflow::ref {
 
 MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometry, int scales)
@@ -98,6 +102,34 @@ constexpr auto kKeep = [] {
   for (int i = 0; i < kMaxLanes; ++i) k[static_cast<size_t>(i)] = 0xff;
   return k;
 }();
+
+// read_run's copy with AVX2 when the CPU has it (one masking load and one
+// store per 32 lanes, where SSE2 takes a load, an and and a store per 16):
+// count columns of kLanes (32 or 48) lanes from src, a column every
+// `stride` bytes, masked by keep, into dst's columns of kLanes.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define EDFLOW_SLICE_COPY_AVX2 1
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+const bool g_avx2 = cpu_has_avx2();
+
+template <int kLanes>
+__attribute__((target("avx2"))) void copy_columns_avx2(const uint8_t* src, size_t stride, int count,
+                                                       uint8_t* dst, const uint8_t* keep) {
+  static_assert(kLanes == 32 || kLanes == 48);
+  const __m256i k0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep));
+  [[maybe_unused]] const __m128i k1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(keep + (kLanes == 48 ? 32 : 0)));
+  for (int c = 0; c < count; ++c, src += stride, dst += kLanes) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst),
+                        _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src)), k0));
+    if constexpr (kLanes == 48)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 32),
+                       _mm_and_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 32)), k1));
+  }
+}
+#endif
 }  // namespace
 
 // Rows row0 .. row0 + n - 1 of every column of one slot at one scale, as
@@ -145,6 +177,12 @@ struct MultiscaleSlices::ColumnReader {
   bool read_run(uint32_t first, int count, uint8_t (*__restrict dst)[kLanes]) const {
     if (!rows_inside || first + static_cast<uint32_t>(count) > width) return false;
     const uint8_t* __restrict src = column(first) + row0;
+#if defined(EDFLOW_SLICE_COPY_AVX2)
+    if (g_avx2) {
+      copy_columns_avx2<kLanes>(src, static_cast<size_t>(height), count, dst[0], keep);
+      return true;
+    }
+#endif
     for (int c = 0; c < count; ++c, src += height)
       for (int j = 0; j < kLanes; ++j) dst[c][j] = src[j] & keep[j];
     return true;
