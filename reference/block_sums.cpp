@@ -123,12 +123,10 @@ EDFLOW_INLINE void pack_masks(int b, Masks* q) {
 // Signed counts: x ^ 0x80 maps int8 onto uint8 keeping |a - b|, so one
 // unsigned byte SAD serves both; the lanes masked off are 0 on both sides.
 // Inlined into each kernel, so it is compiled for the kernel's instruction set.
-// kTagRows: store SA (+ bias) in q->tag (the SSE2 kernel's loads); the
-// AVX2 kernel reads its windows (AvxPrepared) instead. kTagMasks: SA's
-// masks (tag_window, tag_packed) too; the AVX2 kernel forms tag_window
-// itself (tag_masks_avx2).
-template <bool kTagRows, int kPack, bool kTagMasks = true, class Q>
-EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
+// The SSE2 kernel's; the AVX2 kernel has its own (ref_avx2,
+// tag_masks_avx2, put_windows).
+template <int kPack>
+EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Prepared* q) {
   const bool sgn = p.signed_counts;
   const __m128i bias = _mm_set1_epi8(sgn ? static_cast<char>(0x80) : 0);
   const __m128i nb = _mm_set1_epi8(static_cast<char>(b));
@@ -144,17 +142,14 @@ EDFLOW_INLINE void prepare(const MatchPatch& p, int b, Q* q) {
   }
   store(q->ref[b], _mm_setzero_si128());
   store(q->ref[b] + 16, _mm_setzero_si128());
-  if constexpr (!kTagMasks) return;
   const int area = b + 2 * MatchPatch::kRadius;
   for (int x = 0; x < area; ++x) {
     const __m128i v0 = load(p.tag[x]), v1 = load(p.tag[x] + 16), v2 = load(p.tag[x] + 32);
     const uint64_t nz = nonzero_bits(v0) | uint64_t{nonzero_bits(v1)} << 16 | uint64_t{nonzero_bits(v2)} << 32;
     for (int l = 0; l < kOffsets; ++l) q->tag_window[x][l] = static_cast<uint32_t>(nz >> l) & block_bits;
-    if constexpr (kTagRows) {
-      store(q->tag[x], _mm_xor_si128(v0, bias));
-      store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
-      store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
-    }
+    store(q->tag[x], _mm_xor_si128(v0, bias));
+    store(q->tag[x] + 16, _mm_xor_si128(v1, bias));
+    store(q->tag[x] + 32, _mm_xor_si128(v2, bias));
   }
   pack_masks<kPack>(b, q);
 }
@@ -214,7 +209,7 @@ template <bool kWide>
 void sums_sse2(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
   const int b = cfg.block;
   Prepared q;
-  prepare<true, pack_for(kWide)>(p, b, &q);
+  prepare<pack_for(kWide)>(p, b, &q);
   const __m128i nb = _mm_set1_epi8(static_cast<char>(b));
   const __m128i m0 = _mm_cmpgt_epi8(nb, _mm_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
   const __m128i m1 = _mm_cmpgt_epi8(nb, _mm_setr_epi8(16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28,
@@ -359,6 +354,25 @@ EDFLOW_AVX2 EDFLOW_INLINE void ov_total(const OverlapBytes& ov, uint32_t out[kOf
   for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(l < 4 ? lo[l] : hi[l - 3]);
 }
 
+// prepare's RB part for AVX2: a column's 32 lanes in one register (its
+// non-zero bits by one compare), + bias, masked to b; then the zero
+// column after the last. The SSE2 form took two of each.
+template <int kLanes>
+EDFLOW_AVX2 EDFLOW_INLINE void ref_avx2(const MatchPatch& p, int b, AvxPrepared<kLanes>* q) {
+  const __m256i lane = _mm256_setr_epi8(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20,
+                                        21, 22, 23, 24, 25, 26, 27, 28, 29, 30, 31);
+  const __m256i m = _mm256_cmpgt_epi8(_mm256_set1_epi8(static_cast<char>(b)), lane);
+  const __m256i bias = _mm256_set1_epi8(p.signed_counts ? static_cast<char>(0x80) : 0);
+  const uint32_t block_bits = (1u << b) - 1;
+  for (int kx = 0; kx < b; ++kx) {
+    const __m256i v = _mm256_load_si256(reinterpret_cast<const __m256i*>(p.ref[kx]));
+    q->ref_mask[kx] =
+        ~static_cast<uint32_t>(_mm256_movemask_epi8(_mm256_cmpeq_epi8(v, _mm256_setzero_si256()))) & block_bits;
+    _mm256_store_si256(reinterpret_cast<__m256i*>(q->ref[kx]), _mm256_and_si256(_mm256_xor_si256(v, bias), m));
+  }
+  _mm256_store_si256(reinterpret_cast<__m256i*>(q->ref[b]), _mm256_setzero_si256());
+}
+
 // prepare's SA masks for AVX2: the column's non-zero bits (48 lanes) from
 // two compares, its 7 windows (bits l .. l + b - 1) by one variable shift
 // of four 64-bit copies each, the low words gathered and stored at once:
@@ -422,7 +436,7 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   constexpr int kLanes = kWide ? 32 : 16;
   const int b = cfg.block;
   AvxPrepared<kLanes> q;
-  prepare<false, pack_for(kWide), false>(p, b, &q);
+  ref_avx2(p, b, &q);
   tag_masks_avx2<pack_for(kWide)>(p, b, &q);
   if (p.signed_counts)
     put_windows<kLanes, true>(p, b, &q);
