@@ -449,22 +449,22 @@ EDFLOW_AVX2 void sums_avx2(const MatchPatch& p, const RowSummerConfig& cfg, RowS
   for (int i = 0; i < kOffsets; ++i) {
     __m256i acc[kOffsets];
     for (auto& a : acc) a = _mm256_setzero_si256();
+    // The overlaps in a loop of their own: inside the SAD loop their
+    // registers (two sums, the lookup table, the nibble mask) beside the 7
+    // accumulators made the compiler spill.
     OverlapBytes ov{_mm256_setzero_si256(), _mm256_setzero_si256()};
+    constexpr int kPack = pack_for(kWide);
+    for (int g = 0; g * kPack < b; ++g) add_overlap_avx2<kPack>(q, g, i, &ov);
     if (kWide) {
       // Two columns a step: one packed overlap word, half the loop control.
       for (int kx = 0; kx < b; kx += 2) {
-        add_overlap_avx2<2>(q, kx / 2, i, &ov);
         add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx])), q, kx + i);
         if (kx + 1 < b) add_sads(acc, _mm256_load_si256(reinterpret_cast<const __m256i*>(q.ref[kx + 1])), q, kx + 1 + i);
       }
     } else {
       int kx = 0;
-      for (; kx + 1 < b; kx += 2) {
-        if (kx % 4 == 0) add_overlap_avx2<4>(q, kx / 4, i, &ov);
-        add_sads(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i);
-      }
+      for (; kx + 1 < b; kx += 2) add_sads(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i);
       if (kx < b) {  // the odd last column, with the zero column after RB
-        if (kx % 4 == 0) add_overlap_avx2<4>(q, kx / 4, i, &ov);
         add_sads<kLanes, true>(acc, load_pair(q.ref[kx], q.ref[kx + 1]), q, kx + i, m_lo);
       }
     }
