@@ -4,6 +4,10 @@
 #include <cstring>
 #include <string>
 
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#endif
+
 namespace edflow::ref {
 
 MultiscaleSlices::MultiscaleSlices(SlicePolarity polarity, SliceGeometry geometry, int scales)
@@ -98,6 +102,34 @@ constexpr auto kKeep = [] {
   for (int i = 0; i < kMaxLanes; ++i) k[static_cast<size_t>(i)] = 0xff;
   return k;
 }();
+
+// read_run's copy with AVX2 when the CPU has it (one masking load and one
+// store per 32 lanes, where SSE2 takes a load, an and and a store per 16):
+// count columns of kLanes (32 or 48) lanes from src, a column every
+// `stride` bytes, masked by keep, into dst's columns of kLanes.
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define EDFLOW_SLICE_COPY_AVX2 1
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+const bool g_avx2 = cpu_has_avx2();
+
+template <int kLanes>
+__attribute__((target("avx2"))) void copy_columns_avx2(const uint8_t* src, size_t stride, int count,
+                                                       uint8_t* dst, const uint8_t* keep) {
+  static_assert(kLanes == 32 || kLanes == 48);
+  const __m256i k0 = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(keep));
+  [[maybe_unused]] const __m128i k1 = _mm_loadu_si128(reinterpret_cast<const __m128i*>(keep + (kLanes == 48 ? 32 : 0)));
+  for (int c = 0; c < count; ++c, src += stride, dst += kLanes) {
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst),
+                        _mm256_and_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(src)), k0));
+    if constexpr (kLanes == 48)
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + 32),
+                       _mm_and_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(src + 32)), k1));
+  }
+}
+#endif
 }  // namespace
 
 // Rows row0 .. row0 + n - 1 of every column of one slot at one scale, as
@@ -137,6 +169,24 @@ struct MultiscaleSlices::ColumnReader {
     if (lo < hi) std::memcpy(dst + (lo - row0), column(col) + lo, static_cast<size_t>(hi - lo));
     return false;
   }
+  // Columns first .. first + count - 1 into dst[0 ..], as read() would copy
+  // them, when they and their rows all lie inside the array (the usual
+  // case); false, and nothing copied, otherwise. One source pointer stepped
+  // by a column: read()'s per-column range test and address arithmetic
+  // were most of read_patch's instructions.
+  bool read_run(uint32_t first, int count, uint8_t (*__restrict dst)[kLanes]) const {
+    if (!rows_inside || first + static_cast<uint32_t>(count) > width) return false;
+    const uint8_t* __restrict src = column(first) + row0;
+#if defined(EDFLOW_SLICE_COPY_AVX2)
+    if (g_avx2) {
+      copy_columns_avx2<kLanes>(src, static_cast<size_t>(height), count, dst[0], keep);
+      return true;
+    }
+#endif
+    for (int c = 0; c < count; ++c, src += height)
+      for (int j = 0; j < kLanes; ++j) dst[c][j] = src[j] & keep[j];
+    return true;
+  }
 };
 
 void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, uint32_t y,
@@ -147,6 +197,16 @@ void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, u
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
   if (!rb.rows_inside) return;
+  const uint32_t first = ref_column(scale, xs - h);
+  if (ref_column(scale, xs - h + block - 1) == first + static_cast<uint32_t>(block - 1) &&
+      first + static_cast<uint32_t>(block) <= rb.width) {  // successive columns, as read_run
+    const uint8_t* p = rb.column(first) + rb.row0;
+    for (int kx = 0; kx < block; ++kx, p += rb.height) {
+      __builtin_prefetch(p);
+      __builtin_prefetch(p + block - 1);
+    }
+    return;
+  }
   for (int kx = 0; kx < block; ++kx) {
     const uint32_t col = ref_column(scale, xs - h + kx);
     if (col >= rb.width) continue;
@@ -180,11 +240,20 @@ void MultiscaleSlices::read_patch(int scale, uint8_t ref_slot, uint8_t tag_slot,
   const uint32_t mask = geo_.address_mask();
   const int xs = static_cast<int>((x & mask) >> scale), ys = static_cast<int>((y & mask) >> scale);
   bool ok = true;
+  // Each block's columns are successive slice columns unless the address
+  // wraps (at most once in a block): then the first and last are b - 1
+  // apart, and read_run copies them all when they are inside.
   const ColumnReader<MatchPatch::kRefStride> rb(*this, scale, ref_slot, ys - block / 2, block);
-  for (int kx = 0; kx < block; ++kx) ok &= rb.read(ref_column(scale, xs - h + kx), p.ref[kx]);
+  const uint32_t rb_first = ref_column(scale, xs - h);
+  if (ref_column(scale, xs - h + block - 1) != rb_first + static_cast<uint32_t>(block - 1) ||
+      !rb.read_run(rb_first, block, p.ref))
+    for (int kx = 0; kx < block; ++kx) ok &= rb.read(ref_column(scale, xs - h + kx), p.ref[kx]);
   const int yw = static_cast<int>(static_cast<uint32_t>(ys + init.dy) & mask);
   const ColumnReader<MatchPatch::kTagStride> sa(*this, scale, tag_slot, yw - h, area);
-  for (int tx = 0; tx < area; ++tx) ok &= sa.read(static_cast<uint32_t>(xs - h + tx + init.dx) & mask, p.tag[tx]);
+  const auto sa_column = [&](int tx) { return static_cast<uint32_t>(xs - h + tx + init.dx) & mask; };
+  if (sa_column(area - 1) != sa_column(0) + static_cast<uint32_t>(area - 1) ||
+      !sa.read_run(sa_column(0), area, p.tag))
+    for (int tx = 0; tx < area; ++tx) ok &= sa.read(sa_column(tx), p.tag[tx]);
   p.out_of_range = !ok;
   if (!ok) note(log, Quirk::AbmofSliceReadOutOfRange);
 }
