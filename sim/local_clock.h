@@ -77,7 +77,12 @@ class LocalClock {
   // before it, asks the kernel nothing: the quantumkeeper read
   // sc_time_stamp() on every item.
   void maybe_sync() {
-    if (now_ < next_sync_) return;  // need_sync() would say no: now_ - k + k < next_sync_
+    if (now_ < next_sync_) [[likely]] return;  // need_sync() would say no: now_ - k + k < next_sync_
+    sync_now();
+  }
+  // Out of line: inlined into a PE's item loop, its calls made the loop
+  // save and restore registers on every item.
+  [[gnu::noinline]] void sync_now() {
     const Tick k = kernel_now();
     if (now_ <= k) return;
     DeferredWakes::yielding();
@@ -108,13 +113,14 @@ class LocalClock {
     sc_core::wait(sc_core::sc_time(100, sc_core::SC_US), progress_);
   }
   void signal_progress() {
-    if (progress_wanted_) {
-      progress_wanted_ = false;
-      progress_.notify(sc_core::SC_ZERO_TIME);
-    }
+    if (progress_wanted_) [[unlikely]] notify_progress();
   }
 
  private:
+  [[gnu::noinline]] void notify_progress() {
+    progress_wanted_ = false;
+    progress_.notify(sc_core::SC_ZERO_TIME);
+  }
   static constexpr int kMaxLookaheadDepth = 256;
   // What every item reads (advance_to, maybe_sync, horizon, signal_progress)
   // first, in one line; the event (~100 bytes) after them.

@@ -108,8 +108,7 @@ class TimedFifo : public FifoBase {
   // By reference: the item is copied once, into its slot.
   Tick push(const T& item, Tick t) { return push(T(item), t); }
   Tick push(T&& item, Tick t) {
-    while (n_push_ >= n_pop_ + depth_)
-      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
+    if (n_push_ >= n_pop_ + depth_) [[unlikely]] wait_for_room();
     const Tick w = slot_free_from(std::max(t, last_push_));
     writer_blocked_.add(w - t, windowed_);
     store(std::move(item), w);
@@ -262,12 +261,9 @@ class TimedFifo : public FifoBase {
   // and returns its slot (the item still in it, to be moved out before the
   // process next yields), or nullptr at the end of the stream.
   Slot* take(Tick t) {
-    if (n_pop_ == n_push_) {
+    if (n_pop_ == n_push_) [[unlikely]] {
       if (closed_) return nullptr;
-      reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_)
-        wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
-      reader_->set_awaiting(nullptr);
+      wait_for_item();
       if (n_pop_ == n_push_) return nullptr;
     }
     Slot& s = slot(n_pop_);
@@ -277,12 +273,7 @@ class TimedFifo : public FifoBase {
     last_pop_ = r;
     ++n_pop_;
     pops_.add(1, windowed_);
-    if (writer_waiting_) {
-      // A writer woken now could write a batch (deferred_wakes.h).
-      if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
-        notify(pop_event_, writer_waiting_);
-      else defer_wake();
-    }
+    if (writer_waiting_) [[unlikely]] wake_writer();
     reader_->signal_progress();
     maybe_account();
     return &s;
@@ -304,11 +295,7 @@ class TimedFifo : public FifoBase {
     last_push_ = w;
     ++n_push_;
     pushes_.add(1, windowed_);
-    if (reader_waiting_) {
-      if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
-        notify(push_event_, reader_waiting_);
-      else defer_wake();
-    }
+    if (reader_waiting_) [[unlikely]] wake_reader();
     writer_->signal_progress();
     maybe_account();
   }
@@ -322,13 +309,22 @@ class TimedFifo : public FifoBase {
   // overwritten only by the item ring-size later (see account_batch()).
   void account(bool all) {
     merge_pending();
-    // Now at most one side has times pending.
-    while (acct_r_ < n_pop_ &&
-           (all || writer_done() || writer_->horizon() >= slot(acct_r_).read))
-      apply(slot(acct_r_++).read, false);
-    while (acct_w_ < n_push_ &&
-           (all || reader_->finished() || reader_->horizon() > slot(acct_w_).written))
-      apply(slot(acct_w_++).written, true);
+    // Now at most one side has times pending. The other side's horizon is
+    // asked once per side, not once per pending time: adding times changes
+    // nothing it depends on, and it walks the lookahead chain (through a
+    // stage chain's inner FIFOs, up to its head).
+    if (acct_r_ < n_pop_) {
+      const bool any = all || writer_done();
+      const Tick h = any ? kNever : writer_->horizon();
+      while (acct_r_ < n_pop_ && (any || h >= slot(acct_r_).read))
+        apply(slot(acct_r_++).read, false);
+    }
+    if (acct_w_ < n_push_) {
+      const bool any = all || reader_->finished();
+      const Tick h = any ? kNever : reader_->horizon();
+      while (acct_w_ < n_push_ && (any || h > slot(acct_w_).written))
+        apply(slot(acct_w_++).written, true);
+    }
   }
   // While both sides have times pending the earlier goes in, whatever the
   // horizons. The level, the time and the positions are kept in locals: the
@@ -424,6 +420,31 @@ class TimedFifo : public FifoBase {
       if (slot(mid).read <= t) lo = mid + 1; else hi = mid;
     }
     return lo;
+  }
+
+  // The blocking and waking halves of push() and take(), out of line: a
+  // write or read that neither waits nor wakes (every one inside a stage
+  // chain) then keeps fewer registers live, and saves and restores fewer.
+  [[gnu::noinline]] void wait_for_room() {
+    while (n_push_ >= n_pop_ + depth_)
+      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
+  }
+  [[gnu::noinline]] void wait_for_item() {
+    reader_->set_awaiting(this);
+    while (n_pop_ == n_push_ && !closed_)
+      wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
+    reader_->set_awaiting(nullptr);
+  }
+  // A reader woken now could read a batch, a writer write one (deferred_wakes.h).
+  [[gnu::noinline]] void wake_reader() {
+    if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
+      notify(push_event_, reader_waiting_);
+    else defer_wake();
+  }
+  [[gnu::noinline]] void wake_writer() {
+    if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
+      notify(pop_event_, writer_waiting_);
+    else defer_wake();
   }
 
   // Blocks on ev until notify() clears the flag; the flag and the time are
