@@ -309,21 +309,39 @@ class TimedFifo : public FifoBase {
   // overwritten only by the item ring-size later (see account_batch()).
   void account(bool all) {
     merge_pending();
-    // Now at most one side has times pending. The other side's horizon is
-    // asked once per side, not once per pending time: adding times changes
-    // nothing it depends on, and it walks the lookahead chain (through a
-    // stage chain's inner FIFOs, up to its head).
+    // Now at most one side has times pending. They go in while the other
+    // side's horizon is past them (a read: not before it). Its local time,
+    // never above its horizon, often says so already; the horizon itself
+    // walks the lookahead chain (through a stage chain's inner FIFOs, up
+    // to its head), so it is asked at most once per side: adding times
+    // changes nothing it depends on.
     if (acct_r_ < n_pop_) {
       const bool any = all || writer_done();
-      const Tick h = any ? kNever : writer_->horizon();
-      while (acct_r_ < n_pop_ && (any || h >= slot(acct_r_).read))
-        apply(slot(acct_r_++).read, false);
+      Tick h = any ? kNever : writer_->now();  // <= its horizon: walked only if not enough
+      bool walked = false;
+      while (acct_r_ < n_pop_) {
+        const Tick t = slot(acct_r_).read;
+        if (!any && !(h >= t)) {
+          if (walked || !((h = writer_->horizon()) >= t)) break;
+          walked = true;
+        }
+        apply(t, false);
+        ++acct_r_;
+      }
     }
     if (acct_w_ < n_push_) {
       const bool any = all || reader_->finished();
-      const Tick h = any ? kNever : reader_->horizon();
-      while (acct_w_ < n_push_ && (any || h > slot(acct_w_).written))
-        apply(slot(acct_w_++).written, true);
+      Tick h = any ? kNever : reader_->now();
+      bool walked = false;
+      while (acct_w_ < n_push_) {
+        const Tick t = slot(acct_w_).written;
+        if (!any && !(h > t)) {
+          if (walked || !((h = reader_->horizon()) > t)) break;
+          walked = true;
+        }
+        apply(t, true);
+        ++acct_w_;
+      }
     }
   }
   // While both sides have times pending the earlier goes in, whatever the
@@ -336,18 +354,25 @@ class TimedFifo : public FifoBase {
     uint64_t iw = acct_w_, ir = acct_r_;
     size_t level = level_;
     Tick at = acct_time_;
-    while (iw < nw && ir < nr) {
-      const Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
-      const bool read = tr <= tw;
-      const Tick t = read ? tr : tw;
-      occupancy_.add(level, t - at);
-      at = t;
-      if (read) {
-        --level;
-        ++ir;
-      } else {
-        ++level;
-        ++iw;
+    // The next write and read time are kept, and only the one that went
+    // in is loaded again: with both loaded (and the earlier chosen) on
+    // every step the loop was ~20 instructions per time, two per hop.
+    if (iw < nw && ir < nr) {
+      Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
+      for (;;) {
+        if (tr <= tw) {  // reads first at equal times
+          occupancy_.add(level, tr - at);
+          at = tr;
+          --level;
+          if (++ir == nr) break;
+          tr = ring[ir & mask].read;
+        } else {
+          occupancy_.add(level, tw - at);
+          at = tw;
+          ++level;
+          if (++iw == nw) break;
+          tw = ring[iw & mask].written;
+        }
       }
     }
     acct_w_ = iw;
