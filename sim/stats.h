@@ -74,14 +74,12 @@ class Counter : public Stat {
 // counts, so percentiles are exact. Reported values are raw / scale (for
 // example ticks / clock period = cycles). The number of samples and the
 // least and greatest are read from the counts when reported, not kept up
-// to date per sample (every PE samples twice per item).
+// to date per sample (every PE samples twice per item), and so is the sum
+// for the mean: the sum of the samples is that of value times count.
 class Distribution : public Stat {
  public:
   explicit Distribution(double scale) : scale_(scale) {}
-  void sample(uint64_t v) {
-    sum_ += v;
-    values_.add(v);
-  }
+  void sample(uint64_t v) { values_.add(v); }
   uint64_t count() const { return values_.total(); }
   double mean() const { return mean_of(count()); }
   double min() const { return values_.min() / scale_; }  // 0 if empty
@@ -93,10 +91,15 @@ class Distribution : public Stat {
 
  private:
   double mean_of(uint64_t count) const {
-    return count ? static_cast<double>(sum_) / count / scale_ : 0.0;
+    return count ? static_cast<double>(sum()) / count / scale_ : 0.0;
   }
-  // sample()'s fields first (values_ starts with its own hot ones).
-  unsigned __int128 sum_ = 0;
+  // The sum of the samples (modulo 2^128, as a running sum would be): per
+  // sample it was a 128-bit add to memory, two per PE and item.
+  unsigned __int128 sum() const {
+    unsigned __int128 s = 0;
+    values_.for_each([&](uint64_t v, uint64_t n) { s += static_cast<unsigned __int128>(v) * n; });
+    return s;
+  }
   GridValueCounts values_;
   double scale_;
 };

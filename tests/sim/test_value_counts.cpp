@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <map>
 #include <random>
+#include <string>
 
 #include "sim/stats.h"
 #include "sim/value_counts.h"
@@ -177,4 +178,31 @@ TEST(ValueCounts, DistributionPercentilesComeFromTheExactCounts) {
   e.sample(UINT64_MAX);
   EXPECT_EQ(e.min(), 0.0);
   EXPECT_DOUBLE_EQ(e.max(), UINT64_MAX / 10'000.0);
+}
+
+// A Distribution keeps no running sum: its mean's sum is read from the
+// counts (value times count, modulo 2^128 as a running sum). The same
+// double as the running sum's, for samples on the grid, off it, beyond the
+// array and large enough that the sum needs more than 64 bits.
+TEST(ValueCounts, DistributionMeanEqualsTheRunningSums) {
+  std::mt19937_64 rng(11);
+  StatGroup g("test.value_counts.mean");
+  for (int run = 0; run < 4; ++run) {
+    Distribution& d = g.distribution("d" + std::to_string(run), "cycles", "", 10'000.0);
+    unsigned __int128 sum = 0;
+    uint64_t n = 0;
+    EXPECT_EQ(d.mean(), 0.0);
+    for (int i = 0; i < 20'000; ++i) {
+      const uint64_t r = rng() % 100;
+      uint64_t v = (1 + rng() % 8) * 10'000;                  // on the grid
+      if (r < 10) v = rng() % 5'000'000;                        // off it
+      else if (r < 12) v = (2000 + rng() % 100) * 10'000;       // beyond the array
+      else if (run == 3 && r < 14) v = UINT64_MAX - rng() % 7;  // a sum past 64 bits
+      d.sample(v);
+      sum += v;
+      ++n;
+    }
+    EXPECT_EQ(d.count(), n);
+    EXPECT_EQ(d.mean(), static_cast<double>(sum) / n / 10'000.0) << "run " << run;
+  }
 }
