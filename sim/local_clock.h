@@ -58,6 +58,16 @@ class LocalClock {
     }
   }
   void advance_by(Tick dt) { advance_to(now_ + dt); }
+  // advance_to(t), then maybe_sync(), with every call in tail position:
+  // the common case (no waiter, before the sync point) needs no registers
+  // saved (Pe::retire_after, once per PE and item).
+  void advance_and_sync(Tick t) {
+    if (t > now_) {
+      now_ = t;
+      if (progress_wanted_) [[unlikely]] return notify_and_sync();
+    }
+    if (now_ >= next_sync_) [[unlikely]] return sync_now();
+  }
 
   // Called when the process is done: its horizon becomes infinite.
   void finish() {
@@ -120,6 +130,10 @@ class LocalClock {
   [[gnu::noinline]] void notify_progress() {
     progress_wanted_ = false;
     progress_.notify(sc_core::SC_ZERO_TIME);
+  }
+  [[gnu::noinline]] void notify_and_sync() {
+    notify_progress();
+    maybe_sync();
   }
   static constexpr int kMaxLookaheadDepth = 256;
   // What every item reads (advance_to, maybe_sync, horizon, signal_progress)

@@ -104,15 +104,20 @@ class Pe : public sc_core::sc_module {
   // the stalls it suffered. Yields to the kernel if a quantum ahead.
   void retire(uint64_t ii_cycles) { retire_after(cycles(ii_cycles)); }
   // The same with the initiation interval in ticks (links timed by bandwidth).
+  // The common case (windows off, an II on its distribution's grid) makes
+  // no call but in tail position, so it saves no registers (they were 14
+  // of its ~45 instructions); anything else takes retire_slow(), the
+  // simple form.
   void retire_after(Tick ii) {
-    if (has_accepted_) ii_.sample(accept_ - prev_accept_);
-    has_accepted_ = true;
-    prev_accept_ = accept_;
-    const Tick next = accept_ + ii + stall_;
-    count(busy_, ii);
-    count(backpressure_, stall_);
-    clock_.advance_to(next);
-    clock_.maybe_sync();
+    if (!windowed_ && (!has_accepted_ || ii_.sample_fast(accept_ - prev_accept_))) [[likely]] {
+      has_accepted_ = true;
+      prev_accept_ = accept_;
+      const Tick next = accept_ + ii + stall_;
+      busy_.add(ii, false);
+      backpressure_.add(stall_, false);
+      return clock_.advance_and_sync(next);
+    }
+    retire_slow(ii);
   }
 
   // No more input: closes the outputs and gives an infinite horizon.
@@ -144,6 +149,17 @@ class Pe : public sc_core::sc_module {
     count(items_in_, 1);
   }
   Tick last_out_time() const { return accept_ + stall_; }
+  // retire_after() as defined (its II not counted yet).
+  [[gnu::noinline]] void retire_slow(Tick ii) {
+    if (has_accepted_) ii_.sample(accept_ - prev_accept_);
+    has_accepted_ = true;
+    prev_accept_ = accept_;
+    const Tick next = accept_ + ii + stall_;
+    count(busy_, ii);
+    count(backpressure_, stall_);
+    clock_.advance_to(next);
+    clock_.maybe_sync();
+  }
 
   const ClockDomain& clk_;
   StatGroup stats_;

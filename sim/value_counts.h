@@ -92,6 +92,13 @@ class GridValueCounts {
   static constexpr size_t kLearnLookups = 4096;
 
   void add(uint64_t v) {
+    if (!add_fast(v)) [[unlikely]] add_slow(v);
+  }
+  // add() in two halves, for a caller that keeps the slow one off its hot
+  // path (Pe::retire_after): add_fast counts v if it is on the grid or
+  // repeats the last value counted in the table; else it counts nothing
+  // and returns false, and add_slow(v) must count it.
+  bool add_fast(uint64_t v) {
     // v is on the grid iff rotr(v * inverse, shift) <= UINT64_MAX / step,
     // with step = odd << shift and inverse the odd part's inverse mod 2^64;
     // the rotation is then v / step exactly (Hacker's Delight 10-17, the
@@ -105,9 +112,26 @@ class GridValueCounts {
     const uint64_t k = std::rotr(v * inverse_, static_cast<int>(shift_));
     if (k < dense_size_) {
       ++dense_[k];
+      return true;
+    }
+    if (v == last_value_ && last_count_) {
+      ++*last_count_;  // runs of one value skip the lookup
+      return true;
+    }
+    return false;
+  }
+  // Out of line: inlined, the table's probe loop and growth made every
+  // sampling PE's item loop save and restore registers.
+  [[gnu::noinline]] void add_slow(uint64_t v) {
+    const size_t known = sparse_.size();
+    last_value_ = v;
+    last_count_ = sparse_.add(v);
+    if (sparse_.size() == known) {  // not a new value
+      if (step_ == 0 && ++lookups_ >= kLearnLookups) learn();
       return;
     }
-    add_sparse(v);
+    if (step_ == 0 ? sparse_.size() >= kLearnValues : v < dense_end_ && ++off_grid_ >= kLearnValues)
+      learn();
   }
 
   uint64_t step() const { return step_; }
@@ -145,22 +169,6 @@ class GridValueCounts {
   }
 
  private:
-  void add_sparse(uint64_t v) {
-    if (v == last_value_ && last_count_) {
-      ++*last_count_;  // runs of one value skip the lookup
-      return;
-    }
-    const size_t known = sparse_.size();
-    last_value_ = v;
-    last_count_ = sparse_.add(v);
-    if (sparse_.size() == known) {  // not a new value
-      if (step_ == 0 && ++lookups_ >= kLearnLookups) learn();
-      return;
-    }
-    if (step_ == 0 ? sparse_.size() >= kLearnValues : v < dense_end_ && ++off_grid_ >= kLearnValues)
-      learn();
-  }
-
   // Sets the step to the common divisor of the current one and of the
   // table's values below the array's end (all of them the first time),
   // and redistributes every count.
