@@ -43,8 +43,13 @@ StageChain::StageChain(std::vector<StageBase*> stages) : stages_(std::move(stage
 
 void StageChain::run() {
   StageBase& head = *stages_.front();
+  // The stages in locals: read through the member, the vector's ends were
+  // loaded again after every (virtual) step, 12 instructions per stage and
+  // item where 8 do.
+  StageBase* const* const stages = stages_.data();
+  const size_t n = stages_.size();
   while (head.chain_step())
-    for (size_t k = 1; k < stages_.size() && stages_[k]->chain_step(); ++k) {
+    for (size_t k = 1; k < n && stages[k]->chain_step(); ++k) {
     }
   for (size_t k = 1; k < stages_.size(); ++k) {
     StageBase& s = *stages_[k];
