@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <map>
 #include <random>
-#include <string>
 
 #include "sim/stats.h"
 #include "sim/value_counts.h"
@@ -187,8 +186,9 @@ TEST(ValueCounts, DistributionPercentilesComeFromTheExactCounts) {
 TEST(ValueCounts, DistributionMeanEqualsTheRunningSums) {
   std::mt19937_64 rng(11);
   StatGroup g("test.value_counts.mean");
+  const char* const names[] = {"d0", "d1", "d2", "d3"};
   for (int run = 0; run < 4; ++run) {
-    Distribution& d = g.distribution("d" + std::to_string(run), "cycles", "", 10'000.0);
+    Distribution& d = g.distribution(names[run], "cycles", "", 10'000.0);
     unsigned __int128 sum = 0;
     uint64_t n = 0;
     EXPECT_EQ(d.mean(), 0.0);
