@@ -108,8 +108,7 @@ class TimedFifo : public FifoBase {
   // By reference: the item is copied once, into its slot.
   Tick push(const T& item, Tick t) { return push(T(item), t); }
   Tick push(T&& item, Tick t) {
-    while (n_push_ >= n_pop_ + depth_)
-      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
+    if (n_push_ >= n_pop_ + depth_) [[unlikely]] wait_for_room();
     const Tick w = slot_free_from(std::max(t, last_push_));
     writer_blocked_.add(w - t, windowed_);
     store(std::move(item), w);
@@ -262,12 +261,9 @@ class TimedFifo : public FifoBase {
   // and returns its slot (the item still in it, to be moved out before the
   // process next yields), or nullptr at the end of the stream.
   Slot* take(Tick t) {
-    if (n_pop_ == n_push_) {
+    if (n_pop_ == n_push_) [[unlikely]] {
       if (closed_) return nullptr;
-      reader_->set_awaiting(this);
-      while (n_pop_ == n_push_ && !closed_)
-        wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
-      reader_->set_awaiting(nullptr);
+      wait_for_item();
       if (n_pop_ == n_push_) return nullptr;
     }
     Slot& s = slot(n_pop_);
@@ -277,12 +273,7 @@ class TimedFifo : public FifoBase {
     last_pop_ = r;
     ++n_pop_;
     pops_.add(1, windowed_);
-    if (writer_waiting_) {
-      // A writer woken now could write a batch (deferred_wakes.h).
-      if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
-        notify(pop_event_, writer_waiting_);
-      else defer_wake();
-    }
+    if (writer_waiting_) [[unlikely]] wake_writer();
     reader_->signal_progress();
     maybe_account();
     return &s;
@@ -304,11 +295,7 @@ class TimedFifo : public FifoBase {
     last_push_ = w;
     ++n_push_;
     pushes_.add(1, windowed_);
-    if (reader_waiting_) {
-      if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
-        notify(push_event_, reader_waiting_);
-      else defer_wake();
-    }
+    if (reader_waiting_) [[unlikely]] wake_reader();
     writer_->signal_progress();
     maybe_account();
   }
@@ -322,13 +309,40 @@ class TimedFifo : public FifoBase {
   // overwritten only by the item ring-size later (see account_batch()).
   void account(bool all) {
     merge_pending();
-    // Now at most one side has times pending.
-    while (acct_r_ < n_pop_ &&
-           (all || writer_done() || writer_->horizon() >= slot(acct_r_).read))
-      apply(slot(acct_r_++).read, false);
-    while (acct_w_ < n_push_ &&
-           (all || reader_->finished() || reader_->horizon() > slot(acct_w_).written))
-      apply(slot(acct_w_++).written, true);
+    // Now at most one side has times pending. They go in while the other
+    // side's horizon is past them (a read: not before it). Its local time,
+    // never above its horizon, often says so already; the horizon itself
+    // walks the lookahead chain (through a stage chain's inner FIFOs, up
+    // to its head), so it is asked at most once per side: adding times
+    // changes nothing it depends on.
+    if (acct_r_ < n_pop_) {
+      const bool any = all || writer_done();
+      Tick h = any ? kNever : writer_->now();  // <= its horizon: walked only if not enough
+      bool walked = false;
+      while (acct_r_ < n_pop_) {
+        const Tick t = slot(acct_r_).read;
+        if (!any && !(h >= t)) {
+          if (walked || !((h = writer_->horizon()) >= t)) break;
+          walked = true;
+        }
+        apply(t, false);
+        ++acct_r_;
+      }
+    }
+    if (acct_w_ < n_push_) {
+      const bool any = all || reader_->finished();
+      Tick h = any ? kNever : reader_->now();
+      bool walked = false;
+      while (acct_w_ < n_push_) {
+        const Tick t = slot(acct_w_).written;
+        if (!any && !(h > t)) {
+          if (walked || !((h = reader_->horizon()) > t)) break;
+          walked = true;
+        }
+        apply(t, true);
+        ++acct_w_;
+      }
+    }
   }
   // While both sides have times pending the earlier goes in, whatever the
   // horizons. The level, the time and the positions are kept in locals: the
@@ -340,18 +354,25 @@ class TimedFifo : public FifoBase {
     uint64_t iw = acct_w_, ir = acct_r_;
     size_t level = level_;
     Tick at = acct_time_;
-    while (iw < nw && ir < nr) {
-      const Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
-      const bool read = tr <= tw;
-      const Tick t = read ? tr : tw;
-      occupancy_.add(level, t - at);
-      at = t;
-      if (read) {
-        --level;
-        ++ir;
-      } else {
-        ++level;
-        ++iw;
+    // The next write and read time are kept, and only the one that went
+    // in is loaded again: with both loaded (and the earlier chosen) on
+    // every step the loop was ~20 instructions per time, two per hop.
+    if (iw < nw && ir < nr) {
+      Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
+      for (;;) {
+        if (tr <= tw) {  // reads first at equal times
+          occupancy_.add(level, tr - at);
+          at = tr;
+          --level;
+          if (++ir == nr) break;
+          tr = ring[ir & mask].read;
+        } else {
+          occupancy_.add(level, tw - at);
+          at = tw;
+          ++level;
+          if (++iw == nw) break;
+          tw = ring[iw & mask].written;
+        }
       }
     }
     acct_w_ = iw;
@@ -424,6 +445,31 @@ class TimedFifo : public FifoBase {
       if (slot(mid).read <= t) lo = mid + 1; else hi = mid;
     }
     return lo;
+  }
+
+  // The blocking and waking halves of push() and take(), out of line: a
+  // write or read that neither waits nor wakes (every one inside a stage
+  // chain) then keeps fewer registers live, and saves and restores fewer.
+  [[gnu::noinline]] void wait_for_room() {
+    while (n_push_ >= n_pop_ + depth_)
+      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
+  }
+  [[gnu::noinline]] void wait_for_item() {
+    reader_->set_awaiting(this);
+    while (n_pop_ == n_push_ && !closed_)
+      wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
+    reader_->set_awaiting(nullptr);
+  }
+  // A reader woken now could read a batch, a writer write one (deferred_wakes.h).
+  [[gnu::noinline]] void wake_reader() {
+    if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
+      notify(push_event_, reader_waiting_);
+    else defer_wake();
+  }
+  [[gnu::noinline]] void wake_writer() {
+    if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
+      notify(pop_event_, writer_waiting_);
+    else defer_wake();
   }
 
   // Blocks on ev until notify() clears the flag; the flag and the time are
