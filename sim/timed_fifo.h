@@ -203,6 +203,18 @@ class TimedFifo : public FifoBase {
   // flag: the writer pauses until then. kNever if the reader stopped.
   Tick when_level_at_most(size_t limit, Tick from) {
     from = std::max(from, last_push_);
+    // The flag is mostly clear at once: within the limit already and no read
+    // after `from` (reads only go up), so the level at `from` is the unread
+    // count. A subset of the cases in which the search returns `from`; kept
+    // here so that the check inlines into the writer's loop (the search's
+    // call was ~50 instructions per item for the output packer and the
+    // multiplexer).
+    if (limit >= depth_ || (n_push_ - n_pop_ <= limit && last_pop_ <= from)) return from;
+    return when_level_at_most_search(limit, from);
+  }
+  // The same without the inline case (tests compare the two).
+  [[gnu::noinline]] Tick when_level_at_most_search(size_t limit, Tick from) {
+    from = std::max(from, last_push_);
     if (limit >= depth_) return from;
     for (;;) {
       const uint64_t unread = n_push_ - n_pop_;

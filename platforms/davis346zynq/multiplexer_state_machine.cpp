@@ -1,6 +1,5 @@
 #include "platforms/davis346zynq/multiplexer_state_machine.h"
 
-#include "platforms/davis346zynq/full_flag.h"
 
 namespace edflow::davis {
 
@@ -32,10 +31,7 @@ void MultiplexerStateMachine::attach_playback(sim::TimedFifo<PlaybackItem>& play
 void MultiplexerStateMachine::run() {
   if (playback_in_) return run_switch();
   for (;;) {
-    // The full flag is mostly clear at once (full_flag.h); += 0 as the pause
-    // would add, for the counter's windows.
-    if (level_surely_at_most(out_, throttle_level_, ready())) throttled_ += 0;
-    else throttled_ += pause_until_level_at_most(out_, throttle_level_);
+    throttled_ += pause_until_level_at_most(out_, throttle_level_);
     auto e = accept(in_);
     if (!e) break;
     pe::TokenRef tok = tokens_.make();

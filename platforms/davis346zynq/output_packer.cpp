@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "platforms/davis346zynq/full_flag.h"
 #include "reference/golden_row.h"
 
 namespace edflow::davis {
@@ -36,10 +35,7 @@ void OutputPacker::run() {
   const auto throttle = static_cast<size_t>(cfg_.throttle_level.get());
   for (;;) {
     if (!drop) {
-      // The full flag is mostly clear at once (full_flag.h); += 0 as the
-      // pause would add, for the counter's windows.
-      if (level_surely_at_most(usb_, throttle, ready())) throttled_ += 0;
-      else throttled_ += pause_until_level_at_most(usb_, throttle);
+      throttled_ += pause_until_level_at_most(usb_, throttle);
     }
     auto ref = accept(in_);
     if (!ref) break;

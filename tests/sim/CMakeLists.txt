@@ -3,5 +3,6 @@ edflow_add_test(sim_decoupling_test SOURCES decoupling_test.cpp LIBS edflow_sim 
 edflow_add_test(sim_stat_windows_test SOURCES test_stat_windows.cpp LIBS edflow_sim)
 edflow_add_test(sim_value_counts_test SOURCES test_value_counts.cpp LIBS edflow_sim)
 edflow_add_test(sim_fifo_level_queries_test SOURCES fifo_level_queries_test.cpp LIBS edflow_sim edflow_test_support)
+edflow_add_test(sim_fifo_full_flag_test SOURCES fifo_full_flag_test.cpp LIBS edflow_sim edflow_test_support)
 edflow_add_test(sim_level_histogram_test SOURCES test_level_histogram.cpp LIBS edflow_sim)
 edflow_add_test(sim_pe_windows_test SOURCES pe_windows_test.cpp LIBS edflow_sim edflow_test_support)

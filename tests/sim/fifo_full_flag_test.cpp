@@ -1,16 +1,15 @@
-// The programmable full flag's shortcut (platforms/davis346zynq/full_flag.h)
-// against the FIFO's own answer: whenever level_surely_at_most says the level
-// at t is at most the limit, when_level_at_most must answer t itself (no
-// pause). A writer in bursts and a reader with an uneven II make both
-// answers vary; the run must also reach the case the shortcut leaves to the
-// search (unread count within the limit but a read after t), or the time
-// test it depends on would go unchecked.
+// The programmable full flag's inline case (TimedFifo::when_level_at_most)
+// against the FIFO's search alone (when_level_at_most_search): both must
+// give the same time before every write. A writer in bursts and a reader
+// with an uneven II make the answers vary; the run must reach the inline
+// case often, and the case it leaves to the search (unread count within the
+// limit but a read after t), or the time test it depends on would go
+// unchecked.
 #include <cstdint>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/full_flag.h"
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"
@@ -50,11 +49,12 @@ class Writer : public sim::Pe {
       t += (g.next(40) == 0 ? 300 : g.next(3)) * kCycle;
       start_item_at(t);
       const Tick at = ready();
-      const bool clear = davis::level_surely_at_most(out_, limit_, at);
       const bool within = out_.pushed() - out_.popped() <= limit_;
-      const Tick exact = out_.when_level_at_most(limit_, at);
+      const bool clear = within && out_.last_activity() <= at;  // the inline case
+      const Tick fast = out_.when_level_at_most(limit_, at);
+      const Tick exact = out_.when_level_at_most_search(limit_, at);
       said_clear += clear;
-      wrong += clear && exact != at;
+      wrong += fast != exact;
       left_to_search += !clear && within;
       paused += exact > at;
       pause_until_level_at_most(out_, limit_);
@@ -95,7 +95,7 @@ json probe(Tick quantum) {
           {"left_to_search", w.left_to_search}, {"paused", w.paused}};
 }
 
-TEST(FullFlag, ShortcutAgreesWithTheFifo) {
+TEST(FifoFullFlag, InlineCaseAgreesWithTheSearch) {
   for (Tick quantum : {Tick{0}, 100 * kCycle, 10'000 * kCycle}) {
     auto res = test::run_isolated([&] { return probe(quantum); }, 120);
     ASSERT_TRUE(res.ok) << res.error;
