@@ -32,6 +32,9 @@ class LocalClock {
 
   const std::string& owner() const { return owner_; }
   Tick now() const { return now_; }
+  // The quantumkeeper's next sync point: a batch of items that stays below
+  // it needs no sync (Pe::accept_run).
+  Tick next_sync() const { return next_sync_; }
 
   // The earliest time this process can act again. While it is blocked
   // reading an empty FIFO it cannot act before that FIFO's next item

@@ -120,6 +120,35 @@ class Pe : public sc_core::sc_module {
     retire_slow(ii);
   }
 
+  // accept(in) and retire_after(ii) for each item of the run already in
+  // `in` (TimedFifo::take_written_run), the items into out[0, max): the
+  // same times and counts as item by item, kept in locals and stored once;
+  // a run that would reach the sync point stops before it, for accept()
+  // to go on. After an item accepted and retired as usual (its II sample
+  // needs the one before). Returns how many were taken.
+  template <class T>
+  size_t accept_run(TimedFifo<T>& in, T* out, size_t max, Tick ii) {
+    if (windowed_ || !has_accepted_) return 0;
+    Tick t = ready(), prev = accept_, starved = 0;
+    const size_t k = in.take_written_run(t, ii, max, clock_.next_sync(),
+                                         [&](T&& item, Tick r, Tick at) {
+                                           *out++ = std::move(item);
+                                           starved += r - at;
+                                           if (!ii_.sample_fast(r - prev)) [[unlikely]]
+                                             ii_.sample_slow(r - prev);
+                                           prev = r;
+                                         });
+    if (k) {
+      starved_.add(starved, false);
+      items_in_.add(k, false);
+      busy_.add(k * ii, false);
+      accept_ = prev_accept_ = prev;
+      stall_ = 0;
+      clock_.advance_and_sync(t);  // below the sync point: lets waiters see the progress
+    }
+    return k;
+  }
+
   // No more input: closes the outputs and gives an infinite horizon.
   template <class... Fifos>
   void finish(Fifos&... outs) {

@@ -150,6 +150,51 @@ class TimedFifo : public FifoBase {
     return out;
   }
 
+  // Reads the run of items already written by the reader's time, as
+  // successive take()s of a reader whose next time is `step` after each
+  // read (a PE that accepts and retires an item per `step`, no output):
+  // item i+1 is read only if it was written by t_{i+1} = r_i + step, at
+  // r = max(t, w + latency, last read), as take() times it. Stops short of
+  // anything take() does besides the timing and the counts, for take() to
+  // do: a wait (nothing written yet), a writer to wake, the accounting
+  // batch's end, windows, and a next time at `stop_at` or later (the
+  // reader's sync point). each(item, r, t) is told of every read; t is
+  // updated to the time after the last. Returns how many were read.
+  template <class Each>
+  size_t take_written_run(Tick& t, Tick step, size_t max, Tick stop_at, Each&& each) {
+    if (writer_waiting_ || windowed_) return 0;
+    const uint64_t nw = n_push_;
+    uint64_t nr = n_pop_;
+    // The last read before the batch ends must leave the countdown above 0.
+    const size_t budget = until_account_ - 1;
+    if (max > budget) max = budget;
+    Tick now = t, last = last_pop_, starved = 0;
+    size_t k = 0;
+    while (k < max && nr < nw) {
+      Slot& s = slot(nr);
+      if (s.written > now) break;
+      const Tick r = std::max({now, s.written + latency_, last});
+      const Tick next = r + step;
+      if (next >= stop_at) break;
+      s.read = r;
+      starved += r - now;
+      each(std::move(s.item), r, now);
+      last = r;
+      now = next;
+      ++nr;
+      ++k;
+    }
+    if (k) {
+      reader_starved_.add(starved, false);
+      pops_.add(k, false);
+      last_pop_ = last;
+      n_pop_ = nr;
+      until_account_ -= k;
+      t = now;
+    }
+    return k;
+  }
+
   // The writer is done: once drained, pop() returns nullopt.
   void close(Tick t) {
     closed_ = true;

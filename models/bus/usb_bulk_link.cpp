@@ -57,6 +57,10 @@ void UsbBulkLink::run() {
   while (auto w = accept(fifo_)) {
     buf[n++] = *w;
     retire_after(word_time);
+    // The words already written by the time each could go, at once: the
+    // per-word take and retire kept their fields in memory (~118
+    // instructions per word).
+    n += accept_run(fifo_, buf + n, max_words - n, word_time);
     if (n >= max_words || fifo_.empty_at_reader(ready())) {
       end_packet(n);
       n = 0;
