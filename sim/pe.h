@@ -124,13 +124,14 @@ class Pe : public sc_core::sc_module {
   // `in` (TimedFifo::take_written_run), the items into out[0, max): the
   // same times and counts as item by item, kept in locals and stored once;
   // a run that would reach the sync point stops before it, for accept()
-  // to go on. After an item accepted and retired as usual (its II sample
-  // needs the one before). Returns how many were taken.
+  // to go on. The first item with `any_first` is taken if it is in `in`,
+  // else only if it was written by ready(). Not for the first item ever
+  // (its II sample is the first one's case). Returns how many were taken.
   template <class T>
-  size_t accept_run(TimedFifo<T>& in, T* out, size_t max, Tick ii) {
+  size_t accept_run(TimedFifo<T>& in, T* out, size_t max, Tick ii, bool any_first = false) {
     if (windowed_ || !has_accepted_) return 0;
     Tick t = ready(), prev = accept_, starved = 0;
-    const size_t k = in.take_written_run(t, ii, max, clock_.next_sync(),
+    const size_t k = in.take_written_run(t, ii, max, clock_.next_sync(), any_first,
                                          [&](T&& item, Tick r, Tick at) {
                                            *out++ = std::move(item);
                                            starved += r - at;

@@ -158,10 +158,13 @@ class TimedFifo : public FifoBase {
   // anything take() does besides the timing and the counts, for take() to
   // do: a wait (nothing written yet), a writer to wake, the accounting
   // batch's end, windows, and a next time at `stop_at` or later (the
-  // reader's sync point). each(item, r, t) is told of every read; t is
-  // updated to the time after the last. Returns how many were read.
+  // reader's sync point). With `any_first` the first item is read if it
+  // is in the FIFO at all (whenever it was written: a take() that does
+  // not wait). each(item, r, t) is told of every read; t is updated to
+  // the time after the last. Returns how many were read.
   template <class Each>
-  size_t take_written_run(Tick& t, Tick step, size_t max, Tick stop_at, Each&& each) {
+  size_t take_written_run(Tick& t, Tick step, size_t max, Tick stop_at, bool any_first,
+                          Each&& each) {
     if (writer_waiting_ || windowed_) return 0;
     const uint64_t nw = n_push_;
     uint64_t nr = n_pop_;
@@ -172,7 +175,7 @@ class TimedFifo : public FifoBase {
     size_t k = 0;
     while (k < max && nr < nw) {
       Slot& s = slot(nr);
-      if (s.written > now) break;
+      if (s.written > now && !(any_first && k == 0)) break;
       const Tick r = std::max({now, s.written + latency_, last});
       const Tick next = r + step;
       if (next >= stop_at) break;

@@ -54,13 +54,21 @@ void UsbBulkLink::run() {
   const sim::Tick word_time = 2 * ps_per_byte_;
   UsbWord* const buf = packet_.data();
   size_t n = 0;
-  while (auto w = accept(fifo_)) {
-    buf[n++] = *w;
-    retire_after(word_time);
-    // The words already written by the time each could go, at once: the
-    // per-word take and retire kept their fields in memory (~118
-    // instructions per word).
-    n += accept_run(fifo_, buf + n, max_words - n, word_time);
+  for (;;) {
+    // The words in the FIFO, at once: the per-word take and retire kept
+    // their fields in memory (~118 instructions per word). A packet's
+    // first word needs only to be in the FIFO, each further one written
+    // by the time it could go. accept() takes what the run leaves (a
+    // wait, a sync, the FIFO's accounting) and ends the stream.
+    const size_t k = accept_run(fifo_, buf + n, max_words - n, word_time, n == 0);
+    if (k) {
+      n += k;
+    } else {
+      auto w = accept(fifo_);
+      if (!w) break;
+      buf[n++] = *w;
+      retire_after(word_time);
+    }
     if (n >= max_words || fifo_.empty_at_reader(ready())) {
       end_packet(n);
       n = 0;

@@ -29,14 +29,23 @@ class PacketSinkPe : public sim::Pe {
   }
   std::vector<uint64_t> got;
   std::vector<Tick> packet_ends;
+  uint64_t runs = 0;  // accept_run calls that took items
 
  private:
   void body() {
     size_t n = 0;
-    while (auto x = accept(in_)) {
-      buf_[n++] = *x;
-      retire_after(ii_);
-      if (run_) n += accept_run(in_, buf_.data() + n, max_ - n, ii_);
+    for (;;) {
+      // With `run` a packet's first item too (any_first), as the link.
+      const size_t k = run_ ? accept_run(in_, buf_.data() + n, max_ - n, ii_, n == 0) : 0;
+      if (k) {
+        n += k;
+        ++runs;
+      } else {
+        auto x = accept(in_);
+        if (!x) break;
+        buf_[n++] = *x;
+        retire_after(ii_);
+      }
       if (n >= max_ || in_.empty_at_reader(ready())) {
         got.insert(got.end(), buf_.begin(), buf_.begin() + static_cast<ptrdiff_t>(n));
         packet_ends.push_back(ready());
@@ -89,6 +98,7 @@ json drain(const Case& c, bool run) {
   f.stats().to_json(j["fifo"]);
   sink.stats().to_json(j["sink"]);
   src.stats().to_json(j["src"]);
+  if (run) j["runs"] = sink.runs;
   return j;
 }
 
@@ -108,15 +118,22 @@ TEST(AcceptRun, SameAsItemByItem) {
       {5000, 50, 10, 4096, 5 * kCycle, kCycle / 2, 512, 10'000 * kCycle},
       {2000, 1, 3, 8, 2 * kCycle, 4 * kCycle, 3, 37 * kCycle},
       {4000, 1000, 5000, 1024, kCycle, 7 * kCycle / 3, 100, 0},
+      // Items further apart than the II: one-item packets, the next one
+      // not written yet when it could go.
+      {3000, 1, 10, 4096, kCycle, kCycle, 64, 500 * kCycle},
+      {3000, 2, 12, 4096, 0, kCycle, 64, 500 * kCycle},
   };
-  uint64_t packets_with_runs = 0;
   for (const Case& c : cases) {
     const json simple = isolated([&] { return drain(c, false); });
-    const json fast = isolated([&] { return drain(c, true); });
+    json fast = isolated([&] { return drain(c, true); });
     ASSERT_FALSE(simple["deadlock"].get<bool>());
     EXPECT_EQ(simple["got"].size(), c.n);
+    // The runs were taken, not only single items by accept() (with quantum
+    // 0 every item is at a sync point: accept() takes them all).
+    if (c.quantum > 0) {
+      EXPECT_GT(fast["runs"].get<uint64_t>(), 50u) << "case n=" << c.n;
+    }
+    fast.erase("runs");
     EXPECT_EQ(fast, simple) << "case n=" << c.n << " burst=" << c.burst << " max=" << c.max;
-    packets_with_runs += c.n - simple["packet_ends"].size();
   }
-  EXPECT_GT(packets_with_runs, 1000u);  // the runs were taken, not only single items
 }
