@@ -550,11 +550,37 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
   }
 }
 
-// The low 32 bits of lanes 0-6.
+// The low 32 bits of lanes 0-6: one narrowing move and a masked store (the
+// store through memory and 7 scalar copies were ~15 instructions, 3 times
+// per x offset).
 EDFLOW_AVX512 EDFLOW_INLINE void store7(__m512i v, uint32_t out[kOffsets]) {
-  alignas(64) uint64_t t[8];
-  _mm512_store_si512(t, v);
-  for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(t[l]);
+  _mm256_mask_storeu_epi32(out, kYLanes, _mm512_maskz_cvtepi64_epi32(kYLanes, v));
+}
+
+// Offsets l, l + 1 in the low and high dwords of each 64-bit lane. (The
+// zero-masking forms here and below, all lanes kept: see kYLanes.)
+EDFLOW_AVX512 EDFLOW_INLINE __m512i pack_pair(__m512i lo, __m512i hi) {
+  return _mm512_or_si512(lo, _mm512_maskz_slli_epi64(0xff, hi, 32));
+}
+// Per 128-bit lane: the dwords of 4 offsets summed over its 2 qwords.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i fold_pairs(__m512i s01, __m512i s23) {
+  return _mm512_add_epi32(_mm512_maskz_unpacklo_epi64(0xff, s01, s23), _mm512_maskz_unpackhi_epi64(0xff, s01, s23));
+}
+
+// The 7 totals of accumulators of 8 64-bit partial sums each (< 2^32): a
+// sum tree across the registers, 4 levels of shuffles and adds for all 7
+// (the 128-bit extracts and reduce7 were ~40 instructions per x offset,
+// as many as the SADs themselves at b = 7).
+EDFLOW_AVX512 EDFLOW_INLINE void reduce7_avx512(const __m512i a[kOffsets], uint32_t out[kOffsets]) {
+  const __m512i lo = fold_pairs(pack_pair(a[0], a[1]), pack_pair(a[2], a[3]));  // offsets 0-3
+  const __m512i hi = fold_pairs(pack_pair(a[4], a[5]), a[6]);                    // offsets 4-6
+  // 128-bit lanes: lo 0 + 1, lo 2 + 3, hi 0 + 1, hi 2 + 3.
+  const __m512i x = _mm512_add_epi32(_mm512_maskz_shuffle_i64x2(0xff, lo, hi, _MM_SHUFFLE(2, 0, 2, 0)),
+                                     _mm512_maskz_shuffle_i64x2(0xff, lo, hi, _MM_SHUFFLE(3, 1, 3, 1)));
+  // Lane 0: offsets 0-3 summed; lane 2: offsets 4-6.
+  const __m512i y = _mm512_add_epi32(x, _mm512_maskz_shuffle_i64x2(0xff, x, x, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m512i t = _mm512_maskz_shuffle_i64x2(0xff, y, y, _MM_SHUFFLE(2, 0, 2, 0));
+  _mm256_mask_storeu_epi32(out, kYLanes, _mm512_maskz_extracti64x4_epi64(0xff, t, 0));
 }
 
 // tag_counts with the 7 y offsets in the lanes of one register.
@@ -582,6 +608,29 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_overlap_avx512(const Shifted<kLanes>& q, in
   *ov = _mm512_add_epi64(*ov, _mm512_popcnt_epi64(_mm512_and_si512(r, t)));
 }
 
+// Column group g of RB against SA columns g kCols + i ..: its overlap
+// words (kPack divides kCols: unrolled, no loop of their own; the 32
+// registers hold them beside the 7 accumulators) and 7 SADs; unmasked
+// (kMasked false), the window is vpsadbw's memory operand.
+template <int kLanes, bool kMasked>
+EDFLOW_AVX512 EDFLOW_INLINE void add_group(const Shifted<kLanes>& q, int b, int g, int i, __mmask64 k,
+                                           __m512i acc[kOffsets], __m512i* ov) {
+  constexpr int kCols = Shifted<kLanes>::kCols, kPack = Shifted<kLanes>::kPack;
+  static_assert(kCols % kPack == 0);
+  for (int j = 0; j < kCols / kPack; ++j)
+    if (j == 0 || g * kCols + j * kPack < b) add_overlap_avx512(q, g * (kCols / kPack) + j, i, ov);
+  const __m512i r = _mm512_load_si512(q.ref + g * 64);
+  const int at = (g * kCols + i) * kLanes;
+  for (int l = 0; l < kOffsets; ++l) {
+    __m512i v;
+    if constexpr (kMasked)
+      v = _mm512_maskz_loadu_epi8(k, q.win[l] + at);
+    else
+      v = _mm512_loadu_si512(q.win[l] + at);
+    acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(v, r));
+  }
+}
+
 // AVX-512: one 64-lane vpsadbw per kCols = 64 / kLanes columns and y
 // offset (kLanes 32 when b > 16, 16 when b > 8, else 8; vpsadbw sums each
 // 8 lanes, so any of these splits keeps the columns apart). Column group g
@@ -590,35 +639,23 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_overlap_avx512(const Shifted<kLanes>& q, in
 // load (RB is zero there), as the AVX2 kernel masks its odd last column.
 template <int kLanes>
 EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
-  constexpr int kCols = Shifted<kLanes>::kCols, kPack = Shifted<kLanes>::kPack;
+  constexpr int kCols = Shifted<kLanes>::kCols;
   const int b = cfg.block;
   Shifted<kLanes> q;
   prepare_shifted(p, b, &q);
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
+  const __mmask64 k_all = _cvtu64_mask64(~uint64_t{0});
   ref_counts(q, cfg, &sums[0]);
   tag_counts_avx512(q, b, sums);
   for (int i = 0; i < kOffsets; ++i) {
     __m512i acc[kOffsets];
     for (auto& a : acc) a = _mm512_setzero_si512();
     __m512i ov = _mm512_setzero_si512();
-    for (int g = 0; g < groups; ++g) {
-      for (int kx = g * kCols; kx < (g + 1) * kCols && kx < b; kx += kPack) add_overlap_avx512(q, kx / kPack, i, &ov);
-      const __mmask64 k = g + 1 < groups ? _cvtu64_mask64(~uint64_t{0}) : last;
-      const __m512i r = _mm512_load_si512(q.ref + g * 64);
-      const int at = (g * kCols + i) * kLanes;
-      for (int l = 0; l < kOffsets; ++l)
-        acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(_mm512_maskz_loadu_epi8(k, q.win[l] + at), r));
-    }
-    // The zero-masking extracts: GCC 12's plain ones warn (-Wuninitialized
-    // on their undefined source operand), as for kYLanes.
-    const auto all = static_cast<__mmask8>(0xff);
-    __m256i h[kOffsets];
-    for (int l = 0; l < kOffsets; ++l)
-      h[l] = _mm256_add_epi64(_mm512_maskz_extracti64x4_epi64(all, acc[l], 0),
-                              _mm512_maskz_extracti64x4_epi64(all, acc[l], 1));
-    reduce7_avx2(h, sums[i].sad);
+    for (int g = 0; g + 1 < groups; ++g) add_group<kLanes, false>(q, b, g, i, k_all, acc, &ov);
+    add_group<kLanes, true>(q, b, groups - 1, i, last, acc, &ov);
+    reduce7_avx512(acc, sums[i].sad);
     store7(ov, sums[i].overlap);
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
