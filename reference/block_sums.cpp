@@ -627,7 +627,7 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_group(const Shifted<kLanes>& q, int b, int 
       v = _mm512_maskz_loadu_epi8(k, q.win[l] + at);
     else
       v = _mm512_loadu_si512(q.win[l] + at);
-    acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(v, r));
+    acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(r, v));  // v second: the memory operand
   }
 }
 
@@ -653,8 +653,11 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
     __m512i acc[kOffsets];
     for (auto& a : acc) a = _mm512_setzero_si512();
     __m512i ov = _mm512_setzero_si512();
-    for (int g = 0; g + 1 < groups; ++g) add_group<kLanes, false>(q, b, g, i, k_all, acc, &ov);
+    // The last (masked) group first: after the loop the accumulators are
+    // reduced directly (the other order kept a copy of each, in case the
+    // loop ran no step).
     add_group<kLanes, true>(q, b, groups - 1, i, last, acc, &ov);
+    for (int g = 0; g + 1 < groups; ++g) add_group<kLanes, false>(q, b, g, i, k_all, acc, &ov);
     reduce7_avx512(acc, sums[i].sad);
     store7(ov, sums[i].overlap);
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
