@@ -479,10 +479,10 @@ bool cpu_has_avx512() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq") &&
-         __builtin_cpu_supports("popcnt");
+         __builtin_cpu_supports("avx512vbmi") && __builtin_cpu_supports("popcnt");
 }
 
-#define EDFLOW_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,popcnt")))
+#define EDFLOW_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,avx512vbmi,popcnt")))
 
 // The lanes of y offsets 0-6 in a register of 8 64-bit counts or masks
 // (zero-masking, also because GCC 12 warns on the unmasked shifts' undefined
@@ -505,48 +505,90 @@ struct Shifted : RefMasks {
   alignas(64) uint8_t win[kOffsets][MatchPatch::kMaxArea * kLanes + 32];
   // Masks::tag_window and tag_packed with the 7 y offsets in the lanes of
   // one register (lane 7 zero), counted with vpopcntq.
-  alignas(64) uint64_t window[MatchPatch::kMaxArea + kPack - 1][8];
+  alignas(64) uint64_t window[MatchPatch::kMaxArea][8];
   alignas(64) uint64_t tag_packed[MatchPatch::kMaxArea][8];
 };
 
-// The lanes < b of from (+ bias, zero past b) at to, 32 bytes; returns
-// their non-zero bits.
+// The lanes < b of from (+ bias if kSigned, zero past b) at to, 32 bytes;
+// returns their non-zero bits.
+template <bool kSigned>
 EDFLOW_AVX512 EDFLOW_INLINE uint32_t put_column(const uint8_t* from, __mmask32 in_block, __m256i bias, uint8_t* to) {
   const __m256i v = _mm256_maskz_loadu_epi8(in_block, from);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), _mm256_xor_si256(v, bias));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), kSigned ? _mm256_xor_si256(v, bias) : v);
   return _cvtmask32_u32(_mm256_test_epi8_mask(v, v));
+}
+
+// vpermt2b's indices for two SA columns' windows of y offset l side by
+// side (V: 64 lanes, 32 a column, or 32 lanes, 16 a column): lane j of the
+// pair is lane l + j of the first column, or lane l + j - n / 2 of the
+// second (the second source's lanes are indices n on).
+template <class V>
+EDFLOW_AVX512 EDFLOW_INLINE V pair_index(int l) {
+  constexpr int n = sizeof(V), half = n / 2;
+  alignas(64) uint8_t index[n];
+  for (int j = 0; j < n; ++j) index[j] = static_cast<uint8_t>(l + (j < half ? j : n + j - half));
+  V v;
+  __builtin_memcpy(&v, index, n);
+  return v;
 }
 
 // One 32-lane masked load per RB column and per SA column and y offset
 // for the bytes the kernel reads, written in ascending x, so the zero lanes
 // a 32-byte store puts past a narrower column are overwritten by the next
 // one. The TB windows' bits from one 64-lane load per SA column: lane l
-// holds its non-zero bits >> l, cut to b.
-template <int kLanes>
+// holds its non-zero bits >> l, cut to b; packed in descending x, each
+// column's word the window's bits or the next column's word shifted by a
+// field (the top field falls off the word), so no window is read twice.
+template <int kLanes, bool kSigned>
 EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shifted<kLanes>* q) {
   constexpr int kPack = Shifted<kLanes>::kPack, kWidth = 64 / kPack;
   const uint64_t block_bits = (uint64_t{1} << b) - 1;
   const __mmask32 in_block = _cvtu32_mask32(static_cast<uint32_t>(block_bits));
-  const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(p.signed_counts ? static_cast<char>(0x80) : 0));
-  for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
+  const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(static_cast<char>(0x80)));
+  for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column<kSigned>(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
   _mm512_storeu_si512(q->ref + b * kLanes, _mm512_setzero_si512());
   pack_ref<kPack>(b, q);
   const int area = b + 2 * MatchPatch::kRadius;
   const __mmask64 in_column = _cvtu64_mask64((uint64_t{1} << MatchPatch::kTagStride) - 1);
+  if constexpr (kLanes == 32) {
+    const uint64_t pair_bits = block_bits | block_bits << 32;
+    const __m512i bias2 = _mm512_maskz_mov_epi8(_cvtu64_mask64(pair_bits), _mm512_set1_epi8(static_cast<char>(0x80)));
+    for (int x = 0; x < area; x += 2) {
+      const __m512i c0 = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
+      const __m512i c1 = _mm512_maskz_loadu_epi8(x + 1 < area ? in_column : _cvtu64_mask64(0), p.tag[x + 1]);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m512i v = _mm512_maskz_permutex2var_epi8(_cvtu64_mask64(pair_bits), c0, pair_index<__m512i>(l), c1);
+        if constexpr (kSigned) v = _mm512_xor_si512(v, bias2);
+        _mm512_store_si512(q->win[l] + x * kLanes, v);
+      }
+    }
+  } else if constexpr (kLanes == 16) {  // lanes l + j < 6 + 16: one 32-lane register a column
+    const __mmask32 pair_bits = _cvtu32_mask32(static_cast<uint32_t>(block_bits | block_bits << 16));
+    const __m256i bias2 = _mm256_maskz_mov_epi8(pair_bits, _mm256_set1_epi8(static_cast<char>(0x80)));
+    const __mmask32 all = _cvtu32_mask32(~0u);
+    for (int x = 0; x < area; x += 2) {
+      const __m256i c0 = _mm256_maskz_loadu_epi8(all, p.tag[x]);
+      const __m256i c1 = _mm256_maskz_loadu_epi8(x + 1 < area ? all : _cvtu32_mask32(0), p.tag[x + 1]);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m256i v = _mm256_maskz_permutex2var_epi8(pair_bits, c0, pair_index<__m256i>(l), c1);
+        if constexpr (kSigned) v = _mm256_xor_si256(v, bias2);
+        _mm256_store_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), v);
+      }
+    }
+  } else {
+    for (int x = 0; x < area; ++x)
+      for (int l = 0; l < kOffsets; ++l) put_column<kSigned>(p.tag[x] + l, in_block, bias, q->win[l] + x * kLanes);
+  }
   const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
   const __m512i cut = _mm512_set1_epi64(static_cast<long long>(block_bits));
-  for (int x = 0; x < area; ++x) {
-    for (int l = 0; l < kOffsets; ++l) put_column(p.tag[x] + l, in_block, bias, q->win[l] + x * kLanes);
+  __m512i packed = _mm512_setzero_si512();
+  for (int x = area - 1; x >= 0; --x) {
     const __m512i col = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
     const __m512i nz = _mm512_set1_epi64(static_cast<long long>(_cvtmask64_u64(_mm512_test_epi8_mask(col, col))));
-    _mm512_store_si512(q->window[x], _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut));
-  }
-  for (int x = area; x < area + kPack - 1; ++x) _mm512_store_si512(q->window[x], _mm512_setzero_si512());
-  for (int x = 0; x < area; ++x) {
-    __m512i t = _mm512_load_si512(q->window[x]);
-    for (int j = 1; j < kPack; ++j)
-      t = _mm512_or_si512(t, _mm512_maskz_slli_epi64(kYLanes, _mm512_load_si512(q->window[x + j]), kWidth * j));
-    _mm512_store_si512(q->tag_packed[x], t);
+    const __m512i w = _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut);
+    _mm512_store_si512(q->window[x], w);
+    packed = _mm512_or_si512(w, _mm512_maskz_slli_epi64(kYLanes, packed, kWidth));
+    _mm512_store_si512(q->tag_packed[x], packed);
   }
 }
 
@@ -642,7 +684,10 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
   constexpr int kCols = Shifted<kLanes>::kCols;
   const int b = cfg.block;
   Shifted<kLanes> q;
-  prepare_shifted(p, b, &q);
+  if (p.signed_counts)
+    prepare_shifted<kLanes, true>(p, b, &q);
+  else
+    prepare_shifted<kLanes, false>(p, b, &q);
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);

@@ -15,14 +15,15 @@
 // (lanes l .. l+b-1, masked to b, at 32, 16 or 8 lanes per column for b >
 // 16, > 8, else), so one 64-byte load and one vpsadbw serve 2, 4 or 8
 // columns with no per-offset shift, mask or insert (the last group's
-// columns past b masked at the load); the overlap and TB counts of the 7 y
-// offsets are one vpopcntq each.
+// columns past b masked at the load); two columns' windows are picked at
+// once by vpermt2b (b > 8); the overlap and TB counts of the 7 y offsets
+// are one vpopcntq each.
 //
 // Equal to b col_sad + RowSummer::add_column calls per x offset with every
 // kernel (tests/reference/test_block_sums.cpp); lanes past the block need
 // not be zero. The kernel is chosen once at run time: AVX-512 (F, BW, VL,
-// VPOPCNTDQ) when the CPU has it, else AVX2, else SSE2 (scalar col_sad
-// without SSE2).
+// VPOPCNTDQ, VBMI) when the CPU has it, else AVX2, else SSE2 (scalar
+// col_sad without SSE2).
 #pragma once
 #include "reference/match_patch.h"
 #include "reference/row_summer.h"

@@ -172,7 +172,8 @@ bool cpu_has(BlockSumKernel k) {
   if (k == BlockSumKernel::Avx2) return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("popcnt");
   if (k == BlockSumKernel::Avx512)
     return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
-           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq");
+           __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq") &&
+           __builtin_cpu_supports("avx512vbmi");
   return true;
 #else
   return k == BlockSumKernel::Portable;
