@@ -500,8 +500,8 @@ struct Shifted : RefMasks {
   alignas(64) uint8_t ref[(MatchPatch::kMaxBlock + kCols) * kLanes];
   // win[l]: the TB window of y offset l of every SA column x (SA lanes
   // l .. l+b-1, + bias, lanes >= b zero) at x kLanes, so the inner loop needs
-  // no shift, mask or insert. 32 spare bytes: each column is written 32
-  // lanes wide.
+  // no shift, mask or insert. 32 spare bytes: the columns are written in
+  // pairs (kLanes 32, 16) or eights (kLanes 8), zero past SA's last column.
   alignas(64) uint8_t win[kOffsets][MatchPatch::kMaxArea * kLanes + 32];
   // Masks::tag_window and tag_packed with the 7 y offsets in the lanes of
   // one register (lane 7 zero), counted with vpopcntq.
@@ -532,10 +532,25 @@ EDFLOW_AVX512 EDFLOW_INLINE V pair_index(int l) {
   return v;
 }
 
-// One 32-lane masked load per RB column and per SA column and y offset
-// for the bytes the kernel reads, written in ascending x, so the zero lanes
-// a 32-byte store puts past a narrower column are overwritten by the next
-// one. The TB windows' bits from one 64-lane load per SA column: lane l
+// The first 16 lanes of SA columns x .. x + 3 in one register.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i quad(const MatchPatch& p, int x) {
+  const auto lanes = [&p, x](int c) { return _mm_load_si128(reinterpret_cast<const __m128i*>(p.tag[x + c])); };
+  const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(0)), lanes(1), 1);
+  const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(2)), lanes(3), 1);
+  return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);  // zero-masking: see kYLanes
+}
+// vpermt2b's indices for eight columns' windows of y offset l from two
+// quad registers: lane 8 c + k is lane l + k of column c, in source c / 4.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i octet_index(int l) {
+  alignas(64) uint8_t index[64];
+  for (int j = 0; j < 64; ++j) index[j] = static_cast<uint8_t>((j / 32) * 64 + (j / 8 % 4) * 16 + l + j % 8);
+  return _mm512_load_si512(index);
+}
+
+// One 32-lane masked load per RB column, written in ascending x, so the
+// zero lanes a 32-byte store puts past a narrower column are overwritten
+// by the next one; the SA windows 2 or 8 columns a store (vpermt2b). The
+// TB windows' bits from one 64-lane load per SA column: lane l
 // holds its non-zero bits >> l, cut to b; packed in descending x, each
 // column's word the window's bits or the next column's word shifted by a
 // field (the top field falls off the word), so no window is read twice.
@@ -572,12 +587,26 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
       for (int l = 0; l < kOffsets; ++l) {
         __m256i v = _mm256_maskz_permutex2var_epi8(pair_bits, c0, pair_index<__m256i>(l), c1);
         if constexpr (kSigned) v = _mm256_xor_si256(v, bias2);
-        _mm256_store_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), v);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), v);  // win[l] 16 mod 32 for odd l
       }
     }
-  } else {
-    for (int x = 0; x < area; ++x)
-      for (int l = 0; l < kOffsets; ++l) put_column<kSigned>(p.tag[x] + l, in_block, bias, q->win[l] + x * kLanes);
+  } else if constexpr (kLanes == 8) {
+    // Eight columns' windows at once (lanes l + j < 6 + 8: a column's first
+    // 16 lanes, four columns a source register), one 64-byte store per y
+    // offset where there were 8 (columns from area on zero).
+    const __m512i bias8 = _mm512_maskz_mov_epi8(_cvtu64_mask64(0x0101010101010101ull * block_bits),
+                                                _mm512_set1_epi8(static_cast<char>(0x80)));
+    for (int x = 0; x < area; x += 8) {
+      // Columns x + c < area, lanes < b (b <= 8, area <= 14 < kMaxArea: the loads stay in SA).
+      const uint64_t cols = (area - x >= 8 ? ~uint64_t{0} : (uint64_t{1} << 8 * (area - x)) - 1);
+      const __mmask64 keep = _cvtu64_mask64(cols & 0x0101010101010101ull * block_bits);
+      const __m512i s0 = quad(p, x), s1 = quad(p, x + 4);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m512i v = _mm512_maskz_permutex2var_epi8(keep, s0, octet_index(l), s1);
+        if constexpr (kSigned) v = _mm512_xor_si512(v, bias8);
+        _mm512_storeu_si512(q->win[l] + x * kLanes, v);
+      }
+    }
   }
   const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
   const __m512i cut = _mm512_set1_epi64(static_cast<long long>(block_bits));
