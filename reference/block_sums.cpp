@@ -702,6 +702,28 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_group(const Shifted<kLanes>& q, int b, int 
   }
 }
 
+// The SADs and overlaps of x offsets i .. i + kN - 1.
+template <int kLanes, int kN>
+EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b, int groups, int i, __mmask64 last,
+                                                RowSums sums[kOffsets]) {
+  __m512i acc[kN][kOffsets], ov[kN];
+  for (int n = 0; n < kN; ++n) {
+    for (auto& a : acc[n]) a = _mm512_setzero_si512();
+    ov[n] = _mm512_setzero_si512();
+  }
+  const __mmask64 k_all = _cvtu64_mask64(~uint64_t{0});
+  // The last (masked) group first: after the loop the accumulators are
+  // reduced directly (the other order kept a copy of each, in case the
+  // loop ran no step).
+  for (int n = 0; n < kN; ++n) add_group<kLanes, true>(q, b, groups - 1, i + n, last, acc[n], &ov[n]);
+  for (int g = 0; g + 1 < groups; ++g)
+    for (int n = 0; n < kN; ++n) add_group<kLanes, false>(q, b, g, i + n, k_all, acc[n], &ov[n]);
+  for (int n = 0; n < kN; ++n) {
+    reduce7_avx512(acc[n], sums[i + n].sad);
+    store7(ov[n], sums[i + n].overlap);
+  }
+}
+
 // AVX-512: one 64-lane vpsadbw per kCols = 64 / kLanes columns and y
 // offset (kLanes 32 when b > 16, 16 when b > 8, else 8; vpsadbw sums each
 // 8 lanes, so any of these splits keeps the columns apart). Column group g
@@ -720,20 +742,18 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
-  const __mmask64 k_all = _cvtu64_mask64(~uint64_t{0});
   ref_counts(q, cfg, &sums[0]);
   tag_counts_avx512(q, b, sums);
-  for (int i = 0; i < kOffsets; ++i) {
-    __m512i acc[kOffsets];
-    for (auto& a : acc) a = _mm512_setzero_si512();
-    __m512i ov = _mm512_setzero_si512();
-    // The last (masked) group first: after the loop the accumulators are
-    // reduced directly (the other order kept a copy of each, in case the
-    // loop ran no step).
-    add_group<kLanes, true>(q, b, groups - 1, i, last, acc, &ov);
-    for (int g = 0; g + 1 < groups; ++g) add_group<kLanes, false>(q, b, g, i, k_all, acc, &ov);
-    reduce7_avx512(acc, sums[i].sad);
-    store7(ov, sums[i].overlap);
+  // Two x offsets a pass (the last alone): one RB load and one loop
+  // control serve both; 14 accumulators, 2 overlap sums and RB fit the 32
+  // registers.
+  for (int i = 0; i < kOffsets; i += 2) {
+    if (i + 1 < kOffsets)
+      offsets_avx512<kLanes, 2>(q, b, groups, i, last, sums);
+    else
+      offsets_avx512<kLanes, 1>(q, b, groups, i, last, sums);
+  }
+  for (int i = 1; i < kOffsets; ++i) {
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
   }
