@@ -547,6 +547,50 @@ EDFLOW_AVX512 EDFLOW_INLINE __m512i octet_index(int l) {
   return _mm512_load_si512(index);
 }
 
+// pack_ref in two instructions: at kPack 2 the packed words are ref_mask's
+// dwords read as qwords (the masks past b zeroed); at 4, its dwords
+// narrowed to words (b <= 16).
+template <int kPack>
+EDFLOW_AVX512 EDFLOW_INLINE void pack_ref_avx512(int b, RefMasks* q) {
+  static_assert(MatchPatch::kMaxBlock < 32 && sizeof(q->ref_packed) >= 128);
+  const auto in_block = static_cast<uint32_t>((uint64_t{1} << b) - 1);
+  const __m512i lo = _mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block), q->ref_mask);
+  const __m512i hi = _mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block >> 16), q->ref_mask + 16);
+  if constexpr (kPack == 2) {
+    _mm512_storeu_si512(q->ref_packed, lo);
+    _mm512_storeu_si512(q->ref_packed + 8, hi);
+  } else {
+    static_assert(kPack == 4);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->ref_packed), _mm512_maskz_cvtepi32_epi16(0xffff, lo));
+  }
+}
+
+// The sum of the 16 dwords of v (the zero-masking extracts: see kYLanes).
+EDFLOW_AVX512 EDFLOW_INLINE uint32_t sum16(__m512i v) {
+  const auto all = static_cast<__mmask8>(0xff);
+  const __m256i s = _mm256_add_epi32(_mm512_maskz_extracti64x4_epi64(all, v, 0), _mm512_maskz_extracti64x4_epi64(all, v, 1));
+  __m128i t = _mm_add_epi32(_mm256_castsi256_si128(s), _mm256_extracti128_si256(s, 1));
+  t = _mm_add_epi32(t, _mm_shuffle_epi32(t, 0x4e));
+  t = _mm_add_epi32(t, _mm_shuffle_epi32(t, 0xb1));
+  return static_cast<uint32_t>(_mm_cvtsi128_si32(t));
+}
+
+// ref_counts by one vpopcntd per 16 columns, the last group's lanes summed
+// apart.
+EDFLOW_AVX512 EDFLOW_INLINE void ref_counts_avx512(const RefMasks& q, const RowSummerConfig& cfg, RowSums* s) {
+  const auto in_block = static_cast<uint32_t>((uint64_t{1} << cfg.block) - 1);
+  const uint32_t in_last = in_block & ~static_cast<uint32_t>((uint64_t{1} << last_group_start(cfg.block, cfg.npc)) - 1);
+  const __m512i lo = _mm512_popcnt_epi32(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block), q.ref_mask));
+  const __m512i hi =
+      _mm512_popcnt_epi32(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block >> 16), q.ref_mask + 16));
+  const __m512i all = _mm512_add_epi32(lo, hi);
+  const __m512i last = _mm512_add_epi32(_mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last), lo),
+                                        _mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last >> 16), hi));
+  const uint32_t n_last = sum16(last);
+  s->ref_nz_before_last = sum16(all) - n_last;
+  s->ref_nz_last = n_last;
+}
+
 // One 32-lane masked load per RB column, written in ascending x, so the
 // zero lanes a 32-byte store puts past a narrower column are overwritten
 // by the next one; the SA windows 2 or 8 columns a store (vpermt2b). The
@@ -562,7 +606,7 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
   const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(static_cast<char>(0x80)));
   for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column<kSigned>(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
   _mm512_storeu_si512(q->ref + b * kLanes, _mm512_setzero_si512());
-  pack_ref<kPack>(b, q);
+  pack_ref_avx512<kPack>(b, q);
   const int area = b + 2 * MatchPatch::kRadius;
   const __mmask64 in_column = _cvtu64_mask64((uint64_t{1} << MatchPatch::kTagStride) - 1);
   if constexpr (kLanes == 32) {
@@ -742,7 +786,7 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
-  ref_counts(q, cfg, &sums[0]);
+  ref_counts_avx512(q, cfg, &sums[0]);
   tag_counts_avx512(q, b, sums);
   // Two x offsets a pass (the last alone): one RB load and one loop
   // control serve both; 14 accumulators, 2 overlap sums and RB fit the 32
