@@ -479,10 +479,10 @@ bool cpu_has_avx512() {
   __builtin_cpu_init();
   return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512bw") &&
          __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512vpopcntdq") &&
-         __builtin_cpu_supports("popcnt");
+         __builtin_cpu_supports("avx512vbmi") && __builtin_cpu_supports("popcnt");
 }
 
-#define EDFLOW_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,popcnt")))
+#define EDFLOW_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx512vpopcntdq,avx512vbmi,popcnt")))
 
 // The lanes of y offsets 0-6 in a register of 8 64-bit counts or masks
 // (zero-masking, also because GCC 12 warns on the unmasked shifts' undefined
@@ -500,61 +500,202 @@ struct Shifted : RefMasks {
   alignas(64) uint8_t ref[(MatchPatch::kMaxBlock + kCols) * kLanes];
   // win[l]: the TB window of y offset l of every SA column x (SA lanes
   // l .. l+b-1, + bias, lanes >= b zero) at x kLanes, so the inner loop needs
-  // no shift, mask or insert. 32 spare bytes: each column is written 32
-  // lanes wide.
+  // no shift, mask or insert. 32 spare bytes: the columns are written in
+  // pairs (kLanes 32, 16) or eights (kLanes 8), zero past SA's last column.
   alignas(64) uint8_t win[kOffsets][MatchPatch::kMaxArea * kLanes + 32];
   // Masks::tag_window and tag_packed with the 7 y offsets in the lanes of
   // one register (lane 7 zero), counted with vpopcntq.
-  alignas(64) uint64_t window[MatchPatch::kMaxArea + kPack - 1][8];
+  alignas(64) uint64_t window[MatchPatch::kMaxArea][8];
   alignas(64) uint64_t tag_packed[MatchPatch::kMaxArea][8];
 };
 
-// The lanes < b of from (+ bias, zero past b) at to, 32 bytes; returns
-// their non-zero bits.
+// The lanes < b of from (+ bias if kSigned, zero past b) at to, 32 bytes;
+// returns their non-zero bits.
+template <bool kSigned>
 EDFLOW_AVX512 EDFLOW_INLINE uint32_t put_column(const uint8_t* from, __mmask32 in_block, __m256i bias, uint8_t* to) {
   const __m256i v = _mm256_maskz_loadu_epi8(in_block, from);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), _mm256_xor_si256(v, bias));
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(to), kSigned ? _mm256_xor_si256(v, bias) : v);
   return _cvtmask32_u32(_mm256_test_epi8_mask(v, v));
 }
 
-// One 32-lane masked load per RB column and per SA column and y offset
-// for the bytes the kernel reads, written in ascending x, so the zero lanes
-// a 32-byte store puts past a narrower column are overwritten by the next
-// one. The TB windows' bits from one 64-lane load per SA column: lane l
-// holds its non-zero bits >> l, cut to b.
-template <int kLanes>
+// vpermt2b's indices for two SA columns' windows of y offset l side by
+// side (V: 64 lanes, 32 a column, or 32 lanes, 16 a column): lane j of the
+// pair is lane l + j of the first column, or lane l + j - n / 2 of the
+// second (the second source's lanes are indices n on).
+template <class V>
+EDFLOW_AVX512 EDFLOW_INLINE V pair_index(int l) {
+  constexpr int n = sizeof(V), half = n / 2;
+  alignas(64) uint8_t index[n];
+  for (int j = 0; j < n; ++j) index[j] = static_cast<uint8_t>(l + (j < half ? j : n + j - half));
+  V v;
+  __builtin_memcpy(&v, index, n);
+  return v;
+}
+
+// The first 16 lanes of SA columns x .. x + 3 in one register.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i quad(const MatchPatch& p, int x) {
+  const auto lanes = [&p, x](int c) { return _mm_load_si128(reinterpret_cast<const __m128i*>(p.tag[x + c])); };
+  const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(0)), lanes(1), 1);
+  const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(2)), lanes(3), 1);
+  return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);  // zero-masking: see kYLanes
+}
+// vpermt2b's indices for eight columns' windows of y offset l from two
+// quad registers: lane 8 c + k is lane l + k of column c, in source c / 4.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i octet_index(int l) {
+  alignas(64) uint8_t index[64];
+  for (int j = 0; j < 64; ++j) index[j] = static_cast<uint8_t>((j / 32) * 64 + (j / 8 % 4) * 16 + l + j % 8);
+  return _mm512_load_si512(index);
+}
+
+// pack_ref in two instructions: at kPack 2 the packed words are ref_mask's
+// dwords read as qwords (the masks past b zeroed); at 4, its dwords
+// narrowed to words (b <= 16).
+template <int kPack>
+EDFLOW_AVX512 EDFLOW_INLINE void pack_ref_avx512(int b, RefMasks* q) {
+  static_assert(MatchPatch::kMaxBlock < 32 && sizeof(q->ref_packed) >= 128);
+  const auto in_block = static_cast<uint32_t>((uint64_t{1} << b) - 1);
+  const __m512i lo = _mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block), q->ref_mask);
+  const __m512i hi = _mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block >> 16), q->ref_mask + 16);
+  if constexpr (kPack == 2) {
+    _mm512_storeu_si512(q->ref_packed, lo);
+    _mm512_storeu_si512(q->ref_packed + 8, hi);
+  } else {
+    static_assert(kPack == 4);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->ref_packed), _mm512_maskz_cvtepi32_epi16(0xffff, lo));
+  }
+}
+
+// The sum of the 16 dwords of v (the zero-masking extracts: see kYLanes).
+EDFLOW_AVX512 EDFLOW_INLINE uint32_t sum16(__m512i v) {
+  const auto all = static_cast<__mmask8>(0xff);
+  const __m256i s = _mm256_add_epi32(_mm512_maskz_extracti64x4_epi64(all, v, 0), _mm512_maskz_extracti64x4_epi64(all, v, 1));
+  __m128i t = _mm_add_epi32(_mm256_castsi256_si128(s), _mm256_extracti128_si256(s, 1));
+  t = _mm_add_epi32(t, _mm_shuffle_epi32(t, 0x4e));
+  t = _mm_add_epi32(t, _mm_shuffle_epi32(t, 0xb1));
+  return static_cast<uint32_t>(_mm_cvtsi128_si32(t));
+}
+
+// ref_counts by one vpopcntd per 16 columns, the last group's lanes summed
+// apart.
+EDFLOW_AVX512 EDFLOW_INLINE void ref_counts_avx512(const RefMasks& q, const RowSummerConfig& cfg, RowSums* s) {
+  const auto in_block = static_cast<uint32_t>((uint64_t{1} << cfg.block) - 1);
+  const uint32_t in_last = in_block & ~static_cast<uint32_t>((uint64_t{1} << last_group_start(cfg.block, cfg.npc)) - 1);
+  const __m512i lo = _mm512_popcnt_epi32(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block), q.ref_mask));
+  const __m512i hi =
+      _mm512_popcnt_epi32(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block >> 16), q.ref_mask + 16));
+  const __m512i all = _mm512_add_epi32(lo, hi);
+  const __m512i last = _mm512_add_epi32(_mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last), lo),
+                                        _mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last >> 16), hi));
+  const uint32_t n_last = sum16(last);
+  s->ref_nz_before_last = sum16(all) - n_last;
+  s->ref_nz_last = n_last;
+}
+
+// One 32-lane masked load per RB column, written in ascending x, so the
+// zero lanes a 32-byte store puts past a narrower column are overwritten
+// by the next one; the SA windows 2 or 8 columns a store (vpermt2b). The
+// TB windows' bits from one 64-lane load per SA column: lane l
+// holds its non-zero bits >> l, cut to b; packed in descending x, each
+// column's word the window's bits or the next column's word shifted by a
+// field (the top field falls off the word), so no window is read twice.
+template <int kLanes, bool kSigned>
 EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shifted<kLanes>* q) {
   constexpr int kPack = Shifted<kLanes>::kPack, kWidth = 64 / kPack;
   const uint64_t block_bits = (uint64_t{1} << b) - 1;
   const __mmask32 in_block = _cvtu32_mask32(static_cast<uint32_t>(block_bits));
-  const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(p.signed_counts ? static_cast<char>(0x80) : 0));
-  for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
+  const __m256i bias = _mm256_maskz_mov_epi8(in_block, _mm256_set1_epi8(static_cast<char>(0x80)));
+  for (int kx = 0; kx < b; ++kx) q->ref_mask[kx] = put_column<kSigned>(p.ref[kx], in_block, bias, q->ref + kx * kLanes);
   _mm512_storeu_si512(q->ref + b * kLanes, _mm512_setzero_si512());
-  pack_ref<kPack>(b, q);
+  pack_ref_avx512<kPack>(b, q);
   const int area = b + 2 * MatchPatch::kRadius;
   const __mmask64 in_column = _cvtu64_mask64((uint64_t{1} << MatchPatch::kTagStride) - 1);
+  if constexpr (kLanes == 32) {
+    const uint64_t pair_bits = block_bits | block_bits << 32;
+    const __m512i bias2 = _mm512_maskz_mov_epi8(_cvtu64_mask64(pair_bits), _mm512_set1_epi8(static_cast<char>(0x80)));
+    for (int x = 0; x < area; x += 2) {
+      const __m512i c0 = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
+      const __m512i c1 = _mm512_maskz_loadu_epi8(x + 1 < area ? in_column : _cvtu64_mask64(0), p.tag[x + 1]);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m512i v = _mm512_maskz_permutex2var_epi8(_cvtu64_mask64(pair_bits), c0, pair_index<__m512i>(l), c1);
+        if constexpr (kSigned) v = _mm512_xor_si512(v, bias2);
+        _mm512_store_si512(q->win[l] + x * kLanes, v);
+      }
+    }
+  } else if constexpr (kLanes == 16) {  // lanes l + j < 6 + 16: one 32-lane register a column
+    const __mmask32 pair_bits = _cvtu32_mask32(static_cast<uint32_t>(block_bits | block_bits << 16));
+    const __m256i bias2 = _mm256_maskz_mov_epi8(pair_bits, _mm256_set1_epi8(static_cast<char>(0x80)));
+    const __mmask32 all = _cvtu32_mask32(~0u);
+    for (int x = 0; x < area; x += 2) {
+      const __m256i c0 = _mm256_maskz_loadu_epi8(all, p.tag[x]);
+      const __m256i c1 = _mm256_maskz_loadu_epi8(x + 1 < area ? all : _cvtu32_mask32(0), p.tag[x + 1]);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m256i v = _mm256_maskz_permutex2var_epi8(pair_bits, c0, pair_index<__m256i>(l), c1);
+        if constexpr (kSigned) v = _mm256_xor_si256(v, bias2);
+        _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), v);  // win[l] 16 mod 32 for odd l
+      }
+    }
+  } else if constexpr (kLanes == 8) {
+    // Eight columns' windows at once (lanes l + j < 6 + 8: a column's first
+    // 16 lanes, four columns a source register), one 64-byte store per y
+    // offset where there were 8 (columns from area on zero).
+    const __m512i bias8 = _mm512_maskz_mov_epi8(_cvtu64_mask64(0x0101010101010101ull * block_bits),
+                                                _mm512_set1_epi8(static_cast<char>(0x80)));
+    for (int x = 0; x < area; x += 8) {
+      // Columns x + c < area, lanes < b (b <= 8, area <= 14 < kMaxArea: the loads stay in SA).
+      const uint64_t cols = (area - x >= 8 ? ~uint64_t{0} : (uint64_t{1} << 8 * (area - x)) - 1);
+      const __mmask64 keep = _cvtu64_mask64(cols & 0x0101010101010101ull * block_bits);
+      const __m512i s0 = quad(p, x), s1 = quad(p, x + 4);
+      for (int l = 0; l < kOffsets; ++l) {
+        __m512i v = _mm512_maskz_permutex2var_epi8(keep, s0, octet_index(l), s1);
+        if constexpr (kSigned) v = _mm512_xor_si512(v, bias8);
+        _mm512_storeu_si512(q->win[l] + x * kLanes, v);
+      }
+    }
+  }
   const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
   const __m512i cut = _mm512_set1_epi64(static_cast<long long>(block_bits));
-  for (int x = 0; x < area; ++x) {
-    for (int l = 0; l < kOffsets; ++l) put_column(p.tag[x] + l, in_block, bias, q->win[l] + x * kLanes);
+  __m512i packed = _mm512_setzero_si512();
+  for (int x = area - 1; x >= 0; --x) {
     const __m512i col = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
     const __m512i nz = _mm512_set1_epi64(static_cast<long long>(_cvtmask64_u64(_mm512_test_epi8_mask(col, col))));
-    _mm512_store_si512(q->window[x], _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut));
-  }
-  for (int x = area; x < area + kPack - 1; ++x) _mm512_store_si512(q->window[x], _mm512_setzero_si512());
-  for (int x = 0; x < area; ++x) {
-    __m512i t = _mm512_load_si512(q->window[x]);
-    for (int j = 1; j < kPack; ++j)
-      t = _mm512_or_si512(t, _mm512_maskz_slli_epi64(kYLanes, _mm512_load_si512(q->window[x + j]), kWidth * j));
-    _mm512_store_si512(q->tag_packed[x], t);
+    const __m512i w = _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut);
+    _mm512_store_si512(q->window[x], w);
+    packed = _mm512_or_si512(w, _mm512_maskz_slli_epi64(kYLanes, packed, kWidth));
+    _mm512_store_si512(q->tag_packed[x], packed);
   }
 }
 
-// The low 32 bits of lanes 0-6.
+// The low 32 bits of lanes 0-6: one narrowing move and a masked store (the
+// store through memory and 7 scalar copies were ~15 instructions, 3 times
+// per x offset).
 EDFLOW_AVX512 EDFLOW_INLINE void store7(__m512i v, uint32_t out[kOffsets]) {
-  alignas(64) uint64_t t[8];
-  _mm512_store_si512(t, v);
-  for (int l = 0; l < kOffsets; ++l) out[l] = static_cast<uint32_t>(t[l]);
+  _mm256_mask_storeu_epi32(out, kYLanes, _mm512_maskz_cvtepi64_epi32(kYLanes, v));
+}
+
+// Offsets l, l + 1 in the low and high dwords of each 64-bit lane. (The
+// zero-masking forms here and below, all lanes kept: see kYLanes.)
+EDFLOW_AVX512 EDFLOW_INLINE __m512i pack_pair(__m512i lo, __m512i hi) {
+  return _mm512_or_si512(lo, _mm512_maskz_slli_epi64(0xff, hi, 32));
+}
+// Per 128-bit lane: the dwords of 4 offsets summed over its 2 qwords.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i fold_pairs(__m512i s01, __m512i s23) {
+  return _mm512_add_epi32(_mm512_maskz_unpacklo_epi64(0xff, s01, s23), _mm512_maskz_unpackhi_epi64(0xff, s01, s23));
+}
+
+// The 7 totals of accumulators of 8 64-bit partial sums each (< 2^32): a
+// sum tree across the registers, 4 levels of shuffles and adds for all 7
+// (the 128-bit extracts and reduce7 were ~40 instructions per x offset,
+// as many as the SADs themselves at b = 7).
+EDFLOW_AVX512 EDFLOW_INLINE void reduce7_avx512(const __m512i a[kOffsets], uint32_t out[kOffsets]) {
+  const __m512i lo = fold_pairs(pack_pair(a[0], a[1]), pack_pair(a[2], a[3]));  // offsets 0-3
+  const __m512i hi = fold_pairs(pack_pair(a[4], a[5]), a[6]);                    // offsets 4-6
+  // 128-bit lanes: lo 0 + 1, lo 2 + 3, hi 0 + 1, hi 2 + 3.
+  const __m512i x = _mm512_add_epi32(_mm512_maskz_shuffle_i64x2(0xff, lo, hi, _MM_SHUFFLE(2, 0, 2, 0)),
+                                     _mm512_maskz_shuffle_i64x2(0xff, lo, hi, _MM_SHUFFLE(3, 1, 3, 1)));
+  // Lane 0: offsets 0-3 summed; lane 2: offsets 4-6.
+  const __m512i y = _mm512_add_epi32(x, _mm512_maskz_shuffle_i64x2(0xff, x, x, _MM_SHUFFLE(2, 3, 0, 1)));
+  const __m512i t = _mm512_maskz_shuffle_i64x2(0xff, y, y, _MM_SHUFFLE(2, 0, 2, 0));
+  _mm256_mask_storeu_epi32(out, kYLanes, _mm512_maskz_extracti64x4_epi64(0xff, t, 0));
 }
 
 // tag_counts with the 7 y offsets in the lanes of one register.
@@ -582,6 +723,51 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_overlap_avx512(const Shifted<kLanes>& q, in
   *ov = _mm512_add_epi64(*ov, _mm512_popcnt_epi64(_mm512_and_si512(r, t)));
 }
 
+// Column group g of RB against SA columns g kCols + i ..: its overlap
+// words (kPack divides kCols: unrolled, no loop of their own; the 32
+// registers hold them beside the 7 accumulators) and 7 SADs; unmasked
+// (kMasked false), the window is vpsadbw's memory operand.
+template <int kLanes, bool kMasked>
+EDFLOW_AVX512 EDFLOW_INLINE void add_group(const Shifted<kLanes>& q, int b, int g, int i, __mmask64 k,
+                                           __m512i acc[kOffsets], __m512i* ov) {
+  constexpr int kCols = Shifted<kLanes>::kCols, kPack = Shifted<kLanes>::kPack;
+  static_assert(kCols % kPack == 0);
+  for (int j = 0; j < kCols / kPack; ++j)
+    if (j == 0 || g * kCols + j * kPack < b) add_overlap_avx512(q, g * (kCols / kPack) + j, i, ov);
+  const __m512i r = _mm512_load_si512(q.ref + g * 64);
+  const int at = (g * kCols + i) * kLanes;
+  for (int l = 0; l < kOffsets; ++l) {
+    __m512i v;
+    if constexpr (kMasked)
+      v = _mm512_maskz_loadu_epi8(k, q.win[l] + at);
+    else
+      v = _mm512_loadu_si512(q.win[l] + at);
+    acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(r, v));  // v second: the memory operand
+  }
+}
+
+// The SADs and overlaps of x offsets i .. i + kN - 1.
+template <int kLanes, int kN>
+EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b, int groups, int i, __mmask64 last,
+                                                RowSums sums[kOffsets]) {
+  __m512i acc[kN][kOffsets], ov[kN];
+  for (int n = 0; n < kN; ++n) {
+    for (auto& a : acc[n]) a = _mm512_setzero_si512();
+    ov[n] = _mm512_setzero_si512();
+  }
+  const __mmask64 k_all = _cvtu64_mask64(~uint64_t{0});
+  // The last (masked) group first: after the loop the accumulators are
+  // reduced directly (the other order kept a copy of each, in case the
+  // loop ran no step).
+  for (int n = 0; n < kN; ++n) add_group<kLanes, true>(q, b, groups - 1, i + n, last, acc[n], &ov[n]);
+  for (int g = 0; g + 1 < groups; ++g)
+    for (int n = 0; n < kN; ++n) add_group<kLanes, false>(q, b, g, i + n, k_all, acc[n], &ov[n]);
+  for (int n = 0; n < kN; ++n) {
+    reduce7_avx512(acc[n], sums[i + n].sad);
+    store7(ov[n], sums[i + n].overlap);
+  }
+}
+
 // AVX-512: one 64-lane vpsadbw per kCols = 64 / kLanes columns and y
 // offset (kLanes 32 when b > 16, 16 when b > 8, else 8; vpsadbw sums each
 // 8 lanes, so any of these splits keeps the columns apart). Column group g
@@ -590,36 +776,28 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_overlap_avx512(const Shifted<kLanes>& q, in
 // load (RB is zero there), as the AVX2 kernel masks its odd last column.
 template <int kLanes>
 EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
-  constexpr int kCols = Shifted<kLanes>::kCols, kPack = Shifted<kLanes>::kPack;
+  constexpr int kCols = Shifted<kLanes>::kCols;
   const int b = cfg.block;
   Shifted<kLanes> q;
-  prepare_shifted(p, b, &q);
+  if (p.signed_counts)
+    prepare_shifted<kLanes, true>(p, b, &q);
+  else
+    prepare_shifted<kLanes, false>(p, b, &q);
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
-  ref_counts(q, cfg, &sums[0]);
+  ref_counts_avx512(q, cfg, &sums[0]);
   tag_counts_avx512(q, b, sums);
-  for (int i = 0; i < kOffsets; ++i) {
-    __m512i acc[kOffsets];
-    for (auto& a : acc) a = _mm512_setzero_si512();
-    __m512i ov = _mm512_setzero_si512();
-    for (int g = 0; g < groups; ++g) {
-      for (int kx = g * kCols; kx < (g + 1) * kCols && kx < b; kx += kPack) add_overlap_avx512(q, kx / kPack, i, &ov);
-      const __mmask64 k = g + 1 < groups ? _cvtu64_mask64(~uint64_t{0}) : last;
-      const __m512i r = _mm512_load_si512(q.ref + g * 64);
-      const int at = (g * kCols + i) * kLanes;
-      for (int l = 0; l < kOffsets; ++l)
-        acc[l] = _mm512_add_epi64(acc[l], _mm512_sad_epu8(_mm512_maskz_loadu_epi8(k, q.win[l] + at), r));
-    }
-    // The zero-masking extracts: GCC 12's plain ones warn (-Wuninitialized
-    // on their undefined source operand), as for kYLanes.
-    const auto all = static_cast<__mmask8>(0xff);
-    __m256i h[kOffsets];
-    for (int l = 0; l < kOffsets; ++l)
-      h[l] = _mm256_add_epi64(_mm512_maskz_extracti64x4_epi64(all, acc[l], 0),
-                              _mm512_maskz_extracti64x4_epi64(all, acc[l], 1));
-    reduce7_avx2(h, sums[i].sad);
-    store7(ov, sums[i].overlap);
+  // Two x offsets a pass (the last alone): one RB load and one loop
+  // control serve both; 14 accumulators, 2 overlap sums and RB fit the 32
+  // registers.
+  for (int i = 0; i < kOffsets; i += 2) {
+    if (i + 1 < kOffsets)
+      offsets_avx512<kLanes, 2>(q, b, groups, i, last, sums);
+    else
+      offsets_avx512<kLanes, 1>(q, b, groups, i, last, sums);
+  }
+  for (int i = 1; i < kOffsets; ++i) {
     sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
     sums[i].ref_nz_last = sums[0].ref_nz_last;
   }
