@@ -54,6 +54,20 @@ TEST(SfastFastPaths, RankRingEqualsTheComparisonLoop) {
   expect_ranks_equal(rank_ring(wide), rank_ring_simple(wide), wide);
 }
 
+// detect_streak and its step-by-step form on `r` with random threshold,
+// arc lengths and NPC; the NPC drawn, for the caller's checks.
+struct BothForms {
+  StreakResult fast, simple;
+  int npc;
+};
+BothForms both_streak_forms(const RingRanks& r, std::mt19937& rng) {
+  const int thr = static_cast<int>(rng() % 8);
+  const int min_len = 1 + static_cast<int>(rng() % 11);
+  const int max_len = 1 + static_cast<int>(rng() % 11);
+  const int npc = 1 + static_cast<int>(rng() % 6);
+  return {detect_streak(r, thr, min_len, max_len, npc), detect_streak_simple(r, thr, min_len, max_len, npc), npc};
+}
+
 TEST(SfastFastPaths, DetectStreakEqualsTheStepByStepLoop) {
   std::mt19937 rng(88);
   int corners = 0, later_step = 0;
@@ -68,12 +82,7 @@ TEST(SfastFastPaths, DetectStreakEqualsTheStepByStepLoop) {
     } else {
       r = rank_ring(random_ring(rng, n));
     }
-    const int thr = static_cast<int>(rng() % 8);
-    const int min_len = 1 + static_cast<int>(rng() % 11);
-    const int max_len = 1 + static_cast<int>(rng() % 11);
-    const int npc = 1 + static_cast<int>(rng() % 6);
-    const StreakResult fast = detect_streak(r, thr, min_len, max_len, npc);
-    const StreakResult simple = detect_streak_simple(r, thr, min_len, max_len, npc);
+    const auto [fast, simple, npc] = both_streak_forms(r, rng);
     ASSERT_EQ(fast.corner, simple.corner) << "trial " << trial;
     ASSERT_EQ(fast.size, simple.size) << "trial " << trial;
     ASSERT_EQ(fast.start, simple.start) << "trial " << trial << " n " << n << " npc " << npc;
@@ -95,12 +104,7 @@ TEST(SfastFastPaths, DetectStreakOnAnyRankBytes) {
     r.size = static_cast<uint8_t>(1 + rng() % kMaxRingSize);
     for (auto& v : r.rank) v = static_cast<uint8_t>(trial % 2 ? rng() % 256 : rng() % (r.size + 2));
     for (auto& v : r.sorted) v = static_cast<uint8_t>(rng() % 256);
-    const int thr = static_cast<int>(rng() % 8);
-    const int min_len = 1 + static_cast<int>(rng() % 11);
-    const int max_len = 1 + static_cast<int>(rng() % 11);
-    const int npc = 1 + static_cast<int>(rng() % 6);
-    const StreakResult fast = detect_streak(r, thr, min_len, max_len, npc);
-    const StreakResult simple = detect_streak_simple(r, thr, min_len, max_len, npc);
+    const auto [fast, simple, npc] = both_streak_forms(r, rng);
     ASSERT_EQ(fast, simple) << "trial " << trial;
     corners += simple.corner;
   }

@@ -13,6 +13,7 @@
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"
+#include "tests/support/lcg.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -22,13 +23,7 @@ namespace {
 
 constexpr Tick kCycle = 10'000;
 
-struct Lcg {
-  uint64_t s;
-  uint64_t next(uint64_t n) {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return (s >> 33) % n;
-  }
-};
+using test::Lcg;
 
 // Before each write asks both; pauses as the output packer does.
 class Writer : public sim::Pe {

@@ -10,6 +10,7 @@
 #include "sim/run.h"
 #include "tests/sim/test_pes.h"
 #include "tests/support/isolated.h"
+#include "tests/support/lcg.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -19,14 +20,7 @@ namespace {
 
 constexpr Tick kCycle = 10'000;  // 100 MHz
 
-// A small generator of uneven gaps: the same sequence on every run.
-struct Lcg {
-  uint64_t s;
-  uint64_t next(uint64_t n) {
-    s = s * 6364136223846793005ull + 1442695040888963407ull;
-    return (s >> 33) % n;
-  }
-};
+using test::Lcg;
 
 // Writes n items in bursts and pauses; before each write asks (if `ask`)
 // the FIFO how full it is (and when it will be at most `limit` full) then.
