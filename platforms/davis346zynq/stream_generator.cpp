@@ -1,5 +1,6 @@
 #include "platforms/davis346zynq/stream_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -47,6 +48,7 @@ StreamGenerator::StreamGenerator(const std::string& spec) {
   if (info_.width < 1 || info_.height < 1) throw std::invalid_argument("--generate: empty sensor");
 }
 
+// Event i of the stream (read() makes the Random pattern's with fill_random).
 Event StreamGenerator::make(uint64_t i) {
   Event e;
   e.t_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / rate_eps_);
@@ -69,9 +71,29 @@ Event StreamGenerator::make(uint64_t i) {
   return e;
 }
 
+template <uint32_t W, uint32_t H>
+void StreamGenerator::fill_random(std::span<Event> out) {
+  const uint64_t w = W ? W : info_.width, h = H ? H : info_.height;
+  const double rate = rate_eps_;
+  uint64_t i = next_;
+  for (Event& e : out) {
+    e.t_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / rate);
+    e.x = static_cast<uint16_t>(rng_() % w);  // x first: make()'s order of draws
+    e.y = static_cast<uint16_t>(rng_() % h);
+    e.p = static_cast<uint8_t>(i & 1);
+    ++i;
+  }
+}
+
 size_t StreamGenerator::read(std::span<Event> out) {
-  size_t n = 0;
-  while (n < out.size() && next_ < events_) out[n++] = make(next_++);
+  const size_t n = static_cast<size_t>(std::min<uint64_t>(out.size(), events_ - next_));
+  if (pattern_ == Pattern::Random) {
+    if (info_.width == 346 && info_.height == 260) fill_random<346, 260>(out.first(n));
+    else fill_random<0, 0>(out.first(n));
+    next_ += n;
+  } else {
+    for (size_t k = 0; k < n; ++k) out[k] = make(next_++);
+  }
   counts_.events += n;
   return n;
 }

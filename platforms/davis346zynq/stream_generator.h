@@ -6,10 +6,10 @@
 // Timestamps are integer microseconds, so at rate R about R events share
 // each timestamp, as a sensor's readout groups them.
 #pragma once
-#include <random>
 #include <string>
 
 #include "io/event_stream.h"
+#include "platforms/davis346zynq/mt64_block.h"
 
 namespace edflow::davis {
 
@@ -24,12 +24,18 @@ class StreamGenerator final : public io::EventReader {
  private:
   enum class Pattern { Random, Rows, Row };
   Event make(uint64_t i);
+  // The Random pattern over out: make()'s events without its per-event
+  // switch, and with W, H given (the DAVIS346's 346 x 260, the default)
+  // the modulo by a constant, a multiply where `% w` was a 64-bit divide
+  // (two per event); 0: the size of info_.
+  template <uint32_t W, uint32_t H>
+  void fill_random(std::span<Event> out);
 
   Pattern pattern_ = Pattern::Random;
   double rate_eps_ = 1e6;
   uint64_t events_ = 1'000'000;
   uint64_t next_ = 0;
-  std::mt19937_64 rng_{1};
+  Mt64Block rng_{1};  // std::mt19937_64's numbers
   io::StreamInfo info_;
   io::ReaderCounts counts_;
 };

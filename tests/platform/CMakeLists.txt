@@ -23,3 +23,4 @@ add_dependencies(platform_scales_test edflow-vp)
 edflow_add_test(platform_fused_stages_test SOURCES fused_stages_test.cpp ../firmware/camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(platform_replay_plain_path_test SOURCES replay_plain_path_test.cpp LIBS edflow_io)
+edflow_add_test(platform_stream_generator_test SOURCES stream_generator_test.cpp LIBS edflow_platform)
