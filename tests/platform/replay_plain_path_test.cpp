@@ -3,8 +3,9 @@
 // default) against its general per-event path, forced here by a rate cap
 // that never drops or delays (a bucket of 1e18 events refilled at 1e18 per
 // second): the same events out, read in spans of random sizes, and the same
-// counts, over random streams with a window, a sensor size override and
-// timestamps that sometimes go back before the window's start.
+// counts, over random streams with a window, a sensor size override, an
+// input of unknown size and timestamps that sometimes go back before the
+// window's start.
 #include <algorithm>
 #include <cstdint>
 #include <memory>
@@ -30,9 +31,10 @@ uint64_t next_random(uint64_t& s) {
 
 class VectorReader final : public io::EventReader {
  public:
-  explicit VectorReader(const std::vector<Event>& ev) : ev_(ev) {
-    info_.width = 346;
-    info_.height = 260;
+  // A size of 0: a file that does not say (nothing is outside it).
+  VectorReader(const std::vector<Event>& ev, uint16_t width, uint16_t height) : ev_(ev) {
+    info_.width = width;
+    info_.height = height;
   }
   size_t read(std::span<Event> out) override {
     const size_t n = std::min(out.size(), ev_.size() - next_);
@@ -50,9 +52,9 @@ class VectorReader final : public io::EventReader {
   io::ReaderCounts counts_;
 };
 
-std::vector<Event> replay(const std::vector<Event>& in, const ReplayOptions& o, uint64_t seed,
+std::vector<Event> replay(const std::vector<Event>& in, bool sized, const ReplayOptions& o, uint64_t seed,
                           io::ReplayCounts* counts) {
-  ReplayFilter f(std::make_unique<VectorReader>(in), o);
+  ReplayFilter f(std::make_unique<VectorReader>(in, sized ? 346 : 0, sized ? 260 : 0), o);
   std::vector<Event> out, buf(5000);
   for (;;) {
     const size_t want = 1 + next_random(seed) % buf.size();
@@ -81,13 +83,14 @@ TEST(ReplayPlainPath, EqualsTheGeneralPath) {
     // Up to ~3 of the filter's 65536-event batches.
     const size_t n = trial % 4 == 0 ? 150000 + next_random(seed) % 60000 : next_random(seed) % 3000;
     std::vector<Event> in(n);
+    const bool sized = trial % 7 != 3;  // else any coordinate up to 65535
     int64_t t = static_cast<int64_t>(next_random(seed) % 1000);
     for (auto& e : in) {
       const uint64_t r = next_random(seed);
       t += static_cast<int64_t>(r % 4);
       e.t_us = r % 97 == 0 ? t - static_cast<int64_t>(r % 50) : t;  // a few go back
-      e.x = static_cast<uint16_t>((r >> 8) % 400);
-      e.y = static_cast<uint16_t>((r >> 20) % 300);
+      e.x = static_cast<uint16_t>(sized ? (r >> 8) % 400 : r >> 8);
+      e.y = static_cast<uint16_t>(sized ? (r >> 20) % 300 : r >> 24);
       e.p = static_cast<uint8_t>((r >> 40) & 1);
     }
     ReplayOptions plain;
@@ -100,8 +103,8 @@ TEST(ReplayPlainPath, EqualsTheGeneralPath) {
     general.burst_events = 1e18;
     io::ReplayCounts got, want;
     const uint64_t spans = next_random(seed);
-    const auto a = replay(in, plain, spans, &got);
-    const auto b = replay(in, general, spans, &want);
+    const auto a = replay(in, sized, plain, spans, &got);
+    const auto b = replay(in, sized, general, spans, &want);
     ASSERT_EQ(a, b) << "trial " << trial;
     expect_same(got, want, trial);
   }
