@@ -23,8 +23,16 @@ Crop parse_crop(const std::string& text) {
           static_cast<uint16_t>(v[3])};
 }
 
+// The batch: with a window's end, how far the reader reads ahead of it
+// shows in its counts (skipped non-DVS elements...), so it stays as it was,
+// 65536 events; without one the reader reads to its end either way, and
+// 4096 events (64 KB, what the sensor asks for) are not 1 MB zeroed and
+// page-faulted at the start (0.5 % of a 2 M-event synthetic run) and
+// streamed through the L2 cache.
+static size_t batch_events(const ReplayOptions& opts) { return opts.to_us ? size_t{1} << 16 : size_t{1} << 12; }
+
 ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptions& opts)
-    : inner_(std::move(inner)), opts_(opts), info_(inner_->info()), batch_(size_t{1} << 16) {
+    : inner_(std::move(inner)), opts_(opts), info_(inner_->info()), batch_(batch_events(opts)) {
   if (!(opts_.time_scale > 0) || !std::isfinite(opts_.time_scale))
     throw std::invalid_argument(fmt::format("time scale must be > 0, got {}", opts_.time_scale));
   if (opts_.from_us < 0) throw std::invalid_argument("--from must not be negative");

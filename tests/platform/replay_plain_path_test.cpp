@@ -80,7 +80,7 @@ void expect_same(const io::ReplayCounts& a, const io::ReplayCounts& b, int trial
 TEST(ReplayPlainPath, EqualsTheGeneralPath) {
   uint64_t seed = 7;
   for (int trial = 0; trial < 40; ++trial) {
-    // Up to ~3 of the filter's 65536-event batches.
+    // Up to ~3 of the filter's 65536-event batches (with a window's end; ~50 of 4096 without).
     const size_t n = trial % 4 == 0 ? 150000 + next_random(seed) % 60000 : next_random(seed) % 3000;
     std::vector<Event> in(n);
     const bool sized = trial % 7 != 3;  // else any coordinate up to 65535
