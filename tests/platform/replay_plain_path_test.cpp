@@ -1,4 +1,5 @@
-// The replay adapter's plain path (ReplayFilter::pass_plain: no crop,
+// The replay adapter's plain path (ReplayFilter::pass_plain, and
+// pass_plain_in_place after the first batch without a window end: no crop,
 // coordinate scaling, time scale or rate cap, what the platform replays by
 // default) against its general per-event path, forced here by a rate cap
 // that never drops or delays (a bucket of 1e18 events refilled at 1e18 per
@@ -85,10 +86,14 @@ TEST(ReplayPlainPath, EqualsTheGeneralPath) {
     std::vector<Event> in(n);
     const bool sized = trial % 7 != 3;  // else any coordinate up to 65535
     int64_t t = static_cast<int64_t>(next_random(seed) % 1000);
+    const int64_t start = t;
     for (auto& e : in) {
       const uint64_t r = next_random(seed);
       t += static_cast<int64_t>(r % 4);
       e.t_us = r % 97 == 0 ? t - static_cast<int64_t>(r % 50) : t;  // a few go back
+      // and a few far back, to around the window's start, also after the
+      // first batch (without a window end those are read in place)
+      if (r % 389 == 0) e.t_us = start + static_cast<int64_t>((r >> 32) % 300);
       e.x = static_cast<uint16_t>(sized ? (r >> 8) % 400 : r >> 8);
       e.y = static_cast<uint16_t>(sized ? (r >> 20) % 300 : r >> 24);
       e.p = static_cast<uint8_t>((r >> 40) & 1);
