@@ -13,6 +13,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 namespace edflow::davis {
 
@@ -36,6 +37,16 @@ class Mt64Block {
     if (next_ == kN) [[unlikely]] refill();
     return out_[next_++];
   }
+
+  // The draws left in the current block (regenerated first if none are),
+  // for a caller that takes several in a loop: its index in a register,
+  // where each operator() stored it back (the caller's stores may alias
+  // it). take(k) then moves past the k it used.
+  std::span<const uint64_t> block() {
+    if (next_ == kN) [[unlikely]] refill();
+    return std::span<const uint64_t>(out_).subspan(next_);
+  }
+  void take(size_t k) { next_ += k; }
 
   // Tests: regenerate with the build's baseline instructions even where
   // the CPU has AVX2 (both forms must draw the same numbers).

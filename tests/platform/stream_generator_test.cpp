@@ -4,6 +4,7 @@
 // std::mt19937_64 and `%` (the Random pattern's fast path divides by the
 // DAVIS346's size as constants), read in spans of varying sizes, so that
 // engine blocks, spans and the end of the stream fall anywhere.
+#include <algorithm>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -65,6 +66,22 @@ void expect_std_draws() {
 }
 
 TEST(Mt64Block, DrawsWhatStdMt19937_64Draws) { expect_std_draws(); }
+
+TEST(Mt64Block, BlockAndTakeDrawTheSame) {
+  std::mt19937_64 ref(3);
+  Mt64Block fast(3);
+  ASSERT_EQ(fast(), ref());  // an odd start: blocks then end inside a pair
+  for (int round = 0; round < 2000; ++round) {
+    const auto d = fast.block();
+    ASSERT_FALSE(d.empty());
+    const size_t k = std::min<size_t>(d.size(), 1 + static_cast<size_t>(round) % 7);
+    for (size_t j = 0; j < k; ++j) ASSERT_EQ(d[j], ref()) << "round " << round;
+    fast.take(k);
+    if (round % 5 == 0) {
+      ASSERT_EQ(fast(), ref());
+    }
+  }
+}
 
 TEST(Mt64Block, BaselineFormDrawsTheSame) {
   Mt64Block::use_avx2(false);
