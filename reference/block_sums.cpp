@@ -44,6 +44,7 @@ void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kO
 }
 BlockSumKernel block_sum_kernel() { return BlockSumKernel::Portable; }
 bool set_block_sum_kernel(BlockSumKernel k) { return k == BlockSumKernel::Portable; }
+bool block_min(const MatchPatch&, const RowSummerConfig&, BlockMin*) { return false; }
 
 #else
 
@@ -577,7 +578,8 @@ EDFLOW_AVX512 EDFLOW_INLINE uint32_t sum16(__m512i v) {
 
 // ref_counts by one vpopcntd per 16 columns, the last group's lanes summed
 // apart.
-EDFLOW_AVX512 EDFLOW_INLINE void ref_counts_avx512(const RefMasks& q, const RowSummerConfig& cfg, RowSums* s) {
+EDFLOW_AVX512 EDFLOW_INLINE void ref_counts_avx512(const RefMasks& q, const RowSummerConfig& cfg, uint32_t* before,
+                                                   uint32_t* in_last_group) {
   const auto in_block = static_cast<uint32_t>((uint64_t{1} << cfg.block) - 1);
   const uint32_t in_last = in_block & ~static_cast<uint32_t>((uint64_t{1} << last_group_start(cfg.block, cfg.npc)) - 1);
   const __m512i lo = _mm512_popcnt_epi32(_mm512_maskz_loadu_epi32(static_cast<__mmask16>(in_block), q.ref_mask));
@@ -587,8 +589,8 @@ EDFLOW_AVX512 EDFLOW_INLINE void ref_counts_avx512(const RefMasks& q, const RowS
   const __m512i last = _mm512_add_epi32(_mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last), lo),
                                         _mm512_maskz_mov_epi32(static_cast<__mmask16>(in_last >> 16), hi));
   const uint32_t n_last = sum16(last);
-  s->ref_nz_before_last = sum16(all) - n_last;
-  s->ref_nz_last = n_last;
+  *before = sum16(all) - n_last;
+  *in_last_group = n_last;
 }
 
 // One 32-lane masked load per RB column, written in ascending x, so the
@@ -686,7 +688,7 @@ EDFLOW_AVX512 EDFLOW_INLINE __m512i fold_pairs(__m512i s01, __m512i s23) {
 // sum tree across the registers, 4 levels of shuffles and adds for all 7
 // (the 128-bit extracts and reduce7 were ~40 instructions per x offset,
 // as many as the SADs themselves at b = 7).
-EDFLOW_AVX512 EDFLOW_INLINE void reduce7_avx512(const __m512i a[kOffsets], uint32_t out[kOffsets]) {
+EDFLOW_AVX512 EDFLOW_INLINE __m256i reduce7_avx512(const __m512i a[kOffsets]) {
   const __m512i lo = fold_pairs(pack_pair(a[0], a[1]), pack_pair(a[2], a[3]));  // offsets 0-3
   const __m512i hi = fold_pairs(pack_pair(a[4], a[5]), a[6]);                    // offsets 4-6
   // 128-bit lanes: lo 0 + 1, lo 2 + 3, hi 0 + 1, hi 2 + 3.
@@ -695,12 +697,65 @@ EDFLOW_AVX512 EDFLOW_INLINE void reduce7_avx512(const __m512i a[kOffsets], uint3
   // Lane 0: offsets 0-3 summed; lane 2: offsets 4-6.
   const __m512i y = _mm512_add_epi32(x, _mm512_maskz_shuffle_i64x2(0xff, x, x, _MM_SHUFFLE(2, 3, 0, 1)));
   const __m512i t = _mm512_maskz_shuffle_i64x2(0xff, y, y, _MM_SHUFFLE(2, 0, 2, 0));
-  _mm256_mask_storeu_epi32(out, kYLanes, _mm512_maskz_extracti64x4_epi64(0xff, t, 0));
+  return _mm512_maskz_extracti64x4_epi64(0xff, t, 0);  // dwords 0-6, lane 7 zero
+}
+
+// The 32-bit lanes 0-6 of qword lanes 0-6.
+EDFLOW_AVX512 EDFLOW_INLINE __m256i narrow7(__m512i v) { return _mm512_maskz_cvtepi64_epi32(kYLanes, v); }
+
+// block_min: min_key (scale_matcher.cpp) over the x offsets as the kernel
+// forms them, the sums kept in registers: no RowSums stored and loaded
+// again (21 masked stores a call, and loads spanning them).
+struct MinState {
+  __m256i best, xy, wrap, minv;
+  __mmask8 rejected;  // lane l: RB too sparse at y offset l; lane 7: no offset
+  uint32_t wraps;     // count_9bit_wraps (scale_matcher.cpp)
+};
+EDFLOW_AVX512 EDFLOW_INLINE MinState min_start(const RowSummerConfig& cfg, uint32_t sparse) {
+  MinState m;
+  m.best = _mm256_set1_epi32(-1);
+  m.wraps = 0;
+  m.xy = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  m.wrap = _mm256_set1_epi32(cfg.valid_count_9bit ? 511 : -1);
+  m.minv = _mm256_set1_epi32(cfg.min_valid);
+  m.rejected = static_cast<__mmask8>((sparse | 0x80u) & 0xffu);
+  return m;
+}
+// One x offset: its 7 block SADs, TB and overlap counts (dword lanes).
+EDFLOW_AVX512 EDFLOW_INLINE void min_step(MinState* m, __m256i sad, __m256i tnz, __m256i ov) {
+  const __m256i nine = _mm256_set1_epi32(511);
+  m->wraps += static_cast<uint32_t>(_mm_popcnt_u32(_mm256_mask_cmpgt_epu32_mask(kYLanes, tnz, nine) |
+                                                   _mm256_mask_cmpgt_epu32_mask(kYLanes, ov, nine)));
+  const __m256i valid = _mm256_min_epu32(_mm256_and_si256(tnz, m->wrap), _mm256_and_si256(ov, m->wrap));
+  const __mmask8 bad = static_cast<__mmask8>(m->rejected | _mm256_cmplt_epu32_mask(valid, m->minv));
+  const __m256i key = _mm256_or_si256(_mm256_slli_epi32(_mm256_and_si256(sad, _mm256_set1_epi32(0xffff)), 6), m->xy);
+  const __m256i invalid = _mm256_or_si256(_mm256_set1_epi32(kInvalidSad << 6), m->xy);
+  m->best = _mm256_min_epu32(m->best, _mm256_mask_mov_epi32(key, bad, invalid));
+  m->xy = _mm256_add_epi32(m->xy, _mm256_set1_epi32(8));
+}
+EDFLOW_AVX512 EDFLOW_INLINE void min_finish(const MinState& m, BlockMin* out) {
+  __m256i v = _mm256_mask_mov_epi32(_mm256_set1_epi32(-1), kYLanes, m.best);
+  v = _mm256_min_epu32(v, _mm256_permute2x128_si256(v, v, 0x01));
+  v = _mm256_min_epu32(v, _mm256_shuffle_epi32(v, 0x4e));
+  v = _mm256_min_epu32(v, _mm256_shuffle_epi32(v, 0xb1));
+  out->key = static_cast<uint32_t>(_mm256_cvtsi256_si32(v));
+  out->wraps_9bit = m.wraps;
 }
 
 // tag_counts with the 7 y offsets in the lanes of one register.
 EDFLOW_AVX512 EDFLOW_INLINE __m512i count(const uint64_t* window) {
   return _mm512_popcnt_epi64(_mm512_load_si512(window));
+}
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE __m512i tag_sum_avx512(const Shifted<kLanes>& q, int b) {
+  __m512i sum = _mm512_setzero_si512();
+  for (int kx = 0; kx < b; ++kx) sum = _mm512_add_epi64(sum, count(q.window[kx]));
+  return sum;
+}
+// The window slid from x offset i to i + 1.
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE __m512i slide_tag_sum(const Shifted<kLanes>& q, int b, int i, __m512i sum) {
+  return _mm512_sub_epi64(_mm512_add_epi64(sum, count(q.window[b + i])), count(q.window[i]));
 }
 template <int kLanes>
 EDFLOW_AVX512 EDFLOW_INLINE void tag_counts_avx512(const Shifted<kLanes>& q, int b, RowSums sums[kOffsets]) {
@@ -746,10 +801,11 @@ EDFLOW_AVX512 EDFLOW_INLINE void add_group(const Shifted<kLanes>& q, int b, int 
   }
 }
 
-// The SADs and overlaps of x offsets i .. i + kN - 1.
-template <int kLanes, int kN>
+// The SADs and overlaps of x offsets i .. i + kN - 1: into sums, or
+// (kFused) into the minimum m, with the TB counts tag_sum of x offset i.
+template <int kLanes, int kN, bool kFused>
 EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b, int groups, int i, __mmask64 last,
-                                                RowSums sums[kOffsets]) {
+                                                RowSums sums[kOffsets], MinState* m, __m512i* tag_sum) {
   __m512i acc[kN][kOffsets], ov[kN];
   for (int n = 0; n < kN; ++n) {
     for (auto& a : acc[n]) a = _mm512_setzero_si512();
@@ -763,8 +819,13 @@ EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b,
   for (int g = 0; g + 1 < groups; ++g)
     for (int n = 0; n < kN; ++n) add_group<kLanes, false>(q, b, g, i + n, k_all, acc[n], &ov[n]);
   for (int n = 0; n < kN; ++n) {
-    reduce7_avx512(acc[n], sums[i + n].sad);
-    store7(ov[n], sums[i + n].overlap);
+    if constexpr (kFused) {
+      min_step(m, reduce7_avx512(acc[n]), narrow7(*tag_sum), narrow7(ov[n]));
+      if (i + n + 1 < kOffsets) *tag_sum = slide_tag_sum(q, b, i + n, *tag_sum);
+    } else {
+      _mm256_mask_storeu_epi32(sums[i + n].sad, kYLanes, reduce7_avx512(acc[n]));
+      store7(ov[n], sums[i + n].overlap);
+    }
   }
 }
 
@@ -774,8 +835,10 @@ EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b,
 // of RB against SA columns g kCols + i ..: an unaligned load from win; in
 // the last group the search lanes of columns >= b are masked off at the
 // load (RB is zero there), as the AVX2 kernel masks its odd last column.
-template <int kLanes>
-EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]) {
+// kFused: block_min's result into *min, not the sums (nullptr).
+template <int kLanes, bool kFused>
+EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets],
+                               BlockMin* min) {
   constexpr int kCols = Shifted<kLanes>::kCols;
   const int b = cfg.block;
   Shifted<kLanes> q;
@@ -786,20 +849,34 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
   const int groups = (b + kCols - 1) / kCols;
   const int last_bytes = (b - (groups - 1) * kCols) * kLanes;
   const __mmask64 last = _cvtu64_mask64(last_bytes == 64 ? ~uint64_t{0} : (uint64_t{1} << last_bytes) - 1);
-  ref_counts_avx512(q, cfg, &sums[0]);
-  tag_counts_avx512(q, b, sums);
+  uint32_t before = 0, in_last = 0;
+  ref_counts_avx512(q, cfg, &before, &in_last);
+  MinState m{};
+  __m512i tag_sum = _mm512_setzero_si512();
+  if constexpr (kFused) {
+    m = min_start(cfg, ref_sparse_offsets(cfg, before, in_last));
+    tag_sum = tag_sum_avx512(q, b);
+  } else {
+    tag_counts_avx512(q, b, sums);
+  }
   // Two x offsets a pass (the last alone): one RB load and one loop
   // control serve both; 14 accumulators, 2 overlap sums and RB fit the 32
   // registers.
   for (int i = 0; i < kOffsets; i += 2) {
     if (i + 1 < kOffsets)
-      offsets_avx512<kLanes, 2>(q, b, groups, i, last, sums);
+      offsets_avx512<kLanes, 2, kFused>(q, b, groups, i, last, sums, &m, &tag_sum);
     else
-      offsets_avx512<kLanes, 1>(q, b, groups, i, last, sums);
+      offsets_avx512<kLanes, 1, kFused>(q, b, groups, i, last, sums, &m, &tag_sum);
   }
-  for (int i = 1; i < kOffsets; ++i) {
-    sums[i].ref_nz_before_last = sums[0].ref_nz_before_last;
-    sums[i].ref_nz_last = sums[0].ref_nz_last;
+  if constexpr (kFused) {
+    min_finish(m, min);
+    min->ref_nz_before_last = before;
+    min->ref_nz_last = in_last;
+  } else {
+    for (int i = 0; i < kOffsets; ++i) {
+      sums[i].ref_nz_before_last = before;
+      sums[i].ref_nz_last = in_last;
+    }
   }
 }
 
@@ -816,12 +893,25 @@ void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kO
   const bool wide = cfg.block > 16;
 #if defined(EDFLOW_BLOCK_SUMS_AVX2)
   if (g_kernel == BlockSumKernel::Avx512) {
-    if (wide) return sums_avx512<32>(p, cfg, sums);
-    return cfg.block > 8 ? sums_avx512<16>(p, cfg, sums) : sums_avx512<8>(p, cfg, sums);
+    if (wide) return sums_avx512<32, false>(p, cfg, sums, nullptr);
+    return cfg.block > 8 ? sums_avx512<16, false>(p, cfg, sums, nullptr) : sums_avx512<8, false>(p, cfg, sums, nullptr);
   }
   if (g_kernel == BlockSumKernel::Avx2) return wide ? sums_avx2<true>(p, cfg, sums) : sums_avx2<false>(p, cfg, sums);
 #endif
   wide ? sums_sse2<true>(p, cfg, sums) : sums_sse2<false>(p, cfg, sums);
+}
+
+bool block_min(const MatchPatch& p, const RowSummerConfig& cfg, BlockMin* min) {
+#if defined(EDFLOW_BLOCK_SUMS_AVX2)
+  if (g_kernel == BlockSumKernel::Avx512) {
+    if (cfg.block > 16) sums_avx512<32, true>(p, cfg, nullptr, min);
+    else if (cfg.block > 8) sums_avx512<16, true>(p, cfg, nullptr, min);
+    else sums_avx512<8, true>(p, cfg, nullptr, min);
+    return true;
+  }
+#endif
+  (void)p, (void)cfg, (void)min;
+  return false;
 }
 
 BlockSumKernel block_sum_kernel() { return g_kernel; }

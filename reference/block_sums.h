@@ -38,6 +38,19 @@ void block_sums(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kO
 // RowSummer::add_column), the definition the fast kernels are tested against.
 void block_sums_simple(const MatchPatch& p, const RowSummerConfig& cfg, RowSums sums[kOffsets]);
 
+// What ScaleMatcher::find_min takes from the sums (RowSummer's checks and
+// FindStreamMin's minimum over the 49 offsets), formed by the kernel
+// without storing them.
+struct BlockMin {
+  uint32_t key = ~0u;  // smallest block SAD << 6 | x << 3 | y (kInvalidSad where rejected)
+  uint32_t wraps_9bit = 0;  // offsets (x, y) with a TB or overlap count > 511
+  uint32_t ref_nz_before_last = 0, ref_nz_last = 0;  // as in RowSums
+};
+// The same as block_sums and min_key over its sums (scale_matcher.cpp),
+// where the kernel in use has the fused form (AVX-512); false, and *min
+// unchanged, otherwise.
+bool block_min(const MatchPatch& p, const RowSummerConfig& cfg, BlockMin* min);
+
 enum class BlockSumKernel { Portable, Avx2, Avx512 };  // Portable: SSE2, or scalar without it
 BlockSumKernel block_sum_kernel();
 const char* block_sum_kernel_name(BlockSumKernel k);  // "portable", "avx2", "avx512"

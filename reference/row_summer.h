@@ -40,6 +40,20 @@ struct RowSums {
 // NPC columns per step): columns from here on are the last group.
 inline int last_group_start(int block, int npc) { return ((block - 1) / npc) * npc; }
 
+// Bit l: RowSummer::finish rejects y offset l for RB alone (the count it
+// checks is 7 before + (l + 1) last with the inner-loop quirk, the exact
+// sum without; ref_too_sparse).
+inline uint32_t ref_sparse_offsets(const RowSummerConfig& cfg, uint32_t before, uint32_t last) {
+  const uint32_t minv = static_cast<uint32_t>(cfg.min_valid), exact = before + last;
+  uint32_t sparse = 0;
+  for (int l = 0; l < kOffsets; ++l) {
+    const uint32_t counted =
+        cfg.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : exact;
+    sparse |= uint32_t{counted < minv} << l;
+  }
+  return sparse;
+}
+
 struct RowMin {
   uint16_t sad = kInvalidSad;  // minimum block SAD over y offsets (0x7fff: all rejected)
   uint8_t y_index = 0;         // its y offset index 0..2r, first minimum wins

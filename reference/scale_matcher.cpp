@@ -7,20 +7,21 @@
 namespace edflow::ref {
 
 ScaleMatch ScaleMatcher::match(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const {
+  BlockMin k;
+  if (block_min(patch, cfg_, &k)) return finish(find_min(patch, k, log), log, work);
   RowSums sums[kOffsets];
   block_sums(patch, cfg_, sums);
-  return finish(sums, log, work);
+  return finish(find_min(sums, log), log, work);
 }
 
 ScaleMatch ScaleMatcher::match_simple(const MatchPatch& patch, FindingLog* log, ScaleWork* work) const {
   RowSums sums[kOffsets];
   block_sums_simple(patch, cfg_, sums);
-  return finish(sums, log, work);
+  return finish(find_min(sums, log), log, work);
 }
 
-ScaleMatch ScaleMatcher::finish(const RowSums sums[kOffsets], FindingLog* log, ScaleWork* work) const {
+ScaleMatch ScaleMatcher::finish(const ScaleMatch m, FindingLog* log, ScaleWork* work) const {
   const int b = cfg_.block;
-  const ScaleMatch m = find_min(sums, log);
   // reOrderStreamScale0 hands out NPC columns at a time: at the last x
   // offsets the padding columns index past the b + 2r target columns.
   const int padded_cols = ((b + cfg_.npc - 1) / cfg_.npc) * cfg_.npc;
@@ -103,6 +104,37 @@ MinKey min_key_avx2(const RowSums sums[kOffsets], const RowSummerConfig& cfg, ui
 }
 #endif
 
+// Bits l of RowSummer::finish's RB check: rejected, the inner-loop count
+// differs from the exact one, and that changed the outcome.
+struct RefChecks {
+  uint32_t sparse = 0, miscounted = 0, changed = 0;
+};
+RefChecks ref_checks(const RowSummerConfig& cfg, uint32_t before, uint32_t last) {
+  const uint32_t minv = static_cast<uint32_t>(cfg.min_valid), exact = before + last;
+  RefChecks c;
+  for (int l = 0; l < kOffsets; ++l) {
+    const uint32_t counted =  // as ref_sparse_offsets
+        cfg.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : exact;
+    c.sparse |= uint32_t{counted < minv} << l;
+    c.miscounted |= uint32_t{exact != counted} << l;
+    c.changed |= uint32_t{counted >= minv && exact < minv} << l;
+  }
+  return c;
+}
+
+constexpr Quirk kMinQuirks[3] = {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
+                                 Quirk::AbmofZeroCountChangedResult};
+
+// FindStreamMin starts at 0x7fff: no block at or above it wins.
+ScaleMatch match_of(uint32_t key) {
+  ScaleMatch m;
+  if ((key >> 6) < kInvalidSad) {
+    m.min_sad = static_cast<uint16_t>(key >> 6);
+    m.code = static_cast<uint8_t>((key & 7) << 3 | (key >> 3 & 7));
+  }
+  return m;
+}
+
 // Offsets where a valid count passed 9 bits, over all rows (rare: only
 // where min_key saw one).
 uint32_t count_9bit_wraps(const RowSums sums[kOffsets]) {
@@ -122,33 +154,36 @@ ScaleMatch ScaleMatcher::find_min(const RowSums sums[kOffsets], FindingLog* log)
   for (int i = 1; i < kOffsets; ++i)
     if (sums[i].ref_nz_before_last != before || sums[i].ref_nz_last != last) return find_min_by_rows(sums, log);
   // Bit l: RowSummer::finish's sparse, miscounted and changed at y offset l.
-  const uint32_t minv = static_cast<uint32_t>(cfg_.min_valid), exact = before + last;
-  uint32_t sparse = 0, miscounted = 0, changed = 0;
-  for (int l = 0; l < kOffsets; ++l) {
-    const uint32_t counted =
-        cfg_.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : exact;
-    sparse |= uint32_t{counted < minv} << l;
-    miscounted |= uint32_t{exact != counted} << l;
-    changed |= uint32_t{counted >= minv && exact < minv} << l;
-  }
-  const MinKey k = block_sum_kernel() == BlockSumKernel::Portable ? min_key_portable(sums, cfg_, sparse)
-                                                                  : min_key_avx2(sums, cfg_, sparse);
+  const RefChecks c = ref_checks(cfg_, before, last);
+  const MinKey k = block_sum_kernel() == BlockSumKernel::Portable ? min_key_portable(sums, cfg_, c.sparse)
+                                                                  : min_key_avx2(sums, cfg_, c.sparse);
   if (log) {
-    constexpr Quirk quirks[3] = {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
-                                 Quirk::AbmofZeroCountChangedResult};
     const uint64_t n[3] = {k.past_9_bits ? count_9bit_wraps(sums) : 0,
-                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(miscounted)),
-                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(changed))};
+                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.miscounted)),
+                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.changed))};
     for (int q = 0; q < 3; ++q)
-      if (n[q] > 0 && log->count(quirks[q]) == 0) return find_min_by_rows(sums, log);
-    for (int q = 0; q < 3; ++q) log->report(quirks[q], n[q]);
+      if (n[q] > 0 && log->count(kMinQuirks[q]) == 0) return find_min_by_rows(sums, log);
+    for (int q = 0; q < 3; ++q) log->report(kMinQuirks[q], n[q]);
   }
-  ScaleMatch m;  // FindStreamMin starts at 0x7fff: no block at or above it wins
-  if ((k.key >> 6) < kInvalidSad) {
-    m.min_sad = static_cast<uint16_t>(k.key >> 6);
-    m.code = static_cast<uint8_t>((k.key & 7) << 3 | (k.key >> 3 & 7));
+  return match_of(k.key);
+}
+
+ScaleMatch ScaleMatcher::find_min(const MatchPatch& patch, const BlockMin& k, FindingLog* log) const {
+  if (log) {
+    const RefChecks c = ref_checks(cfg_, k.ref_nz_before_last, k.ref_nz_last);
+    const uint64_t n[3] = {k.wraps_9bit, uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.miscounted)),
+                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.changed))};
+    // A quirk's first report takes the row path, from the stored sums (once
+    // per quirk and log; the same kernel, so the sums the key came from).
+    for (int q = 0; q < 3; ++q)
+      if (n[q] > 0 && log->count(kMinQuirks[q]) == 0) {
+        RowSums sums[kOffsets];
+        block_sums(patch, cfg_, sums);
+        return find_min(sums, log);
+      }
+    for (int q = 0; q < 3; ++q) log->report(kMinQuirks[q], n[q]);
   }
-  return m;
+  return match_of(k.key);
 }
 
 InitOffset get_init_offset_for_next_scale(const ScaleMatch& m, InitOffset current, FindingLog* log) {

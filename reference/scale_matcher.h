@@ -43,7 +43,11 @@ class ScaleMatcher {
   ScaleMatch find_min_by_rows(const RowSums sums[kOffsets], FindingLog* log) const;
 
  private:
-  ScaleMatch finish(const RowSums sums[kOffsets], FindingLog* log, ScaleWork* work) const;
+  // find_min from block_min's result (the fused kernel); the rare cases
+  // that need the sums recompute them with block_sums.
+  ScaleMatch find_min(const MatchPatch& patch, const BlockMin& k, FindingLog* log) const;
+  // The match's quirk and work counts.
+  ScaleMatch finish(ScaleMatch m, FindingLog* log, ScaleWork* work) const;
   RowSummerConfig cfg_;
 };
 

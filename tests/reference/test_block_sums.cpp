@@ -35,6 +35,13 @@ MatchPatch patch(int b, unsigned seed, bool signed_counts, int zero_share_pct, b
   return p;
 }
 
+bool cpu_has_avx512_kernel() {
+  const auto dflt = block_sum_kernel();
+  const bool has = set_block_sum_kernel(BlockSumKernel::Avx512);
+  set_block_sum_kernel(dflt);
+  return has;
+}
+
 std::vector<BlockSumKernel> kernels() {
   std::vector<BlockSumKernel> k{BlockSumKernel::Portable};
   const auto dflt = block_sum_kernel();
@@ -145,6 +152,55 @@ TEST(BlockSums, IgnoresDataOutsideTheBlock) {
       block_sums_simple(clean, cfg, e);
       for (int i = 0; i < kOffsets; ++i) expect_sums_equal(a[i], e[i], i);
     }
+  }
+}
+
+// block_min (the fused kernel's minimum, where the kernel has one) equals
+// the minimum, 9-bit wrap count and RB counts of the column path's sums:
+// every block size, both count kinds, dense (counts past 511) to empty.
+TEST(BlockSums, FusedMinimumEqualsTheColumnPath) {
+  int fused = 0;
+  for (auto kernel : kernels()) {
+    SCOPED_TRACE(name(kernel));
+    const KernelScope scope(kernel);
+    unsigned seed = 100;
+    for (int b = 1; b <= MatchPatch::kMaxBlock; ++b)
+      for (bool sgn : {false, true})
+        for (int zeros : {0, 20, 60, 95})
+          for (bool stale : {false, true}) {
+            const MatchPatch p = patch(b, seed++, sgn, zeros, stale);
+            for (int min_valid : {0, 6, 300})
+              for (bool inner : {false, true})
+                for (bool nine : {false, true}) {
+                  SCOPED_TRACE(testing::Message() << "b=" << b << " signed=" << sgn << " zeros=" << zeros
+                                                  << " min_valid=" << min_valid << " inner=" << inner << " 9bit=" << nine);
+                  const RowSummerConfig cfg{b, min_valid, inner, 3, nine};
+                  BlockMin k;
+                  if (!block_min(p, cfg, &k)) {
+                    ASSERT_NE(kernel, BlockSumKernel::Avx512);  // the kernel with the fused form
+                    continue;
+                  }
+                  ++fused;
+                  RowSums s[kOffsets];
+                  block_sums_simple(p, cfg, s);
+                  uint32_t wraps = 0;
+                  for (int i = 0; i < kOffsets; ++i)
+                    for (int l = 0; l < kOffsets; ++l) wraps += s[i].tag_nz[l] > 511 || s[i].overlap[l] > 511;
+                  const ScaleMatch e = ScaleMatcher(cfg).find_min_by_rows(s, nullptr);
+                  const bool found = (k.key >> 6) < kInvalidSad;
+                  ASSERT_EQ(found, e.found());
+                  if (found) {
+                    ASSERT_EQ(k.key >> 6, e.min_sad);
+                    ASSERT_EQ((k.key & 7) << 3 | (k.key >> 3 & 7), e.code);
+                  }
+                  ASSERT_EQ(k.wraps_9bit, wraps);
+                  ASSERT_EQ(k.ref_nz_before_last, s[0].ref_nz_before_last);
+                  ASSERT_EQ(k.ref_nz_last, s[0].ref_nz_last);
+                }
+          }
+  }
+  if (cpu_has_avx512_kernel()) {
+    EXPECT_GT(fused, 0);
   }
 }
 
