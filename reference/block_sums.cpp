@@ -503,11 +503,16 @@ struct Shifted : RefMasks {
   // l .. l+b-1, + bias, lanes >= b zero) at x kLanes, so the inner loop needs
   // no shift, mask or insert. 32 spare bytes: the columns are written in
   // pairs (kLanes 32, 16) or eights (kLanes 8), zero past SA's last column.
-  alignas(64) uint8_t win[kOffsets][MatchPatch::kMaxArea * kLanes + 32];
-  // Masks::tag_window and tag_packed with the 7 y offsets in the lanes of
-  // one register (lane 7 zero), counted with vpopcntq.
-  alignas(64) uint64_t window[MatchPatch::kMaxArea][8];
+  alignas(64) uint8_t win[kOffsets][(MatchPatch::kMaxArea * kLanes + 32 + 63) / 64 * 64];  // rows 64-byte aligned
+  // Masks::tag_packed with the 7 y offsets in the lanes of one register
+  // (lane 7 zero), counted with vpopcntq.
   alignas(64) uint64_t tag_packed[MatchPatch::kMaxArea][8];
+  // tag_counts' sums per y offset: x offset 0's (TB non-zero pixels of SA
+  // columns 0 .. b-1), and what each slide by one column adds (column
+  // b + i less column i), formed as the windows' bits are: the 7 window
+  // masks of every SA column were stored and read once more for this.
+  alignas(64) uint64_t tag_first[8];
+  alignas(64) uint64_t tag_slide[2 * MatchPatch::kRadius][8];
 };
 
 // The lanes < b of from (+ bias if kSigned, zero past b) at to, 32 bytes;
@@ -539,6 +544,20 @@ EDFLOW_AVX512 EDFLOW_INLINE __m512i quad(const MatchPatch& p, int x) {
   const __m256i lo = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(0)), lanes(1), 1);
   const __m256i hi = _mm256_inserti128_si256(_mm256_castsi128_si256(lanes(2)), lanes(3), 1);
   return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);  // zero-masking: see kYLanes
+}
+// The first 32 lanes of SA columns x, x + 1 in one register.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i pair32(const MatchPatch& p, int x) {
+  const __m256i lo = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.tag[x]));
+  const __m256i hi = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p.tag[x + 1]));
+  return _mm512_maskz_inserti64x4(0xff, _mm512_castsi256_si512(lo), hi, 1);  // zero-masking: see kYLanes
+}
+// vpermt2b's indices for four columns' windows of y offset l from two
+// pair32 registers: lane 16 c + k is lane l + k of column c, at 32 c in
+// the two sources.
+EDFLOW_AVX512 EDFLOW_INLINE __m512i quad_index(int l) {
+  alignas(64) uint8_t index[64];
+  for (int j = 0; j < 64; ++j) index[j] = static_cast<uint8_t>((j / 16) * 32 + l + j % 16);
+  return _mm512_load_si512(index);
 }
 // vpermt2b's indices for eight columns' windows of y offset l from two
 // quad registers: lane 8 c + k is lane l + k of column c, in source c / 4.
@@ -623,17 +642,20 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
         _mm512_store_si512(q->win[l] + x * kLanes, v);
       }
     }
-  } else if constexpr (kLanes == 16) {  // lanes l + j < 6 + 16: one 32-lane register a column
-    const __mmask32 pair_bits = _cvtu32_mask32(static_cast<uint32_t>(block_bits | block_bits << 16));
-    const __m256i bias2 = _mm256_maskz_mov_epi8(pair_bits, _mm256_set1_epi8(static_cast<char>(0x80)));
-    const __mmask32 all = _cvtu32_mask32(~0u);
-    for (int x = 0; x < area; x += 2) {
-      const __m256i c0 = _mm256_maskz_loadu_epi8(all, p.tag[x]);
-      const __m256i c1 = _mm256_maskz_loadu_epi8(x + 1 < area ? all : _cvtu32_mask32(0), p.tag[x + 1]);
+  } else if constexpr (kLanes == 16) {
+    // Four columns' windows a 64-byte store (lanes l + j < 6 + 16: a
+    // column's first 32 lanes, two columns a source register), where a
+    // 32-byte store of two took twice the stores. The columns from area on
+    // (up to 3, inside SA's rows) are never read: an x offset's last group
+    // is masked to the block's columns.
+    const __mmask64 quad_bits = _cvtu64_mask64(0x0001000100010001ull * block_bits);
+    const __m512i bias4 = _mm512_maskz_mov_epi8(quad_bits, _mm512_set1_epi8(static_cast<char>(0x80)));
+    for (int x = 0; x < area; x += 4) {
+      const __m512i s0 = pair32(p, x), s1 = pair32(p, x + 2);  // x + 3 < area + 3 <= 25
       for (int l = 0; l < kOffsets; ++l) {
-        __m256i v = _mm256_maskz_permutex2var_epi8(pair_bits, c0, pair_index<__m256i>(l), c1);
-        if constexpr (kSigned) v = _mm256_xor_si256(v, bias2);
-        _mm256_storeu_si256(reinterpret_cast<__m256i*>(q->win[l] + x * kLanes), v);  // win[l] 16 mod 32 for odd l
+        __m512i v = _mm512_maskz_permutex2var_epi8(quad_bits, s0, quad_index(l), s1);
+        if constexpr (kSigned) v = _mm512_xor_si512(v, bias4);
+        _mm512_store_si512(q->win[l] + x * kLanes, v);
       }
     }
   } else if constexpr (kLanes == 8) {
@@ -656,15 +678,25 @@ EDFLOW_AVX512 EDFLOW_INLINE void prepare_shifted(const MatchPatch& p, int b, Shi
   }
   const __m512i shift = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 0);
   const __m512i cut = _mm512_set1_epi64(static_cast<long long>(block_bits));
-  __m512i packed = _mm512_setzero_si512();
+  __m512i packed = _mm512_setzero_si512(), first = _mm512_setzero_si512();
   for (int x = area - 1; x >= 0; --x) {
     const __m512i col = _mm512_maskz_loadu_epi8(in_column, p.tag[x]);
     const __m512i nz = _mm512_set1_epi64(static_cast<long long>(_cvtmask64_u64(_mm512_test_epi8_mask(col, col))));
     const __m512i w = _mm512_and_si512(_mm512_maskz_srlv_epi64(kYLanes, nz, shift), cut);
-    _mm512_store_si512(q->window[x], w);
     packed = _mm512_or_si512(w, _mm512_maskz_slli_epi64(kYLanes, packed, kWidth));
     _mm512_store_si512(q->tag_packed[x], packed);
+    // Column x's counts: in x offset 0's sum (x < b), or added by slide
+    // x - b; taken off by slide x (x < 2r; that slide's column b + x came
+    // earlier in this descending loop).
+    const __m512i n = _mm512_popcnt_epi64(w);
+    if (x >= b)
+      _mm512_store_si512(q->tag_slide[x - b], n);
+    else
+      first = _mm512_add_epi64(first, n);
+    if (x < 2 * MatchPatch::kRadius)
+      _mm512_store_si512(q->tag_slide[x], _mm512_sub_epi64(_mm512_load_si512(q->tag_slide[x]), n));
   }
+  _mm512_store_si512(q->tag_first, first);
 }
 
 // The low 32 bits of lanes 0-6: one narrowing move and a masked store (the
@@ -742,28 +774,23 @@ EDFLOW_AVX512 EDFLOW_INLINE void min_finish(const MinState& m, BlockMin* out) {
   out->wraps_9bit = m.wraps;
 }
 
-// tag_counts with the 7 y offsets in the lanes of one register.
-EDFLOW_AVX512 EDFLOW_INLINE __m512i count(const uint64_t* window) {
-  return _mm512_popcnt_epi64(_mm512_load_si512(window));
+// tag_counts with the 7 y offsets in the lanes of one register, from
+// Shifted::tag_first and tag_slide.
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE __m512i tag_sum_avx512(const Shifted<kLanes>& q) {
+  return _mm512_load_si512(q.tag_first);
+}
+// The sums slid from x offset i to i + 1.
+template <int kLanes>
+EDFLOW_AVX512 EDFLOW_INLINE __m512i slide_tag_sum(const Shifted<kLanes>& q, int i, __m512i sum) {
+  return _mm512_add_epi64(sum, _mm512_load_si512(q.tag_slide[i]));
 }
 template <int kLanes>
-EDFLOW_AVX512 EDFLOW_INLINE __m512i tag_sum_avx512(const Shifted<kLanes>& q, int b) {
-  __m512i sum = _mm512_setzero_si512();
-  for (int kx = 0; kx < b; ++kx) sum = _mm512_add_epi64(sum, count(q.window[kx]));
-  return sum;
-}
-// The window slid from x offset i to i + 1.
-template <int kLanes>
-EDFLOW_AVX512 EDFLOW_INLINE __m512i slide_tag_sum(const Shifted<kLanes>& q, int b, int i, __m512i sum) {
-  return _mm512_sub_epi64(_mm512_add_epi64(sum, count(q.window[b + i])), count(q.window[i]));
-}
-template <int kLanes>
-EDFLOW_AVX512 EDFLOW_INLINE void tag_counts_avx512(const Shifted<kLanes>& q, int b, RowSums sums[kOffsets]) {
-  __m512i sum = _mm512_setzero_si512();
-  for (int kx = 0; kx < b; ++kx) sum = _mm512_add_epi64(sum, count(q.window[kx]));
+EDFLOW_AVX512 EDFLOW_INLINE void tag_counts_avx512(const Shifted<kLanes>& q, RowSums sums[kOffsets]) {
+  __m512i sum = tag_sum_avx512(q);
   for (int i = 0; i < kOffsets; ++i) {
     store7(sum, sums[i].tag_nz);
-    if (i + 1 < kOffsets) sum = _mm512_sub_epi64(_mm512_add_epi64(sum, count(q.window[b + i])), count(q.window[i]));
+    if (i + 1 < kOffsets) sum = slide_tag_sum(q, i, sum);
   }
 }
 
@@ -821,7 +848,7 @@ EDFLOW_AVX512 EDFLOW_INLINE void offsets_avx512(const Shifted<kLanes>& q, int b,
   for (int n = 0; n < kN; ++n) {
     if constexpr (kFused) {
       min_step(m, reduce7_avx512(acc[n]), narrow7(*tag_sum), narrow7(ov[n]));
-      if (i + n + 1 < kOffsets) *tag_sum = slide_tag_sum(q, b, i + n, *tag_sum);
+      if (i + n + 1 < kOffsets) *tag_sum = slide_tag_sum(q, i + n, *tag_sum);
     } else {
       _mm256_mask_storeu_epi32(sums[i + n].sad, kYLanes, reduce7_avx512(acc[n]));
       store7(ov[n], sums[i + n].overlap);
@@ -855,9 +882,9 @@ EDFLOW_AVX512 void sums_avx512(const MatchPatch& p, const RowSummerConfig& cfg, 
   __m512i tag_sum = _mm512_setzero_si512();
   if constexpr (kFused) {
     m = min_start(cfg, ref_sparse_offsets(cfg, before, in_last));
-    tag_sum = tag_sum_avx512(q, b);
+    tag_sum = tag_sum_avx512(q);
   } else {
-    tag_counts_avx512(q, b, sums);
+    tag_counts_avx512(q, sums);
   }
   // Two x offsets a pass (the last alone): one RB load and one loop
   // control serve both; 14 accumulators, 2 overlap sums and RB fit the 32
