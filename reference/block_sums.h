@@ -41,10 +41,12 @@ void block_sums_simple(const MatchPatch& p, const RowSummerConfig& cfg, RowSums 
 // What ScaleMatcher::find_min takes from the sums (RowSummer's checks and
 // FindStreamMin's minimum over the 49 offsets), formed by the kernel
 // without storing them.
+// (No initialisers: ScaleMatcher::match makes one per call, which the
+// kernels without the fused form leave untouched.)
 struct BlockMin {
-  uint32_t key = ~0u;  // smallest block SAD << 6 | x << 3 | y (kInvalidSad where rejected)
-  uint32_t wraps_9bit = 0;  // offsets (x, y) with a TB or overlap count > 511
-  uint32_t ref_nz_before_last = 0, ref_nz_last = 0;  // as in RowSums
+  uint32_t key;  // smallest block SAD << 6 | x << 3 | y (kInvalidSad where rejected)
+  uint32_t wraps_9bit;  // offsets (x, y) with a TB or overlap count > 511
+  uint32_t ref_nz_before_last, ref_nz_last;  // as in RowSums
 };
 // The same as block_sums and min_key over its sums (scale_matcher.cpp),
 // where the kernel in use has the fused form (AVX-512); false, and *min

@@ -1,6 +1,7 @@
 #include "reference/multiscale_slices.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <string>
 
@@ -201,6 +202,13 @@ void MultiscaleSlices::prefetch_block(int scale, uint8_t ref_slot, uint32_t x, u
   if (ref_column(scale, xs - h + block - 1) == first + static_cast<uint32_t>(block - 1) &&
       first + static_cast<uint32_t>(block) <= rb.width) {  // successive columns, as read_run
     const uint8_t* p = rb.column(first) + rb.row0;
+    // Columns are a multiple of 64 bytes apart (the heights are powers of
+    // two of at least 128, slice_geometry.h), so all of them cross a cache
+    // line where the first does: the second hint only then.
+    if (rb.height % 64 == 0 && (reinterpret_cast<uintptr_t>(p) & 63) + static_cast<uintptr_t>(block) <= 64) {
+      for (int kx = 0; kx < block; ++kx, p += rb.height) __builtin_prefetch(p);
+      return;
+    }
     for (int kx = 0; kx < block; ++kx, p += rb.height) {
       __builtin_prefetch(p);
       __builtin_prefetch(p + block - 1);
