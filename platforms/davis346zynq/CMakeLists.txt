@@ -5,7 +5,7 @@ file(GLOB EDFLOW_PS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ps_*.c
 add_library(edflow_platform STATIC
   davis346zynq.cpp dvs_state_machine.cpp edflow_ip.cpp host_sink.cpp multiplexer_state_machine.cpp
   multiplexer_switch.cpp event_stream_to_frame.cpp events_generator.cpp output_packer.cpp sd_card.cpp
-  stream_generator.cpp mt64_block.cpp
+  stream_generator.cpp
   png_file.cpp usb_control_endpoint.cpp usb_control_script.cpp vga_output.cpp
   run_platform.cpp sensor_replay.cpp usb_word_format.cpp
   ${EDFLOW_PS_SOURCES})

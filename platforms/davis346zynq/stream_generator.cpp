@@ -76,28 +76,12 @@ void StreamGenerator::fill_random(std::span<Event> out) {
   const uint64_t w = W ? W : info_.width, h = H ? H : info_.height;
   const double rate = rate_eps_;
   uint64_t i = next_;
-  size_t k = 0;
-  while (k < out.size()) {
-    // The events whose two draws are both in the engine's block (312
-    // draws: all of them from the seed on), then one across its end.
-    const std::span<const uint64_t> d = rng_.block();
-    const size_t m = std::min(out.size() - k, d.size() / 2);
-    for (size_t j = 0; j < m; ++j, ++k, ++i) {
-      Event& e = out[k];
-      e.t_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / rate);
-      e.x = static_cast<uint16_t>(d[2 * j] % w);  // x first: make()'s order of draws
-      e.y = static_cast<uint16_t>(d[2 * j + 1] % h);
-      e.p = static_cast<uint8_t>(i & 1);
-    }
-    rng_.take(2 * m);
-    if (m == 0) {
-      Event& e = out[k++];
-      e.t_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / rate);
-      e.x = static_cast<uint16_t>(rng_() % w);
-      e.y = static_cast<uint16_t>(rng_() % h);
-      e.p = static_cast<uint8_t>(i & 1);
-      ++i;
-    }
+  for (Event& e : out) {
+    e.t_us = static_cast<int64_t>(static_cast<double>(i) * 1e6 / rate);
+    e.x = static_cast<uint16_t>(rng_() % w);  // x first: make()'s order of draws
+    e.y = static_cast<uint16_t>(rng_() % h);
+    e.p = static_cast<uint8_t>(i & 1);
+    ++i;
   }
 }
 

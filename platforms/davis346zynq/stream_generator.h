@@ -6,10 +6,10 @@
 // Timestamps are integer microseconds, so at rate R about R events share
 // each timestamp, as a sensor's readout groups them.
 #pragma once
+#include <random>
 #include <string>
 
 #include "io/event_stream.h"
-#include "platforms/davis346zynq/mt64_block.h"
 
 namespace edflow::davis {
 
@@ -35,7 +35,7 @@ class StreamGenerator final : public io::EventReader {
   double rate_eps_ = 1e6;
   uint64_t events_ = 1'000'000;
   uint64_t next_ = 0;
-  Mt64Block rng_{1};  // std::mt19937_64's numbers
+  std::mt19937_64 rng_{1};
   io::StreamInfo info_;
   io::ReaderCounts counts_;
 };

@@ -1,9 +1,8 @@
 // `--generate`'s streams (StreamGenerator) against their simple form: the
-// engine drawn a block at a time (Mt64Block) against std::mt19937_64, and
-// the generated events against make()'s formulas written out here with
+// generated events against make()'s formulas written out here with
 // std::mt19937_64 and `%` (the Random pattern's fast path divides by the
 // DAVIS346's size as constants), read in spans of varying sizes, so that
-// engine blocks, spans and the end of the stream fall anywhere.
+// spans and the end of the stream fall anywhere.
 #include <algorithm>
 #include <cstdint>
 #include <random>
@@ -12,11 +11,9 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/mt64_block.h"
 #include "platforms/davis346zynq/stream_generator.h"
 
 using namespace edflow;
-using davis::Mt64Block;
 using davis::StreamGenerator;
 
 namespace {
@@ -48,45 +45,6 @@ std::vector<Event> simple_random(uint64_t events, double rate_meps, uint64_t see
     v.push_back(e);
   }
   return v;
-}
-
-void expect_std_draws() {
-  for (uint64_t seed : {uint64_t{0}, uint64_t{1}, uint64_t{7}, uint64_t{5489}, uint64_t{0x8000000000000005},
-                        ~uint64_t{0}}) {
-    std::mt19937_64 ref(seed);
-    Mt64Block fast(seed);
-    for (int i = 0; i < 3 * 312 + 17; ++i) ASSERT_EQ(fast(), ref()) << "seed " << seed << " draw " << i;
-  }
-  Mt64Block fresh;  // the default seed, as std's
-  std::mt19937_64 ref;
-  for (int i = 0; i < 700; ++i) ASSERT_EQ(fresh(), ref());
-  fresh.seed(42);  // reseeding restarts the sequence
-  ref.seed(42);
-  for (int i = 0; i < 700; ++i) ASSERT_EQ(fresh(), ref());
-}
-
-TEST(Mt64Block, DrawsWhatStdMt19937_64Draws) { expect_std_draws(); }
-
-TEST(Mt64Block, BlockAndTakeDrawTheSame) {
-  std::mt19937_64 ref(3);
-  Mt64Block fast(3);
-  ASSERT_EQ(fast(), ref());  // an odd start: blocks then end inside a pair
-  for (int round = 0; round < 2000; ++round) {
-    const auto d = fast.block();
-    ASSERT_FALSE(d.empty());
-    const size_t k = std::min<size_t>(d.size(), 1 + static_cast<size_t>(round) % 7);
-    for (size_t j = 0; j < k; ++j) ASSERT_EQ(d[j], ref()) << "round " << round;
-    fast.take(k);
-    if (round % 5 == 0) {
-      ASSERT_EQ(fast(), ref());
-    }
-  }
-}
-
-TEST(Mt64Block, BaselineFormDrawsTheSame) {
-  Mt64Block::use_avx2(false);
-  expect_std_draws();
-  Mt64Block::use_avx2(true);
 }
 
 TEST(StreamGenerator, RandomIsMakesFormulaAtTheDefaultSize) {
