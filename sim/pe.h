@@ -204,13 +204,18 @@ class Pe : public sc_core::sc_module {
   const Tick period_;
   bool has_accepted_ = false;
   const bool windowed_;  // windows on when the PE was made: count() takes Counter's path
+  // The distributions are made first: each takes three lines of stats_'s
+  // arena (aligned to one, its hot fields in the first), and the counters
+  // after them, 32 bytes each, then share lines with Stage's work_time:
+  // five lines per item (made after the counters, the distributions'
+  // lines and work_time's made it seven).
+  Distribution& ii_;
+  Distribution& latency_;
   Counter& items_in_;
   Counter& items_out_;
   Counter& busy_;
   Counter& starved_;
   Counter& backpressure_;
-  Distribution& ii_;
-  Distribution& latency_;
   LocalClock clock_;
 };
 

@@ -76,7 +76,10 @@ class Counter : public Stat {
 // least and greatest are read from the counts when reported, not kept up
 // to date per sample (every PE samples twice per item), and so is the sum
 // for the mean: the sum of the samples is that of value times count.
-class Distribution : public Stat {
+// Aligned to a line: what a sample reads (GridValueCounts::add_fast, the
+// array's pointer and size and the grid test) is then in one line, where
+// in a PE's arena after its counters it straddled two.
+class alignas(64) Distribution : public Stat {
  public:
   explicit Distribution(double scale) : scale_(scale) {}
   void sample(uint64_t v) { values_.add(v); }

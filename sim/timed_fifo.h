@@ -73,11 +73,11 @@ class TimedFifo : public FifoBase {
         ring_(mask_ + 1),
         pushes_(stats_.counter("pushes", "items", "items written", &last_push_)),
         pops_(stats_.counter("pops", "items", "items read", &last_pop_)),
-        rejected_(stats_.counter("rejected", "items", "non-blocking writes refused: FIFO full")),
         writer_blocked_(stats_.counter("writer_blocked_time", "ps",
                                        "time the writer waited for a free slot")),
         reader_starved_(stats_.counter("reader_starved_time", "ps",
                                        "time the reader waited for an item")),
+        rejected_(stats_.counter("rejected", "items", "non-blocking writes refused: FIFO full")),
         occupancy_(stats_.level_histogram("occupancy", "fill level over simulated time", depth,
                                           static_cast<double>(kPsPerUs))) {}
 
@@ -592,12 +592,14 @@ class TimedFifo : public FifoBase {
   // platform is built: one flag for the counters of a write or read
   // (Counter::add).
   const bool windowed_ = StatRegistry::instance().windows_on();
-  // In the order they are made: the order of the report.
+  // In the order they are made: the order of the report, and in stats_'s
+  // arena (32 bytes each) the four that every write and read update fill
+  // two lines; with `rejected` third (rarely counted) they took three.
   Counter& pushes_;
   Counter& pops_;
-  Counter& rejected_;
   Counter& writer_blocked_;
   Counter& reader_starved_;
+  Counter& rejected_;
   LevelHistogram& occupancy_;
   size_t level_ = 0;
   Tick acct_time_ = 0;

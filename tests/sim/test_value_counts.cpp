@@ -206,3 +206,109 @@ TEST(ValueCounts, DistributionMeanEqualsTheRunningSums) {
     EXPECT_EQ(d.mean(), static_cast<double>(sum) / n / 10'000.0) << "run " << run;
   }
 }
+
+// Counts read between samples: counts, size, total, least and greatest
+// agree with the simple table whenever they are read (in the middle of a
+// run of one value, between values taking turns, across the learning of
+// the step), and reading changes nothing. Written for a run cache (the
+// run's count kept in the object, flushed into the array when the value
+// changes), which these tests caught when its count was left out of a
+// reader, left out of the relearning or counted twice; it was not kept
+// (a starved PE's II changes on most items: it cost more than it saved),
+// the tests stay for whatever next stands in front of the array.
+namespace {
+
+template <class Gen>
+void check_agree_while_reading(Gen&& next, size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  Counts ref;
+  ValueCounts simple;
+  GridValueCounts grid;
+  size_t until_read = 1;
+  for (size_t i = 0; i < n; ++i) {
+    const uint64_t v = next();
+    ++ref[v];
+    simple.add(v);
+    if (i % 2) grid.add(v);  // both forms of add
+    else if (!grid.add_fast(v)) grid.add_slow(v);
+    if (--until_read) continue;
+    until_read = 1 + rng() % 64;
+    ASSERT_EQ(collect(grid), ref) << "after " << i + 1 << " samples";
+    ASSERT_EQ(collect(simple), ref);
+    ASSERT_EQ(grid.total(), i + 1);
+    ASSERT_EQ(grid.min(), ref.begin()->first);
+    ASSERT_EQ(grid.max(), ref.rbegin()->first);
+  }
+  EXPECT_EQ(collect(grid), ref);
+  EXPECT_EQ(grid.total(), n);
+}
+
+}  // namespace
+
+TEST(ValueCounts, CountsReadBetweenSamplesAgreeAndChangeNothing) {
+  std::mt19937_64 rng(21);
+  const uint64_t period = 10'000;
+  // Long runs of one value on the grid (a constant II), read in between.
+  uint64_t v = 0;
+  size_t left = 0;
+  auto runs = [&] {
+    if (left == 0) {
+      v = period * (1 + rng() % 6);
+      left = 1 + rng() % 200;
+    }
+    --left;
+    return v;
+  };
+  check_agree_while_reading(runs, 100'000, 1);
+  // Two values taking turns: the run ends on every sample.
+  auto alternating = [&, k = 0]() mutable { return period * (1 + (k++ & 1)); };
+  check_agree_while_reading(alternating, 20'000, 2);
+  // One value only: the whole stream is one run (before and after learning).
+  auto one = [] { return uint64_t{7 * 10'000}; };
+  check_agree_while_reading(one, 10'000, 3);
+  // Runs on the grid cut by values off it and beyond the array (the
+  // table, and its own shortcut for a repeated value).
+  auto cut = [&] {
+    const uint64_t r = rng() % 10;
+    if (r == 0) return period * 3 + 1 + rng() % 5;                     // off the grid
+    if (r == 1) return period * (GridValueCounts::kDenseSlots + rng() % 5);  // beyond
+    return runs();
+  };
+  check_agree_while_reading(cut, 100'000, 4);
+}
+
+TEST(ValueCounts, RunsAcrossRelearningTheStepAgreeWhenRead) {
+  // A coarse step first (40,000), with a run going when the values off it
+  // refine the step to 10,000 (the array is rebuilt mid-run),
+  // then runs again on the finer grid, then a value beyond every array
+  // size (step 1 after a refinement below it).
+  std::mt19937_64 rng(22);
+  size_t i = 0;
+  uint64_t v = 0;
+  size_t left = 0;
+  auto next = [&]() -> uint64_t {
+    ++i;
+    if (left == 0) {
+      if (i < 5'000) v = 40'000 * (1 + rng() % 30);
+      else if (i < 20'000) v = 10'000 * (1 + rng() % 300);
+      else v = rng() % 3 ? 10'000 * (1 + rng() % 5) : 1 + rng() % 100'000;
+      left = 1 + rng() % 50;
+    }
+    --left;
+    return v;
+  };
+  check_agree_while_reading(next, 60'000, 5);
+  // The smallest case: a run in the table, the learning (16 distinct
+  // values), a run on the grid, values that refine the step while a run
+  // of one on the grid is pending, and the first run's value again.
+  uint64_t k = 0;
+  auto small = [&]() -> uint64_t {
+    ++k;
+    if (k <= 100) return 40'000;  // before the step is learnt: the table
+    if (k <= 116) return 40'000 * (k - 99);
+    if (k <= 300) return 80'000;  // a run on the grid
+    if (k <= 340) return 30'000 * (k - 299);  // off the grid but every 4th: refines it to 10,000
+    return 80'000;
+  };
+  check_agree_while_reading(small, 1'000, 6);
+}
