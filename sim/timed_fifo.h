@@ -592,9 +592,10 @@ class TimedFifo : public FifoBase {
   // platform is built: one flag for the counters of a write or read
   // (Counter::add).
   const bool windowed_ = StatRegistry::instance().windows_on();
-  // In the order they are made: the order of the report, and in stats_'s
-  // arena (32 bytes each) the four that every write and read update fill
-  // two lines; with `rejected` third (rarely counted) they took three.
+  // In the order they are made (the report lists them by name): in
+  // stats_'s arena (32 bytes each) the four that every write and read
+  // update fill two lines; with `rejected` third (rarely counted) they
+  // took three.
   Counter& pushes_;
   Counter& pops_;
   Counter& writer_blocked_;
