@@ -216,9 +216,20 @@ class TimedFifo : public FifoBase {
     }
   }
 
-  // Writer side: are at least n items in the FIFO at t? Decided without
-  // waiting when even the most the FIFO can hold at t is below n.
+  // Writer side: are at least n items in the FIFO at t? With fewer than n
+  // unread, item k = n_push_ - n was read, and its read time alone decides,
+  // now and without waiting: read after t, it and the n - 1 after it are in
+  // the FIFO at t; read by t, at most n - 1 are (reads only go up, and a
+  // read still to come can only lower the level at t). A programmable full
+  // flag asked on every event (the DVS state machine, most of whose events
+  // are dropped at a high rate) so needs no search of the reads after t.
   bool at_least_at_writer(size_t n, Tick t) {
+    t = std::max(t, last_push_);
+    if (n_push_ - n_pop_ < n) return n <= n_push_ && n <= depth_ && slot(n_push_ - n).read > t;
+    return level_at_writer(t) >= n;
+  }
+  // The same by the level's definition (tests compare the two).
+  [[gnu::noinline]] bool at_least_at_writer_search(size_t n, Tick t) {
     t = std::max(t, last_push_);
     const uint64_t most = n_push_ - n_pop_ + (n_pop_ - first_read_after(t));
     if (most < n) return false;

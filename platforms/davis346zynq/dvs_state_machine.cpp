@@ -31,47 +31,19 @@ inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e, const Cycles& cyc
   return ++in_row_ == 2 ? cyc.second_col : cyc.col;
 }
 
-// fifo_.at_least_at_writer(full_at, t), this PE being the FIFO's only
-// writer (so t is not before its last write). With n items pushed the FIFO
-// holds at least full_at at t iff item k = n - full_at (the one whose read
-// brings it below) is not read by t. Once item k was read, at some r, the
-// answer is t < r: the reads only go up, so none still to come can be by
-// t < r, and r stays the answer until the next push. when_level_at_most
-// returns max(t, r) from that slot's time (at_least_at_writer bisects the
-// reads after t: ~300 instructions per event at 20 Meps, where the
-// multiplexer ran far ahead), and r is kept for the events that follow, most
-// of them dropped at a high rate. Before item k was read, only the
-// multiplexer's horizon can say: at_least_at_writer waits for it.
-template <bool kSimple>
-inline bool DvsStateMachine::fifo_full(size_t full_at, sim::Tick t) {
-  if constexpr (kSimple) return fifo_.at_least_at_writer(full_at, t);
-  const uint64_t pushed = fifo_.pushed();
-  if (pushed == known_at_push_) return t < full_until_;
-  if (pushed - fifo_.popped() >= full_at) return fifo_.at_least_at_writer(full_at, t);
-  const sim::Tick free_at = fifo_.when_level_at_most(full_at - 1, t);
-  if (free_at <= t) return false;
-  known_at_push_ = pushed;
-  full_until_ = free_at;
-  return true;
-}
-
 void DvsStateMachine::run() {
-  if (simple_full_check_) run_events<true>();
-  else run_events<false>();
-}
-
-template <bool kSimple>
-void DvsStateMachine::run_events() {
   const Cycles cyc{static_cast<uint64_t>(cfg_.row_cycles + cfg_.col_cycles),
                    static_cast<uint64_t>(cfg_.second_col_cycles.get()),
                    static_cast<uint64_t>(cfg_.col_cycles.get())};
   const size_t full_at = fifo_.depth() > static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              ? fifo_.depth() - static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              : 1;
+  const bool simple = simple_full_check_;
   while (auto e = accept(aer_)) {
     const uint64_t c = cycles_for(*e, cyc);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
-    if (fifo_full<kSimple>(full_at, accepted_at()))
+    if (simple ? fifo_.at_least_at_writer_search(full_at, accepted_at())
+               : fifo_.at_least_at_writer(full_at, accepted_at()))
       count(dropped_, 1);
     else
       emit(fifo_, *e, c);

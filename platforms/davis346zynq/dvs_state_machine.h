@@ -26,22 +26,18 @@ class DvsStateMachine : public sim::Pe {
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
   uint64_t handshakes() const { return row_words_.value() + col_words_.value(); }
 
-  // Tests: decide every FIFO-full check with at_least_at_writer, the simple
-  // form of fifo_full() (before the platform is built).
+  // Tests: decide every FIFO-full check with TimedFifo's search form,
+  // at_least_at_writer_search (before the platform is built).
   static void use_simple_full_check(bool on) { simple_full_check_ = on; }
 
  private:
   void run();
-  template <bool kSimple>
-  void run_events();  // run() with fifo_full<kSimple>
   // The aer.* cycle counts, fixed for a run: read once when the run starts,
   // not through cfg_ per event (reloaded after every counter store).
   struct Cycles {
     uint64_t new_row = 0, second_col = 0, col = 0;
   };
   uint64_t cycles_for(const DvsEvent& e, const Cycles& cyc);
-  template <bool kSimple>
-  bool fifo_full(size_t full_at, sim::Tick t);
 
   static inline bool simple_full_check_ = false;
 
@@ -55,10 +51,6 @@ class DvsStateMachine : public sim::Pe {
   uint16_t row_ = 0;
   int64_t row_t_us_ = 0;
   int in_row_ = 0;  // events so far in the current row group
-  // While no event is pushed: events before full_until_ find the FIFO full
-  // (fifo_full()); known_at_push_ is the FIFO's push count it is valid for.
-  uint64_t known_at_push_ = ~uint64_t{0};
-  sim::Tick full_until_ = 0;
 };
 
 }  // namespace edflow::davis

@@ -1,10 +1,15 @@
-// The DVS state machine's FIFO-full check (DvsStateMachine::fifo_full: the
-// time the FIFO stays full kept between events, from the read that frees
-// it) against its simple form, TimedFifo::at_least_at_writer on every
-// event: the whole report and every per-event row the same, in runs where
+// The DVS state machine's FIFO-full check (TimedFifo::at_least_at_writer:
+// with fewer items unread than the full level, the read time of the one
+// whose read brought it below decides, without a search) against the
+// search form, at_least_at_writer_search, on every event: the whole report
+// and every per-event row the same, in runs where
 // the DVS FIFO fills and events are dropped there (a dense synthetic
 // stream, a shallow FIFO, a full level of one item, no temporal
 // decoupling, events seen on every other cycle) and in a recording's replay.
+#include <functional>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "platforms/davis346zynq/dvs_state_machine.h"
@@ -42,46 +47,38 @@ uint64_t expect_same_both_ways(const std::string& name, const std::function<void
   return fast["report"]["stats"]["top.dvs_state_machine"]["dropped_fifo_full"]["value"].get<uint64_t>();
 }
 
+// A synthetic stream run both ways; the DVS FIFO must drop events there.
+void expect_drops_both_ways(const std::string& name, const std::string& generate,
+                            std::vector<std::string> assignments) {
+  EXPECT_GT(expect_same_both_ways(name,
+                                  [&](davis::RunRequest& r) {
+                                    r.generate = generate;
+                                    r.assignments = assignments;
+                                  }),
+            1000u);
+}
+
 }  // namespace
 
 TEST(DvsFullCheck, DenseSyntheticStream) {
-  EXPECT_GT(expect_same_both_ways("dvsfull_dense",
-                                  [](davis::RunRequest& r) {
-                                    r.generate = "random:rate_meps=20,events=60000,seed=3";
-                                    r.assignments = {"match.dense=true"};
-                                  }),
-            1000u);
+  expect_drops_both_ways("dvsfull_dense", "random:rate_meps=20,events=60000,seed=3", {"match.dense=true"});
 }
 
 TEST(DvsFullCheck, ShallowFifoWithoutTemporalDecoupling) {
-  EXPECT_GT(expect_same_both_ways("dvsfull_q0",
-                                  [](davis::RunRequest& r) {
-                                    r.generate = "random:rate_meps=8,events=30000,seed=4";
-                                    r.assignments = {"match.dense=true", "aer.dvs_fifo_depth=64", "aer.dvs_fifo_almost_full=5",
-                                                     "quantum_us=0"};
-                                  }),
-            1000u);
+  expect_drops_both_ways("dvsfull_q0", "random:rate_meps=8,events=30000,seed=4",
+                         {"match.dense=true", "aer.dvs_fifo_depth=64", "aer.dvs_fifo_almost_full=5", "quantum_us=0"});
 }
 
 TEST(DvsFullCheck, FullAtOneItem) {
-  EXPECT_GT(expect_same_both_ways("dvsfull_one",
-                                  [](davis::RunRequest& r) {
-                                    r.generate = "random:rate_meps=4,events=20000,seed=9";
-                                    r.assignments = {"aer.dvs_fifo_depth=8", "aer.dvs_fifo_almost_full=7"};
-                                  }),
-            1000u);
+  expect_drops_both_ways("dvsfull_one", "random:rate_meps=4,events=20000,seed=9",
+                         {"aer.dvs_fifo_depth=8", "aer.dvs_fifo_almost_full=7"});
 }
 
 // A 2-cycle handshake: events are seen on every other cycle, so some at the
 // very time a read frees the FIFO (not full then).
 TEST(DvsFullCheck, EventsAtTheReadThatFreesTheFifo) {
-  EXPECT_GT(expect_same_both_ways("dvsfull_fast_aer",
-                                  [](davis::RunRequest& r) {
-                                    r.generate = "random:rate_meps=30,events=60000,seed=5";
-                                    r.assignments = {"match.dense=true", "aer.row_cycles=1", "aer.col_cycles=1",
-                                                     "aer.second_col_cycles=1"};
-                                  }),
-            1000u);
+  expect_drops_both_ways("dvsfull_fast_aer", "random:rate_meps=30,events=60000,seed=5",
+                         {"match.dense=true", "aer.row_cycles=1", "aer.col_cycles=1", "aer.second_col_cycles=1"});
 }
 
 TEST(DvsFullCheck, RecordingReplayed) {
