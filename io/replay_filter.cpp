@@ -61,12 +61,6 @@ size_t ReplayFilter::read(std::span<Event> out) {
   size_t n = 0;
   while (n < out.size() && !done_) {
     if (next_ == filled_) {
-      if (plain_ && started_ && !opts_.to_us) {  // no window end: no batch needed
-        const size_t got = inner_->read(out.subspan(n));
-        if (got == 0) break;
-        n = pass_plain_in_place(out, n, got);
-        continue;
-      }
       filled_ = inner_->read(batch_);
       next_ = 0;
       if (filled_ == 0) break;
@@ -127,36 +121,6 @@ size_t ReplayFilter::pass_plain(std::span<Event> out, size_t n) {
   if (end) counts_.reached_window_end = done_ = true;
   next_ = i;
   return n;
-}
-
-// pass_plain for events the reader put in out[n, n + got) itself, the
-// window without an end (it reads to its end either way): they are kept
-// or dropped where they are, not copied from the batch. Returns the new
-// fill of `out`.
-size_t ReplayFilter::pass_plain_in_place(std::span<Event> out, size_t n, size_t got) {
-  const int64_t t0 = t0_, from = opts_.from_us;
-  const uint32_t x_end = info_.width ? info_.width : 0x10000u, y_end = info_.height ? info_.height : 0x10000u;
-  uint64_t before = 0, outside = 0;
-  Event* ev = out.data();
-  size_t kept = n;
-  for (size_t k = n; k < n + got; ++k) {
-    const int64_t rel = ev[k].t_us - t0;
-    if (rel < from) {
-      ++before;
-      continue;
-    }
-    if ((uint32_t{ev[k].x} >= x_end) | (uint32_t{ev[k].y} >= y_end)) {
-      ++outside;
-      continue;
-    }
-    ev[kept] = ev[k];  // itself until the first drop
-    ev[kept].t_us = rel - from;
-    ++kept;
-  }
-  counts_.read += got;
-  counts_.before_window += before;
-  counts_.outside_sensor += outside;
-  return kept;
 }
 
 bool ReplayFilter::pass(Event& e) {

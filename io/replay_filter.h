@@ -78,7 +78,6 @@ class ReplayFilter final : public EventReader {
  private:
   bool pass(Event& e);  // false: dropped (counted)
   size_t pass_plain(std::span<Event> out, size_t n);
-  size_t pass_plain_in_place(std::span<Event> out, size_t n, size_t got);
   bool rate_limit(Event& e);
 
   std::unique_ptr<EventReader> inner_;

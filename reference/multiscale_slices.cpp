@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "reference/block_sums.h"
+
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #include <immintrin.h>
 #endif
@@ -110,11 +112,10 @@ constexpr auto kKeep = [] {
 // `stride` bytes, masked by keep, into dst's columns of kLanes.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define EDFLOW_SLICE_COPY_AVX2 1
-bool cpu_has_avx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2");
-}
-const bool g_avx2 = cpu_has_avx2();
+// Whether to use it: as the block match does (block_sum_kernel(), which
+// asked the CPU once; its AVX-512 kernel implies AVX2), so a test that sets
+// the portable kernel runs the portable copy too.
+bool use_avx2() { return block_sum_kernel() != BlockSumKernel::Portable; }
 
 template <int kLanes>
 __attribute__((target("avx2"))) void copy_columns_avx2(const uint8_t* src, size_t stride, int count,
@@ -179,7 +180,7 @@ struct MultiscaleSlices::ColumnReader {
     if (!rows_inside || first + static_cast<uint32_t>(count) > width) return false;
     const uint8_t* __restrict src = column(first) + row0;
 #if defined(EDFLOW_SLICE_COPY_AVX2)
-    if (g_avx2) {
+    if (use_avx2()) {
       copy_columns_avx2<kLanes>(src, static_cast<size_t>(height), count, dst[0], keep);
       return true;
     }

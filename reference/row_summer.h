@@ -40,17 +40,16 @@ struct RowSums {
 // NPC columns per step): columns from here on are the last group.
 inline int last_group_start(int block, int npc) { return ((block - 1) / npc) * npc; }
 
-// Bit l: RowSummer::finish rejects y offset l for RB alone (the count it
-// checks is 7 before + (l + 1) last with the inner-loop quirk, the exact
-// sum without; ref_too_sparse).
+// The RB count RowSummer::finish checks at y offset l: 7 before + (l + 1)
+// last with the inner-loop quirk, the exact sum without.
+inline uint32_t ref_counted(const RowSummerConfig& cfg, uint32_t before, uint32_t last, int l) {
+  return cfg.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : before + last;
+}
+// Bit l: RowSummer::finish rejects y offset l for RB alone (ref_too_sparse).
 inline uint32_t ref_sparse_offsets(const RowSummerConfig& cfg, uint32_t before, uint32_t last) {
-  const uint32_t minv = static_cast<uint32_t>(cfg.min_valid), exact = before + last;
   uint32_t sparse = 0;
-  for (int l = 0; l < kOffsets; ++l) {
-    const uint32_t counted =
-        cfg.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : exact;
-    sparse |= uint32_t{counted < minv} << l;
-  }
+  for (int l = 0; l < kOffsets; ++l)
+    sparse |= uint32_t{ref_counted(cfg, before, last, l) < static_cast<uint32_t>(cfg.min_valid)} << l;
   return sparse;
 }
 

@@ -113,17 +113,28 @@ RefChecks ref_checks(const RowSummerConfig& cfg, uint32_t before, uint32_t last)
   const uint32_t minv = static_cast<uint32_t>(cfg.min_valid), exact = before + last;
   RefChecks c;
   for (int l = 0; l < kOffsets; ++l) {
-    const uint32_t counted =  // as ref_sparse_offsets
-        cfg.zero_count_in_inner_loop ? kOffsets * before + static_cast<uint32_t>(l + 1) * last : exact;
-    c.sparse |= uint32_t{counted < minv} << l;
+    const uint32_t counted = ref_counted(cfg, before, last, l);
+    c.sparse |= uint32_t{counted < minv} << l;  // ref_sparse_offsets
     c.miscounted |= uint32_t{exact != counted} << l;
     c.changed |= uint32_t{counted >= minv && exact < minv} << l;
   }
   return c;
 }
 
-constexpr Quirk kMinQuirks[3] = {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
-                                 Quirk::AbmofZeroCountChangedResult};
+// Reports find_min's three quirks, n[q] times each (9-bit wrap, the inner
+// loop's zero count, the result it changed), unless one of them would be
+// its log's first report: that one, with its detail, is the row path's to
+// make (find_min_by_rows); then nothing is reported and false returned.
+inline bool report_min_quirks(FindingLog& log, uint32_t wraps, const RefChecks& c) {
+  constexpr Quirk quirks[3] = {Quirk::AbmofValidCount9BitWrap, Quirk::AbmofZeroCountInInnerLoop,
+                               Quirk::AbmofZeroCountChangedResult};
+  const uint64_t n[3] = {wraps, uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.miscounted)),
+                         uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.changed))};
+  for (int q = 0; q < 3; ++q)
+    if (n[q] > 0 && log.count(quirks[q]) == 0) return false;
+  for (int q = 0; q < 3; ++q) log.report(quirks[q], n[q]);
+  return true;
+}
 
 // FindStreamMin starts at 0x7fff: no block at or above it wins.
 ScaleMatch match_of(uint32_t key) {
@@ -157,31 +168,18 @@ ScaleMatch ScaleMatcher::find_min(const RowSums sums[kOffsets], FindingLog* log)
   const RefChecks c = ref_checks(cfg_, before, last);
   const MinKey k = block_sum_kernel() == BlockSumKernel::Portable ? min_key_portable(sums, cfg_, c.sparse)
                                                                   : min_key_avx2(sums, cfg_, c.sparse);
-  if (log) {
-    const uint64_t n[3] = {k.past_9_bits ? count_9bit_wraps(sums) : 0,
-                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.miscounted)),
-                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.changed))};
-    for (int q = 0; q < 3; ++q)
-      if (n[q] > 0 && log->count(kMinQuirks[q]) == 0) return find_min_by_rows(sums, log);
-    for (int q = 0; q < 3; ++q) log->report(kMinQuirks[q], n[q]);
-  }
+  if (log && !report_min_quirks(*log, k.past_9_bits ? count_9bit_wraps(sums) : 0, c))
+    return find_min_by_rows(sums, log);
   return match_of(k.key);
 }
 
 ScaleMatch ScaleMatcher::find_min(const MatchPatch& patch, const BlockMin& k, FindingLog* log) const {
-  if (log) {
-    const RefChecks c = ref_checks(cfg_, k.ref_nz_before_last, k.ref_nz_last);
-    const uint64_t n[3] = {k.wraps_9bit, uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.miscounted)),
-                           uint64_t{kOffsets} * static_cast<uint64_t>(std::popcount(c.changed))};
-    // A quirk's first report takes the row path, from the stored sums (once
-    // per quirk and log; the same kernel, so the sums the key came from).
-    for (int q = 0; q < 3; ++q)
-      if (n[q] > 0 && log->count(kMinQuirks[q]) == 0) {
-        RowSums sums[kOffsets];
-        block_sums(patch, cfg_, sums);
-        return find_min(sums, log);
-      }
-    for (int q = 0; q < 3; ++q) log->report(kMinQuirks[q], n[q]);
+  // A quirk's first report takes the row path, from the stored sums (once
+  // per quirk and log; the same kernel, so the sums the key came from).
+  if (log && !report_min_quirks(*log, k.wraps_9bit, ref_checks(cfg_, k.ref_nz_before_last, k.ref_nz_last))) {
+    RowSums sums[kOffsets];
+    block_sums(patch, cfg_, sums);
+    return find_min(sums, log);
   }
   return match_of(k.key);
 }

@@ -135,8 +135,7 @@ class Pe : public sc_core::sc_module {
                                          [&](T&& item, Tick r, Tick at) {
                                            *out++ = std::move(item);
                                            starved += r - at;
-                                           if (!ii_.sample_fast(r - prev)) [[unlikely]]
-                                             ii_.sample_slow(r - prev);
+                                           ii_.sample(r - prev);
                                            prev = r;
                                          });
     if (k) {

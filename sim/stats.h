@@ -83,10 +83,9 @@ class alignas(64) Distribution : public Stat {
  public:
   explicit Distribution(double scale) : scale_(scale) {}
   void sample(uint64_t v) { values_.add(v); }
-  // sample() in two halves (GridValueCounts::add_fast): false if v is not
-  // counted yet and sample_slow(v) must count it.
+  // sample()'s fast half (GridValueCounts::add_fast): false if v is not
+  // counted yet, and sample(v) must count it.
   bool sample_fast(uint64_t v) { return values_.add_fast(v); }
-  void sample_slow(uint64_t v) { values_.add_slow(v); }
   uint64_t count() const { return values_.total(); }
   double mean() const { return mean_of(count()); }
   double min() const { return values_.min() / scale_; }  // 0 if empty

@@ -380,39 +380,35 @@ class TimedFifo : public FifoBase {
   // overwritten only by the item ring-size later (see account_batch()).
   void account(bool all) {
     merge_pending();
-    // Now at most one side has times pending. They go in while the other
-    // side's horizon is past them (a read: not before it). Its local time,
-    // never above its horizon, often says so already; the horizon itself
-    // walks the lookahead chain (through a stage chain's inner FIFOs, up
-    // to its head), so it is asked at most once per side: adding times
-    // changes nothing it depends on.
-    if (acct_r_ < n_pop_) {
-      const bool any = all || writer_done();
-      Tick h = any ? kNever : writer_->now();  // <= its horizon: walked only if not enough
-      bool walked = false;
-      while (acct_r_ < n_pop_) {
-        const Tick t = slot(acct_r_).read;
-        if (!any && !(h >= t)) {
-          if (walked || !((h = writer_->horizon()) >= t)) break;
-          walked = true;
-        }
-        apply(t, false);
-        ++acct_r_;
+    // Now at most one side has times pending.
+    apply_past_other_side<true>(all);
+    apply_past_other_side<false>(all);
+  }
+  // One side's pending times (reads, or writes) go in while the other
+  // side's horizon is past them (a read: not before it). Its local time,
+  // never above its horizon, often says so already; the horizon itself
+  // walks the lookahead chain (through a stage chain's inner FIFOs, up to
+  // its head), so it is asked at most once: adding times changes nothing
+  // it depends on.
+  template <bool kReads>
+  void apply_past_other_side(bool all) {
+    uint64_t& next = kReads ? acct_r_ : acct_w_;
+    const uint64_t end = kReads ? n_pop_ : n_push_;
+    if (next >= end) return;
+    LocalClock& other = kReads ? *writer_ : *reader_;
+    const bool any = all || (kReads ? writer_done() : reader_->finished());
+    Tick h = any ? kNever : other.now();  // <= its horizon: walked only if not enough
+    const auto past = [&](Tick t) { return kReads ? h >= t : h > t; };
+    bool walked = false;
+    for (; next < end; ++next) {
+      const Tick t = kReads ? slot(next).read : slot(next).written;
+      if (!any && !past(t)) {
+        if (walked) break;
+        h = other.horizon();
+        walked = true;
+        if (!past(t)) break;
       }
-    }
-    if (acct_w_ < n_push_) {
-      const bool any = all || reader_->finished();
-      Tick h = any ? kNever : reader_->now();
-      bool walked = false;
-      while (acct_w_ < n_push_) {
-        const Tick t = slot(acct_w_).written;
-        if (!any && !(h > t)) {
-          if (walked || !((h = reader_->horizon()) > t)) break;
-          walked = true;
-        }
-        apply(t, true);
-        ++acct_w_;
-      }
+      apply(t, !kReads);
     }
   }
   // While both sides have times pending the earlier goes in, whatever the

@@ -1,5 +1,4 @@
-// The replay adapter's plain path (ReplayFilter::pass_plain, and
-// pass_plain_in_place after the first batch without a window end: no crop,
+// The replay adapter's plain path (ReplayFilter::pass_plain: no crop,
 // coordinate scaling, time scale or rate cap, what the platform replays by
 // default) against its general per-event path, forced here by a rate cap
 // that never drops or delays (a bucket of 1e18 events refilled at 1e18 per
@@ -92,7 +91,7 @@ TEST(ReplayPlainPath, EqualsTheGeneralPath) {
       t += static_cast<int64_t>(r % 4);
       e.t_us = r % 97 == 0 ? t - static_cast<int64_t>(r % 50) : t;  // a few go back
       // and a few far back, to around the window's start, also after the
-      // first batch (without a window end those are read in place)
+      // first batch
       if (r % 389 == 0) e.t_us = start + static_cast<int64_t>((r >> 32) % 300);
       e.x = static_cast<uint16_t>(sized ? (r >> 8) % 400 : r >> 8);
       e.y = static_cast<uint16_t>(sized ? (r >> 20) % 300 : r >> 24);
