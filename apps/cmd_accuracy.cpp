@@ -3,12 +3,14 @@
 // edflow_reference and reports accuracy against the per-event ground truth
 // (metrics/flow_accuracy.h): JSON, CSV, per-slice CSV, a Markdown table.
 #include <chrono>
-#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "common/output_file.h"
+#include "common/output_guard.h"
 #include "io/event_stream.h"
 #include "metrics/flow_run.h"
 #include "synth/ground_truth.h"
@@ -60,7 +62,7 @@ struct SliceSummary {
 };
 
 ModeResult run_mode(const AccuracyOptions& o, metrics::CornerMode mode, const metrics::PipelineConfig& cfg,
-                    std::ofstream* slices_out, std::ofstream* flow_out) {
+                    std::ostream* slices_out, std::ostream* flow_out) {
   ModeResult res{mode, {}, 0, {}, 0};
   auto reader = io::open_reader(o.input);
   std::unique_ptr<synth::GroundTruthReader> gt;
@@ -135,20 +137,28 @@ std::string markdown(const AccuracyOptions& o, const std::vector<ModeResult>& rs
 int run_accuracy(const AccuracyOptions& o) {
   metrics::PipelineConfig cfg = metrics::pipeline_config(o.variant);
   for (const auto& s : o.sets) metrics::set_parameter(cfg, s);
-  std::unique_ptr<std::ofstream> slices;
+  output::PathCheck()
+      .input(o.input, "--input").input(o.gt, "--gt")
+      .output(o.json, "--json").output(o.csv, "--csv").output(o.markdown, "--markdown")
+      .output(o.slices_csv, "--slices-csv").output(o.flow_csv, "--flow-csv")
+      .check();
+  // Streamed while the modes run, put in place once all have (atomic outputs).
+  std::optional<output::OutputFile> slices, flows;
   if (!o.slices_csv.empty()) {
-    slices = std::make_unique<std::ofstream>(o.slices_csv);
-    *slices << "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,mean_distance_px,"
-               "gt_speed_pps,flow_speed_pps\n";
+    slices.emplace(o.slices_csv);
+    slices->ostream() << "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,mean_distance_px,"
+                         "gt_speed_pps,flow_speed_pps\n";
   }
-  std::unique_ptr<std::ofstream> flows;
   if (!o.flow_csv.empty()) {
-    flows = std::make_unique<std::ofstream>(o.flow_csv);
-    *flows << "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n";
+    flows.emplace(o.flow_csv);
+    flows->ostream() << "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n";
   }
   std::vector<ModeResult> results;
   for (const auto& m : o.modes)
-    results.push_back(run_mode(o, metrics::parse_corner_mode(m), cfg, slices.get(), flows.get()));
+    results.push_back(run_mode(o, metrics::parse_corner_mode(m), cfg, slices ? &slices->ostream() : nullptr,
+                               flows ? &flows->ostream() : nullptr));
+  if (slices) slices->commit();
+  if (flows) flows->commit();
   nlohmann::json j = {{"schema_version", 1},   {"command", "accuracy"}, {"input", o.input},
                       {"ground_truth", o.gt},  {"variant", o.variant},  {"signal_only", o.signal_only},
                       {"score_from_us", o.score_from_us},
@@ -173,12 +183,8 @@ int run_accuracy(const AccuracyOptions& o) {
       std::cout << " (no ground truth)";
     std::cout << fmt::format(", {} slices, {:.1f} s\n", r.slices.value("count", 0), r.wall_s);
   }
-  auto write = [](const std::string& path, const std::string& text) {
-    std::ofstream f(path);
-    f << text;
-    if (!f) throw std::runtime_error(path + ": write failed");
-  };
-  if (!o.json.empty()) write(o.json, j.dump(2) + "\n");
+  auto write = [](const std::string& path, const std::string& text) { output::write_file(path, text); };
+  if (!o.json.empty()) write(o.json, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   if (!o.csv.empty()) write(o.csv, csv);
   if (!o.markdown.empty()) write(o.markdown, markdown(o, results));
   return 0;

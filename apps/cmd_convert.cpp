@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "common/output_guard.h"
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
 
@@ -31,6 +32,8 @@ bool wants_filter(const ConvertArgs& a) {
 }
 
 int run(const ConvertArgs& a) {
+  // OUT == IN would truncate the recording while reading it.
+  edflow::output::PathCheck().input(a.in, "IN").output(a.out, "OUT").check();
   ReaderOptions opts;
   opts.policy = a.skip_bad ? BadDataPolicy::SkipAndCount : BadDataPolicy::Stop;
   if (!a.in_format.empty()) opts.format = parse_format(a.in_format);
@@ -62,7 +65,7 @@ int run(const ConvertArgs& a) {
     writer->write(std::span<const Event>(batch).first(n));
     written += n;
   }
-  writer->close();
+  writer->close();  // OUT appears only now, complete (a failure above leaves none)
   const ReaderCounts& c = reader->counts();
   std::cerr << fmt::format("edflow-vp convert: {} events from {} ({}) to {}\n", written, a.in,
                            to_string(reader->info().format), a.out);

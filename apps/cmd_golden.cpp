@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "common/output_file.h"
+#include "common/output_guard.h"
+#include "sim/report.h"
 
 #if __has_include("io/event_stream.h") && __has_include("reference/edflow_reference.h")
 #include "io/event_stream.h"
@@ -128,11 +132,11 @@ int run(const GoldenArgs& a) {
     for (const auto& s : sensor_assignments(a.sensor, "--sensor")) binder.set_assignment(s);
   for (const auto& s : a.sets) binder.set_assignment(s);
   auto reader = edflow::io::open_reader(a.input);
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
+  edflow::output::PathCheck().input(a.input, "--input").output(a.out, "--out").check();
+  std::optional<edflow::output::OutputFile> out;  // in place once every row is written
   if (!a.out.empty()) {
-    out.reset(std::fopen(a.out.c_str(), "w"));
-    if (!out) throw std::runtime_error("cannot write " + a.out);
-    std::fputs(edflow::ref::kGoldenRowHeader, out.get());
+    out.emplace(a.out);
+    out->write(std::string_view(edflow::ref::kGoldenRowHeader));
   }
   auto ref = std::make_unique<EdflowReference>(cfg);
   Totals t;
@@ -148,11 +152,12 @@ int run(const GoldenArgs& a) {
       batch[i].t_us -= t0;
       EdflowRow r = ref->process(batch[i]);
       add(t, r);
-      if (out) edflow::ref::write_golden_row(out.get(), r.index, r.sfast.corner, r.abmof_ran ? &r.abmof : nullptr);
+      if (out) edflow::ref::write_golden_row(out->stream(), r.index, r.sfast.corner, r.abmof_ran ? &r.abmof : nullptr);
     }
   }
+  if (out) out->commit();
   json j = report(a, cfg, *ref, t);
-  if (a.json) std::cout << j.dump(2) << "\n";
+  if (a.json) std::cout << edflow::sim::dump_json(j) << "\n";
   else print_text(j);
   return 0;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "apps/command.h"
+#include "sim/report.h"
 #include "io/event_stream.h"
 #include "io/stream_stats.h"
 
@@ -112,7 +113,7 @@ int run(const InspectArgs& a) {
     error = e.what();  // report what was read before the problem too
   }
   if (a.json)
-    std::cout << to_json(a, reader->info(), reader->counts(), stats, error).dump(2) << "\n";
+    std::cout << edflow::sim::dump_json(to_json(a, reader->info(), reader->counts(), stats, error)) << "\n";
   else
     print_text(a, reader->info(), reader->counts(), stats);
   if (!error.empty()) {

@@ -1,6 +1,5 @@
 // edflow-vp run: replay a recording through the virtual DAVIS346Zynq.
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -9,6 +8,8 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "common/output_file.h"
+#include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "power/activity.h"
 #include "power/report_section.h"
@@ -56,6 +57,21 @@ std::optional<edflow::power::PowerTimeSeries> power_timeline(const RunOptions& o
   }
 }
 
+// Every file the run reads or writes, checked before it starts: an output
+// that is an input or another output, or that cannot be written, is found
+// now and not after the whole simulation.
+void check_paths(const RunOptions& o) {
+  edflow::output::PathCheck c;
+  c.input(o.req.input, "--input").input(o.req.config_file, "--config");
+  c.input(o.req.console_script, "--script").input(o.req.usb_control, "--usb-control");
+  c.input(o.power_profile, "--power-profile");
+  for (const auto& f : o.req.sd_files) c.input(f, "--sd-file");
+  c.output(o.report, "--report").output(o.req.rows_output, "--rows");
+  c.output(o.req.host_output, "--host-output").output(o.power_timeline, "--power-timeline");
+  c.output_folder(o.req.vga_frames, "--vga-frames");
+  c.check();
+}
+
 std::function<int()> setup(CLI::App& sub) {
   auto o = std::make_shared<RunOptions>();
   auto* input = sub.add_option("--input,-i", o->req.input, "recording to replay (any supported format)");
@@ -72,7 +88,9 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--script", o->req.console_script,
                  "run the PS firmware with console keystrokes at simulated times from this file");
   sub.add_option("--bridge", o->req.bridge_port,
-                 "run the PS firmware and serve the AXI4-Lite bridge on this loopback port (0: any)");
+                 "run the PS firmware and serve the AXI4-Lite bridge on this loopback port "
+                 "(1-65535, or 0: any free port)")
+      ->check(CLI::Range(0, 65535));
   sub.add_option("--play-mode", o->req.play_mode,
                  "play mode at boot: live (the sensor replays --input) or sd (SD-card playback: the "
                  "PS pushes the card's files, --input by default, into the PL)")
@@ -122,6 +140,7 @@ std::function<int()> setup(CLI::App& sub) {
     o->req.progress = !o->quiet;
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
+    check_paths(*o);
     if (!o->power_timeline.empty()) {
       o->power = true;
       o->req.stat_windows = {window_ticks(o->power_window_us), edflow::power::counters_read()};
@@ -143,9 +162,7 @@ std::function<int()> setup(CLI::App& sub) {
     if (!o->quiet && result.report.contains("power"))
       std::cout << edflow::power::power_summary(result.report["power"]);
     if (timeline) {
-      std::ofstream f(o->power_timeline);
-      if (!(f << timeline->csv()))
-        throw std::runtime_error("--power-timeline: cannot write " + o->power_timeline);
+      edflow::output::write_file(o->power_timeline, timeline->csv());
       if (!o->quiet)
         std::cout << fmt::format("  power timeline: {} windows of {:g} us -> {}\n",
                                  timeline->windows().size(), o->power_window_us, o->power_timeline);

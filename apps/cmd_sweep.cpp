@@ -28,6 +28,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "common/output_file.h"
+#include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
 
 extern char** environ;
@@ -222,8 +224,7 @@ void print_table(const std::vector<Job>& jobs, bool power) {
 }
 
 void write_csv(const std::string& path, const std::vector<Job>& jobs) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+  std::ostringstream out;
   std::vector<std::string> keys;
   for (const Job& j : jobs)
     for (const auto& [k, v] : j.row.items())
@@ -242,6 +243,7 @@ void write_csv(const std::string& path, const std::vector<Job>& jobs) {
     }
     out << "\n";
   }
+  edflow::output::write_file(path, out.str());
 }
 
 int sweep(const Options& o) {
@@ -253,6 +255,11 @@ int sweep(const Options& o) {
   std::vector<Axis> axes;
   for (const auto& v : o.vary) axes.push_back(parse_axis(v, params));
   const auto combos = combinations(axes);
+  // The tables are written after every run: a bad path is found first.
+  edflow::output::PathCheck paths;
+  for (size_t i = 0; i + 1 < o.run_args.size(); i += 2)
+    if (o.run_args[i] == "--input" || o.run_args[i] == "--config") paths.input(o.run_args[i + 1], o.run_args[i]);
+  paths.output(o.csv, "--csv").output(o.json_out, "--json").output_folder(o.keep, "--keep-reports").check();
 
   const fs::path dir = o.keep.empty() ? fs::temp_directory_path() / ("edflow_sweep_" + std::to_string(::getpid()))
                                       : fs::path(o.keep);
@@ -312,7 +319,7 @@ int sweep(const Options& o) {
   if (!o.json_out.empty()) {
     json out = json::array();
     for (const Job& j : jobs) out.push_back({{"set", j.sets}, {"exit_code", j.exit_code}, {"figures", j.row}, {"report", j.report.string()}});
-    std::ofstream(o.json_out) << out.dump(2) << "\n";
+    edflow::output::write_file(o.json_out, out.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   }
   if (o.keep.empty()) fs::remove_all(dir);
   const bool all_ok = std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.exit_code == 0; });

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "common/output_guard.h"
 #include "io/event_stream.h"
 #include "synth/scene_spec.h"
 
@@ -40,8 +41,9 @@ int run_synth(const SynthOptions& o) {
   info.source = o.scene;
   info.chip = "DAVIS346";
   const io::Format fmt_ = o.format.empty() ? io::Format::Unknown : io::parse_format(o.format);
-  auto writer = io::open_writer(o.output, info, fmt_);
   const std::string gt_path = o.gt.empty() ? synth::ground_truth_path_for(o.output) : o.gt;
+  output::PathCheck().input(o.scene, "scene").output(o.output, "--output").output(gt_path, "--gt").check();
+  auto writer = io::open_writer(o.output, info, fmt_);
   synth::GroundTruthWriter gt(gt_path);
   std::vector<Event> batch;
   const auto t0 = std::chrono::steady_clock::now();

@@ -50,12 +50,8 @@ class Aedat4Writer final : public EventWriter {
     sink_.write(b.GetBufferPointer(), len);
     pending_.reserve(kPacketEvents);
   }
-  ~Aedat4Writer() override {
-    try {
-      close();
-    } catch (...) {  // destructors must not throw; call close() to see errors
-    }
-  }
+  // Without close() (an error on the way) the unfinished file is removed.
+  ~Aedat4Writer() override = default;
 
   void write(std::span<const Event> events) override {
     for (const Event& e : events) {

@@ -1,38 +1,37 @@
 #include "io/binary_sink.h"
 
-#include <fmt/format.h>
-
-#include <cerrno>
-#include <cstring>
-
 #include "io/event_stream.h"
 
 namespace edflow::io {
 
-BinarySink::BinarySink(const std::string& path) : path_(path) {
-  f_ = std::fopen(path.c_str(), "wb");
-  if (!f_) throw FormatError(path, "", fmt::format("cannot create: {}", std::strerror(errno)));
-  std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
-}
+namespace {
 
-BinarySink::~BinarySink() {
+output::OutputFile open_output(const std::string& path) {
   try {
-    close();
-  } catch (...) {  // destructors must not throw; call close() to see errors
+    return output::OutputFile(path);
+  } catch (const output::OutputError& e) {
+    throw FormatError(path, "", e.reason());
   }
 }
 
+}  // namespace
+
+BinarySink::BinarySink(const std::string& path) : out_(open_output(path)) {}
+
 void BinarySink::write(const void* data, size_t n) {
-  if (!f_) throw FormatError(path_, "", "write after close");
-  if (std::fwrite(data, 1, n, f_) != n)
-    throw FormatError(path_, "", fmt::format("write error: {}", std::strerror(errno)));
+  try {
+    out_.write(data, n);
+  } catch (const output::OutputError& e) {
+    throw FormatError(path(), "", e.reason());
+  }
 }
 
 void BinarySink::close() {
-  if (!f_) return;
-  int rc = std::fclose(f_);
-  f_ = nullptr;
-  if (rc != 0) throw FormatError(path_, "", fmt::format("error while closing: {}", std::strerror(errno)));
+  try {
+    out_.commit();
+  } catch (const output::OutputError& e) {
+    throw FormatError(path(), "", e.reason());
+  }
 }
 
 }  // namespace edflow::io

@@ -87,7 +87,9 @@ class EventWriter {
  public:
   virtual ~EventWriter() = default;
   virtual void write(std::span<const Event> events) = 0;
-  // Flushes and closes; called by the destructor too, but call it to see errors.
+  // Flushes and puts the finished file in place (outputs are atomic:
+  // common/output_file.h). A writer destroyed without close(), e.g. after an
+  // error, leaves no file and any previous file of that name untouched.
   virtual void close() = 0;
 };
 

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
+#include "common/output_file.h"
 #include "sim/pe.h"
 #include "sim/stats.h"
 #include "sim/timed_fifo.h"
@@ -119,11 +120,15 @@ json build_report(const ReportInput& in) {
   return r;
 }
 
+std::string dump_json(const json& j, int indent) {
+  // A file name or a message quoting an input line may hold bytes that are
+  // not UTF-8: they become U+FFFD rather than an exception that loses the
+  // report and the error it carries.
+  return j.dump(indent, ' ', false, json::error_handler_t::replace);
+}
+
 void write_report(const std::string& path, const json& report) {
-  std::ofstream f(path);
-  if (!f) throw std::runtime_error("cannot write the report to " + path);
-  f << report.dump(2) << "\n";
-  if (!f) throw std::runtime_error("error while writing the report to " + path);
+  output::write_file(path, dump_json(report) + "\n");
 }
 
 // The few lines an architect reads first: status and rate, where events

@@ -38,6 +38,10 @@ struct ReportInput {
 std::string sha256_file(const std::string& path);
 
 nlohmann::json build_report(const ReportInput& in);
+// The JSON text, invalid UTF-8 in strings replaced by U+FFFD (never throws).
+std::string dump_json(const nlohmann::json& j, int indent = 2);
+// Written whole or not at all (common/output_file.h); throws
+// output::OutputError naming the path.
 void write_report(const std::string& path, const nlohmann::json& report);
 // A few lines a person reads: status, rates, the PEs and FIFOs that matter.
 std::string human_summary(const nlohmann::json& report);

@@ -10,9 +10,8 @@ namespace edflow::synth {
 
 static constexpr const char* kHeader = "t_us,x,y,p,vx_pps,vy_pps,kind";
 
-GroundTruthWriter::GroundTruthWriter(const std::string& path) : path_(path), out_(path) {
-  if (!out_) throw std::runtime_error(fmt::format("{}: cannot open for writing", path));
-  out_ << kHeader << '\n';
+GroundTruthWriter::GroundTruthWriter(const std::string& path) : out_(path) {
+  out_.write(std::string(kHeader) + "\n");
 }
 
 void GroundTruthWriter::write(std::span<const SynthEvent> events) {
@@ -21,15 +20,10 @@ void GroundTruthWriter::write(std::span<const SynthEvent> events) {
   for (const SynthEvent& e : events)
     fmt::format_to(std::back_inserter(buf), "{},{},{},{},{:.6g},{:.6g},{}\n", e.ev.t_us, e.ev.x,
                    e.ev.y, int(e.ev.p), e.vx_pps, e.vy_pps, int(e.kind));
-  out_.write(buf.data(), static_cast<std::streamsize>(buf.size()));
-  if (!out_) throw std::runtime_error(fmt::format("{}: write failed", path_));
+  out_.write(buf);
 }
 
-void GroundTruthWriter::close() {
-  out_.flush();
-  if (!out_) throw std::runtime_error(fmt::format("{}: write failed", path_));
-  out_.close();
-}
+void GroundTruthWriter::close() { out_.commit(); }
 
 GroundTruthReader::GroundTruthReader(const std::string& path) : path_(path), in_(path) {
   if (!in_) throw std::runtime_error(fmt::format("{}: cannot open", path));

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/event.h"
+#include "common/output_file.h"
 
 namespace edflow::synth {
 
@@ -22,7 +23,8 @@ struct SynthEvent {
 };
 
 // CSV, one row per event: t_us,x,y,p,vx_pps,vy_pps,kind. The event columns
-// repeat the events file so a reader can prove the two are aligned.
+// repeat the events file so a reader can prove the two are aligned. Written
+// whole or not at all: close() puts it in place (common/output_file.h).
 class GroundTruthWriter {
  public:
   explicit GroundTruthWriter(const std::string& path);
@@ -30,8 +32,7 @@ class GroundTruthWriter {
   void close();
 
  private:
-  std::string path_;
-  std::ofstream out_;
+  output::OutputFile out_;
 };
 
 class GroundTruthReader {

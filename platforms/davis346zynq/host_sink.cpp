@@ -13,12 +13,8 @@ HostSink::HostSink(const std::string& path, std::unique_ptr<io::EventWriter> wri
   pending_.reserve(4096);
 }
 
-HostSink::~HostSink() {
-  try {
-    close();
-  } catch (...) {  // a destructor must not throw; close() reports errors when called
-  }
-}
+// Without close() (the run failed) the writer goes unfinished: no file.
+HostSink::~HostSink() = default;
 
 void HostSink::on_packet(std::span<const bus::UsbWord> words, sim::Tick arrival) {
   ++packets_;

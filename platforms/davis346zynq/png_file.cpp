@@ -2,8 +2,11 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <vector>
 
 #include <png.h>
+
+#include "common/output_file.h"
 
 namespace edflow::davis {
 
@@ -16,10 +19,16 @@ bool write_png(const std::string& path, const cv::Mat& image) {
   png.width = static_cast<png_uint_32>(image.cols);
   png.height = static_cast<png_uint_32>(image.rows);
   png.format = image.channels() == 1 ? PNG_FORMAT_GRAY : PNG_FORMAT_BGR;
-  const bool ok = png_image_write_to_file(&png, path.c_str(), 0, image.data,
-                                          static_cast<png_int_32>(image.step[0]), nullptr) != 0;
+  // Encoded in memory, then written whole or not at all (common/output_file.h).
+  const auto stride = static_cast<png_int_32>(image.step[0]);
+  png_alloc_size_t size = 0;
+  bool ok = png_image_write_get_memory_size(png, size, 0, image.data, stride, nullptr) != 0;
+  std::vector<unsigned char> bytes(size);
+  ok = ok && png_image_write_to_memory(&png, bytes.data(), &size, 0, image.data, stride, nullptr) != 0;
   png_image_free(&png);
-  return ok;
+  if (!ok) return false;
+  output::write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), size));
+  return true;
 }
 
 }  // namespace edflow::davis

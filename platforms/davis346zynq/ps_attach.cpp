@@ -1,6 +1,7 @@
 #include "platforms/davis346zynq/ps_attach.h"
 
 #include <iostream>
+#include <stdexcept>
 
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/timed_register_binding.h"
@@ -60,6 +61,8 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
     usb_ep0_ = std::make_unique<UsbControlEndpoint>(sub_->ps(), load_usb_control_script(opt.usb_control),
                                                     top.config().usb);
   if (opt.console) sub_->attach_terminal(0);
+  if (opt.bridge_port > 65535)  // the command line refuses it first
+    throw std::invalid_argument("--bridge " + std::to_string(opt.bridge_port) + ": a port is 0 to 65535");
   if (opt.bridge_port >= 0) {
     bridge_ = std::make_unique<PsBridge>(sub_->ps(), static_cast<uint16_t>(opt.bridge_port), false);
     std::cerr << "edflow-vp: AXI4-Lite bridge listening on 127.0.0.1:" << bridge_->port()

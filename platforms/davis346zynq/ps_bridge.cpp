@@ -6,14 +6,47 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <cstring>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 
 namespace edflow::davis {
+
+namespace {
+
+constexpr uint64_t kMaxHoldUs = std::numeric_limits<sim::Tick>::max() / sim::kPsPerUs;
+
+std::vector<std::string> tokens(const std::string& line) {
+  std::istringstream in(line);
+  std::vector<std::string> w;
+  for (std::string t; in >> t;) w.push_back(t);
+  return w;
+}
+
+// A whole token as an unsigned number: decimal, or hex after 0x
+// (docs/bridge.md). No sign, exponent or trailing characters: "u -1" and
+// "u 1e3" are errors, not a wrap-around or "u 1".
+std::optional<uint64_t> number(std::string_view s) {
+  int base = 10;
+  if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X')) {
+    s.remove_prefix(2);
+    base = 16;
+  }
+  uint64_t v = 0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, base);
+  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
+  return v;
+}
+
+}  // namespace
 
 PsBridge::PsBridge(PsProcessor& ps, uint16_t port, bool any_address) : ps_(ps) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
@@ -24,7 +57,7 @@ PsBridge::PsBridge(PsProcessor& ps, uint16_t port, bool any_address) : ps_(ps) {
   a.sin_family = AF_INET;
   a.sin_port = htons(port);
   a.sin_addr.s_addr = htonl(any_address ? INADDR_ANY : INADDR_LOOPBACK);
-  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) < 0 || ::listen(listen_fd_, 4) < 0) {
+  if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) < 0 || ::listen(listen_fd_, 16) < 0) {
     const std::string why = std::strerror(errno);
     ::close(listen_fd_);
     throw std::runtime_error(fmt::format("bridge: cannot listen on port {}: {}", port, why));
@@ -44,78 +77,111 @@ PsBridge::~PsBridge() {
 }
 
 std::string PsBridge::serve_line(const std::string& line) {
-  std::istringstream in(line);
-  std::string op;
-  in >> op;
+  const auto w = tokens(line);
   ++requests_;
-  auto num = [&in](uint64_t* v) {
-    std::string s;
-    if (!(in >> s)) return false;
-    try {
-      size_t used = 0;
-      *v = std::stoull(s, &used, 0);
-      return used == s.size();
-    } catch (const std::exception&) {
-      return false;
-    }
-  };
-  uint64_t addr = 0, data = 0;
-  if (op == "r" && num(&addr) && addr <= 0xFFFFFFFFu) {
+  const auto addr = w.size() >= 2 ? number(w[1]) : std::nullopt;
+  if (w.size() == 2 && w[0] == "r" && addr && *addr <= 0xFFFFFFFFu) {
     uint32_t v = 0;
-    if (!ps_.read(static_cast<uint32_t>(addr), &v)) return "err bus";
+    if (!ps_.read(static_cast<uint32_t>(*addr), &v)) return "err bus";
     return fmt::format("ok {:#010x}", v);
   }
-  if (op == "w" && num(&addr) && num(&data) && addr <= 0xFFFFFFFFu && data <= 0xFFFFFFFFu) {
-    if (!ps_.write(static_cast<uint32_t>(addr), static_cast<uint32_t>(data))) return "err bus";
+  const auto data = w.size() == 3 ? number(w[2]) : std::nullopt;
+  if (w.size() == 3 && w[0] == "w" && addr && data && *addr <= 0xFFFFFFFFu && *data <= 0xFFFFFFFFu) {
+    if (!ps_.write(static_cast<uint32_t>(*addr), static_cast<uint32_t>(*data))) return "err bus";
     return "ok";
   }
-  if (op == "t") return fmt::format("ok {}", ps_.time_us());
+  if (w.size() == 1 && w[0] == "t") return fmt::format("ok {}", ps_.time_us());
   return "err syntax (r ADDR | w ADDR DATA | t | u US | q)";
 }
 
-void PsBridge::poll() {
+// 'u US': hold this client's later requests until PS time >= US.
+std::string PsBridge::hold(Client& c, const std::string& line) {
+  const auto w = tokens(line);
+  const auto us = w.size() == 2 ? number(w[1]) : std::nullopt;
+  if (!us) return "err syntax (u US: whole microseconds, decimal or 0x hex)";
+  if (*us > kMaxHoldUs) return fmt::format("err range (u US: at most {} us)", kMaxHoldUs);
+  c.hold_until = *us * sim::kPsPerUs;
+  return "ok";
+}
+
+void PsBridge::accept_clients() {
   for (;;) {
-    const int fd = ::accept(listen_fd_, nullptr, nullptr);
+    const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) break;
-    ::fcntl(fd, F_SETFL, O_NONBLOCK);
-    clients_.push_back({fd, {}, 0});
+    if (clients_.size() < kMaxClients) {
+      clients_.push_back({fd, {}, {}, 0, false});
+      continue;
+    }
+    const std::string busy = fmt::format("err busy ({} connections at most)\n", kMaxClients);
+    [[maybe_unused]] const ssize_t n = ::send(fd, busy.data(), busy.size(), MSG_NOSIGNAL);
+    ::close(fd);
+    ++refused_;
   }
+}
+
+// Reads until a line's worth waits unserved (TCP flow control then holds
+// the client back); false: the connection failed.
+bool PsBridge::receive(Client& c) {
+  char buf[4096];
+  while (!c.eof && c.in.size() < kMaxLine) {
+    const ssize_t n = ::recv(c.fd, buf, sizeof buf, 0);
+    if (n > 0) c.in.append(buf, static_cast<size_t>(n));
+    else if (n == 0) c.eof = true;
+    else if (errno == EINTR) continue;
+    else return errno == EAGAIN || errno == EWOULDBLOCK;
+  }
+  return true;
+}
+
+// Sends what the socket takes now; false: the client is gone (EPIPE,
+// ECONNRESET: never a SIGPIPE).
+bool PsBridge::send_pending(Client& c) {
+  while (!c.out.empty()) {
+    const ssize_t n = ::send(c.fd, c.out.data(), c.out.size(), MSG_NOSIGNAL);
+    if (n > 0) c.out.erase(0, static_cast<size_t>(n));
+    else if (n < 0 && errno == EINTR) continue;
+    else return n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK);
+  }
+  return true;
+}
+
+// Serves the complete lines not held by 'u'; false: close the connection.
+bool PsBridge::serve_lines(Client& c) {
+  for (;;) {
+    const size_t eol = c.in.find('\n');
+    if (eol == std::string::npos ? c.in.size() >= kMaxLine : eol >= kMaxLine) {
+      c.out += fmt::format("err line too long (at most {} bytes)\n", kMaxLine);
+      send_pending(c);
+      return false;
+    }
+    if (eol == std::string::npos || ps_.local().now() < c.hold_until) return true;
+    std::string line = c.in.substr(0, eol);
+    c.in.erase(0, eol + 1);
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line == "q") {
+      send_pending(c);
+      return false;
+    }
+    const auto w = tokens(line);
+    c.out += (!w.empty() && w[0] == "u" ? hold(c, line) : serve_line(line)) + '\n';
+    // A client that does not read its answers is not kept waiting for.
+    if (c.out.size() > kMaxPending && (!send_pending(c) || c.out.size() > kMaxPending)) return false;
+  }
+}
+
+void PsBridge::poll() {
+  accept_clients();
   for (size_t i = 0; i < clients_.size();) {
     Client& c = clients_[i];
-    char buf[512];
-    ssize_t n;
-    bool closed = false;
-    while ((n = ::read(c.fd, buf, sizeof buf)) > 0) c.in.append(buf, static_cast<size_t>(n));
-    if (n == 0) closed = true;
-    size_t eol;
-    while (!closed && ps_.local().now() >= c.hold_until && (eol = c.in.find('\n')) != std::string::npos) {
-      std::string line = c.in.substr(0, eol);
-      c.in.erase(0, eol + 1);
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      std::string reply;
-      if (line == "q") {
-        closed = true;
-        break;
-      }
-      if (line.rfind("u ", 0) == 0) {  // hold later requests until PS time >= US
-        try {
-          c.hold_until = static_cast<sim::Tick>(std::stoull(line.substr(2))) * sim::kPsPerUs;
-          reply = "ok";
-        } catch (const std::exception&) {
-          reply = "err syntax (u US)";
-        }
-      } else {
-        reply = serve_line(line);
-      }
-      reply += '\n';
-      [[maybe_unused]] ssize_t w = ::write(c.fd, reply.data(), reply.size());
-    }
-    if (closed) {
-      ::close(c.fd);
-      clients_.erase(clients_.begin() + static_cast<long>(i));
-    } else {
+    bool alive = receive(c) && serve_lines(c) && send_pending(c);
+    // Closed by the client: done once its served answers are sent.
+    if (alive && c.eof && c.out.empty() && c.in.find('\n') == std::string::npos) alive = false;
+    if (alive) {
       ++i;
+      continue;
     }
+    ::close(c.fd);
+    clients_.erase(clients_.begin() + static_cast<long>(i));
   }
 }
 

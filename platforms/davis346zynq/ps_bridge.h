@@ -9,7 +9,13 @@
 // accesses (the PS clock stays the single writer and reader of the PL's
 // TimedRegisters). While a bridge is open the simulation is paced to the
 // wall clock and the PS idles at most 1 ms of simulated time at a time.
+//
+// A client cannot hurt the run: at most kMaxClients are served (others get
+// one "err busy" line and are closed), a line is at most kMaxLine bytes,
+// a client that does not read its answers is closed once kMaxPending bytes
+// wait for it, and a closed or reset connection is just closed (no SIGPIPE).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,6 +26,10 @@ namespace edflow::davis {
 
 class PsBridge {
  public:
+  static constexpr size_t kMaxClients = 8;
+  static constexpr size_t kMaxLine = 4096;          // bytes, the newline included
+  static constexpr size_t kMaxPending = 64 * 1024;  // answer bytes a client has not read
+
   // Listens on port (0: any free port; see port()). any_address: also
   // accept connections from other hosts (default: 127.0.0.1 only).
   PsBridge(PsProcessor& ps, uint16_t port, bool any_address);
@@ -29,21 +39,30 @@ class PsBridge {
 
   uint16_t port() const { return port_; }
   uint64_t requests() const { return requests_; }
-  // One served request: the line received and the answer (for tests).
+  uint64_t refused() const { return refused_; }
+  // One served request (r, w, t): the line received and the answer.
   std::string serve_line(const std::string& line);
 
  private:
-  void poll();
   struct Client {
     int fd;
-    std::string in;
+    std::string in, out;       // received, not yet served; answers not yet sent
     sim::Tick hold_until = 0;  // 'u' request: later lines wait for this PS time
+    bool eof = false;          // the client closed its side
   };
+  void poll();
+  void accept_clients();
+  bool receive(Client& c);
+  bool serve_lines(Client& c);
+  bool send_pending(Client& c);
+  std::string hold(Client& c, const std::string& line);
+
   PsProcessor& ps_;
   int listen_fd_ = -1;
   uint16_t port_ = 0;
   std::vector<Client> clients_;
   uint64_t requests_ = 0;
+  uint64_t refused_ = 0;
 };
 
 }  // namespace edflow::davis

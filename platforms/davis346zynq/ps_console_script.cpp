@@ -1,11 +1,13 @@
 #include "platforms/davis346zynq/ps_console_script.h"
 
 #include <algorithm>
-#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <stdexcept>
+
+#include "platforms/davis346zynq/script_time.h"
 
 namespace edflow::davis {
 
@@ -44,13 +46,6 @@ char lookup(const std::map<std::string, char>& m, const std::string& what, const
   std::string names;
   for (auto& [n, k] : m) names += (names.empty() ? "" : ", ") + n;
   throw std::invalid_argument(where + ": unknown '" + verb + " " + what + "' (known: " + names + ")");
-}
-
-sim::Tick parse_time(double v, const std::string& unit, const std::string& where) {
-  double ps_per = unit == "us" ? 1e6 : unit == "ms" ? 1e9 : unit == "s" ? 1e12 : -1;
-  if (ps_per < 0) throw std::invalid_argument(where + ": time unit must be us, ms or s, not '" + unit + "'");
-  if (!(v >= 0)) throw std::invalid_argument(where + ": time must not be negative");
-  return static_cast<sim::Tick>(std::llround(v * ps_per));
 }
 
 std::string action_keys(std::istringstream& in, const std::string& rest, const std::string& where) {
@@ -98,12 +93,11 @@ std::vector<ScriptEntry> parse_console_script(const std::string& text, const std
     }
     if (body.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::istringstream in(body);
-    std::string at, unit;
-    double v = 0;
-    if (!(in >> at >> v >> unit) || at != "at")
+    std::string at, time, unit;
+    if (!(in >> at >> time >> unit) || at != "at")
       throw std::invalid_argument(where + ": expected 'at <time> <us|ms|s> <action>'");
     ScriptEntry e;
-    e.at = parse_time(v, unit, where);
+    e.at = script_time(time, unit, where);
     std::string rest;
     std::getline(in, rest);
     std::istringstream act(rest);
@@ -117,6 +111,8 @@ std::vector<ScriptEntry> parse_console_script(const std::string& text, const std
 }
 
 std::vector<ScriptEntry> load_console_script(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::invalid_argument("console script " + path + " is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open console script " + path);
   std::stringstream ss;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "common/output_file.h"
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
@@ -135,17 +136,29 @@ RunResult run_platform(const RunRequest& req) {
         top.pl_registers(), ps ? &ps->subsystem().ps().local() : nullptr, frame_us);
     top.packer().set_tap([&vga](const pe::EdflowToken& tok, sim::Tick t) { vga->tap(tok, t); });
   }
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> rows(nullptr, &std::fclose);
+  // Written whole or not at all: put in place below once the run is over.
+  std::optional<output::OutputFile> rows;
   if (!req.rows_output.empty()) {
-    rows.reset(std::fopen(req.rows_output.c_str(), "w"));
-    if (!rows) throw std::runtime_error("cannot write " + req.rows_output);
-    std::fputs(ref::kGoldenRowHeader, rows.get());
-    top.packer().record_rows(rows.get());
+    rows.emplace(req.rows_output);
+    rows->write(std::string_view(ref::kGoldenRowHeader));
+    top.packer().record_rows(rows->stream());
   }
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
-  top.host().close();
+  // A run that failed leaves no rows or host file: they would read as
+  // complete (an interrupted run's are what was processed, as its report says).
+  const bool outputs_valid =
+      !top.sensor().error() && !outcome.deadlock && !(ps && !ps->sd_error().empty());
+  std::string output_error;  // a full disk: the report still says what ran
+  if (outputs_valid) {
+    try {
+      top.host().close();
+      if (rows) rows->commit();
+    } catch (const std::exception& e) {
+      output_error = e.what();
+    }
+  }
   if (vga) vga->finish();
 
   sim::ReportInput in;
@@ -206,6 +219,11 @@ RunResult run_platform(const RunRequest& req) {
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();
+  }
+  if (!output_error.empty() && result.ok) {
+    result.ok = false;
+    result.error = output_error;
+    result.report["run"]["output_error"] = output_error;
   }
   return result;
 }

@@ -2,12 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "platforms/davis346zynq/register_map.h"
+#include "platforms/davis346zynq/script_time.h"
 
 namespace edflow::davis {
 
@@ -46,16 +47,6 @@ uint32_t parse_register(const std::string& s, const std::string& where) {
   return static_cast<uint32_t>(a);
 }
 
-sim::Tick parse_time(const std::string& num, const std::string& unit, const std::string& where) {
-  char* end = nullptr;
-  const double v = std::strtod(num.c_str(), &end);
-  if (end == num.c_str() || *end || !(v >= 0))
-    throw std::invalid_argument(where + ": time '" + num + "' is not a number >= 0");
-  const double ps_per = unit == "us" ? 1e6 : unit == "ms" ? 1e9 : unit == "s" ? 1e12 : -1;
-  if (ps_per < 0) throw std::invalid_argument(where + ": time unit must be us, ms or s, not '" + unit + "'");
-  return static_cast<sim::Tick>(std::llround(v * ps_per));
-}
-
 }  // namespace
 
 std::vector<UsbControlRequest> parse_usb_control_script(const std::string& text, const std::string& origin) {
@@ -75,7 +66,7 @@ std::vector<UsbControlRequest> parse_usb_control_script(const std::string& text,
       throw std::invalid_argument(where + ": expected 'at <time> <us|ms|s> write <register> <value>' or "
                                           "'at <time> <us|ms|s> read <register>'");
     UsbControlRequest r;
-    r.at = parse_time(w[1], w[2], where);
+    r.at = script_time(w[1], w[2], where);
     r.write = is_write;
     r.address = parse_register(w[4], where);
     if (is_write) r.value = static_cast<uint32_t>(parse_number(w[5], "value", where));
@@ -89,6 +80,8 @@ std::vector<UsbControlRequest> parse_usb_control_script(const std::string& text,
 }
 
 std::vector<UsbControlRequest> load_usb_control_script(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw std::invalid_argument("USB control script " + path + " is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot open USB control script " + path);
   std::stringstream ss;

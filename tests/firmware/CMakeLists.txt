@@ -3,6 +3,7 @@ edflow_add_test(firmware_ps_script_test SOURCES ps_script_test.cpp LIBS edflow_p
 edflow_add_test(firmware_platform_console_test SOURCES platform_console_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_bridge_test SOURCES bridge_test.cpp LIBS edflow_platform edflow_test_support)
+edflow_add_test(firmware_bridge_limits_test SOURCES bridge_limits_test.cpp LIBS edflow_platform edflow_test_support)
 edflow_add_test(firmware_playback_test SOURCES playback_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp camera_run.cpp

@@ -1,0 +1,33 @@
+// Runs edflow-vp through the shell as a user would (so `ulimit`, traps and
+// kill work as they do for a user) and returns the exit code and stderr.
+#pragma once
+#include <filesystem>
+#include <string>
+
+namespace edflow::test {
+
+struct CommandResult {
+  int code = -1;    // exit code, 128 + signal if killed
+  std::string err;  // what it printed on stderr
+};
+
+std::string vp_binary();  // $EDFLOW_VP, else the build's edflow-vp
+
+// `sh -c PREFIX edflow-vp ARGS`: prefix is shell text run first (e.g.
+// "ulimit -f 64;"); the command is killed after timeout_s.
+CommandResult run_vp(const std::string& args, const std::string& prefix = "", int timeout_s = 120);
+
+// A fresh folder per test, removed with what is in it.
+struct ScratchDir {
+  ScratchDir();
+  ~ScratchDir();
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  size_t entries() const;
+  std::filesystem::path path;
+};
+
+std::string slurp(const std::string& path);
+void put(const std::string& path, const std::string& bytes);
+extern const std::string kData;  // the shared recordings
+
+}  // namespace edflow::test
