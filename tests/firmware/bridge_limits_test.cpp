@@ -121,8 +121,9 @@ TEST(BridgeLimits, AClientThatStopsReadingAndClosesIsJustClosed) {
         return with_bridge([](uint16_t port) {
           const int fd = connect_to(port);
           ::fcntl(fd, F_SETFL, O_NONBLOCK);
+          // Held until 500 ms, so the answers go out after the close below.
           const std::string lines = [] {
-            std::string s;
+            std::string s = "u 500000\n";
             for (int i = 0; i < 100000; ++i) s += "t\n";
             return s;
           }();
@@ -133,8 +134,10 @@ TEST(BridgeLimits, AClientThatStopsReadingAndClosesIsJustClosed) {
             else if (errno == EAGAIN) std::this_thread::sleep_for(std::chrono::milliseconds(5));
             else break;
           }
-          ::close(fd);  // unread answers: a reset
-          std::this_thread::sleep_for(std::chrono::milliseconds(300));
+          const linger reset{1, 0};  // close with a reset, the harshest end
+          ::setsockopt(fd, SOL_SOCKET, SO_LINGER, &reset, sizeof reset);
+          ::close(fd);
+          std::this_thread::sleep_for(std::chrono::milliseconds(700));
           return json{{"after", ask(port, {"t"})}};
         });
       },
@@ -197,11 +200,13 @@ TEST(BridgeLimits, ABoundedNumberOfConnectionsIsServedTheRestRefusedAtOnce) {
   auto r = test::run_isolated(
       [] {
         return with_bridge([](uint16_t port) {
+          // Each connection stays open, so the first ones keep their places.
           std::vector<int> fds;
-          for (int i = 0; i < 40; ++i) fds.push_back(connect_to(port));
           const auto t0 = std::chrono::steady_clock::now();
           int ok = 0, busy = 0, other = 0;
-          for (int fd : fds) {
+          for (int i = 0; i < 40; ++i) {
+            const int fd = connect_to(port);
+            fds.push_back(fd);
             send_all(fd, "t\n");
             std::string buf;
             const std::string line = read_line(fd, buf);

@@ -12,7 +12,6 @@ namespace fs = std::filesystem;
 
 namespace edflow::test {
 
-const std::string kData = std::string(EDFLOW_SHARED_DIR) + "/data";
 
 // EDFLOW_VP overrides the binary (e.g. to show a test fails on another build).
 std::string vp_binary() {

@@ -28,6 +28,7 @@ struct ScratchDir {
 
 std::string slurp(const std::string& path);
 void put(const std::string& path, const std::string& bytes);
-extern const std::string kData;  // the shared recordings
+// The shared recordings (inline: set before any test file's own constants).
+inline const std::string kData = std::string(EDFLOW_SHARED_DIR) + "/data";
 
 }  // namespace edflow::test

@@ -32,7 +32,7 @@ TEST(Outputs, RunRefusesToWriteOverItsInput) {
   fs::create_symlink(rec, d.file("link.aedat4"));
   const std::string before = slurp(rec);
   for (const std::string opt : {"--report", "--rows", "--host-output"})
-    for (const std::string out : {rec, d.file("link.aedat4")}) {
+    for (const std::string& out : {rec, d.file("link.aedat4")}) {
       const auto r = run_vp("run -q -i " + rec + " " + opt + " " + out);
       EXPECT_NE(r.code, 0) << opt << " " << out;
       EXPECT_TRUE(has(r.err, opt + " " + out + ": is the same file as the input --input")) << r.err;
@@ -53,7 +53,7 @@ TEST(Outputs, ConvertRefusesToWriteOverItsInput) {
   const std::string rec = copy_sample(d, "rec.aedat4");
   fs::create_symlink(rec, d.file("link.aedat4"));
   const std::string before = slurp(rec);
-  for (const std::string out : {rec, d.file("link.aedat4")}) {
+  for (const std::string& out : {rec, d.file("link.aedat4")}) {
     const auto r = run_vp("convert " + rec + " " + out);
     EXPECT_NE(r.code, 0) << out;
     EXPECT_TRUE(has(r.err, "is the same file as the input IN")) << r.err;

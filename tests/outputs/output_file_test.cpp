@@ -140,7 +140,7 @@ TEST(PathCheck, AnOutputThatIsAnInputIsRefusedByEveryName) {
   put(d.file("rec.aedat4"), "bytes");
   fs::create_symlink(d.file("rec.aedat4"), d.file("sym.aedat4"));
   fs::create_hard_link(d.file("rec.aedat4"), d.file("hard.aedat4"));
-  for (const std::string out : {d.file("rec.aedat4"), d.file("sym.aedat4"), d.file("hard.aedat4"),
+  for (const std::string& out : {d.file("rec.aedat4"), d.file("sym.aedat4"), d.file("hard.aedat4"),
                                 (d.path / "." / "rec.aedat4").string()}) {
     const std::string why = refusal(PathCheck().input(d.file("rec.aedat4"), "--input").output(out, "--report"));
     EXPECT_NE(why.find("same file as the input --input"), std::string::npos) << out << ": " << why;
