@@ -43,7 +43,7 @@ struct OutputFile::StreamBuf : std::streambuf {
   OutputFile& file;
 };
 
-OutputFile::OutputFile(std::string path) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, bool sync) : path_(std::move(path)), sync_(sync) {
   const OutputPlace place = place_of(path_);
   if (!place.error.empty()) throw OutputError(path_, "cannot be written: " + place.error);
   target_ = place.target;
@@ -121,7 +121,7 @@ void OutputFile::commit() {
   if (file_ && (std::fflush(file_) != 0 || std::ferror(file_))) fail("error while writing");
   // The data on the disk before the name points at it, so a crash leaves
   // the old file or the new one, not an empty one.
-  if (!temp_.empty() && ::fsync(fd_) != 0) fail("error while writing");
+  if (sync_ && !temp_.empty() && ::fsync(fd_) != 0) fail("error while writing");
   const int rc = file_ ? std::fclose(file_) : ::close(fd_);
   file_ = nullptr;
   fd_ = -1;
@@ -132,8 +132,8 @@ void OutputFile::commit() {
   committed_ = true;
 }
 
-void write_file(const std::string& path, std::string_view text) {
-  OutputFile f(path);
+void write_file(const std::string& path, std::string_view text, bool sync) {
+  OutputFile f(path, sync);
   f.write(text);
   f.commit();
 }

@@ -32,7 +32,10 @@ class OutputError : public std::runtime_error {
 
 class OutputFile {
  public:
-  explicit OutputFile(std::string path);
+  // sync: the data reaches the disk before the rename (fsync), so even a
+  // system crash leaves the old file or the new one; off for many small
+  // files (VGA frames), where it costs more than the file.
+  explicit OutputFile(std::string path, bool sync = true);
   ~OutputFile();
   OutputFile(const OutputFile&) = delete;
   OutputFile& operator=(const OutputFile&) = delete;
@@ -65,10 +68,11 @@ class OutputFile {
   struct StreamBuf;
   std::unique_ptr<StreamBuf> buf_;
   std::unique_ptr<std::ostream> os_;
+  bool sync_ = true;
   bool committed_ = false;
 };
 
 // Writes text to path whole or not at all.
-void write_file(const std::string& path, std::string_view text);
+void write_file(const std::string& path, std::string_view text, bool sync = true);
 
 }  // namespace edflow::output

@@ -27,7 +27,8 @@ bool write_png(const std::string& path, const cv::Mat& image) {
   ok = ok && png_image_write_to_memory(&png, bytes.data(), &size, 0, image.data, stride, nullptr) != 0;
   png_image_free(&png);
   if (!ok) return false;
-  output::write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), size));
+  output::write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), size),
+                     /*sync=*/false);
   return true;
 }
 

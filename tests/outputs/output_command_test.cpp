@@ -36,7 +36,7 @@ TEST(Outputs, RunRefusesToWriteOverItsInput) {
       const auto r = run_vp("run -q -i " + rec + " " + opt + " " + out);
       EXPECT_NE(r.code, 0) << opt << " " << out;
       EXPECT_TRUE(has(r.err, opt + " " + out + ": is the same file as the input --input")) << r.err;
-      ASSERT_EQ(slurp(rec), before) << opt << " " << out << " destroyed the recording";
+      ASSERT_TRUE(slurp(rec) == before) << opt << " " << out << " destroyed the recording";
     }
 }
 
@@ -57,11 +57,11 @@ TEST(Outputs, ConvertRefusesToWriteOverItsInput) {
     const auto r = run_vp("convert " + rec + " " + out);
     EXPECT_NE(r.code, 0) << out;
     EXPECT_TRUE(has(r.err, "is the same file as the input IN")) << r.err;
-    ASSERT_EQ(slurp(rec), before) << "convert X X destroyed the recording";
+    ASSERT_TRUE(slurp(rec) == before) << "convert X X destroyed the recording";
   }
   const auto g = run_vp("golden --input " + rec + " --out " + rec);
   EXPECT_NE(g.code, 0);
-  EXPECT_EQ(slurp(rec), before);
+  EXPECT_TRUE(slurp(rec) == before);
 }
 
 TEST(Outputs, DevFullIsAnErrorForEveryOutput) {
@@ -85,15 +85,20 @@ TEST(Outputs, FullDiskLeavesThePreviousFilesAndAnError) {
   const auto r = run_vp("run -q -i " + kSample + " --rows " + d.file("rows.csv"), limit);
   EXPECT_NE(r.code, 0);
   EXPECT_TRUE(has(r.err, d.file("rows.csv"))) << r.err;
-  EXPECT_EQ(slurp(d.file("rows.csv")), "previous\n");
+  EXPECT_TRUE(slurp(d.file("rows.csv")) == "previous\n");
+  put(d.file("r.json"), "previous\n");
+  const auto j = run_vp("run -q -i " + kSample + " --report " + d.file("r.json"), limit);
+  EXPECT_NE(j.code, 0);
+  EXPECT_TRUE(has(j.err, d.file("r.json"))) << j.err;
+  EXPECT_TRUE(slurp(d.file("r.json")) == "previous\n") << "a truncated JSON report under its name";
   const auto c = run_vp("convert " + kSample + " " + d.file("out.csv"), limit);
   EXPECT_NE(c.code, 0);
   EXPECT_TRUE(has(c.err, d.file("out.csv"))) << c.err;
-  EXPECT_EQ(slurp(d.file("out.csv")), "previous\n");
+  EXPECT_TRUE(slurp(d.file("out.csv")) == "previous\n");
   const auto n = run_vp("convert " + kSample + " " + d.file("new.aedat4"), "trap \"\" XFSZ; ulimit -f 8;");
   EXPECT_NE(n.code, 0);
   EXPECT_FALSE(fs::exists(d.file("new.aedat4"))) << "a truncated recording would read as valid";
-  EXPECT_EQ(d.entries(), 2u) << "no temporary left";
+  EXPECT_EQ(d.entries(), 3u) << "no temporary left";
 }
 
 TEST(Outputs, ConvertStoppedByABadEventLeavesNoFile) {
@@ -115,7 +120,7 @@ TEST(Outputs, KillNineMidRunLeavesThePreviousRows) {
   const std::string cmd = vp + " run -q --generate random:rate_meps=1,events=20000000 --rows " +
                           d.file("rows.csv") + " & pid=$!; sleep 2; kill -9 $pid; wait $pid";
   std::system(("sh -c '" + cmd + "' 2>/dev/null").c_str());
-  EXPECT_EQ(slurp(d.file("rows.csv")), "previous\n") << "kill -9 left a rows file cut mid-line";
+  EXPECT_TRUE(slurp(d.file("rows.csv")) == "previous\n") << "kill -9 left a rows file cut mid-line";
 }
 
 TEST(Outputs, AnUnwritableOutputIsFoundBeforeTheRun) {

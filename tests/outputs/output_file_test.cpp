@@ -58,10 +58,10 @@ TEST(OutputFile, AppearsOnlyAtCommitAndReplacesThePreviousWhole) {
     OutputFile f(p);
     f.write("new ");
     f.ostream() << "text\n";
-    EXPECT_EQ(slurp(p), "previous\n") << "the old file stays until commit";
+    EXPECT_TRUE(slurp(p) == "previous\n") << "the old file stays until commit";
     f.commit();
   }
-  EXPECT_EQ(slurp(p), "new text\n");
+  EXPECT_TRUE(slurp(p) == "new text\n");
   EXPECT_EQ(d.entries(), 1u) << "no temporary left";
 }
 
@@ -73,7 +73,7 @@ TEST(OutputFile, WithoutCommitLeavesNothingAndThePreviousFileIntact) {
     OutputFile f(p);
     f.write(std::string(100000, 'x'));
   }
-  EXPECT_EQ(slurp(p), "previous\n");
+  EXPECT_TRUE(slurp(p) == "previous\n");
   EXPECT_EQ(d.entries(), 1u);
   { OutputFile f(d.file("new.json")); }
   EXPECT_FALSE(fs::exists(d.file("new.json")));
@@ -85,7 +85,7 @@ TEST(OutputFile, ThroughASymlinkReplacesTheTargetAndKeepsTheLink) {
   fs::create_symlink(d.file("real.csv"), d.file("link.csv"));
   edflow::output::write_file(d.file("link.csv"), "new");
   EXPECT_TRUE(fs::is_symlink(d.file("link.csv")));
-  EXPECT_EQ(slurp(d.file("real.csv")), "new");
+  EXPECT_TRUE(slurp(d.file("real.csv")) == "new");
 }
 
 TEST(OutputFile, DevFullFailsNamingThePath) {
@@ -123,7 +123,7 @@ TEST(OutputFile, FullDiskLeavesNoFile) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3) << "the error names the file";
-  EXPECT_EQ(slurp(p), "previous\n");
+  EXPECT_TRUE(slurp(p) == "previous\n");
   EXPECT_EQ(d.entries(), 1u) << "the temporary is removed";
 }
 
@@ -145,7 +145,7 @@ TEST(PathCheck, AnOutputThatIsAnInputIsRefusedByEveryName) {
     const std::string why = refusal(PathCheck().input(d.file("rec.aedat4"), "--input").output(out, "--report"));
     EXPECT_NE(why.find("same file as the input --input"), std::string::npos) << out << ": " << why;
   }
-  EXPECT_EQ(slurp(d.file("rec.aedat4")), "bytes");
+  EXPECT_TRUE(slurp(d.file("rec.aedat4")) == "bytes");
 }
 
 TEST(PathCheck, TwoOutputsOnOneFileAreRefusedEvenBeforeTheyExist) {
