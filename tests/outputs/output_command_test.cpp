@@ -65,7 +65,8 @@ TEST(Outputs, ConvertRefusesToWriteOverItsInput) {
 }
 
 TEST(Outputs, DevFullIsAnErrorForEveryOutput) {
-  for (const std::string opt : {"--rows", "--report", "--host-output"}) {
+  // (--host-output takes its format from the name: the full-disk case below.)
+  for (const std::string opt : {"--rows", "--report"}) {
     const auto r = run_vp("run -q -i " + kSample + " " + opt + " /dev/full");
     EXPECT_NE(r.code, 0) << opt;
     EXPECT_TRUE(has(r.err, "/dev/full")) << opt << ": " << r.err;
@@ -86,6 +87,11 @@ TEST(Outputs, FullDiskLeavesThePreviousFilesAndAnError) {
   EXPECT_NE(r.code, 0);
   EXPECT_TRUE(has(r.err, d.file("rows.csv"))) << r.err;
   EXPECT_TRUE(slurp(d.file("rows.csv")) == "previous\n");
+  put(d.file("h.aedat"), "previous\n");  // AEDAT 2.0, 8 bytes an event: over the limit
+  const auto h = run_vp("run -q -i " + kSample + " --host-output " + d.file("h.aedat"), limit);
+  EXPECT_NE(h.code, 0);
+  EXPECT_TRUE(has(h.err, d.file("h.aedat"))) << h.err;
+  EXPECT_TRUE(slurp(d.file("h.aedat")) == "previous\n");
   put(d.file("r.json"), "previous\n");
   const auto j = run_vp("run -q -i " + kSample + " --report " + d.file("r.json"), limit);
   EXPECT_NE(j.code, 0);
@@ -98,7 +104,7 @@ TEST(Outputs, FullDiskLeavesThePreviousFilesAndAnError) {
   const auto n = run_vp("convert " + kSample + " " + d.file("new.aedat4"), "trap \"\" XFSZ; ulimit -f 8;");
   EXPECT_NE(n.code, 0);
   EXPECT_FALSE(fs::exists(d.file("new.aedat4"))) << "a truncated recording would read as valid";
-  EXPECT_EQ(d.entries(), 3u) << "no temporary left";
+  EXPECT_EQ(d.entries(), 4u) << "no temporary left";
 }
 
 TEST(Outputs, ConvertStoppedByABadEventLeavesNoFile) {
