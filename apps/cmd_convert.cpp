@@ -11,6 +11,7 @@
 
 #include "apps/command.h"
 #include "io/event_stream.h"
+#include "io/imu_csv.h"
 #include "io/replay_filter.h"
 
 namespace {
@@ -19,7 +20,8 @@ using namespace edflow::io;
 using edflow::Event;
 
 struct ConvertArgs {
-  std::string in, out, format, in_format, chip, crop, rate_mode = "drop";
+  std::string in, out, format, in_format, chip, crop, rate_mode = "drop", imu_csv;
+  edflow::ImuFullScale imu_fs;
   uint16_t width = 0, height = 0, out_width = 0, out_height = 0;
   bool skip_bad = false, scale = false;
   double from_s = 0, to_s = -1, time_scale = 1, rate_cap = 0;
@@ -37,7 +39,22 @@ int run(const ConvertArgs& a) {
   if (!a.chip.empty()) opts.chip = a.chip;
   if (a.width) opts.width = a.width;
   if (a.height) opts.height = a.height;
+  opts.collect_imu = !a.imu_csv.empty();
+  opts.imu_full_scale = a.imu_fs;
   std::unique_ptr<EventReader> reader = open_reader(a.in, opts);
+  // The IMU stream comes from the file's reader itself: the replay filter
+  // passes events only (the samples keep the file's timestamps).
+  EventReader* file_reader = reader.get();
+  std::unique_ptr<ImuCsvWriter> imu;
+  if (!a.imu_csv.empty()) imu = std::make_unique<ImuCsvWriter>(a.imu_csv);
+  std::vector<edflow::ImuSample> samples;
+  uint64_t imu_written = 0;
+  auto drain_imu = [&] {
+    if (!imu) return;
+    samples.clear();
+    imu_written += file_reader->take_imu(samples);
+    imu->write(samples);
+  };
   const ReplayFilter* filter = nullptr;
   if (wants_filter(a)) {
     ReplayOptions r;
@@ -61,11 +78,15 @@ int run(const ConvertArgs& a) {
   while (size_t n = reader->read(batch)) {
     writer->write(std::span<const Event>(batch).first(n));
     written += n;
+    drain_imu();
   }
+  drain_imu();
   writer->close();
+  if (imu) imu->close();
   const ReaderCounts& c = reader->counts();
   std::cerr << fmt::format("edflow-vp convert: {} events from {} ({}) to {}\n", written, a.in,
                            to_string(reader->info().format), a.out);
+  if (imu) std::cerr << fmt::format("  {} IMU samples to {}\n", imu_written, a.imu_csv);
   if (c.skipped_non_dvs) std::cerr << fmt::format("  skipped {} non-DVS elements\n", c.skipped_non_dvs);
   if (c.skipped_time_backwards || c.skipped_out_of_range)
     std::cerr << fmt::format("  dropped {} events going back in time, {} outside the sensor (first: {})\n",
@@ -91,6 +112,15 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--chip", a->chip, "AEDAT 2.0 input: jAER chip, e.g. DAVIS346");
       sub.add_option("--width", a->width, "input sensor width (overrides the file)");
       sub.add_option("--height", a->height, "input sensor height (overrides the file)");
+      sub.add_option("--imu-csv", a->imu_csv,
+                     "also write the file's IMU samples (AEDAT 2.0 DAVIS, AEDAT 4.0) to this CSV "
+                     "(t_us, accel g, temperature C, gyro deg/s; io/imu_csv.h)");
+      sub.add_option("--imu-gyro-fs", a->imu_fs.gyro_dps,
+                     "AEDAT 2.0: the gyro's full scale, deg/s (250, 500, 1000 = jAER's default, 2000)")
+          ->check(CLI::IsMember({250.0, 500.0, 1000.0, 2000.0}));
+      sub.add_option("--imu-accel-fs", a->imu_fs.accel_g,
+                     "AEDAT 2.0: the accelerometer's full scale, g (2, 4, 8 = jAER's default, 16)")
+          ->check(CLI::IsMember({2.0, 4.0, 8.0, 16.0}));
       sub.add_flag("--skip-bad", a->skip_bad, "drop and count bad events instead of stopping");
       sub.add_option("--from", a->from_s, "window start, seconds after the first event")
           ->check(CLI::NonNegativeNumber);

@@ -10,6 +10,7 @@
 #include "io/endian.h"
 #include "io/formats.h"
 #include "io/jaer_chips.h"
+#include "io/jaer_imu.h"
 #include "io/reader_base.h"
 
 namespace edflow::io {
@@ -19,7 +20,7 @@ namespace {
 class Aedat2Reader final : public ReaderBase {
  public:
   Aedat2Reader(const std::string& path, const ReaderOptions& opts)
-      : ReaderBase(Format::Aedat2, path, opts), src_(path) {
+      : ReaderBase(Format::Aedat2, path, opts), src_(path), imu_(opts.imu_full_scale) {
     read_header();
   }
 
@@ -45,7 +46,22 @@ class Aedat2Reader final : public ReaderBase {
     return n;
   }
 
+  size_t take_imu(std::vector<ImuSample>& out) override {
+    out.insert(out.end(), imu_samples_.begin(), imu_samples_.end());
+    const size_t n = imu_samples_.size();
+    imu_samples_.clear();
+    return n;
+  }
+
  private:
+  // One of the 7 words of a jAER IMU sample (io/jaer_imu.h).
+  void imu_word(uint32_t addr, uint32_t ts) {
+    if (auto s = imu_.feed(addr, static_cast<int64_t>(wrap_ + ts))) {
+      ++counts_.imu_samples;
+      if (opts_.collect_imu) imu_samples_.push_back(*s);
+    }
+  }
+
   // Decodes records until out is full; returns how many records it used.
   template <AddressLayout L>
   size_t decode(const uint8_t* p, size_t records, std::span<Event> out, size_t& n, uint64_t base) {
@@ -59,6 +75,7 @@ class Aedat2Reader final : public ReaderBase {
       last_raw_ts_ = ts;
       uint32_t rx, ry, pol;
       if constexpr (L == AddressLayout::Davis) {
+        if (is_jaer_imu_word(addr)) imu_word(addr, ts);
         if (addr & 0x80000400u) {  // APS/IMU readout (bit 31) or special event (bit 10)
           ++counts_.skipped_non_dvs;
           continue;
@@ -114,6 +131,8 @@ class Aedat2Reader final : public ReaderBase {
   JaerChip chip_{};
   uint32_t last_raw_ts_ = 0;
   uint64_t wrap_ = 0;
+  JaerImuAssembler imu_;
+  std::vector<ImuSample> imu_samples_;
 };
 
 }  // namespace

@@ -95,6 +95,13 @@ class Aedat4Reader final : public ReaderBase {
     return n;
   }
 
+  size_t take_imu(std::vector<ImuSample>& out) override {
+    out.insert(out.end(), imu_samples_.begin(), imu_samples_.end());
+    const size_t n = imu_samples_.size();
+    imu_samples_.clear();
+    return n;
+  }
+
  private:
   Where where() const { return {Where::PacketEvent, packet_off_, next_}; }
 
@@ -208,17 +215,38 @@ class Aedat4Reader final : public ReaderBase {
       ++counts_.skipped_non_dvs;
       return false;
     }
+    if (id == "IMUS") {
+      decode_imu(stream, verifier, buf);
+      return false;
+    }
     if (!verifier.VerifyBuffer<fb::ElementsOnly>(nullptr))
       src_.fail(packet_off_,
                 fmt::format("corrupt '{}' packet flatbuffer (stream {})", printable(id), stream));
     auto* elems = flatbuffers::GetRoot<fb::ElementsOnly>(buf)->elements();
     uint64_t n = elems ? elems->size() : 0;
     counts_.skipped_non_dvs += n;
-    if (id == "IMUS")
-      counts_.imu_samples += n;
-    else if (id == "TRIG")
+    if (id == "TRIG")
       counts_.triggers += n;
     return false;
+  }
+
+  // An IMUS packet: its samples counted, and kept when asked for.
+  void decode_imu(int32_t stream, flatbuffers::Verifier& verifier, const uint8_t* buf) {
+    if (!verifier.VerifyBuffer<fb::ImuPacket>(nullptr))
+      src_.fail(packet_off_, fmt::format("corrupt IMU packet flatbuffer (stream {})", stream));
+    const auto* elems = flatbuffers::GetRoot<fb::ImuPacket>(buf)->elements();
+    if (!elems) return;
+    counts_.skipped_non_dvs += elems->size();
+    counts_.imu_samples += elems->size();
+    if (!opts_.collect_imu) return;
+    for (const fb::ImuSample* m : *elems) {
+      ImuSample s;
+      s.t_us = m->timestamp();
+      s.temperature_c = m->temperature();
+      s.accel_g = {m->accelerometer_x(), m->accelerometer_y(), m->accelerometer_z()};
+      s.gyro_dps = {m->gyroscope_x(), m->gyroscope_y(), m->gyroscope_z()};
+      imu_samples_.push_back(s);
+    }
   }
 
   // Declared before unpack_: read_header() sets them while unpack_ is built.
@@ -230,6 +258,7 @@ class Aedat4Reader final : public ReaderBase {
   uint64_t packet_off_ = 0;
   const fb::Event* events_ = nullptr;
   size_t count_ = 0, next_ = 0;
+  std::vector<ImuSample> imu_samples_;
 };
 
 }  // namespace

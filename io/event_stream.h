@@ -8,8 +8,10 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/event.h"
+#include "common/imu_sample.h"
 
 namespace edflow::io {
 
@@ -56,6 +58,10 @@ struct ReaderOptions {
   // AEDAT 2.0: the jAER chip class (or a short name like "DAVIS346") to use
   // instead of the file's `# AEChip:` line; it decides the address layout.
   std::optional<std::string> chip;
+  // AEDAT 2.0 (DAVIS) and 4.0: keep the IMU samples for take_imu() (else
+  // they are only counted). AEDAT 2.0 scales its raw words by imu_full_scale.
+  bool collect_imu = false;
+  ImuFullScale imu_full_scale;
 };
 
 // Counts of what a reader passed over, by reason.
@@ -81,6 +87,14 @@ class EventReader {
   virtual size_t read(std::span<Event> out) = 0;
   virtual const StreamInfo& info() const = 0;
   virtual const ReaderCounts& counts() const = 0;
+  // The IMU samples read so far (ReaderOptions::collect_imu), appended to
+  // out and forgotten here; returns how many. The IMU is a second stream
+  // beside the events: a sample is handed out once the reader has passed
+  // it, so take them after each read(). 0 for formats without IMU data.
+  virtual size_t take_imu(std::vector<ImuSample>& out) {
+    (void)out;
+    return 0;
+  }
 };
 
 class EventWriter {

@@ -6,6 +6,10 @@ add_library(edflow_metrics STATIC
   flow_accuracy.cpp
   slice_clock.cpp
   param_set.cpp
-  flow_run.cpp)
-target_link_libraries(edflow_metrics PUBLIC edflow_common edflow_synth edflow_reference Boost::headers
+  flow_run.cpp
+  flow_scoring.cpp
+  delivered_flow.cpp
+  imu_camera.cpp
+  imu_flow.cpp)
+target_link_libraries(edflow_metrics PUBLIC edflow_common edflow_synth edflow_reference edflow_io Boost::headers
                       nlohmann_json::nlohmann_json fmt::fmt PRIVATE edflow_warnings)

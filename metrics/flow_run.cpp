@@ -45,7 +45,7 @@ struct FlowRun::Pipeline {
 };
 
 FlowRun::FlowRun(CornerMode mode, const PipelineConfig& cfg, OutlierRule rule)
-    : mode_(mode), acc_(rule) {
+    : FlowScoring(rule), mode_(mode) {
   PipelineConfig c = cfg;
   c.abmof.match.dense = mode == CornerMode::Dense;
   p_ = std::make_unique<Pipeline>(c, mode);
@@ -66,47 +66,16 @@ void FlowRun::process(const Event& e, std::optional<synth::Velocity> gt) {
     r = p_->abmof.process(e, corner);
   }
   corners_ += (mode_ != CornerMode::Dense && corner) ? 1 : 0;
-  if (auto closed = clock_.on_event(e.t_us, r.rotation)) {
-    open_.span = *closed;
-    open_.k = k_before;  // the k that ended it, before this rotation's step
-    open_.feedback_k = p_->abmof_now().feedback().threshold();
-    if (open_.vectors) {
-      open_.mean_distance_px = dist_sum_ / double(open_.vectors);
-      open_.gt_speed_pps = gt_sum_ / double(open_.vectors);
-      open_.flow_speed_pps = flow_sum_ / double(open_.vectors);
-    }
-    if (on_slice) on_slice(open_);
-    open_ = SliceRecord{};
-    open_.index = clock_.slices_closed();
-    dist_sum_ = gt_sum_ = flow_sum_ = 0;
-  }
-  const bool scored = e.t_us >= score_from_us_;
-  if (scored) acc_.add_event(mode_ == CornerMode::Dense || corner);
+  on_event(e, mode_ == CornerMode::Dense || corner, r.rotation, k_before, p_->abmof_now().feedback().threshold());
   if (!r.valid) return;
-  // The vector points from the current slice back to the older one
-  // (DESIGN.md, golden README), so the motion is its negative.
   // The reference's interval (AbmofResult::slice_interval_us) is the one
   // used; the slice clock, computed from the rotation flags alone, must agree.
-  const auto mine = clock_.match_interval_s();
+  const auto mine = clock().match_interval_s();
   const std::optional<double> dt =
       r.slice_interval_us > 0 ? std::optional<double>(r.slice_interval_us * 1e-6) : std::nullopt;
   if (!mine || !dt || std::abs(*mine - *dt) > 1e-9) ++interval_mismatches_;
   if (!dt) return;  // cannot happen as built: no vector before two slices
-  FlowSample s;
-  s.vx_pps = -r.ofx / *dt;
-  s.vy_pps = -r.ofy / *dt;
-  s.interval_s = *dt;
-  ++open_.vectors;
-  dist_sum_ += std::hypot(r.ofx, r.ofy);
-  flow_sum_ += std::hypot(s.vx_pps, s.vy_pps);
-  if (!scored) return;
-  if (gt) {
-    s.gx_pps = gt->vx;
-    s.gy_pps = gt->vy;
-    gt_sum_ += std::hypot(s.gx_pps, s.gy_pps);
-  }
-  acc_.add_vector(s, gt.has_value());
-  if (on_flow) on_flow({e, corner, s});
+  on_vector(e, corner, r.ofx, r.ofy, *dt, gt);
 }
 
 }  // namespace edflow::metrics

@@ -27,6 +27,11 @@ std::optional<double> SliceClock::match_interval_s() const {
   return dt;
 }
 
+std::optional<std::pair<double, double>> SliceClock::match_span_us() const {
+  if (!match_interval_s()) return std::nullopt;
+  return std::pair{prev2_->time_us(), prev1_->time_us()};
+}
+
 AbmofWord decode_abmof_word(uint32_t word) {
   word &= 0x7FF;  // bits 16..11 are never assigned as built
   AbmofWord w;

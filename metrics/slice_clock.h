@@ -8,6 +8,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <utility>
 
 namespace edflow::metrics {
 
@@ -27,6 +28,9 @@ class SliceClock {
   // The matched slices' interval for a vector found at the latest event, in
   // seconds; nullopt until two slices are complete or if it is not > 0.
   std::optional<double> match_interval_s() const;
+  // The same interval as its two ends, t(slice t-d2) and t(slice t-d1) in
+  // us: the time over which the vector's displacement happened.
+  std::optional<std::pair<double, double>> match_span_us() const;
   uint64_t slices_closed() const { return closed_; }
   const SliceSpan& current() const { return current_; }
 
