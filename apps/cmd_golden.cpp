@@ -29,7 +29,8 @@ using namespace edflow::ref;
 using nlohmann::json;
 
 struct GoldenArgs {
-  std::string input, out, variant = "as-built";
+  std::string input, out, variant = "as-built", chip;
+  uint16_t width = 0, height = 0;  // the reader's sensor size (a file without one)
   uint32_t sfast_register = 0, abmof_register = 0;
   bool json = false;
   bool keep_time = false;  // do not rebase timestamps to the first event
@@ -127,7 +128,11 @@ int run(const GoldenArgs& a) {
   if (!a.sensor.empty())
     for (const auto& s : sensor_assignments(a.sensor, "--sensor")) binder.set_assignment(s);
   for (const auto& s : a.sets) binder.set_assignment(s);
-  auto reader = edflow::io::open_reader(a.input);
+  edflow::io::ReaderOptions ropts;
+  if (!a.chip.empty()) ropts.chip = a.chip;
+  if (a.width) ropts.width = a.width;
+  if (a.height) ropts.height = a.height;
+  auto reader = edflow::io::open_reader(a.input, ropts);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
   if (!a.out.empty()) {
     out.reset(std::fopen(a.out.c_str(), "w"));
@@ -169,6 +174,9 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--sfast-config", a->sfast_register, "SFAST config register 0x10 (default 0)");
       sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
       sub.add_flag("--json", a->json, "print the report as JSON instead of text");
+      sub.add_option("--chip", a->chip, "AEDAT 2.0: jAER chip, e.g. DAVIS346 (overrides # AEChip:)");
+      sub.add_option("--width", a->width, "input sensor width (overrides the file)");
+      sub.add_option("--height", a->height, "input sensor height (overrides the file)");
       sub.add_option("--sensor", a->sensor, "WxH: build the IPs for this sensor (as `run --sensor`)");
       sub.add_option("--set", a->sets,
                      "name=value: a parameter of the untimed SFAST or ABMOF, by its `run` name "

@@ -92,6 +92,8 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--rows", o->req.rows_output,
                  "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");
   sub.add_option("--host-output", o->req.host_output, "file the virtual host writes what USB delivered");
+  sub.add_option("--host-flow", o->req.host_flow,
+                 "CSV of what the host received: t_us,x,y,p,abmof_word per event (for accuracy --host)");
   sub.add_option("--time-scale", o->req.replay.time_scale, "replay N times faster (>1) or slower (<1)");
   sub.add_option("--from", o->req.replay.from_us, "start, us after the first event");
   sub.add_option_function<int64_t>("--to", [o](int64_t v) { o->req.replay.to_us = v; },
@@ -101,10 +103,14 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--sensor", o->req.sensor,
                  "WxH: build the EDFLOW IPs for this sensor (slice memories and address width "
                  "follow; default 346x260, the DAVIS346)");
-  sub.add_option_function<uint16_t>("--width", [o](uint16_t v) { o->req.replay.width = v; },
-                                    "override the sensor width");
-  sub.add_option_function<uint16_t>("--height", [o](uint16_t v) { o->req.replay.height = v; },
-                                    "override the sensor height");
+  // The size goes to the reader (a file without one, or a wrong one) and
+  // to the replay (its sensor).
+  sub.add_option_function<uint16_t>("--width", [o](uint16_t v) { o->req.replay.width = o->req.reader.width = v; },
+                                    "sensor width: for the reader (a file without a size) and the replay");
+  sub.add_option_function<uint16_t>("--height", [o](uint16_t v) { o->req.replay.height = o->req.reader.height = v; },
+                                    "sensor height: for the reader and the replay");
+  sub.add_option_function<std::string>("--chip", [o](const std::string& v) { o->req.reader.chip = v; },
+                                       "AEDAT 2.0: jAER chip, e.g. DAVIS346 (overrides # AEChip:)");
   sub.add_flag("--skip-bad-events", [o](int64_t) { o->req.reader.policy = edflow::io::BadDataPolicy::SkipAndCount; },
                "skip and count out-of-range or backward events instead of stopping");
   sub.add_flag("--power", o->power, "estimate power and resources from the run's activity");

@@ -9,6 +9,8 @@
 
 #include "apps/command.h"
 #include "io/event_stream.h"
+#include "io/imu_csv.h"
+#include "synth/camera_rotation_scene.h"
 #include "synth/scene_spec.h"
 
 namespace edflow::app {
@@ -54,6 +56,14 @@ int run_synth(const SynthOptions& o) {
       });
   writer->close();
   gt.close();
+  // A rotating camera also has its gyro: NAME.imu.csv, for accuracy --gt imu --imu.
+  std::string imu_path;
+  if (const auto* rot = dynamic_cast<const synth::CameraRotationScene*>(spec.scene.get())) {
+    imu_path = o.output.substr(0, o.output.find_last_of('.')) + ".imu.csv";
+    io::ImuCsvWriter imu(imu_path);
+    imu.write(rot->gyro_trace(1000));
+    imu.close();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const uint64_t total = st.signal_events + st.noise_events + st.hot_pixel_events;
   std::cout << fmt::format(
@@ -61,6 +71,7 @@ int run_synth(const SynthOptions& o) {
       "over {:.3f} s in {} frames, {:.1f} s wall\n  events: {}\n  ground truth: {}\n",
       spec.name, total, st.signal_events, st.noise_events, st.hot_pixel_events,
       st.refractory_suppressed, spec.scene->duration_s(), st.frames, wall, o.output, gt_path);
+  if (!imu_path.empty()) std::cout << fmt::format("  gyro (1 kHz): {}\n", imu_path);
   return 0;
 }
 

@@ -1,10 +1,12 @@
 #include "io/prophesee_header.h"
+#include "io/prophesee_sensors.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
+#include <tuple>
 
 namespace edflow::io {
 
@@ -48,6 +50,8 @@ void parse_line(const std::string& raw, PropheseeHeader& h) {
     h.dat_version = std::atoi(l.c_str() + 10);
   } else if (l.starts_with("% data file containing")) {
     h.encoding = "dat";
+  } else if (l.starts_with("% plugin_name ") || l.starts_with("% sensor_generation ")) {
+    h.sensor_name = raw.substr(raw.find(' ', 2) + 1);
   }
 }
 
@@ -63,6 +67,9 @@ PropheseeHeader read_prophesee_header(ByteSource& src) {
     if (line == "% end") break;
     parse_line(line, h);
   }
+  // A size the header states wins over the one its camera's name implies.
+  if (h.width == 0 && h.height == 0 && !h.sensor_name.empty())
+    if (auto size = prophesee_sensor_size(h.sensor_name)) std::tie(h.width, h.height) = *size;
   return h;
 }
 

@@ -15,6 +15,9 @@ struct PropheseeHeader {
   uint32_t width = 0, height = 0;
   std::string encoding;  // "evt2", "evt3", "dat" or "" when not stated
   int dat_version = 0;   // "% Version N" (DAT)
+  // "% plugin_name" or "% sensor_generation": the size when no key gives
+  // it (io/prophesee_sensors.h).
+  std::string sensor_name;
 };
 
 // Reads the header lines from the start of src and leaves src at the data.

@@ -10,6 +10,7 @@ add_library(edflow_metrics STATIC
   flow_scoring.cpp
   delivered_flow.cpp
   imu_camera.cpp
-  imu_flow.cpp)
+  imu_flow.cpp
+  accuracy_sources.cpp)
 target_link_libraries(edflow_metrics PUBLIC edflow_common edflow_synth edflow_reference edflow_io Boost::headers
                       nlohmann_json::nlohmann_json fmt::fmt PRIVATE edflow_warnings)

@@ -65,7 +65,11 @@ AccuracyReport AccuracyAccumulator::report() const {
 
 static nlohmann::json ms(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}}; }
 
+// Without evaluated vectors there is no truth to compare with: the error
+// figures are null, not 0 (a perfect score).
 nlohmann::json to_json(const AccuracyReport& r) {
+  const bool gt = r.evaluated > 0;
+  auto or_null = [gt](nlohmann::json v) { return gt ? v : nlohmann::json(nullptr); };
   return {{"events", r.events},
           {"processed", r.processed},
           {"valid", r.valid},
@@ -73,15 +77,15 @@ nlohmann::json to_json(const AccuracyReport& r) {
           {"density_pct", r.density_pct},
           {"processed_pct", r.processed_pct},
           {"global_flow_pps", {{"x", ms(r.flow_x)}, {"y", ms(r.flow_y)}}},
-          {"ground_truth_pps", {{"x", ms(r.gt_x)}, {"y", ms(r.gt_y)}}},
-          {"global_flow_error_pct", r.global_flow_error_pct},
-          {"aee_pps", ms(r.aee_pps)},
-          {"aee_px", ms(r.aee_px)},
-          {"aae_deg", ms(r.aae_deg)},
+          {"ground_truth_pps", or_null({{"x", ms(r.gt_x)}, {"y", ms(r.gt_y)}})},
+          {"global_flow_error_pct", or_null(r.global_flow_error_pct)},
+          {"aee_pps", or_null(ms(r.aee_pps))},
+          {"aee_px", or_null(ms(r.aee_px))},
+          {"aae_deg", or_null(ms(r.aae_deg))},
           {"aae_samples", r.aae_samples},
-          {"relative_aee_pct", r.relative_aee_pct},
-          {"outlier_pct", r.outlier_pct},
-          {"outlier_either_pct", r.outlier_either_pct}};
+          {"relative_aee_pct", or_null(r.relative_aee_pct)},
+          {"outlier_pct", or_null(r.outlier_pct)},
+          {"outlier_either_pct", or_null(r.outlier_either_pct)}};
 }
 
 std::string csv_header() {
@@ -90,14 +94,16 @@ std::string csv_header() {
          "aee_px,aee_px_std,aae_deg,aae_deg_std,relative_aee_pct,outlier_pct,outlier_either_pct";
 }
 
+// The truth's figures are empty fields without evaluated vectors (NaN in pandas).
 std::string csv_row(const std::string& label, const AccuracyReport& r) {
-  return fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
-                     "{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f}",
+  const bool gt = r.evaluated > 0;
+  auto f = [gt](double v) { return gt ? fmt::format("{:.4f}", v) : std::string(); };
+  return fmt::format("{},{},{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{},{},{},{},{},{},{},{},{},{}",
                      label, r.events, r.processed, r.valid, r.evaluated, r.density_pct, r.processed_pct,
-                     r.flow_x.mean, r.flow_x.std, r.flow_y.mean, r.flow_y.std, r.gt_x.mean,
-                     r.gt_y.mean, r.global_flow_error_pct, r.aee_pps.mean, r.aee_pps.std,
-                     r.aee_px.mean, r.aee_px.std, r.aae_deg.mean, r.aae_deg.std,
-                     r.relative_aee_pct, r.outlier_pct, r.outlier_either_pct);
+                     r.flow_x.mean, r.flow_x.std, r.flow_y.mean, r.flow_y.std, f(r.gt_x.mean), f(r.gt_y.mean),
+                     f(r.global_flow_error_pct), f(r.aee_pps.mean), f(r.aee_pps.std), f(r.aee_px.mean),
+                     f(r.aee_px.std), f(r.aae_deg.mean), f(r.aae_deg.std), f(r.relative_aee_pct), f(r.outlier_pct),
+                     f(r.outlier_either_pct));
 }
 
 }  // namespace edflow::metrics

@@ -19,6 +19,7 @@
 
 #include "common/imu_sample.h"
 #include "common/param.h"
+#include "synth/rotational_flow.h"
 
 namespace edflow::metrics {
 
@@ -63,9 +64,7 @@ bool set_imu_parameter(ImuCameraConfig& cfg, const std::string& assignment);
 nlohmann::json describe(const ImuCameraConfig& cfg);
 
 // Pinhole intrinsics in pixels.
-struct Intrinsics {
-  double f_px = 0, cx = 0, cy = 0;
-};
+using Intrinsics = synth::PinholeIntrinsics;
 Intrinsics intrinsics(const ImuCameraConfig& cfg, int width, int height);
 
 // The camera's angular velocity in rad/s from one sample (bias removed,

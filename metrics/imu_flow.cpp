@@ -6,12 +6,6 @@
 
 namespace edflow::metrics {
 
-synth::Velocity rotational_flow(const Intrinsics& k, const Rate& w, double x, double y) {
-  const double xn = (x - k.cx) / k.f_px, yn = (y - k.cy) / k.f_px;
-  return {k.f_px * (w[0] * xn * yn - w[1] * (1 + xn * xn) + w[2] * yn),
-          k.f_px * (w[0] * (1 + yn * yn) - w[1] * xn * yn - w[2] * xn)};
-}
-
 namespace {
 
 std::array<double, 3> still_bias(std::span<const ImuSample> samples, int64_t still_us) {

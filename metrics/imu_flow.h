@@ -1,14 +1,9 @@
 // IMU ground truth (DVSFLOW16, Rueckauer and Delbruck 2016): under a pure
 // camera rotation the optical flow at a pixel depends only on the angular
-// velocity and the pixel's position, not on the scene's depth. With the
-// normalised coordinates xn = (x - cx) / f, yn = (y - cy) / f and the
-// camera rate w (rad/s, frame of metrics/imu_camera.h), a static scene
-// point moves by dP/dt = -w x P, which projects to (px/s)
-//   u = f * ( wx*xn*yn - wy*(1 + xn^2) + wz*yn )
-//   v = f * ( wx*(1 + yn^2) - wy*xn*yn - wz*xn )
-// (Longuet-Higgins and Prazdny 1980, the rotational part of the motion
-// field). The gyro is linearly interpolated between its samples; the
-// rate averaged over an interval is the exact mean of that interpolation.
+// velocity and the pixel's position, not on the scene's depth
+// (synth/rotational_flow.h has the equations). The gyro is linearly
+// interpolated between its samples; the rate averaged over an interval is
+// the exact mean of that interpolation.
 #pragma once
 #include <array>
 #include <optional>
@@ -17,13 +12,13 @@
 
 #include "common/imu_sample.h"
 #include "metrics/imu_camera.h"
-#include "synth/scene.h"
+#include "synth/rotational_flow.h"
 
 namespace edflow::metrics {
 
 using Rate = std::array<double, 3>;  // camera angular velocity, rad/s
 
-synth::Velocity rotational_flow(const Intrinsics& k, const Rate& w, double x, double y);
+using synth::rotational_flow;
 
 class ImuFlowField {
  public:

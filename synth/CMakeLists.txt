@@ -16,6 +16,7 @@ add_library(edflow_synth STATIC
   texture_scene.cpp
   rotating_scene.cpp
   shapes_scene.cpp
+  camera_rotation_scene.cpp
   scene_spec.cpp
   dvs_emulator.cpp
   ground_truth.cpp)

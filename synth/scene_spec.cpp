@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "synth/camera_rotation_scene.h"
 #include "synth/rotating_scene.h"
 #include "synth/shapes_scene.h"
 #include "synth/texture_scene.h"
@@ -55,6 +56,26 @@ std::unique_ptr<Scene> rotating(StrictTable& s, cv::Size size, double duration) 
   p.foreground = positive(s, "foreground", p.foreground);
   p.background = positive(s, "background", p.background);
   return std::make_unique<RotatingScene>(p);
+}
+
+// Rates about the camera's axes, deg/s: KEY_tilt_dps, KEY_pan_dps, KEY_roll_dps.
+std::array<double, 3> axes(StrictTable& t, const std::string& key, std::array<double, 3> fallback) {
+  return {t.number(key + "_tilt_dps", fallback[0]), t.number(key + "_pan_dps", fallback[1]),
+          t.number(key + "_roll_dps", fallback[2])};
+}
+
+std::unique_ptr<Scene> camera_rotation(StrictTable& s, cv::Size size, double duration) {
+  CameraRotationParams p;
+  p.size = size;
+  p.duration_s = duration;
+  const double lens_mm = positive(s, "lens_mm", 4.5), pixel_um = positive(s, "pixel_um", 18.5);
+  p.focal_px = lens_mm * 1000 / pixel_um;
+  p.rate_dps = axes(s, "rate", p.rate_dps);
+  p.amplitude_dps = axes(s, "amplitude", p.amplitude_dps);
+  p.period_s = positive(s, "period_s", p.period_s);
+  p.texture.feature_px = positive(s, "feature_px", p.texture.feature_px);
+  p.texture.seed = static_cast<uint64_t>(s.integer("seed", 1));
+  return std::make_unique<CameraRotationScene>(p);
 }
 
 Shape shape(StrictTable& t) {
@@ -141,7 +162,8 @@ SceneSpec parse_scene_spec(const toml::table& root, const std::string& source) {
   if (kind == "translating_texture") spec.scene = texture(s, size, duration);
   else if (kind == "rotating") spec.scene = rotating(s, size, duration);
   else if (kind == "shapes") spec.scene = shapes(s, size, duration);
-  else s.fail("kind", "expected \"translating_texture\", \"rotating\" or \"shapes\"");
+  else if (kind == "camera_rotation") spec.scene = camera_rotation(s, size, duration);
+  else s.fail("kind", "expected \"translating_texture\", \"rotating\", \"shapes\" or \"camera_rotation\"");
   spec.dvs = dvs(top.table("dvs", true));
   top.finish();
   return spec;

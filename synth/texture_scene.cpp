@@ -7,20 +7,23 @@
 
 namespace edflow::synth {
 
-TextureScene::TextureScene(const TextureParams& p) : p_(p) {
-  if (p_.tile_px < 16) throw std::invalid_argument("texture tile_px must be >= 16");
-  cv::RNG rng(p_.seed);
-  cv::Mat noise(p_.tile_px, p_.tile_px, CV_32F);
+cv::Mat periodic_texture(const TextureParams& p) {
+  if (p.tile_px < 16) throw std::invalid_argument("texture tile_px must be >= 16");
+  cv::RNG rng(p.seed);
+  cv::Mat noise(p.tile_px, p.tile_px, CV_32F);
   rng.fill(noise, cv::RNG::UNIFORM, 0.0, 1.0);
   // Blur a wrapped copy and crop it, so the tile is exactly periodic and a
   // long translation never shows a seam (a seam would be a false edge).
-  const int pad = static_cast<int>(std::ceil(4 * p_.feature_px)) + 1;
+  const int pad = static_cast<int>(std::ceil(4 * p.feature_px)) + 1;
   cv::Mat padded, blurred;
   cv::copyMakeBorder(noise, padded, pad, pad, pad, pad, cv::BORDER_WRAP);
-  cv::GaussianBlur(padded, blurred, cv::Size(), p_.feature_px);
-  tile_ = blurred(cv::Rect(pad, pad, p_.tile_px, p_.tile_px)).clone();
-  cv::normalize(tile_, tile_, p_.intensity_min, p_.intensity_max, cv::NORM_MINMAX);
+  cv::GaussianBlur(padded, blurred, cv::Size(), p.feature_px);
+  cv::Mat tile = blurred(cv::Rect(pad, pad, p.tile_px, p.tile_px)).clone();
+  cv::normalize(tile, tile, p.intensity_min, p.intensity_max, cv::NORM_MINMAX);
+  return tile;
 }
+
+TextureScene::TextureScene(const TextureParams& p) : p_(p), tile_(periodic_texture(p)) {}
 
 double TextureScene::max_speed_pps(double) const {
   return std::hypot(p_.velocity.vx, p_.velocity.vy);

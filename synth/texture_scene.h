@@ -19,6 +19,10 @@ struct TextureParams {
   uint64_t seed = 1;
 };
 
+// The random texture tile (CV_32F, exactly periodic in x and y, values in
+// [intensity_min, intensity_max]) the texture scenes paint with.
+cv::Mat periodic_texture(const TextureParams& p);
+
 class TextureScene : public Scene {
  public:
   explicit TextureScene(const TextureParams& p);

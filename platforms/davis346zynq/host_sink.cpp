@@ -28,6 +28,14 @@ void HostSink::on_packet(std::span<const bus::UsbWord> words, sim::Tick arrival)
   for (const auto& w : words) {
     const auto d = decoder_.feed(w.data);
     results += d.is_result;
+    if (flow_) {
+      if (d.is_result) flow_word_ = d.result;
+      if (d.is_event) {
+        flow_row();
+        flow_event_ = d.ev;
+        flow_pending_ = true;
+      }
+    }
     if (!d.is_event) continue;
     ++events;
     if (w.born && arrival >= w.born) latency_.sample(arrival - w.born);
@@ -45,7 +53,26 @@ void HostSink::flush() {
   pending_.clear();
 }
 
+void HostSink::record_flow(std::FILE* f) {
+  flow_ = f;
+  if (f) std::fputs("t_us,x,y,p,abmof_word\n", f);
+}
+
+void HostSink::flow_row() {
+  if (!flow_pending_) return;
+  if (flow_word_ >= 0)
+    std::fprintf(flow_, "%lld,%u,%u,%u,%d\n", static_cast<long long>(flow_event_.t_us), flow_event_.x,
+                 flow_event_.y, flow_event_.p, flow_word_);
+  else
+    std::fprintf(flow_, "%lld,%u,%u,%u,\n", static_cast<long long>(flow_event_.t_us), flow_event_.x,
+                 flow_event_.y, flow_event_.p);
+  flow_pending_ = false;
+  flow_word_ = -1;
+}
+
 void HostSink::close() {
+  if (flow_) flow_row();
+  flow_ = nullptr;
   flush();
   if (writer_) writer_->close();
   writer_.reset();

@@ -103,6 +103,12 @@ RunResult run_platform(const RunRequest& req) {
     io::StreamInfo info = reader->info();
     host_out = io::open_writer(req.host_output, info);
   }
+  // Opened before the platform is built, so that it outlives the host.
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> host_flow(nullptr, &std::fclose);
+  if (!req.host_flow.empty()) {
+    host_flow.reset(std::fopen(req.host_flow.c_str(), "w"));
+    if (!host_flow) throw std::runtime_error("cannot write " + req.host_flow);
+  }
   sim::Progress progress(req.progress && sim::Progress::stderr_is_terminal());
   sim::install_interrupt_handler();
 
@@ -142,6 +148,7 @@ RunResult run_platform(const RunRequest& req) {
     std::fputs(ref::kGoldenRowHeader, rows.get());
     top.packer().record_rows(rows.get());
   }
+  if (host_flow) top.host().record_flow(host_flow.get());
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();

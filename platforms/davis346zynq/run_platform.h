@@ -22,6 +22,7 @@ struct RunRequest {
   std::vector<std::string> assignments;  // --set name=value
   std::string sensor;                    // "WxH": the sensor the IPs are built for (--sensor)
   std::string host_output;               // file the host writes, optional
+  std::string host_flow;                 // the host's events with their result words (CSV), optional
   bool console = false;                  // the A.5 firmware console on this terminal
   std::string console_script;            // console keystrokes at simulated times (file)
   int bridge_port = -1;                  // >= 0: AXI4-Lite socket bridge (docs/bridge.md)

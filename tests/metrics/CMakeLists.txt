@@ -4,3 +4,5 @@ edflow_add_test(metrics_slice_clock_test SOURCES slice_clock_test.cpp LIBS edflo
 edflow_add_test(metrics_efast_test SOURCES efast_test.cpp LIBS edflow_metrics)
 edflow_add_test(metrics_abmof_accuracy_test SOURCES abmof_accuracy_test.cpp LIBS edflow_metrics)
 edflow_add_test(metrics_flow_run_golden_test SOURCES flow_run_golden_test.cpp LIBS edflow_metrics edflow_io)
+edflow_add_test(metrics_imu_flow_test SOURCES imu_flow_test.cpp LIBS edflow_metrics)
+edflow_add_test(metrics_imu_scene_test SOURCES imu_scene_test.cpp LIBS edflow_metrics)

@@ -112,5 +112,20 @@ TEST(Accuracy, JsonAndCsvCarryTheSameFigures) {
   EXPECT_NE(row.find(",10.0000,"), std::string::npos) << row;
 }
 
+// Issue 24: without ground truth the error figures are unknown, not 0.
+TEST(Accuracy, WithoutGroundTruthTheErrorFiguresAreNullNotZero) {
+  AccuracyAccumulator acc;
+  acc.add_event(true);
+  acc.add_vector(sample(100, 10, 0, 0), /*has_truth=*/false);
+  const AccuracyReport r = acc.report();
+  const auto j = to_json(r);
+  EXPECT_DOUBLE_EQ(j["density_pct"].get<double>(), 100);
+  for (const char* k : {"aee_pps", "aee_px", "aae_deg", "ground_truth_pps", "global_flow_error_pct",
+                        "outlier_pct", "relative_aee_pct"})
+    EXPECT_TRUE(j[k].is_null()) << k << " = " << j[k];
+  const std::string row = csv_row("x", r);
+  EXPECT_NE(row.find(",,,"), std::string::npos) << row;  // empty fields, not 0.0000
+}
+
 }  // namespace
 }  // namespace edflow::metrics
