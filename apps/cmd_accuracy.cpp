@@ -141,7 +141,9 @@ std::string markdown_row(const std::string& label, const metrics::AccuracyReport
       gt ? fmt::format("{:.2f} ± {:.2f}", a.aee_pps.mean, a.aee_pps.std) : "n/a", fig(gt, a.aee_px.mean, 3),
       fig(gt, a.aae_deg.mean), fig(gt, a.outlier_pct), s.value("count", 0),
       has ? fmt::format("{:.0f}", s["duration_us"]["mean"].get<double>()) : "-",
-      has ? fmt::format("{}-{}", s["k"]["first"].get<int>(), s["k"]["last"].get<int>()) : "-",
+      // k is 0 when the source does not carry it (a camera's delivered words)
+      has && s["k"]["max"].get<int>() > 0 ? fmt::format("{}-{}", s["k"]["first"].get<int>(), s["k"]["last"].get<int>())
+                                          : "-",
       has ? fmt::format("{:.2f}", s["mean_distance_px"]["second_half"].get<double>()) : "-");
 }
 
