@@ -60,7 +60,8 @@ scenes are `scenarios/synth/*.toml`, rendered by `edflow-vp synth` (DVS
 emulator of `synth/`, exact per-event ground truth); the flow comes from
 `edflow_reference` (ABMOF, SFAST, and EFAST in `reference/efast.*`), scored by
 `edflow-vp accuracy` (`metrics/flow_accuracy.*`). Parameters are the as-built
-defaults (HLS sources) unless a section says otherwise.
+defaults (HLS sources) unless a section says otherwise. Ground truth from
+the IMU, the timed run's and the host's flow: `docs/accuracy_imu.md`.
 
 Columns: *processed %* = events that went through block matching (all for
 dense; the corners for SFAST/EFAST; Table 6.3's "event density" of the corner
