@@ -219,7 +219,7 @@ int run_accuracy(AccuracyOptions& o) {
   if (o.width) o.src.reader.width = o.width;
   if (o.height) o.src.reader.height = o.height;
   o.src.relative_time = o.time == "first-event";
-  const metrics::SourceInfo info = metrics::inspect_source(o.src);
+  const metrics::SourceInfo info = metrics::inspect_source(o.src, !o.host.empty());
   auto slices = open_csv(o.slices_csv, "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,"
                                        "mean_distance_px,gt_speed_pps,flow_speed_pps\n");
   auto flows = open_csv(o.flow_csv, "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n");

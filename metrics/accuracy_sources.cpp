@@ -44,28 +44,33 @@ class PerEventTruth {
   synth::SynthEvent row_;
 };
 
-std::vector<ImuSample> input_imu(const AccuracySource& src, SourceInfo& info) {
+// One pass over the input for its first event, count and IMU samples; the
+// stream description alone when nothing needs them (a plain reference run
+// reads its input once).
+std::vector<ImuSample> input_pass(const AccuracySource& src, bool full, SourceInfo& info) {
   io::ReaderOptions o = src.reader;
-  o.collect_imu = true;
+  o.collect_imu = src.imu_gt() && src.imu_csv.empty();
   auto reader = io::open_reader(src.input, o);
-  std::vector<Event> buf(kBatch);
   std::vector<ImuSample> imu;
-  while (size_t n = reader->read(buf)) {
-    if (info.events == 0) info.first_t_us = buf[0].t_us;
-    info.events += n;
+  if (full) {
+    std::vector<Event> buf(kBatch);
+    while (size_t n = reader->read(buf)) {
+      if (info.events == 0) info.first_t_us = buf[0].t_us;
+      info.events += n;
+      reader->take_imu(imu);
+    }
     reader->take_imu(imu);
+    if (info.events == 0) throw std::runtime_error(src.input + ": no events");
   }
-  reader->take_imu(imu);
   info.stream = reader->info();
   return imu;
 }
 
 }  // namespace
 
-SourceInfo inspect_source(const AccuracySource& src) {
+SourceInfo inspect_source(const AccuracySource& src, bool for_host) {
   SourceInfo info;
-  std::vector<ImuSample> imu = input_imu(src, info);
-  if (info.events == 0) throw std::runtime_error(src.input + ": no events");
+  std::vector<ImuSample> imu = input_pass(src, src.imu_gt() || src.relative_time || for_host, info);
   const std::string format = src.imu_csv.empty() ? io::to_string(info.stream.format) : "csv";
   info.camera = ImuCameraConfig::for_format(format);
   for (const auto& s : src.imu_sets)

@@ -26,17 +26,19 @@ struct AccuracySource {
   bool imu_gt() const { return gt == "imu"; }
 };
 
-// What the input is, read once: format, sensor, its first event's time,
-// and (for --gt imu) the IMU field on the time base the scoring uses.
+// What the input is: format and sensor; when the scoring needs them (IMU
+// truth, relative time, a host file: for_host) its first event's time and
+// count, from one pass; and for --gt imu the IMU field on the scoring's
+// time base.
 struct SourceInfo {
   io::StreamInfo stream;
   int64_t first_t_us = 0;
-  uint64_t events = 0;
+  uint64_t events = 0;  // 0 when not counted
   uint64_t imu_samples = 0;
   ImuCameraConfig camera;  // with the defaults of the input's format and imu_sets
   std::unique_ptr<ImuFlowField> imu;
 };
-SourceInfo inspect_source(const AccuracySource& src);
+SourceInfo inspect_source(const AccuracySource& src, bool for_host);
 
 // The events (and their per-event truth) through the reference.
 void score_reference(const AccuracySource& src, const SourceInfo& info, FlowRun& run);
