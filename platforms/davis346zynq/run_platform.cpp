@@ -153,6 +153,8 @@ RunResult run_platform(const RunRequest& req) {
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
   top.host().close();
+  if (host_flow && (std::fflush(host_flow.get()) != 0 || std::ferror(host_flow.get())))
+    throw std::runtime_error("--host-flow: write failed: " + req.host_flow);
   if (vga) vga->finish();
 
   sim::ReportInput in;
