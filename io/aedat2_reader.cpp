@@ -9,6 +9,7 @@
 #include "io/detect.h"
 #include "io/endian.h"
 #include "io/formats.h"
+#include "io/imu_buffer.h"
 #include "io/jaer_chips.h"
 #include "io/jaer_imu.h"
 #include "io/reader_base.h"
@@ -46,19 +47,14 @@ class Aedat2Reader final : public ReaderBase {
     return n;
   }
 
-  size_t take_imu(std::vector<ImuSample>& out) override {
-    out.insert(out.end(), imu_samples_.begin(), imu_samples_.end());
-    const size_t n = imu_samples_.size();
-    imu_samples_.clear();
-    return n;
-  }
+  size_t take_imu(std::vector<ImuSample>& out) override { return imu_samples_.take(out); }
 
  private:
   // One of the 7 words of a jAER IMU sample (io/jaer_imu.h).
   void imu_word(uint32_t addr, uint32_t ts) {
     if (auto s = imu_.feed(addr, static_cast<int64_t>(wrap_ + ts))) {
       ++counts_.imu_samples;
-      if (opts_.collect_imu) imu_samples_.push_back(*s);
+      if (opts_.collect_imu) imu_samples_.push(*s);
     }
   }
 
@@ -132,7 +128,7 @@ class Aedat2Reader final : public ReaderBase {
   uint32_t last_raw_ts_ = 0;
   uint64_t wrap_ = 0;
   JaerImuAssembler imu_;
-  std::vector<ImuSample> imu_samples_;
+  ImuBuffer imu_samples_;
 };
 
 }  // namespace

@@ -16,6 +16,7 @@
 #include "io/decompress.h"
 #include "io/detect.h"
 #include "io/formats.h"
+#include "io/imu_buffer.h"
 #include "io/reader_base.h"
 
 namespace edflow::io {
@@ -95,12 +96,7 @@ class Aedat4Reader final : public ReaderBase {
     return n;
   }
 
-  size_t take_imu(std::vector<ImuSample>& out) override {
-    out.insert(out.end(), imu_samples_.begin(), imu_samples_.end());
-    const size_t n = imu_samples_.size();
-    imu_samples_.clear();
-    return n;
-  }
+  size_t take_imu(std::vector<ImuSample>& out) override { return imu_samples_.take(out); }
 
  private:
   Where where() const { return {Where::PacketEvent, packet_off_, next_}; }
@@ -245,7 +241,7 @@ class Aedat4Reader final : public ReaderBase {
       s.temperature_c = m->temperature();
       s.accel_g = {m->accelerometer_x(), m->accelerometer_y(), m->accelerometer_z()};
       s.gyro_dps = {m->gyroscope_x(), m->gyroscope_y(), m->gyroscope_z()};
-      imu_samples_.push_back(s);
+      imu_samples_.push(s);
     }
   }
 
@@ -258,7 +254,7 @@ class Aedat4Reader final : public ReaderBase {
   uint64_t packet_off_ = 0;
   const fb::Event* events_ = nullptr;
   size_t count_ = 0, next_ = 0;
-  std::vector<ImuSample> imu_samples_;
+  ImuBuffer imu_samples_;
 };
 
 }  // namespace
