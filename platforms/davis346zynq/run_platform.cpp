@@ -104,6 +104,9 @@ RunResult run_platform(const RunRequest& req) {
     io::StreamInfo info = reader->info();
     host_out = io::open_writer(req.host_output, info);
   }
+  // Opened before the platform is built, so that it outlives the host.
+  std::optional<output::OutputFile> host_flow;  // in place with the rows, below
+  if (!req.host_flow.empty()) host_flow.emplace(req.host_flow);
   sim::Progress progress(req.progress && sim::Progress::stderr_is_terminal());
   sim::install_interrupt_handler();
 
@@ -143,6 +146,7 @@ RunResult run_platform(const RunRequest& req) {
     rows->write(std::string_view(ref::kGoldenRowHeader));
     top.packer().record_rows(rows->stream());
   }
+  if (host_flow) top.host().record_flow(host_flow->stream());
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
   progress.finish();
@@ -155,6 +159,7 @@ RunResult run_platform(const RunRequest& req) {
     try {
       top.host().close();
       if (rows) rows->commit();
+      if (host_flow) host_flow->commit();
     } catch (const std::exception& e) {
       output_error = e.what();
     }
