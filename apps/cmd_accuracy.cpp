@@ -11,13 +11,14 @@
 #include "apps/command.h"
 #include "io/event_stream.h"
 #include "metrics/flow_run.h"
+#include "platforms/davis346zynq/camera_params.h"
 #include "synth/ground_truth.h"
 
 namespace edflow::app {
 namespace {
 
 struct AccuracyOptions {
-  std::string input, gt, variant = "as-built", json, csv, slices_csv, flow_csv, markdown, label;
+  std::string input, gt, variant = "as-built", config, json, csv, slices_csv, flow_csv, markdown, label;
   std::vector<std::string> modes{"dense"};
   std::vector<std::string> sets;
   bool signal_only = false;
@@ -133,8 +134,12 @@ std::string markdown(const AccuracyOptions& o, const std::vector<ModeResult>& rs
 }
 
 int run_accuracy(const AccuracyOptions& o) {
-  metrics::PipelineConfig cfg = metrics::pipeline_config(o.variant);
-  for (const auto& s : o.sets) metrics::set_parameter(cfg, s);
+  // The camera's tree, filled as `run` fills it; the blocks take its
+  // functional part.
+  davis::PlatformConfig camera;
+  ParamTree tree;
+  davis::configure(camera, tree, {o.variant, o.config, "", o.sets});
+  const metrics::PipelineConfig cfg{camera.edflow.abmof, camera.edflow.sfast_ip(), camera.edflow.efast_config()};
   std::unique_ptr<std::ofstream> slices;
   if (!o.slices_csv.empty()) {
     slices = std::make_unique<std::ofstream>(o.slices_csv);
@@ -152,7 +157,7 @@ int run_accuracy(const AccuracyOptions& o) {
   nlohmann::json j = {{"schema_version", 1},   {"command", "accuracy"}, {"input", o.input},
                       {"ground_truth", o.gt},  {"variant", o.variant},  {"signal_only", o.signal_only},
                       {"score_from_us", o.score_from_us},
-                      {"parameters", metrics::describe(cfg)},
+                      {"config", tree.effective()},
                       {"outlier_rule", {{"px", o.outlier_px}, {"fraction_of_gt", o.outlier_fraction}}}};
   std::string csv = metrics::csv_header() + ",corners,slices,wall_s\n";
   for (const auto& r : results) {
@@ -195,7 +200,9 @@ RegisterCommand reg_accuracy{
       app.add_option("--mode", o->modes, "dense, sfast, efast (comma-separated for several runs)")
           ->delimiter(',');
       app.add_option("--variant", o->variant, "as-built (HLS sources, default) or thesis (§6.3-6.4)");
-      app.add_option("--set", o->sets, "override a parameter, name=value (e.g. feedback.closed_loop=true)");
+      app.add_option("--config,-c", o->config, "TOML file of parameters (as `run -c`)");
+      app.add_option("--set", o->sets, "override a parameter, name=value (e.g. feedback.closed_loop=true; "
+                                       "`edflow-vp params` lists them)");
       app.add_flag("--signal-only", o->signal_only, "evaluate only events the scene's motion caused");
       app.add_option("--outlier-px", o->outlier_px, "outlier limit in px (KITTI: 3)");
       app.add_option("--outlier-fraction", o->outlier_fraction, "outlier limit as a fraction of |GT| (KITTI: 0.05)");

@@ -16,12 +16,12 @@
 
 #include "apps/command.h"
 
-#if __has_include("io/event_stream.h") && __has_include("reference/edflow_reference.h")
+#if __has_include("io/event_stream.h") && __has_include("platforms/davis346zynq/camera_params.h")
 #include "io/event_stream.h"
 #include "reference/edflow_reference.h"
 #include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
-#include "sim/config_binder.h"
+#include "platforms/davis346zynq/camera_params.h"
 
 namespace {
 
@@ -34,26 +34,14 @@ struct GoldenArgs {
   bool json = false;
   bool keep_time = false;  // do not rebase timestamps to the first event
   std::string sensor;      // WxH the IPs are built for (default the DAVIS346)
-  std::vector<std::string> sets;  // name=value of the untimed SFAST/ABMOF parameters
+  std::string config;      // TOML file of parameters, as `run -c`
+  std::vector<std::string> sets;  // name=value of the camera's tree, as `run --set`
 };
 
 struct Totals {
   uint64_t events = 0, corners = 0, rotations = 0, valid = 0, no_flow = 0, matched = 0;
   uint64_t sad_ops = 0, words_read = 0, words_cleared = 0;
 };
-
-template <class T>
-json value_of(T v) {
-  if constexpr (std::is_enum_v<T>) return edflow::enum_name(v);
-  else return v;
-}
-
-json config_json(const EdflowConfig& c) {
-  json s, a;
-  c.sfast.visit([&](const auto& p) { s[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
-  c.abmof.visit([&](const auto& p) { a[p.name()] = {{"value", value_of(p.get())}, {"description", p.description()}}; });
-  return {{"sfast", s}, {"abmof", a}, {"sfast_register", c.sfast_register}, {"abmof_register", c.abmof_register}};
-}
 
 void add(Totals& t, const EdflowRow& r) {
   t.events++;
@@ -70,7 +58,7 @@ void add(Totals& t, const EdflowRow& r) {
   }
 }
 
-json report(const GoldenArgs& a, const EdflowConfig& cfg, const EdflowReference& ref, const Totals& t) {
+json report(const GoldenArgs& a, const json& tree, const EdflowReference& ref, const Totals& t) {
   const SfastStatus& s = ref.sfast().status();
   AbmofStatus b = ref.abmof().status();
   json findings = json::array();
@@ -90,7 +78,8 @@ json report(const GoldenArgs& a, const EdflowConfig& cfg, const EdflowReference&
                        {"feedback_threshold", b.feedback_threshold}, {"vector_count", b.vector_count},
                        {"radius_sum", b.radius_sum}, {"average_target", b.average_target}}}}},
           {"findings", findings},
-          {"config", config_json(cfg)}};
+          {"config", tree},
+          {"registers", {{"sfast_config", a.sfast_register}, {"abmof_config", a.abmof_register}}}};
 }
 
 void print_text(const json& j) {
@@ -116,17 +105,13 @@ void print_text(const json& j) {
 }
 
 int run(const GoldenArgs& a) {
-  EdflowConfig cfg = EdflowConfig::variant(a.variant);
-  cfg.sfast_register = a.sfast_register;
-  cfg.abmof_register = a.abmof_register;
-  // The untimed blocks' parameters by the names `run --set` uses, so a
-  // what-if (e.g. abmof.scales=2) can be compared with the timed camera.
-  edflow::sim::ConfigBinder binder;
-  binder.bind(cfg.sfast);
-  binder.bind(cfg.abmof);
-  if (!a.sensor.empty())
-    for (const auto& s : sensor_assignments(a.sensor, "--sensor")) binder.set_assignment(s);
-  for (const auto& s : a.sets) binder.set_assignment(s);
+  // The camera's whole tree, filled as `run` fills it, so a what-if (e.g.
+  // abmof.scales=2) compares with the timed camera; the untimed blocks
+  // take its functional part (timing parameters change nothing here).
+  edflow::davis::PlatformConfig camera;
+  edflow::ParamTree tree;
+  edflow::davis::configure(camera, tree, {a.variant, a.config, a.sensor, a.sets});
+  EdflowConfig cfg{camera.edflow.sfast, camera.edflow.abmof, a.sfast_register, a.abmof_register};
   auto reader = edflow::io::open_reader(a.input);
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> out(nullptr, std::fclose);
   if (!a.out.empty()) {
@@ -151,7 +136,7 @@ int run(const GoldenArgs& a) {
       if (out) edflow::ref::write_golden_row(out.get(), r.index, r.sfast.corner, r.abmof_ran ? &r.abmof : nullptr);
     }
   }
-  json j = report(a, cfg, *ref, t);
+  json j = report(a, tree.effective(), *ref, t);
   if (a.json) std::cout << j.dump(2) << "\n";
   else print_text(j);
   return 0;
@@ -170,9 +155,10 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--abmof-config", a->abmof_register, "ABMOF config register 0x10 (default 0)");
       sub.add_flag("--json", a->json, "print the report as JSON instead of text");
       sub.add_option("--sensor", a->sensor, "WxH: build the IPs for this sensor (as `run --sensor`)");
+      sub.add_option("--config,-c", a->config, "TOML file of parameters (as `run -c`)");
       sub.add_option("--set", a->sets,
-                     "name=value: a parameter of the untimed SFAST or ABMOF, by its `run` name "
-                     "(e.g. abmof.scales=2); repeatable");
+                     "name=value: a parameter by its `run` name (e.g. abmof.scales=2; `edflow-vp params` "
+                     "lists them); repeatable");
       sub.add_flag("--keep-time", a->keep_time,
                    "use the file's timestamps as they are (default: relative to the first event, as "
                    "the golden files)");

@@ -18,7 +18,8 @@
 #include "power/reference_timeline.h"
 #include "io/event_stream.h"
 #include "power/thesis_figures.h"
-#include "sim/config_binder.h"
+#include "platforms/davis346zynq/camera_params.h"
+#include "power/design_config.h"
 
 namespace {
 
@@ -26,9 +27,10 @@ using namespace edflow::power;
 
 struct Options {
   std::vector<std::string> assignments;
-  std::string config;
+  std::string config, variant = "as-built", sensor;
   std::string profile = "xc7z100-1";
-  double clock_mhz = 100.0;
+  std::string clock_text;    // --clock-mhz: one more --set clock_mhz=
+  double clock_mhz = 100.0;  // the tree's clock_mhz
   bool calibrate = false, markdown = false, json = false;
   std::string timeline;  // recording for the untimed power-over-time CSV
   double window_us = 1000;
@@ -109,14 +111,18 @@ void print_efast_sae(const edflow::memory::BankedArray& sae, bool md) {
       100 * edflow::memory::efast_sae_utilisation(sae), md ? "." : "");
 }
 
-int run(const Options& o) {
-  DesignConfig cfg;
-  edflow::memory::EfastSaeLayout efast_layout;
-  edflow::sim::ConfigBinder binder;
-  binder.bind(cfg);
-  binder.bind(efast_layout);
-  if (!o.config.empty()) binder.load_toml(o.config);
-  for (auto& a : o.assignments) binder.set_assignment(a);
+int run(Options o) {
+  // The camera's whole tree, as `run` fills it; the estimate is a function
+  // of it (power/design_config.h), what-ifs of the estimate alone included.
+  edflow::davis::PlatformConfig camera;
+  edflow::ParamTree tree;
+  edflow::davis::ParamSources src{o.variant, o.config, o.sensor, o.assignments};
+  src.simulated = false;
+  if (!o.clock_text.empty()) src.assignments.push_back("clock_mhz=" + o.clock_text);
+  edflow::davis::configure(camera, tree, src);
+  const DesignConfig cfg = design_from(camera);
+  const auto& efast_layout = camera.edflow.efast_sae;
+  o.clock_mhz = camera.kernel.clock_mhz;
   const TechProfile profile = load_profile(profile_path(o.profile));
   if (o.calibrate) {
     const auto fit = fit_calibration(profile, cfg, o.clock_mhz);
@@ -137,7 +143,8 @@ int run(const Options& o) {
   if (o.json) {
     std::cout << nlohmann::json{{"resources", res.to_json()}, {"busy", busy.to_json()},
                                 {"quiet", quiet.to_json()}, {"profile", profile.to_json()},
-                                {"efast_sae", edflow::davis::efast_sae_json(efast_layout)}}
+                                {"efast_sae", edflow::davis::efast_sae_json(efast_layout)},
+                                {"config", tree.effective()}}
                      .dump(2)
               << "\n";
     return 0;
@@ -151,10 +158,14 @@ int run(const Options& o) {
 
 std::function<int()> setup(CLI::App& sub) {
   auto o = std::make_shared<Options>();
-  sub.add_option("--set", o->assignments, "design parameter name=value (repeatable; see --json)");
-  sub.add_option("--config,-c", o->config, "TOML file of design parameters");
+  sub.add_option("--set", o->assignments,
+                 "parameter name=value, the names `run --set` takes (repeatable; `edflow-vp params` lists "
+                 "them, hardware: estimated / estimate_only ones change the estimate)");
+  sub.add_option("--config,-c", o->config, "TOML file of parameters (as `run -c`)");
+  sub.add_option("--variant", o->variant, "starting point: as-built (default) or thesis (scenarios/variants/)");
+  sub.add_option("--sensor", o->sensor, "WxH: the IPs built for this sensor (as `run --sensor`)");
   sub.add_option("--profile", o->profile, "technology profile: a name in power/profiles or a path");
-  sub.add_option("--clock-mhz", o->clock_mhz, "PL clock, MHz");
+  sub.add_option("--clock-mhz", o->clock_text, "PL clock, MHz (shorthand for --set clock_mhz=...)");
   sub.add_flag("--calibrate", o->calibrate, "fit the profile's calibration factors to the thesis");
   sub.add_flag("--markdown", o->markdown, "print the docs/power.md tables");
   sub.add_flag("--json", o->json, "print JSON");

@@ -1,2 +1,9 @@
 add_library(edflow_common INTERFACE)
 target_include_directories(edflow_common INTERFACE ${CMAKE_SOURCE_DIR})
+
+# The parameter registry (param_tree.h): every command's one parser and
+# TOML reader/writer of the parameter tree. No SystemC.
+find_package(tomlplusplus REQUIRED)
+add_library(edflow_param STATIC param_tree.cpp)
+target_link_libraries(edflow_param PUBLIC edflow_common nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus edflow_warnings)

@@ -4,20 +4,54 @@
 // configuration never reaches the models (STYLE.md 6).
 #pragma once
 #include <array>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace edflow {
 
+// The unit a parameter's value is in (gem5's Param.Cycles / Param.Latency):
+// shown by `edflow-vp params`, written into every report.
+enum class Unit : uint8_t {
+  none, cycles, ns, us, ms, mhz, words, bits, bytes, pixels, events, mbyte_s, baud, px, px2,
+  fraction
+};
+
+// What a parameter does to the hardware and so to the resource and power
+// estimate (power/design_config.cpp): `no` cannot change the hardware (a
+// timing assumption, the host, the simulation kernel); `estimated` changes
+// it and the estimate follows; `estimate_only` is a what-if of the
+// estimate that the simulated function does not follow, so a simulating
+// command refuses any value but the default; `unmodelled` changes the
+// hardware but the estimate does not follow yet (a known gap, said where it
+// is declared). tests/power/param_walk_test.cpp holds every parameter to
+// its word.
+enum class Hw : uint8_t { no, estimated, estimate_only, unmodelled };
+
+inline const char* unit_name(Unit u) {
+  static constexpr const char* names[] = {"",      "cycles", "ns",    "us",     "ms",
+                                          "MHz",   "words",  "bits",  "bytes",  "pixels",
+                                          "events", "MB/s",  "baud",  "px",     "px^2",
+                                          "fraction"};
+  return names[static_cast<size_t>(u)];
+}
+inline const char* hw_name(Hw h) {
+  static constexpr const char* names[] = {"no", "estimated", "estimate_only", "unmodelled"};
+  return names[static_cast<size_t>(h)];
+}
+
 template <class T>
 class Param {
  public:
-  constexpr Param(T def, const char* name, const char* description, T lo, T hi)
-      : value_(def), default_(def), name_(name), description_(description), lo_(lo), hi_(hi) {}
+  constexpr Param(T def, const char* name, const char* description, T lo, T hi,
+                  Unit unit = Unit::none, Hw hw = Hw::no)
+      : value_(def), default_(def), name_(name), description_(description), lo_(lo), hi_(hi),
+        unit_(unit), hw_(hw) {}
 
   Param& operator=(T v) {
-    if (v < lo_ || hi_ < v) {
+    // Written so that NaN, which compares false with everything, fails.
+    if (!(lo_ <= v && v <= hi_)) {
       std::ostringstream msg;
       msg << "parameter " << name_ << " = " << show(v) << " is outside [" << show(lo_) << ", "
           << show(hi_) << "] (" << description_ << ")";
@@ -36,6 +70,8 @@ class Param {
   const char* description() const { return description_; }
   T lo() const { return lo_; }
   T hi() const { return hi_; }
+  Unit unit() const { return unit_; }
+  Hw hardware() const { return hw_; }
 
  private:
   static auto show(T v) {
@@ -48,6 +84,8 @@ class Param {
   const char* description_;
   T lo_;
   T hi_;
+  Unit unit_;
+  Hw hw_;
 };
 
 // Throws std::invalid_argument naming the parameter when a cross-parameter

@@ -5,7 +5,6 @@ find_package(Boost REQUIRED)
 add_library(edflow_metrics STATIC
   flow_accuracy.cpp
   slice_clock.cpp
-  param_set.cpp
   flow_run.cpp)
 target_link_libraries(edflow_metrics PUBLIC edflow_common edflow_synth edflow_reference Boost::headers
                       nlohmann_json::nlohmann_json fmt::fmt PRIVATE edflow_warnings)

@@ -11,11 +11,22 @@
 #include <string>
 
 #include "metrics/flow_accuracy.h"
-#include "metrics/param_set.h"
+#include "metrics/efast.h"
+#include "reference/abmof_as_built.h"
+#include "reference/sfast_as_built.h"
 #include "metrics/slice_clock.h"
 #include "synth/scene.h"
 
 namespace edflow::metrics {
+
+// The blocks an accuracy run builds, filled from the camera's parameter
+// tree (`edflow-vp accuracy` binds it like every command): SFAST with the
+// shared rotation (ref::with_shared_rotation), ABMOF, EFAST's streaks.
+struct PipelineConfig {
+  ref::AbmofConfig abmof;
+  ref::SfastConfig sfast;
+  EfastConfig efast;
+};
 
 enum class CornerMode { Dense, Sfast, Efast };
 CornerMode parse_corner_mode(const std::string& name);  // dense | sfast | efast

@@ -8,7 +8,7 @@ namespace edflow::power {
 namespace {
 ref::EdflowConfig reference_config(const DesignConfig& cfg) {
   ref::EdflowConfig c;
-  c.abmof.scales = cfg.memory.scales.get();
+  c.abmof.scales = cfg.memory.scales;
   return c;
 }
 }  // namespace

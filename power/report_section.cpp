@@ -6,28 +6,9 @@
 #include <fmt/format.h>
 
 #include "power/estimator.h"
-#include "sim/config_binder.h"
+#include "power/design_config.h"
 
 namespace edflow::power {
-
-void design_from_config(const nlohmann::json& effective, DesignConfig& cfg) {
-  sim::ConfigBinder binder;
-  binder.bind(cfg);
-  const auto take = [&](const std::string& from, const std::string& to) {
-    auto it = effective.find(from);
-    if (it == effective.end() || !it->contains("value") || !binder.has(to)) return;
-    const auto& v = (*it)["value"];
-    binder.set(to, v.is_string() ? v.get<std::string>() : v.dump(), "run configuration");
-  };
-  for (auto& [name, entry] : effective.items())
-    if (name.rfind("match.", 0) == 0) take(name, name);
-  take("abmof.sensor_width", "memory.sensor_width");
-  take("abmof.sensor_height", "memory.sensor_height");
-  take("abmof.scales", "abmof.scales");  // the slice RAMs and ColSads of the scales built
-  take("aer.dvs_fifo_depth", "aer.dvs_fifo_depth");
-  take("edflow.fifo.ip_input", "resources.ip_fifo_depth");
-  take("memory.ports", "memory.ports");  // the slice RAMs' port mode the run used
-}
 
 RunPowerModel run_power_model(const nlohmann::json& effective, const std::string& profile_name) {
   // The estimate covers SFAST + ABMOF (Table 6.5, Fig. 6.20); EFAST's PEs
@@ -38,11 +19,13 @@ RunPowerModel run_power_model(const nlohmann::json& effective, const std::string
     throw std::invalid_argument(
         "--power: the power model covers SFAST + ABMOF; EFAST (edflow.corner_detector=efast) has "
         "no resource or power model (its BRAM18K are in the report's output.efast.sae)");
-  DesignConfig cfg;
-  design_from_config(effective, cfg);
+  // The run's own tree, so every parameter that changes the hardware
+  // changes the estimate as `edflow-vp resources` prices it.
+  const davis::PlatformConfig camera = platform_from_effective(effective);
+  const DesignConfig cfg = design_from(camera);
   RunPowerModel m;
   m.profile = load_profile(profile_path(profile_name));
-  if (auto it = effective.find("clock_mhz"); it != effective.end()) m.clock_mhz = (*it)["value"].get<double>();
+  m.clock_mhz = camera.kernel.clock_mhz;
   m.resources = estimate_resources(cfg, m.profile.calibration);
   const memory::MultiscaleSliceMemory mem(cfg.memory);
   for (int s = 0; s < cfg.memory.scales && s < 8; ++s)

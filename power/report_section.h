@@ -13,12 +13,6 @@
 
 namespace edflow::power {
 
-// The design parameters the resource formulas need, read from a report's
-// effective configuration ({"name": {"value": ...}}): match.*, the sensor
-// size (abmof.sensor_width/height), aer.dvs_fifo_depth, edflow.fifo.ip_input.
-// Parameters the run does not have keep their as-built defaults.
-void design_from_config(const nlohmann::json& effective, DesignConfig& cfg);
-
 // What a run's activity is priced with: the profile, the resources and the
 // primitives per slice access of the run's design, and its clock.
 struct RunPowerModel {

@@ -8,6 +8,7 @@
 // mean a missing structure, so the fit is checked to stay in [0.5, 2].
 #include "power/resources.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +23,7 @@ int DesignConfig::block(int scale) const {
                                                           : match.block_coarse.get();
 }
 int DesignConfig::npc(int scale) const {
-  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium.get() : npc_coarse.get();
+  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium : npc_coarse;
 }
 
 Resources& Resources::operator+=(const Resources& o) {
@@ -56,10 +57,12 @@ AbmofParts abmof_parts(const DesignConfig& cfg) {
     p.col_sad.ff += lanes * 8;
     // The subtract bound to a DSP48 (sadScale<s>: AddSub_DSP), one per lane.
     if (cfg.sad_in_dsp) p.col_sad.dsp += static_cast<int64_t>(lanes);
-    // RowSummer: n x n block-SAD accumulators (16 bit) and two 9-bit
-    // valid-pixel counters each.
-    p.row_summer.lut += n * n * (16 + 2 * 9);
-    p.row_summer.ff += n * n * (16 + 2 * 9);
+    // RowSummer: n x n block-SAD accumulators (16 bit) and two valid-pixel
+    // counters each: 9 bits as built (match.valid_count_9bit), else wide
+    // enough for b^2.
+    const double vbits = cfg.match.valid_count_9bit ? 9.0 : std::ceil(std::log2(b * b + 1));
+    p.row_summer.lut += n * n * (16 + 2 * vbits);
+    p.row_summer.ff += n * n * (16 + 2 * vbits);
     // FindStreamMin: n 16-bit compares and the running minimum and offset.
     p.find_stream_min.lut += n * 20;
     p.find_stream_min.ff += n * 21;

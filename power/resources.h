@@ -16,37 +16,23 @@
 
 namespace edflow::power {
 
+// The design the estimate prices: plain values, made from the camera's
+// parameter tree by design_from() (design_config.h), so `resources --set X`
+// and `run --power --set X` price the same hardware.
 struct DesignConfig {
-  ref::BlockMatchConfig match;           // match.block_fine/medium/coarse, match.npc_fine
-  memory::SliceMemoryConfig memory;      // memory.sensor_width/height, abmof.scales, slices, ports
-  Param<int> npc_medium{1, "resources.npc_medium", "ColSad columns per step at scale 1 (as built 1)",
-                        1, 31};
-  Param<int> npc_coarse{1, "resources.npc_coarse", "ColSad columns per step at scale 2 (as built 1)",
-                        1, 31};
-  Param<int> search_radius{3, "resources.search_radius", "r: search radius at every scale", 1, 7};
-  Param<int> sfast_npc{4, "resources.sfast_npc",
-                       "parallel StreakRanker/StreakDetector copies (§6.4.2: 4)", 1, 12};
-  Param<int> sfast_ring{12, "resources.sfast_ring", "SFAST ring pixels checked (as built: outer, 12)",
-                        8, 20};
-  Param<bool> sad_in_dsp{true, "resources.sad_in_dsp",
-                         "bind the |RB-TB| subtract to DSP48 (as built: AddSub_DSP)", false, true};
-  Param<int> aer_fifo_width{15, "resources.aer_fifo_width",
-                            "bits per word of the DAVIS DVS event FIFO (EVENT_WIDTH of the DAVIS "
-                            "logic: 15)", 1, 72};
-  Param<int> ip_fifo_depth{1024, "resources.ip_fifo_depth",
-                           "depth of the x/y/ts/pol FIFOs into the IPs (as built 1024)", 16, 1 << 16};
-  Param<int> dvs_fifo_depth{2048, "aer.dvs_fifo_depth", "DAVIS controller DVS event FIFO depth", 1,
-                            1 << 22};
+  ref::BlockMatchConfig match;  // match.block_*, match.npc_fine, match.valid_count_9bit
+  memory::SliceMemoryConfig memory;  // slice RAMs: sensors, abmof.scales, memory.*
+  int npc_medium = 1, npc_coarse = 1;  // abmof.timing.npc_medium / npc_coarse
+  int search_radius = 3;               // abmof.timing.radius
+  int sfast_npc = 4;                   // sfast.timing.npc
+  int sfast_ring = 12;                 // sfast.rings: 12 (outer only) or 20 (inner + outer)
+  bool sad_in_dsp = true;              // abmof.sad_in_dsp
+  int aer_fifo_width = 15;             // aer.dvs_fifo_width
+  int ip_fifo_depth = 1024;            // edflow.fifo.ip_input
+  int dvs_fifo_depth = 2048;           // aer.dvs_fifo_depth
 
   int block(int scale) const;  // 0 fine, 1 medium, 2.. coarse
   int npc(int scale) const;
-  template <class F>
-  void visit(F&& f) const {
-    match.visit(f);
-    memory.visit(f);
-    f(npc_medium), f(npc_coarse), f(search_radius), f(sfast_npc), f(sfast_ring), f(sad_in_dsp),
-        f(aer_fifo_width), f(ip_fifo_depth), f(dvs_fifo_depth);
-  }
 };
 
 struct Resources {

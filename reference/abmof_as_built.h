@@ -22,25 +22,25 @@
 namespace edflow::ref {
 
 struct BlockMatchConfig {
-  Param<int> block_fine{25, "match.block_fine", "b_f: block side at scale 0 (odd)", 3, 31};
-  Param<int> block_medium{13, "match.block_medium", "b_m: block side at scale 1 (odd)", 3, 31};
-  Param<int> block_coarse{7, "match.block_coarse", "b_c: block side at scale 2 (odd)", 3, 31};
+  Param<int> block_fine{25, "match.block_fine", "b_f: block side at scale 0 (odd)", 3, 31, Unit::pixels, Hw::estimated};
+  Param<int> block_medium{13, "match.block_medium", "b_m: block side at scale 1 (odd)", 3, 31, Unit::pixels, Hw::estimated};
+  Param<int> block_coarse{7, "match.block_coarse", "b_c: block side at scale 2 (odd)", 3, 31, Unit::pixels, Hw::estimated};
   Param<double> min_valid_fraction{
       0.01, "match.min_valid_fraction",
       "B_sparsity,max / SAD_overlap,min: a block with fewer than floor(f b^2) non-zero RB, TB "
       "or overlapping pixels is rejected (as built 0.01, thesis 0.10)",
-      0.0, 1.0};
+      0.0, 1.0, Unit::fraction};
   Param<double> sad_limit_fraction{
       1.0, "match.sad_limit_fraction",
       "SAD_max: a minimum SAD >= f * 15 * b^2 is rejected (as built 1.0, from jAER's 2 x 0.5; "
       "thesis 0.5)",
-      0.0, 1.0};
+      0.0, 1.0, Unit::fraction};
   Param<bool> zero_count_in_inner_loop{true, "match.zero_count_in_inner_loop",
                                        "scales 0/1 add the RB non-zero count 7 times (as built)",
                                        false, true};
   Param<bool> valid_count_9bit{true, "match.valid_count_9bit",
-                               "TB/overlap pixel counts are 9 bits wide (as built)", false, true};
-  Param<int> npc_fine{3, "match.npc_fine", "ColSad columns per step at scale 0 (NPC)", 1, 31};
+                               "TB/overlap pixel counts are 9 bits wide (as built)", false, true, Unit::none, Hw::estimated};
+  Param<int> npc_fine{3, "match.npc_fine", "ColSad columns per step at scale 0 (NPC)", 1, 31, Unit::none, Hw::estimated};
   Param<bool> dense{false, "match.dense", "match at every event, not only at corners", false,
                     true};
 
@@ -59,19 +59,19 @@ struct AbmofConfig {
   Param<SlicePolarity> polarity{SlicePolarity::Ignore, "abmof.polarity",
                                 "Ignore (as built: every event +1) or Signed (thesis option: ON "
                                 "+1, OFF -1, signed 4-bit counts)",
-                                SlicePolarity::Ignore, SlicePolarity::Signed};
+                                SlicePolarity::Ignore, SlicePolarity::Signed, Unit::none, Hw::unmodelled};
   Param<SliceClear> clear{SliceClear::Incremental, "abmof.clear",
                           "spare-slice clearing: Incremental (as built, 2 words per event and "
                           "scale) or Full (thesis: the slice is empty when written)",
-                          SliceClear::Incremental, SliceClear::Full};
+                          SliceClear::Incremental, SliceClear::Full, Unit::none, Hw::unmodelled};
   Param<int> sensor_width{346, "abmof.sensor_width",
                           "pixels along x: the density check's border, and the slice memory and "
                           "address width the IP is built with (slice_geometry.h: 346 -> 512 "
                           "columns, as built)",
-                          16, 4096};
+                          16, 4096, Unit::pixels, Hw::estimated};
   Param<int> sensor_height{260, "abmof.sensor_height",
                            "pixels along y: border and slice memory (260 -> 512 rows, as built)",
-                           16, 4096};
+                           16, 4096, Unit::pixels, Hw::estimated};
   // §3.2.4, §6.4.3: coarse to fine, each coarser scale seeding the next
   // finer one's initial offset. The HLS IP is built for 3; with n < 3 the
   // search starts at scale n-1 with a zero initial offset and the scales
@@ -80,7 +80,7 @@ struct AbmofConfig {
   Param<int> scales{3, "abmof.scales",
                     "ABMOF scales, coarse (n-1) to fine (0): 3 as built; 1 and 2 are what-ifs of "
                     "the thesis's multi-scale design (§3.2.4, §6.4.3)",
-                    1, MultiscaleSlices::kScales};
+                    1, MultiscaleSlices::kScales, Unit::none, Hw::estimated};
 
   template <class F>
   void visit(F&& f) const {

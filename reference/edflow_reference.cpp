@@ -4,19 +4,8 @@
 
 namespace edflow::ref {
 
-EdflowConfig EdflowConfig::variant(const std::string& name) {
-  EdflowConfig c;
-  if (name == "as-built") return c;
-  if (name == "thesis") {
-    c.sfast = SfastConfig::thesis();
-    c.abmof = AbmofConfig::thesis();
-    return c;
-  }
-  throw std::invalid_argument("unknown variant '" + name + "' (choices: as-built, thesis)");
-}
-
 EdflowReference::EdflowReference(const EdflowConfig& cfg, FindingSink sink)
-    : log_(std::move(sink)), sfast_(cfg.sfast, &log_), abmof_(cfg.abmof, &log_) {
+    : log_(std::move(sink)), sfast_(with_shared_rotation(cfg.sfast, cfg.abmof), &log_), abmof_(cfg.abmof, &log_) {
   sfast_.set_config(cfg.sfast_register);
   abmof_.set_config(cfg.abmof_register);
 }

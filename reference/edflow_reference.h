@@ -12,16 +12,23 @@
 
 namespace edflow::ref {
 
+// The two IPs rotate alike (each has its own copy of the area logic, as
+// built): one set of rotation parameters, ABMOF's, drives both; only the
+// time compare differs (SFAST's is 64-bit signed as built).
+inline SfastConfig with_shared_rotation(SfastConfig sfast, const AbmofConfig& abmof) {
+  sfast.rotation = abmof.rotation;
+  sfast.rotation.unsigned_time_compare = false;
+  return sfast;
+}
+
+// The untimed pipeline's configuration. The variants (as built, the
+// thesis's) are TOML files over the camera's parameter tree
+// (scenarios/variants/); this is what the tree's functional part fills.
 struct EdflowConfig {
-  SfastConfig sfast;
+  SfastConfig sfast;  // its rotation is abmof.rotation (with_shared_rotation)
   AbmofConfig abmof;
   uint32_t sfast_register = 0;  // SFAST config register 0x10 (0: forward all, internal thresholds)
   uint32_t abmof_register = 0;  // ABMOF config register 0x10
-
-  // "as-built" (the defaults) or "thesis" (both rings, 32x32-pixel areas,
-  // exposure in [1 ms, 100 ms], feedback closed in hardware, thesis density
-  // checks); throws std::invalid_argument naming the choices otherwise.
-  static EdflowConfig variant(const std::string& name);
 };
 
 struct EdflowRow {

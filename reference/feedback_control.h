@@ -37,15 +37,15 @@ struct FeedbackConfig {
                                FeedbackMetric::SquaredRadius, FeedbackMetric::MeanDistance};
   Param<int> target{30, "feedback.target",
                     "average target (SquaredRadius, px^2; config 0x10 bits 23:8 override)", 0,
-                    65535};
+                    65535, Unit::px2};
   Param<double> d_targ{6.3, "feedback.d_targ", "target match distance in px (MeanDistance)",
-                       0.0, 30.0};
+                       0.0, 30.0, Unit::px};
   Param<int> step_num{3, "feedback.step_num", "k step = k * step_num / step_den (as built 3/64)",
                       0, 64};
   Param<int> step_den{64, "feedback.step_den", "denominator of the k step (thesis 1/8)", 1, 1024};
-  Param<int> k_min{100, "feedback.k_min", "smallest k", 1, 65535};
-  Param<int> k_max{2000, "feedback.k_max", "largest k", 1, 65535};
-  Param<int> k_init{700, "feedback.k_init", "k at reset", 1, 65535};
+  Param<int> k_min{100, "feedback.k_min", "smallest k", 1, 65535, Unit::events};
+  Param<int> k_max{2000, "feedback.k_max", "largest k", 1, 65535, Unit::events};
+  Param<int> k_init{700, "feedback.k_init", "k at reset", 1, 65535, Unit::events};
   Param<bool> sums_16bit{true, "feedback.sums_16bit",
                          "vector count and radius sum wrap at 16 bits (as built)", false, true};
 

@@ -27,41 +27,43 @@ namespace edflow::ref {
 
 
 struct SfastConfig {
-  SliceRotatorConfig rotation;  // SFAST's own copy of the area logic
+  // SFAST's own copy of the area logic; in a camera it follows ABMOF's
+  // rotation.* (with_shared_rotation, edflow_reference.h), so the tree
+  // binds it once and visit() leaves it out.
+  SliceRotatorConfig rotation;
   Param<SfastRings> rings{SfastRings::OuterOnly, "sfast.rings",
                           "circles tested: OuterOnly (as built; the inner ring is dead code) or "
                           "InnerAndOuter (thesis: a corner on both)",
-                          SfastRings::OuterOnly, SfastRings::InnerAndOuter};
+                          SfastRings::OuterOnly, SfastRings::InnerAndOuter, Unit::none, Hw::estimated};
   Param<int> threshold{3, "sfast.threshold",
                        "KP_thr: min streak count minus max other count must exceed it", 0, 255};
-  Param<int> outer_min_streak{3, "sfast.outer_min_streak", "shortest outer streak tested", 1, 11};
-  Param<int> outer_max_streak{11, "sfast.outer_max_streak", "longest outer streak tested", 1, 11};
-  Param<int> inner_min_streak{3, "sfast.inner_min_streak", "shortest inner streak tested", 1, 7};
+  Param<int> outer_min_streak{3, "sfast.outer_min_streak", "shortest outer streak tested", 1, 11, Unit::pixels, Hw::unmodelled};
+  Param<int> outer_max_streak{11, "sfast.outer_max_streak", "longest outer streak tested", 1, 11, Unit::pixels, Hw::unmodelled};
+  Param<int> inner_min_streak{3, "sfast.inner_min_streak", "shortest inner streak tested", 1, 7, Unit::pixels, Hw::unmodelled};
   Param<int> inner_max_streak{6, "sfast.inner_max_streak",
-                              "longest inner streak tested (HLS INNER_STREAK_SIZE_END 6)", 1, 7};
+                              "longest inner streak tested (HLS INNER_STREAK_SIZE_END 6)", 1, 7, Unit::pixels, Hw::unmodelled};
   Param<bool> condition2{true, "sfast.condition2", "apply the Condition 2 shape check", false,
-                         true};
+                         true, Unit::none, Hw::unmodelled};
   Param<int> border_cells{4, "sfast.border_cells",
                           "coarse pixels at each sensor edge whose events are never checked", 0,
                           30};
   Param<int> sensor_width{346, "sfast.sensor_width",
                           "pixels along x: the border rule, and the slice copy and address width "
                           "the IP is built with (slice_geometry.h: 346 -> 512, as built)",
-                          16, 4096};
+                          16, 4096, Unit::pixels, Hw::estimated};
   Param<int> sensor_height{260, "sfast.sensor_height",
                            "pixels along y: the border rule and the slice copy (260 -> 512)", 16,
-                           4096};
+                           4096, Unit::pixels, Hw::estimated};
   Param<SliceClear> clear{SliceClear::Incremental, "sfast.clear",
                           "spare-slice clearing: Incremental (as built, one word per event) or "
                           "Full (the slice is empty when written)",
-                          SliceClear::Incremental, SliceClear::Full};
+                          SliceClear::Incremental, SliceClear::Full, Unit::none, Hw::unmodelled};
   Param<bool> events_out_doubled{true, "sfast.events_out_doubled",
                                  "count 2 per event in the events-out status (as built)", false,
                                  true};
 
   template <class F>
   void visit(F&& f) const {
-    rotation.visit(f);
     f(rings), f(threshold), f(outer_min_streak), f(outer_max_streak), f(inner_min_streak),
         f(inner_max_streak), f(condition2), f(border_cells), f(sensor_width), f(sensor_height),
         f(clear), f(events_out_doubled);

@@ -32,22 +32,22 @@ struct SliceRotatorConfig {
   Param<int> area_size_px{16, "rotation.area_size_px",
                           "side of one area counter in pixels (as built 16: a 32x32 grid over "
                           "the 512x512 memory; thesis 32); a power of two",
-                          4, 128};
+                          4, 128, Unit::pixels, Hw::unmodelled};
   Param<int> area_threshold{700, "rotation.area_threshold",
                             "k: events in one area that rotate the slices (AreaEventNumber)", 1,
-                            65535};
+                            65535, Unit::events};
   Param<int64_t> slice_events{10000, "rotation.slice_events",
-                              "K: events per slice (ConstantEventNumber)", 1, 1000000000};
+                              "K: events per slice (ConstantEventNumber)", 1, 1000000000, Unit::events};
   Param<int64_t> slice_duration_us{10000, "rotation.slice_duration_us",
-                                   "d: slice duration in us (ConstantDuration)", 1, 1000000000};
+                                   "d: slice duration in us (ConstantDuration)", 1, 1000000000, Unit::us};
   Param<int64_t> max_duration_us{300000, "rotation.max_duration_us",
                                  "slice exposure limit in us: rotate at least this often (as "
                                  "built 300 ms, thesis 100 ms)",
-                                 1, 1000000000};
+                                 1, 1000000000, Unit::us};
   Param<int64_t> min_duration_us{0, "rotation.min_duration_us",
                                  "shortest slice exposure in us: count triggers wait until then "
                                  "(as built 0, thesis 1 ms)",
-                                 0, 1000000000};
+                                 0, 1000000000, Unit::us};
   Param<bool> unsigned_time_compare{false, "rotation.unsigned_time_compare",
                                     "compare t - t_last in 32-bit unsigned arithmetic (ABMOF as "
                                     "built; SFAST compares in 64-bit signed)",

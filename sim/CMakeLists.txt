@@ -1,7 +1,7 @@
 # The simulation core: time-stamped FIFOs, PE base, statistics, reports.
 add_library(edflow_sim STATIC
-  blocking.cpp config_binder.cpp fifo_base.cpp interrupt.cpp pe.cpp progress.cpp report.cpp run.cpp stats.cpp)
-target_link_libraries(edflow_sim PUBLIC edflow_systemc edflow_common fmt::fmt
+  blocking.cpp fifo_base.cpp interrupt.cpp pe.cpp progress.cpp report.cpp run.cpp stats.cpp)
+target_link_libraries(edflow_sim PUBLIC edflow_systemc edflow_common edflow_param fmt::fmt
                       nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto tomlplusplus::tomlplusplus edflow_warnings)
 
 # Linked into every executable that uses SystemC (see the file for why).

@@ -26,24 +26,24 @@ namespace edflow::memory {
 
 struct EfastSaeLayout {
   Param<int> sensor_width{346, "efast.sensor_width", "pixels along x the timestamp surface covers",
-                          9, 4096};
+                          9, 4096, Unit::pixels, Hw::estimated};
   Param<int> sensor_height{260, "efast.sensor_height", "pixels along y the timestamp surface covers",
-                           9, 4096};
+                           9, 4096, Unit::pixels, Hw::estimated};
   Param<int> polarities{2, "efast.sae.polarities",
                         "timestamp surfaces, one per polarity (as built 2, partitioned into "
                         "separate RAMs; the MiniZed version of §4.4.3 kept 1)",
-                        1, 2};
+                        1, 2, Unit::none, Hw::estimated};
   Param<int> pixels_per_word{32, "efast.sae.pixels_per_word",
                              "pixels packed along y in one SAE word (as built 32: 1024-bit words)",
-                             1, 64};
+                             1, 64, Unit::pixels, Hw::estimated};
   Param<int> row_words{454, "efast.sae.row_words",
                        "SAE words per row along x, at least the sensor width (as built 454: "
                        "9 x 454 = 4086 words fit 12 address bits, §4.3.3)",
-                       1, 1 << 16};
+                       1, 1 << 16, Unit::words, Hw::estimated};
   Param<PortMode> ports{PortMode::TrueDual, "efast.sae.ports",
                         "BRAM port mode of the SAE RAMs (as built: one read port, one read-write "
                         "port)",
-                        PortMode::Single, PortMode::TrueDual};
+                        PortMode::Single, PortMode::TrueDual, Unit::none, Hw::estimated};
 
   template <class F>
   void visit(F&& f) const {

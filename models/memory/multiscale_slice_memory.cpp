@@ -8,9 +8,10 @@ namespace edflow::memory {
 namespace {
 
 SliceRam make_ram(const SliceMemoryConfig& cfg, int scale, bool sfast) {
-  const int64_t x = next_pow2(cfg.sensor_width) >> scale;
-  const int64_t y_words =
-      std::max<int64_t>(1, (next_pow2(cfg.sensor_height) / cfg.pixels_per_word) >> scale);
+  const int w = sfast && cfg.sfast_sensor_width ? cfg.sfast_sensor_width : cfg.sensor_width;
+  const int h = sfast && cfg.sfast_sensor_height ? cfg.sfast_sensor_height : cfg.sensor_height;
+  const int64_t x = next_pow2(w) >> scale;
+  const int64_t y_words = std::max<int64_t>(1, (next_pow2(h) / cfg.pixels_per_word) >> scale);
   ArraySpec a;
   a.name = std::string(sfast ? "sfast" : "abmof") + ".scale" + std::to_string(scale);
   a.dims = {cfg.slices, std::max<int64_t>(1, x), y_words};

@@ -22,34 +22,20 @@
 
 namespace edflow::memory {
 
+// The slice RAMs' shape. Plain values: the camera's parameter tree holds the
+// parameters (abmof.sensor_*, sfast.sensor_*, abmof.scales, memory.*) and
+// fills this where a memory is built (RwSlices, power/design_config.cpp).
 struct SliceMemoryConfig {
-  Param<int> sensor_width{346, "memory.sensor_width", "pixels along x the slices cover", 16, 4096};
-  Param<int> sensor_height{260, "memory.sensor_height", "pixels along y the slices cover", 16,
-                           4096};
-  // The run's abmof.scales (ref::AbmofConfig), same name and range: the
-  // slice RAMs of scales 0 .. n-1; SFAST's copy stays at scale 2.
-  Param<int> scales{3, "abmof.scales",
-                    "ABMOF scales, each halving x and y (3 as built; 1 and 2 drop the coarser "
-                    "scales' slice RAMs)",
-                    1, 3};
-  Param<int> slices{4, "memory.slices",
-                    "slices per scale (t, t-d1, t-d2, spare; §6.4.1: the spare makes "
-                    "rotation free)",
-                    3, 8};
-  Param<int> bits_per_pixel{4, "memory.bits_per_pixel", "bits of one pixel count", 1, 16};
-  Param<int> pixels_per_word{32, "memory.pixels_per_word",
-                             "pixels packed along y in one BRAM word (as built 32)", 1, 64};
-  Param<bool> sfast_copy{true, "memory.sfast_copy",
-                         "SFAST keeps its own copy of the coarse scale (§6.4.1)", false, true};
-  Param<PortMode> ports{PortMode::TrueDual, "memory.ports",
-                        "BRAM port mode of every slice RAM (as built RAM_T2P)", PortMode::Single,
-                        PortMode::TrueDual};
-
-  template <class F>
-  void visit(F&& f) const {
-    f(sensor_width), f(sensor_height), f(scales), f(slices), f(bits_per_pixel),
-        f(pixels_per_word), f(sfast_copy), f(ports);
-  }
+  int sensor_width = 346;   // pixels along x the ABMOF slices cover
+  int sensor_height = 260;  // pixels along y
+  // SFAST's copy covers its own sensor (sfast.sensor_*); 0: ABMOF's.
+  int sfast_sensor_width = 0, sfast_sensor_height = 0;
+  int scales = 3;           // ABMOF scales, each halving x and y (abmof.scales)
+  int slices = 4;           // per scale: t, t-d1, t-d2, spare (§6.4.1)
+  int bits_per_pixel = 4;   // bits of one pixel count
+  int pixels_per_word = 32; // pixels packed along y in one BRAM word (as built 32)
+  bool sfast_copy = true;   // SFAST keeps its own copy of the coarse scale (§6.4.1)
+  PortMode ports = PortMode::TrueDual;  // as built RAM_T2P
 };
 
 struct SliceRam {

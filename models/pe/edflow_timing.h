@@ -13,17 +13,17 @@
 namespace edflow::pe {
 
 struct SfastTiming {
-  Param<int> pre_ii{5, "sfast.timing.pre_ii", "preProcessStream cycles per event (HLS II 5)", 1, 1000};
+  Param<int> pre_ii{5, "sfast.timing.pre_ii", "preProcessStream cycles per event (HLS II 5)", 1, 1000, Unit::cycles};
   Param<int> pre_rotation_ii{38, "sfast.timing.pre_rotation_ii",
-                             "preProcessStream cycles on a rotation (32-step area reset)", 1, 10000};
+                             "preProcessStream cycles on a rotation (32-step area reset)", 1, 10000, Unit::cycles};
   Param<int> rw_ii{7, "sfast.timing.rw_ii",
                    "rwSAE cycles per event: 7 pipelined steps as built; the thesis's 6 gives "
                    "its 16.6 Meps (§6.4.2)",
-                   1, 1000};
+                   1, 1000, Unit::cycles};
   Param<int> npc{4, "sfast.timing.npc",
-                 "ring pixels StreakRanker/StreakDetector handle per cycle (§6.4.2: 4 copies)", 1, 16};
-  Param<int> condition2_cycles{1, "sfast.timing.condition2_cycles", "finalCornerChecking cycles", 1, 100};
-  Param<int> combine_cycles{1, "sfast.timing.combine_cycles", "combineOutputStream cycles", 1, 100};
+                 "ring pixels StreakRanker/StreakDetector handle per cycle (§6.4.2: 4 copies)", 1, 16, Unit::none, Hw::estimated};
+  Param<int> condition2_cycles{1, "sfast.timing.condition2_cycles", "finalCornerChecking cycles", 1, 100, Unit::cycles};
+  Param<int> combine_cycles{1, "sfast.timing.combine_cycles", "combineOutputStream cycles", 1, 100, Unit::cycles};
 
   template <class F>
   void visit(F&& f) const {
@@ -32,50 +32,56 @@ struct SfastTiming {
 };
 
 struct AbmofTiming {
-  Param<int> radius{3, "abmof.timing.radius", "search radius r (fixed at 3 as built)", 3, 3};
-  Param<int> npc_medium{1, "abmof.timing.npc_medium", "ColSad columns per cycle at scale 1", 1, 31};
-  Param<int> npc_coarse{1, "abmof.timing.npc_coarse", "ColSad columns per cycle at scale 2", 1, 31};
-  Param<int> rotator_ii{5, "abmof.timing.rotator_ii", "rotateSliceAllScales cycles per event", 1, 1000};
+  Param<int> radius{3, "abmof.timing.radius",
+                    "search radius r at every scale: 3 as built, and the simulated matcher's 7x7 "
+                    "search; other radii are what-ifs of the resource estimate",
+                    1, 7, Unit::pixels, Hw::estimate_only};
+  Param<bool> sad_in_dsp{true, "abmof.sad_in_dsp",
+                         "ColSad's |RB-TB| subtract bound to DSP48 (as built: AddSub_DSP), else LUTs",
+                         false, true, Unit::none, Hw::estimated};
+  Param<int> npc_medium{1, "abmof.timing.npc_medium", "ColSad columns per cycle at scale 1", 1, 31, Unit::none, Hw::estimated};
+  Param<int> npc_coarse{1, "abmof.timing.npc_coarse", "ColSad columns per cycle at scale 2", 1, 31, Unit::none, Hw::estimated};
+  Param<int> rotator_ii{5, "abmof.timing.rotator_ii", "rotateSliceAllScales cycles per event", 1, 1000, Unit::cycles};
   Param<int> rotator_rotation_ii{38, "abmof.timing.rotator_rotation_ii",
                                  "rotateSliceAllScales cycles on a rotation (area reset loop)", 1,
-                                 10000};
+                                 10000, Unit::cycles};
   // rwSlices costs its slice-RAM accesses (RwSlices, port accounting) plus
   // these. As built: 2 cycles without matching (the read-modify-write of
   // the event's word), 37/25/18 = (b + 2r) column reads + o with it.
   Param<int> rw_idle_overhead{0, "abmof.timing.rw_idle_overhead",
                               "rwSlices cycles beyond its slice-RAM accesses for an event without "
                               "matching (as built 0: read, then write, of the event's word = 2)",
-                              0, 100};
-  Param<int> rw_overhead_fine{6, "abmof.timing.rw_overhead_fine", "rwSlices extra cycles, scale 0", 0, 1000};
-  Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000};
-  Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000};
+                              0, 100, Unit::cycles};
+  Param<int> rw_overhead_fine{6, "abmof.timing.rw_overhead_fine", "rwSlices extra cycles, scale 0", 0, 1000, Unit::cycles};
+  Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000, Unit::cycles};
+  Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000, Unit::cycles};
   // reOrderStream 88/100 = (2r+1) ceil(b/NPC) + o; absent in the thesis.
-  Param<bool> reorder{true, "abmof.timing.reorder", "reOrderStream PEs at scales 1 and 0 (as built)", false, true};
-  Param<int> reorder_overhead_fine{25, "abmof.timing.reorder_overhead_fine", "reOrderStream extra, scale 0", 0, 1000};
-  Param<int> reorder_overhead_medium{9, "abmof.timing.reorder_overhead_medium", "reOrderStream extra, scale 1", 0, 1000};
+  Param<bool> reorder{true, "abmof.timing.reorder", "reOrderStream PEs at scales 1 and 0 (as built)", false, true, Unit::none, Hw::unmodelled};
+  Param<int> reorder_overhead_fine{25, "abmof.timing.reorder_overhead_fine", "reOrderStream extra, scale 0", 0, 1000, Unit::cycles};
+  Param<int> reorder_overhead_medium{9, "abmof.timing.reorder_overhead_medium", "reOrderStream extra, scale 1", 0, 1000, Unit::cycles};
   // colStreamToColSum 68/95/53 and accumulateStream 67/95/51.
-  Param<int> colsad_overhead_fine{5, "abmof.timing.colsad_overhead_fine", "ColSad extra cycles, scale 0", 0, 1000};
-  Param<int> colsad_overhead_medium{4, "abmof.timing.colsad_overhead_medium", "ColSad extra cycles, scale 1", 0, 1000};
-  Param<int> colsad_overhead_coarse{4, "abmof.timing.colsad_overhead_coarse", "ColSad extra cycles, scale 2", 0, 1000};
-  Param<int> rowsum_overhead_fine{4, "abmof.timing.rowsum_overhead_fine", "RowSummer extra cycles, scale 0", 0, 1000};
-  Param<int> rowsum_overhead_medium{4, "abmof.timing.rowsum_overhead_medium", "RowSummer extra cycles, scale 1", 0, 1000};
-  Param<int> rowsum_overhead_coarse{2, "abmof.timing.rowsum_overhead_coarse", "RowSummer extra cycles, scale 2", 0, 1000};
+  Param<int> colsad_overhead_fine{5, "abmof.timing.colsad_overhead_fine", "ColSad extra cycles, scale 0", 0, 1000, Unit::cycles};
+  Param<int> colsad_overhead_medium{4, "abmof.timing.colsad_overhead_medium", "ColSad extra cycles, scale 1", 0, 1000, Unit::cycles};
+  Param<int> colsad_overhead_coarse{4, "abmof.timing.colsad_overhead_coarse", "ColSad extra cycles, scale 2", 0, 1000, Unit::cycles};
+  Param<int> rowsum_overhead_fine{4, "abmof.timing.rowsum_overhead_fine", "RowSummer extra cycles, scale 0", 0, 1000, Unit::cycles};
+  Param<int> rowsum_overhead_medium{4, "abmof.timing.rowsum_overhead_medium", "RowSummer extra cycles, scale 1", 0, 1000, Unit::cycles};
+  Param<int> rowsum_overhead_coarse{2, "abmof.timing.rowsum_overhead_coarse", "RowSummer extra cycles, scale 2", 0, 1000, Unit::cycles};
   Param<int> findmin_overhead{8, "abmof.timing.findmin_overhead",
-                              "FindStreamMin cycles beyond its 2r+1 columns (HLS: 15 at scale 2)", 0, 1000};
+                              "FindStreamMin cycles beyond its 2r+1 columns (HLS: 15 at scale 2)", 0, 1000, Unit::cycles};
   Param<int> feedback_ii{8, "abmof.timing.feedback_ii",
-                         "feedbackAndCombineOutputStream cycles per event (HLS: whole-IP II 8)", 1, 1000};
+                         "feedbackAndCombineOutputStream cycles per event (HLS: whole-IP II 8)", 1, 1000, Unit::cycles};
   Param<int> feedback_rotation_ii{11, "abmof.timing.feedback_rotation_ii",
-                                  "feedbackAndCombineOutputStream cycles on a rotation (HLS 7-11)", 1, 1000};
+                                  "feedbackAndCombineOutputStream cycles on a rotation (HLS 7-11)", 1, 1000, Unit::cycles};
   Param<int> stream_lead{3, "abmof.timing.stream_lead",
-                         "cycles until a column-streaming PE's first column reaches the next PE", 1, 100};
+                         "cycles until a column-streaming PE's first column reaches the next PE", 1, 100, Unit::cycles};
   Param<bool> skip_when_half_full{false, "abmof.skip_when_half_full",
                                   "thesis §3.2.5: skip flow (still accumulate) when the input FIFO "
                                   "is at least half full; the as-built IP has no skipping",
-                                  false, true};
+                                  false, true, Unit::none, Hw::unmodelled};
 
   template <class F>
   void visit(F&& f) const {
-    f(radius), f(npc_medium), f(npc_coarse), f(rotator_ii), f(rotator_rotation_ii),
+    f(radius), f(sad_in_dsp), f(npc_medium), f(npc_coarse), f(rotator_ii), f(rotator_rotation_ii),
         f(rw_idle_overhead), f(rw_overhead_fine), f(rw_overhead_medium), f(rw_overhead_coarse),
         f(reorder), f(reorder_overhead_fine), f(reorder_overhead_medium), f(colsad_overhead_fine),
         f(colsad_overhead_medium), f(colsad_overhead_coarse), f(rowsum_overhead_fine),
@@ -99,13 +105,13 @@ struct SliceMemoryTiming {
   Param<memory::PortMode> ports{memory::PortMode::TrueDual, "memory.ports",
                                 "BRAM port mode of the slice RAMs (as built true_dual, RAM_T2P); "
                                 "RWSlices waits for a free port, so fewer ports cost cycles",
-                                memory::PortMode::Single, memory::PortMode::TrueDual};
+                                memory::PortMode::Single, memory::PortMode::TrueDual, Unit::none, Hw::estimated};
   Param<SliceClearMode> slice_clear{
       SliceClearMode::Incremental, "abmof.slice_clear",
       "incremental (as built: rwSlices clears 2 words per event and scale) or background "
       "(thesis §6.4.1: a state machine clears the spare slice after each rotation; supersedes "
       "abmof.clear)",
-      SliceClearMode::Incremental, SliceClearMode::Background};
+      SliceClearMode::Incremental, SliceClearMode::Background, Unit::none, Hw::unmodelled};
   Param<bool> stall_early_rotation{false, "abmof.stall_early_rotation",
                                    "background clear: a rotation before the clear finished waits "
                                    "for it (true) or takes the slice with its dirty words (false)",
@@ -113,6 +119,20 @@ struct SliceMemoryTiming {
   // Same results either way (tests/platform/slice_memory_test.cpp): the
   // closed form is the per-access path's arithmetic where no port can be
   // contended (rw_slices.cpp, RwSlices::closed_form).
+  // The slice RAMs' layout beyond what the sensor and scales fix (§6.4.1);
+  // the simulated slices are the as-built layout, so these are what-ifs of
+  // the resource estimate.
+  Param<int> slices{4, "memory.slices",
+                    "slices per scale (t, t-d1, t-d2, spare; §6.4.1: the spare makes rotation free)",
+                    3, 8, Unit::none, Hw::estimate_only};
+  Param<int> bits_per_pixel{4, "memory.bits_per_pixel", "bits of one slice pixel count", 1, 16,
+                            Unit::bits, Hw::estimate_only};
+  Param<int> pixels_per_word{32, "memory.pixels_per_word",
+                             "pixels packed along y in one slice RAM word (as built 32)", 1, 64,
+                             Unit::pixels, Hw::estimate_only};
+  Param<bool> sfast_copy{true, "memory.sfast_copy",
+                         "SFAST keeps its own copy of the coarse scale (§6.4.1)", false, true,
+                         Unit::none, Hw::estimate_only};
   Param<bool> per_access_ports{false, "memory.per_access_ports",
                                "RWSlices serves every slice-RAM access through the BRAM port "
                                "accounting (the simple, slow path) instead of the closed form "
@@ -121,7 +141,8 @@ struct SliceMemoryTiming {
 
   template <class F>
   void visit(F&& f) const {
-    f(ports), f(slice_clear), f(stall_early_rotation), f(per_access_ports);
+    f(ports), f(slice_clear), f(stall_early_rotation), f(slices), f(bits_per_pixel),
+        f(pixels_per_word), f(sfast_copy), f(per_access_ports);
   }
 };
 
@@ -136,18 +157,18 @@ struct EfastTiming {
   Param<int> read_npc{2, "efast.timing.read_npc",
                       "SAE pixels rwSAE reads per cycle (HLS rwSAEStream<2>: a BRAM has at most "
                       "two ports, §4.3.3; at most the ports of efast.sae.ports)",
-                      1, 2};
+                      1, 2, Unit::none, Hw::unmodelled};
   Param<int> write_cycles{1, "efast.timing.write_cycles",
                           "rwSAE loop steps writing the event's timestamp (the inner pass's last "
                           "step)",
-                          1, 100};
+                          1, 100, Unit::cycles};
   Param<int> rank_npc{2, "efast.timing.rank_npc",
                       "circle pixels sortedIdxStream ranks per cycle (HLS sortedIdxStream<2>)", 1,
-                      20};
+                      20, Unit::none, Hw::unmodelled};
   Param<int> check_npc{4, "efast.timing.check_npc",
-                       "streak start positions checkIdx tests per cycle (HLS checkIdx<4>)", 1, 20};
+                       "streak start positions checkIdx tests per cycle (HLS checkIdx<4>)", 1, 20, Unit::none, Hw::unmodelled};
   Param<int> combine_cycles{1, "efast.timing.combine_cycles",
-                            "feedbackInterleaveStage / combineOutputStream cycles per pass", 1, 100};
+                            "feedbackInterleaveStage / combineOutputStream cycles per pass", 1, 100, Unit::cycles};
 
   template <class F>
   void visit(F&& f) const {
@@ -156,19 +177,19 @@ struct EfastTiming {
 };
 
 struct EdflowFifoDepths {
-  Param<int> ip_input{1024, "edflow.fifo.ip_input", "x/y/ts/pol FIFO into the IPs (as built 1024)", 1, 1 << 20};
+  Param<int> ip_input{1024, "edflow.fifo.ip_input", "x/y/ts/pol FIFO into the IPs (as built 1024)", 1, 1 << 20, Unit::words, Hw::estimated};
   Param<int> ip_throttle{1001, "edflow.fifo.ip_throttle",
                          "level of the IP input FIFO above which the controller pauses (as built 1001)",
-                         1, 1 << 20};
-  Param<int> sfast_stream{10, "edflow.fifo.sfast_stream", "SFAST internal streams (as built 10)", 1, 1 << 16};
-  Param<int> abmof_input{70, "edflow.fifo.abmof_input", "ABMOF packet stream (as built 70)", 1, 1 << 16};
+                         1, 1 << 20, Unit::words};
+  Param<int> sfast_stream{10, "edflow.fifo.sfast_stream", "SFAST internal streams (as built 10)", 1, 1 << 16, Unit::words, Hw::unmodelled};
+  Param<int> abmof_input{70, "edflow.fifo.abmof_input", "ABMOF packet stream (as built 70)", 1, 1 << 16, Unit::words, Hw::unmodelled};
   Param<int> abmof_event{30, "edflow.fifo.abmof_event",
-                         "ABMOF per-event streams: select, offset, OFRet, miniSum (as built 30)", 1, 1 << 16};
+                         "ABMOF per-event streams: select, offset, OFRet, miniSum (as built 30)", 1, 1 << 16, Unit::words, Hw::unmodelled};
   Param<int> abmof_column{2, "edflow.fifo.abmof_column",
                           "events in flight on a column stream (as built: 20 columns, less than "
                           "one event's 31, so one event plus the next one's first columns)",
-                          1, 1 << 16};
-  Param<int> output{20, "edflow.fifo.output", "ABMOF output stream (as built 20)", 1, 1 << 16};
+                          1, 1 << 16, Unit::events, Hw::unmodelled};
+  Param<int> output{20, "edflow.fifo.output", "ABMOF output stream (as built 20)", 1, 1 << 16, Unit::words, Hw::unmodelled};
 
   template <class F>
   void visit(F&& f) const {

@@ -17,7 +17,7 @@ memory::SliceRam slice_ram(const SliceMemoryTiming& m, const ref::SliceGeometry&
   memory::SliceMemoryConfig c;
   c.sensor_width = g.width();
   c.sensor_height = g.height();
-  c.ports = m.ports.get();
+  c.ports = m.ports;
   return memory::MultiscaleSliceMemory(c).abmof_scale(scale);
 }
 

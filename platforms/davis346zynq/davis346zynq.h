@@ -20,36 +20,11 @@
 #include "platforms/davis346zynq/multiplexer_state_machine.h"
 #include "platforms/davis346zynq/output_packer.h"
 #include "platforms/davis346zynq/pl_registers.h"
-#include "platforms/davis346zynq/platform_config.h"
+#include "platforms/davis346zynq/camera_config.h"
 #include "platforms/davis346zynq/sensor_replay.h"
 #include "sim/report.h"
 
 namespace edflow::davis {
-
-struct PlatformConfig {
-  KernelConfig kernel;
-  AerConfig aer;
-  UsbConfig usb;
-  Param<double> vga_frame_ms{10.0, "vga.frame_ms",
-                             "duration of one VGA frame of EventStreamToConstantCntFrameStream, ms "
-                             "(thesis §5.3.4: 10 ms by default, a register setting)",
-                             0.001, 1e6};
-  Param<bool> edflow_enabled{true, "edflow.enabled", "the EDFLOW IPs (SFAST + ABMOF) are in the path",
-                             false, true};
-  EdflowConfig edflow;
-
-  template <class F>
-  void visit(F&& f) const {
-    kernel.visit(f);
-    aer.visit(f);
-    usb.visit(f);
-    f(vga_frame_ms);
-    f(edflow_enabled);
-    edflow.visit(f);
-  }
-  // Rules across parameters; throws std::invalid_argument naming them.
-  void validate() const;
-};
 
 class Davis346Zynq : public sc_core::sc_module {
  public:

@@ -23,37 +23,13 @@
 
 namespace edflow::davis {
 
-EdflowConfig EdflowConfig::thesis() {
-  EdflowConfig c;
-  c.sfast = ref::SfastConfig::thesis();
-  c.abmof = ref::AbmofConfig::thesis();
-  // §6.4.2: 6 cycles per non-corner event; §6.4.4: NPC 2 at the fine
-  // scale, the iteration counts alone, 7 PEs (no reOrderStream).
-  c.sfast_timing.rw_ii = 6;
-  c.abmof.match.npc_fine = 2;
-  auto& t = c.abmof_timing;
-  t.reorder = false;
-  t.colsad_overhead_fine = 0, t.colsad_overhead_medium = 0, t.colsad_overhead_coarse = 0;
-  t.rowsum_overhead_fine = 0, t.rowsum_overhead_medium = 0, t.rowsum_overhead_coarse = 0;
-  t.findmin_overhead = 0;
-  t.skip_when_half_full = true;
-  return c;
-}
-
-ref::EfastConfig EdflowConfig::efast_config() const {
-  ref::EfastConfig c;  // the streak lengths of §4.2
-  c.width = efast_sae.sensor_width;
-  c.height = efast_sae.sensor_height;
-  return c;
-}
-
 EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
                    const sim::ClockDomain& clk, FindingSink findings, bool fuse_stages)
     : sc_module(name),
       cfg_(cfg),
       clk_(clk),
       log_(std::move(findings)),
-      sfast_(cfg.sfast, &log_),
+      sfast_(cfg.sfast_ip(), &log_),
       abmof_(cfg.abmof, &log_),
       efast_(cfg.efast() ? std::make_unique<ref::Efast>(cfg.efast_config()) : nullptr),
       ctx_{sfast_,       abmof_,      log_,        cfg.sfast_timing, cfg.abmof_timing,

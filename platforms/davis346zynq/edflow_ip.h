@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "models/pe/edflow_context.h"
+#include "platforms/davis346zynq/camera_config.h"
 #include "models/memory/efast_sae_memory.h"
 #include "models/pe/edflow_token.h"
 #include "reference/efast.h"
@@ -29,50 +30,6 @@ class StageChain;
 }
 
 namespace edflow::davis {
-
-// The corner PE in front of ABMOF: SFAST (§6.4.2, the camera as built) or
-// EFAST (chapter 4), for comparisons.
-enum class CornerDetector : uint8_t { Sfast, Efast };
-
-}  // namespace edflow::davis
-template <>
-struct edflow::EnumNames<edflow::davis::CornerDetector> {
-  static constexpr std::array<const char*, 2> names{"sfast", "efast"};
-};
-namespace edflow::davis {
-
-struct EdflowConfig {
-  Param<CornerDetector> corner_detector{
-      CornerDetector::Sfast, "edflow.corner_detector",
-      "corner PE before ABMOF: sfast (as built, §6.4.2) or efast (chapter 4: timestamp surface, "
-      "100-200 ns per event, §4.4.3)",
-      CornerDetector::Sfast, CornerDetector::Efast};
-  ref::SfastConfig sfast;
-  ref::AbmofConfig abmof;
-  pe::SfastTiming sfast_timing;
-  pe::AbmofTiming abmof_timing;
-  pe::SliceMemoryTiming memory;
-  pe::EdflowFifoDepths fifo;
-  memory::EfastSaeLayout efast_sae;  // also the EFAST function's sensor size
-  pe::EfastTiming efast_timing;
-
-  template <class F>
-  void visit(F&& f) const {
-    f(corner_detector);
-    efast_sae.visit(f);
-    efast_timing.visit(f);
-    sfast.visit(f);
-    abmof.visit(f);
-    sfast_timing.visit(f);
-    abmof_timing.visit(f);
-    memory.visit(f);
-    fifo.visit(f);
-  }
-  // The thesis's variant of the algorithm and its timing formulas.
-  static EdflowConfig thesis();
-  bool efast() const { return corner_detector == CornerDetector::Efast; }
-  ref::EfastConfig efast_config() const;
-};
 
 // EFAST's timestamp surface for reports: RAMs, words, word bits, BRAM18K.
 nlohmann::json efast_sae_json(const memory::EfastSaeLayout& layout);

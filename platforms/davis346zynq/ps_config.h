@@ -10,28 +10,28 @@ struct PsConfig {
   Param<double> axi_latency_ns{150.0, "ps.axi_latency_ns",
                                "assumption: Cortex-A9 load/store to M_AXI_GP0 and back, beyond "
                                "the interconnect and the slave (PS-to-PL latency of one access)",
-                               0.0, 100000.0};
+                               0.0, 100000.0, Unit::ns};
   Param<int> interconnect_cycles{2, "ps.interconnect_cycles",
                                  "assumption: AXI interconnect decode and crossbar cycles (PL clock)",
-                                 0, 1000};
+                                 0, 1000, Unit::cycles};
   Param<int> slave_cycles{2, "ps.slave_cycles",
                           "AXI4-Lite slave handshake cycles of an HLS s_axilite port (address, "
                           "data/response)",
-                          0, 1000};
+                          0, 1000, Unit::cycles};
   Param<double> uart_baud{115200.0, "ps.uart_baud", "console UART baud rate (8N1)", 300.0,
-                          4000000.0};
+                          4000000.0, Unit::baud};
   Param<int> uart_fifo{64, "ps.uart_fifo", "UART RX and TX FIFO depth, bytes (Zynq UART: 64)", 1,
-                       4096};
+                       4096, Unit::bytes};
 
   Param<double> sd_packet_us{200.0, "ps.sd_packet_us",
                               "assumption: fixed cost of one playback packet read from the SD card "
                               "(as built the firmware opens, seeks, reads and closes the file through "
                               "FatFs for every packet), us",
-                              0.0, 1e7};
+                              0.0, 1e7, Unit::us};
   Param<double> sd_mbyte_s{10.0, "ps.sd_mbyte_s",
                            "assumption: SD card read bandwidth, MB/s (SDIO default speed, 4 bits at "
                            "25 MHz: 12.5 MB/s less command overhead); 8 bytes per event",
-                           0.001, 1e4};
+                           0.001, 1e4, Unit::mbyte_s};
 
   template <class F>
   void visit(F&& f) const {

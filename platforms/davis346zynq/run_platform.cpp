@@ -6,13 +6,13 @@
 #include <optional>
 #include <stdexcept>
 
+#include "platforms/davis346zynq/camera_params.h"
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
 #include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
 #include "platforms/davis346zynq/vga_output.h"
-#include "sim/config_binder.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
 #include "sim/run.h"
@@ -20,29 +20,24 @@
 
 namespace edflow::davis {
 
-static void configure(PlatformConfig& cfg, PsConfig& ps, sim::ConfigBinder& binder,
-                      const RunRequest& req) {
-  if (req.variant == "thesis") cfg.edflow = EdflowConfig::thesis();
-  else if (req.variant != "as-built")
-    throw std::invalid_argument("--variant: '" + req.variant + "' is not as-built or thesis");
-  binder.bind(cfg);
-  binder.bind(ps);
-  if (!req.config_file.empty()) binder.load_toml(req.config_file);
-  // Re-building the IPs for another sensor: slice memories and address
-  // widths follow from their sensor size (slice_geometry.h).
-  if (!req.sensor.empty())
-    for (auto& a : ref::sensor_assignments(req.sensor, "--sensor")) binder.set_assignment(a);
-  for (auto& a : req.assignments) binder.set_assignment(a);
-  cfg.validate();
+static ParamSources sources(const RunRequest& req) {
+  return {req.variant, req.config_file, req.sensor, req.assignments};
 }
 
-nlohmann::json platform_parameters() {
+nlohmann::json platform_parameters() { return parameter_tree_json(); }
+
+nlohmann::json parameter_tree_json(const ParamSources& src) {
   PlatformConfig cfg;
-  sim::ConfigBinder binder;
-  PsConfig ps;
-  binder.bind(cfg);
-  binder.bind(ps);
-  return binder.effective();
+  ParamTree tree;
+  configure(cfg, tree, src);
+  return tree.effective();
+}
+
+std::string parameter_tree_toml(const ParamSources& src) {
+  PlatformConfig cfg;
+  ParamTree tree;
+  configure(cfg, tree, src);
+  return tree.to_toml();
 }
 
 // A recording from a larger sensor than the IPs are built for: the events
@@ -83,9 +78,8 @@ class NoLiveEvents final : public io::EventReader {
 
 RunResult run_platform(const RunRequest& req) {
   PlatformConfig cfg;
-  sim::ConfigBinder binder;
-  PsConfig ps_cfg;
-  configure(cfg, ps_cfg, binder, req);
+  ParamTree tree;
+  configure(cfg, tree, sources(req));
 
   if (req.play_mode != "live" && req.play_mode != "sd")
     throw std::invalid_argument("--play-mode: '" + req.play_mode + "' is not live or sd");
@@ -121,7 +115,7 @@ RunResult run_platform(const RunRequest& req) {
   ps_opt.reader = req.reader;
   ps_opt.replay = req.replay;
   ps_opt.usb_control = req.usb_control;
-  auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
+  auto ps = attach_ps(top, cfg.ps, cfg.kernel.clock_mhz, ps_opt);
   std::unique_ptr<VgaOutput> vga;
   if (!req.vga_frames.empty()) {
     // The frame covers the sensor: the file's, else the one the IPs are built for.
@@ -153,7 +147,7 @@ RunResult run_platform(const RunRequest& req) {
   in.tool_version = req.tool_version;
   in.input_path = req.input;
   in.input_format = io::to_string(reader->info().format);
-  in.config = binder.effective();
+  in.config = tree.effective();
   in.config["variant"] = req.variant;
   in.events_in = top.sensor().events_read() + (top.generator() ? top.generator()->events() : 0);
   in.interrupted = top.sensor().stopped_by_interrupt();

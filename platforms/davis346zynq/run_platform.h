@@ -8,6 +8,7 @@
 
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
+#include "platforms/davis346zynq/camera_params.h"
 #include "sim/stat_windows.h"
 
 namespace edflow::davis {
@@ -51,5 +52,9 @@ RunResult run_platform(const RunRequest& req);
 
 // The effective configuration with defaults and descriptions (no run).
 nlohmann::json platform_parameters();
+// The tree after the given variant, file, sensor and --set (no run): as
+// JSON (the report's config section) and as TOML that -c reads back.
+nlohmann::json parameter_tree_json(const ParamSources& src = {});
+std::string parameter_tree_toml(const ParamSources& src = {});
 
 }  // namespace edflow::davis

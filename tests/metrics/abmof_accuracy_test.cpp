@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "metrics/flow_run.h"
+#include "platforms/davis346zynq/camera_params.h"
 #include "synth/dvs_emulator.h"
 #include "synth/rotating_scene.h"
 #include "synth/shapes_scene.h"
@@ -26,9 +27,8 @@ struct Outcome {
 
 Outcome run(const synth::Scene& scene, CornerMode mode, PipelineConfig cfg, const synth::DvsParams& dvs = {},
             int64_t score_from_us = 0) {
-  const std::string w = std::to_string(scene.size().width), h = std::to_string(scene.size().height);
-  for (const char* p : {"abmof.sensor_width=", "sfast.sensor_width="}) set_parameter(cfg, p + w);
-  for (const char* p : {"abmof.sensor_height=", "sfast.sensor_height="}) set_parameter(cfg, p + h);
+  cfg.abmof.sensor_width = cfg.sfast.sensor_width = scene.size().width;
+  cfg.abmof.sensor_height = cfg.sfast.sensor_height = scene.size().height;
   FlowRun fr(mode, cfg);
   fr.score_from_us(score_from_us);
   Outcome out;
@@ -59,7 +59,7 @@ synth::TextureParams texture(cv::Size size, double duration, synth::Velocity v) 
 // starts at 0.4 s (3 scored slices).
 TEST(AbmofAccuracy, TranslatingTextureAt90_5GivesGlobalFlowWithin5Percent) {
   synth::TextureScene s(texture({240, 180}, 0.8, {90.5, 0}));
-  const Outcome o = run(s, CornerMode::Dense, pipeline_config("as-built"), {}, 400000);
+  const Outcome o = run(s, CornerMode::Dense, PipelineConfig{}, {}, 400000);
   ASSERT_GT(o.acc.evaluated, 1000u);
   EXPECT_NEAR(o.acc.gt_x.mean, 90.5, 1e-3);
   EXPECT_LT(o.acc.global_flow_error_pct, 5.0)
@@ -71,7 +71,7 @@ TEST(AbmofAccuracy, AboveTenThousandPxPerSecondSlicesAreWellUnderOneMs) {
   synth::TextureScene s(texture({128, 96}, 0.004, {21213.2, 21213.2}));  // 30,000 px/s
   synth::DvsParams dvs;
   dvs.refractory_us = 10;
-  const Outcome o = run(s, CornerMode::Dense, pipeline_config("as-built"), dvs);
+  const Outcome o = run(s, CornerMode::Dense, PipelineConfig{}, dvs);
   ASSERT_GE(o.slices.size(), 5u);
   double total = 0;
   for (const auto& sl : o.slices) {
@@ -100,9 +100,11 @@ TEST(AbmofAccuracy, FeedbackHoldsMatchDistanceNearTargetWhileKMoves) {
   p.duration_s = 4;
   p.background = 0.15;
   synth::RotatingScene s(p);
-  PipelineConfig cfg = pipeline_config("thesis");
-  set_parameter(cfg, "feedback.k_init=1000");
-  set_parameter(cfg, "rotation.area_threshold=1000");
+  // The thesis variant as the commands apply it (scenarios/variants/thesis.toml).
+  davis::PlatformConfig camera;
+  ParamTree tree;
+  davis::configure(camera, tree, {"thesis", "", "", {"feedback.k_init=1000", "rotation.area_threshold=1000"}});
+  const PipelineConfig cfg{camera.edflow.abmof, camera.edflow.sfast_ip(), camera.edflow.efast_config()};
   const Outcome o = run(s, CornerMode::Sfast, cfg);
   std::vector<double> d;
   std::vector<int> k;
@@ -140,8 +142,8 @@ TEST(AbmofAccuracy, SfastProcessesFarFewerEventsAndLowersAeeOnBoxes) {
   synth::ShapesScene s(sp);
   synth::DvsParams dvs;
   dvs.noise_rate_hz = 0.5;
-  const Outcome dense = run(s, CornerMode::Dense, pipeline_config("as-built"), dvs);
-  const Outcome sfast = run(s, CornerMode::Sfast, pipeline_config("as-built"), dvs);
+  const Outcome dense = run(s, CornerMode::Dense, PipelineConfig{}, dvs);
+  const Outcome sfast = run(s, CornerMode::Sfast, PipelineConfig{}, dvs);
   ASSERT_GT(sfast.acc.evaluated, 200u);
   EXPECT_LT(sfast.acc.processed_pct, 0.2 * dense.acc.processed_pct);
   EXPECT_LT(sfast.acc.aee_pps.mean, dense.acc.aee_pps.mean);

@@ -16,7 +16,7 @@ TEST(FlowRunGolden, SfastModeReproducesTheAsBuiltCountsOnTheSyntheticSquare) {
   const std::string path = std::string(EDFLOW_SHARED_DIR) + "/golden/synthetic_square.events.csv.gz";
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
   auto reader = io::open_reader(path);
-  FlowRun run(CornerMode::Sfast, pipeline_config("as-built"));
+  FlowRun run(CornerMode::Sfast, PipelineConfig{});
   std::vector<Event> buf(8192);
   // The square moves at (+100, +50) px/s: use that as the truth everywhere.
   while (size_t n = reader->read(buf))

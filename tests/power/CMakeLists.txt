@@ -4,3 +4,5 @@ target_compile_definitions(test_power PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_
 # End to end through the command line (a process per run: one elaboration each).
 edflow_add_test(test_run_power SOURCES test_run_power.cpp LIBS edflow_test_support)
 add_dependencies(test_run_power edflow-vp)
+# Every parameter of the camera's tree against its hardware flag.
+edflow_add_test(power_param_walk_test SOURCES param_walk_test.cpp LIBS edflow_power edflow_platform)

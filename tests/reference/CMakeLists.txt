@@ -8,7 +8,7 @@ file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 edflow_add_test(reference_unit_tests SOURCES ${unit_sources} LIBS edflow_reference)
 file(GLOB golden_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/golden_*_test.cpp)
 edflow_add_test(reference_golden_tests SOURCES ${golden_sources}
-                LIBS edflow_reference edflow_golden_files ZLIB::ZLIB)
+                LIBS edflow_reference edflow_golden_files ZLIB::ZLIB edflow_platform)
 
 # The command end to end: its rows must be byte-identical to the golden file.
 if(TARGET edflow-vp)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "platforms/davis346zynq/camera_params.h"
 #include "reference/edflow_reference.h"
 #include "tests/reference/golden_files.h"
 
@@ -86,8 +87,7 @@ void run(const char* name) {
   full_clear.abmof.clear = SliceClear::Full;
   print(name, "full slice clear", compare(ev, full_clear));
 
-  EdflowConfig areas;
-  areas.sfast.rotation = SliceRotatorConfig::thesis();
+  EdflowConfig areas;  // both IPs: SFAST follows ABMOF's rotation (with_shared_rotation)
   areas.abmof.rotation = SliceRotatorConfig::thesis();
   print(name, "32px areas, 1-100ms", compare(ev, areas));
 
@@ -95,21 +95,16 @@ void run(const char* name) {
   feedback.abmof.feedback = FeedbackConfig::thesis();
   print(name, "closed feedback", compare(ev, feedback));
 
-  print(name, "thesis (all)", compare(ev, EdflowConfig::variant("thesis")));
+  // The whole variant as the commands apply it: scenarios/variants/thesis.toml.
+  davis::PlatformConfig camera;
+  ParamTree tree;
+  davis::configure(camera, tree, {.variant = "thesis"});
+  print(name, "thesis (all)", compare(ev, EdflowConfig{camera.edflow.sfast, camera.edflow.abmof}));
 }
 
 TEST(GoldenVariants, DavisSample) { run("davis346_sample"); }
 TEST(GoldenVariants, EmlbDemo01) { run("davis346_emlb_demo01"); }
 TEST(GoldenVariants, SyntheticSquare) { run("synthetic_square"); }
-
-TEST(EdflowConfig, UnknownVariantNamesTheChoices) {
-  try {
-    EdflowConfig::variant("jaer");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("as-built, thesis"), std::string::npos);
-  }
-}
 
 }  // namespace
 }  // namespace edflow::ref

@@ -1,0 +1,49 @@
+#include "power/design_config.h"
+
+#include <nlohmann/json.hpp>
+
+#include "common/param_tree.h"
+
+namespace edflow::power {
+
+DesignConfig design_from(const davis::PlatformConfig& cfg) {
+  const auto& ip = cfg.edflow;
+  DesignConfig d;
+  d.match = ip.abmof.match;
+  d.memory.sensor_width = ip.abmof.sensor_width;
+  d.memory.sensor_height = ip.abmof.sensor_height;
+  d.memory.sfast_sensor_width = ip.sfast.sensor_width;
+  d.memory.sfast_sensor_height = ip.sfast.sensor_height;
+  d.memory.scales = ip.abmof.scales;
+  d.memory.slices = ip.memory.slices;
+  d.memory.bits_per_pixel = ip.memory.bits_per_pixel;
+  d.memory.pixels_per_word = ip.memory.pixels_per_word;
+  d.memory.sfast_copy = ip.memory.sfast_copy;
+  d.memory.ports = ip.memory.ports;
+  d.npc_medium = ip.abmof_timing.npc_medium;
+  d.npc_coarse = ip.abmof_timing.npc_coarse;
+  d.search_radius = ip.abmof_timing.radius;
+  d.sfast_npc = ip.sfast_timing.npc;
+  // The rings StreakRanker/StreakDetector check: outer 12 as built, the
+  // thesis's inner 8 as well (§6.3.2).
+  d.sfast_ring = ip.sfast.rings == ref::SfastRings::InnerAndOuter ? 12 + 8 : 12;
+  d.sad_in_dsp = ip.abmof_timing.sad_in_dsp;
+  d.aer_fifo_width = cfg.aer.dvs_fifo_width;
+  d.ip_fifo_depth = ip.fifo.ip_input;
+  d.dvs_fifo_depth = cfg.aer.dvs_fifo_depth;
+  return d;
+}
+
+davis::PlatformConfig platform_from_effective(const nlohmann::json& effective) {
+  davis::PlatformConfig cfg;
+  ParamTree tree;
+  tree.bind(cfg);
+  for (auto& [name, entry] : effective.items()) {
+    if (!entry.is_object() || !entry.contains("value")) continue;  // e.g. "variant"
+    const auto& v = entry["value"];
+    tree.set(name, v.is_string() ? v.get<std::string>() : v.dump(), "run configuration");
+  }
+  return cfg;
+}
+
+}  // namespace edflow::power

@@ -1,0 +1,109 @@
+// Every declared parameter against its hardware flag (common/param.h, Hw):
+// set to each of a few other legal values, the resource and power estimate
+// (power/design_config.h: resources, power at the busy and quiet operating
+// points, EFAST's timestamp surface) must move for some value exactly when
+// the declaration says the parameter changes the priced hardware
+// (estimated, estimate_only), and never move for the others (no,
+// unmodelled). A new parameter is walked the day it is declared.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "common/param_tree.h"
+#include "platforms/davis346zynq/camera_config.h"
+#include "power/design_config.h"
+#include "power/estimator.h"
+#include "power/operating_point.h"
+
+namespace edflow::power {
+namespace {
+
+using nlohmann::json;
+
+json estimate(const davis::PlatformConfig& cfg) {
+  static const TechProfile profile = load_profile(profile_path("xc7z100-1"));
+  const DesignConfig d = design_from(cfg);
+  const auto res = estimate_resources(d, profile.calibration);
+  const double mhz = cfg.kernel.clock_mhz;
+  const auto sae = memory::efast_sae_array(cfg.edflow.efast_sae);
+  return {{"resources", res.to_json()},
+          {"busy", estimate_power(profile, res, operating_activity(d, busy_point()), mhz).to_json()},
+          {"quiet", estimate_power(profile, res, operating_activity(d, quiet_point()), mhz).to_json()},
+          {"efast_sae", {sae.banks(), sae.bank_depth(), sae.word_bits(), sae.bram18k()}}};
+}
+
+// Other values worth trying, as the parser reads them: for numbers twice,
+// half, a step either way and the range's ends.
+std::vector<std::string> others(const ParamTree::Entry& e) {
+  std::vector<std::string> out;
+  const json d = e.default_value, lo = e.range[0], hi = e.range[1];
+  if (e.type == "bool") return {d.get<bool>() ? "false" : "true"};
+  if (e.type == "enum") {
+    for (auto& c : e.choices)
+      if (c != d.get<std::string>()) out.push_back(c);
+    return out;
+  }
+  if (e.type == "real") {
+    const double v = d.get<double>();
+    for (double c : {v * 2, v * 1.5, v / 2, lo.get<double>(), hi.get<double>()})
+      if (c != v && c >= lo.get<double>() && c <= hi.get<double>()) out.push_back(json(c).dump());
+    return out;
+  }
+  const int64_t v = d.get<int64_t>();
+  for (int64_t c : {v * 2, v + 2, v + 1, v - 1, v / 2, lo.get<int64_t>(), hi.get<int64_t>()})
+    if (c != v && c >= lo.get<int64_t>() && c <= hi.get<int64_t>()) out.push_back(std::to_string(c));
+  return out;
+}
+
+TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
+  const json base = estimate(davis::PlatformConfig{});
+  davis::PlatformConfig names;
+  ParamTree listing;
+  listing.bind(names);
+  ASSERT_GT(listing.entries().size(), 100u);
+  for (const auto& [name, entry] : listing.entries()) {
+    const bool priced = entry.hardware == Hw::estimated || entry.hardware == Hw::estimate_only;
+    int legal = 0;
+    std::string moved_by;
+    for (const auto& text : others(entry)) {
+      davis::PlatformConfig cfg;
+      ParamTree tree;
+      tree.bind(cfg);
+      try {
+        tree.set(name, text, "walk");
+        cfg.validate();
+      } catch (const std::invalid_argument&) {
+        continue;  // not legal with the other defaults (a rule across parameters)
+      }
+      ++legal;
+      if (estimate(cfg) != base && moved_by.empty()) moved_by = text;
+    }
+    EXPECT_GT(legal, 0) << name << ": no second legal value to walk";
+    if (priced) EXPECT_FALSE(moved_by.empty()) << name << " is declared " << hw_name(entry.hardware)
+                                               << " but no value moves the estimate";
+    else EXPECT_TRUE(moved_by.empty()) << name << " is declared " << hw_name(entry.hardware)
+                                       << " but " << name << "=" << moved_by << " moves the estimate";
+  }
+}
+
+// The bug of issue 19: NPC at scales 1 and 2 never reached the resources.
+TEST(ParamWalk, NpcAtEveryScaleChangesTheDsps) {
+  for (const char* name : {"match.npc_fine", "abmof.timing.npc_medium", "abmof.timing.npc_coarse"}) {
+    davis::PlatformConfig cfg;
+    ParamTree tree;
+    tree.bind(cfg);
+    const auto before = estimate_resources(design_from(cfg), Calibration{}).at("abmof").dsp;
+    tree.set(name, "3", "test");
+    if (std::string(name) == "match.npc_fine") tree.set(name, "5", "test");
+    const auto after = estimate_resources(design_from(cfg), Calibration{}).at("abmof").dsp;
+    EXPECT_GT(after, before) << name;
+  }
+}
+
+}  // namespace
+}  // namespace edflow::power
