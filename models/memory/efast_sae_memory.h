@@ -25,8 +25,11 @@
 namespace edflow::memory {
 
 struct EfastSaeLayout {
-  Param<int> sensor_width{346, "efast.sensor_width", "pixels along x the timestamp surface covers",
-                          9, 4096, Unit::pixels, Hw::estimated};
+  // The surface's extent along x is efast.sae.row_words (at least this),
+  // so the width alone changes no RAM.
+  Param<int> sensor_width{346, "efast.sensor_width",
+                          "pixels along x the timestamp surface covers (its RAM: efast.sae.row_words)",
+                          9, 4096, Unit::pixels};
   Param<int> sensor_height{260, "efast.sensor_height", "pixels along y the timestamp surface covers",
                            9, 4096, Unit::pixels, Hw::estimated};
   Param<int> polarities{2, "efast.sae.polarities",

@@ -11,6 +11,11 @@ void PlatformConfig::validate() const {
           "must be even: the FIFO holds 16-bit words");
   require(edflow.fifo.ip_throttle < edflow.fifo.ip_input, "edflow.fifo.ip_throttle",
           "must be below edflow.fifo.ip_input");
+  // ABMOF's blocks are centred on the event (reference/abmof_as_built.cpp
+  // enforces it too): priced or simulated, an even side is refused alike.
+  const auto& m = edflow.abmof.match;
+  for (const auto* b : {&m.block_fine, &m.block_medium, &m.block_coarse})
+    require(b->get() % 2 == 1, b->name(), "must be odd (a block centred on the event)");
   edflow.efast_sae.validate();
   // rwSAE reads read_npc circle pixels a cycle from one polarity's RAM: one
   // per BRAM port (§4.3.3: "at most two read ports").

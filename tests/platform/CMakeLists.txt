@@ -27,3 +27,5 @@ edflow_add_test(platform_stream_generator_test SOURCES stream_generator_test.cpp
 edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../firmware/camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(platform_param_tree_test SOURCES param_tree_test.cpp LIBS edflow_platform)
+edflow_add_test(platform_param_cli_test SOURCES param_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_param_cli_test edflow-vp)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -20,6 +21,22 @@ namespace edflow::davis {
 namespace {
 
 namespace fs = std::filesystem;
+
+ParamSources sets(std::vector<std::string> a) {
+  ParamSources s;
+  s.assignments = std::move(a);
+  return s;
+}
+ParamSources variant(const std::string& v, std::vector<std::string> a = {}) {
+  ParamSources s = sets(std::move(a));
+  s.variant = v;
+  return s;
+}
+ParamSources file(const fs::path& f) {
+  ParamSources s;
+  s.config_file = f.string();
+  return s;
+}
 
 struct Camera {
   PlatformConfig cfg;
@@ -44,20 +61,20 @@ fs::path temp_toml(const std::string& name, const std::string& text) {
 
 TEST(ParamTree, AValueIsRangeCheckedBeforeItIsNarrowed) {
   // 4294968320 = 2^32 + 1024: cast to int first it became 1024 and ran.
-  const std::string e = error_of({.assignments = {"edflow.fifo.ip_input=4294968320"}});
+  const std::string e = error_of(sets({"edflow.fifo.ip_input=4294968320"}));
   EXPECT_NE(e.find("edflow.fifo.ip_input"), std::string::npos) << e;
   EXPECT_NE(e.find("outside"), std::string::npos) << e;
-  EXPECT_NE(error_of({.assignments = {"rotation.slice_events=99999999999999999999"}}), "");
-  EXPECT_NE(error_of({.assignments = {"aer.dvs_fifo_depth=-4294967296"}}), "");
+  EXPECT_NE(error_of(sets({"rotation.slice_events=99999999999999999999"})), "");
+  EXPECT_NE(error_of(sets({"aer.dvs_fifo_depth=-4294967296"})), "");
 }
 
 TEST(ParamTree, NanAndInfinitiesAreRefused) {
   for (const char* v : {"nan", "NaN", "-nan", "inf", "-inf", "infinity", "1e999"}) {
-    const std::string e = error_of({.assignments = {std::string("usb.bandwidth_mbyte_s=") + v}});
+    const std::string e = error_of(sets({std::string("usb.bandwidth_mbyte_s=") + v}));
     EXPECT_NE(e.find("usb.bandwidth_mbyte_s"), std::string::npos) << v << ": " << e;
   }
   const auto f = temp_toml("nan.toml", "usb.bandwidth_mbyte_s = nan\n");
-  const std::string e = error_of({.config_file = f.string()});
+  const std::string e = error_of(file(f));
   EXPECT_NE(e.find(f.string() + ":1"), std::string::npos) << e;
   fs::remove(f);
   // Param itself refuses NaN too (an assignment in code, not only the parser).
@@ -70,9 +87,9 @@ TEST(ParamTree, TheWholeTokenIsTheValue) {
                         "usb.fifo_depth=+4096", "usb.fifo_depth=1e3", "usb.fifo_depth=", "usb.fifo_depth=0x",
                         "usb.bandwidth_mbyte_s=40MB", "usb.bandwidth_mbyte_s= 40", "usb.drop_when_full=maybe",
                         "memory.ports=dual"})
-    EXPECT_NE(error_of({.assignments = {a}}), "") << a;
-  Camera c({.assignments = {"usb.fifo_depth=0x2000", "usb.drop_when_full=on", "fuse_stages=no",
-                            "usb.throttle_level=010"}});
+    EXPECT_NE(error_of(sets({a})), "") << a;
+  Camera c(sets({"usb.fifo_depth=0x2000", "usb.drop_when_full=on", "fuse_stages=no",
+                            "usb.throttle_level=010"}));
   EXPECT_EQ(c.cfg.usb.fifo_depth.get(), 8192);
   EXPECT_TRUE(c.cfg.usb.drop_when_full.get());
   EXPECT_FALSE(c.cfg.kernel.fuse_stages.get());
@@ -80,7 +97,7 @@ TEST(ParamTree, TheWholeTokenIsTheValue) {
 }
 
 TEST(ParamTree, RotationIsOneSetForBothIps) {
-  Camera c({.assignments = {"rotation.area_threshold=900"}});
+  Camera c(sets({"rotation.area_threshold=900"}));
   EXPECT_EQ(c.cfg.edflow.abmof.rotation.area_threshold.get(), 900);
   EXPECT_EQ(c.cfg.edflow.sfast_ip().rotation.area_threshold.get(), 900);
   // The report showed SFAST's copy (false) while ABMOF compared unsigned.
@@ -91,9 +108,11 @@ TEST(ParamTree, RotationIsOneSetForBothIps) {
 }
 
 TEST(ParamTree, EachValueSaysWhereItWasSet) {
-  const auto f = temp_toml("origin.toml", "# a comment\n[usb]\nfifo_depth = 8192\n");
-  Camera c({.variant = "thesis", .config_file = f.string(), .sensor = "640x480",
-            .assignments = {"aer.row_cycles=13"}});
+  const auto f = temp_toml("origin.toml", "# a comment\n[usb]\nfifo_depth = 20000\n");
+  ParamSources src = variant("thesis", {"aer.row_cycles=13"});
+  src.config_file = f.string();
+  src.sensor = "640x480";
+  Camera c(src);
   const auto j = c.tree.effective();
   EXPECT_EQ(j["clock_mhz"]["origin"], "default");
   EXPECT_EQ(j["usb.fifo_depth"]["origin"], f.string() + ":3");
@@ -107,7 +126,7 @@ TEST(ParamTree, EachValueSaysWhereItWasSet) {
 }
 
 TEST(ParamTree, TheThesisVariantIsItsFile) {
-  Camera c({.variant = "thesis"});
+  Camera c(variant("thesis"));
   const auto& e = c.cfg.edflow;
   EXPECT_EQ(e.sfast.rings.get(), ref::SfastRings::InnerAndOuter);
   EXPECT_EQ(e.abmof.rotation.area_size_px.get(), 32);
@@ -117,17 +136,16 @@ TEST(ParamTree, TheThesisVariantIsItsFile) {
   EXPECT_EQ(e.sfast_timing.rw_ii.get(), 6);
   EXPECT_FALSE(e.abmof_timing.reorder.get());
   EXPECT_TRUE(e.abmof_timing.skip_when_half_full.get());
-  const std::string err = error_of({.variant = "jaer"});
+  const std::string err = error_of(variant("jaer"));
   EXPECT_NE(err.find("as-built"), std::string::npos) << err;
   EXPECT_NE(err.find("thesis"), std::string::npos) << err;
 }
 
 TEST(ParamTree, TheTomlItPrintsReadsBackToTheSameTree) {
-  Camera a({.variant = "thesis",
-            .assignments = {"usb.bandwidth_mbyte_s=33.3", "quantum_us=0.1", "rotation.slice_events=123456789012",
-                            "memory.ports=single", "feedback.d_targ=6.25"}});
+  Camera a(variant("thesis", {"usb.bandwidth_mbyte_s=33.3", "quantum_us=0.1", "rotation.slice_events=987654321",
+                            "memory.ports=single", "feedback.d_targ=6.25"}));
   const auto f = temp_toml("round.toml", a.tree.to_toml());
-  Camera b({.config_file = f.string()});
+  Camera b(file(f));
   const auto ja = a.tree.effective(), jb = b.tree.effective();
   ASSERT_EQ(ja.size(), jb.size());
   for (auto& [name, e] : ja.items()) EXPECT_EQ(e["value"], jb[name]["value"]) << name;
@@ -135,10 +153,10 @@ TEST(ParamTree, TheTomlItPrintsReadsBackToTheSameTree) {
 }
 
 TEST(ParamTree, AWhatIfOfTheEstimateAloneIsRefusedBySimulatingCommands) {
-  const std::string e = error_of({.assignments = {"memory.slices=8"}});
+  const std::string e = error_of(sets({"memory.slices=8"}));
   EXPECT_NE(e.find("memory.slices"), std::string::npos) << e;
   EXPECT_NE(e.find("resource estimate only"), std::string::npos) << e;
-  ParamSources priced{.assignments = {"memory.slices=8", "abmof.timing.radius=2"}};
+  ParamSources priced = sets({"memory.slices=8", "abmof.timing.radius=2"});
   priced.simulated = false;
   Camera c(priced);
   EXPECT_EQ(c.cfg.edflow.memory.slices.get(), 8);

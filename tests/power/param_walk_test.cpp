@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -60,8 +61,19 @@ std::vector<std::string> others(const ParamTree::Entry& e) {
   return out;
 }
 
+// Where the defaults hide a priced parameter's effect, the walk starts
+// from a design that shows it: the BRAM mapping gives 512-deep RAMs their
+// 512x36 aspect only in simple dual port, and EFAST's surface is 4086 deep.
+const std::map<std::string, std::vector<std::string>> kContext = {
+    {"efast.sae.ports", {"efast.sensor_width=32", "efast.sensor_height=32", "efast.sae.row_words=32"}}};
+
+void in_context(davis::PlatformConfig& cfg, ParamTree& tree, const std::string& name) {
+  tree.bind(cfg);
+  if (auto it = kContext.find(name); it != kContext.end())
+    for (const auto& a : it->second) tree.set_assignment(a, "walk context");
+}
+
 TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
-  const json base = estimate(davis::PlatformConfig{});
   davis::PlatformConfig names;
   ParamTree listing;
   listing.bind(names);
@@ -70,10 +82,14 @@ TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
     const bool priced = entry.hardware == Hw::estimated || entry.hardware == Hw::estimate_only;
     int legal = 0;
     std::string moved_by;
+    davis::PlatformConfig base_cfg;
+    ParamTree base_tree;
+    in_context(base_cfg, base_tree, name);
+    const json base = estimate(base_cfg);
     for (const auto& text : others(entry)) {
       davis::PlatformConfig cfg;
       ParamTree tree;
-      tree.bind(cfg);
+      in_context(cfg, tree, name);
       try {
         tree.set(name, text, "walk");
         cfg.validate();

@@ -1,0 +1,157 @@
+// The parameter tree through the command line, as a user meets it: every
+// command takes the same names with the same parser (issue 19), a value
+// is checked before it is narrowed and NaN is refused (issue 18), and
+// `resources --set X` prices the same hardware as `run --power --set X` for
+// every parameter declared to change the estimate. EDFLOW_VP overrides the
+// binary (to show a build from before the tree fails these).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string tool() {
+  const char* e = std::getenv("EDFLOW_VP");
+  return e ? e : std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+}
+const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
+const std::string kGen = "--generate random:rate_meps=1,events=400";
+
+struct Shell {
+  int code;
+  std::string out;  // stdout and stderr
+};
+
+Shell shell(const std::string& cmd) {
+  Shell s{-1, ""};
+  std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  if (!p) return s;
+  char buf[4096];
+  while (size_t n = std::fread(buf, 1, sizeof buf, p)) s.out.append(buf, n);
+  const int st = ::pclose(p);
+  s.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
+  return s;
+}
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("edflow_param_cli_" + std::to_string(::getpid()) + "_" + name);
+}
+
+json run_report(const std::string& args) {
+  const fs::path r = temp("report.json");
+  const Shell s = shell(tool() + " run --quiet --report " + r.string() + " " + args);
+  EXPECT_EQ(s.code, 0) << args << "\n" << s.out;
+  std::ifstream f(r);
+  json j = json::parse(f, nullptr, false);
+  fs::remove(r);
+  return j;
+}
+
+TEST(ParamCli, AValueBeyondTheTypeIsRefusedNotWrapped) {
+  // 2^32 + 1024 ran as 1024 when it was cast before its range check.
+  const Shell s = shell(tool() + " run --quiet " + kGen + " --set edflow.fifo.ip_input=4294968320");
+  EXPECT_NE(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("edflow.fifo.ip_input"), std::string::npos) << s.out;
+}
+
+TEST(ParamCli, NanIsRefusedFromTheCommandLineAndFromToml) {
+  const Shell s = shell(tool() + " run --quiet " + kGen + " --set usb.bandwidth_mbyte_s=nan");
+  EXPECT_NE(s.code, 0) << s.out;
+  EXPECT_NE(s.out.find("usb.bandwidth_mbyte_s"), std::string::npos) << s.out;
+  const fs::path f = temp("nan.toml");
+  std::ofstream(f) << "[usb]\nbandwidth_mbyte_s = nan\n";
+  const Shell t = shell(tool() + " run --quiet " + kGen + " -c " + f.string());
+  EXPECT_NE(t.code, 0) << t.out;
+  EXPECT_NE(t.out.find(f.string() + ":2"), std::string::npos) << t.out;
+  fs::remove(f);
+}
+
+TEST(ParamCli, EveryCommandTakesTheRunNamesWithTheSameParser) {
+  // resources had its own names; golden took only SFAST/ABMOF's; accuracy
+  // read no hex and no on/off.
+  EXPECT_EQ(shell(tool() + " resources --set abmof.timing.npc_medium=2").code, 0);
+  EXPECT_EQ(shell(tool() + " golden --input " + kSample + " --set usb.fifo_depth=0x4000 --set fuse_stages=off").code, 0);
+  const Shell a = shell(tool() + " accuracy --input " + kSample + " --set rotation.area_threshold=0x2BC --set match.dense=on");
+  EXPECT_EQ(a.code, 0) << a.out;
+  const Shell old = shell(tool() + " resources --set resources.npc_medium=2");
+  EXPECT_NE(old.code, 0) << "the resources-only names are gone";
+  // A rule the simulated blocks enforce is the tree's: resources priced an
+  // even block side that run refused.
+  const Shell even = shell(tool() + " resources --set match.block_coarse=14");
+  EXPECT_NE(even.code, 0) << even.out;
+  EXPECT_NE(even.out.find("match.block_coarse"), std::string::npos) << even.out;
+}
+
+TEST(ParamCli, NpcAtEveryScaleReachesTheRunsPowerEstimate) {
+  const json one = run_report(kGen + " --power");
+  const json three = run_report(kGen + " --power --set abmof.timing.npc_medium=3");
+  ASSERT_TRUE(one.contains("power") && three.contains("power"));
+  EXPECT_GT(three["power"]["resources"]["abmof"]["dsp"].get<int>(), one["power"]["resources"]["abmof"]["dsp"].get<int>());
+  EXPECT_EQ(three["config"]["abmof.timing.npc_medium"]["origin"], "--set");
+}
+
+TEST(ParamCli, TheTomlOfParamsReadsBack) {
+  const std::string sets = " --variant thesis --set usb.bandwidth_mbyte_s=12.5 --set memory.ports=single";
+  const Shell toml = shell(tool() + " params --toml" + sets);
+  ASSERT_EQ(toml.code, 0) << toml.out;
+  const fs::path f = temp("tree.toml");
+  std::ofstream(f) << toml.out;
+  const Shell direct = shell(tool() + " params --json" + sets);
+  const Shell back = shell(tool() + " params --json -c " + f.string());
+  ASSERT_EQ(back.code, 0) << back.out;
+  const json a = json::parse(direct.out), b = json::parse(back.out);
+  ASSERT_EQ(a.size(), b.size());
+  for (auto& [name, e] : a.items()) EXPECT_EQ(e["value"], b[name]["value"]) << name;
+  fs::remove(f);
+}
+
+// A second value for a parameter: two steps (an odd block stays odd),
+// twice, or one step, within its range.
+std::string second_value(const json& p) {
+  const json d = p["default"], lo = p["range"][0], hi = p["range"][1];
+  if (d.is_boolean()) return d.get<bool>() ? "false" : "true";
+  if (d.is_string()) return (hi != d ? hi : lo).get<std::string>();
+  const double v = d.get<double>();
+  for (double c : {v + 2, v * 2, v - 2, v + 1, v - 1})
+    if (c >= lo.get<double>() && c <= hi.get<double>() && c != v)
+      return d.is_number_integer() ? std::to_string(static_cast<long long>(c)) : json(c).dump();
+  return d.dump();
+}
+
+TEST(ParamCli, ResourcesAndRunPowerAgreeForEveryPricedParameter) {
+  const Shell list = shell(tool() + " params --json");
+  ASSERT_EQ(list.code, 0) << list.out;
+  int checked = 0;
+  const json params = json::parse(list.out);
+  for (auto& [name, p] : params.items()) {
+    if (p["hardware"] != "estimated") continue;  // estimate_only ones: run refuses them
+    if (name == "edflow.corner_detector") continue;
+    const std::string set = " --set " + name + "=" + second_value(p);
+    const Shell res = shell(tool() + " resources --json" + set);
+    const fs::path r = temp("agree.json");
+    const Shell run = shell(tool() + " run --quiet --power --report " + r.string() + " " + kGen + set);
+    // A value a rule across parameters refuses is refused by both alike.
+    EXPECT_EQ(res.code == 0, run.code == 0) << set << "\n" << res.out << "\n" << run.out;
+    if (res.code == 0 && run.code == 0) {
+      std::ifstream f(r);
+      const json report = json::parse(f);
+      EXPECT_EQ(json::parse(res.out)["resources"], report["power"]["resources"]) << set;
+      ++checked;
+    }
+    fs::remove(r);
+  }
+  EXPECT_GT(checked, 20);
+}
+
+}  // namespace
