@@ -29,3 +29,13 @@ edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../
 edflow_add_test(platform_param_tree_test SOURCES param_tree_test.cpp LIBS edflow_platform)
 edflow_add_test(platform_param_cli_test SOURCES param_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_param_cli_test edflow-vp)
+# Outputs against a binary built from main before a restructuring: every
+# rows and host file byte-identical, every report identical but for the
+# fields that name parameters. Give -DEDFLOW_BASE_VP=path/to/base/edflow-vp.
+set(EDFLOW_BASE_VP "" CACHE FILEPATH "edflow-vp built from main, for platform_same_outputs_as_base")
+if(EDFLOW_BASE_VP)
+  add_test(NAME platform_same_outputs_as_base
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/same_outputs_as_base.py ${EDFLOW_BASE_VP}
+                   $<TARGET_FILE:edflow-vp> ${EDFLOW_SHARED_DIR})
+  set_tests_properties(platform_same_outputs_as_base PROPERTIES TIMEOUT 600)
+endif()

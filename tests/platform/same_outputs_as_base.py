@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Outputs of a restructuring against the binary it started from.
+
+same_outputs_as_base.py BASE_EDFLOW_VP NEW_EDFLOW_VP SHARED_DIR
+
+Runs both binaries on the shared recordings (run with --report, --rows and
+--host-output, as built, the thesis variant, --power, named --set values;
+golden; accuracy; resources) and requires every rows and host file to be
+byte-identical and every JSON report identical except the fields that name
+parameters (the config section, which changed shape by design) and the
+wall-clock figures. Exits 1 naming the first differing file or field.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+# Report fields that differ by design or by the machine's load.
+VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",)}
+PARAMETER_FIELDS = {"config", "parameters", "registers", "variant"}
+
+
+def scrub(j, path=()):
+    if isinstance(j, dict):
+        return {k: scrub(v, path + (k,)) for k, v in j.items()
+                if not (len(path) == 0 and k in PARAMETER_FIELDS) and (path[-1:] + (k,)) not in VOLATILE
+                and k != "wall_s"}
+    if isinstance(j, list):
+        return [scrub(v, path) for v in j]
+    return j
+
+
+def first_difference(a, b, path=""):
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            if k not in a or k not in b:
+                return f"{path}/{k} only in {'new' if k in b else 'base'}"
+            d = first_difference(a[k], b[k], f"{path}/{k}")
+            if d:
+                return d
+        return None
+    if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        for i, (x, y) in enumerate(zip(a, b)):
+            d = first_difference(x, y, f"{path}[{i}]")
+            if d:
+                return d
+        return None
+    return None if a == b else f"{path}: {str(a)[:60]} != {str(b)[:60]}"
+
+
+def scenarios(shared):
+    data = os.path.join(shared, "data")
+    golden = os.path.join(shared, "golden")
+    for rec in ("davis346-sample.aedat4", "davis346-emlb-demo01.aedat4"):
+        i = os.path.join(data, rec)
+        for extra in ([], ["--variant", "thesis"], ["--power"],
+                      ["--set", "match.npc_fine=2", "--set", "usb.fifo_depth=12000", "--set", "edflow.fifo.abmof_input=35"]):
+            yield ("run", ["run", "--quiet", "-i", i] + extra, {"--report": "json", "--rows": "bytes", "--host-output": "bytes"})
+    for g in ("davis346_sample", "synthetic_square"):
+        i = os.path.join(golden, g + ".events.csv.gz")
+        yield ("golden", ["golden", "--json", "--input", i], {"--out": "bytes", "stdout": "json"})
+        yield ("golden", ["golden", "--json", "--input", i, "--variant", "thesis"], {"--out": "bytes", "stdout": "json"})
+    yield ("accuracy", ["accuracy", "--input", os.path.join(data, "davis346-sample.aedat4"), "--mode", "dense,sfast"],
+           {"--json": "json", "--csv": "csv_but_wall_s"})
+    yield ("resources", ["resources", "--json"], {"stdout": "json"})
+    yield ("resources", ["resources", "--json", "--set", "match.npc_fine=2"], {"stdout": "json"})
+
+
+def run(tool, args, outputs, workdir, tag):
+    files = {}
+    cmd = [tool] + args
+    for opt in outputs:
+        if opt != "stdout":
+            files[opt] = os.path.join(workdir, f"{tag}{opt.strip('-')}" + (".aedat4" if opt == "--host-output" else ""))
+            cmd += [opt, files[opt]]
+    p = subprocess.run(cmd, capture_output=True)
+    if p.returncode != 0:
+        sys.exit(f"{' '.join(cmd)}: exit {p.returncode}\n{p.stderr.decode(errors='replace')}")
+    got = {}
+    for opt, kind in outputs.items():
+        raw = p.stdout if opt == "stdout" else open(files[opt], "rb").read()
+        if kind == "json":
+            got[opt] = scrub(json.loads(raw))
+        elif kind == "csv_but_wall_s":  # its last column is the wall-clock time
+            got[opt] = b"\n".join(line.rsplit(b",", 1)[0] for line in raw.split(b"\n"))
+        else:
+            got[opt] = raw
+    return got
+
+
+def main():
+    base, new, shared = sys.argv[1:4]
+    n = 0
+    with tempfile.TemporaryDirectory() as d:
+        for name, args, outputs in scenarios(shared):
+            a = run(base, args, outputs, d, "base")
+            b = run(new, args, outputs, d, "new")
+            for opt in outputs:
+                if outputs[opt] != "json" and a[opt] != b[opt]:
+                    sys.exit(f"{name} {' '.join(args)}: {opt} differs ({len(a[opt])} vs {len(b[opt])} bytes)")
+                if outputs[opt] == "json":
+                    diff = first_difference(a[opt], b[opt])
+                    if diff:
+                        sys.exit(f"{name} {' '.join(args)}: {opt} differs at {diff}")
+                n += 1
+    print(f"same outputs: {n} files from the base and the new binary")
+
+
+if __name__ == "__main__":
+    main()
