@@ -7,6 +7,7 @@
 // rest (carry chains, control, HLS overheads). A factor far from 1 would
 // mean a missing structure, so the fit is checked to stay in [0.5, 2].
 #include "power/resources.h"
+#include "power/stream_fifos.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -80,6 +81,7 @@ AbmofParts abmof_parts(const DesignConfig& cfg) {
   // Slice RAMs belong to rwSlices (the only PE touching them, §6.4.3).
   const memory::MultiscaleSliceMemory mem(cfg.memory);
   p.rw_slices.bram18k = mem.abmof_bram18k();
+  p.control += stream_fifo_delta(cfg, true);  // its streams away from the as-built depths
   return p;
 }
 
@@ -113,6 +115,7 @@ SfastParts sfast_parts(const DesignConfig& cfg) {
   p.control.ff = 3 * 64 + 256 + 500;
   const memory::MultiscaleSliceMemory mem(cfg.memory);
   p.rw_sae.bram18k = mem.sfast_bram18k();
+  p.control += stream_fifo_delta(cfg, false);  // its streams away from the as-built depths
   return p;
 }
 

@@ -30,6 +30,8 @@ struct DesignConfig {
   int aer_fifo_width = 15;             // aer.dvs_fifo_width
   int ip_fifo_depth = 1024;            // edflow.fifo.ip_input
   int dvs_fifo_depth = 2048;           // aer.dvs_fifo_depth
+  // The HLS streams between the PEs (stream_fifos.h), edflow.fifo.*.
+  int sfast_stream_depth = 10, abmof_input_depth = 70, abmof_event_depth = 30, output_depth = 20;
 
   int block(int scale) const;  // 0 fine, 1 medium, 2.. coarse
   int npc(int scale) const;

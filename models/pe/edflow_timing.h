@@ -181,15 +181,17 @@ struct EdflowFifoDepths {
   Param<int> ip_throttle{1001, "edflow.fifo.ip_throttle",
                          "level of the IP input FIFO above which the controller pauses (as built 1001)",
                          1, 1 << 20, Unit::words};
-  Param<int> sfast_stream{10, "edflow.fifo.sfast_stream", "SFAST internal streams (as built 10)", 1, 1 << 16, Unit::words, Hw::unmodelled};
-  Param<int> abmof_input{70, "edflow.fifo.abmof_input", "ABMOF packet stream (as built 70)", 1, 1 << 16, Unit::words, Hw::unmodelled};
+  Param<int> sfast_stream{10, "edflow.fifo.sfast_stream", "SFAST internal streams (as built 10)", 1, 1 << 16, Unit::words, Hw::estimated};
+  Param<int> abmof_input{70, "edflow.fifo.abmof_input", "ABMOF packet stream (as built 70)", 1, 1 << 16, Unit::words, Hw::estimated};
   Param<int> abmof_event{30, "edflow.fifo.abmof_event",
-                         "ABMOF per-event streams: select, offset, OFRet, miniSum (as built 30)", 1, 1 << 16, Unit::words, Hw::unmodelled};
+                         "ABMOF per-event streams: select, offset, OFRet, miniSum (as built 30)", 1, 1 << 16, Unit::words, Hw::estimated};
+  // Counted in events, not in the hardware's 20 column words, so no FIFO
+  // size follows from it: unmodelled in the estimate.
   Param<int> abmof_column{2, "edflow.fifo.abmof_column",
                           "events in flight on a column stream (as built: 20 columns, less than "
                           "one event's 31, so one event plus the next one's first columns)",
                           1, 1 << 16, Unit::events, Hw::unmodelled};
-  Param<int> output{20, "edflow.fifo.output", "ABMOF output stream (as built 20)", 1, 1 << 16, Unit::words, Hw::unmodelled};
+  Param<int> output{20, "edflow.fifo.output", "ABMOF output stream (as built 20)", 1, 1 << 16, Unit::words, Hw::estimated};
 
   template <class F>
   void visit(F&& f) const {

@@ -1,4 +1,4 @@
-edflow_add_test(test_power SOURCES test_profile.cpp test_resources.cpp test_estimator.cpp
+edflow_add_test(test_power SOURCES test_profile.cpp test_resources.cpp test_estimator.cpp test_stream_fifos.cpp
                 LIBS edflow_power)
 target_compile_definitions(test_power PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 # End to end through the command line (a process per run: one elaboration each).
