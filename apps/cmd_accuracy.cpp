@@ -15,13 +15,14 @@
 #include "common/output_guard.h"
 #include "io/event_stream.h"
 #include "metrics/accuracy_sources.h"
+#include "platforms/davis346zynq/camera_params.h"
 
 namespace edflow::app {
 namespace {
 
 struct AccuracyOptions {
   metrics::AccuracySource src;
-  std::string variant = "as-built", json, csv, slices_csv, flow_csv, markdown, label, rows, host, time = "file";
+  std::string variant = "as-built", config, json, csv, slices_csv, flow_csv, markdown, label, rows, host, time = "file";
   std::string chip;
   uint16_t width = 0, height = 0;
   std::vector<std::string> modes{"dense"};
@@ -206,17 +207,20 @@ std::optional<output::OutputFile> open_csv(const std::string& path, const char* 
 }
 
 int run_accuracy(AccuracyOptions& o) {
-  metrics::PipelineConfig cfg = metrics::pipeline_config(o.variant);
-  for (const auto& s : o.sets) {
-    if (s.rfind("imu.", 0) == 0) o.src.imu_sets.push_back(s);
-    else metrics::set_parameter(cfg, s);
-  }
+  // The camera's tree, filled as `run` fills it; the blocks take its
+  // functional part. The imu.* names are the ground truth's (metrics/imu_camera.h).
+  std::vector<std::string> camera_sets;
+  for (const auto& s : o.sets) (s.rfind("imu.", 0) == 0 ? o.src.imu_sets : camera_sets).push_back(s);
+  davis::PlatformConfig camera;
+  ParamTree tree;
+  davis::configure(camera, tree, {o.variant, o.config, "", camera_sets});
+  const metrics::PipelineConfig cfg{camera.edflow.abmof, camera.edflow.sfast_ip(), camera.edflow.efast_config()};
   if (!o.chip.empty()) o.src.reader.chip = o.chip;
   if (o.width) o.src.reader.width = o.width;
   if (o.height) o.src.reader.height = o.height;
   o.src.relative_time = o.time == "first-event";
   output::PathCheck()
-      .input(o.src.input, "--input").input(o.src.gt == "imu" ? "" : o.src.gt, "--gt")
+      .input(o.src.input, "--input").input(o.src.gt == "imu" ? "" : o.src.gt, "--gt").input(o.config, "--config")
       .input(o.rows, "--rows").input(o.host, "--host")
       .output(o.json, "--json").output(o.csv, "--csv").output(o.markdown, "--markdown")
       .output(o.slices_csv, "--slices-csv").output(o.flow_csv, "--flow-csv")
@@ -236,7 +240,7 @@ int run_accuracy(AccuracyOptions& o) {
   nlohmann::json j = {{"schema_version", 1},        {"command", "accuracy"},   {"input", o.src.input},
                       {"ground_truth", o.src.gt},   {"variant", o.variant},    {"signal_only", o.src.signal_only},
                       {"score_from_us", o.score_from_us}, {"time_base", o.time},
-                      {"parameters", metrics::describe(cfg)}, {"imu", imu_json(info)},
+                      {"config", tree.effective()}, {"imu", imu_json(info)},
                       {"outlier_rule", {{"px", o.outlier_px}, {"fraction_of_gt", o.outlier_fraction}}}};
   std::string csv = metrics::csv_header() + ",corners,slices,wall_s\n";
   for (const auto& r : results) {
@@ -283,6 +287,7 @@ RegisterCommand reg_accuracy{
       app.add_option("--mode", o->modes, "dense, sfast, efast (comma-separated for several runs)")
           ->delimiter(',');
       app.add_option("--variant", o->variant, "as-built (HLS sources, default) or thesis (§6.3-6.4)");
+      app.add_option("--config,-c", o->config, "TOML file of parameters (as `run -c`)");
       app.add_option("--set", o->sets, "override a parameter, name=value (e.g. feedback.closed_loop=true, "
                                        "imu.lens_mm=6)");
       app.add_option("--chip", o->chip, "AEDAT 2.0: jAER chip, e.g. DAVIS346 (overrides # AEChip:)");

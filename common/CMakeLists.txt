@@ -5,3 +5,10 @@ add_library(edflow_output STATIC output_file.cpp output_guard.cpp output_path.cp
 target_include_directories(edflow_output PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(edflow_output PRIVATE edflow_warnings)
 target_link_libraries(edflow_common INTERFACE edflow_output)
+
+# The parameter registry (param_tree.h): every command's one parser and
+# TOML reader/writer of the parameter tree. No SystemC.
+find_package(tomlplusplus REQUIRED)
+add_library(edflow_param STATIC param_tree.cpp)
+target_link_libraries(edflow_param PUBLIC edflow_common nlohmann_json::nlohmann_json
+                      PRIVATE tomlplusplus::tomlplusplus edflow_warnings)

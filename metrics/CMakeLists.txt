@@ -5,7 +5,6 @@ find_package(Boost REQUIRED)
 add_library(edflow_metrics STATIC
   flow_accuracy.cpp
   slice_clock.cpp
-  param_set.cpp
   flow_run.cpp
   flow_scoring.cpp
   delivered_flow.cpp

@@ -7,7 +7,9 @@
 // rest (carry chains, control, HLS overheads). A factor far from 1 would
 // mean a missing structure, so the fit is checked to stay in [0.5, 2].
 #include "power/resources.h"
+#include "power/stream_fifos.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +24,7 @@ int DesignConfig::block(int scale) const {
                                                           : match.block_coarse.get();
 }
 int DesignConfig::npc(int scale) const {
-  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium.get() : npc_coarse.get();
+  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium : npc_coarse;
 }
 
 Resources& Resources::operator+=(const Resources& o) {
@@ -56,10 +58,12 @@ AbmofParts abmof_parts(const DesignConfig& cfg) {
     p.col_sad.ff += lanes * 8;
     // The subtract bound to a DSP48 (sadScale<s>: AddSub_DSP), one per lane.
     if (cfg.sad_in_dsp) p.col_sad.dsp += static_cast<int64_t>(lanes);
-    // RowSummer: n x n block-SAD accumulators (16 bit) and two 9-bit
-    // valid-pixel counters each.
-    p.row_summer.lut += n * n * (16 + 2 * 9);
-    p.row_summer.ff += n * n * (16 + 2 * 9);
+    // RowSummer: n x n block-SAD accumulators (16 bit) and two valid-pixel
+    // counters each: 9 bits as built (match.valid_count_9bit), else wide
+    // enough for b^2.
+    const double vbits = cfg.match.valid_count_9bit ? 9.0 : std::ceil(std::log2(b * b + 1));
+    p.row_summer.lut += n * n * (16 + 2 * vbits);
+    p.row_summer.ff += n * n * (16 + 2 * vbits);
     // FindStreamMin: n 16-bit compares and the running minimum and offset.
     p.find_stream_min.lut += n * 20;
     p.find_stream_min.ff += n * 21;
@@ -77,6 +81,7 @@ AbmofParts abmof_parts(const DesignConfig& cfg) {
   // Slice RAMs belong to rwSlices (the only PE touching them, §6.4.3).
   const memory::MultiscaleSliceMemory mem(cfg.memory);
   p.rw_slices.bram18k = mem.abmof_bram18k();
+  p.control += stream_fifo_delta(cfg, true);  // its streams away from the as-built depths
   return p;
 }
 
@@ -110,6 +115,7 @@ SfastParts sfast_parts(const DesignConfig& cfg) {
   p.control.ff = 3 * 64 + 256 + 500;
   const memory::MultiscaleSliceMemory mem(cfg.memory);
   p.rw_sae.bram18k = mem.sfast_bram18k();
+  p.control += stream_fifo_delta(cfg, false);  // its streams away from the as-built depths
   return p;
 }
 

@@ -27,7 +27,7 @@ TEST(ImuScene, GyroTruthMatchesTheSceneAndTheMeasuredFlow) {
   const ImuFlowField field(gyro, ImuCameraConfig::for_format("aedat4"), 346, 260);
   EXPECT_NEAR(field.intrinsics().f_px, 243.243, 1e-3);  // 4.5 mm / 18.5 um
 
-  FlowRun run(CornerMode::Dense, pipeline_config("as-built"));
+  FlowRun run(CornerMode::Dense, PipelineConfig{});
   run.use_imu(&field);
   run.score_from_us(60000);  // past the start-up transient of a synthetic scene
   synth::DvsParams dvs;
