@@ -23,8 +23,7 @@ class Aedat2Reader final : public ReaderBase {
     read_header();
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       auto buf = src_.peek(8);
       if (buf.size() < 8) {
@@ -41,8 +40,6 @@ class Aedat2Reader final : public ReaderBase {
         i = decode<AddressLayout::Dvs128>(buf.data(), records, out, n, base);
       src_.consume(i * 8);
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

@@ -51,8 +51,7 @@ class Aedat31Reader final : public ReaderBase {
     set_size_from_file(w, h);
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       if (left_ == 0 && !next_packet()) break;
       auto buf = src_.peek(8);
@@ -75,8 +74,6 @@ class Aedat31Reader final : public ReaderBase {
       // The packet's unused capacity, if any, follows its events.
       if (left_ == 0 && spare_ > 0) src_.skip(spare_, "a packet's unused capacity");
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

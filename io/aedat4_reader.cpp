@@ -3,8 +3,13 @@
 // packets of {int32 stream id, int32 body size, body}. A body is one LZ4 or
 // zstd frame (or raw) holding a size-prefixed flatbuffer whose identifier
 // names the packet type. Packets end where the FTAB file table begins.
+//
+// The header's file-table offset is only a hint: packets are read in order
+// from the header's end, and a table offset where there is no table (or a
+// packet) is noted and read past, so a wrong offset cannot lose events.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <map>
@@ -74,10 +79,11 @@ std::map<int32_t, std::string> stream_sections(const std::string& xml) {
 class Aedat4Reader final : public ReaderBase {
  public:
   Aedat4Reader(const std::string& path, const ReaderOptions& opts)
-      : ReaderBase(Format::Aedat4, path, opts), src_(path), unpack_(read_header()) {}
+      : ReaderBase(Format::Aedat4, path, opts), src_(path), unpack_(read_header()) {
+    check_table_hint();
+  }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       if (next_ == count_ && !next_packet()) break;
       const fb::Event* e = events_ + next_;
@@ -91,8 +97,6 @@ class Aedat4Reader final : public ReaderBase {
       if (accept(ev, where())) out[n++] = ev;
       ++next_;
     }
-    counts_.events += n;
-    return n;
   }
 
  private:
@@ -115,12 +119,7 @@ class Aedat4Reader final : public ReaderBase {
     if (!fb::VerifyIOHeaderBuffer(verifier)) src_.fail(kMagicLen + 4, "corrupt IOHeader flatbuffer");
     const fb::IOHeader* h = fb::GetIOHeader(hdr.data());
     end_ = src_.size();
-    if (h->data_table_position() >= 0) {
-      if (static_cast<uint64_t>(h->data_table_position()) > src_.size())
-        src_.fail(kMagicLen + 4, fmt::format("the header puts the file table at offset {}, past the end ({})",
-                                             h->data_table_position(), src_.size()));
-      end_ = static_cast<uint64_t>(h->data_table_position());
-    }
+    table_hint_ = h->data_table_position();
     parse_streams(h->info_node() ? h->info_node()->str() : std::string());
     switch (h->compression()) {
       case fb::CompressionType::NONE:
@@ -138,6 +137,7 @@ class Aedat4Reader final : public ReaderBase {
   void parse_streams(const std::string& xml) {
     info_.chip = "DV";
     for (auto& [id, section] : stream_sections(xml)) {
+      streams_.push_back(id);
       if (attr_value(section, "typeIdentifier") != "EVTS" || event_stream_ >= 0) continue;
       event_stream_ = id;
       std::string w = attr_value(section, "sizeX"), hgt = attr_value(section, "sizeY");
@@ -158,8 +158,16 @@ class Aedat4Reader final : public ReaderBase {
   bool next_packet() {
     for (;;) {
       next_ = count_ = 0;
-      if (src_.offset() >= end_) return false;
+      if (src_.offset() >= end_) return end_of_packets();
       packet_off_ = src_.offset();
+      if (hint_wrong_ && !plausible_packet() &&
+          (packet_off_ == static_cast<uint64_t>(table_hint_) || table_at(packet_off_))) {
+        if (packet_off_ != static_cast<uint64_t>(table_hint_))
+          counts_.notes.push_back(fmt::format("the header puts the file table at offset {}; it is at {}",
+                                              table_hint_, packet_off_));
+        end_ = packet_off_;
+        continue;
+      }
       if (end_ - packet_off_ < 8)
         src_.fail(packet_off_,
                   fmt::format("truncated: {} bytes left, a packet header needs 8", end_ - packet_off_));
@@ -168,9 +176,9 @@ class Aedat4Reader final : public ReaderBase {
       int32_t stream = le32(head), size = le32(head + 4);
       if (size <= 0 || static_cast<uint64_t>(size) > end_ - src_.offset())
         src_.fail(packet_off_, fmt::format("packet header says {} bytes but only {} remain before {} "
-                                           "(truncated file or lying header)",
+                                           "(truncated file or lying header){}",
                                            size, end_ - src_.offset(),
-                                           end_ == src_.size() ? "the end" : "the file table"));
+                                           end_ == src_.size() ? "the end" : "the file table", hint_note_));
       body_.resize(static_cast<size_t>(size));
       src_.read_exact(body_.data(), body_.size(), "a packet body");
       std::span<const uint8_t> data;
@@ -183,6 +191,10 @@ class Aedat4Reader final : public ReaderBase {
     }
   }
 
+  bool known_stream(int32_t stream) const {
+    return streams_.empty() || std::find(streams_.begin(), streams_.end(), stream) != streams_.end();
+  }
+
   // True when the packet is an event packet of the event stream.
   bool decode(int32_t stream, std::span<const uint8_t> data) {
     // Size prefix, root offset, 4-byte identifier.
@@ -193,6 +205,7 @@ class Aedat4Reader final : public ReaderBase {
     const uint8_t* buf = data.data() + 4;
     size_t len = static_cast<size_t>(le32(data.data()));
     flatbuffers::Verifier verifier = verifier_for(buf, len);
+    if (!known_stream(stream)) return unknown_stream_packet(stream, id, buf, len);
     if (id == "EVTS" && (event_stream_ < 0 || stream == event_stream_)) {
       if (!verifier.VerifyBuffer<fb::EventPacket>(nullptr))
         src_.fail(packet_off_, fmt::format("corrupt event packet flatbuffer (stream {})", stream));
@@ -200,6 +213,7 @@ class Aedat4Reader final : public ReaderBase {
       auto* elems = flatbuffers::GetRoot<fb::EventPacket>(buf)->elements();
       events_ = elems ? reinterpret_cast<const fb::Event*>(elems->Data()) : nullptr;
       count_ = elems ? elems->size() : 0;
+      event_packets_ += count_ > 0;
       return count_ > 0;
     }
     if (id == "FRME") {
@@ -221,10 +235,125 @@ class Aedat4Reader final : public ReaderBase {
     return false;
   }
 
+  // Takes the header's file-table offset when a table is there (it then
+  // ends the packets and declares the event count); else reads on past it.
+  void check_table_hint() {
+    if (table_hint_ < 0) return;
+    const auto at = static_cast<uint64_t>(table_hint_);
+    if (at >= src_.offset() && table_at(at)) {
+      end_ = at;
+      return;
+    }
+    hint_wrong_ = true;
+    if (at > src_.size()) {
+      hint_note_ = fmt::format("; the header puts the file table at offset {}, past the end ({})", at, src_.size());
+      counts_.notes.push_back(hint_note_.substr(2) + ": the file is truncated");
+    }
+  }
+
+  // After a wrong table offset: where the packets stop, and at the offset
+  // the header gives, what follows is not a packet of a known stream.
+  bool plausible_packet() {
+    auto head = src_.peek(8);
+    if (head.size() < 8) return false;
+    const int32_t stream = le32(head.data()), size = le32(head.data() + 4);
+    return (streams_.empty() ? stream >= 0 : known_stream(stream)) && size > 0 &&
+           static_cast<uint64_t>(size) <= end_ - src_.offset() - 8;
+  }
+
+  // True when a file table (an FTAB flatbuffer, compressed like the packets)
+  // fills the file from off; its element counts give the declared events.
+  bool table_at(uint64_t off) {
+    if (off > src_.size() || src_.size() - off < 12 || src_.size() - off > kMaxPacketBytes) return false;
+    const uint64_t back = src_.offset();
+    std::vector<uint8_t> raw(12);
+    src_.seek(off);
+    src_.read_exact(raw.data(), raw.size(), "the file table");
+    const uint32_t magic = static_cast<uint32_t>(le32(raw.data()));
+    const bool start_ok = unpack_.codec() == Codec::Lz4    ? magic == 0x184D2204u
+                          : unpack_.codec() == Codec::Zstd ? magic == 0xFD2FB528u
+                                                           : std::memcmp(raw.data() + 8, "FTAB", 4) == 0;
+    if (start_ok) {
+      raw.resize(src_.size() - off);
+      src_.read_exact(raw.data() + 12, raw.size() - 12, "the file table");
+    }
+    src_.seek(back);
+    std::span<const uint8_t> data;
+    try {
+      if (start_ok) data = unpack_.run(raw, kMaxPacketBytes);
+    } catch (const std::runtime_error&) {
+      return false;
+    }
+    if (data.size() < 12 || static_cast<uint64_t>(le32(data.data())) + 4 > data.size() ||
+        std::memcmp(data.data() + 8, "FTAB", 4) != 0)
+      return false;
+    flatbuffers::Verifier verifier = verifier_for(data.data() + 4, static_cast<size_t>(le32(data.data())));
+    if (!verifier.VerifyBuffer<fb::FileDataTable>(nullptr)) return false;
+    declare_events(flatbuffers::GetRoot<fb::FileDataTable>(data.data() + 4));
+    return true;
+  }
+
+  void declare_events(const fb::FileDataTable* table) {
+    if (event_stream_ < 0 || !table->table()) return;
+    uint64_t declared = 0;
+    for (const fb::FileDataDefinition* d : *table->table())
+      if (d->packet_info() && d->packet_info()->stream_id() == event_stream_ && d->num_elements() > 0)
+        declared += static_cast<uint64_t>(d->num_elements());
+    // DV's own tables leave the counts out (0): then the file declares none.
+    if (declared > 0) info_.declared_events = declared;
+  }
+
+  // A packet on a stream the header does not describe: skipped and counted;
+  // end_of_packets() fails if every event packet was one.
+  bool unknown_stream_packet(int32_t stream, const std::string& id, const uint8_t* buf, size_t len) {
+    flatbuffers::Verifier verifier = verifier_for(buf, len);
+    uint64_t n = 0;
+    if (id == "EVTS") {
+      ++unknown_event_packets_;
+      if (verifier.VerifyBuffer<fb::EventPacket>(nullptr))
+        if (auto* e = flatbuffers::GetRoot<fb::EventPacket>(buf)->elements()) n = e->size();
+    } else if (id != "FRME" && verifier.VerifyBuffer<fb::ElementsOnly>(nullptr)) {
+      if (auto* e = flatbuffers::GetRoot<fb::ElementsOnly>(buf)->elements()) n = e->size();
+    }
+    ++counts_.unknown_stream_packets;
+    counts_.unknown_stream_elements += n;
+    if (first_unknown_.empty()) {
+      first_unknown_ = fmt::format("stream {} at offset {}", stream, packet_off_);
+      first_unknown_off_ = packet_off_;
+    }
+    return false;
+  }
+
+  // The packets are over: say what was found on unknown streams, once.
+  bool end_of_packets() {
+    if (!counts_.unknown_stream_packets || unknown_reported_) return false;
+    unknown_reported_ = true;
+    if (event_packets_ == 0 && unknown_event_packets_ > 0)
+      src_.fail(first_unknown_off_,
+                fmt::format("every event packet is on a stream the header does not describe (first: {}; "
+                            "{}): no event read",
+                            first_unknown_,
+                            event_stream_ < 0 ? "the header names no event stream"
+                                              : fmt::format("the header's event stream is {}", event_stream_)));
+    counts_.notes.push_back(
+        fmt::format("{} packets ({} elements) on streams the header does not describe were skipped (first: {})",
+                    counts_.unknown_stream_packets, counts_.unknown_stream_elements, first_unknown_));
+    return false;
+  }
+
   // Declared before unpack_: read_header() sets them while unpack_ is built.
   ByteSource src_;
   uint64_t end_ = 0;  // where packets stop: the file table or the end
+  int64_t table_hint_ = -1;  // the header's file-table offset, -1 if none
+  bool hint_wrong_ = false;  // no table there: look for it where packets stop making sense
+  std::string hint_note_;    // for truncation messages: what the header said
   int32_t event_stream_ = -1;
+  std::vector<int32_t> streams_;  // the stream ids the header describes
+  uint64_t event_packets_ = 0;    // non-empty event packets of the event stream
+  uint64_t unknown_event_packets_ = 0;
+  std::string first_unknown_;  // "stream S at offset O"
+  uint64_t first_unknown_off_ = 0;
+  bool unknown_reported_ = false;
   Decompressor unpack_;
   std::vector<uint8_t> body_;
   uint64_t packet_off_ = 0;

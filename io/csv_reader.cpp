@@ -46,16 +46,13 @@ class CsvReader final : public ReaderBase {
           fmt::format("expected the header `i,t_us,x,y,p` or `t_us,x,y,p`, found `{}`", line.substr(0, 60)));
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     std::string_view line;
     while (n < out.size() && lines_.next(line)) {
       if (line.empty()) continue;
       Event e;
       if (parse_row(line, e) && accept(e, {Where::Line, lines_.line_number()})) out[n++] = e;
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

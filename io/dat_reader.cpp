@@ -33,8 +33,7 @@ class DatReader final : public ReaderBase {
     if (ts[1] != 8) src_.fail(at + 1, fmt::format("event size {} (only 8-byte events are defined)", ts[1]));
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       auto buf = src_.peek(8);
       if (buf.size() < 8) {
@@ -69,8 +68,6 @@ class DatReader final : public ReaderBase {
       }
       src_.consume(i * 8);
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

@@ -3,6 +3,7 @@
 #include <lz4frame.h>
 #include <zstd.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -25,10 +26,40 @@ Decompressor::~Decompressor() {
   if (zstd_) ZSTD_freeDStream(static_cast<ZSTD_DStream*>(zstd_));
 }
 
-void Decompressor::grow(size_t max_out) {
-  if (out_.size() >= max_out)
-    throw std::runtime_error("decompressed packet is larger than " + std::to_string(max_out) + " bytes");
-  out_.resize(std::min(max_out, out_.size() * 2));
+namespace {
+
+// The most output one input byte can give: an LZ4 match-length byte adds 255
+// bytes; a 4-byte zstd RLE block fills a whole 128 KiB block. A frame
+// cannot decompress to more than this, whatever it claims, so the buffer
+// never grows past it (plus one block of slack).
+constexpr size_t kLz4MaxRatio = 255, kZstdMaxRatio = (size_t{128} << 10) / 4;
+constexpr size_t kSlack = size_t{128} << 10;
+
+size_t output_limit(size_t in_bytes, size_t ratio, size_t max_out) {
+  return in_bytes > (max_out - kSlack) / ratio ? max_out : std::min(max_out, in_bytes * ratio + kSlack);
+}
+
+std::runtime_error too_large(const char* codec, uint64_t declared, size_t max_out) {
+  return std::runtime_error(std::string(codec) + " frame declares " + std::to_string(declared) +
+                            " decompressed bytes, more than the " + std::to_string(max_out) +
+                            " a packet may have");
+}
+
+}  // namespace
+
+void Decompressor::grow(size_t limit) {
+  if (out_.size() >= limit)
+    throw std::runtime_error("decompressed packet is larger than " + std::to_string(limit) +
+                             " bytes (the most its compressed size or the packet cap allows)");
+  out_.resize(std::min(limit, out_.size() * 2));
+}
+
+void Decompressor::reserve_declared(uint64_t declared) {
+  if (declared <= out_.size()) return;
+  // The old content is not needed: free it before taking the new block.
+  out_.clear();
+  out_.shrink_to_fit();
+  out_.resize(static_cast<size_t>(declared));
 }
 
 std::span<const uint8_t> Decompressor::run(std::span<const uint8_t> in, size_t max_out) {
@@ -46,9 +77,18 @@ std::span<const uint8_t> Decompressor::run(std::span<const uint8_t> in, size_t m
 std::span<const uint8_t> Decompressor::run_lz4(std::span<const uint8_t> in, size_t max_out) {
   auto* ctx = static_cast<LZ4F_dctx*>(lz4_);
   LZ4F_resetDecompressionContext(ctx);
-  size_t in_pos = 0, out_pos = 0;
+  // The frame header first: its content size, when given, is checked
+  // before a byte of output is allocated.
+  LZ4F_frameInfo_t frame{};
+  size_t in_pos = in.size(), out_pos = 0;
+  const size_t header = LZ4F_getFrameInfo(ctx, &frame, in.data(), &in_pos);
+  if (LZ4F_isError(header))
+    throw std::runtime_error(std::string("corrupt LZ4 data: ") + LZ4F_getErrorName(header));
+  if (frame.contentSize > max_out) throw too_large("LZ4", frame.contentSize, max_out);
+  if (frame.contentSize) reserve_declared(frame.contentSize);
+  const size_t limit = frame.contentSize ? out_.size() : output_limit(in.size(), kLz4MaxRatio, max_out);
   for (;;) {
-    if (out_pos == out_.size()) grow(max_out);
+    if (out_pos == out_.size()) grow(limit);
     size_t src = in.size() - in_pos, dst = out_.size() - out_pos;
     size_t hint = LZ4F_decompress(ctx, out_.data() + out_pos, &dst, in.data() + in_pos, &src, nullptr);
     if (LZ4F_isError(hint))
@@ -66,9 +106,16 @@ std::span<const uint8_t> Decompressor::run_zstd(std::span<const uint8_t> in, siz
   auto* ctx = static_cast<ZSTD_DStream*>(zstd_);
   ZSTD_DCtx_reset(ctx, ZSTD_reset_session_only);
   ZSTD_inBuffer src{in.data(), in.size(), 0};
+  // A declared content size is checked before a byte of output is allocated.
+  const unsigned long long declared = ZSTD_getFrameContentSize(in.data(), in.size());
+  if (declared == ZSTD_CONTENTSIZE_ERROR) throw std::runtime_error("corrupt zstd data: no zstd frame header");
+  const bool known = declared != ZSTD_CONTENTSIZE_UNKNOWN;
+  if (known && declared > max_out) throw too_large("zstd", declared, max_out);
+  if (known) reserve_declared(declared);
+  const size_t limit = known ? std::max<size_t>(out_.size(), 1) : output_limit(in.size(), kZstdMaxRatio, max_out);
   size_t out_pos = 0;
   for (;;) {
-    if (out_pos == out_.size()) grow(max_out);
+    if (out_pos == out_.size()) grow(limit);
     ZSTD_outBuffer dst{out_.data(), out_.size(), out_pos};
     size_t hint = ZSTD_decompressStream(ctx, &dst, &src);
     if (ZSTD_isError(hint))

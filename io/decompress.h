@@ -21,11 +21,15 @@ class Decompressor {
   // the library's reason for corrupt or truncated data, or for output larger
   // than max_out bytes (a lying or hostile header must not exhaust memory).
   std::span<const uint8_t> run(std::span<const uint8_t> in, size_t max_out);
+  Codec codec() const { return codec_; }
+  // Bytes the output buffer holds now (what the largest frame so far cost).
+  size_t buffer_bytes() const { return out_.capacity(); }
 
  private:
   std::span<const uint8_t> run_lz4(std::span<const uint8_t> in, size_t max_out);
   std::span<const uint8_t> run_zstd(std::span<const uint8_t> in, size_t max_out);
-  void grow(size_t max_out);
+  void grow(size_t limit);
+  void reserve_declared(uint64_t declared);
 
   Codec codec_;
   void* lz4_ = nullptr;   // LZ4F_dctx*

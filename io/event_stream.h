@@ -8,6 +8,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "common/event.h"
 
@@ -28,6 +29,9 @@ struct StreamInfo {
   uint16_t height = 0;  // sensor height in pixels
   std::string source;   // path, for messages
   std::string chip;     // e.g. "DAVIS346" when the header names it
+  // The DVS events the file says it holds, where it says (HDF5: the dataset
+  // length; AEDAT 4.0: the file table), so a caller can tell a short read.
+  std::optional<uint64_t> declared_events;
 };
 
 // A problem with the input, with where it was found: a byte offset for
@@ -64,20 +68,28 @@ struct ReaderCounts {
   uint64_t skipped_non_dvs = 0;  // APS, IMU, special, trigger, frame data
   uint64_t skipped_out_of_range = 0;
   uint64_t skipped_time_backwards = 0;
-  uint64_t skipped_invalid = 0;  // events the file itself marks invalid (AEDAT 3.1)
+  uint64_t skipped_invalid = 0;  // events the file itself marks invalid (AEDAT 3.1), or without a time base
+  // AEDAT 4.0: packets (and their elements) on a stream the header does not describe.
+  uint64_t unknown_stream_packets = 0;
+  uint64_t unknown_stream_elements = 0;
   // The non-DVS elements by kind (each also counted in skipped_non_dvs).
   uint64_t frames = 0;
   uint64_t imu_samples = 0;
   uint64_t triggers = 0;
   // Under SkipAndCount: where and why the first bad event was dropped.
   std::string first_skipped;
+  // What the reader found wrong in the file but could read around (e.g. an
+  // AEDAT 4.0 file table at a wrong offset), one line each, for reports.
+  std::vector<std::string> notes;
 };
 
 class EventReader {
  public:
   virtual ~EventReader() = default;
   // Fills out with up to out.size() events, returns how many; 0 means the
-  // end of the stream. Throws FormatError on input it cannot read.
+  // end of the stream. Throws FormatError on input it cannot read; the
+  // events decoded before the problem are handed out first, and the error
+  // comes on the next call.
   virtual size_t read(std::span<Event> out) = 0;
   virtual const StreamInfo& info() const = 0;
   virtual const ReaderCounts& counts() const = 0;
@@ -95,6 +107,11 @@ class EventWriter {
 // name only breaks ties). Throws FormatError for a missing, empty or
 // unrecognised file.
 std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOptions& opts = {});
+
+// Why the events a reader handed out, all of the stream read, are not
+// what the file holds: none at all, or fewer than it declares; "" if they
+// are. Commands stop on it unless the user allows a short input.
+std::string short_input(const EventReader& reader);
 
 // Opens a writer for format (Format::Unknown: from the file name's ending).
 std::unique_ptr<EventWriter> open_writer(const std::string& path, const StreamInfo& info,

@@ -25,13 +25,16 @@ class Evt2Reader final : public ReaderBase {
     set_size_from_file(h.width, h.height);
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       auto buf = src_.peek(4);
       if (buf.size() < 4) {
         if (!buf.empty())
           src_.fail(src_.offset(), fmt::format("truncated: the last word has {} of its 4 bytes", buf.size()));
+        if (!have_time_ && counts_.skipped_invalid)
+          src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
+                                               "time base (not EVT 2.0, or the time words are lost?)",
+                                               counts_.skipped_invalid));
         break;
       }
       const size_t words = buf.size() / 4;
@@ -40,8 +43,6 @@ class Evt2Reader final : public ReaderBase {
       for (; i < words && n < out.size(); ++i) n = word(load_le32(buf.data() + 4 * i), out, n, base + 4 * i);
       src_.consume(i * 4);
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

@@ -43,34 +43,34 @@ class Evt3Reader final : public ReaderBase {
     set_size_from_file(h.width, h.height);
   }
 
-  size_t read(std::span<Event> out) override {
+  void fill(std::span<Event> out, size_t& n) override {
     // A vector word yields up to 12 events: small requests, and what is left
     // of an earlier one, go through a staging buffer.
     if (out.size() < kMaxPerWord && staged_next_ == staged_) {
-      staged_ = decode(staging_);
-      staged_next_ = 0;
+      staged_ = staged_next_ = 0;
+      decode(staging_, staged_);
     }
-    size_t n = 0;
     if (staged_next_ < staged_) {
       n = std::min(out.size(), staged_ - staged_next_);
       std::copy_n(staging_.begin() + static_cast<long>(staged_next_), n, out.begin());
       staged_next_ += n;
     } else {
-      n = decode(out);
+      decode(out, n);
     }
-    counts_.events += n;  // counted when handed out, not when decoded
-    return n;
   }
 
  private:
   static constexpr size_t kMaxPerWord = 12;
 
-  size_t decode(std::span<Event> out) {
-    size_t n = 0;
+  void decode(std::span<Event> out, size_t& n) {
     while (n + kMaxPerWord <= out.size()) {
       auto buf = src_.peek(2);
       if (buf.size() < 2) {
         if (!buf.empty()) src_.fail(src_.offset(), "truncated: the last word has 1 of its 2 bytes");
+        if (!have_time_ && counts_.skipped_invalid)
+          src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
+                                               "time base (not EVT 3.0, or the time words are lost?)",
+                                               counts_.skipped_invalid));
         break;
       }
       const size_t words = std::min(buf.size() / 2, (out.size() - n) / kMaxPerWord);
@@ -78,7 +78,6 @@ class Evt3Reader final : public ReaderBase {
       for (size_t i = 0; i < words; ++i) n = word(load_le16(buf.data() + 2 * i), out, n, base + 2 * i);
       src_.consume(words * 2);
     }
-    return n;
   }
 
   size_t word(uint16_t w, std::span<Event> out, size_t n, uint64_t off) {

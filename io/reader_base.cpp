@@ -24,6 +24,19 @@ ReaderBase::ReaderBase(Format format, const std::string& path, const ReaderOptio
   set_size_from_file(0, 0);
 }
 
+size_t ReaderBase::read(std::span<Event> out) {
+  if (pending_) std::rethrow_exception(pending_);
+  size_t n = 0;
+  try {
+    fill(out, n);
+  } catch (const FormatError&) {
+    pending_ = std::current_exception();
+    if (n == 0) throw;
+  }
+  counts_.events += n;
+  return n;
+}
+
 void ReaderBase::set_size_from_file(uint32_t width, uint32_t height) {
   if (width > 65535 || height > 65535)
     throw FormatError(info_.source, "", fmt::format("sensor size {}x{} is not plausible", width, height));

@@ -3,6 +3,7 @@
 // applies the BadDataPolicy in one place for all formats.
 #pragma once
 #include <cstdint>
+#include <exception>
 #include <string>
 
 #include "io/event_stream.h"
@@ -22,8 +23,16 @@ class ReaderBase : public EventReader {
   ReaderBase(Format format, const std::string& path, const ReaderOptions& opts);
   const StreamInfo& info() const override { return info_; }
   const ReaderCounts& counts() const override { return counts_; }
+  // Runs fill(); when it throws FormatError partway, returns the events it
+  // decoded and rethrows the error on the next call (and every one after).
+  size_t read(std::span<Event> out) final;
 
  protected:
+  // Decodes up to out.size() events into out[n...], advancing n as it goes,
+  // so that an exception leaves n counting the events already decoded.
+  // Leaving n as it was means the end of the stream.
+  virtual void fill(std::span<Event> out, size_t& n) = 0;
+
   // Sets the sensor size from the file unless the options override it.
   void set_size_from_file(uint32_t width, uint32_t height);
 
@@ -49,6 +58,7 @@ class ReaderBase : public EventReader {
   bool reject_time(const Event& e, Where w);
   void note_skip(Where w, const std::string& why);
 
+  std::exception_ptr pending_;  // the error that ended the stream, once delivered events are out
   bool check_range_ = false;
   int64_t last_t_ = INT64_MIN;
 };

@@ -49,8 +49,7 @@ class RpgTextReader final : public ReaderBase {
     }
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     if (has_pending_ && !out.empty()) {
       has_pending_ = false;
       Event e;
@@ -62,8 +61,6 @@ class RpgTextReader final : public ReaderBase {
       Event e;
       if (parse(line, e)) out[n++] = e;
     }
-    counts_.events += n;
-    return n;
   }
 
  private:

@@ -6,8 +6,10 @@
 #include <zstd.h>
 
 #include <cstring>
+#include <tuple>
 
 #include "io/aedat4_generated.h"
+#include "io/decompress.h"
 #include "tests/io/io_test_util.h"
 
 namespace edflow::io {
@@ -154,15 +156,137 @@ TEST(Aedat4, WrongMagic) {
   EXPECT_NE(error_of(dir.file("m.aedat4"), o).find("offset 0: wrong magic"), std::string::npos);
 }
 
+// A cut file: the events of the packets before the cut, then an error that
+// names the cut and the file table the header promised.
 TEST(Aedat4, TruncatedRealFileNamesTheMissingFileTable) {
   test::TempDir dir;
   std::string bytes = test::read_bytes(shared("data/davis346-sample.aedat4"));
   test::write_bytes(dir.file("cut.aedat4"), bytes.substr(0, bytes.size() / 2));
-  std::string err = error_of(dir.file("cut.aedat4"));
-  EXPECT_NE(err.find("offset 18: the header puts the file table at offset 428314, past the end (214683)"),
+  auto r = open_reader(dir.file("cut.aedat4"));
+  std::vector<Event> buf(1 << 16);
+  size_t got = 0;
+  std::string err = "no error";
+  try {
+    while (size_t n = r->read(buf)) got += n;
+  } catch (const FormatError& e) {
+    err = e.what();
+  }
+  EXPECT_GT(got, 3000u);
+  EXPECT_LT(got, 6676u);
+  EXPECT_NE(err.find("(truncated file or lying header); the header puts the file table at offset 428314, "
+                     "past the end (214683)"),
             std::string::npos)
       << err;
 }
+
+// The header's file-table offset rewritten to the header's end: was 0 of
+// 6,676 events with exit 0. The offset is a hint; packets are read in order.
+TEST(Aedat4, WrongFileTableOffsetLosesNoEvent) {
+  test::TempDir dir;
+  std::string bytes = test::read_bytes(shared("data/davis346-sample.aedat4"));
+  int32_t len = 0;
+  std::memcpy(&len, bytes.data() + 14, 4);
+  const auto* h = fb::GetIOHeader(bytes.data() + 18);
+  const uint8_t* field = reinterpret_cast<const flatbuffers::Table*>(h)->GetAddressOf(
+      fb::IOHeader::VT_DATA_TABLE_POSITION);
+  ASSERT_NE(field, nullptr);
+  const int64_t header_end = 18 + len;
+  std::memcpy(bytes.data() + (field - reinterpret_cast<const uint8_t*>(bytes.data())), &header_end, 8);
+  test::write_bytes(dir.file("w.aedat4"), bytes);
+  auto r = open_reader(dir.file("w.aedat4"));
+  EXPECT_EQ(test::read_all(*r).size(), 6676u);
+  ASSERT_EQ(r->counts().notes.size(), 1u);
+  EXPECT_EQ(r->counts().notes[0], "the header puts the file table at offset 3122; it is at 428314");
+  EXPECT_EQ(short_input(*r), "");
+}
+
+// An LZ4 file table listing packets of stream 0 with their element counts.
+std::string file_table(const std::vector<int64_t>& counts) {
+  flatbuffers::FlatBufferBuilder b;
+  std::vector<flatbuffers::Offset<fb::FileDataDefinition>> defs;
+  for (int64_t n : counts) {
+    fb::PacketHeader head(0, 0);
+    defs.push_back(fb::CreateFileDataDefinition(b, 0, &head, n, 0, 0));
+  }
+  b.FinishSizePrefixed(fb::CreateFileDataTableDirect(b, &defs), "FTAB");
+  std::string out(LZ4F_compressFrameBound(b.GetSize(), nullptr), '\0');
+  out.resize(LZ4F_compressFrame(out.data(), out.size(), b.GetBufferPointer(), b.GetSize(), nullptr));
+  return out;
+}
+
+// The emlb table counts its elements, the sample's leaves them out (0); a
+// stream with fewer events than its table declares is short.
+TEST(Aedat4, FileTableDeclaresTheEventCount) {
+  auto r = open_reader(shared("data/davis346-emlb-demo01.aedat4"));
+  EXPECT_EQ(r->info().declared_events, 319512u);
+  r = open_reader(shared("data/davis346-sample.aedat4"));
+  EXPECT_FALSE(r->info().declared_events.has_value());
+  EXPECT_TRUE(r->counts().notes.empty());
+  test::TempDir dir;
+  Crafted f;
+  f.add(ramp(5));
+  f.trailer = file_table({10});
+  test::write_bytes(dir.file("d.aedat4"), f.bytes(true));
+  r = open_reader(dir.file("d.aedat4"));
+  EXPECT_EQ(r->info().declared_events, 10u);
+  EXPECT_EQ(test::read_all(*r).size(), 5u);
+  EXPECT_EQ(short_input(*r), dir.file("d.aedat4") + ": read 5 of the 10 events the file declares (nothing skipped)");
+}
+
+// Event packets only on a stream the header does not describe: was "0
+// events", exit 0. With the described stream present they are skipped and
+// counted.
+TEST(Aedat4, PacketsOnAnUnknownStream) {
+  test::TempDir dir;
+  Crafted f;
+  f.add(ramp(5));
+  f.packets[0].replace(0, 4, Crafted::header(7, 0).substr(0, 4));
+  std::string bytes = f.bytes();
+  test::write_bytes(dir.file("u.aedat4"), bytes);
+  const size_t at = bytes.size() - f.packets[0].size();
+  std::string err = error_of(dir.file("u.aedat4"));
+  EXPECT_NE(err.find(fmt::format("offset {}: every event packet is on a stream the header does not describe "
+                                 "(first: stream 7 at offset {}; the header's event stream is 0)",
+                                 at, at)),
+            std::string::npos)
+      << err;
+  f.add(ramp(3, 9000));
+  test::write_bytes(dir.file("k.aedat4"), f.bytes());
+  auto r = open_reader(dir.file("k.aedat4"));
+  EXPECT_EQ(test::read_all(*r).size(), 3u);
+  EXPECT_EQ(r->counts().unknown_stream_packets, 1u);
+  EXPECT_EQ(r->counts().unknown_stream_elements, 5u);
+  ASSERT_EQ(r->counts().notes.size(), 1u);
+  EXPECT_NE(r->counts().notes[0].find("1 packets (5 elements) on streams the header does not describe"),
+            std::string::npos);
+}
+
+// A frame that declares more than the cap is refused before its buffer is
+// allocated (the issue: 408 MB taken before the 256 MiB cap refused it).
+TEST(Decompressor, DeclaredSizeIsCheckedBeforeAllocating) {
+  const std::string zeros(4 << 20, '\0');
+  LZ4F_preferences_t prefs{};
+  prefs.frameInfo.contentSize = zeros.size();
+  std::vector<uint8_t> lz4(LZ4F_compressFrameBound(zeros.size(), &prefs));
+  lz4.resize(LZ4F_compressFrame(lz4.data(), lz4.size(), zeros.data(), zeros.size(), &prefs));
+  std::vector<uint8_t> zstd(ZSTD_compressBound(zeros.size()));
+  zstd.resize(ZSTD_compress(zstd.data(), zstd.size(), zeros.data(), zeros.size(), 3));
+  for (auto [codec, frame, name] : {std::tuple{Codec::Lz4, &lz4, "LZ4"}, std::tuple{Codec::Zstd, &zstd, "zstd"}}) {
+    Decompressor d(codec);
+    try {
+      d.run(*frame, size_t{1} << 20);
+      ADD_FAILURE() << name << ": no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), fmt::format("{} frame declares 4194304 decompressed bytes, more than "
+                                                   "the 1048576 a packet may have", name));
+    }
+    EXPECT_LE(d.buffer_bytes(), size_t{64} << 10) << name;
+    // Under the cap it decodes, into a buffer of the declared size.
+    EXPECT_EQ(d.run(*frame, size_t{8} << 20).size(), zeros.size()) << name;
+    EXPECT_EQ(d.buffer_bytes(), zeros.size()) << name;
+  }
+}
+
 
 TEST(Aedat4, TruncatedPacketReportsItsOffset) {
   test::TempDir dir;
