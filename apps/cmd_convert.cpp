@@ -21,7 +21,7 @@ using edflow::Event;
 struct ConvertArgs {
   std::string in, out, format, in_format, chip, crop, rate_mode = "drop";
   uint16_t width = 0, height = 0, out_width = 0, out_height = 0;
-  bool skip_bad = false, scale = false;
+  bool skip_bad = false, scale = false, allow_short = false;
   double from_s = 0, to_s = -1, time_scale = 1, rate_cap = 0;
 };
 
@@ -77,6 +77,13 @@ int run(const ConvertArgs& a) {
         "{} dropped and {} delayed by the rate cap\n",
         r.before_window, r.outside_crop, r.outside_sensor, r.rate_dropped, r.rate_delayed);
   }
+  std::string why = short_input(*reader);
+  if (why.empty() && written == 0) why = fmt::format("{}: no event written (the filter kept none)", a.out);
+  if (!why.empty()) {
+    std::cerr << "edflow-vp convert: " << (a.allow_short ? "warning: " : "error: ") << why
+              << (a.allow_short ? "\n" : " (--allow-short accepts it)\n");
+    if (!a.allow_short) return 1;
+  }
   return 0;
 }
 
@@ -92,6 +99,8 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--width", a->width, "input sensor width (overrides the file)");
       sub.add_option("--height", a->height, "input sensor height (overrides the file)");
       sub.add_flag("--skip-bad", a->skip_bad, "drop and count bad events instead of stopping");
+      sub.add_flag("--allow-short", a->allow_short,
+                   "exit 0 for an input with no event, or fewer than it declares (default: exit 1)");
       sub.add_option("--from", a->from_s, "window start, seconds after the first event")
           ->check(CLI::NonNegativeNumber);
       sub.add_option("--to", a->to_s, "window end (exclusive), seconds after the first event")

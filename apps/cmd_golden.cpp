@@ -33,6 +33,7 @@ struct GoldenArgs {
   uint32_t sfast_register = 0, abmof_register = 0;
   bool json = false;
   bool keep_time = false;  // do not rebase timestamps to the first event
+  bool allow_short = false;  // an input with no event, or fewer than declared, is fine
   std::string sensor;      // WxH the IPs are built for (default the DAVIS346)
   std::vector<std::string> sets;  // name=value of the untimed SFAST/ABMOF parameters
 };
@@ -154,6 +155,11 @@ int run(const GoldenArgs& a) {
   json j = report(a, cfg, *ref, t);
   if (a.json) std::cout << j.dump(2) << "\n";
   else print_text(j);
+  if (std::string why = edflow::io::short_input(*reader); !why.empty()) {
+    std::cerr << "edflow-vp golden: " << (a.allow_short ? "warning: " : "error: ") << why
+              << (a.allow_short ? "\n" : " (--allow-short accepts it)\n");
+    if (!a.allow_short) return 1;
+  }
   return 0;
 }
 
@@ -176,6 +182,8 @@ const edflow::app::RegisterCommand reg{
       sub.add_flag("--keep-time", a->keep_time,
                    "use the file's timestamps as they are (default: relative to the first event, as "
                    "the golden files)");
+      sub.add_flag("--allow-short", a->allow_short,
+                   "exit 0 for an input with no event, or fewer than it declares (default: exit 1)");
       return [a] { return run(*a); };
     }};
 

@@ -22,11 +22,17 @@ using edflow::Event;
 struct InspectArgs {
   std::string file, format, chip;
   uint16_t width = 0, height = 0;
-  bool json = false, strict = false;
+  bool json = false, strict = false, allow_short = false;
 };
 
-std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s) {
+// error: what stopped the reading (a cut or corrupt file), after the
+// events before it were counted.
+std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s, const std::string& error) {
   std::vector<std::string> out;
+  if (!error.empty()) out.push_back(fmt::format("reading stopped after {} events: {}", s.events, error));
+  for (const auto& note : c.notes) out.push_back(note);
+  if (c.unknown_stream_packets && c.notes.empty())
+    out.push_back(fmt::format("{} packets on streams the header does not describe", c.unknown_stream_packets));
   if (c.skipped_time_backwards)
     out.push_back(fmt::format("{} events with timestamps going backwards", c.skipped_time_backwards));
   if (c.skipped_out_of_range)
@@ -65,11 +71,12 @@ nlohmann::json to_json(const InspectArgs& a, const StreamInfo& info, const Reade
             {"time_backwards", c.skipped_time_backwards},
             {"out_of_range", c.skipped_out_of_range},
             {"invalid", c.skipped_invalid}}},
-          {"anomalies", anomalies(c, s)},
+          {"anomalies", anomalies(c, s, error)},
           {"error", error}};
 }
 
-void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts& c, const StreamStats& s) {
+void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts& c, const StreamStats& s,
+                const std::string& error) {
   fmt::print("file:       {}\n", a.file);
   fmt::print("format:     {}{}\n", to_string(info.format), info.chip.empty() ? "" : " (" + info.chip + ")");
   if (info.width)
@@ -87,7 +94,7 @@ void print_text(const InspectArgs& a, const StreamInfo& info, const ReaderCounts
   if (c.skipped_non_dvs)
     fmt::print("other data: {} skipped ({} frames, {} IMU samples, {} triggers)\n", c.skipped_non_dvs,
                c.frames, c.imu_samples, c.triggers);
-  auto list = anomalies(c, s);
+  auto list = anomalies(c, s, error);
   fmt::print("anomalies:{}\n", list.empty() ? "  none" : "");
   for (auto& line : list) fmt::print("  - {}\n", line);
 }
@@ -102,9 +109,9 @@ int run(const InspectArgs& a) {
   if (a.height) opts.height = a.height;
   auto reader = open_reader(a.file, opts);
   StreamStats stats;
-  // A reader that throws loses its current batch: in strict mode read one
-  // event at a time, so the report covers everything before the problem.
-  std::vector<Event> batch(a.strict ? 1 : 1 << 16);
+  // A reader hands out the events before a problem, then throws: the
+  // report covers everything before it.
+  std::vector<Event> batch(1 << 16);
   std::string error;
   try {
     while (size_t n = reader->read(batch)) stats.add(std::span<const Event>(batch).first(n));
@@ -114,9 +121,13 @@ int run(const InspectArgs& a) {
   if (a.json)
     std::cout << to_json(a, reader->info(), reader->counts(), stats, error).dump(2) << "\n";
   else
-    print_text(a, reader->info(), reader->counts(), stats);
+    print_text(a, reader->info(), reader->counts(), stats, error);
   if (!error.empty()) {
     std::cerr << "edflow-vp inspect: stopped: " << error << "\n";
+    return 1;
+  }
+  if (std::string why = short_input(*reader); !why.empty() && !a.allow_short) {
+    std::cerr << "edflow-vp inspect: " << why << " (--allow-short accepts it)\n";
     return 1;
   }
   return 0;
@@ -133,6 +144,8 @@ const edflow::app::RegisterCommand reg{
       sub.add_option("--height", a->height, "sensor height in pixels (overrides the file)");
       sub.add_flag("--json", a->json, "print a JSON report instead of text");
       sub.add_flag("--strict", a->strict, "stop at the first bad event instead of counting them");
+      sub.add_flag("--allow-short", a->allow_short,
+                   "exit 0 for a file with no event, or fewer than it declares (default: exit 1)");
       return [a] { return run(*a); };
     }};
 

@@ -23,6 +23,7 @@ struct RunOptions {
   std::string platform = "davis346zynq";
   std::string crop;
   bool quiet = false;
+  bool allow_short = false;  // --allow-short: an input with no event, or fewer than declared, is fine
   bool power = false;  // --power: add the power/resource section (power/)
   std::string power_profile = "xc7z100-1";
   std::string power_timeline;     // --power-timeline: power per window of simulated time, CSV
@@ -116,6 +117,8 @@ std::function<int()> setup(CLI::App& sub) {
                  "window length for --power-timeline, us of simulated time (default 1000)")
       ->needs(timeline_option);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
+  sub.add_flag("--allow-short", o->allow_short,
+               "exit 0 for an input with no event, or fewer than it declares (default: exit 1)");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
       throw std::invalid_argument("give --input FILE or --generate PATTERN");
@@ -157,6 +160,11 @@ std::function<int()> setup(CLI::App& sub) {
     if (!result.ok) {
       std::cerr << "edflow-vp: error: " << result.error << "\n";
       return 1;
+    }
+    if (!result.short_input.empty()) {  // the report is written: the run is not lost
+      std::cerr << "edflow-vp: " << (o->allow_short ? "warning: " : "error: ") << result.short_input
+                << (o->allow_short ? "\n" : " (--allow-short accepts it)\n");
+      if (!o->allow_short) return 1;
     }
     return result.report["run"]["status"] == "interrupted" ? 130 : 0;
   };

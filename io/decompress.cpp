@@ -4,12 +4,14 @@
 #include <zstd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace edflow::io {
 
-Decompressor::Decompressor(Codec codec) : codec_(codec), out_(size_t{1} << 16) {
+Decompressor::Decompressor(Codec codec) : codec_(codec) {
+  resize(size_t{1} << 16);
   if (codec_ == Codec::Lz4) {
     LZ4F_dctx* ctx = nullptr;
     if (LZ4F_isError(LZ4F_createDecompressionContext(&ctx, LZ4F_VERSION)))
@@ -24,6 +26,14 @@ Decompressor::Decompressor(Codec codec) : codec_(codec), out_(size_t{1} << 16) {
 Decompressor::~Decompressor() {
   if (lz4_) LZ4F_freeDecompressionContext(static_cast<LZ4F_dctx*>(lz4_));
   if (zstd_) ZSTD_freeDStream(static_cast<ZSTD_DStream*>(zstd_));
+  std::free(out_);
+}
+
+void Decompressor::resize(size_t bytes) {
+  auto* p = static_cast<uint8_t*>(std::realloc(out_, bytes));
+  if (!p) throw std::runtime_error("out of memory for a " + std::to_string(bytes) + "-byte packet");
+  out_ = p;
+  out_size_ = bytes;
 }
 
 namespace {
@@ -48,18 +58,19 @@ std::runtime_error too_large(const char* codec, uint64_t declared, size_t max_ou
 }  // namespace
 
 void Decompressor::grow(size_t limit) {
-  if (out_.size() >= limit)
+  if (out_size_ >= limit)
     throw std::runtime_error("decompressed packet is larger than " + std::to_string(limit) +
                              " bytes (the most its compressed size or the packet cap allows)");
-  out_.resize(std::min(limit, out_.size() * 2));
+  resize(std::min(limit, out_size_ * 2));
 }
 
 void Decompressor::reserve_declared(uint64_t declared) {
-  if (declared <= out_.size()) return;
+  if (declared <= out_size_) return;
   // The old content is not needed: free it before taking the new block.
-  out_.clear();
-  out_.shrink_to_fit();
-  out_.resize(static_cast<size_t>(declared));
+  std::free(out_);
+  out_ = nullptr;
+  out_size_ = 0;
+  resize(static_cast<size_t>(declared));
 }
 
 std::span<const uint8_t> Decompressor::run(std::span<const uint8_t> in, size_t max_out) {
@@ -86,11 +97,11 @@ std::span<const uint8_t> Decompressor::run_lz4(std::span<const uint8_t> in, size
     throw std::runtime_error(std::string("corrupt LZ4 data: ") + LZ4F_getErrorName(header));
   if (frame.contentSize > max_out) throw too_large("LZ4", frame.contentSize, max_out);
   if (frame.contentSize) reserve_declared(frame.contentSize);
-  const size_t limit = frame.contentSize ? out_.size() : output_limit(in.size(), kLz4MaxRatio, max_out);
+  const size_t limit = frame.contentSize ? out_size_ : output_limit(in.size(), kLz4MaxRatio, max_out);
   for (;;) {
-    if (out_pos == out_.size()) grow(limit);
-    size_t src = in.size() - in_pos, dst = out_.size() - out_pos;
-    size_t hint = LZ4F_decompress(ctx, out_.data() + out_pos, &dst, in.data() + in_pos, &src, nullptr);
+    if (out_pos == out_size_) grow(limit);
+    size_t src = in.size() - in_pos, dst = out_size_ - out_pos;
+    size_t hint = LZ4F_decompress(ctx, out_ + out_pos, &dst, in.data() + in_pos, &src, nullptr);
     if (LZ4F_isError(hint))
       throw std::runtime_error(std::string("corrupt LZ4 data: ") + LZ4F_getErrorName(hint));
     in_pos += src;
@@ -99,7 +110,7 @@ std::span<const uint8_t> Decompressor::run_lz4(std::span<const uint8_t> in, size
     if (in_pos == in.size() && dst == 0) throw std::runtime_error("truncated LZ4 frame");
   }
   if (in_pos != in.size()) throw std::runtime_error("bytes after the end of the LZ4 frame");
-  return {out_.data(), out_pos};
+  return {out_, out_pos};
 }
 
 std::span<const uint8_t> Decompressor::run_zstd(std::span<const uint8_t> in, size_t max_out) {
@@ -112,22 +123,22 @@ std::span<const uint8_t> Decompressor::run_zstd(std::span<const uint8_t> in, siz
   const bool known = declared != ZSTD_CONTENTSIZE_UNKNOWN;
   if (known && declared > max_out) throw too_large("zstd", declared, max_out);
   if (known) reserve_declared(declared);
-  const size_t limit = known ? std::max<size_t>(out_.size(), 1) : output_limit(in.size(), kZstdMaxRatio, max_out);
+  const size_t limit = known ? std::max<size_t>(out_size_, 1) : output_limit(in.size(), kZstdMaxRatio, max_out);
   size_t out_pos = 0;
   for (;;) {
-    if (out_pos == out_.size()) grow(limit);
-    ZSTD_outBuffer dst{out_.data(), out_.size(), out_pos};
+    if (out_pos == out_size_) grow(limit);
+    ZSTD_outBuffer dst{out_, out_size_, out_pos};
     size_t hint = ZSTD_decompressStream(ctx, &dst, &src);
     if (ZSTD_isError(hint))
       throw std::runtime_error(std::string("corrupt zstd data: ") + ZSTD_getErrorName(hint));
     bool progressed = dst.pos > out_pos;
     out_pos = dst.pos;
     if (hint == 0) break;  // frame complete
-    if (src.pos == src.size && !progressed && out_pos < out_.size())
+    if (src.pos == src.size && !progressed && out_pos < out_size_)
       throw std::runtime_error("truncated zstd frame");
   }
   if (src.pos != src.size) throw std::runtime_error("bytes after the end of the zstd frame");
-  return {out_.data(), out_pos};
+  return {out_, out_pos};
 }
 
 }  // namespace edflow::io

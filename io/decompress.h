@@ -4,7 +4,6 @@
 #pragma once
 #include <cstdint>
 #include <span>
-#include <vector>
 
 namespace edflow::io {
 
@@ -23,18 +22,23 @@ class Decompressor {
   std::span<const uint8_t> run(std::span<const uint8_t> in, size_t max_out);
   Codec codec() const { return codec_; }
   // Bytes the output buffer holds now (what the largest frame so far cost).
-  size_t buffer_bytes() const { return out_.capacity(); }
+  size_t buffer_bytes() const { return out_size_; }
 
  private:
   std::span<const uint8_t> run_lz4(std::span<const uint8_t> in, size_t max_out);
   std::span<const uint8_t> run_zstd(std::span<const uint8_t> in, size_t max_out);
   void grow(size_t limit);
   void reserve_declared(uint64_t declared);
+  void resize(size_t bytes);
 
   Codec codec_;
   void* lz4_ = nullptr;   // LZ4F_dctx*
   void* zstd_ = nullptr;  // ZSTD_DStream*
-  std::vector<uint8_t> out_;
+  // malloc'd, not a vector: realloc moves a large block by remapping its
+  // pages (no old + new copy at the peak) and leaves new pages untouched
+  // until the frame writes them.
+  uint8_t* out_ = nullptr;
+  size_t out_size_ = 0;
 };
 
 }  // namespace edflow::io

@@ -31,10 +31,10 @@ class Evt2Reader final : public ReaderBase {
       if (buf.size() < 4) {
         if (!buf.empty())
           src_.fail(src_.offset(), fmt::format("truncated: the last word has {} of its 4 bytes", buf.size()));
-        if (!have_time_ && counts_.skipped_invalid)
+        if (!have_time_ && untimed_)
           src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
                                                "time base (not EVT 2.0, or the time words are lost?)",
-                                               counts_.skipped_invalid));
+                                               untimed_));
         break;
       }
       const size_t words = buf.size() / 4;
@@ -52,6 +52,7 @@ class Evt2Reader final : public ReaderBase {
       case 0x1: {
         if (!have_time_) {
           ++counts_.skipped_invalid;
+          ++untimed_;
           return n;
         }
         const Event e{epoch_ + (static_cast<int64_t>(high_) << 6) + ((w >> 22) & 0x3F),
@@ -89,6 +90,7 @@ class Evt2Reader final : public ReaderBase {
   ByteSource src_;
   uint32_t high_ = 0;
   bool have_time_ = false;
+  uint64_t untimed_ = 0;  // CD events before the first EVT_TIME_HIGH
   int64_t epoch_ = 0;
 };
 

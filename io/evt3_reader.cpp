@@ -67,10 +67,10 @@ class Evt3Reader final : public ReaderBase {
       auto buf = src_.peek(2);
       if (buf.size() < 2) {
         if (!buf.empty()) src_.fail(src_.offset(), "truncated: the last word has 1 of its 2 bytes");
-        if (!have_time_ && counts_.skipped_invalid)
+        if (!have_time_ && untimed_)
           src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
                                                "time base (not EVT 3.0, or the time words are lost?)",
-                                               counts_.skipped_invalid));
+                                               untimed_));
         break;
       }
       const size_t words = std::min(buf.size() / 2, (out.size() - n) / kMaxPerWord);
@@ -137,6 +137,7 @@ class Evt3Reader final : public ReaderBase {
     // Before the first EVT_TIME_HIGH and EVT_ADDR_Y an event has no time or row.
     if (!have_time_ || !have_y_) [[unlikely]] {
       ++counts_.skipped_invalid;
+      untimed_ += !have_time_;
       return n;
     }
     const Event e{time_, x, y_, p};
@@ -145,6 +146,7 @@ class Evt3Reader final : public ReaderBase {
   }
 
   ByteSource src_;
+  uint64_t untimed_ = 0;  // CD events before the first EVT_TIME_HIGH
   uint16_t y_ = 0, base_x_ = 0, high_ = 0;
   uint8_t pol_ = 0;
   bool have_y_ = false, have_time_ = false;

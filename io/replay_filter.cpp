@@ -58,10 +58,19 @@ ReplayFilter::ReplayFilter(std::unique_ptr<EventReader> inner, const ReplayOptio
 }
 
 size_t ReplayFilter::read(std::span<Event> out) {
+  if (pending_) std::rethrow_exception(pending_);
   size_t n = 0;
   while (n < out.size() && !done_) {
     if (next_ == filled_) {
-      filled_ = inner_->read(batch_);
+      // As the readers do: the events already passed go out first, the
+      // error that ended the input comes on the next call.
+      try {
+        filled_ = inner_->read(batch_);
+      } catch (const FormatError&) {
+        pending_ = std::current_exception();
+        if (n == 0) throw;
+        filled_ = 0;
+      }
       next_ = 0;
       if (filled_ == 0) break;
     }

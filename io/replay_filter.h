@@ -24,6 +24,7 @@
 // Every dropped or delayed event is counted in ReplayCounts by reason.
 #pragma once
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <optional>
 #include <string>
@@ -84,6 +85,7 @@ class ReplayFilter final : public EventReader {
   ReplayOptions opts_;
   StreamInfo info_;
   ReplayCounts counts_;
+  std::exception_ptr pending_;  // the input's error, once the events before it are out
   std::vector<Event> batch_;
   size_t next_ = 0, filled_ = 0;
   bool started_ = false, done_ = false;

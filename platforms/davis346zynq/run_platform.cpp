@@ -207,6 +207,8 @@ RunResult run_platform(const RunRequest& req) {
     result.ok = false;
     result.error = outcome.deadlock_message();
   }
+  if (result.ok && !in.interrupted && req.generate.empty() && !sd_holds_input)
+    result.short_input = io::short_input(*reader);
   return result;
 }
 

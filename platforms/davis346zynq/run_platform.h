@@ -44,6 +44,7 @@ struct RunResult {
   nlohmann::json report;
   bool ok = true;          // false: deadlock or input error
   std::string error;       // one line, when !ok
+  std::string short_input;  // the recording gave no event or fewer than it declares (io::short_input)
   sim::WindowedStats windows;  // the bucketed counters, when stat_windows was given
 };
 

@@ -19,3 +19,8 @@ foreach(t io_test_hdf5 io_test_hdf5_hostile)
     target_link_libraries(${t} PRIVATE PkgConfig::EDFLOW_HDF5)
   endif()
 endforeach()
+# The commands' answer to an input with no event or cut short.
+if(TARGET edflow-vp)
+  add_test(NAME io_short_input_commands
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/short_input_commands.sh $<TARGET_FILE:edflow-vp> ${EDFLOW_SHARED_DIR})
+endif()

@@ -149,7 +149,8 @@ TEST(Hdf5Hostile, DatasetsNeverWrittenOrCut) {
   const std::string bytes = test::read_bytes(dir.file("c.h5"));
   test::write_bytes(dir.file("cut.h5"), bytes.substr(0, bytes.size() - 1000));
   const std::string err = error_of(dir.file("cut.h5"));
-  EXPECT_NE(err.find("truncated: 9"), std::string::npos) << err;
+  EXPECT_NE(err.find("truncated: "), std::string::npos) << err;
+  EXPECT_NE(err.find("bytes, the HDF5 superblock says"), std::string::npos) << err;
 }
 
 TEST(Hdf5Hostile, DeclaresItsEventCount) {

@@ -7,6 +7,7 @@
 
 #include <cstring>
 
+#include "io/replay_filter.h"
 #include "tests/io/io_test_util.h"
 
 namespace edflow::io {
@@ -94,6 +95,25 @@ TEST(ShortReads, AedatTwoCutAfter3350Events) {
                                        header + 3350 * 8)),
             std::string::npos)
       << got.error;
+}
+
+// The replay filter (run, convert) passes the events before a cut on too.
+TEST(ShortReads, ReplayFilterKeepsTheEventsBeforeACut) {
+  test::TempDir dir;
+  StreamInfo info;
+  info.width = 346;
+  info.height = 260;
+  auto w = open_writer(dir.file("a.aedat"), info, Format::Aedat2);
+  w->write(ramp(5000));
+  w->close();
+  const std::string bytes = test::read_bytes(dir.file("a.aedat"));
+  test::write_bytes(dir.file("cut.aedat"), bytes.substr(0, bytes.size() - 3));
+  ReplayOptions window;
+  window.from_us = 7;  // not the plain path's first batch only
+  ReplayFilter f(open_reader(dir.file("cut.aedat")), window);
+  UntilError got = read_until_error(f, 1 << 16);
+  EXPECT_EQ(got.events.size(), 4998u);  // 5000, less the one before the window and the cut one
+  EXPECT_NE(got.error.find("truncated"), std::string::npos) << got.error;
 }
 
 template <typename T>
