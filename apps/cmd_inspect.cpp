@@ -32,7 +32,8 @@ std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s, 
   if (!error.empty()) out.push_back(fmt::format("reading stopped after {} events: {}", s.events, error));
   for (const auto& note : c.notes) out.push_back(note);
   if (c.unknown_stream_packets && c.notes.empty())
-    out.push_back(fmt::format("{} packets on streams the header does not describe", c.unknown_stream_packets));
+    out.push_back(
+        fmt::format("{} packets on streams the header does not describe", c.unknown_stream_packets));
   if (c.skipped_time_backwards)
     out.push_back(fmt::format("{} events with timestamps going backwards", c.skipped_time_backwards));
   if (c.skipped_out_of_range)

@@ -246,7 +246,8 @@ class Aedat4Reader final : public ReaderBase {
     }
     hint_wrong_ = true;
     if (at > src_.size()) {
-      hint_note_ = fmt::format("; the header puts the file table at offset {}, past the end ({})", at, src_.size());
+      hint_note_ =
+          fmt::format("; the header puts the file table at offset {}, past the end ({})", at, src_.size());
       counts_.notes.push_back(hint_note_.substr(2) + ": the file is truncated");
     }
   }
@@ -329,15 +330,16 @@ class Aedat4Reader final : public ReaderBase {
     if (!counts_.unknown_stream_packets || unknown_reported_) return false;
     unknown_reported_ = true;
     if (event_packets_ == 0 && unknown_event_packets_ > 0)
-      src_.fail(first_unknown_off_,
-                fmt::format("every event packet is on a stream the header does not describe (first: {}; "
-                            "{}): no event read",
-                            first_unknown_,
-                            event_stream_ < 0 ? "the header names no event stream"
-                                              : fmt::format("the header's event stream is {}", event_stream_)));
-    counts_.notes.push_back(
-        fmt::format("{} packets ({} elements) on streams the header does not describe were skipped (first: {})",
-                    counts_.unknown_stream_packets, counts_.unknown_stream_elements, first_unknown_));
+      src_.fail(
+          first_unknown_off_,
+          fmt::format("every event packet is on a stream the header does not describe (first: {}; "
+                      "{}): no event read",
+                      first_unknown_,
+                      event_stream_ < 0 ? "the header names no event stream"
+                                        : fmt::format("the header's event stream is {}", event_stream_)));
+    counts_.notes.push_back(fmt::format(
+        "{} packets ({} elements) on streams the header does not describe were skipped (first: {})",
+        counts_.unknown_stream_packets, counts_.unknown_stream_elements, first_unknown_));
     return false;
   }
 

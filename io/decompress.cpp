@@ -123,7 +123,8 @@ std::span<const uint8_t> Decompressor::run_zstd(std::span<const uint8_t> in, siz
   const bool known = declared != ZSTD_CONTENTSIZE_UNKNOWN;
   if (known && declared > max_out) throw too_large("zstd", declared, max_out);
   if (known) reserve_declared(declared);
-  const size_t limit = known ? std::max<size_t>(out_size_, 1) : output_limit(in.size(), kZstdMaxRatio, max_out);
+  const size_t limit =
+      known ? std::max<size_t>(out_size_, 1) : output_limit(in.size(), kZstdMaxRatio, max_out);
   size_t out_pos = 0;
   for (;;) {
     if (out_pos == out_size_) grow(limit);

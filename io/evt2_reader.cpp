@@ -32,9 +32,10 @@ class Evt2Reader final : public ReaderBase {
         if (!buf.empty())
           src_.fail(src_.offset(), fmt::format("truncated: the last word has {} of its 4 bytes", buf.size()));
         if (!have_time_ && untimed_)
-          src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
-                                               "time base (not EVT 2.0, or the time words are lost?)",
-                                               untimed_));
+          src_.fail(src_.offset(),
+                    fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
+                                "time base (not EVT 2.0, or the time words are lost?)",
+                                untimed_));
         break;
       }
       const size_t words = buf.size() / 4;

@@ -68,9 +68,10 @@ class Evt3Reader final : public ReaderBase {
       if (buf.size() < 2) {
         if (!buf.empty()) src_.fail(src_.offset(), "truncated: the last word has 1 of its 2 bytes");
         if (!have_time_ && untimed_)
-          src_.fail(src_.offset(), fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
-                                               "time base (not EVT 3.0, or the time words are lost?)",
-                                               untimed_));
+          src_.fail(src_.offset(),
+                    fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
+                                "time base (not EVT 3.0, or the time words are lost?)",
+                                untimed_));
         break;
       }
       const size_t words = std::min(buf.size() / 2, (out.size() - n) / kMaxPerWord);

@@ -55,9 +55,12 @@ constexpr double kMaxAbsUs = 4.6e18;
   X(H5Dopen2) X(H5Dclose) X(H5Dget_space) X(H5Dget_type) X(H5Dread) X(H5Sclose) X(H5Screate_simple)     \
   X(H5Sget_simple_extent_ndims) X(H5Sget_simple_extent_dims) X(H5Sselect_hyperslab) X(H5Tclose)        \
   X(H5Tget_class) X(H5Aexists_by_name) X(H5Aopen_by_name) X(H5Aread) X(H5Aclose)                      \
-  X(H5Fget_filesize) X(H5Dget_create_plist) X(H5Pclose) X(H5Pget_layout) X(H5Pget_chunk)            \
-  X(H5Pget_nfilters) X(H5Dget_storage_size) X(H5Dget_offset) X(H5Dget_num_chunks)                   \
-  X(H5Dget_chunk_storage_size) X(H5Tget_size) X(H5Sget_simple_extent_npoints) X(H5Aget_space)      \
+  EDFLOW_HDF5_CHECK_FUNCTIONS(X)
+// Those the checks of a file against itself call (check_dataset and after).
+#define EDFLOW_HDF5_CHECK_FUNCTIONS(X)                                                                  \
+  X(H5Fget_filesize) X(H5Dget_create_plist) X(H5Pclose) X(H5Pget_layout) X(H5Pget_chunk)               \
+  X(H5Pget_nfilters) X(H5Dget_storage_size) X(H5Dget_offset) X(H5Dget_num_chunks)                      \
+  X(H5Dget_chunk_storage_size) X(H5Tget_size) X(H5Sget_simple_extent_npoints) X(H5Aget_space)         \
   X(H5Aget_type) X(H5Tget_precision) X(H5Tget_offset)
 
 struct Hdf5Api {
@@ -157,7 +160,8 @@ class Hdf5Reader final : public ReaderBase {
         const Where w{Where::Index, index};
         const int64_t t = timestamp(buf_next_, w);
         if (pv != -1 && pv != 0 && pv != 1) fail(w, fmt::format("polarity {} (expected -1, 0 or 1)", pv));
-        if (std::isnan(xv) || std::isnan(yv)) fail(w, fmt::format("coordinate x={} y={} is not a number", xv, yv));
+        if (std::isnan(xv) || std::isnan(yv))
+          fail(w, fmt::format("coordinate x={} y={} is not a number", xv, yv));
         if (!(xv >= 0 && yv >= 0 && xv <= 65535 && yv <= 65535) || xv != std::floor(xv) ||
             yv != std::floor(yv)) {
           // Clamped: a double beyond int64 has no defined conversion.
@@ -179,8 +183,8 @@ class Hdf5Reader final : public ReaderBase {
     file_bytes_ = std::filesystem::file_size(path, ec);
     hsize_t declared = 0;
     if (ec || h5_.H5Fget_filesize(file_.id, &declared) < 0 || declared > file_bytes_)
-      throw FormatError(path, "",
-                        fmt::format("truncated: {} bytes, the HDF5 superblock says {}", file_bytes_, declared));
+      throw FormatError(
+          path, "", fmt::format("truncated: {} bytes, the HDF5 superblock says {}", file_bytes_, declared));
   }
 
   // Event i's time in us, t_offset added. NaN, infinite, huge or
@@ -191,7 +195,8 @@ class Hdf5Reader final : public ReaderBase {
     if (seconds_) {
       const double us = tf_[i] * 1e6;
       if (!(std::fabs(us) <= kMaxAbsUs))
-        fail(w, fmt::format("timestamp {} s is not a usable time (NaN, infinite or beyond 4.6e12 s)", tf_[i]));
+        fail(w,
+             fmt::format("timestamp {} s is not a usable time (NaN, infinite or beyond 4.6e12 s)", tf_[i]));
       t = std::llround(us);
     } else {
       t = ti_[i];
@@ -286,15 +291,16 @@ class Hdf5Reader final : public ReaderBase {
     const H5T_class_t cls = h5_.H5Tget_class(type.id);
     const size_t size = h5_.H5Tget_size(type.id);
     if ((cls != H5T_INTEGER && cls != H5T_FLOAT) || size == 0 || size > 8)
-      throw FormatError(info_.source, path,
-                        fmt::format("type class {} of {} bytes: expected an integer or float of at most 8 bytes",
-                                    static_cast<int>(cls), size));
+      throw FormatError(
+          info_.source, path,
+          fmt::format("type class {} of {} bytes: expected an integer or float of at most 8 bytes",
+                      static_cast<int>(cls), size));
     // All bits of the bytes carry the value: a narrower precision or an
     // offset (legal HDF5, no event file's) would mask the numbers.
     if (h5_.H5Tget_precision(type.id) != 8 * size || h5_.H5Tget_offset(type.id) != 0)
       throw FormatError(info_.source, path,
-                        fmt::format("a {}-byte type with {} bits of precision at bit offset {} (corrupt?)", size,
-                                    h5_.H5Tget_precision(type.id), h5_.H5Tget_offset(type.id)));
+                        fmt::format("a {}-byte type with {} bits of precision at bit offset {} (corrupt?)",
+                                    size, h5_.H5Tget_precision(type.id), h5_.H5Tget_offset(type.id)));
     Id space(h5_.H5Dget_space(d.id), h5_.H5Sclose);
     const hssize_t points = h5_.H5Sget_simple_extent_npoints(space.id);
     uint64_t bytes = 0;
@@ -309,7 +315,8 @@ class Hdf5Reader final : public ReaderBase {
       case H5D_CHUNKED:
         return check_chunks(d, plist, space, path, size);
       default:
-        throw FormatError(info_.source, path, "a layout other than compact, contiguous or chunked (virtual?)");
+        throw FormatError(info_.source, path,
+                          "a layout other than compact, contiguous or chunked (virtual?)");
     }
   }
 
@@ -318,12 +325,14 @@ class Hdf5Reader final : public ReaderBase {
     const hsize_t stored = h5_.H5Dget_storage_size(d.id);
     const haddr_t at = h5_.H5Dget_offset(d.id);
     if (stored < bytes || at == HADDR_UNDEF)
-      throw FormatError(info_.source, path,
-                        fmt::format("{} bytes of data declared, {} stored (never written, or corrupt)", bytes, stored));
+      throw FormatError(
+          info_.source, path,
+          fmt::format("{} bytes of data declared, {} stored (never written, or corrupt)", bytes, stored));
     if (at > file_bytes_ || bytes > file_bytes_ - at)
-      throw FormatError(info_.source, path,
-                        fmt::format("{} bytes of data at offset {} run past the end of the {}-byte file (truncated?)",
-                                    bytes, at, file_bytes_));
+      throw FormatError(
+          info_.source, path,
+          fmt::format("{} bytes of data at offset {} run past the end of the {}-byte file (truncated?)",
+                      bytes, at, file_bytes_));
   }
 
   // Chunk sizes plausible, every chunk written, each inside the file with a
@@ -342,12 +351,14 @@ class Hdf5Reader final : public ReaderBase {
         throw FormatError(info_.source, path, "impossible chunk dimensions");
     }
     if (chunk_bytes > kMaxChunkBytes)
-      throw FormatError(info_.source, path,
-                        fmt::format("chunks of {} bytes: more than the {} an event file has", chunk_bytes, kMaxChunkBytes));
+      throw FormatError(
+          info_.source, path,
+          fmt::format("chunks of {} bytes: more than the {} an event file has", chunk_bytes, kMaxChunkBytes));
     hsize_t allocated = 0;
     if (h5_.H5Dget_num_chunks(d.id, space.id, &allocated) < 0 || allocated != expected)
       throw FormatError(info_.source, path,
-                        fmt::format("{} of its {} chunks are in the file (never written, or corrupt)", allocated, expected));
+                        fmt::format("{} of its {} chunks are in the file (never written, or corrupt)",
+                                    allocated, expected));
     const bool filtered = h5_.H5Pget_nfilters(plist.id) > 0;
     // As many chunks as the file holds records of: bounded by its size.
     for (hsize_t r0 = 0; r0 < dims[0]; r0 += chunk[0])
@@ -366,9 +377,9 @@ class Hdf5Reader final : public ReaderBase {
       throw FormatError(info_.source, where, "missing from the chunk index (corrupt?)");
     // Unfiltered: exactly the chunk; deflate: neither more than a little
     // above it nor less than its best ratio allows.
-    const bool plausible = filtered ? stored <= chunk_bytes + chunk_bytes / 8 + 1024 &&
-                                          chunk_bytes <= stored * kMaxDeflateRatio
-                                    : stored == chunk_bytes;
+    const bool plausible =
+        filtered ? stored <= chunk_bytes + chunk_bytes / 8 + 1024 && chunk_bytes <= stored * kMaxDeflateRatio
+                 : stored == chunk_bytes;
     if (!plausible)
       throw FormatError(info_.source, where,
                         fmt::format("{} bytes stored for {} bytes of data{} (corrupt chunk record)", stored,
@@ -389,7 +400,8 @@ class Hdf5Reader final : public ReaderBase {
     if (h5_.H5Dread(d.id, h5_.native_int64, H5S_ALL, H5S_ALL, H5P_DEFAULT, &v) < 0)
       throw FormatError(info_.source, path, "cannot read the scalar");
     if (std::fabs(static_cast<double>(v)) > kMaxAbsUs)
-      throw FormatError(info_.source, path, fmt::format("t_offset {} us is beyond +-4.6e18 us (corrupt file?)", v));
+      throw FormatError(info_.source, path,
+                        fmt::format("t_offset {} us is beyond +-4.6e18 us (corrupt file?)", v));
     return v;
   }
 
@@ -413,7 +425,8 @@ class Hdf5Reader final : public ReaderBase {
     const std::string where = fmt::format("attribute {} of {}", name, obj);
     if (h5_.H5Sget_simple_extent_npoints(space.id) != 1 || h5_.H5Tget_class(type.id) != H5T_INTEGER)
       throw FormatError(info_.source, where, "expected one integer (the sensor size in pixels)");
-    if (h5_.H5Aread(a.id, h5_.native_uint32, &out) < 0) throw FormatError(info_.source, where, "cannot read it");
+    if (h5_.H5Aread(a.id, h5_.native_uint32, &out) < 0)
+      throw FormatError(info_.source, where, "cannot read it");
   }
 
   // Reads the next hyperslab of every column into the buffers.

@@ -31,8 +31,7 @@ std::string skipped_summary(const ReaderCounts& c) {
 std::string short_input(const EventReader& reader) {
   const ReaderCounts& c = reader.counts();
   const StreamInfo& info = reader.info();
-  if (c.events == 0)
-    return fmt::format("{}: no event read ({})", info.source, skipped_summary(c));
+  if (c.events == 0) return fmt::format("{}: no event read ({})", info.source, skipped_summary(c));
   // Events dropped on request (--skip-bad-events) were still in the file.
   const uint64_t seen = c.events + c.skipped_out_of_range + c.skipped_time_backwards + c.skipped_invalid;
   if (info.declared_events && seen < *info.declared_events)

@@ -187,8 +187,8 @@ TEST(Aedat4, WrongFileTableOffsetLosesNoEvent) {
   int32_t len = 0;
   std::memcpy(&len, bytes.data() + 14, 4);
   const auto* h = fb::GetIOHeader(bytes.data() + 18);
-  const uint8_t* field = reinterpret_cast<const flatbuffers::Table*>(h)->GetAddressOf(
-      fb::IOHeader::VT_DATA_TABLE_POSITION);
+  const uint8_t* field =
+      reinterpret_cast<const flatbuffers::Table*>(h)->GetAddressOf(fb::IOHeader::VT_DATA_TABLE_POSITION);
   ASSERT_NE(field, nullptr);
   const int64_t header_end = 18 + len;
   std::memcpy(bytes.data() + (field - reinterpret_cast<const uint8_t*>(bytes.data())), &header_end, 8);
@@ -230,7 +230,8 @@ TEST(Aedat4, FileTableDeclaresTheEventCount) {
   r = open_reader(dir.file("d.aedat4"));
   EXPECT_EQ(r->info().declared_events, 10u);
   EXPECT_EQ(test::read_all(*r).size(), 5u);
-  EXPECT_EQ(short_input(*r), dir.file("d.aedat4") + ": read 5 of the 10 events the file declares (nothing skipped)");
+  EXPECT_EQ(short_input(*r),
+            dir.file("d.aedat4") + ": read 5 of the 10 events the file declares (nothing skipped)");
 }
 
 // Event packets only on a stream the header does not describe: was "0
@@ -271,14 +272,16 @@ TEST(Decompressor, DeclaredSizeIsCheckedBeforeAllocating) {
   lz4.resize(LZ4F_compressFrame(lz4.data(), lz4.size(), zeros.data(), zeros.size(), &prefs));
   std::vector<uint8_t> zstd(ZSTD_compressBound(zeros.size()));
   zstd.resize(ZSTD_compress(zstd.data(), zstd.size(), zeros.data(), zeros.size(), 3));
-  for (auto [codec, frame, name] : {std::tuple{Codec::Lz4, &lz4, "LZ4"}, std::tuple{Codec::Zstd, &zstd, "zstd"}}) {
+  for (auto [codec, frame, name] :
+       {std::tuple{Codec::Lz4, &lz4, "LZ4"}, std::tuple{Codec::Zstd, &zstd, "zstd"}}) {
     Decompressor d(codec);
     try {
       d.run(*frame, size_t{1} << 20);
       ADD_FAILURE() << name << ": no error";
     } catch (const std::runtime_error& e) {
       EXPECT_EQ(std::string(e.what()), fmt::format("{} frame declares 4194304 decompressed bytes, more than "
-                                                   "the 1048576 a packet may have", name));
+                                                   "the 1048576 a packet may have",
+                                                   name));
     }
     EXPECT_LE(d.buffer_bytes(), size_t{64} << 10) << name;
     // Under the cap it decodes, into a buffer of the declared size.
@@ -286,7 +289,6 @@ TEST(Decompressor, DeclaredSizeIsCheckedBeforeAllocating) {
     EXPECT_EQ(d.buffer_bytes(), zeros.size()) << name;
   }
 }
-
 
 TEST(Aedat4, TruncatedPacketReportsItsOffset) {
   test::TempDir dir;

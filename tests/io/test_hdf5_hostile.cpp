@@ -52,7 +52,8 @@ void write_us(const std::string& path, size_t n, std::vector<int64_t> t_offset =
   std::vector<uint16_t> x(n), y(n);
   std::vector<int64_t> t(n);
   std::vector<uint8_t> p(n);
-  for (size_t i = 0; i < n; ++i) x[i] = uint16_t(i % 300), y[i] = uint16_t(i % 200), t[i] = int64_t(i * 13), p[i] = i % 2;
+  for (size_t i = 0; i < n; ++i)
+    x[i] = uint16_t(i % 300), y[i] = uint16_t(i % 200), t[i] = int64_t(i * 13), p[i] = i % 2;
   dataset(f, "x", H5T_NATIVE_UINT16, x, chunk, chunk > 0);
   dataset(f, "y", H5T_NATIVE_UINT16, y, chunk, chunk > 0);
   dataset(f, "t", H5T_NATIVE_INT64, t, chunk, chunk > 0);
@@ -61,10 +62,10 @@ void write_us(const std::string& path, size_t n, std::vector<int64_t> t_offset =
   H5Fclose(f);
 }
 
-#define EXPECT_ERROR(path, text)                                                        \
-  do {                                                                                  \
-    const std::string err_ = error_of(path);                                            \
-    EXPECT_NE(err_.find(text), std::string::npos) << "error: " << err_;                \
+#define EXPECT_ERROR(path, text)                                        \
+  do {                                                                  \
+    const std::string err_ = error_of(path);                            \
+    EXPECT_NE(err_.find(text), std::string::npos) << "error: " << err_; \
   } while (0)
 
 TEST(Hdf5Hostile, NanInfAndHugeTimestamps) {
@@ -186,10 +187,10 @@ TEST(Hdf5Hostile, EveryCorruptByteIsAnErrorOrHarmless) {
       }
       size_t i = 0;
       while (i < got.size() && i < original.size() && got[i] == original[i]) ++i;
-      wrong.push_back(fmt::format("{} ({} events, first difference at {}: {})", what, got.size(), i,
-                                  i < got.size() ? fmt::format("t={} x={} y={} p={}", got[i].t_us, got[i].x,
-                                                               got[i].y, got[i].p)
-                                                 : "missing"));
+      wrong.push_back(fmt::format(
+          "{} ({} events, first difference at {}: {})", what, got.size(), i,
+          i < got.size() ? fmt::format("t={} x={} y={} p={}", got[i].t_us, got[i].x, got[i].y, got[i].p)
+                         : "missing"));
     } catch (const FormatError&) {
       ++errors;
     }
@@ -199,10 +200,12 @@ TEST(Hdf5Hostile, EveryCorruptByteIsAnErrorOrHarmless) {
     bad[i] = static_cast<char>(bad[i] ^ 0x5A);
     check(bad, fmt::format("byte {} flipped", i));
   }
-  for (size_t len = 0; len < good.size(); len += 97) check(good.substr(0, len), fmt::format("cut at {}", len));
+  for (size_t len = 0; len < good.size(); len += 97)
+    check(good.substr(0, len), fmt::format("cut at {}", len));
   std::string list;
   for (size_t i = 0; i < wrong.size() && i < 40; ++i) list += wrong[i] + "; ";
-  EXPECT_TRUE(wrong.empty()) << wrong.size() << " of " << good.size() << " corruptions read as other events: " << list;
+  EXPECT_TRUE(wrong.empty()) << wrong.size() << " of " << good.size()
+                             << " corruptions read as other events: " << list;
   EXPECT_GT(errors, 0u);
   RecordProperty("errors", static_cast<int>(errors));
   RecordProperty("harmless", static_cast<int>(same));

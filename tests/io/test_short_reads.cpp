@@ -32,7 +32,8 @@ UntilError read_until_error(EventReader& r, size_t batch) {
 
 std::vector<Event> ramp(size_t n) {
   std::vector<Event> v;
-  for (size_t i = 0; i < n; ++i) v.push_back({int64_t(1000 + i * 7), uint16_t(i % 346), uint16_t(i % 260), uint8_t(i % 2)});
+  for (size_t i = 0; i < n; ++i)
+    v.push_back({int64_t(1000 + i * 7), uint16_t(i % 346), uint16_t(i % 260), uint8_t(i % 2)});
   return v;
 }
 
@@ -91,8 +92,8 @@ TEST(ShortReads, AedatTwoCutAfter3350Events) {
   auto r = open_reader(dir.file("cut.aedat"), skip);
   UntilError got = read_until_error(*r, 1 << 16);
   EXPECT_EQ(got.events.size(), 3350u);
-  EXPECT_NE(got.error.find(fmt::format("offset {}: truncated: the last record has 5 of its 8 bytes",
-                                       header + 3350 * 8)),
+  EXPECT_NE(got.error.find(
+                fmt::format("offset {}: truncated: the last record has 5 of its 8 bytes", header + 3350 * 8)),
             std::string::npos)
       << got.error;
 }
@@ -133,15 +134,16 @@ TEST(ShortReads, EvtWithoutTimeHighIsAnError) {
   EXPECT_NE(err.find("no EVT_TIME_HIGH word in the stream: its 3 CD events have no time base"),
             std::string::npos)
       << err;
-  const std::string evt3 = "% evt 3.0\n% format EVT3;height=720;width=1280\n% end\n" +
-                           words<uint16_t>({0x000A, 0x2803, 0x2804});
+  const std::string evt3 =
+      "% evt 3.0\n% format EVT3;height=720;width=1280\n% end\n" + words<uint16_t>({0x000A, 0x2803, 0x2804});
   test::write_bytes(dir.file("b.raw"), evt3);
   err = test::error_of(dir.file("b.raw"));
   EXPECT_NE(err.find("no EVT_TIME_HIGH word in the stream: its 2 CD events have no time base"),
             std::string::npos)
       << err;
   // Events before the first time word, in a stream that has one, stay counted as invalid.
-  test::write_bytes(dir.file("c.raw"), "% evt 2.0\n% end\n" + words<uint32_t>({0x10000803u, 0x80000001u, 0x10000803u}));
+  test::write_bytes(dir.file("c.raw"),
+                    "% evt 2.0\n% end\n" + words<uint32_t>({0x10000803u, 0x80000001u, 0x10000803u}));
   auto r = open_reader(dir.file("c.raw"));
   EXPECT_EQ(test::read_all(*r).size(), 1u);
   EXPECT_EQ(r->counts().skipped_invalid, 1u);
