@@ -25,13 +25,17 @@ class Evt2Reader final : public ReaderBase {
     set_size_from_file(h.width, h.height);
   }
 
-  size_t read(std::span<Event> out) override {
-    size_t n = 0;
+  void fill(std::span<Event> out, size_t& n) override {
     while (n < out.size()) {
       auto buf = src_.peek(4);
       if (buf.size() < 4) {
         if (!buf.empty())
           src_.fail(src_.offset(), fmt::format("truncated: the last word has {} of its 4 bytes", buf.size()));
+        if (!have_time_ && untimed_)
+          src_.fail(src_.offset(),
+                    fmt::format("no EVT_TIME_HIGH word in the stream: its {} CD events have no "
+                                "time base (not EVT 2.0, or the time words are lost?)",
+                                untimed_));
         break;
       }
       const size_t words = buf.size() / 4;
@@ -40,8 +44,6 @@ class Evt2Reader final : public ReaderBase {
       for (; i < words && n < out.size(); ++i) n = word(load_le32(buf.data() + 4 * i), out, n, base + 4 * i);
       src_.consume(i * 4);
     }
-    counts_.events += n;
-    return n;
   }
 
  private:
@@ -51,6 +53,7 @@ class Evt2Reader final : public ReaderBase {
       case 0x1: {
         if (!have_time_) {
           ++counts_.skipped_invalid;
+          ++untimed_;
           return n;
         }
         const Event e{epoch_ + (static_cast<int64_t>(high_) << 6) + ((w >> 22) & 0x3F),
@@ -88,6 +91,7 @@ class Evt2Reader final : public ReaderBase {
   ByteSource src_;
   uint32_t high_ = 0;
   bool have_time_ = false;
+  uint64_t untimed_ = 0;  // CD events before the first EVT_TIME_HIGH
   int64_t epoch_ = 0;
 };
 

@@ -224,6 +224,8 @@ RunResult run_platform(const RunRequest& req) {
     result.error = output_error;
     result.report["run"]["output_error"] = output_error;
   }
+  if (result.ok && !in.interrupted && req.generate.empty() && !sd_holds_input)
+    result.short_input = io::short_input(*reader);
   return result;
 }
 

@@ -13,7 +13,14 @@ if(TARGET io_test_aedat4)
   target_link_libraries(io_test_aedat4 PRIVATE flatbuffers::flatbuffers PkgConfig::LZ4 PkgConfig::ZSTD)
 endif()
 # The HDF5 tests write their files with the HDF5 C library.
-if(TARGET io_test_hdf5)
-  pkg_check_modules(EDFLOW_HDF5 REQUIRED IMPORTED_TARGET hdf5)
-  target_link_libraries(io_test_hdf5 PRIVATE PkgConfig::EDFLOW_HDF5)
+foreach(t io_test_hdf5 io_test_hdf5_hostile)
+  if(TARGET ${t})
+    pkg_check_modules(EDFLOW_HDF5 REQUIRED IMPORTED_TARGET hdf5)
+    target_link_libraries(${t} PRIVATE PkgConfig::EDFLOW_HDF5)
+  endif()
+endforeach()
+# The commands' answer to an input with no event or cut short.
+if(TARGET edflow-vp)
+  add_test(NAME io_short_input_commands
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/short_input_commands.sh $<TARGET_FILE:edflow-vp> ${EDFLOW_SHARED_DIR})
 endif()
