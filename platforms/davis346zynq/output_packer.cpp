@@ -45,17 +45,18 @@ void OutputPacker::run() {
     if (tap_) tap_(*tok, accepted_at());
     if (rows_) ref::write_golden_row(rows_, static_cast<int64_t>(tok->e.index), tok->corner, &tok->result);
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
-    const unsigned n = words.n, column = words.column;
-    if (drop) {
-      for (unsigned k = 0; k < n; ++k) {
-        const bus::UsbWord w{words.w[k], k == column ? born : 0};
-        if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_; else ++dropped_words_;
-      }
-    } else {
-      // Word k leaves k + 1 cycles after the event was accepted (emit).
-      for (unsigned k = 0; k < n; ++k) emit(usb_, bus::UsbWord{words.w[k], k == column ? born : 0}, k + 1);
-      words_ += n;
-    }
+    // Word k leaves k + 1 cycles after the event was accepted (emit): the
+    // full wrap words of a long silence first (none in a busy stream).
+    const uint64_t wraps = words.full_wraps, n = wraps + words.n;
+    const auto send = [&](uint64_t k, uint16_t word, sim::Tick stamp) {
+      const bus::UsbWord w{word, stamp};
+      if (!drop) emit(usb_, w, k + 1);
+      else if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_;
+      else ++dropped_words_;
+    };
+    for (uint64_t k = 0; k < wraps; ++k) send(k, UsbWordPacker::kFullWrapWord, 0);
+    for (unsigned k = 0; k < words.n; ++k) send(wraps + k, words.w[k], k == words.column ? born : 0);
+    if (!drop) words_ += n;
     retire(std::max<uint64_t>(3, n));
   }
   finish(usb_);

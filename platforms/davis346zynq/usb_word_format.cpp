@@ -5,9 +5,10 @@
 
 namespace edflow::davis {
 
-void UsbWordPacker::gap_too_long(int64_t gap) {
-  throw std::runtime_error("USB packer: a timestamp gap of " + std::to_string(gap) +
-                           " wraps (32.768 ms each) cannot be encoded");
+void UsbWordPacker::time_went_back(const Event& e) const {
+  throw std::runtime_error("USB packer: the event at " + std::to_string(e.t_us) +
+                           " us is before the previous one (wrap " + std::to_string(last_wrap_) +
+                           " of 32.768 ms): a wrap count cannot go back");
 }
 
 }  // namespace edflow::davis

@@ -19,21 +19,34 @@ inline constexpr uint16_t kNoResult = 0x7FF;
 
 // Packs events into words, keeping the state the back end keeps (last
 // timestamp, last row, wrap count).
+//
+// A silence of any length is encoded: the timestamp counter keeps wrapping
+// through it and each wrap word carries up to 4095 wraps (134 s), so a gap
+// of g wraps takes ceil(g / 4095) wrap words, the full ones (0x7FFF) first.
+// Those are counted, not stored: a replayable gap (up to 213 days) takes up
+// to ~134 k of them.
 class UsbWordPacker {
  public:
-  static constexpr int kMaxWrapWords = 10;  // gaps up to 22 minutes
+  static constexpr int kMaxWrapsPerWord = 0xFFF;
+  static constexpr uint16_t kFullWrapWord = 0x7000 | kMaxWrapsPerWord;
   struct Words {
-    std::array<uint16_t, kMaxWrapWords + 5> w{};
+    // The words to send: `full_wraps` times kFullWrapWord, then w[0, n).
+    uint64_t full_wraps = 0;
+    std::array<uint16_t, 5> w{};
     uint8_t n = 0;
-    uint8_t column = 0;  // index of the column word: the event itself
+    uint8_t column = 0;  // index in w of the column word: the event itself
+    uint64_t total() const { return full_wraps + n; }
+    uint16_t at(uint64_t k) const { return k < full_wraps ? kFullWrapWord : w[k - full_wraps]; }
   };
   // with_result: append the word with `result` (the platform with EDFLOW
   // does). Not a std::optional: built on the stack and reloaded as one
-  // register, it cost a store-forwarding stall on every event.
+  // register, it cost a store-forwarding stall on every event. Throws
+  // std::runtime_error for a timestamp before the previous event's (a wrap
+  // count cannot go back).
   Words pack(const Event& e, bool with_result, uint16_t result);
 
  private:
-  [[noreturn]] static void gap_too_long(int64_t gap);
+  [[noreturn]] void time_went_back(const Event& e) const;
   bool started_ = false;
   int64_t last_wrap_ = 0;
   uint16_t last_ts_ = 0;
@@ -68,17 +81,13 @@ inline UsbWordPacker::Words UsbWordPacker::pack(const Event& e, bool with_result
   const int64_t wrap = e.t_us >> 15;
   const auto ts = static_cast<uint16_t>(e.t_us & 0x7FFF);
   if (!started_ || wrap != last_wrap_) {
-    // Wrap words carry at most 4095 wraps (134 s); longer gaps need several.
-    int64_t gap = started_ ? wrap - last_wrap_ : wrap;
-    if (gap < 0 || gap > int64_t{0xFFF} * kMaxWrapWords) gap_too_long(gap);
-    while (gap > 0) {
-      const int64_t step = gap > 0xFFF ? 0xFFF : gap;
-      put(static_cast<uint16_t>(0x7000 | step));
-      gap -= step;
-    }
+    const int64_t gap = started_ ? wrap - last_wrap_ : wrap;
+    if (gap < 0) time_went_back(e);
+    out.full_wraps = static_cast<uint64_t>(gap / kMaxWrapsPerWord);
+    if (const int64_t rest = gap % kMaxWrapsPerWord) put(static_cast<uint16_t>(0x7000 | rest));
     last_wrap_ = wrap;
   }
-  if (!started_ || ts != last_ts_ || out.n) put(static_cast<uint16_t>(0x8000 | ts));
+  if (!started_ || ts != last_ts_ || out.total()) put(static_cast<uint16_t>(0x8000 | ts));
   last_ts_ = ts;
   if (!started_ || e.y != last_row_) put(static_cast<uint16_t>(0x1000 | (e.y & 0xFFF)));
   last_row_ = e.y;
