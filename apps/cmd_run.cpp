@@ -116,9 +116,14 @@ std::function<int()> setup(CLI::App& sub) {
                  "window length for --power-timeline, us of simulated time (default 1000)")
       ->needs(timeline_option);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
+  sub.add_option("--max-wall-s", o->req.max_wall_s,
+                 "watchdog: after S seconds of wall time stop as on Ctrl-C (report marked interrupted, "
+                 "reason watchdog; exit 124)");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
       throw std::invalid_argument("give --input FILE or --generate PATTERN");
+    if (!(o->req.max_wall_s >= 0 && o->req.max_wall_s <= 1e9))  // NaN too
+      throw std::invalid_argument(fmt::format("--max-wall-s {}: expected seconds in [0, 1e9]", o->req.max_wall_s));
     o->req.progress = !o->quiet;
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
@@ -158,7 +163,9 @@ std::function<int()> setup(CLI::App& sub) {
       std::cerr << "edflow-vp: error: " << result.error << "\n";
       return 1;
     }
-    return result.report["run"]["status"] == "interrupted" ? 130 : 0;
+    const auto& run = result.report["run"];
+    if (run["status"] != "interrupted") return 0;
+    return run["stop"]["reason"] == "watchdog" ? 124 : 130;
   };
 }
 

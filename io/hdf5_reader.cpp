@@ -38,7 +38,9 @@ constexpr hsize_t kChunk = 1 << 16;
   X(H5check_version) X(H5open) X(H5Eset_auto2) X(H5Fopen) X(H5Fclose) X(H5Lexists) X(H5Oexists_by_name) \
   X(H5Dopen2) X(H5Dclose) X(H5Dget_space) X(H5Dget_type) X(H5Dread) X(H5Sclose) X(H5Screate_simple)     \
   X(H5Sget_simple_extent_ndims) X(H5Sget_simple_extent_dims) X(H5Sselect_hyperslab) X(H5Tclose)        \
-  X(H5Tget_class) X(H5Aexists_by_name) X(H5Aopen_by_name) X(H5Aread) X(H5Aclose)
+  X(H5Tget_class) X(H5Aexists_by_name) X(H5Aopen_by_name) X(H5Aread) X(H5Aclose)                  \
+  X(H5Tget_size) X(H5Dget_storage_size) X(H5Dget_create_plist) X(H5Pget_layout) X(H5Pget_chunk)  \
+  X(H5Pclose) X(H5Dget_num_chunks) X(H5Fget_filesize) X(H5Iget_name)
 
 struct Hdf5Api {
 #define EDFLOW_HDF5_MEMBER(f) decltype(&::f) f = nullptr;
@@ -123,6 +125,8 @@ class Hdf5Reader final : public ReaderBase {
       throw FormatError(path, "",
                         "no event datasets: expected x, y, t, p (or xs, ys, ts, ps) under /events, /, "
                         "/CD/events, or an N x 4 /davis/left/events");
+    for (const Id* d : {&cols_[0], &cols_[1], &cols_[2], &cols_[3], &matrix_})
+      if (d->ok()) check_stored(*d);
     read_size_attributes();
   }
 
@@ -201,6 +205,41 @@ class Hdf5Reader final : public ReaderBase {
       return true;
     }
     return false;
+  }
+
+  // A dataset's declared extent must be stored in the file: chunks never
+  // written read back as fill values, and a 2^36-element extent of them
+  // took 20 minutes to read as "events". Checked before the first read.
+  void check_stored(const Id& d) {
+    Id space(h5_.H5Dget_space(d.id), h5_.H5Sclose), type(h5_.H5Dget_type(d.id), h5_.H5Tclose);
+    Id plist(h5_.H5Dget_create_plist(d.id), h5_.H5Pclose);
+    hsize_t dims[2] = {0, 0}, chunk[2] = {0, 0};
+    const int rank = h5_.H5Sget_simple_extent_ndims(space.id);
+    if (rank < 1 || rank > 2 || h5_.H5Sget_simple_extent_dims(space.id, dims, nullptr) < 0) return;  // open_* says
+    char name[256] = "";
+    h5_.H5Iget_name(d.id, name, sizeof name);
+    const std::string what = name;
+    const auto fail_stored = [&](const std::string& why) {
+      throw FormatError(info_.source, what, fmt::format("a dataset of {} elements: {}", dims[0], why));
+    };
+    hsize_t file_bytes = 0;
+    h5_.H5Fget_filesize(file_.id, &file_bytes);
+    const hsize_t stored = h5_.H5Dget_storage_size(d.id);
+    if (stored > file_bytes) fail_stored(fmt::format("{} bytes stored in a file of {}", stored, file_bytes));
+    if (h5_.H5Pget_layout(plist.id) == H5D_CHUNKED) {
+      if (h5_.H5Pget_chunk(plist.id, rank, chunk) != rank || chunk[0] == 0 || (rank == 2 && chunk[1] == 0))
+        fail_stored("unreadable chunk sizes");
+      hsize_t needed = 1, written = 0;
+      for (int i = 0; i < rank; ++i) needed *= dims[i] / chunk[i] + (dims[i] % chunk[i] != 0);
+      if (h5_.H5Dget_num_chunks(d.id, space.id, &written) < 0) fail_stored("cannot count its chunks");
+      if (written < needed)
+        fail_stored(fmt::format("{} of its {} chunks were never written (they would read as fill "
+                                "values, not events)", needed - written, needed));
+    } else if (const long double declared = static_cast<long double>(dims[0]) * (rank == 2 ? dims[1] : 1) *
+                                              static_cast<long double>(h5_.H5Tget_size(type.id));
+               declared > static_cast<long double>(stored)) {
+      fail_stored(fmt::format("{} bytes declared but {} stored (never written?)", declared, stored));
+    }
   }
 
   Id open_1d(const std::string& path) {

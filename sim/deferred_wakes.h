@@ -25,6 +25,8 @@
 
 #include <systemc>
 
+#include "sim/interrupt.h"
+
 namespace edflow::sim {
 
 // A FIFO with a blocked side whose wake was deferred.
@@ -43,8 +45,11 @@ class DeferredWakes {
   static bool enabled() { return enabled_ref(); }
   static void defer(DeferredWake* w) { list().push_back(w); }
   // The running process is about to wait: issue the deferred wakes if
-  // nothing else could run at the current time.
+  // nothing else could run at the current time. Every wait passes here, so
+  // this is also where a run asked to stop is stopped if it does not drain
+  // (interrupt.h).
   static void yielding() {
+    if (halt_pending()) [[unlikely]] halt_if_overdue();
     if (!list().empty() && !sc_core::sc_pending_activity_at_current_time()) flush();
   }
   // The running process ends (or parks for good): issue them all.

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <openssl/evp.h>
 
+#include "sim/interrupt.h"
 #include "sim/pe.h"
 #include "sim/stats.h"
 #include "sim/timed_fifo.h"
@@ -80,20 +81,25 @@ json build_report(const ReportInput& in) {
   r["created"] = utc_now();
   if (!in.input_path.empty()) {
     std::error_code ec;
-    const auto bytes = std::filesystem::file_size(in.input_path, ec);
+    const std::string& data = in.input_data_path.empty() ? in.input_path : in.input_data_path;
+    const auto bytes = std::filesystem::file_size(data, ec);
     r["input"] = {{"path", in.input_path},
                   {"format", in.input_format},
                   {"bytes", ec ? 0 : bytes},
-                  {"sha256", ec ? std::string() : sha256_file(in.input_path)}};
+                  {"sha256", ec ? std::string() : sha256_file(data)}};
   }
   r["config"] = in.config;
   const double sim_s = o.end_time / 1e12;
-  std::string status = o.deadlock ? "deadlock" : (in.interrupted ? "interrupted" : "completed");
+  const bool interrupted = in.interrupted || o.halted;
+  std::string status = o.deadlock ? "deadlock" : (interrupted ? "interrupted" : "completed");
   r["run"] = {{"status", status},
               {"wall_time_s", o.wall_seconds},
               {"simulated_time_s", sim_s},
               {"events_in", in.events_in},
               {"events_per_wall_s", o.wall_seconds > 0 ? in.events_in / o.wall_seconds : 0.0}};
+  // Why it stopped (a signal or the --max-wall-s watchdog), and whether what
+  // entered was simulated to the end (drained) or stopped mid-way.
+  if (interrupted) r["run"]["stop"] = {{"reason", to_string(stop_reason())}, {"drained", !o.halted}};
   if (o.deadlock) {
     json b = json::array();
     for (auto& p : o.blocked)

@@ -24,6 +24,7 @@ struct ReportInput {
   std::string command;       // "run", ...
   std::string tool_version;
   std::string input_path;    // empty if none
+  std::string input_data_path;  // where its bytes were read, if not there (a named pipe's copy)
   std::string input_format;
   nlohmann::json config;     // effective configuration
   uint64_t events_in = 0;    // events that entered the platform

@@ -6,6 +6,7 @@
 #include <systemc>
 #include <tlm>
 
+#include "sim/interrupt.h"
 #include "sim/pe.h"
 #include "sim/timed_fifo.h"
 
@@ -26,8 +27,9 @@ RunOutcome run_to_completion(Tick quantum) {
   RunOutcome out;
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (auto* f : FifoBase::all()) out.end_time = std::max(out.end_time, f->last_activity());
+  out.halted = halted();
   for (auto* pe : Pe::all())
-    if (!pe->finished()) out.deadlock = true;
+    if (!pe->finished() && !out.halted) out.deadlock = true;
   if (out.deadlock) {
     out.blocked = blocked_processes();
     for (auto& b : out.blocked) out.deadlock_time = std::max(out.deadlock_time, b.local_time);

@@ -207,10 +207,16 @@ class TimedFifo : public FifoBase {
   }
 
   // Reader side, before reading at t: how many items are in the FIFO at t.
+  // A writer paused on this FIFO's full flag (when_level_at_most) writes
+  // nothing more until this reader reads again, at t or later and after
+  // this question: the count is final, whatever its horizon (which stays at
+  // the pause's start). Waiting for that horizon instead was a livelock:
+  // each side polling for the other (issue 18: the output packer and the
+  // USB link, the multiplexer and the DVS interface, at high rates).
   size_t level_at_reader(Tick t) {
     for (;;) {
-      const bool exact = closed_ || writer_->finished() || n_push_ - n_pop_ == depth_ ||
-                         writer_->horizon() > t;
+      const bool exact = closed_ || writer_paused_ || writer_->finished() ||
+                         n_push_ - n_pop_ == depth_ || writer_->horizon() > t;
       if (exact) return count_written_by(t);
       writer_->wait_for_horizon();
     }
@@ -242,8 +248,11 @@ class TimedFifo : public FifoBase {
     // was written by t (a writer running ahead leaves many after t, which a
     // search over all of them would walk on every call). Written after t, it
     // also says no later write can come by t: the answer needs no waiting.
-    if (n_pop_ < n_push_) return slot(n_pop_).written > t;
-    return level_at_reader(t) == 0;
+    for (;;) {
+      if (n_pop_ < n_push_) return slot(n_pop_).written > t;
+      if (closed_ || writer_paused_ || writer_->finished() || writer_->horizon() > t) return true;
+      writer_->wait_for_horizon();  // an item written meanwhile answers at once
+    }
   }
 
   // Writer side, at t (not before its last write): how many items are in
@@ -286,7 +295,9 @@ class TimedFifo : public FifoBase {
         return std::max(from, need);
       }
       if (reader_->finished()) return kNever;
+      writer_paused_ = true;  // level_at_reader
       reader_->wait_for_horizon();
+      writer_paused_ = false;
     }
   }
 
@@ -594,6 +605,7 @@ class TimedFifo : public FifoBase {
   size_t until_account_ = kAccountBatch;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
+  bool writer_paused_ = false;  // in when_level_at_most_search, waiting for reads
   bool wake_deferred_ = false;  // in DeferredWakes' list
   // Windows (stat_windows.h) are on or off for every counter made while the
   // platform is built: one flag for the counters of a write or read

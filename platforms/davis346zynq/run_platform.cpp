@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "io/input_spool.h"
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/ps_attach.h"
 #include "platforms/davis346zynq/stream_generator.h"
@@ -92,11 +93,15 @@ RunResult run_platform(const RunRequest& req) {
   const bool sd_holds_input = req.play_mode == "sd" && req.sd_files.empty();
   if (sd_holds_input && req.input.empty())
     throw std::invalid_argument("--play-mode sd: the SD card needs a recording: --input FILE or --sd-file FILE");
-  std::vector<std::string> sd_files = sd_holds_input ? std::vector<std::string>{req.input} : req.sd_files;
+  // A named pipe is read once, into a copy that is opened as often as needed.
+  std::optional<io::InputSpool> spool;
+  if (!req.input.empty()) spool.emplace(req.input);
+  const std::string input = spool ? spool->path() : req.input;
+  std::vector<std::string> sd_files = sd_holds_input ? std::vector<std::string>{input} : req.sd_files;
   std::unique_ptr<io::EventReader> source;
   if (!req.generate.empty()) source = std::make_unique<StreamGenerator>(req.generate);
-  else if (sd_holds_input) source = std::make_unique<NoLiveEvents>(io::open_reader(req.input, req.reader)->info());
-  else source = io::open_reader(req.input, req.reader);
+  else if (sd_holds_input) source = std::make_unique<NoLiveEvents>(io::open_reader(input, req.reader)->info());
+  else source = io::open_reader(input, req.reader);
   auto reader = std::make_unique<io::ReplayFilter>(std::move(source), req.replay);
   std::unique_ptr<io::EventWriter> host_out;
   if (!req.host_output.empty()) {
@@ -105,6 +110,7 @@ RunResult run_platform(const RunRequest& req) {
   }
   sim::Progress progress(req.progress && sim::Progress::stderr_is_terminal());
   sim::install_interrupt_handler();
+  sim::arm_watchdog(req.max_wall_s);
 
   // Counters created during elaboration bucket per window from here on.
   struct WindowsOn {
@@ -152,6 +158,7 @@ RunResult run_platform(const RunRequest& req) {
   in.command = "run";
   in.tool_version = req.tool_version;
   in.input_path = req.input;
+  if (spool && spool->copied()) in.input_data_path = spool->path();
   in.input_format = io::to_string(reader->info().format);
   in.config = binder.effective();
   in.config["variant"] = req.variant;

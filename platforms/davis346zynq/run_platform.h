@@ -36,6 +36,7 @@ struct RunRequest {
   std::string vga_mode = "slice";        // slice | ts | flow (EventStreamToConstantCntFrameStream)
   std::string rows_output;               // per-event results in the golden layout, optional
   bool progress = true;
+  double max_wall_s = 0;  // > 0: stop as if interrupted after this much wall time (watchdog)
   std::string tool_version;
   sim::WindowSpec stat_windows;          // length > 0: bucket these counters per window (power over time)
 };

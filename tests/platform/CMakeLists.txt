@@ -28,3 +28,13 @@ edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(platform_usb_gap_test SOURCES usb_gap_test.cpp LIBS edflow_platform edflow_test_support)
 add_dependencies(platform_usb_gap_test edflow-vp)
+edflow_add_test(platform_stress_matrix_test SOURCES stress_matrix_test.cpp LIBS edflow_test_support fmt::fmt)
+add_dependencies(platform_stress_matrix_test edflow-vp)
+edflow_add_test(platform_run_stop_test SOURCES run_stop_test.cpp LIBS edflow_test_support)
+add_dependencies(platform_run_stop_test edflow-vp)
+edflow_add_test(platform_fifo_input_test SOURCES fifo_input_test.cpp LIBS edflow_test_support nlohmann_json::nlohmann_json)
+add_dependencies(platform_fifo_input_test edflow-vp)
+pkg_check_modules(EDFLOW_HDF5 REQUIRED IMPORTED_TARGET hdf5)
+edflow_add_test(platform_hdf5_unwritten_test SOURCES hdf5_unwritten_test.cpp
+                LIBS edflow_io edflow_test_support PkgConfig::EDFLOW_HDF5)
+add_dependencies(platform_hdf5_unwritten_test edflow-vp)

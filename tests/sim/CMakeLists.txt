@@ -7,3 +7,4 @@ edflow_add_test(sim_fifo_full_flag_test SOURCES fifo_full_flag_test.cpp LIBS edf
 edflow_add_test(sim_level_histogram_test SOURCES test_level_histogram.cpp LIBS edflow_sim)
 edflow_add_test(sim_pe_windows_test SOURCES pe_windows_test.cpp LIBS edflow_sim edflow_test_support)
 edflow_add_test(sim_accept_run_test SOURCES accept_run_test.cpp LIBS edflow_sim edflow_test_support)
+edflow_add_test(sim_level_query_liveness_test SOURCES level_query_liveness_test.cpp LIBS edflow_sim edflow_test_support)
