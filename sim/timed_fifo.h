@@ -207,15 +207,15 @@ class TimedFifo : public FifoBase {
   }
 
   // Reader side, before reading at t: how many items are in the FIFO at t.
-  // A writer paused on this FIFO's full flag (when_level_at_most) writes
-  // nothing more until this reader reads again, at t or later and after
-  // this question: the count is final, whatever its horizon (which stays at
-  // the pause's start). Waiting for that horizon instead was a livelock:
-  // each side polling for the other (issue 18: the output packer and the
-  // USB link, the multiplexer and the DVS interface, at high rates).
+  // A writer paused on this FIFO's full flag (when_level_at_most) that
+  // still needs a read writes nothing more until this reader reads again,
+  // at t or later and after this question: the count is final, whatever the
+  // writer's horizon (which stays at the pause's start). Waiting for that
+  // horizon instead was a livelock, each side polling for the other (issue
+  // 18: the output packer and the USB link at 20 Meps).
   size_t level_at_reader(Tick t) {
     for (;;) {
-      const bool exact = closed_ || writer_paused_ || writer_->finished() ||
+      const bool exact = closed_ || writer_needs_a_read() || writer_->finished() ||
                          n_push_ - n_pop_ == depth_ || writer_->horizon() > t;
       if (exact) return count_written_by(t);
       writer_->wait_for_horizon();
@@ -250,7 +250,7 @@ class TimedFifo : public FifoBase {
     // also says no later write can come by t: the answer needs no waiting.
     for (;;) {
       if (n_pop_ < n_push_) return slot(n_pop_).written > t;
-      if (closed_ || writer_paused_ || writer_->finished() || writer_->horizon() > t) return true;
+      if (closed_ || writer_->finished() || writer_->horizon() > t) return true;
       writer_->wait_for_horizon();  // an item written meanwhile answers at once
     }
   }
@@ -295,9 +295,9 @@ class TimedFifo : public FifoBase {
         return std::max(from, need);
       }
       if (reader_->finished()) return kNever;
-      writer_paused_ = true;  // level_at_reader
+      paused_at_most_ = limit;  // level_at_reader
       reader_->wait_for_horizon();
-      writer_paused_ = false;
+      paused_at_most_ = kNotPaused;
     }
   }
 
@@ -605,7 +605,12 @@ class TimedFifo : public FifoBase {
   size_t until_account_ = kAccountBatch;
   bool closed_ = false;
   bool writer_waiting_ = false, reader_waiting_ = false;
-  bool writer_paused_ = false;  // in when_level_at_most_search, waiting for reads
+  // The limit a writer paused in when_level_at_most_search waits for; it
+  // still needs a read while more items than that are unread (a read has
+  // not yet woken it: the flag alone would be stale).
+  static constexpr uint64_t kNotPaused = ~uint64_t{0};
+  uint64_t paused_at_most_ = kNotPaused;
+  bool writer_needs_a_read() const { return n_push_ - n_pop_ > paused_at_most_; }
   bool wake_deferred_ = false;  // in DeferredWakes' list
   // Windows (stat_windows.h) are on or off for every counter made while the
   // platform is built: one flag for the counters of a write or read
