@@ -60,7 +60,9 @@ json run_case(const Case& c, const std::string& quantum) {
   json j = json::parse(f, nullptr, false);
   fs::remove(report);
   EXPECT_FALSE(j.is_discarded()) << where << ": no report";
-  if (!j.is_discarded()) EXPECT_EQ(j["run"]["status"], "completed") << where;
+  if (!j.is_discarded()) {
+    EXPECT_EQ(j["run"]["status"], "completed") << where;
+  }
   return j;
 }
 

@@ -84,9 +84,9 @@ std::vector<Event> read_csv(const fs::path& p) {
   std::vector<Event> out;
   while (std::getline(f, line)) {
     if (line.empty() || line[0] < '0' || line[0] > '9') continue;
-    long long t = 0;
-    int x = 0, y = 0, pol = 0;
-    if (std::sscanf(line.c_str(), "%lld,%d,%d,%d", &t, &x, &y, &pol) == 4)
+    long long i = 0, t = 0;
+    int x = 0, y = 0, pol = 0;  // the CSV writer's `i,t_us,x,y,p`
+    if (std::sscanf(line.c_str(), "%lld,%lld,%d,%d,%d", &i, &t, &x, &y, &pol) == 5)
       out.push_back({t, static_cast<uint16_t>(x), static_cast<uint16_t>(y), static_cast<uint8_t>(pol)});
   }
   return out;
