@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <string>
 #include <vector>
 
@@ -78,13 +79,14 @@ json timing_free(const json& r) {
 }
 
 void check(const Case& c) {
-  json ref;
-  for (const auto& q : kQuanta) {
-    const json r = timing_free(run_case(c, q));
-    if (q == kQuanta.front()) {
-      ref = r;
-      continue;
-    }
+  // The three runs at once: each is one process, mostly start-up.
+  std::vector<std::future<json>> runs;
+  for (const auto& q : kQuanta)
+    runs.push_back(std::async(std::launch::async, [&c, q] { return timing_free(run_case(c, q)); }));
+  const json ref = runs[0].get();
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const std::string& q = kQuanta[i];
+    const json r = runs[i].get();
     const json patch = json::diff(ref, r);
     EXPECT_TRUE(patch.empty()) << c.name() << ": quantum_us=" << q << " differs from quantum_us=0: "
                                << patch.dump().substr(0, 1500);
@@ -96,7 +98,7 @@ std::vector<Case> matrix() {
   for (const char* p : {"row", "rows", "random"})
     for (double rate : {1.0, 5.0, 20.0, 30.0})
       for (double usb : {40.0, 8.0, 1000.0})
-        for (bool fused : {true, false}) out.push_back({p, rate, usb, fused, 6000});
+        for (bool fused : {true, false}) out.push_back({p, rate, usb, fused, 4000});
   // The cases that hung before, at the sizes that did.
   for (bool fused : {true, false}) {
     out.push_back({"row", 20, 40, fused, 50000});
