@@ -93,6 +93,11 @@ void halt_if_overdue() {
   }
   if (now < g_grace_end) return;
   g_halted = true;
+  // Said once, here, in the tool's words (the kernel's own info line would
+  // go to stdout).
+  sc_core::sc_report_handler::set_actions("/OSCI/SystemC", sc_core::SC_INFO, sc_core::SC_DO_NOTHING);
+  static const char msg[] = "edflow-vp: the pipeline did not drain after the stop request: stopped where it was\n";
+  [[maybe_unused]] auto n = write(2, msg, sizeof msg - 1);
   sc_core::sc_stop();
 }
 
