@@ -38,9 +38,10 @@ get_filename_component(EDFLOW_SHARED_DIR "${EDFLOW_SHARED_DIR}" ABSOLUTE)
 
 include_directories(${CMAKE_SOURCE_DIR})
 enable_testing()
+include(fuzz/sanitize.cmake)
 
 # Each folder has one job and its own CMakeLists.txt; libraries first.
-foreach(dir common io reference synth metrics sim models power platforms firmware apps bench tests)
+foreach(dir common io reference synth metrics sim models power platforms firmware apps bench tests fuzz)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -43,11 +43,28 @@ PsBridge::~PsBridge() {
   if (listen_fd_ >= 0) ::close(listen_fd_);
 }
 
-std::string PsBridge::serve_line(const std::string& line) {
+namespace {
+const char* const kSyntax = "err syntax (r ADDR | w ADDR DATA | t | u US | q)";
+}  // namespace
+
+BridgeRequest parse_bridge_line(const std::string& line) {
+  BridgeRequest req;
+  if (line == "q") {
+    req.op = BridgeRequest::Op::Quit;
+    return req;
+  }
+  if (line.rfind("u ", 0) == 0) {  // hold later requests until PS time >= US
+    req.op = BridgeRequest::Op::Hold;
+    try {
+      req.hold_until = static_cast<sim::Tick>(std::stoull(line.substr(2))) * sim::kPsPerUs;
+    } catch (const std::exception&) {
+      req.error = "err syntax (u US)";
+    }
+    return req;
+  }
   std::istringstream in(line);
   std::string op;
   in >> op;
-  ++requests_;
   auto num = [&in](uint64_t* v) {
     std::string s;
     if (!(in >> s)) return false;
@@ -59,18 +76,33 @@ std::string PsBridge::serve_line(const std::string& line) {
       return false;
     }
   };
-  uint64_t addr = 0, data = 0;
-  if (op == "r" && num(&addr) && addr <= 0xFFFFFFFFu) {
+  if (op == "r" && num(&req.address) && req.address <= 0xFFFFFFFFu) req.op = BridgeRequest::Op::Read;
+  else if (op == "w" && num(&req.address) && num(&req.data) && req.address <= 0xFFFFFFFFu &&
+           req.data <= 0xFFFFFFFFu)
+    req.op = BridgeRequest::Op::Write;
+  else if (op == "t") req.op = BridgeRequest::Op::Time;
+  else req.error = kSyntax;
+  return req;
+}
+
+std::string PsBridge::serve_line(const std::string& line) { return serve(parse_bridge_line(line)); }
+
+// q and u belong to the connection (poll): here they are syntax errors.
+std::string PsBridge::serve(const BridgeRequest& req) {
+  ++requests_;
+  if (req.op == BridgeRequest::Op::Quit || req.op == BridgeRequest::Op::Hold) return kSyntax;
+  if (!req.error.empty()) return req.error;
+  if (req.op == BridgeRequest::Op::Read) {
     uint32_t v = 0;
-    if (!ps_.read(static_cast<uint32_t>(addr), &v)) return "err bus";
+    if (!ps_.read(static_cast<uint32_t>(req.address), &v)) return "err bus";
     return fmt::format("ok {:#010x}", v);
   }
-  if (op == "w" && num(&addr) && num(&data) && addr <= 0xFFFFFFFFu && data <= 0xFFFFFFFFu) {
-    if (!ps_.write(static_cast<uint32_t>(addr), static_cast<uint32_t>(data))) return "err bus";
+  if (req.op == BridgeRequest::Op::Write) {
+    if (!ps_.write(static_cast<uint32_t>(req.address), static_cast<uint32_t>(req.data))) return "err bus";
     return "ok";
   }
-  if (op == "t") return fmt::format("ok {}", ps_.time_us());
-  return "err syntax (r ADDR | w ADDR DATA | t | u US | q)";
+  if (req.op == BridgeRequest::Op::Time) return fmt::format("ok {}", ps_.time_us());
+  return kSyntax;
 }
 
 void PsBridge::poll() {
@@ -93,19 +125,16 @@ void PsBridge::poll() {
       c.in.erase(0, eol + 1);
       if (!line.empty() && line.back() == '\r') line.pop_back();
       std::string reply;
-      if (line == "q") {
+      const BridgeRequest req = parse_bridge_line(line);
+      if (req.op == BridgeRequest::Op::Quit) {
         closed = true;
         break;
       }
-      if (line.rfind("u ", 0) == 0) {  // hold later requests until PS time >= US
-        try {
-          c.hold_until = static_cast<sim::Tick>(std::stoull(line.substr(2))) * sim::kPsPerUs;
-          reply = "ok";
-        } catch (const std::exception&) {
-          reply = "err syntax (u US)";
-        }
+      if (req.op == BridgeRequest::Op::Hold) {
+        if (req.error.empty()) c.hold_until = req.hold_until;
+        reply = req.error.empty() ? "ok" : req.error;
       } else {
-        reply = serve_line(line);
+        reply = serve(req);
       }
       reply += '\n';
       [[maybe_unused]] ssize_t w = ::write(c.fd, reply.data(), reply.size());

@@ -18,6 +18,18 @@
 
 namespace edflow::davis {
 
+// One request line of the wire protocol, parsed, before any bus access: kept
+// apart from the socket and the PS so that fuzz/ can drive it alone.
+struct BridgeRequest {
+  enum class Op { Read, Write, Time, Hold, Quit, Unknown };
+  Op op = Op::Unknown;
+  uint64_t address = 0;      // r, w
+  uint64_t data = 0;         // w
+  sim::Tick hold_until = 0;  // u: later lines wait for this PS time
+  std::string error;         // not empty: the line is malformed, this is the answer
+};
+BridgeRequest parse_bridge_line(const std::string& line);
+
 class PsBridge {
  public:
   // Listens on port (0: any free port; see port()). any_address: also
@@ -34,6 +46,7 @@ class PsBridge {
 
  private:
   void poll();
+  std::string serve(const BridgeRequest& req);
   struct Client {
     int fd;
     std::string in;

@@ -1,0 +1,48 @@
+#include "fuzz/fuzz_input.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+namespace edflow::fuzz {
+
+namespace {
+
+std::filesystem::path folder() {
+  static const std::filesystem::path dir = [] {
+    const char* tmp = std::getenv("TMPDIR");
+    auto d = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
+             ("edflow-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    // libFuzzer ends with exit() (or _exit after a crash, leaving the folder
+    // for the crash's reproduction).
+    std::atexit([] {
+      std::error_code ec;
+      std::filesystem::remove_all(folder(), ec);
+    });
+    return d;
+  }();
+  return dir;
+}
+
+}  // namespace
+
+const std::string& write_input(const uint8_t* data, size_t size, const std::string& ending) {
+  static std::string path;
+  path = (folder() / ("input" + ending)).string();
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f || (size && std::fwrite(data, 1, size, f) != size) || std::fclose(f) != 0) {
+    std::perror(path.c_str());
+    std::abort();  // the machine, not the input: stop rather than fuzz nothing
+  }
+  return path;
+}
+
+void broken(const std::string& what) {
+  std::fprintf(stderr, "broken promise: %s\n", what.c_str());
+  std::abort();
+}
+
+}  // namespace edflow::fuzz
