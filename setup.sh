@@ -5,12 +5,14 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(
+  clang-14
   cmake
   flatbuffers-compiler
   g++
   libbenchmark-dev
   libboost-dev
   libcli11-dev
+  libclang-rt-14-dev
   libflatbuffers-dev
   libfmt-dev
   libgtest-dev
@@ -24,6 +26,7 @@ PACKAGES=(
   libsystemc-dev
   libtomlplusplus-dev
   libzstd-dev
+  llvm-14
   make
   nlohmann-json3-dev
   pkg-config

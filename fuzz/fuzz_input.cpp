@@ -10,21 +10,22 @@ namespace edflow::fuzz {
 
 namespace {
 
-std::filesystem::path folder() {
-  static const std::filesystem::path dir = [] {
+// Made once, never freed: the exit handler that removes it runs after the
+// static destructors.
+const std::filesystem::path& folder() {
+  static const auto* dir = [] {
     const char* tmp = std::getenv("TMPDIR");
-    auto d = std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
-             ("edflow-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    // libFuzzer ends with exit() (or _exit after a crash, leaving the folder
-    // for the crash's reproduction).
+    auto* d = new std::filesystem::path(std::filesystem::path(tmp && *tmp ? tmp : "/tmp") /
+                                        ("edflow-fuzz-" + std::to_string(::getpid())));
+    std::filesystem::create_directories(*d);
+    // libFuzzer ends with exit() (but _exit after a crash, leaving the input).
     std::atexit([] {
       std::error_code ec;
       std::filesystem::remove_all(folder(), ec);
     });
     return d;
   }();
-  return dir;
+  return *dir;
 }
 
 }  // namespace

@@ -12,7 +12,8 @@ if(EDFLOW_FUZZ)
                         "with -DCMAKE_CXX_COMPILER=clang++-14")
   endif()
   set(EDFLOW_SANITIZE ON)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # -fsized-deallocation: g++'s default, which sim/stats.cpp relies on; clang 14 needs it asked.
+  add_compile_options(-fsanitize=fuzzer-no-link $<$<COMPILE_LANGUAGE:CXX>:-fsized-deallocation>)
 endif()
 
 if(EDFLOW_SANITIZE)
