@@ -2,6 +2,7 @@
 // line, as poll() hands it over (no socket, no PS). Promises: no exception;
 // a line taken for a request carries exactly the numbers it spells, 32-bit
 // addresses and data, and a `u` time that fits the simulated clock.
+#include <cerrno>
 #include <cstdint>
 #include <cstdlib>
 #include <sstream>
@@ -15,13 +16,19 @@ namespace {
 using edflow::davis::BridgeRequest;
 using edflow::fuzz::broken;
 
-// The whole token as an unsigned number (decimal, 0x hex or 0 octal), or false.
-bool whole_number(const std::string& s, uint64_t* v) {
-  if (s.empty() || s[0] == '-' || s[0] == '+' || s[0] == ' ' || s[0] == '\t') return false;
-  char* end = nullptr;
+// The token's value in the grammar docs/bridge.md gives ("numbers in
+// decimal or 0x hex"), a '+' tolerated; false if it is none, negative or
+// beyond 64 bits.
+bool whole_number(std::string s, uint64_t* v) {
+  const bool negative = !s.empty() && s[0] == '-';
+  if (!s.empty() && (s[0] == '+' || s[0] == '-')) s.erase(0, 1);
+  const bool hex = s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'X');
+  const std::string digits = hex ? s.substr(2) : s;
+  if (digits.empty() || digits.find_first_not_of(hex ? "0123456789abcdefABCDEF" : "0123456789") != std::string::npos)
+    return false;
   errno = 0;
-  *v = std::strtoull(s.c_str(), &end, 0);
-  return errno == 0 && *end == '\0';
+  *v = std::strtoull(digits.c_str(), nullptr, hex ? 16 : 10);
+  return errno == 0 && !(negative && *v != 0);
 }
 
 void check_hold(const std::string& line, const BridgeRequest& req) {
@@ -54,6 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // poll() cuts lines at '\n' and drops one trailing '\r'.
   std::string line(reinterpret_cast<const char*>(data), size);
   line = line.substr(0, line.find('\n'));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   const BridgeRequest req = edflow::davis::parse_bridge_line(line);
   switch (req.op) {
     case BridgeRequest::Op::Hold:

@@ -42,7 +42,13 @@ const std::string& write_input(const uint8_t* data, size_t size, const std::stri
 }
 
 void broken(const std::string& what) {
-  std::fprintf(stderr, "broken promise: %s\n", what.c_str());
+  std::string shown;  // inputs hold any byte: control bytes and NUL as \xNN
+  for (unsigned char c : what) {
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "\\x%02x", c);
+    shown += c < 0x20 || c == 0x7f ? std::string(hex) : std::string(1, static_cast<char>(c));
+  }
+  std::fprintf(stderr, "broken promise: %s\n", shown.c_str());
   std::abort();
 }
 

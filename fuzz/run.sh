@@ -33,7 +33,7 @@ cmake -S . -B "$build" -DEDFLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 test_targets=()
 if [ -n "$tests" ]; then
   mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
-                              grep -E "$tests" || true)
+                              grep -E "$tests" | grep test || true)
 fi
 cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
 

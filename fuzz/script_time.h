@@ -15,11 +15,15 @@
 namespace edflow::fuzz {
 
 inline void check_script_time(sim::Tick at, const std::string& text) {
-  if (text.rfind("at", 0) != 0) broken("'" + text + "' was accepted without 'at'");
-  const char* p = text.c_str() + 2;
+  const char* p = text.c_str();
+  while (std::isspace(static_cast<unsigned char>(*p))) ++p;  // the parsers' >> skips \v, \f, \r too
+  if (std::strncmp(p, "at", 2) != 0) broken("'" + text + "' was accepted without 'at'");
+  p += 2;
   char* end = nullptr;
   const long double v = std::strtold(p, &end);
   if (end == p) broken("'" + text + "' was accepted without a time");
+  if (*end == '\0' && end != text.c_str() + text.size())
+    broken("'" + text + "' was accepted with a NUL byte in its time");
   while (std::isspace(static_cast<unsigned char>(*end))) ++end;
   const std::string unit(end, end + std::min<size_t>(2, std::strlen(end)));
   const long double scale = unit == "us" ? 1e6L : unit == "ms" ? 1e9L : 1e12L;

@@ -47,7 +47,7 @@ void check_ranges(const nlohmann::json& eff) {
     if (!v.is_number()) continue;  // booleans and enums: by name
     const double x = v.get<double>();  // NaN fails both comparisons
     if (!(x >= e["range"][0].get<double>() && x <= e["range"][1].get<double>()))
-      broken(name + " = " + v.dump() + " is outside its range " + e["range"].dump());
+      broken(name + " = " + std::to_string(x) + " is outside its range " + e["range"].dump());
   }
 }
 
