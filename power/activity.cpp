@@ -168,7 +168,7 @@ Activity activity_from_stats(const nlohmann::json& stats, double seconds,
   Activity a;
   a.seconds = seconds;
   for (auto& [path, g] : stats.items())
-    add_group(a, path, g.contains("pushes"), [&g](const char* n) { return value(g, n); }, width);
+    add_group(a, path, g.contains("pushes"), [&group = g](const char* n) { return value(group, n); }, width);
   drop_empty_rows(a);
   return a;
 }
