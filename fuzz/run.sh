@@ -9,13 +9,15 @@
 #   4. runs the io, sim and platform tests on the sanitized build.
 # Environment: FUZZ_SECONDS (0: replay only), FUZZ_BUILD_DIR (build-fuzz),
 # FUZZ_HDF5=1 to fuzz the HDF5 reader too (replayed always: libhdf5 itself
-# over-reads on mutated files, docs/fuzzing.md), SANITIZED_TESTS (a ctest
-# -R regex, default '^(io|sim|platform)_'; empty: none).
+# over-reads on mutated files, docs/fuzzing.md), SANITIZED_TESTS (the
+# folders of tests/ to build and run, as ctest labels; default "io sim
+# platform"; empty: none).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-20}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
-tests=${SANITIZED_TESTS-^(io|sim|platform)_}
+folders=${SANITIZED_TESTS-io sim platform}
+labels="^(${folders// /|})\$"
 jobs=$(nproc)
 log() { printf '[fuzz/run.sh %s] %s\n' "$(date +%T)" "$*"; }
 
@@ -31,9 +33,9 @@ cmake -S . -B "$build" -DEDFLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" "${launcher[@]}" >/dev/null
 test_targets=()
-if [ -n "$tests" ]; then
+if [ -n "$folders" ]; then  # their test executables are named <folder>_..., with "test" in the name
   mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
-                              grep -E "$tests" | grep test || true)
+                              grep -E "^(${folders// /|})_" | grep test || true)
 fi
 cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
 
@@ -92,8 +94,8 @@ if [ "$seconds" -gt 0 ]; then
 fi
 
 if [ ${#test_targets[@]} -gt 0 ]; then
-  log "tests on the sanitized build: ctest -R '$tests'"
-  ctest --test-dir "$build" -R "$tests" --output-on-failure -j"$jobs" || failed+=("ctest")
+  log "tests on the sanitized build: ctest -L '$labels'"
+  ctest --test-dir "$build" -L "$labels" --output-on-failure -j"$jobs" || failed+=("ctest")
 fi
 
 if [ ${#failed[@]} -gt 0 ]; then

@@ -9,7 +9,9 @@ function(edflow_add_test name)
   target_compile_definitions(${name} PRIVATE
     EDFLOW_SHARED_DIR="${EDFLOW_SHARED_DIR}"
     EDFLOW_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # Labelled by folder (io, sim, platform, ...): `ctest -L platform`.
+  get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${folder})
 endfunction()
 
 file(GLOB children LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
