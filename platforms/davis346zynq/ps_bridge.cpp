@@ -76,32 +76,52 @@ PsBridge::~PsBridge() {
   if (listen_fd_ >= 0) ::close(listen_fd_);
 }
 
-std::string PsBridge::serve_line(const std::string& line) {
+BridgeRequest parse_bridge_line(const std::string& line) {
+  BridgeRequest req;
   const auto w = tokens(line);
-  ++requests_;
-  const auto addr = w.size() >= 2 ? number(w[1]) : std::nullopt;
-  if (w.size() == 2 && w[0] == "r" && addr && *addr <= 0xFFFFFFFFu) {
-    uint32_t v = 0;
-    if (!ps_.read(static_cast<uint32_t>(*addr), &v)) return "err bus";
-    return fmt::format("ok {:#010x}", v);
+  if (w.size() == 1 && w[0] == "q") {
+    req.op = BridgeRequest::Op::Quit;
+  } else if (!w.empty() && w[0] == "u") {  // hold later requests until PS time >= US
+    req.op = BridgeRequest::Op::Hold;
+    const auto us = w.size() == 2 ? number(w[1]) : std::nullopt;
+    if (!us) req.error = "err syntax (u US: whole microseconds, decimal or 0x hex)";
+    else if (*us > kMaxHoldUs) req.error = fmt::format("err range (u US: at most {} us)", kMaxHoldUs);
+    else req.hold_until = *us * sim::kPsPerUs;
+  } else {
+    const auto addr = w.size() >= 2 ? number(w[1]) : std::nullopt;
+    const auto data = w.size() == 3 ? number(w[2]) : std::nullopt;
+    if (w.size() == 2 && w[0] == "r" && addr && *addr <= 0xFFFFFFFFu) {
+      req.op = BridgeRequest::Op::Read;
+      req.address = *addr;
+    } else if (w.size() == 3 && w[0] == "w" && addr && data && *addr <= 0xFFFFFFFFu && *data <= 0xFFFFFFFFu) {
+      req.op = BridgeRequest::Op::Write;
+      req.address = *addr;
+      req.data = *data;
+    } else if (w.size() == 1 && w[0] == "t") {
+      req.op = BridgeRequest::Op::Time;
+    } else {
+      req.error = "err syntax (r ADDR | w ADDR DATA | t | u US | q)";
+    }
   }
-  const auto data = w.size() == 3 ? number(w[2]) : std::nullopt;
-  if (w.size() == 3 && w[0] == "w" && addr && data && *addr <= 0xFFFFFFFFu && *data <= 0xFFFFFFFFu) {
-    if (!ps_.write(static_cast<uint32_t>(*addr), static_cast<uint32_t>(*data))) return "err bus";
-    return "ok";
-  }
-  if (w.size() == 1 && w[0] == "t") return fmt::format("ok {}", ps_.time_us());
-  return "err syntax (r ADDR | w ADDR DATA | t | u US | q)";
+  return req;
 }
 
-// 'u US': hold this client's later requests until PS time >= US.
-std::string PsBridge::hold(Client& c, const std::string& line) {
-  const auto w = tokens(line);
-  const auto us = w.size() == 2 ? number(w[1]) : std::nullopt;
-  if (!us) return "err syntax (u US: whole microseconds, decimal or 0x hex)";
-  if (*us > kMaxHoldUs) return fmt::format("err range (u US: at most {} us)", kMaxHoldUs);
-  c.hold_until = *us * sim::kPsPerUs;
-  return "ok";
+std::string PsBridge::serve_line(const std::string& line) {
+  const BridgeRequest req = parse_bridge_line(line);
+  ++requests_;
+  if (!req.error.empty()) return req.error;
+  switch (req.op) {
+    case BridgeRequest::Op::Read: {
+      uint32_t v = 0;
+      if (!ps_.read(static_cast<uint32_t>(req.address), &v)) return "err bus";
+      return fmt::format("ok {:#010x}", v);
+    }
+    case BridgeRequest::Op::Write:
+      if (!ps_.write(static_cast<uint32_t>(req.address), static_cast<uint32_t>(req.data))) return "err bus";
+      return "ok";
+    case BridgeRequest::Op::Time: return fmt::format("ok {}", ps_.time_us());
+    default: return "err syntax (r ADDR | w ADDR DATA | t | u US | q)";  // q and u belong to a connection
+  }
 }
 
 void PsBridge::accept_clients() {
@@ -158,12 +178,13 @@ bool PsBridge::serve_lines(Client& c) {
     std::string line = c.in.substr(0, eol);
     c.in.erase(0, eol + 1);
     if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line == "q") {
+    const BridgeRequest req = parse_bridge_line(line);
+    if (req.op == BridgeRequest::Op::Quit) {
       send_pending(c);
       return false;
     }
-    const auto w = tokens(line);
-    c.out += (!w.empty() && w[0] == "u" ? hold(c, line) : serve_line(line)) + '\n';
+    if (req.op == BridgeRequest::Op::Hold && req.error.empty()) c.hold_until = req.hold_until;
+    c.out += (req.op == BridgeRequest::Op::Hold ? (req.error.empty() ? "ok" : req.error) : serve_line(line)) + '\n';
     // A client that does not read its answers is not kept waiting for.
     if (c.out.size() > kMaxPending && (!send_pending(c) || c.out.size() > kMaxPending)) return false;
   }

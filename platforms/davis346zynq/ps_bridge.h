@@ -24,6 +24,18 @@
 
 namespace edflow::davis {
 
+// One request line of the wire protocol, parsed, before any bus access:
+// apart from the socket and the PS so that fuzz/ can drive it alone.
+struct BridgeRequest {
+  enum class Op { Read, Write, Time, Hold, Quit, Unknown };
+  Op op = Op::Unknown;
+  uint64_t address = 0;      // r, w: 32-bit
+  uint64_t data = 0;         // w: 32-bit
+  sim::Tick hold_until = 0;  // u: later lines wait for this PS time
+  std::string error;         // not empty: the line is malformed, this is the answer
+};
+BridgeRequest parse_bridge_line(const std::string& line);
+
 class PsBridge {
  public:
   static constexpr size_t kMaxClients = 8;
@@ -55,7 +67,6 @@ class PsBridge {
   bool receive(Client& c);
   bool serve_lines(Client& c);
   bool send_pending(Client& c);
-  std::string hold(Client& c, const std::string& line);
 
   PsProcessor& ps_;
   int listen_fd_ = -1;
