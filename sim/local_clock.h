@@ -104,14 +104,9 @@ class LocalClock {
   }
 
   // Blocks the calling process until this clock's owner makes progress
-  // (advances its time or acts on one of its FIFOs).
-  void wait_for_progress() {
-    progress_wanted_ = true;
-    DeferredWakes::yielding();
-    sc_core::wait(progress_);
-  }
-  // The same, but gives up after a kernel-time timeout; answers are exact
-  // either way (the caller re-asks), the timeout only keeps chains of
+  // (advances its time or acts on one of its FIFOs), or gives up after a
+  // kernel-time timeout; answers are exact either way (the caller
+  // re-asks), the timeout only keeps chains of
   // lookahead live: a rise of this horizon through the FIFO it awaits (its
   // writer's progress, or the writer's writer's) signals no event here.
   // 100 us, not 1 us: while a process computes far ahead (a dense block

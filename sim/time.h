@@ -31,7 +31,6 @@ class ClockDomain {
   double mhz() const { return mhz_; }
   Tick period() const { return period_; }
   Tick cycles(uint64_t n) const { return n * period_; }
-  double to_cycles(Tick t) const { return static_cast<double>(t) / static_cast<double>(period_); }
 
  private:
   void set_mhz(double mhz) {

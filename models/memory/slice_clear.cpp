@@ -40,20 +40,4 @@ uint64_t BackgroundClear::rotate(uint64_t cycle) {
   return at;
 }
 
-void IncrementalClear::cleared(int64_t words) {
-  const int64_t take = std::min(words, words_per_slice_ - done_);
-  done_ += take;
-  counts_.words_cleared += static_cast<uint64_t>(take);
-}
-
-void IncrementalClear::rotate() {
-  ++counts_.rotations;
-  if (!first_ && done_ < words_per_slice_) {
-    ++counts_.early_rotations;
-    counts_.dirty_words += static_cast<uint64_t>(words_per_slice_ - done_);
-  }
-  first_ = false;
-  done_ = 0;
-}
-
 }  // namespace edflow::memory

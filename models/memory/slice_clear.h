@@ -1,4 +1,4 @@
-// Clearing the spare slice, two ways:
+// Clearing the spare slice in the thesis variant.
 //
 // BackgroundClear, the thesis variant (§6.4.1): at each rotation the oldest
 // slice becomes the spare and a dedicated state machine clears it through
@@ -8,9 +8,8 @@
 // with stall_early_rotation the rotation waits instead, and the wait is
 // counted (what hardware must do to stay correct).
 //
-// IncrementalClear, as built (DESIGN.md): rwSlices clears a few words of the
-// spare slice with every event (2 per scale, more for a matched event); the
-// caller reports the words cleared and the rotation is checked the same way.
+// As built, rwSlices clears a few words of the spare slice with every
+// event instead (models/memory/multiscale_slice_memory.h).
 #pragma once
 #include <cstdint>
 
@@ -45,21 +44,6 @@ class BackgroundClear {
   uint64_t started_at_ = 0;
   uint64_t done_at_ = 0;  // the first slice starts clean
   ClearCounts counts_;
-};
-
-class IncrementalClear {
- public:
-  explicit IncrementalClear(int64_t words_per_slice) : words_per_slice_(words_per_slice) {}
-  void cleared(int64_t words);  // words the event's rwSlices cleared
-  void rotate();
-  int64_t words_left() const { return words_per_slice_ - done_; }
-  const ClearCounts& counts() const { return counts_; }
-
- private:
-  int64_t words_per_slice_;
-  int64_t done_ = 0;
-  ClearCounts counts_;
-  bool first_ = true;  // the slice spare at reset starts clean
 };
 
 }  // namespace edflow::memory

@@ -81,16 +81,3 @@ TEST(SliceClear, EarlyRotationIsCountedOrStalls) {
   EXPECT_EQ(stall.counts().stall_cycles, 3096u);
   EXPECT_EQ(stall.counts().early_rotations, 0u);
 }
-
-TEST(SliceClear, IncrementalClearAsBuilt) {
-  // As built, 2 words per event: a full scale-0 clear needs 4096 events.
-  IncrementalClear c(8192);
-  c.rotate();
-  for (int i = 0; i < 4095; ++i) c.cleared(2);
-  c.rotate();
-  EXPECT_EQ(c.counts().early_rotations, 1u);
-  EXPECT_EQ(c.counts().dirty_words, 2u);
-  for (int i = 0; i < 4096; ++i) c.cleared(2);
-  c.rotate();
-  EXPECT_EQ(c.counts().early_rotations, 1u);
-}
