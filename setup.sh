@@ -8,6 +8,7 @@ PACKAGES=(
   cmake
   flatbuffers-compiler
   g++
+  gcc-arm-none-eabi
   libbenchmark-dev
   libboost-dev
   libcli11-dev
@@ -15,6 +16,7 @@ PACKAGES=(
   libfmt-dev
   libgtest-dev
   libhdf5-dev
+  libnewlib-arm-none-eabi
   liblz4-dev
   libopencv-core-dev
   libopencv-imgcodecs-dev
@@ -23,6 +25,7 @@ PACKAGES=(
   libssl-dev
   libsystemc-dev
   libtomlplusplus-dev
+  libunicorn-dev
   libzstd-dev
   make
   nlohmann-json3-dev

@@ -73,6 +73,9 @@ std::function<int()> setup(CLI::App& sub) {
                  "run the PS firmware with console keystrokes at simulated times from this file");
   sub.add_option("--bridge", o->req.bridge_port,
                  "run the PS firmware and serve the AXI4-Lite bridge on this loopback port (0: any)");
+  sub.add_option("--firmware", o->req.firmware,
+                 "the PS firmware: an ARM ELF to run on the Cortex-A9 simulator, or 'host' for the "
+                 "host-compiled build (default: the shipped ELF when built, else host)");
   sub.add_option("--play-mode", o->req.play_mode,
                  "play mode at boot: live (the sensor replays --input) or sd (SD-card playback: the "
                  "PS pushes the card's files, --input by default, into the PL)")

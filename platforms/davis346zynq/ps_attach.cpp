@@ -39,6 +39,10 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
   top_ = &top;
   sub_ = std::make_unique<PsSubsystem>("ps_subsystem", cfg, pl_clk_, sfast, abmof, pl,
                                        opt.console ? &std::cout : nullptr);
+  if (!opt.firmware_elf.empty()) {
+    iss_ = std::make_unique<PsIss>(sub_->ps(), cfg, opt.firmware_elf);
+    sub_->ps().set_iss(iss_.get());
+  }
   if (ip) {
     ip->status_read_by_bus();
     const std::string base = ip->name();
@@ -104,6 +108,8 @@ nlohmann::json PsAttachment::report() const {
                      {"sd_busy_us", static_cast<double>(sd_->busy()) / sim::kPsPerUs},
                      {"push_busy_us", static_cast<double>(sub_->ps().push_bus_time()) / sim::kPsPerUs}};
   }
+  j["firmware"] = iss_ ? "arm" : "host";
+  if (iss_) j["iss"] = iss_->report();
   if (usb_ep0_) j["usb_control"] = usb_ep0_->report();
   if (bridge_) j["bridge"] = {{"port", bridge_->port()}, {"requests", bridge_->requests()}};
   return j;

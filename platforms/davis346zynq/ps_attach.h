@@ -11,6 +11,7 @@
 #include "io/replay_filter.h"
 
 #include "platforms/davis346zynq/ps_bridge.h"
+#include "platforms/davis346zynq/ps_iss.h"
 #include "platforms/davis346zynq/ps_subsystem.h"
 #include "platforms/davis346zynq/usb_control_endpoint.h"
 
@@ -30,6 +31,7 @@ struct PsRunOptions {
   io::ReaderOptions reader;
   io::ReplayOptions replay;
   std::string usb_control;  // host EP0 vendor requests at simulated times (usb_control_script.h)
+  std::string firmware_elf; // an ARM build of the firmware to run on the ISS (empty: the host build)
   bool wanted() const {
     return console || !script.empty() || bridge_port >= 0 || !sd_files.empty() || boot_playback ||
            !usb_control.empty();
@@ -44,6 +46,8 @@ class PsAttachment {
   nlohmann::json report() const;
   // Why the SD card could not be read on (empty: it could).
   std::string sd_error() const { return sd_ ? sd_->error() : std::string(); }
+  // Why the ARM firmware stopped with an error (empty: it did not).
+  std::string firmware_error() const { return iss_ ? iss_->error() : std::string(); }
 
  private:
   // Register sets for a camera without the EDFLOW IPs (edflow.enabled =
@@ -59,6 +63,7 @@ class PsAttachment {
   std::unique_ptr<PsSubsystem> sub_;
   std::unique_ptr<PsBridge> bridge_;
   std::unique_ptr<UsbControlEndpoint> usb_ep0_;
+  std::unique_ptr<PsIss> iss_;
 };
 
 // nullptr when opt asks for neither a console nor a script.

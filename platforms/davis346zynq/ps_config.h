@@ -33,10 +33,33 @@ struct PsConfig {
                            "25 MHz: 12.5 MB/s less command overhead); 8 bytes per event",
                            0.001, 1e4};
 
+  // The Cortex-A9 that runs an ARM build of the firmware (--firmware ELF,
+  // ps_iss.h); the host-compiled firmware ignores these.
+  Param<double> cpu_mhz{667.0, "ps.cpu_mhz",
+                        "Cortex-A9 clock of the ARM firmware's instruction-set simulation, MHz (its "
+                        "timers count at half of it; the firmware's time base assumes 667)",
+                        1.0, 2000.0};
+  Param<double> cpi{1.0, "ps.cpi",
+                    "assumption: cycles per instruction of the ARM firmware (caches, pipeline and "
+                    "memory stalls not modelled beyond this average)",
+                    0.1, 100.0};
+  Param<int64_t> iss_max_instructions{20'000'000'000, "ps.iss_max_instructions",
+                                      "instruction budget of the ARM firmware: the run stops with an "
+                                      "error when it is spent (a firmware that never idles)",
+                                      1, 1'000'000'000'000'000};
+  Param<double> iss_drain_ms{100.0, "ps.iss_drain_ms",
+                             "after the PL has finished, simulated time the ARM firmware may run "
+                             "without a WFI before the PS is stopped (the run has to end), ms",
+                             0.0, 1e6};
+  Param<int> ddr_mbytes{512, "ps.ddr_mbytes",
+                        "assumption: DDR size of the PS, MB (from 0x00100000 up to this size)", 2,
+                        1024};
+
   template <class F>
   void visit(F&& f) const {
     f(axi_latency_ns), f(interconnect_cycles), f(slave_cycles), f(uart_baud), f(uart_fifo),
-        f(sd_packet_us), f(sd_mbyte_s);
+        f(sd_packet_us), f(sd_mbyte_s), f(cpu_mhz), f(cpi), f(iss_max_instructions),
+        f(iss_drain_ms), f(ddr_mbytes);
   }
 };
 

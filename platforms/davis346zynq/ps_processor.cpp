@@ -8,12 +8,17 @@
 #include "firmware/firmware.h"
 #include "firmware/hal.h"
 #include "models/bus/axi_lite_initiator.h"
+#include "platforms/davis346zynq/ps_iss.h"
 #include "platforms/davis346zynq/register_map.h"
 #include "sim/pe.h"
 
 namespace edflow::davis {
 
 namespace {
+
+// Room for QEMU's translator and code cache calls (allocated lazily:
+// untouched pages cost nothing for the host-compiled firmware).
+constexpr size_t kThreadStackBytes = size_t{8} << 20;
 
 PsProcessor& ps(void* ctx) { return *static_cast<PsProcessor*>(ctx); }
 const uint64_t kEventsGeneratorBase = events_generator_block().base;
@@ -51,9 +56,17 @@ PsProcessor::PsProcessor(const sc_core::sc_module_name& name, const PsConfig& cf
       push_time_(stats_.counter("playback_push_time", "ps",
                                 "of which writes to eventsGeneratorViaFile (SD-card playback)")) {
   SC_THREAD(run);
+  // The instruction-set simulator runs on this thread's stack, and a bus
+  // access inside it may yield to the kernel there (QEMU's TCG frames).
+  set_stack_size(kThreadStackBytes);
 }
 
 void PsProcessor::run() {
+  if (iss_) {
+    wall_start_ = std::chrono::steady_clock::now();
+    iss_->run();
+    park();  // the ARM firmware stopped (an error, its budget or Ctrl-C)
+  }
   static edflow_hal table;  // one PS per process (SystemC: one elaboration)
   table = {hal_read, hal_write, hal_getc, hal_putc, hal_sleep, hal_idle, hal_time, hal_sd, this};
   edflow_hal_install(&table);
@@ -136,13 +149,26 @@ void PsProcessor::sleep_us(uint32_t us) {
   if (pl_finished()) park();
 }
 
-void PsProcessor::idle_us(uint32_t us) {
+void PsProcessor::run_idle_hooks() {
   for (auto& h : idle_hooks_) h(*this);
+}
+
+void PsProcessor::idle_us(uint32_t us) {
+  run_idle_hooks();
   if (idle_cap_us_ && us > idle_cap_us_) us = idle_cap_us_;
-  const sim::Tick until = clock_.now() + static_cast<sim::Tick>(us) * sim::kPsPerUs;
+  wait_until(clock_.now() + static_cast<sim::Tick>(us) * sim::kPsPerUs, true);
+}
+
+void PsProcessor::wait_for_interrupt(sim::Tick until, bool rx_wakes) {
+  run_idle_hooks();
+  if (idle_cap_us_) until = std::min(until, clock_.now() + static_cast<sim::Tick>(idle_cap_us_) * sim::kPsPerUs);
+  wait_until(until, rx_wakes);
+}
+
+void PsProcessor::wait_until(sim::Tick until, bool rx_wakes) {
   // The RX interrupt ends the wait early when a byte arrives, and so does
   // other work due at a known time.
-  sim::Tick wake = uart_.next_rx_arrival();
+  sim::Tick wake = rx_wakes ? uart_.next_rx_arrival() : sim::kNever;
   for (auto& w : wake_sources_) wake = std::min(wake, w());
   advance_to(std::max(clock_.now(), std::min(until, wake)));
   if (pl_finished()) park();

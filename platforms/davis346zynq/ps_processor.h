@@ -12,8 +12,11 @@
 // The firmware never returns. When every PL process has finished (the
 // recording is over) the PS parks: its horizon becomes infinite and its
 // thread waits forever, so the kernel runs out of events and the run ends.
-// Firmware CPU time between HAL calls is not modelled (limitation): only
-// bus accesses, UART bytes and sleeps take time.
+// With the host-compiled firmware, CPU time between HAL calls is not
+// modelled (limitation): only bus accesses, UART bytes and sleeps take
+// time. An ARM build of the firmware runs instead on the instruction-set
+// simulator (PsIss, set_iss), whose loads and stores come here as the same
+// accesses and whose instructions take time.
 #pragma once
 #include <chrono>
 #include <cstdint>
@@ -31,6 +34,8 @@
 #include "sim/stats.h"
 
 namespace edflow::davis {
+
+class PsIss;
 
 class PsProcessor : public sc_core::sc_module {
  public:
@@ -54,6 +59,15 @@ class PsProcessor : public sc_core::sc_module {
   // Idle at most this long (0: as long as the firmware asks).
   void set_idle_cap_us(uint32_t us) { idle_cap_us_ = us; }
   bool parked() const { return parked_; }
+  // Run this ARM firmware image instead of the host-compiled firmware.
+  void set_iss(PsIss* iss) { iss_ = iss; }
+  PsUart& uart() { return uart_; }
+  // Moves the PS's time to t (never back), synchronising by the quantum.
+  void advance_to(sim::Tick t);
+  // A WFI: the idle hooks run, then the PS waits until `until` or an
+  // earlier wake source (the UART's next byte if rx_wakes), as idle_us.
+  void wait_for_interrupt(sim::Tick until, bool rx_wakes);
+  static bool pl_finished();
   const sim::StatGroup& stats() const { return stats_; }
 
   // One access at the PS's local time, which it advances. False on an
@@ -75,8 +89,8 @@ class PsProcessor : public sc_core::sc_module {
  private:
   void run();
   bool transfer(bool is_write, uint32_t addr, uint32_t* data);
-  void advance_to(sim::Tick t);
-  static bool pl_finished();
+  void run_idle_hooks();
+  void wait_until(sim::Tick until, bool rx_wakes);
   [[noreturn]] void park();
 
   const PsConfig& cfg_;
@@ -91,6 +105,7 @@ class PsProcessor : public sc_core::sc_module {
   std::vector<std::function<void(PsProcessor&)>> idle_hooks_;
   std::vector<std::function<sim::Tick()>> wake_sources_;
   SdCard* sd_ = nullptr;
+  PsIss* iss_ = nullptr;
   sc_core::sc_event never_;
   sim::StatGroup stats_;
   sim::Counter& reads_;

@@ -106,4 +106,22 @@ sim::Tick PsUart::putc(char c, sim::Tick t) {
   return t;
 }
 
+size_t PsUart::rx_level(sim::Tick t) {
+  poll_live(t);
+  take_arrivals(t);
+  return rx_fifo_.size();
+}
+
+// tx_done_ is in order: the bytes still in the FIFO at t are those after
+// the last one done by t.
+sim::Tick PsUart::tx_room_at(sim::Tick t) const {
+  const auto first_left = std::upper_bound(tx_done_.begin(), tx_done_.end(), t);
+  if (static_cast<size_t>(tx_done_.end() - first_left) < depth_) return t;
+  return *(tx_done_.end() - static_cast<std::ptrdiff_t>(depth_));
+}
+
+sim::Tick PsUart::tx_empty_at(sim::Tick t) const {
+  return tx_done_.empty() ? t : std::max(t, tx_done_.back());
+}
+
 }  // namespace edflow::davis

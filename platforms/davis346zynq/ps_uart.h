@@ -43,6 +43,12 @@ class PsUart {
   sim::Tick next_rx_arrival() const;
   // A byte written at t: returns when the write returns (>= t).
   sim::Tick putc(char c, sim::Tick t);
+  // The register view of the same FIFOs (the ARM firmware's status polls):
+  // bytes in the RX FIFO at t, when the TX FIFO next has room (t if it has
+  // now) and when it is empty (t if it is).
+  size_t rx_level(sim::Tick t);
+  sim::Tick tx_room_at(sim::Tick t) const;
+  sim::Tick tx_empty_at(sim::Tick t) const;
 
   const std::string& transcript() const { return transcript_; }
   // Output lines with the time their first byte was written.

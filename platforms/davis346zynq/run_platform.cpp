@@ -121,6 +121,7 @@ RunResult run_platform(const RunRequest& req) {
   ps_opt.reader = req.reader;
   ps_opt.replay = req.replay;
   ps_opt.usb_control = req.usb_control;
+  ps_opt.firmware_elf = resolve_firmware(req.firmware);
   auto ps = attach_ps(top, ps_cfg, cfg.kernel.clock_mhz, ps_opt);
   std::unique_ptr<VgaOutput> vga;
   if (!req.vga_frames.empty()) {
@@ -203,6 +204,11 @@ RunResult run_platform(const RunRequest& req) {
     }
   } else if (ps && !ps->sd_error().empty()) {
     input_error("SD card: " + ps->sd_error());
+  } else if (ps && !ps->firmware_error().empty()) {
+    result.ok = false;
+    result.error = ps->firmware_error();
+    result.report["run"]["status"] = "incomplete";
+    result.report["run"]["error"] = result.error;
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();

@@ -32,6 +32,9 @@ struct RunRequest {
   // card holds `input` and the sensor sees nothing.
   std::vector<std::string> sd_files;
   std::string usb_control;               // host control transfers on EP0 (usb_control_script.h)
+  // The PS firmware: "" the shipped ARM ELF when it was built, else the
+  // host-compiled one; "host" the host-compiled one; else an ELF to run.
+  std::string firmware;
   std::string vga_frames;                // directory for the VGA path's frames (PNG), optional
   std::string vga_mode = "slice";        // slice | ts | flow (EventStreamToConstantCntFrameStream)
   std::string rows_output;               // per-event results in the golden layout, optional
