@@ -23,10 +23,17 @@ _reset:
     cpsid if
     ldr sp, =__stack_top
     ldr r0, =__bss_start
-    ldr r1, =__bss_end
+    ldr r1, =__bss_end      /* both 32-byte aligned (zynq_ps.ld) */
     mov r2, #0
-1:  cmp r0, r1
-    strlo r2, [r0], #4
+    mov r3, #0
+    mov r4, #0
+    mov r5, #0
+    mov r6, #0
+    mov r7, #0
+    mov r8, #0
+    mov r9, #0
+1:  cmp r0, r1              /* eight words a store: the 700 KB take ~70 us */
+    stmlo r0!, {r2-r9}
     blo 1b
     bl main
 _hang:

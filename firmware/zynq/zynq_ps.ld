@@ -13,10 +13,10 @@ SECTIONS {
   .rodata : { *(.rodata .rodata.*) } > DDR
   .ARM.exidx : { *(.ARM.exidx*) } > DDR
   .data : { *(.data .data.*) } > DDR
-  .bss (NOLOAD) : ALIGN(4) {
+  .bss (NOLOAD) : ALIGN(32) {
     __bss_start = .;
     *(.bss .bss.* COMMON)
-    . = ALIGN(4);
+    . = ALIGN(32);
     __bss_end = .;
   } > DDR
   .stack (NOLOAD) : ALIGN(8) {

@@ -42,6 +42,9 @@ std::string shipped_firmware_elf();
 // The ELF a run's --firmware choice means: "" (the default) the shipped one
 // if built; "host" none (""): the host-compiled firmware; else the path.
 std::string resolve_firmware(const std::string& choice);
+// A register's name for reports: block.register of the PL's register map,
+// or the PS peripheral's (uart0.sr, private_timer.load, ...), else hex.
+std::string register_name(uint32_t addr);
 
 class PsIss {
  public:

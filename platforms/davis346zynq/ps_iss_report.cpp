@@ -31,7 +31,8 @@ std::string ps_register_name(uint32_t addr) {
   return fmt::format("{:#010x}", addr);
 }
 
-// block.register from the PL's register map, else the PS's names.
+}  // namespace
+
 std::string register_name(uint32_t addr) {
   for (const bus::BlockSpec* b : register_map())
     if (addr >= b->base && addr < b->base + b->size)
@@ -39,8 +40,6 @@ std::string register_name(uint32_t addr) {
         if (b->base + r.offset == addr) return fmt::format("{}.{}", b->name, r.name);
   return ps_register_name(addr);
 }
-
-}  // namespace
 
 nlohmann::json PsIss::report() const {
   nlohmann::json mmio = nlohmann::json::object();

@@ -87,8 +87,12 @@ bool PsProcessor::transfer(bool is_write, uint32_t addr, uint32_t* data) {
   bus_time_ += at - start;
   if ((addr & 0xFFFF0000u) == kEventsGeneratorBase) push_time_ += at - start;
   advance_to(at);
-  if (is_write) ++writes_;
-  else ++reads_;
+  if (is_write) {
+    ++writes_;
+    last_write_[addr] = at;
+  } else {
+    ++reads_;
+  }
   if (!r.ok()) {
     ++bus_errors_;
     SC_REPORT_WARNING("/edflow/ps/bus_error",

@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include <systemc>
@@ -83,6 +84,9 @@ class PsProcessor : public sc_core::sc_module {
   void idle_us(uint32_t us);
   uint64_t time_us() const { return clock_.now() / sim::kPsPerUs; }
   int32_t sd_read(uint32_t file, uint64_t first, uint64_t* words, uint32_t n);
+  // When the last write to each address completed (the firmware's
+  // register effects in time, for the report).
+  const std::map<uint32_t, sim::Tick>& last_writes() const { return last_write_; }
   // Bus time of the playback pushes (writes to eventsGeneratorViaFile).
   sim::Tick push_bus_time() const { return push_time_.value(); }
 
@@ -106,6 +110,7 @@ class PsProcessor : public sc_core::sc_module {
   std::vector<std::function<sim::Tick()>> wake_sources_;
   SdCard* sd_ = nullptr;
   PsIss* iss_ = nullptr;
+  std::map<uint32_t, sim::Tick> last_write_;
   sc_core::sc_event never_;
   sim::StatGroup stats_;
   sim::Counter& reads_;

@@ -1,5 +1,6 @@
 #include "platforms/davis346zynq/ps_subsystem.h"
 
+#include "platforms/davis346zynq/ps_iss.h"
 #include "platforms/davis346zynq/timed_register_binding.h"
 
 namespace edflow::davis {
@@ -65,6 +66,8 @@ nlohmann::json PsSubsystem::report() const {
   j["uart"] = {{"received", uart_.received()}, {"overruns", uart_.overruns()}};
   auto& s = j["script"] = nlohmann::json::array();
   for (auto& e : script_) s.push_back({{"at_us", e.at / 1e6}, {"line", e.line}, {"action", e.text}});
+  auto& writes = j["last_writes_us"] = nlohmann::json::object();
+  for (auto& [addr, t] : ps_.last_writes()) writes[register_name(addr)] = t / 1e6;
   auto& lines = j["console"] = nlohmann::json::array();
   for (auto& [t, text] : uart_.lines()) lines.push_back({{"t_us", t / 1e6}, {"text", text}});
   return j;
