@@ -12,3 +12,8 @@ edflow_add_test(firmware_usb_control_test SOURCES usb_control_test.cpp camera_ru
 find_library(EDFLOW_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
 edflow_add_test(firmware_vga_test SOURCES vga_test.cpp
                 LIBS edflow_platform edflow_test_support ${EDFLOW_OPENCV_IMGCODECS})
+# The ARM firmware on the instruction-set simulator (docs/firmware_iss.md).
+edflow_add_test(firmware_iss_errors_test SOURCES iss_errors_test.cpp arm_image.cpp camera_run.cpp
+                LIBS edflow_platform edflow_io edflow_test_support)
+edflow_add_test(firmware_iss_console_test SOURCES iss_console_test.cpp camera_run.cpp
+                LIBS edflow_platform edflow_io edflow_test_support)
