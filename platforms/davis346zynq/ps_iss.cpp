@@ -77,6 +77,11 @@ constexpr uint32_t kCpsrThumb = 1u << 5;
 // architecture allows a WFI to end spuriously): the PS keeps meeting the
 // kernel, and parks once the PL has finished.
 constexpr sim::Tick kLoneWfiPs = 1'000'000'000;  // 1 ms
+// Instructions that touch no device are seen by no one, so a slice may be
+// longer than the quantum (0: no decoupling) without changing any result:
+// every device access syncs by the quantum rule itself. A slice only bounds
+// how late the budget and Ctrl-C are noticed, and costs a Unicorn entry.
+constexpr uint64_t kMinSliceInsns = 10'000;
 
 }  // namespace
 
@@ -185,7 +190,7 @@ void PsIss::stop(const std::string& why) {
 
 void PsIss::run() {
   const double quantum_ps = static_cast<double>(tlm::tlm_global_quantum::instance().get().value());
-  const uint64_t slice = std::max<uint64_t>(1, static_cast<uint64_t>(quantum_ps / ps_per_insn_));
+  const uint64_t slice = std::max(kMinSliceInsns, static_cast<uint64_t>(quantum_ps / ps_per_insn_));
   const uint64_t budget = static_cast<uint64_t>(cfg_.iss_max_instructions.get());
   reanchor();
   uint64_t start = image_.entry;
@@ -193,7 +198,8 @@ void PsIss::run() {
     slice_end_ = std::min(insns_ + slice, budget);
     slice_stop_ = false;
     const uc_err e = uc_emu_start(uc_, start, 0xFFFFFFFFu, 0, 0);
-    if (e != UC_ERR_OK) fault(fmt::format("the CPU stopped: {}", uc_strerror(e)));
+    if (e == UC_ERR_INSN_INVALID) fault("undefined instruction");
+    else if (e != UC_ERR_OK) fault(fmt::format("the CPU stopped: {}", uc_strerror(e)));
     if (stopped_) break;
     sync_time();
     uint32_t cpsr = 0;
@@ -234,8 +240,9 @@ bool PsIss::slice_checks() {
 }
 
 void PsIss::on_code() {
-  if (++insns_ < slice_end_) return;
-  // Unicorn stops before this instruction: it runs (and counts) again.
+  if (++insns_ <= slice_end_) return;
+  // Unicorn stops before this instruction: it runs (and counts) again in
+  // the next slice, so exactly slice_end_ have run.
   --insns_;
   slice_stop_ = true;
   uc_emu_stop(uc_);

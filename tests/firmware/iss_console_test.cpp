@@ -146,5 +146,17 @@ TEST(IssConsole, UsbControlSameOutputs) {
                      "at 150 ms write sfast.config 0x504\nat 200 ms read abmof.area_threshold\n");
   });
   expect_same_outputs(p);
-  EXPECT_EQ(p.arm["report"]["output"]["ps"]["usb_control"], p.host["report"]["output"]["ps"]["usb_control"]);
+  // The same transfers and values; each completes at the PS's next idle
+  // point, which the ARM firmware reaches later by its CPU time.
+  json a = p.arm["report"]["output"]["ps"]["usb_control"], h = p.host["report"]["output"]["ps"]["usb_control"];
+  ASSERT_EQ(a["transfers"].size(), 2u);
+  ASSERT_EQ(h["transfers"].size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    const double lag = a["transfers"][i]["completed_us"].get<double>() - h["transfers"][i]["completed_us"].get<double>();
+    EXPECT_GE(lag, 0.0) << i;
+    EXPECT_LT(lag, 5.0) << i;
+    a["transfers"][i].erase("completed_us");
+    h["transfers"][i].erase("completed_us");
+  }
+  EXPECT_EQ(a, h);
 }

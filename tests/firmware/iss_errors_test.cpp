@@ -13,6 +13,7 @@
 #include "platforms/davis346zynq/ps_iss.h"
 #include "tests/firmware/arm_image.h"
 #include "tests/firmware/camera_run.h"
+#include "tests/support/isolated.h"
 
 using namespace edflow;
 using nlohmann::json;
@@ -65,7 +66,7 @@ json run_image(const std::string& name, const std::vector<uint32_t>& code,
 void expect_fault(const json& j, const std::string& what) {
   ASSERT_FALSE(j["ok"].get<bool>()) << "the fault was not reported";
   const std::string err = j["error"].get<std::string>();
-  EXPECT_NE(err.find(what), std::string::npos) << err;
+  EXPECT_NE(err.find(what), std::string::npos) << err << "\nexpected: " << what;
   EXPECT_EQ(j["report"]["run"]["status"], "incomplete");
   EXPECT_EQ(j["report"]["run"]["error"], err);
   EXPECT_EQ(j["report"]["output"]["ps"]["iss"]["error"], err);
