@@ -167,9 +167,13 @@ void PsIss::reanchor() {
   anchor_insns_ = insns_;
 }
 
+// The anchor moves only when something else moved the clock, so the time
+// of every instruction is the same however the run is sliced (the quantum
+// changes speed, not results).
 void PsIss::sync_time() {
-  ps_.advance_to(cpu_now());
-  reanchor();
+  const sim::Tick t = cpu_now();
+  ps_.advance_to(t);
+  if (ps_.local().now() != t) reanchor();
 }
 
 void PsIss::fault(const std::string& what) {
