@@ -46,12 +46,17 @@ double run_vp(const std::string& args, const std::string& report, json* out) {
   return cpu_seconds(after) - cpu_seconds(before);
 }
 
-std::string loop_elf(const std::string& path, bool gp0) {
+enum class Loop { kAlu, kDdrStore, kGp0Read };
+
+// Two or three instructions looping for ever; r1 holds a DDR word's
+// address, or SFAST's events-in counter in the GP0 window.
+std::string loop_elf(const std::string& path, Loop kind) {
+  constexpr uint32_t kAdd = 0xE2800001u;  // add r0, r0, #1
   edflow::test::ElfSpec s;
-  // r1: a DDR word, or SFAST's events-in counter in the GP0 window.
-  s.code = arm::load_imm(1, gp0 ? 0x43C50018u : 0x00200000u);
-  if (gp0) s.code.insert(s.code.end(), {arm::ldr(0, 1, 0), 0xEAFFFFFDu /* b to the ldr */});
-  else s.code.insert(s.code.end(), {0xE2800001u /* add r0, r0, #1 */, arm::str(0, 1, 0), 0xEAFFFFFCu});
+  s.code = arm::load_imm(1, kind == Loop::kGp0Read ? 0x43C50018u : 0x00200000u);
+  if (kind == Loop::kAlu) s.code.insert(s.code.end(), {kAdd, 0xEAFFFFFDu /* b to the add */});
+  if (kind == Loop::kDdrStore) s.code.insert(s.code.end(), {kAdd, arm::str(0, 1, 0), 0xEAFFFFFCu});
+  if (kind == Loop::kGp0Read) s.code.insert(s.code.end(), {arm::ldr(0, 1, 0), 0xEAFFFFFDu});
   return edflow::test::write_bytes(path, edflow::test::elf_bytes(s));
 }
 
@@ -61,19 +66,20 @@ void iss_rates(const std::string& dir, bool quick, json& j) {
   const std::string common = fmt::format("-i '{}' --script '{}' --set ps.iss_drain_ms=1e6", kSample, script);
   json rep;
   const double base = run_vp(common + " --firmware host", dir + "/base.json", &rep);
-  const int64_t n_alu = quick ? 30'000'000 : 300'000'000;
-  const double alu = run_vp(fmt::format("{} --firmware '{}' --set ps.iss_max_instructions={}", common,
-                                        loop_elf(dir + "/alu.elf", false), n_alu),
-                            dir + "/alu.json", &rep);
-  const auto alu_insns = rep["output"]["ps"]["iss"]["instructions"].get<double>();
-  const int64_t n_gp0 = quick ? 400'000 : 4'000'000;
-  const double gp0 = run_vp(fmt::format("{} --firmware '{}' --set ps.iss_max_instructions={}", common,
-                                        loop_elf(dir + "/gp0.elf", true), n_gp0),
-                            dir + "/gp0.json", &rep);
-  const auto gp0_reads = rep["output"]["ps"]["iss"]["mmio"]["sfast.events_in_lo"]["reads"].get<double>();
+  const auto loop = [&](const char* name, Loop kind, int64_t n) {
+    const double t = run_vp(fmt::format("{} --firmware '{}' --set ps.iss_max_instructions={}", common,
+                                        loop_elf(dir + "/" + name + ".elf", kind), n),
+                            dir + "/" + name + ".json", &rep);
+    const auto insns = rep["output"]["ps"]["iss"]["instructions"].get<double>();
+    j[name] = {{"instructions", insns}, {"cpu_s", t}, {"mips", insns / (t - base) / 1e6}};
+  };
   j["base_cpu_s"] = base;
-  j["alu_loop"] = {{"instructions", alu_insns}, {"cpu_s", alu}, {"mips", alu_insns / (alu - base) / 1e6}};
-  j["gp0_loop"] = {{"reads", gp0_reads}, {"cpu_s", gp0}, {"reads_per_s", gp0_reads / (gp0 - base)}};
+  loop("alu_loop", Loop::kAlu, quick ? 100'000'000 : 1'000'000'000);
+  loop("ddr_store_loop", Loop::kDdrStore, quick ? 30'000'000 : 300'000'000);
+  loop("gp0_loop", Loop::kGp0Read, quick ? 400'000 : 4'000'000);
+  const double gp0_reads = rep["output"]["ps"]["iss"]["mmio"]["sfast.events_in_lo"]["reads"].get<double>();
+  j["gp0_loop"]["reads"] = gp0_reads;
+  j["gp0_loop"]["reads_per_s"] = gp0_reads / (j["gp0_loop"]["cpu_s"].get<double>() - base);
 }
 
 void slowdown(const std::string& dir, json& j) {
@@ -116,10 +122,12 @@ int main(int argc, char** argv) {
   }
   std::filesystem::remove_all(dir);
   std::cout << fmt::format(
-      "ISS, ALU loop (add, DDR store, branch): {:.0f} MIPS\n"
-      "ISS, GP0 read loop (a b_transport each): {:.2f} M reads/s\n"
+      "ISS, ALU loop (add, branch): {:.0f} MIPS\n"
+      "ISS, DDR store loop (add, store, branch): {:.0f} MIPS\n"
+      "ISS, GP0 read loop (load: a b_transport, branch): {:.2f} M reads/s\n"
       "console_changes.txt on demo01: host {:.2f} s, ARM {} CPU s\n",
-      j["alu_loop"]["mips"].get<double>(), j["gp0_loop"]["reads_per_s"].get<double>() / 1e6,
+      j["alu_loop"]["mips"].get<double>(), j["ddr_store_loop"]["mips"].get<double>(),
+      j["gp0_loop"]["reads_per_s"].get<double>() / 1e6,
       j["console_script"]["host_cpu_s"].get<double>(),
       j["console_script"]["arm_cpu_s"].is_null()
           ? std::string("(no ELF)")
