@@ -48,6 +48,7 @@ class PsAttachment {
   std::string sd_error() const { return sd_ ? sd_->error() : std::string(); }
   // Why the ARM firmware stopped with an error (empty: it did not).
   std::string firmware_error() const { return iss_ ? iss_->error() : std::string(); }
+  bool firmware_interrupted() const { return iss_ && iss_->interrupted(); }
 
  private:
   // Register sets for a camera without the EDFLOW IPs (edflow.enabled =

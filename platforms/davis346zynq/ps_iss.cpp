@@ -228,6 +228,7 @@ bool PsIss::slice_checks() {
     return false;
   }
   if (sim::interrupt_requested()) {
+    interrupted_ = true;
     stop("interrupted (Ctrl-C)");
     return false;
   }

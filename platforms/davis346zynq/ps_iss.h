@@ -62,6 +62,7 @@ class PsIss {
   // the PL has finished parks the PS inside, as the host firmware does.
   void run();
   const std::string& error() const { return error_; }
+  bool interrupted() const { return interrupted_; }  // stopped by Ctrl-C
   nlohmann::json report() const;
 
   // Hooks (Unicorn callbacks; public for the C trampolines only).
@@ -103,6 +104,7 @@ class PsIss {
   uint64_t slice_end_ = 0;
   bool slice_stop_ = false;
   bool stopped_ = false;
+  bool interrupted_ = false;
   std::string error_;
   std::string stop_reason_;
   uint32_t stop_pc_ = 0;

@@ -157,7 +157,7 @@ RunResult run_platform(const RunRequest& req) {
   in.config = binder.effective();
   in.config["variant"] = req.variant;
   in.events_in = top.sensor().events_read() + (top.generator() ? top.generator()->events() : 0);
-  in.interrupted = top.sensor().stopped_by_interrupt();
+  in.interrupted = top.sensor().stopped_by_interrupt() || (ps && ps->firmware_interrupted());
   in.outcome = outcome;
   in.drops = top.drops();
   in.findings = top.findings();

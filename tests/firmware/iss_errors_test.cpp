@@ -6,11 +6,14 @@
 #include <elf.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "platforms/davis346zynq/ps_iss.h"
+#include "sim/interrupt.h"
 #include "tests/firmware/arm_image.h"
 #include "tests/firmware/camera_run.h"
 #include "tests/support/isolated.h"
@@ -46,9 +49,10 @@ test::ElfSpec loop_image() {
   return s;
 }
 
-// A run of the camera (50 ms of the sample) with the PS on this image.
+// A run of the camera (50 ms of the sample) with the PS on this image;
+// ctrl_c_after_ms > 0: as if Ctrl-C were pressed then (wall time).
 json run_image(const std::string& name, const std::vector<uint32_t>& code,
-               const std::vector<std::string>& sets = {}) {
+               const std::vector<std::string>& sets = {}, int ctrl_c_after_ms = 0) {
   test::ElfSpec spec;
   spec.code = code;
   const std::string elf = test::write_bytes(temp_path(name), test::elf_bytes(spec));
@@ -57,6 +61,11 @@ json run_image(const std::string& name, const std::vector<uint32_t>& code,
     req.replay.to_us = 50'000;
     req.firmware = elf;
     req.assignments = sets;
+    if (ctrl_c_after_ms > 0)
+      std::thread([ctrl_c_after_ms] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(ctrl_c_after_ms));
+        sim::set_interrupt_requested(true);
+      }).detach();
     test::write_file(req.console_script = stem + ".script", "at 1 ms keys \"h\"\n");
   });
   std::filesystem::remove(elf);
@@ -198,4 +207,12 @@ TEST(IssEnd, AFirmwareThatNeverIdlesIsStoppedAfterThePlFinished) {
   ASSERT_TRUE(j["ok"].get<bool>()) << j["error"];
   const std::string status = j["report"]["output"]["ps"]["iss"]["status"];
   EXPECT_NE(status.find("did not idle within ps.iss_drain_ms = 5 ms"), std::string::npos) << status;
+}
+
+TEST(IssEnd, CtrlCStopsAFirmwareThatNeverIdles) {
+  // Without Ctrl-C this runs until the budget: 2e10 instructions.
+  const json j = run_image("ctrl_c", {arm::kBranchSelf}, {"ps.iss_drain_ms=1e6"}, 300);
+  ASSERT_TRUE(j["ok"].get<bool>()) << j["error"];
+  EXPECT_EQ(j["report"]["run"]["status"], "interrupted");
+  EXPECT_EQ(j["report"]["output"]["ps"]["iss"]["status"], "stopped: interrupted (Ctrl-C)");
 }
