@@ -1,4 +1,6 @@
 // The report section of the ARM firmware's run (output.ps.iss).
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "firmware/zynq/zynq_ps.h"
@@ -46,6 +48,11 @@ nlohmann::json PsIss::report() const {
   for (auto& [addr, a] : mmio_)
     mmio[register_name(addr)] = {{"address", fmt::format("{:#010x}", addr)}, {"reads", a.reads}, {"writes", a.writes}};
   const double cpu_us = static_cast<double>(insns_) * ps_per_insn_ / 1e6;
+  // A UART more than 2 % off the line's rate garbles every byte on a real
+  // link (8N1 tolerates about half a bit over ten); the model passes bytes
+  // at ps.uart_baud whatever the firmware programmed, so it says so.
+  const double baud = periph_.programmed_baud();
+  const bool baud_ok = std::abs(baud - cfg_.uart_baud) <= 0.02 * cfg_.uart_baud;
   return {{"elf", image_.path},
           {"entry", fmt::format("{:#010x}", image_.entry)},
           {"cpu_mhz", cfg_.cpu_mhz.get()},
@@ -64,7 +71,8 @@ nlohmann::json PsIss::report() const {
                     {"rx_bytes", periph_.uart_rx_bytes()},
                     {"tx_dropped", periph_.uart_tx_dropped()},
                     {"programmed_baud", periph_.programmed_baud()},
-                    {"line_baud", cfg_.uart_baud.get()}}},
+                    {"line_baud", cfg_.uart_baud.get()},
+                    {"baud_matches_line", baud_ok}}},
           {"sd_calls", sd_calls_},
           {"mmio", mmio}};
 }

@@ -120,6 +120,7 @@ TEST(IssConsole, ScriptSameRegistersRowsAndTimesLaterByTheCpuTime) {
   EXPECT_GT(iss["uart"]["tx_bytes"].get<uint64_t>(), bytes);  // + CR LF
   EXPECT_EQ(iss["uart"]["rx_bytes"], arm["ps"]["uart"]["received"]);
   EXPECT_EQ(iss["mmio"]["abmof.config"]["writes"], 1);
+  EXPECT_TRUE(iss["uart"]["baud_matches_line"].get<bool>()) << iss["uart"];
   EXPECT_GT(iss["polling"]["skipped_us"].get<double>(), 50'000.0);  // the menu at 115200 baud
   EXPECT_EQ(iss["error"], nullptr);
 }
