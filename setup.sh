@@ -9,6 +9,7 @@ PACKAGES=(
   cmake
   flatbuffers-compiler
   g++
+  gcc-arm-none-eabi
   libbenchmark-dev
   libboost-dev
   libcli11-dev
@@ -17,6 +18,7 @@ PACKAGES=(
   libfmt-dev
   libgtest-dev
   libhdf5-dev
+  libnewlib-arm-none-eabi
   liblz4-dev
   libopencv-core-dev
   libopencv-imgcodecs-dev
@@ -25,6 +27,7 @@ PACKAGES=(
   libssl-dev
   libsystemc-dev
   libtomlplusplus-dev
+  libunicorn-dev
   libzstd-dev
   llvm-14
   make

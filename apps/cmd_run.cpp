@@ -66,6 +66,7 @@ void check_paths(const RunOptions& o) {
   c.input(o.req.input, "--input").input(o.req.config_file, "--config");
   c.input(o.req.console_script, "--script").input(o.req.usb_control, "--usb-control");
   c.input(o.power_profile, "--power-profile");
+  if (o.req.firmware != "host") c.input(o.req.firmware, "--firmware");
   for (const auto& f : o.req.sd_files) c.input(f, "--sd-file");
   c.output(o.report, "--report").output(o.req.rows_output, "--rows");
   c.output(o.req.host_output, "--host-output").output(o.req.host_flow, "--host-flow");
@@ -93,6 +94,9 @@ std::function<int()> setup(CLI::App& sub) {
                  "run the PS firmware and serve the AXI4-Lite bridge on this loopback port "
                  "(1-65535, or 0: any free port)")
       ->check(CLI::Range(0, 65535));
+  sub.add_option("--firmware", o->req.firmware,
+                 "the PS firmware: an ARM ELF to run on the Cortex-A9 simulator, or 'host' for the "
+                 "host-compiled build (default: the shipped ELF when built, else host)");
   sub.add_option("--play-mode", o->req.play_mode,
                  "play mode at boot: live (the sensor replays --input) or sd (SD-card playback: the "
                  "PS pushes the card's files, --input by default, into the PL)")
