@@ -7,7 +7,7 @@ DensityCheckAndFeedback::DensityCheckAndFeedback(const sc_core::sc_module_name& 
                                                  InFifo& in, OutFifo& out, EdflowContext& ctx)
     : Stage(n, clk, in, out),
       ctx_(ctx),
-      valid_(stat_group().counter("valid_vectors", "events", "matched events with a valid flow vector")),
+      valid_(stat_group().counter("valid_vectors", "events", "matched events with a valid flow vector output (not on a rotation)")),
       invalid_(stat_group().counter("rejected", "events", "matched events rejected by the density/SAD checks")),
       rotations_(stat_group().counter("rotation_words", "events", "rotation words output")) {}
 
@@ -31,8 +31,11 @@ Cost DensityCheckAndFeedback::process(EdflowToken& t, EdflowToken&) {
   t.result.work.matched = t.matched;
   t.result.work.rotated = t.step.rotated;
   ctx_.abmof.feedback_and_output(d, t.step.rotated, &t.result);
+  // A valid vector on a rotation's event is not output (the rotation word
+  // wins, 0x7FE): it is counted as neither, as in the rows.
   if (t.matched) {
-    if (d.valid) ++valid_; else ++invalid_;
+    if (t.result.valid) ++valid_;
+    else if (!d.valid) ++invalid_;
   }
   if (t.step.rotated) ++rotations_;
   if (t.matched || t.step.rotated) write_status(accepted_at(), t.step.rotated);
