@@ -9,11 +9,13 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "apps/trace_options.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "power/activity.h"
 #include "power/report_section.h"
 #include "power/run_timeline.h"
 #include "sim/report.h"
+#include "sim/trace_dot.h"
 
 namespace {
 
@@ -115,6 +117,7 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--power-window-us", o->power_window_us,
                  "window length for --power-timeline, us of simulated time (default 1000)")
       ->needs(timeline_option);
+  edflow::app::add_trace_options(sub, o->req.trace);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   return [o]() {
     if (o->req.input.empty() && o->req.generate.empty())
@@ -139,6 +142,7 @@ std::function<int()> setup(CLI::App& sub) {
     std::optional<edflow::power::PowerTimeSeries> timeline;
     if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);
     if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
+    if (!o->req.trace.dot.empty()) edflow::sim::write_dot(o->req.trace.dot, result.report);
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
     if (!o->quiet && result.report.contains("power"))
       std::cout << edflow::power::power_summary(result.report["power"]);

@@ -11,6 +11,7 @@
 #include <openssl/evp.h>
 
 #include "sim/pe.h"
+#include "sim/report_service.h"
 #include "sim/stats.h"
 #include "sim/timed_fifo.h"
 
@@ -64,7 +65,7 @@ static json fifo_json(const FifoBase& f) {
   json occ;
   f.stats().to_json(f.occupancy(), occ);
   json j = {{"depth", f.depth()}, {"writer", f.writer_name()}, {"reader", f.reader_name()},
-            {"occupancy", occ}};
+            {"occupancy", occ}, {"first_full", f.first_full().to_json("write_index")}};
   for (const char* c : {"pushes", "rejected", "writer_blocked_time", "reader_starved_time"})
     if (auto* st = dynamic_cast<const Counter*>(f.stats().find(c))) j[c] = st->value();
   return j;
@@ -104,11 +105,13 @@ json build_report(const ReportInput& in) {
   }
   r["pes"] = json::object();
   for (auto* pe : Pe::all()) r["pes"][pe->name()] = pe_json(*pe, o.end_time);
+  add_service_sections(r, o.end_time);
   r["fifos"] = json::object();
   for (auto* f : FifoBase::all()) r["fifos"][f->path()] = fifo_json(*f);
   r["drops"] = json::array();
   for (auto& d : in.drops)
-    r["drops"].push_back({{"place", d.place}, {"reason", d.reason}, {"count", d.count}});
+    r["drops"].push_back({{"place", d.place}, {"reason", d.reason}, {"count", d.count},
+                          {"first", d.first.to_json()}});
   r["findings"] = json::array();
   for (auto& f : in.findings)
     r["findings"].push_back({{"code", f.code}, {"place", f.place}, {"message", f.message},
@@ -144,15 +147,21 @@ std::string human_summary(const json& r) {
   std::vector<std::pair<double, std::string>> pes;
   for (auto& [name, pe] : r["pes"].items()) pes.emplace_back(pe["busy_share"].get<double>(), name);
   std::sort(pes.rbegin(), pes.rend());
-  s += fmt::format("  {:<44} {:>10} {:>8} {:>8} {:>7} {:>7}\n", "busiest PEs", "items", "II mean",
-                   "II min", "busy", "stalled");
+  // II: the achieved interval between items; service: what the PE itself
+  // needs per item (report_service.h).
+  s += fmt::format("  {:<44} {:>10} {:>8} {:>8} {:>8} {:>7} {:>7} {:>7}\n", "busiest PEs", "items",
+                   "II mean", "II min", "service", "busy", "starved", "backpr.");
   for (size_t i = 0; i < pes.size() && i < kTop; ++i) {
     const auto& pe = r["pes"][pes[i].second];
-    s += fmt::format("  {:<44} {:>10} {:>8.1f} {:>8.0f} {:>6.1f}% {:>6.1f}%\n", pes[i].second,
-                     pe["items_in"].get<uint64_t>(), pe["ii_cycles"]["mean"].get<double>(),
-                     pe["ii_cycles"]["min"].get<double>(), 100 * pe["busy_share"].get<double>(),
+    s += fmt::format("  {:<44} {:>10} {:>8.1f} {:>8.0f} {:>8.1f} {:>6.1f}% {:>6.1f}% {:>6.1f}%\n",
+                     pes[i].second, pe["items_in"].get<uint64_t>(),
+                     pe["ii_cycles"]["mean"].get<double>(), pe["ii_cycles"]["min"].get<double>(),
+                     pe.contains("service_cycles") ? pe["service_cycles"]["mean"].get<double>() : 0.0,
+                     100 * pe["busy_share"].get<double>(),
+                     100 * pe["starved_share"].get<double>(),
                      100 * pe["backpressure_share"].get<double>());
   }
+  s += bottleneck_line(r);
   std::vector<std::pair<double, std::string>> fifos;
   for (auto& [name, f] : r["fifos"].items())
     fifos.emplace_back(f["occupancy"]["max"].get<double>() / f["depth"].get<double>(), name);

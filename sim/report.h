@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/finding.h"
+#include "sim/first_occurrence.h"
 #include "sim/run.h"
 
 namespace edflow::sim {
@@ -18,6 +19,7 @@ struct Drop {
   std::string place;   // block that dropped or skipped
   std::string reason;  // e.g. "dvs_fifo_full"
   uint64_t count = 0;
+  FirstOccurrence first;  // the first one: when, and which event
 };
 
 struct ReportInput {

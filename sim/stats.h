@@ -176,6 +176,11 @@ class StatGroup {
                              double scale = 1.0);
   LevelHistogram& level_histogram(std::string name, std::string desc, size_t max_level,
                                   double tick_scale);
+  // A statistic of another kind (a Stat made from args), in the same arena.
+  template <class S, class... Args>
+  S& make(std::string name, std::string unit, std::string desc, Args&&... args) {
+    return add<S>({std::move(name), std::move(unit), std::move(desc)}, std::forward<Args>(args)...);
+  }
   // In creation order: the order of the report.
   const std::vector<Entry>& stats() const { return stats_; }
   const Stat* find(const std::string& name) const;

@@ -24,11 +24,22 @@
 
 #include "sim/blocking.h"
 #include "sim/deferred_wakes.h"
+#include "sim/first_occurrence.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
+
+class FifoBase;
+
+// Told of every change of a FIFO's fill level, in time order, as its
+// occupancy accounting applies them (traces and per-window series).
+class LevelObserver {
+ public:
+  virtual ~LevelObserver() = default;
+  virtual void level(const FifoBase& f, Tick t, size_t level) = 0;
+};
 
 // What every FIFO offers regardless of its item type: reports, the
 // end-of-run accounting, and the list of all FIFOs.
@@ -48,6 +59,14 @@ class FifoBase : public ArrivalBound, public DeferredWake {
   // Appends its writer and reader if they are blocked on it now.
   virtual void add_blocked(std::vector<BlockedProcess>& out) const = 0;
   static const std::vector<FifoBase*>& all();
+  // When it first held `depth` items, and the index of the write that filled it.
+  const FirstOccurrence& first_full() const { return first_full_; }
+  // Observes its level from now on (null: no more); before the run.
+  void observe(LevelObserver* o) { observer_ = o; }
+
+ protected:
+  FirstOccurrence first_full_;
+  LevelObserver* observer_ = nullptr;
 };
 
 template <class T>
@@ -416,10 +435,12 @@ class TimedFifo : public FifoBase {
   // histogram's stores are of the same type as the FIFO's counters, so
   // with members the compiler reloaded them all after every store.
   void merge_pending() {
+    if (observer_) [[unlikely]] return merge_pending_observed();
     const Slot* ring = ring_.data();
     const uint64_t mask = mask_, nw = n_push_, nr = n_pop_;
     uint64_t iw = acct_w_, ir = acct_r_;
     size_t level = level_;
+    const size_t full = depth_;
     Tick at = acct_time_;
     // The next write and read time are kept, and only the one that went
     // in is loaded again: with both loaded (and the earlier chosen) on
@@ -436,7 +457,7 @@ class TimedFifo : public FifoBase {
         } else {
           occupancy_.add(level, tw - at);
           at = tw;
-          ++level;
+          if (++level == full) [[unlikely]] first_full_.note(tw, iw);
           if (++iw == nw) break;
           tw = ring[iw & mask].written;
         }
@@ -476,10 +497,26 @@ class TimedFifo : public FifoBase {
   static constexpr size_t kAccountBatch = 64;
   static constexpr size_t kMinRing = 2 * kAccountBatch;
   bool writer_done() const { return closed_ || writer_->finished(); }
+  // The same one time at a time, each told to the observer.
+  [[gnu::noinline]] void merge_pending_observed() {
+    while (acct_w_ < n_push_ && acct_r_ < n_pop_) {
+      const Tick tw = slot(acct_w_).written, tr = slot(acct_r_).read;
+      if (tr <= tw) {
+        apply(tr, false);
+        ++acct_r_;
+      } else {
+        apply(tw, true);
+        ++acct_w_;
+      }
+    }
+  }
+  // A write's index is acct_w_ while it is applied.
   void apply(Tick t, bool write) {
     occupancy_.add(level_, t - acct_time_);
     acct_time_ = t;
-    if (write) ++level_; else --level_;
+    if (!write) --level_;
+    else if (++level_ == depth_) [[unlikely]] first_full_.note(t, acct_w_);
+    if (observer_) [[unlikely]] observer_->level(*this, t, level_);
   }
 
   // Unread items written at or before t (write times are monotone).

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "sim/local_clock.h"
+#include "sim/trace_hub.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -30,6 +31,7 @@ class TimedRegister {
 
   // Writes at t (t must not go back: writes from one process are in order).
   void write(T v, Tick t) {
+    trace_value(name_, t, static_cast<uint64_t>(v));
     if (!reader_) {
       value_ = v;
       return;

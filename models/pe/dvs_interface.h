@@ -6,6 +6,7 @@
 #pragma once
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
+#include "sim/first_occurrence.h"
 
 namespace edflow::pe {
 
@@ -19,6 +20,7 @@ class DvsInterface : public Stage<EdflowToken> {
                                       "flow skipped: input FIFO at least half full (§3.2.5)")) {}
 
   uint64_t skipped() const { return skipped_.value(); }
+  const sim::FirstOccurrence& first_skip() const { return first_skip_; }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
@@ -31,6 +33,8 @@ class DvsInterface : public Stage<EdflowToken> {
         t.matched = false;
         t.skipped = true;
         ++skipped_;
+        first_skip_.note(accepted_at(), t.e.index);
+        sim::trace_instant(name(), "flow_skipped_half_full", accepted_at(), t.e.index);
       }
     }
     if (t.matched) ++selected_;
@@ -39,6 +43,7 @@ class DvsInterface : public Stage<EdflowToken> {
   EdflowContext& ctx_;
   sim::Counter& selected_;
   sim::Counter& skipped_;
+  sim::FirstOccurrence first_skip_;
 };
 
 }  // namespace edflow::pe

@@ -23,7 +23,10 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
     t.sfast.pre = ctx_.sfast.pre_process(t.e.ev);
     t.sfast.work.rotated = t.sfast.pre.rotated;
     ctx_.sfast_regs.events_in.write(static_cast<uint32_t>(ctx_.sfast.status().events_in), accepted_at());
-    if (t.sfast.pre.rotated) ++rotations_;
+    if (t.sfast.pre.rotated) {
+      ++rotations_;
+      sim::trace_instant(name(), "rotation", accepted_at(), t.e.index);
+    }
     const uint64_t c = static_cast<uint64_t>(t.sfast.pre.rotated ? ctx_.sfast_timing.pre_rotation_ii
                                                                  : ctx_.sfast_timing.pre_ii);
     return {c, c};

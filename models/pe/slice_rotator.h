@@ -25,6 +25,7 @@ class SliceRotator : public Stage<EdflowToken> {
     t.slice_interval_us = ctx_.abmof.slice_interval_us(t.step.slot);
     if (t.step.rotated) {
       ++rotations_;
+      sim::trace_instant(name(), "rotation", accepted_at(), t.e.index);
       const auto st = ctx_.abmof.status();
       ctx_.abmof_regs.delta_ts.write(st.delta_ts, accepted_at());
       ctx_.abmof_regs.area_threshold.write(st.area_threshold, accepted_at());

@@ -6,7 +6,9 @@
 #include <utility>
 
 #include "models/pe/edflow_token.h"
+#include "models/pe/item_service.h"
 #include "sim/pe.h"
+#include "sim/trace_hub.h"
 
 namespace edflow::pe {
 
@@ -73,7 +75,8 @@ class Stage : public StageBase {
       : StageBase(name, clk), in_(in), out_(out),
         work_(stat_group().counter("work_time", "ps",
                                    "time the PE's own work took (its cycle formula), without waiting "
-                                   "for streamed input or output room")) {}
+                                   "for streamed input or output room")),
+        service_(stat_group(), static_cast<double>(clk.period())) {}
 
   const sim::FifoBase& input_fifo() const override { return in_; }
   const sim::FifoBase& output_fifo() const override { return out_; }
@@ -139,22 +142,37 @@ class Stage : public StageBase {
     const sim::Tick upstream_end = stream_end(x);
     const Cost c = process(x, o);
     count(work_, cycles(c.ii));
+    const ItemKind kind = kind_of(x);
+    service_.sample(kind, c.ii);
+    const bool tracing = sim::TraceHub::on();
+    const uint64_t index = tracing ? event_of(x).index : 0;  // x may move on in emit
     sim::Tick end = accepted_at() + cycles(c.ii);
     uint64_t busy = c.ii;
     if (upstream_end && upstream_end + cycles(1) > end) {
       end = upstream_end + cycles(1);
       busy = (end - accepted_at()) / period();  // only here: a divide per hop was ~1 % of a run
     }
+    sim::Tick stall = 0;
     if (c.emit) {
       stream_end(o) = c.streaming ? end : 0;
-      emit(out_, std::move(item), c.streaming ? c.latency : std::max(c.latency, busy));
+      const uint64_t latency = c.streaming ? c.latency : std::max(c.latency, busy);
+      stall = emit(out_, std::move(item), latency) - accepted_at() - cycles(latency);
+      // The last column leaves at `end`, later by what held the first one.
+      if (c.streaming) service_.sample_stream_end(end - accepted_at() + stall);
     }
+    if (tracing) [[unlikely]] trace_item(kind, busy, stall, index);
     retire(busy);
+  }
+
+  [[gnu::noinline]] void trace_item(ItemKind kind, uint64_t busy, sim::Tick stall, uint64_t index) {
+    sim::TraceHub::instance().item(*this, accepted_at(), accepted_at() + cycles(busy), stall,
+                                   kItemKindNames[static_cast<size_t>(kind)], index);
   }
 
   InFifo& in_;
   OutFifo& out_;
   sim::Counter& work_;
+  ItemService service_;
 };
 
 }  // namespace edflow::pe

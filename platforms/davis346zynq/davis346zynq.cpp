@@ -111,10 +111,13 @@ std::vector<Finding> Davis346Zynq::findings() const {
 }
 
 std::vector<sim::Drop> Davis346Zynq::drops() const {
-  std::vector<sim::Drop> d = {{sensor_.name(), "aer_backlog_full", sensor_.dropped_backlog_full()},
-                              {dvs_sm_.name(), "dvs_fifo_full", dvs_sm_.dropped_fifo_full()},
-                              {packer_.name(), "usb_fifo_full (words)", packer_.words_dropped()}};
-  if (edflow_) d.push_back({"top.edflow.abmof_dvs_interface", "flow_skipped_half_full", edflow_->skipped()});
+  std::vector<sim::Drop> d = {
+      {sensor_.name(), "aer_backlog_full", sensor_.dropped_backlog_full(), sensor_.first_drop()},
+      {dvs_sm_.name(), "dvs_fifo_full", dvs_sm_.dropped_fifo_full(), dvs_sm_.first_drop()},
+      {packer_.name(), "usb_fifo_full (words)", packer_.words_dropped(), packer_.first_drop()}};
+  if (edflow_)
+    d.push_back({"top.edflow.abmof_dvs_interface", "flow_skipped_half_full", edflow_->skipped(),
+                 edflow_->first_skip()});
   return d;
 }
 

@@ -1,5 +1,7 @@
 #include "platforms/davis346zynq/dvs_state_machine.h"
 
+#include "sim/trace_hub.h"
+
 namespace edflow::davis {
 
 DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
@@ -43,9 +45,11 @@ void DvsStateMachine::run() {
     const uint64_t c = cycles_for(*e, cyc);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
     if (simple ? fifo_.at_least_at_writer_search(full_at, accepted_at())
-               : fifo_.at_least_at_writer(full_at, accepted_at()))
+               : fifo_.at_least_at_writer(full_at, accepted_at())) {
       count(dropped_, 1);
-    else
+      first_drop_.note(accepted_at(), e->index);
+      sim::trace_instant(name(), "dvs_fifo_full", accepted_at(), e->index);
+    } else
       emit(fifo_, *e, c);
     retire(c);
   }

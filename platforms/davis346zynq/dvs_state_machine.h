@@ -12,6 +12,7 @@
 #pragma once
 #include "models/bus/dvs_event.h"
 #include "platforms/davis346zynq/platform_config.h"
+#include "sim/first_occurrence.h"
 #include "sim/pe.h"
 
 namespace edflow::davis {
@@ -24,6 +25,7 @@ class DvsStateMachine : public sim::Pe {
                   sim::TimedFifo<DvsEvent>& dvs_fifo);
 
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
+  const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   uint64_t handshakes() const { return row_words_.value() + col_words_.value(); }
 
   // Tests: decide every FIFO-full check with TimedFifo's search form,
@@ -47,6 +49,7 @@ class DvsStateMachine : public sim::Pe {
   sim::Counter& dropped_;
   sim::Counter& row_words_;
   sim::Counter& col_words_;
+  sim::FirstOccurrence first_drop_;
   bool have_row_ = false;
   uint16_t row_ = 0;
   int64_t row_t_us_ = 0;

@@ -199,6 +199,7 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
 }
 
 uint64_t EdflowIp::skipped() const { return dvs_interface_->skipped(); }
+const sim::FirstOccurrence& EdflowIp::first_skip() const { return dvs_interface_->first_skip(); }
 
 nlohmann::json EdflowIp::status_json() const {
   const auto& s = sfast_.status();

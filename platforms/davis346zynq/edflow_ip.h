@@ -20,6 +20,7 @@
 #include "models/pe/edflow_token.h"
 #include "reference/efast.h"
 #include "reference/finding_log.h"
+#include "sim/first_occurrence.h"
 #include "sim/pe.h"
 
 namespace edflow::pe {
@@ -97,6 +98,7 @@ class EdflowIp : public sc_core::sc_module {
   // one thread per PE (edflow_ip.cpp). Before the simulation starts.
   void status_read_by_bus() { status_read_ = true; }
   uint64_t skipped() const;
+  const sim::FirstOccurrence& first_skip() const;
   nlohmann::json status_json() const;
   // EFAST's corner count and timestamp-surface memory; null with SFAST.
   nlohmann::json efast_json() const;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "reference/golden_row.h"
+#include "sim/trace_hub.h"
 
 namespace edflow::davis {
 
@@ -49,7 +50,13 @@ void OutputPacker::run() {
     if (drop) {
       for (unsigned k = 0; k < n; ++k) {
         const bus::UsbWord w{words.w[k], k == column ? born : 0};
-        if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_; else ++dropped_words_;
+        if (usb_.try_push(w, accepted_at() + cycles(k + 1))) {
+          ++words_;
+        } else {
+          ++dropped_words_;
+          first_drop_.note(accepted_at() + cycles(k + 1), tok->e.index);
+          sim::trace_instant(name(), "usb_fifo_full", accepted_at() + cycles(k + 1), tok->e.index);
+        }
       }
     } else {
       // Word k leaves k + 1 cycles after the event was accepted (emit).

@@ -12,6 +12,7 @@
 #include "models/pe/edflow_token.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "platforms/davis346zynq/usb_word_format.h"
+#include "sim/first_occurrence.h"
 #include "sim/pe.h"
 
 namespace edflow::davis {
@@ -24,6 +25,7 @@ class OutputPacker : public sim::Pe {
                sim::TimedFifo<bus::UsbWord>& usb_fifo);
 
   uint64_t words_dropped() const { return dropped_words_.value(); }
+  const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   // Writes one row per event in the golden layout
   // (i,sfast_corner,abmof_word,rotation,valid,ofx,ofy) to `rows`.
   void record_rows(std::FILE* rows) { rows_ = rows; }
@@ -46,6 +48,7 @@ class OutputPacker : public sim::Pe {
   sim::Counter& dropped_words_;
   sim::Counter& throttled_;
   sim::Distribution& flow_latency_;
+  sim::FirstOccurrence first_drop_;
 };
 
 }  // namespace edflow::davis

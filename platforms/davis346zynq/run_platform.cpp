@@ -17,6 +17,7 @@
 #include "sim/progress.h"
 #include "sim/run.h"
 #include "sim/stats.h"
+#include "sim/trace_session.h"
 
 namespace edflow::davis {
 
@@ -143,7 +144,9 @@ RunResult run_platform(const RunRequest& req) {
     top.packer().record_rows(rows.get());
   }
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
+  sim::TraceSession traces(req.trace);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
+  traces.finish(outcome.end_time);
   progress.finish();
   top.host().close();
   if (vga) vga->finish();
@@ -188,6 +191,7 @@ RunResult run_platform(const RunRequest& req) {
                                       {"max", top.host().latency().max()}}}};
   RunResult result;
   result.report = sim::build_report(in);
+  if (auto series = traces.series_json(); !series.is_null()) result.report["series"] = series;
   if (req.stat_windows.length) result.windows = sim::StatRegistry::instance().windowed();
   const auto input_error = [&result](const std::string& what) {
     result.ok = false;

@@ -9,6 +9,7 @@
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
 #include "sim/stat_windows.h"
+#include "sim/trace_window.h"
 
 namespace edflow::davis {
 
@@ -38,6 +39,7 @@ struct RunRequest {
   bool progress = true;
   std::string tool_version;
   sim::WindowSpec stat_windows;          // length > 0: bucket these counters per window (power over time)
+  sim::TraceOptions trace;               // --timeline, --vcd (sim/trace_session.h)
 };
 
 struct RunResult {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/interrupt.h"
+#include "sim/trace_hub.h"
 
 namespace edflow::davis {
 
@@ -32,7 +33,11 @@ void SensorReplay::run() {
                                    std::to_string(e.t_us) + " us is outside the replayable range");
         const sim::Tick t = static_cast<sim::Tick>(e.t_us) * sim::kPsPerUs;
         start_item_at(t);
-        if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) ++dropped_;
+        if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) {
+          ++dropped_;
+          first_drop_.note(accepted_at(), read_);
+          sim::trace_instant(name(), "aer_backlog_full", accepted_at(), read_);
+        }
         ++read_;
         retire(0);
         if (progress_) progress_->update(read_, ready());

@@ -9,6 +9,7 @@
 
 #include "io/event_stream.h"
 #include "models/bus/dvs_event.h"
+#include "sim/first_occurrence.h"
 #include "sim/pe.h"
 #include "sim/progress.h"
 
@@ -22,6 +23,7 @@ class SensorReplay : public sim::Pe {
 
   uint64_t events_read() const { return read_; }
   uint64_t dropped_backlog_full() const { return dropped_.value(); }
+  const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   bool stopped_by_interrupt() const { return interrupted_; }
   // A reader error (corrupt file) stops the replay; the run rethrows it.
   std::exception_ptr error() const { return error_; }
@@ -32,6 +34,7 @@ class SensorReplay : public sim::Pe {
   sim::TimedFifo<DvsEvent>& out_;
   sim::Progress* progress_;
   sim::Counter& dropped_;
+  sim::FirstOccurrence first_drop_;
   uint64_t read_ = 0;
   bool interrupted_ = false;
   std::exception_ptr error_;

@@ -16,7 +16,10 @@ namespace edflow::davis {
 // A RW configuration register: reads return the last value written (the
 // HLS config_V register), writes go to the PL at their time.
 inline void bind_config(bus::RegisterFile& rf, const char* reg, sim::TimedRegister<uint32_t>& r) {
-  rf.reg(reg).on_write([&r](uint32_t v, sim::Tick t) { r.write(v, t); });
+  rf.reg(reg).on_write([&r](uint32_t v, sim::Tick t) {
+    sim::trace_instant(r.name(), "register_write", t, v);
+    r.write(v, t);
+  });
 }
 
 // A status value of 32 or 64 bits with its clear-on-read valid flag. As

@@ -28,3 +28,7 @@ edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(platform_flow_count_test SOURCES flow_count_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_flow_count_test edflow-vp)
+edflow_add_test(platform_service_test SOURCES service_test.cpp LIBS edflow_test_support)
+add_dependencies(platform_service_test edflow-vp)
+edflow_add_test(platform_trace_test SOURCES trace_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_trace_test edflow-vp)

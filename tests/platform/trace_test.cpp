@@ -1,0 +1,218 @@
+// The traces of a run (issue 20): --timeline is Chrome / Perfetto
+// trace-event JSON (object format; every event has the fields its phase
+// needs), --vcd a value change dump (header, declared identifiers, times
+// in order, values of their declared width), --dot the PE/FIFO graph.
+// Each stays within its window and its record bound, and is complete
+// after Ctrl-C and after an input error.
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
+const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
+
+fs::path tmp(const std::string& name) {
+  return fs::temp_directory_path() / ("edflow_trace_" + std::to_string(::getpid()) + "_" + name);
+}
+
+std::string text_of(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+int run(const std::string& args) { return std::system((kTool + " run --quiet " + args).c_str()); }
+
+// The trace-event format's rules for the phases written; returns the events.
+json check_timeline(const fs::path& p, double from_us, double to_us) {
+  const json j = json::parse(text_of(p), nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << p << " is not JSON";
+  if (j.is_discarded()) return json::array();
+  EXPECT_EQ(j["displayTimeUnit"], "ns");
+  EXPECT_TRUE(j["traceEvents"].is_array());
+  for (const auto& e : j["traceEvents"]) {
+    EXPECT_TRUE(e["name"].is_string()) << e;
+    EXPECT_TRUE(e["pid"].is_number_integer()) << e;
+    const std::string ph = e["ph"];
+    EXPECT_TRUE(ph == "X" || ph == "i" || ph == "C" || ph == "M") << e;
+    if (ph == "M") {
+      EXPECT_TRUE(e["args"]["name"].is_string()) << e;
+      continue;
+    }
+    EXPECT_TRUE(e["ts"].is_number()) << e;
+    EXPECT_GE(e["ts"].get<double>(), from_us) << e;
+    EXPECT_LT(e["ts"].get<double>(), to_us) << e;
+    if (ph == "X") {
+      EXPECT_TRUE(e["tid"].is_number_integer()) << e;
+      EXPECT_GE(e["dur"].get<double>(), 0.0) << e;
+    }
+    if (ph == "i") {
+      EXPECT_TRUE(e["s"] == "t" || e["s"] == "p" || e["s"] == "g") << e;
+    }
+    if (ph == "C") {
+      for (auto& [k, v] : e["args"].items()) EXPECT_TRUE(v.is_number()) << e;
+    }
+  }
+  return j;
+}
+
+// Header, identifiers, time order and widths of a VCD file; returns the
+// declared variables by identifier (name and width).
+std::map<std::string, std::pair<std::string, int>> check_vcd(const fs::path& p) {
+  std::map<std::string, std::pair<std::string, int>> vars;
+  std::ifstream f(p);
+  std::string line;
+  bool defs_done = false, timescale = false;
+  long long last_t = -1;
+  int values = 0;
+  std::vector<std::string> scope;
+  while (std::getline(f, line)) {
+    std::istringstream ls(line);
+    std::string w;
+    ls >> w;
+    if (!defs_done) {
+      if (w == "$timescale") timescale = line.find("1ps") != std::string::npos;
+      if (w == "$scope") {
+        std::string kind, name;
+        ls >> kind >> name;
+        scope.push_back(name);
+      }
+      if (w == "$upscope") scope.pop_back();
+      if (w == "$var") {
+        std::string type, id, name;
+        int width = 0;
+        ls >> type >> width >> id >> name;
+        EXPECT_FALSE(scope.empty()) << line;
+        std::string full;
+        for (auto& s : scope) full += s + ".";
+        vars[id] = {full + name, width};
+      }
+      if (w == "$enddefinitions") defs_done = true;
+      continue;
+    }
+    if (w.empty() || w == "$dumpvars" || w == "$end") continue;
+    if (w[0] == '#') {
+      const long long t = std::stoll(w.substr(1));
+      EXPECT_GE(t, last_t) << "times out of order: " << line;
+      last_t = t;
+      continue;
+    }
+    EXPECT_EQ(w[0], 'b') << line;
+    std::string id;
+    ls >> id;
+    EXPECT_TRUE(vars.count(id)) << "undeclared identifier: " << line;
+    EXPECT_EQ(static_cast<int>(w.size()) - 1, vars[id].second) << line;
+    EXPECT_EQ(w.find_first_not_of("01", 1), std::string::npos) << line;
+    ++values;
+  }
+  EXPECT_TRUE(timescale);
+  EXPECT_TRUE(defs_done);
+  EXPECT_GT(values, 0);
+  return vars;
+}
+
+}  // namespace
+
+TEST(Traces, TimelineVcdAndDotOfAWindow) {
+  const auto tl = tmp("w.json"), vcd = tmp("w.vcd"), dot = tmp("w.dot");
+  ASSERT_EQ(run("--input " + kDemo + " --to 45000 --timeline " + tl.string() + " --vcd " + vcd.string() +
+                " --dot " + dot.string() + " --trace-from-us 40000 --trace-to-us 43000"),
+            0);
+  const json j = check_timeline(tl, 40000, 43000);  // corners from 30 ms on
+  std::map<int, std::string> tracks;
+  std::set<std::string> counters, instants;
+  for (const auto& e : j["traceEvents"]) {
+    if (e["ph"] == "M" && e["name"] == "thread_name") tracks[e["tid"].get<int>()] = e["args"]["name"];
+    if (e["ph"] == "C") counters.insert(e["name"].get<std::string>());
+    if (e["ph"] == "i") instants.insert(e["name"].get<std::string>());
+  }
+  bool matched_slice = false;
+  for (const auto& e : j["traceEvents"])
+    if (e["ph"] == "X" && e["name"] == "matched" && tracks[e["tid"].get<int>()] == "top.edflow.abmof_s1_reorder_stream")
+      matched_slice = matched_slice || e["dur"].get<double>() >= 1.0;  // 100 cycles: 1 us
+  EXPECT_TRUE(matched_slice);
+  EXPECT_TRUE(counters.count("top.edflow.abmof.s1.columns"));
+  const auto vars = check_vcd(vcd);
+  std::set<std::string> names;
+  for (auto& [id, v] : vars) names.insert(v.first);
+  EXPECT_TRUE(names.count("top.edflow.abmof.s1.columns.level"));
+  EXPECT_TRUE(names.count("top.edflow.abmof_s1_reorder_stream.state"));
+  const std::string g = text_of(dot);
+  EXPECT_EQ(g.rfind("digraph", 0), 0u);
+  EXPECT_NE(g.find("\"top.edflow.abmof_s1_col_sad\" -> \"top.edflow.abmof_s1_row_summer\""), std::string::npos) << g;
+  for (auto& p : {tl, vcd, dot}) fs::remove(p);
+}
+
+TEST(Traces, RotationsDropsAndSelectedSignals) {
+  const auto tl = tmp("r.json"), vcd = tmp("r.vcd");
+  ASSERT_EQ(run("--input " + kSample + " --time-scale 1000 --set aer.sensor_backlog=1048576"
+                " --set aer.dvs_fifo_depth=20 --timeline " + tl.string() + " --vcd " + vcd.string() +
+                " --vcd-signals '*.level' --vcd-signals 'top.dvs_state_machine.*' --trace-from-us 1200 --trace-to-us 1300"),
+            0);
+  const json j = check_timeline(tl, 1200, 1300);  // a rotation at 1254 us, drops from 1248 us
+  std::set<std::string> instants;
+  for (const auto& e : j["traceEvents"])
+    if (e["ph"] == "i") instants.insert(e["name"].get<std::string>());
+  EXPECT_TRUE(instants.count("rotation"));
+  EXPECT_TRUE(instants.count("dvs_fifo_full"));
+  for (auto& [id, v] : check_vcd(vcd))
+    EXPECT_TRUE(v.first.ends_with(".level") || v.first.rfind("top.dvs_state_machine.", 0) == 0) << v.first;
+  fs::remove(tl);
+  fs::remove(vcd);
+}
+
+TEST(Traces, BoundedBySizeAndSaysSo) {
+  const auto tl = tmp("b.json");
+  ASSERT_EQ(run("--input " + kDemo + " --to 50000 --timeline " + tl.string() + " --trace-max-records 5000"), 0);
+  const json j = check_timeline(tl, 0, 1e12);
+  size_t events = 0;
+  for (const auto& e : j["traceEvents"]) events += e["ph"] != "M";
+  EXPECT_EQ(events, 5000u);
+  EXPECT_EQ(j["otherData"]["truncated"], true);
+  EXPECT_LT(fs::file_size(tl), 5000u * 300);
+  fs::remove(tl);
+}
+
+TEST(Traces, CompleteAfterCtrlCAndAfterAnInputError) {
+  const auto tl = tmp("c.json"), vcd = tmp("c.vcd");
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string tls = tl.string(), vcds = vcd.string();
+    // A long generated stream: the interrupt comes well before its end.
+    execl(kTool.c_str(), kTool.c_str(), "run", "--quiet", "--generate", "random:rate_meps=1,events=30000000",
+          "--timeline", tls.c_str(), "--vcd", vcds.c_str(), "--trace-to-us", "3000", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  usleep(1500 * 1000);
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);  // interrupted, its traces written
+  check_timeline(tl, 0, 3000);
+  check_vcd(vcd);
+  // A recording cut in the middle: the reader fails, the run reports an input error.
+  const auto cut = tmp("cut.aedat4");
+  fs::copy_file(kSample, cut);
+  fs::resize_file(cut, fs::file_size(kSample) * 2 / 3);
+  EXPECT_NE(run("--input " + cut.string() + " --timeline " + tl.string()), 0);
+  check_timeline(tl, 0, 1e12);
+  for (auto& p : {tl, vcd, cut}) fs::remove(p);
+}
