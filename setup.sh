@@ -19,6 +19,7 @@ PACKAGES=(
   libopencv-core-dev
   libopencv-imgcodecs-dev
   libopencv-imgproc-dev
+  python3-matplotlib
   libpng-dev
   libssl-dev
   libsystemc-dev

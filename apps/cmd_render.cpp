@@ -67,12 +67,13 @@ int render(const RenderOptions& o) {
   FlowFrame frame(w, h, o.scale);
   size_t frames = 0;
   uint64_t index = 0, line = 1;
-  int64_t start_us = -1, last_us = 0;
+  int64_t start_us = -1, last_us = 0, first_us = -1;  // captions: times after the first event
   const auto flush = [&](const char* why) {
     if (frame.empty() || frames >= o.max_frames) return;
     const std::string path = fmt::format("{}/frame_{:05}.png", o.out, frames++);
     const std::string caption =
-        fmt::format("{} {}: {:.1f}-{:.1f} ms", fs::path(o.input).filename().string(), why, start_us / 1e3, last_us / 1e3);
+        fmt::format("{} {}: {:.1f}-{:.1f} ms", fs::path(o.input).filename().string(), why, (start_us - first_us) / 1e3,
+                    (last_us - first_us) / 1e3);
     if (!edflow::davis::write_png(path, frame.draw(caption))) throw std::runtime_error("cannot write " + path);
     frame = FlowFrame(w, h, o.scale);
   };
@@ -84,7 +85,7 @@ int render(const RenderOptions& o) {
       RenderedEvent r{batch[k]};
       bool rotation = false;
       if (!(more = next_row(rows, o.rows, ++line, index, r, rotation))) break;
-      if (start_us < 0) start_us = r.e.t_us;
+      if (start_us < 0) start_us = first_us = r.e.t_us;
       const bool step_over = o.step_us > 0 && r.e.t_us - start_us >= o.step_us;
       if ((o.step_us == 0 && rotation) || step_over) {
         flush(o.step_us > 0 ? "time step" : "slice");

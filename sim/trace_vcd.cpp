@@ -57,15 +57,23 @@ int VcdTrace::signal(const std::string& scope, const char* leaf, unsigned width)
   bool selected = o_.signals.empty();
   for (auto& p : o_.signals) selected = selected || name_matches(p, full);
   const int id = selected ? static_cast<int>(signals_.size()) : kExcluded;
-  if (selected) signals_.push_back({scope, leaf, std::max(1u, width)});
+  if (selected) {
+    signals_.push_back({scope, leaf, std::max(1u, width)});
+    signals_.back().known = std::string_view(leaf) != "value";  // a register's reset value is not reported
+  }
   by_name_.emplace(full, id);
   return id;
 }
 
 void VcdTrace::change(int s, Tick t, uint64_t v) {
   if (s == kExcluded || done_ || t >= o_.to) return;
+  Signal& sig = signals_[static_cast<size_t>(s)];
+  if (sig.recorded && sig.last == v) return;  // a register written again with its value
+  sig.recorded = true;
+  sig.last = v;
   if (t < o_.from) {
-    signals_[static_cast<size_t>(s)].initial = v;
+    sig.initial = v;
+    sig.known = true;
     return;
   }
   if (changes_.size() >= o_.max_records) {
@@ -135,7 +143,8 @@ void VcdTrace::write(Tick end) {
   out += "$enddefinitions $end\n";
   out += fmt::format("#{}\n$dumpvars\n", o_.from);
   for (size_t i = 0; i < signals_.size(); ++i)
-    out += fmt::format("b{} {}\n", bits(signals_[i].initial, signals_[i].width), code(i));
+    out += signals_[i].known ? fmt::format("b{} {}\n", bits(signals_[i].initial, signals_[i].width), code(i))
+                             : fmt::format("bx {}\n", code(i));
   out += "$end\n";
   Tick at = o_.from;
   for (size_t k = 0; k < changes_.size(); ++k) {

@@ -39,7 +39,10 @@ class VcdTrace final : public TraceSink {
     std::string scope, leaf;
     unsigned width;
     uint64_t initial = 0;  // its value at the window's start
+    bool known = true;     // false: a register not written before the window starts (x)
     uint64_t count = 0;    // instants: the running count
+    uint64_t last = 0;     // the value last recorded (a signal's reports come in time order)
+    bool recorded = false;
   };
   struct Change {
     Tick t;

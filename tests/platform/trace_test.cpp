@@ -117,8 +117,10 @@ std::map<std::string, std::pair<std::string, int>> check_vcd(const fs::path& p) 
     std::string id;
     ls >> id;
     EXPECT_TRUE(vars.count(id)) << "undeclared identifier: " << line;
-    EXPECT_EQ(static_cast<int>(w.size()) - 1, vars[id].second) << line;
-    EXPECT_EQ(w.find_first_not_of("01", 1), std::string::npos) << line;
+    if (w != "bx") {  // unknown (a register before its first write)
+      EXPECT_EQ(static_cast<int>(w.size()) - 1, vars[id].second) << line;
+      EXPECT_EQ(w.find_first_not_of("01", 1), std::string::npos) << line;
+    }
     ++values;
   }
   EXPECT_TRUE(timescale);
@@ -215,4 +217,25 @@ TEST(Traces, CompleteAfterCtrlCAndAfterAnInputError) {
   EXPECT_NE(run("--input " + cut.string() + " --timeline " + tl.string()), 0);
   check_timeline(tl, 0, 1e12);
   for (auto& p : {tl, vcd, cut}) fs::remove(p);
+}
+
+// edflow-vp render: a PNG per slice from a run's rows; a file that is not
+// one a clear error.
+TEST(Render, APngPerSliceAndClearErrors) {
+  const auto rows = tmp("rows.csv"), out = tmp("frames"), bad = tmp("bad.csv");
+  ASSERT_EQ(run("--input " + kSample + " --rows " + rows.string()), 0);
+  const std::string render = kTool + " render --input " + kSample + " --out " + out.string() + " --rows ";
+  ASSERT_EQ(std::system((render + rows.string() + " > /dev/null").c_str()), 0);
+  size_t pngs = 0;
+  for (auto& e : fs::directory_iterator(out)) {
+    const std::string head = text_of(e.path()).substr(0, 8);
+    pngs += head == "\x89PNG\r\n\x1a\n";
+  }
+  EXPECT_EQ(pngs, 3u);  // the sample's 2 rotations: 3 slices
+  std::ofstream(bad) << "t,x,y,p\n1,2,3,4\n";
+  EXPECT_NE(std::system((render + bad.string() + " 2> " + bad.string() + ".err").c_str()), 0);
+  EXPECT_NE(text_of(bad.string() + ".err").find("not a --rows file"), std::string::npos);
+  fs::remove_all(out);
+  for (auto& p : {rows, bad}) fs::remove(p);
+  fs::remove(bad.string() + ".err");
 }
