@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <tuple>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -125,18 +126,19 @@ std::vector<Row> measure(const std::string& stream) {
                     per_event(rb), per_event(rt), "us",
                     fmt::format("{:.0f} % corners as built", 100 * corners / rb["run"]["events_in"].get<double>())});
     // The run's own verdict (report "bottleneck", sim/report_service.h): the
-    // IP's PE with the most work, and what it needs per matched event.
+    // IP's PE with the most work, and its service II on its costliest kind
+    // of item (as built: the matched events).
     const auto ip_bound = [](const json& r) {
       const auto& b = r["bottleneck"]["by_module"]["top.edflow"];
-      const auto& k = r["pes"][b["pe"].get<std::string>()]["service_cycles"]["by_kind"];
-      return std::pair{b["pe"].get<std::string>(), k.contains("matched") ? k["matched"]["mean"].get<double>() : 0.0};
+      const std::string pe = b["pe"].get<std::string>();
+      return std::tuple{pe.substr(pe.rfind('.') + 1), b["costliest_kind"]["kind"].get<std::string>(),
+                        b["costliest_kind"]["mean_cycles"].get<double>()};
     };
-    const auto [bound_b, ii_b] = ip_bound(rb);
-    const auto [bound_t, ii_t] = ip_bound(rt);
-    rows.push_back({"bounding PE of the IP, service II per matched event, " + fs::path(stream).filename().string(),
+    const auto [pe_b, kind_b, ii_b] = ip_bound(rb);
+    const auto [pe_t, kind_t, ii_t] = ip_bound(rt);
+    rows.push_back({"bounding PE of the IP (most work), its service II, " + fs::path(stream).filename().string(),
                     "about 100 (1 us)", ii_b, ii_t, "cycles",
-                    "as built: " + bound_b.substr(bound_b.rfind('.') + 1) + "; thesis: " +
-                        bound_t.substr(bound_t.rfind('.') + 1)});
+                    fmt::format("as built: {} per {} event; thesis: {} per {} event", pe_b, kind_b, pe_t, kind_t)});
     const std::string with_efast = replay + " --set edflow.corner_detector=efast";
     json eb = run_scenario(with_efast), et = run_scenario(with_efast + " --variant thesis");
     const double ef_corners = eb["stats"]["top.edflow.efast_output_combine"]["corners"]["value"].get<double>();
