@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <tuple>
 #include <unistd.h>
 
 #include <fmt/format.h>
@@ -124,6 +125,20 @@ std::vector<Row> measure(const std::string& stream) {
     rows.push_back({"ABMOF+SFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(rb), per_event(rt), "us",
                     fmt::format("{:.0f} % corners as built", 100 * corners / rb["run"]["events_in"].get<double>())});
+    // The run's own verdict (report "bottleneck", sim/report_service.h): the
+    // IP's PE with the most work, and its service II on its costliest kind
+    // of item (as built: the matched events).
+    const auto ip_bound = [](const json& r) {
+      const auto& b = r["bottleneck"]["by_module"]["top.edflow"];
+      const std::string pe = b["pe"].get<std::string>();
+      return std::tuple{pe.substr(pe.rfind('.') + 1), b["costliest_kind"]["kind"].get<std::string>(),
+                        b["costliest_kind"]["mean_cycles"].get<double>()};
+    };
+    const auto [pe_b, kind_b, ii_b] = ip_bound(rb);
+    const auto [pe_t, kind_t, ii_t] = ip_bound(rt);
+    rows.push_back({"bounding PE of the IP (most work), its service II, " + fs::path(stream).filename().string(),
+                    "about 100 (1 us)", ii_b, ii_t, "cycles",
+                    fmt::format("as built: {} per {} event; thesis: {} per {} event", pe_b, kind_b, pe_t, kind_t)});
     const std::string with_efast = replay + " --set edflow.corner_detector=efast";
     json eb = run_scenario(with_efast), et = run_scenario(with_efast + " --variant thesis");
     const double ef_corners = eb["stats"]["top.edflow.efast_output_combine"]["corners"]["value"].get<double>();

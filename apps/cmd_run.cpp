@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "apps/trace_options.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
@@ -15,6 +16,7 @@
 #include "power/report_section.h"
 #include "power/run_timeline.h"
 #include "sim/report.h"
+#include "sim/trace_dot.h"
 
 namespace {
 
@@ -145,6 +147,7 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--power-window-us", o->power_window_us,
                  "window length for --power-timeline, us of simulated time (default 1000)")
       ->needs(timeline_option);
+  edflow::app::add_trace_options(sub, o->req.trace);
   sub.add_flag("--quiet,-q", o->quiet, "no progress or summary on the terminal");
   sub.add_flag("--allow-short", o->allow_short,
                "exit 0 for an input with no event, or fewer than it declares (default: exit 1)");
@@ -177,6 +180,7 @@ std::function<int()> setup(CLI::App& sub) {
     std::optional<edflow::power::PowerTimeSeries> timeline;
     if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);
     if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
+    if (!o->req.trace.dot.empty()) edflow::sim::write_dot(o->req.trace.dot, result.report);
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
     if (!o->quiet && result.report.contains("power"))
       std::cout << edflow::power::power_summary(result.report["power"]);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "reference/golden_row.h"
+#include "sim/trace_hub.h"
 
 namespace edflow::davis {
 
@@ -50,9 +51,16 @@ void OutputPacker::run() {
     const uint64_t wraps = words.full_wraps, n = wraps + words.n;
     const auto send = [&](uint64_t k, uint16_t word, sim::Tick stamp) {
       const bus::UsbWord w{word, stamp};
-      if (!drop) emit(usb_, w, k + 1);
-      else if (usb_.try_push(w, accepted_at() + cycles(k + 1))) ++words_;
-      else ++dropped_words_;
+      const sim::Tick at = accepted_at() + cycles(k + 1);
+      if (!drop) {
+        emit(usb_, w, k + 1);
+      } else if (usb_.try_push(w, at)) {
+        ++words_;
+      } else {
+        ++dropped_words_;
+        first_drop_.note(at, tok->e.index);
+        sim::trace_instant(name(), "usb_fifo_full", at, tok->e.index);
+      }
     };
     for (uint64_t k = 0; k < wraps; ++k) send(k, UsbWordPacker::kFullWrapWord, 0);
     for (unsigned k = 0; k < words.n; ++k) send(wraps + k, words.w[k], k == words.column ? born : 0);

@@ -10,6 +10,7 @@
 #include "io/replay_filter.h"
 #include "platforms/davis346zynq/camera_params.h"
 #include "sim/stat_windows.h"
+#include "sim/trace_window.h"
 
 namespace edflow::davis {
 
@@ -44,6 +45,7 @@ struct RunRequest {
   double max_wall_s = 0;  // > 0: stop as if interrupted after this much wall time (watchdog)
   std::string tool_version;
   sim::WindowSpec stat_windows;          // length > 0: bucket these counters per window (power over time)
+  sim::TraceOptions trace;               // --timeline, --vcd (sim/trace_session.h)
 };
 
 struct RunResult {
