@@ -1,8 +1,11 @@
 # The command line: main.cpp plus one cmd_<name>.cpp per subcommand.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(edflow-vp main.cpp ${command_sources})
+# sweep/: scenarios, sweeps, their figures, results folder and Slurm arrays.
+file(GLOB sweep_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
+add_executable(edflow-vp main.cpp ${command_sources} ${sweep_sources})
 target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
-target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings)
+target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings
+                      OpenSSL::Crypto tomlplusplus::tomlplusplus)
 # Link every project library that exists; commands pick what they need.
 foreach(lib edflow_io edflow_reference edflow_synth edflow_metrics edflow_sim edflow_models edflow_power
             edflow_platform edflow_firmware)
