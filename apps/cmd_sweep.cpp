@@ -1,356 +1,132 @@
-// edflow-vp sweep: the what-if table. Runs the virtual camera once per
-// combination of the --vary lists (their cartesian product), each run a
-// child `edflow-vp run` (SystemC elaborates once per process), several at a
-// time, and prints one row per configuration with what an architect
-// compares: flow vectors, corners, drops and skips, the fullest FIFO,
-// latency, and with --power the BRAM18K, DSP48 and watts, each beside its
-// difference from the first configuration (the baseline).
-//   edflow-vp sweep --vary edflow.fifo.abmof_input=70,35
-//       --vary match.npc_fine=3,2 --power --input REC
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
+// edflow-vp sweep: architecture exploration.
+//   edflow-vp sweep SWEEP.toml [-j N]           runs what the results folder lacks, writes the CSV
+//   edflow-vp sweep SWEEP.toml --slurm [...]    submits what it lacks as a Slurm job array
+//   edflow-vp sweep collect SWEEP.toml          the CSV and Pareto front from the results folder
+//   edflow-vp sweep --vary NAME=V1,V2 ... --input REC   a quick grid in one table (vary_table.h)
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <sstream>
-#include <string>
-#include <vector>
-
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "apps/sweep/runner.h"
+#include "apps/sweep/sweep_file.h"
+#include "apps/sweep/sweep_slurm.h"
+#include "apps/sweep/sweep_table.h"
+#include "apps/sweep/vary_table.h"
 #include "common/output_file.h"
-#include "common/output_guard.h"
-#include "platforms/davis346zynq/run_platform.h"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
+namespace sw = edflow::sweep;
 
 struct Options {
-  std::vector<std::string> vary;      // name=v1,v2,...
-  std::vector<std::string> run_args;  // given to every run (--input, --set ...)
-  bool power = false;
+  sw::VaryOptions vary;
+  std::string file, shared, csv;
   int jobs = 0;
-  std::string csv, json_out, keep;
   bool quiet = false;
+  bool slurm = false, wait = false;
+  std::string partition, mem, time;
+  int chunk = 0, cpus = 0;
+  std::string task_file;
+  size_t task_index = 0;
 };
 
-struct Axis {
-  std::string name;
-  std::vector<std::string> values;
-};
+// The CSV and the Pareto front of what the results folder holds; 1 if a run failed or is missing.
+int table(const sw::Sweep& s, const Options& o) {
+  auto rows = sw::collect_rows(s);
+  sw::mark_pareto(rows, s.pareto);
+  const std::string csv = o.csv.empty() ? s.csv : o.csv;
+  edflow::output::write_file(csv, sw::csv_text(s, rows));
+  sw::print_summary(s, rows);
+  std::cout << "CSV: " << csv << "\n";
+  return std::all_of(rows.begin(), rows.end(), [](const sw::Row& r) { return r.status == "completed"; }) ? 0 : 1;
+}
 
-Axis parse_axis(const std::string& text, const json& params) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-    throw std::invalid_argument("--vary '" + text + "': expected NAME=V1,V2,...");
-  Axis a{text.substr(0, eq), {}};
-  if (!params.contains(a.name))
-    throw std::invalid_argument("--vary '" + text + "': no parameter '" + a.name +
-                                "' (edflow-vp params lists them)");
-  std::stringstream ss(text.substr(eq + 1));
-  for (std::string v; std::getline(ss, v, ',');) {
-    if (v.empty()) throw std::invalid_argument("--vary '" + text + "': an empty value");
-    a.values.push_back(v);
+int run_file(const Options& o) {
+  const sw::Sweep s = sw::load_sweep(o.file, o.shared);
+  fs::create_directories(s.results);
+  if (o.slurm) {
+    sw::SlurmOptions so = s.slurm;
+    if (!o.partition.empty()) so.partition = o.partition;
+    if (!o.mem.empty()) so.mem = o.mem;
+    if (!o.time.empty()) so.time = o.time;
+    if (o.chunk > 0) so.chunk = o.chunk;
+    if (o.cpus > 0) so.cpus_per_task = o.cpus;
+    const int rc = sw::submit_array(s, so, o.wait);
+    return rc != 0 || !o.wait ? rc : table(s, o);
   }
-  return a;
+  const size_t cores = static_cast<size_t>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
+  const size_t jobs = o.jobs > 0 ? static_cast<size_t>(o.jobs) : s.jobs > 0 ? s.jobs : cores;
+  const auto st = sw::run_pool(sw::self_path(), s.runs, s.keys, s.results, jobs, o.quiet);
+  std::cout << "sweep: ran " << st.ran << ", reused " << st.reused << "\n";
+  return table(s, o);
 }
 
-// Every combination, the first axis varying slowest; the first is the baseline.
-std::vector<std::vector<std::string>> combinations(const std::vector<Axis>& axes) {
-  std::vector<std::vector<std::string>> out{{}};
-  for (const Axis& a : axes) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& c : out)
-      for (const auto& v : a.values) {
-        next.push_back(c);
-        next.back().push_back(a.name + "=" + v);
-      }
-    out = std::move(next);
-  }
-  return out;
-}
-
-struct Job {
-  std::vector<std::string> sets;
-  fs::path report, log;
-  pid_t pid = -1;
-  int exit_code = -1;
-  json row;
-};
-
-// "name=value name=value": the configuration's row label.
-std::string label_of(const Job& j) {
-  std::string label;
-  for (const auto& s : j.sets) label += (label.empty() ? "" : " ") + s;
-  return label;
-}
-
-// A CSV field: quoted, inner quotes doubled (RFC 4180).
-std::string csv_field(const std::string& v) {
-  std::string out = "\"";
-  for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
-
-std::string last_line(const fs::path& p) {
-  std::ifstream in(p);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
-
-double stat_value(const json& report, const std::string& group, const std::string& name) {
-  const auto& s = report["stats"];
-  if (!s.contains(group) || !s[group].contains(name)) return 0;
-  return s[group][name].value("value", 0.0);
-}
-
-// The figures of one run that a what-if compares.
-json summarise(const json& r) {
-  json row;
-  row["status"] = r["run"]["status"];
-  row["events_in"] = r["run"]["events_in"];
-  row["flow_vectors"] = stat_value(r, "top.edflow.abmof_density_check_and_feedback", "valid_vectors");
-  row["corners"] = r["output"]["registers"].contains("sfast") ? r["output"]["registers"]["sfast"].value("corners", 0) : 0;
-  uint64_t drops = 0, skips = 0;
-  for (const auto& d : r["drops"]) {
-    const uint64_t n = d.value("count", uint64_t{0});
-    (d.value("reason", std::string()).find("skipped") != std::string::npos ? skips : drops) += n;
-  }
-  row["dropped"] = drops;
-  row["flow_skipped"] = skips;
-  // The FIFO that held its writer back longest: where a smaller depth or a
-  // slower PE costs throughput first (short column streams are full by
-  // design, so the fill level alone does not say it).
-  std::string blocking;
-  double blocked_ps = 0;
-  for (const auto& [name, f] : r["fifos"].items()) {
-    const double t = f.value("writer_blocked_time", 0.0);
-    if (t > blocked_ps) blocked_ps = t, blocking = name;
-  }
-  row["most_blocking_fifo"] = blocking;
-  row["writer_blocked_us"] = blocked_ps / 1e6;
-  row["latency_p99_us"] = r["output"]["host"]["latency_us"]["p99"];
-  if (r.contains("power")) {
-    const auto& total = r["power"]["resources_total"];  // the modelled IPs
-    row["bram18k"] = total["bram18k"];
-    row["dsp48"] = total["dsp"];
-    const auto& p = r["power"]["power"];
-    row["edflow_dynamic_w"] = p["edflow_dynamic_w"];
-    row["total_w"] = p.value("total_dynamic_w", 0.0) + p.value("static_w", 0.0);
-  }
-  return row;
-}
-
-std::string cell(const json& row, const json& base, const std::string& key, const char* fmt_num) {
-  if (!row.contains(key) || !row[key].is_number()) return "-";
-  const double v = row[key].get<double>();
-  std::string s = fmt::format(fmt::runtime(fmt_num), v);
-  if (&row != &base && base.contains(key) && base[key].is_number()) {
-    const double d = v - base[key].get<double>();
-    if (d != 0) s += fmt::format(" ({:+.4g})", d);
-  }
-  return s;
-}
-
-void print_table(const std::vector<Job>& jobs, bool power) {
-  const json& base = jobs.front().row;
-  std::vector<std::string> head = {"configuration", "status", "flow vectors", "corners", "dropped",
-                                   "flow skipped", "most blocking FIFO (writer blocked us)", "p99 latency us"};
-  if (power) head.insert(head.end(), {"BRAM18K", "DSP48", "EDFLOW dyn W", "total W"});
-  std::vector<std::vector<std::string>> rows;
-  for (const Job& j : jobs) {
-    const json& r = j.row;
-    const std::string label = label_of(j);
-    std::vector<std::string> c = {label.empty() ? "(defaults)" : label, r.value("status", "?")};
-    if (r.contains("flow_vectors")) {
-      c.insert(c.end(), {cell(r, base, "flow_vectors", "{:.0f}"), cell(r, base, "corners", "{:.0f}"),
-                         cell(r, base, "dropped", "{:.0f}"), cell(r, base, "flow_skipped", "{:.0f}"),
-                         r.value("most_blocking_fifo", "").empty()
-                             ? std::string("none")
-                             : r.value("most_blocking_fifo", "") + " " + cell(r, base, "writer_blocked_us", "{:.1f}"),
-                         cell(r, base, "latency_p99_us", "{:.2f}")});
-      if (power)
-        c.insert(c.end(), {cell(r, base, "bram18k", "{:.0f}"), cell(r, base, "dsp48", "{:.0f}"),
-                           cell(r, base, "edflow_dynamic_w", "{:.3f}"), cell(r, base, "total_w", "{:.3f}")});
-    } else {
-      c.resize(head.size(), "-");  // the error follows the table
-    }
-    rows.push_back(std::move(c));
-  }
-  std::vector<size_t> width(head.size(), 0);
-  for (size_t i = 0; i < head.size(); ++i) width[i] = head[i].size();
-  for (const auto& r : rows)
-    for (size_t i = 0; i < r.size() && i < width.size(); ++i) width[i] = std::max(width[i], r[i].size());
-  auto line = [&](const std::vector<std::string>& c) {
-    for (size_t i = 0; i < c.size(); ++i)
-      std::cout << (i ? "  " : "") << c[i] << std::string(i < width.size() ? width[i] - std::min(width[i], c[i].size()) : 0, ' ');
-    std::cout << "\n";
+void legacy_options(CLI::App& sub, const std::shared_ptr<Options>& o) {
+  sw::VaryOptions& v = o->vary;
+  sub.add_option("--vary", v.vary, "NAME=V1,V2,...: a parameter and its values (repeat: every combination)");
+  sub.add_flag("--power", v.power, "with --vary: estimate resources and power for every configuration");
+  sub.add_option("--json", v.json_out, "with --vary: write every configuration's figures as JSON");
+  sub.add_option("--keep-reports", v.keep, "with --vary: keep each run's JSON report and log in this folder");
+  auto pass = [o](const std::string& flag) {
+    return [o, flag](const std::string& val) { o->vary.run_args.insert(o->vary.run_args.end(), {flag, val}); };
   };
-  line(head);
-  for (const auto& r : rows) line(r);
-  for (size_t i = 0; i < jobs.size(); ++i)
-    if (jobs[i].row.contains("error")) std::cout << rows[i][0] << ": " << jobs[i].row["error"].get<std::string>() << "\n";
+  sub.add_option_function<std::string>("--input", pass("--input"), "with --vary: event file every run replays");
+  sub.add_option_function<std::string>("--generate", pass("--generate"), "with --vary: a generated stream");
+  sub.add_option_function<std::vector<std::string>>(
+      "--set", [o](const std::vector<std::string>& v) { for (const auto& a : v) o->vary.run_args.insert(o->vary.run_args.end(), {"--set", a}); },
+      "with --vary: NAME=VALUE for every run");
+  sub.add_option_function<std::string>("--config", pass("--config"), "with --vary: TOML configuration for every run");
+  sub.add_option_function<std::string>("--variant", pass("--variant"), "with --vary: as-built or thesis");
+  sub.add_option_function<std::string>("--sensor", pass("--sensor"), "with --vary: WxH the IPs are built for");
 }
 
-void write_csv(const std::string& path, const std::vector<Job>& jobs) {
-  std::ostringstream out;
-  std::vector<std::string> keys;
-  for (const Job& j : jobs)
-    for (const auto& [k, v] : j.row.items())
-      if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
-  out << "configuration";
-  for (const auto& k : keys) out << "," << k;
-  out << "\n";
-  for (const Job& j : jobs) {
-    out << csv_field(label_of(j));
-    for (const auto& k : keys) {
-      out << ",";
-      if (!j.row.contains(k)) continue;
-      const json& v = j.row[k];
-      if (v.is_string()) out << csv_field(v.get<std::string>());
-      else out << v.dump();
-    }
-    out << "\n";
-  }
-  edflow::output::write_file(path, out.str());
-}
-
-int sweep(const Options& o) {
-  if (o.vary.empty()) throw std::invalid_argument("give at least one --vary NAME=V1,V2,...");
-  if (std::find(o.run_args.begin(), o.run_args.end(), "--input") == o.run_args.end() &&
-      std::find(o.run_args.begin(), o.run_args.end(), "--generate") == o.run_args.end())
-    throw std::invalid_argument("give --input FILE or --generate PATTERN for the runs");
-  const json params = edflow::davis::platform_parameters();
-  std::vector<Axis> axes;
-  for (const auto& v : o.vary) axes.push_back(parse_axis(v, params));
-  const auto combos = combinations(axes);
-  // The tables are written after every run: a bad path is found first.
-  edflow::output::PathCheck paths;
-  for (size_t i = 0; i + 1 < o.run_args.size(); i += 2)
-    if (o.run_args[i] == "--input" || o.run_args[i] == "--config") paths.input(o.run_args[i + 1], o.run_args[i]);
-  paths.output(o.csv, "--csv").output(o.json_out, "--json").output_folder(o.keep, "--keep-reports").check();
-
-  const fs::path dir = o.keep.empty() ? fs::temp_directory_path() / ("edflow_sweep_" + std::to_string(::getpid()))
-                                      : fs::path(o.keep);
-  fs::create_directories(dir);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
-  std::vector<Job> jobs;
-  for (size_t i = 0; i < combos.size(); ++i) {
-    Job j;
-    j.sets = combos[i];
-    j.report = dir / fmt::format("config{}.json", i);
-    j.log = dir / fmt::format("config{}.log", i);
-    jobs.push_back(std::move(j));
-  }
-
-  const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
-  const size_t parallel = static_cast<size_t>(o.jobs > 0 ? o.jobs : std::max(1L, cores));
-  size_t next = 0, running = 0, done = 0;
-  std::map<pid_t, size_t> by_pid;
-  while (done < jobs.size()) {
-    while (running < parallel && next < jobs.size()) {
-      Job& j = jobs[next];
-      std::vector<std::string> args = {self, "run", "--quiet", "--report", j.report.string()};
-      if (o.power) args.push_back("--power");
-      args.insert(args.end(), o.run_args.begin(), o.run_args.end());
-      for (const auto& s : j.sets) args.insert(args.end(), {"--set", s});
-      j.pid = spawn(args, j.log);
-      by_pid[j.pid] = next++;
-      ++running;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
-    auto it = by_pid.find(pid);
-    if (it == by_pid.end()) continue;
-    Job& j = jobs[it->second];
-    by_pid.erase(it);
-    --running;
-    ++done;
-    j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::ifstream in(j.report);
-    json report = in ? json::parse(in, nullptr, false) : json();
-    if (!report.is_discarded() && report.is_object() && report.contains("run")) {
-      j.row = summarise(report);
-      if (j.exit_code != 0) j.row["error"] = last_line(j.log);
-    } else {
-      j.row = {{"status", "failed"}, {"error", last_line(j.log)}};
-    }
-    if (!o.quiet) {
-      std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label_of(j), j.row.value("status", "?"));
-    }
-  }
-  print_table(jobs, o.power);
-  if (!o.csv.empty()) write_csv(o.csv, jobs);
-  if (!o.json_out.empty()) {
-    json out = json::array();
-    for (const Job& j : jobs) out.push_back({{"set", j.sets}, {"exit_code", j.exit_code}, {"figures", j.row}, {"report", j.report.string()}});
-    edflow::output::write_file(o.json_out, out.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
-  }
-  if (o.keep.empty()) fs::remove_all(dir);
-  const bool all_ok = std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.exit_code == 0; });
-  return all_ok ? 0 : 1;
+void slurm_options(CLI::App& sub, Options& o) {
+  sub.add_flag("--slurm", o.slurm, "submit the missing runs as a Slurm job array instead of running them here");
+  sub.add_option("--partition", o.partition, "Slurm partition (default: the sweep file's [slurm] or the cluster's)");
+  sub.add_option("--chunk", o.chunk, "runs per array task (default 1)");
+  sub.add_option("--cpus-per-task", o.cpus, "CPUs per task (default 1)");
+  sub.add_option("--mem", o.mem, "memory per task, as sbatch takes it (default 2G)");
+  sub.add_option("--time", o.time, "time limit per task, as sbatch takes it (default 01:00:00)");
+  sub.add_flag("--wait", o.wait, "wait for the array to finish, then write the CSV");
 }
 
 edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   auto o = std::make_shared<Options>();
-  sub.add_option("--vary", o->vary, "NAME=V1,V2,...: a parameter and its values (repeat: every combination)")
-      ->required();
-  sub.add_flag("--power", o->power, "estimate resources and power for every configuration");
-  sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores)");
-  sub.add_option("--csv", o->csv, "write the table as CSV");
-  sub.add_option("--json", o->json_out, "write every configuration's figures as JSON");
-  sub.add_option("--keep-reports", o->keep, "keep each run's JSON report and log in this folder");
+  sub.add_option("file", o->file, "sweep file (docs/sweeps.md); without it, --vary")->check(CLI::ExistingFile);
+  sub.add_option("--shared-dir", o->shared, "folder recordings are relative to (default: $EDFLOW_SHARED_DIR or a 'shared' folder above)");
+  sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the sweep file's, else the cores)");
+  sub.add_option("--csv", o->csv, "write the CSV here instead of the sweep file's");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
-  // What every run shares, passed on to `edflow-vp run` as given.
-  auto pass = [o](const std::string& flag) {
-    return [o, flag](const std::string& v) { o->run_args.insert(o->run_args.end(), {flag, v}); };
+  legacy_options(sub, o);
+  slurm_options(sub, *o);
+  CLI::App* collect = sub.add_subcommand("collect", "write the CSV and Pareto front from the results folder");
+  collect->add_option("file", o->file, "sweep file")->required()->check(CLI::ExistingFile);
+  collect->add_option("--shared-dir", o->shared, "as for the sweep");
+  collect->add_option("--csv", o->csv, "write the CSV here instead of the sweep file's");
+  CLI::App* task = sub.add_subcommand("task", "(run by a Slurm array task) run one chunk of a tasks file");
+  task->group("");
+  task->add_option("tasks", o->task_file, "tasks.json")->required();
+  task->add_option("--index", o->task_index, "the array task id")->required();
+  return [o, collect, task]() -> int {
+    if (task->parsed()) return sw::run_task(o->task_file, o->task_index);
+    if (collect->parsed()) return table(sw::load_sweep(o->file, o->shared), *o);
+    if (!o->file.empty()) {
+      if (!o->vary.vary.empty()) throw std::invalid_argument("give a sweep file or --vary, not both");
+      return run_file(*o);
+    }
+    if (o->vary.vary.empty()) throw std::invalid_argument("give a sweep file (SWEEP.toml) or at least one --vary NAME=V1,V2,...");
+    o->vary.jobs = o->jobs;
+    o->vary.csv = o->csv;
+    o->vary.quiet = o->quiet;
+    return sw::vary_sweep(o->vary);
   };
-  sub.add_option_function<std::string>("--input", pass("--input"), "event file every run replays");
-  sub.add_option_function<std::string>("--generate", pass("--generate"), "or a generated stream (as run --generate)");
-  sub.add_option_function<std::vector<std::string>>(
-      "--set", [o](const std::vector<std::string>& v) { for (const auto& a : v) o->run_args.insert(o->run_args.end(), {"--set", a}); },
-      "NAME=VALUE for every run");
-  sub.add_option_function<std::string>("--config", pass("--config"), "TOML configuration for every run");
-  sub.add_option_function<std::string>("--variant", pass("--variant"), "as-built or thesis, for every run");
-  sub.add_option_function<std::string>("--sensor", pass("--sensor"), "WxH the IPs are built for, every run");
-  return [o] { return sweep(*o); };
 };
 
-const edflow::app::RegisterCommand reg{"sweep", "run a grid of configurations and compare them in one table", setup};
+const edflow::app::RegisterCommand reg{"sweep", "explore configurations: sweep files (resumable, Slurm) or --vary grids", setup};
 
 }  // namespace

@@ -136,9 +136,10 @@ PoolStats run_pool(const std::string& self, const std::vector<RunSpec>& specs, c
                    const fs::path& dir, size_t jobs, bool quiet) {
   PoolStats st;
   std::vector<size_t> todo;
+  std::set<std::string> scheduled;  // two equal configurations run once
   for (size_t i = 0; i < specs.size(); ++i) {
     if (have_result(dir, keys[i])) ++st.reused;
-    else todo.push_back(i);
+    else if (scheduled.insert(keys[i]).second) todo.push_back(i);
   }
   if (!quiet)
     std::cerr << fmt::format("sweep: {} runs, {} already in {}, {} to run\n", specs.size(), st.reused,
