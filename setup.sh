@@ -25,8 +25,10 @@ PACKAGES=(
   libtomlplusplus-dev
   libzstd-dev
   make
+  munge
   nlohmann-json3-dev
   pkg-config
+  slurm-wlm
   zlib1g-dev
 )
 

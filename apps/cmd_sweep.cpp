@@ -61,8 +61,14 @@ int run_file(const Options& o) {
   }
   const size_t cores = static_cast<size_t>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN)));
   const size_t jobs = o.jobs > 0 ? static_cast<size_t>(o.jobs) : s.jobs > 0 ? s.jobs : cores;
+  // The first run alone: a figure name no run has stops the sweep now, not after it.
+  const bool first_alone = !s.runs.empty() && !sw::have_result(s.results, s.keys[0]);
+  if (first_alone) {
+    const auto first = sw::run_one(sw::self_path(), s.runs[0], s.results, s.keys[0]);
+    if (first.value("exit_code", 1) == 0) sw::check_figure_names(s, sw::flatten(first["report"]));
+  }
   const auto st = sw::run_pool(sw::self_path(), s.runs, s.keys, s.results, jobs, o.quiet);
-  std::cout << "sweep: ran " << st.ran << ", reused " << st.reused << "\n";
+  std::cout << "sweep: ran " << st.ran + first_alone << ", reused " << st.reused - first_alone << "\n";
   return table(s, o);
 }
 

@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -32,6 +33,16 @@ std::string figure_cell(const Row& r, const std::string& name) {
 
 }  // namespace
 
+void check_figure_names(const Sweep& s, const Figures& f) {
+  for (const auto& name : s.figures) {
+    try {
+      (void)figure(f, name);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.path + ": " + e.what());
+    }
+  }
+}
+
 std::vector<Row> collect_rows(const Sweep& s) {
   std::vector<Row> rows;
   bool checked = false;
@@ -43,7 +54,7 @@ std::vector<Row> collect_rows(const Sweep& s) {
       r.status = code == 0 ? "completed" : fmt::format("failed (exit {})", code);
       if (res.contains("report") && res["report"].is_object()) r.figures = flatten(res["report"]);
       if (code == 0 && !checked) {  // a column name the runs do not have is a typo: say so once
-        for (const auto& name : s.figures) (void)figure(r.figures, name);
+        check_figure_names(s, r.figures);
         checked = true;
       }
     }

@@ -17,6 +17,9 @@ struct Row {
   bool pareto = false;
 };
 
+// Throws naming the sweep file if a CSV or Pareto figure is not among `f`.
+void check_figure_names(const Sweep& s, const Figures& f);
+
 // Every run of the sweep as found in its results folder (missing ones say so).
 std::vector<Row> collect_rows(const Sweep& s);
 

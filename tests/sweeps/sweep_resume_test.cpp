@@ -1,0 +1,146 @@
+// Sweep files: a killed sweep resumes with only the remaining runs, a repeated
+// one reuses everything, and the CSV equals that of an uninterrupted sweep.
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+const std::string kShared = EDFLOW_SHARED_DIR;
+
+struct Out {
+  int code;
+  std::string text;
+};
+
+Out sh(const std::string& args) {
+  const std::string cmd = kTool + " " + args + " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  Out o{-1, ""};
+  if (!p) return o;
+  char buf[1024];
+  while (std::fgets(buf, sizeof buf, p)) o.text += buf;
+  const int st = ::pclose(p);
+  o.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return o;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+size_t results_in(const fs::path& dir) {
+  size_t n = 0;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir, ec))
+    n += e.path().extension() == ".json" && e.path().filename().string()[0] != '.';
+  return n;
+}
+
+struct Folder {
+  fs::path dir = fs::temp_directory_path() / ("edflow_sweep_resume_" + std::to_string(::getpid()));
+  Folder() { fs::create_directories(dir); }
+  ~Folder() { fs::remove_all(dir); }
+  // 8 runs of the sample recording: 2 NPC x 4 ABMOF input FIFO depths.
+  fs::path sweep(const std::string& name, const std::string& second_objective = "output.corners") const {
+    const fs::path p = dir / (name + ".toml");
+    std::ofstream(p) << "[sweep]\nresults = \"" << name << ".results\"\n"
+                     << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n"
+                     << "[[axis]]\nname = \"match.npc_fine\"\nvalues = [3, 2]\n"
+                     << "[[axis]]\nname = \"edflow.fifo.abmof_input\"\nstart = 20\nstop = 50\nstep = 10\n"
+                     << "[pareto]\n\"latency.p99_us\" = \"min\"\n\"" << second_objective << "\" = \"max\"\n";
+    return p;
+  }
+};
+
+}  // namespace
+
+TEST(SweepResume, AKilledSweepRunsOnlyWhatIsLeftAndGivesTheSameCsv) {
+  Folder f;
+  const fs::path whole = f.sweep("whole"), killed = f.sweep("killed");
+  // Pareto over a parameter is no figure: found after the first run, naming the closest figures.
+  Out o = sh("sweep -q " + f.sweep("typo", "match.npc_fine").string() + " --shared-dir " + kShared);
+  ASSERT_NE(o.code, 0);
+  EXPECT_NE(o.text.find("no figure 'match.npc_fine'"), std::string::npos) << o.text;
+  EXPECT_EQ(results_in(f.dir / "typo.results"), 1u);
+  o = sh("sweep -q -j 1 " + whole.string() + " --shared-dir " + kShared);
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("ran 8, reused 0"), std::string::npos) << o.text;
+
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execl(kTool.c_str(), kTool.c_str(), "sweep", "-j", "1", killed.c_str(), "--shared-dir", kShared.c_str(), nullptr);
+    ::_exit(127);
+  }
+  const fs::path res = f.dir / "killed.results";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (results_in(res) < 3 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the orphaned run in flight ends
+  const size_t done = results_in(res);
+  ASSERT_GE(done, 3u);
+  ASSERT_LT(done, 8u) << "the sweep finished before it was killed";
+
+  o = sh("sweep -j 1 " + killed.string() + " --shared-dir " + kShared);
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_NE(o.text.find("ran " + std::to_string(8 - done) + ", reused " + std::to_string(done)), std::string::npos)
+      << o.text;
+  EXPECT_EQ(slurp(res / "sweep.csv"), slurp(f.dir / "whole.results" / "sweep.csv"));
+  EXPECT_NE(slurp(res / "sweep.csv").find(",pareto\n"), std::string::npos);
+
+  o = sh("sweep -q " + killed.string() + " --shared-dir " + kShared);  // all done: nothing runs
+  EXPECT_NE(o.text.find("ran 0, reused 8"), std::string::npos) << o.text;
+  o = sh("sweep collect " + killed.string() + " --shared-dir " + kShared + " --csv " + (f.dir / "c.csv").string());
+  ASSERT_EQ(o.code, 0) << o.text;
+  EXPECT_EQ(slurp(f.dir / "c.csv"), slurp(res / "sweep.csv"));
+}
+
+TEST(SweepFile, MistakesNameFileAndLine) {
+  Folder f;
+  const fs::path p = f.dir / "bad.toml";
+  std::ofstream(p) << "[sweep]\n[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc_fine\"\nvalue = [1]\n";
+  Out o = sh("sweep " + p.string() + " --shared-dir " + kShared);
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find(p.string() + ":6: unknown key 'value' in [[axis]]"), std::string::npos) << o.text;
+  std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc_fin\"\nvalues = [1]\n";
+  o = sh("sweep " + p.string() + " --shared-dir " + kShared);
+  EXPECT_NE(o.text.find(":3: no parameter 'match.npc_fin'"), std::string::npos) << o.text;
+}
+
+TEST(Scenario, FailedExpectationsAreNamedWithTheirValues) {
+  Folder f;
+  const fs::path p = f.dir / "s.toml";
+  std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[ci]\nto_us = 100000\n"
+                   << "[expect]\n\"drops.total\" = { eq = 0 }\n\"run.events_in\" = { ge = 5000 }\n"
+                   << "\"output.corners\" = { approx = 100, tolerance = 5 }\n";
+  Out o = sh("scenario run " + p.string() + " --shared-dir " + kShared);
+  EXPECT_EQ(o.code, 1) << o.text;
+  EXPECT_NE(o.text.find(":7: run.events_in = 3938, expected ge 5000"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find(":8: output.corners = 340, expected approx 100 +- 5"), std::string::npos) << o.text;
+  EXPECT_EQ(o.text.find("drops.total ="), std::string::npos) << o.text;  // that one holds
+  o = sh("scenario run --full " + p.string() + " --shared-dir " + kShared);  // the whole sample
+  EXPECT_NE(o.text.find("output.corners = 1050"), std::string::npos) << o.text;  // the golden sample's
+  EXPECT_EQ(o.text.find("run.events_in ="), std::string::npos) << o.text;  // 6676 >= 5000 holds
+  std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[expect]\n\"fifo.edflow.abmof_inputs.max\" = { le = 3 }\n";
+  o = sh("scenario run " + p.string() + " --shared-dir " + kShared);
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find(":4: no figure 'fifo.edflow.abmof_inputs.max'; closest: fifo.edflow.abmof_input.max"),
+            std::string::npos) << o.text;
+}
