@@ -25,7 +25,7 @@ namespace sw = edflow::sweep;
 
 struct Options {
   sw::VaryOptions vary;
-  std::string file, shared, csv;
+  std::string file, shared, csv, results;
   int jobs = 0;
   bool quiet = false;
   bool slurm = false, wait = false;
@@ -46,8 +46,17 @@ int table(const sw::Sweep& s, const Options& o) {
   return std::all_of(rows.begin(), rows.end(), [](const sw::Row& r) { return r.status == "completed"; }) ? 0 : 1;
 }
 
+sw::Sweep load(const Options& o) {
+  sw::Sweep s = sw::load_sweep(o.file, o.shared);
+  if (!o.results.empty()) {
+    if (o.csv.empty() && s.csv == (s.results / "sweep.csv").string()) s.csv = (fs::path(o.results) / "sweep.csv").string();
+    s.results = o.results;
+  }
+  return s;
+}
+
 int run_file(const Options& o) {
-  const sw::Sweep s = sw::load_sweep(o.file, o.shared);
+  const sw::Sweep s = load(o);
   fs::create_directories(s.results);
   if (o.slurm) {
     sw::SlurmOptions so = s.slurm;
@@ -107,6 +116,7 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option("--shared-dir", o->shared, "folder recordings are relative to (default: $EDFLOW_SHARED_DIR or a 'shared' folder above)");
   sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the sweep file's, else the cores)");
   sub.add_option("--csv", o->csv, "write the CSV here instead of the sweep file's");
+  sub.add_option("--results", o->results, "results folder instead of the sweep file's");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
   legacy_options(sub, o);
   slurm_options(sub, *o);
@@ -114,13 +124,14 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   collect->add_option("file", o->file, "sweep file")->required()->check(CLI::ExistingFile);
   collect->add_option("--shared-dir", o->shared, "as for the sweep");
   collect->add_option("--csv", o->csv, "write the CSV here instead of the sweep file's");
+  collect->add_option("--results", o->results, "results folder instead of the sweep file's");
   CLI::App* task = sub.add_subcommand("task", "(run by a Slurm array task) run one chunk of a tasks file");
   task->group("");
   task->add_option("tasks", o->task_file, "tasks.json")->required();
   task->add_option("--index", o->task_index, "the array task id")->required();
   return [o, collect, task]() -> int {
     if (task->parsed()) return sw::run_task(o->task_file, o->task_index);
-    if (collect->parsed()) return table(sw::load_sweep(o->file, o->shared), *o);
+    if (collect->parsed()) return table(load(*o), *o);
     if (!o->file.empty()) {
       if (!o->vary.vary.empty()) throw std::invalid_argument("give a sweep file or --vary, not both");
       return run_file(*o);
