@@ -152,6 +152,8 @@ std::vector<std::string> closest(const Figures& f, const std::string& name, size
 double figure(const Figures& f, const std::string& name) {
   const auto it = f.find(name);
   if (it != f.end()) return it->second;
+  // A finding the run did not make occurred 0 times (codes: docs/scenarios.md).
+  if (name.rfind("findings.", 0) == 0 && name.size() > 9) return 0;
   std::string near;
   for (const auto& c : closest(f, name)) near += (near.empty() ? "" : ", ") + c;
   std::string hint = name.rfind("power.", 0) == 0 || name.rfind("resources.", 0) == 0
