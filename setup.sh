@@ -32,8 +32,10 @@ PACKAGES=(
   libzstd-dev
   llvm-14
   make
+  munge
   nlohmann-json3-dev
   pkg-config
+  slurm-wlm
   zlib1g-dev
 )
 
