@@ -141,6 +141,28 @@ TEST(ParamTree, TheThesisVariantIsItsFile) {
   EXPECT_NE(err.find("thesis"), std::string::npos) << err;
 }
 
+// The reference keeps its thesis() constructors for unit tests of single
+// blocks; the commands apply scenarios/variants/thesis.toml. They must agree.
+template <class Cfg>
+std::vector<std::string> values(const Cfg& c) {
+  ParamTree t;
+  Cfg copy = c;
+  t.bind(copy);
+  std::vector<std::string> out;
+  for (auto& [name, e] : t.entries()) out.push_back(name + "=" + e.text());
+  return out;
+}
+
+TEST(ParamTree, TheThesisFileAgreesWithTheReferenceThesisConfigs) {
+  Camera c(variant("thesis"));
+  ref::AbmofConfig a = ref::AbmofConfig::thesis();
+  a.match.npc_fine = 2;  // the variant's timing part (§6.4.4), not the reference's
+  EXPECT_EQ(values(c.cfg.edflow.abmof), values(a));
+  ref::SfastConfig s = ref::SfastConfig::thesis();
+  EXPECT_EQ(values(c.cfg.edflow.sfast), values(s));
+  EXPECT_EQ(values(c.cfg.edflow.sfast_ip().rotation), values(s.rotation));
+}
+
 TEST(ParamTree, TheTomlItPrintsReadsBackToTheSameTree) {
   Camera a(variant("thesis", {"usb.bandwidth_mbyte_s=33.3", "quantum_us=0.1", "rotation.slice_events=987654321",
                             "memory.ports=single", "feedback.d_targ=6.25"}));
