@@ -121,8 +121,9 @@ TEST(AbmofScales, OutOfRangeIsAClearError) {
     EXPECT_NE(grc, 0);
     EXPECT_NE(gout.find("abmof.scales"), std::string::npos) << gout;
   }
-  // golden knows only the untimed blocks' parameters.
-  const auto [rc, out] = shell(kTool + " golden --input " + kSample + " --set abmof.timing.radius=3");
+  // golden takes the whole tree's names (docs/parameters.md) and refuses,
+  // as run does, a radius the simulated matcher does not search.
+  const auto [rc, out] = shell(kTool + " golden --input " + kSample + " --set abmof.timing.radius=2");
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("abmof.timing.radius"), std::string::npos) << out;
 }
