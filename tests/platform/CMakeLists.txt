@@ -28,3 +28,6 @@ edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(platform_delivered_accuracy_test SOURCES delivered_accuracy_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_delivered_accuracy_test edflow-vp)
+edflow_add_test(platform_thesis_feedback_test SOURCES thesis_feedback_test.cpp LIBS edflow_test_support)
+target_compile_definitions(platform_thesis_feedback_test PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(platform_thesis_feedback_test edflow-vp)
