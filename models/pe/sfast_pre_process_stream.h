@@ -20,6 +20,10 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
     t.sfast_config = ctx_.sfast_regs.config.read(accepted_at());
     ctx_.sfast.set_config(t.sfast_config);
     ctx_.at(t.e);
+    // Thesis (loop closed in hardware): ABMOF's feedback k is SFAST's area
+    // threshold too, so both IPs rotate together, as in the reference.
+    const auto& feedback = ctx_.abmof.feedback();
+    if (feedback.closed_loop()) ctx_.sfast.set_area_threshold(feedback.threshold());
     t.sfast.pre = ctx_.sfast.pre_process(t.e.ev);
     t.sfast.work.rotated = t.sfast.pre.rotated;
     ctx_.sfast_regs.events_in.write(static_cast<uint32_t>(ctx_.sfast.status().events_in), accepted_at());
