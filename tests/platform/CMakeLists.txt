@@ -59,3 +59,6 @@ edflow_add_test(platform_service_test SOURCES service_test.cpp LIBS edflow_test_
 add_dependencies(platform_service_test edflow-vp)
 edflow_add_test(platform_trace_test SOURCES trace_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_trace_test edflow-vp)
+edflow_add_test(platform_thesis_feedback_test SOURCES thesis_feedback_test.cpp LIBS edflow_test_support)
+target_compile_definitions(platform_thesis_feedback_test PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(platform_thesis_feedback_test edflow-vp)
