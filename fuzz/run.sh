@@ -8,6 +8,7 @@
 #      new crash fails, and its input is kept for fuzz/crashes/;
 #   4. runs the io, sim and platform tests on the sanitized build.
 # Environment: FUZZ_SECONDS (0: replay only), FUZZ_BUILD_DIR (build-fuzz),
+# FUZZ_NO_BUILD=1 to use what the folder holds (no tests then),
 # FUZZ_HDF5=1 to fuzz the HDF5 reader too (replayed always: libhdf5 itself
 # over-reads on mutated files, docs/fuzzing.md), SANITIZED_TESTS (the
 # folders of tests/ to build and run, as ctest labels; default "io sim
@@ -26,18 +27,20 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 symbolizer=$(command -v llvm-symbolizer-14 || command -v llvm-symbolizer || true)
 [ -n "$symbolizer" ] && export ASAN_SYMBOLIZER_PATH=$symbolizer
 
-log "configure and build $build (clang, ASan + UBSan + libFuzzer coverage)"
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$build" -DEDFLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" "${launcher[@]}" >/dev/null
 test_targets=()
-if [ -n "$folders" ]; then  # their test executables are named <folder>_..., with "test" in the name
-  mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
-                              grep -E "^(${folders// /|})_" | grep test || true)
+if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
+  log "configure and build $build (clang, ASan + UBSan + libFuzzer coverage)"
+  launcher=()
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  cmake -S . -B "$build" -DEDFLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
+    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" "${launcher[@]}" >/dev/null
+  if [ -n "$folders" ]; then  # their test executables are named <folder>_..., with "test" in the name
+    mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
+                                grep -E "^(${folders// /|})_" | grep test || true)
+  fi
+  cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
 fi
-cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
