@@ -10,15 +10,17 @@
 # Environment: FUZZ_SECONDS (0: replay only), FUZZ_BUILD_DIR (build-fuzz),
 # FUZZ_NO_BUILD=1 to use what the folder holds (no tests then),
 # FUZZ_HDF5=1 to fuzz the HDF5 reader too (replayed always: libhdf5 itself
-# over-reads on mutated files, docs/fuzzing.md), SANITIZED_TESTS (the
-# folders of tests/ to build and run, as ctest labels; default "io sim
-# platform"; empty: none).
+# over-reads on mutated files, docs/fuzzing.md), SANITIZED_TESTS (a regex
+# of the test executables to build and run, by their ctest label; default:
+# all of io and sim and a few platform tests, see below; empty: none).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-20}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
-folders=${SANITIZED_TESTS-io sim platform}
-labels="^(${folders// /|})\$"
+# Under ASan + UBSan + coverage a camera run costs ~19x its Release CPU time
+# (demo01: 13.3 s vs 0.7 s), so of the platform tests only these run here.
+platform_subset='platform_(dvs_full_check|stream_generator|replay_plain_path|interrupt)_test'
+tests=${SANITIZED_TESTS-^((io|sim)_.*test.*|$platform_subset)\$}
 jobs=$(nproc)
 log() { printf '[fuzz/run.sh %s] %s\n' "$(date +%T)" "$*"; }
 
@@ -35,9 +37,9 @@ if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
   cmake -S . -B "$build" -DEDFLOW_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_C_COMPILER=clang-14 \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -g" "${launcher[@]}" >/dev/null
-  if [ -n "$folders" ]; then  # their test executables are named <folder>_..., with "test" in the name
+  if [ -n "$tests" ]; then
     mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
-                                grep -E "^(${folders// /|})_" | grep test || true)
+                                grep -E "$tests" || true)
   fi
   cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
 fi
@@ -97,8 +99,8 @@ if [ "$seconds" -gt 0 ]; then
 fi
 
 if [ ${#test_targets[@]} -gt 0 ]; then
-  log "tests on the sanitized build: ctest -L '$labels'"
-  ctest --test-dir "$build" -L "$labels" --output-on-failure -j"$jobs" || failed+=("ctest")
+  log "tests on the sanitized build: ctest -L '$tests' (${#test_targets[@]} executables)"
+  ctest --test-dir "$build" -L "$tests" --output-on-failure -j"$jobs" || failed+=("ctest")
 fi
 
 if [ ${#failed[@]} -gt 0 ]; then

@@ -9,9 +9,9 @@ function(edflow_add_test name)
   target_compile_definitions(${name} PRIVATE
     EDFLOW_SHARED_DIR="${EDFLOW_SHARED_DIR}"
     EDFLOW_BINARY_DIR="${CMAKE_BINARY_DIR}")
-  # Labelled by folder (io, sim, platform, ...): `ctest -L platform`.
+  # Labelled by folder and by executable: `ctest -L platform`, `ctest -L '^io_test_csv$'`.
   get_filename_component(folder ${CMAKE_CURRENT_SOURCE_DIR} NAME)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${folder})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS "${folder};${name}")
 endfunction()
 
 file(GLOB children LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
