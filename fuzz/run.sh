@@ -18,8 +18,10 @@ cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-20}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 # Under ASan + UBSan + coverage a camera run costs ~19x its Release CPU time
-# (demo01: 13.3 s vs 0.7 s), so of the platform tests only these run here.
-platform_subset='platform_(dvs_full_check|stream_generator|replay_plain_path|interrupt)_test'
+# (demo01: 13.3 s vs 0.7 s), so of the platform tests only these run here
+# (interrupt_test is left out: it signals edflow-vp 700 ms after start,
+# before a sanitized binary has set its handler).
+platform_subset='platform_(dvs_full_check|stream_generator|replay_plain_path)_test'
 tests=${SANITIZED_TESTS-^((io|sim)_.*test.*|$platform_subset)\$}
 jobs=$(nproc)
 log() { printf '[fuzz/run.sh %s] %s\n' "$(date +%T)" "$*"; }
