@@ -1,4 +1,4 @@
-// The TOML configuration (`run -c FILE`, sim/config_binder.h) under
+// The TOML configuration (`run -c FILE`, common/param_tree.h) under
 // libFuzzer, over the camera's whole parameter tree as `run` binds it.
 // Promises: a std::invalid_argument naming the key, or a configuration in
 // which every number the file gives is the value the parameter took (no
@@ -11,9 +11,7 @@
 #include <toml++/toml.h>
 
 #include "fuzz/fuzz_input.h"
-#include "platforms/davis346zynq/davis346zynq.h"
-#include "platforms/davis346zynq/ps_config.h"
-#include "sim/config_binder.h"
+#include "platforms/davis346zynq/camera_params.h"
 
 namespace {
 
@@ -56,17 +54,13 @@ void check_ranges(const nlohmann::json& eff) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string& path = edflow::fuzz::write_input(data, size, ".toml");
   edflow::davis::PlatformConfig cfg;
-  edflow::davis::PsConfig ps;
-  edflow::sim::ConfigBinder binder;
-  binder.bind(cfg);
-  binder.bind(ps);
+  edflow::ParamTree tree;
   try {
-    binder.load_toml(path);
-    cfg.validate();
+    edflow::davis::configure(cfg, tree, {"as-built", path, "", {}});
   } catch (const std::invalid_argument&) {
     return 0;  // the clean refusal, naming the key and line
   }
-  const nlohmann::json eff = binder.effective();
+  const nlohmann::json eff = tree.effective();
   check_ranges(eff);
   toml::table root;
   try {
