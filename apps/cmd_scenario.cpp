@@ -60,7 +60,10 @@ int run_scenarios(Options& o) {
   const size_t jobs = o.jobs > 0 ? o.jobs : std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN));
   sw::run_pool(sw::self_path(), specs, keys, work, jobs, true);
   size_t passed = 0;
-  for (size_t i = 0; i < all.size(); ++i) passed += verdict(all[i], sw::read_result(work, keys[i]));
+  for (size_t i = 0; i < all.size(); ++i)
+    passed += verdict(all[i], sw::have_result(work, keys[i])
+                                  ? sw::read_result(work, keys[i])
+                                  : nlohmann::json{{"exit_code", 130}, {"error", "interrupted"}, {"report", nullptr}});
   std::cout << fmt::format("{} of {} scenarios passed\n", passed, all.size());
   if (o.keep.empty()) fs::remove_all(work);
   return passed == all.size() ? 0 : 1;

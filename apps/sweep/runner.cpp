@@ -112,7 +112,9 @@ json finish_run(const Child& c, int exit_code, const RunSpec& spec, const fs::pa
   json result = {{"key", key}, {"args", spec.args}, {"columns", spec.columns}, {"exit_code", exit_code}};
   if (exit_code != 0) result["error"] = last_line(c.log);
   result["report"] = have ? report : json();
-  output::write_file(result_path(dir, key).string(), result.dump(1) + "\n", false);
+  // An interrupted run (Ctrl-C: exit 130; a signal, e.g. Slurm's time limit)
+  // is not a result: the next sweep runs it again.
+  if (exit_code < 128) output::write_file(result_path(dir, key).string(), result.dump(1) + "\n", false);
   std::error_code ec;
   fs::remove(c.report, ec);
   fs::remove(c.log, ec);
