@@ -197,12 +197,11 @@ nlohmann::json imu_json(const metrics::SourceInfo& info) {
 }
 
 // Streamed while the modes run, put in place once all have (atomic outputs).
-std::optional<output::OutputFile> open_csv(const std::string& path, const char* header) {
-  std::optional<output::OutputFile> f;
-  if (path.empty()) return f;
+// (OutputFile cannot move: the optional is filled in place.)
+void open_csv(std::optional<output::OutputFile>& f, const std::string& path, const char* header) {
+  if (path.empty()) return;
   f.emplace(path);
   f->ostream() << header;
-  return f;
 }
 
 int run_accuracy(AccuracyOptions& o) {
@@ -222,9 +221,10 @@ int run_accuracy(AccuracyOptions& o) {
       .output(o.slices_csv, "--slices-csv").output(o.flow_csv, "--flow-csv")
       .check();
   const metrics::SourceInfo info = metrics::inspect_source(o.src, !o.host.empty());
-  auto slices = open_csv(o.slices_csv, "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,"
-                                       "mean_distance_px,gt_speed_pps,flow_speed_pps\n");
-  auto flows = open_csv(o.flow_csv, "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n");
+  std::optional<output::OutputFile> slices, flows;
+  open_csv(slices, o.slices_csv, "mode,slice,first_us,last_us,duration_us,events,k,feedback_k,vectors,"
+                                 "mean_distance_px,gt_speed_pps,flow_speed_pps\n");
+  open_csv(flows, o.flow_csv, "mode,t_us,x,y,p,corner,vx_pps,vy_pps,gt_vx_pps,gt_vy_pps,interval_us\n");
   std::ostream* slices_out = slices ? &slices->ostream() : nullptr;
   std::ostream* flows_out = flows ? &flows->ostream() : nullptr;
   std::vector<ModeResult> results;
