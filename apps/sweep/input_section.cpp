@@ -44,7 +44,7 @@ fs::path shared_dir(const std::string& given, const fs::path& file) {
   if (const char* env = std::getenv("EDFLOW_SHARED_DIR"); env && *env) return env;
   for (fs::path p = fs::absolute(file).parent_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
     if (fs::is_directory(p.parent_path() / "shared")) return p.parent_path() / "shared";
-  throw std::invalid_argument(file.string() + ": cannot find the shared data folder: give --shared-dir or set EDFLOW_SHARED_DIR");
+  return {};  // only a recording needs it: add_input_args says so
 }
 
 int run_command(const std::vector<std::string>& argv, const fs::path& log) {
@@ -80,6 +80,9 @@ std::string render_scene(const InputSpec& in, const fs::path& spec, const fs::pa
 void add_input_args(const InputSpec& in, const fs::path& shared, const fs::path& file_dir, const fs::path& work,
                     RunSpec& spec) {
   if (!in.recording.empty()) {
+    if (shared.empty() && !fs::path(in.recording).is_absolute())
+      throw std::invalid_argument("recording " + in.recording +
+                                  ": cannot find the shared data folder; give --shared-dir or set EDFLOW_SHARED_DIR");
     const fs::path p = fs::path(in.recording).is_absolute() ? fs::path(in.recording) : shared / in.recording;
     if (!fs::exists(p)) throw std::invalid_argument("recording " + p.string() + " does not exist");
     spec.args.emplace_back("--input", p.string());

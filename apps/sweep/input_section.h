@@ -24,7 +24,7 @@ struct InputSpec {
 InputSpec parse_input(const TomlFile& f, const toml::table& t, const toml::table* short_window);
 
 // Where recordings live: --shared-dir, else $EDFLOW_SHARED_DIR, else a
-// "shared" folder beside one of the file's parent folders.
+// "shared" folder beside one of the file's parent folders; empty if none.
 std::filesystem::path shared_dir(const std::string& given, const std::filesystem::path& file);
 
 // The run arguments of the input; a scene is rendered into `work` first.

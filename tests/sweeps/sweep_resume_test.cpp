@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <sstream>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -143,4 +145,33 @@ TEST(Scenario, FailedExpectationsAreNamedWithTheirValues) {
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find(":4: no figure 'fifo.edflow.abmof_inputs.max'; closest: fifo.edflow.abmof_input.max"),
             std::string::npos) << o.text;
+}
+
+TEST(SweepFile, LatinHypercubeSamplesAreSeededAndStratified) {
+  Folder f;
+  const fs::path p = f.dir / "lhs.toml";
+  std::ofstream(p) << "[sweep]\nfigures = [\"drops.total\"]\n[input]\ngenerate = \"random:rate_meps=1,events=500,seed=1\"\n"
+                   << "[[axis]]\nname = \"input.time_scale\"\nvalues = [1, 2]\n"
+                   << "[sample]\nmethod = \"latin-hypercube\"\ncount = 4\nseed = 3\n"
+                   << "[[sample.axis]]\nname = \"edflow.fifo.abmof_input\"\nmin = 10\nmax = 49\ninteger = true\n";
+  Out o = sh("sweep -q " + p.string());  // a generated stream needs no shared folder
+  ASSERT_EQ(o.code, 0) << o.text;
+  const std::string csv = slurp(f.dir / "lhs.results" / "sweep.csv");
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "run,key,input.time_scale,edflow.fifo.abmof_input,status,drops.total");
+  std::vector<int> quarter_seen(4, 0);
+  for (int i = 0; std::getline(in, line); ++i) {  // 2 grid values x 4 samples, the grid slowest
+    const auto c1 = line.find(',', line.find(',') + 1), c2 = line.find(',', c1 + 1), c3 = line.find(',', c2 + 1);
+    EXPECT_EQ(line.substr(c1 + 1, c2 - c1 - 1), i < 4 ? "1" : "2") << line;
+    const int depth = std::stoi(line.substr(c2 + 1, c3 - c2 - 1));
+    ASSERT_GE(depth, 10);
+    ASSERT_LE(depth, 49);
+    if (i < 4) ++quarter_seen[std::min(3, (depth - 10) * 4 / 40)];
+  }
+  EXPECT_EQ(quarter_seen, std::vector<int>(4, 1)) << csv;  // one sample per stratum
+  fs::remove_all(f.dir / "lhs.results");
+  EXPECT_EQ(sh("sweep -q " + p.string()).code, 0);
+  EXPECT_EQ(slurp(f.dir / "lhs.results" / "sweep.csv"), csv);  // the seed fixes the samples
 }
