@@ -42,7 +42,8 @@ static json bound_json(const json& pes, const std::string& name) {
     double most = -1;
     for (auto& [k, d] : s["by_kind"].items())
       if (d["mean"].get<double>() > most) most = d["mean"].get<double>(), kind = k;
-    b["costliest_kind"] = {{"kind", kind}, {"mean_cycles", most}, {"count", s["by_kind"][kind]["count"]}};
+    if (!kind.empty())  // a PE that had no item has no kind
+      b["costliest_kind"] = {{"kind", kind}, {"mean_cycles", most}, {"count", s["by_kind"][kind]["count"]}};
   }
   return b;
 }
