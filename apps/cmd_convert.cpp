@@ -77,7 +77,8 @@ int run(const ConvertArgs& a) {
         "{} dropped and {} delayed by the rate cap\n",
         r.before_window, r.outside_crop, r.outside_sensor, r.rate_dropped, r.rate_delayed);
   }
-  std::string why = short_input(*reader);
+  // A --to window stops reading early: then the input is not short.
+  std::string why = filter && filter->replay_counts().reached_window_end ? "" : short_input(*reader);
   if (why.empty() && written == 0) why = fmt::format("{}: no event written (the filter kept none)", a.out);
   if (!why.empty()) {
     std::cerr << "edflow-vp convert: " << (a.allow_short ? "warning: " : "error: ") << why

@@ -207,7 +207,9 @@ RunResult run_platform(const RunRequest& req) {
     result.ok = false;
     result.error = outcome.deadlock_message();
   }
-  if (result.ok && !in.interrupted && req.generate.empty() && !sd_holds_input)
+  // Only a recording read to its end can be short (not one a --to window or
+  // an interrupt stopped early).
+  if (result.ok && !in.interrupted && !rc.reached_window_end && req.generate.empty() && !sd_holds_input)
     result.short_input = io::short_input(*reader);
   return result;
 }

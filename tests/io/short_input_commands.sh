@@ -23,6 +23,10 @@ for cmd in "run -q -i $dir/empty.csv" "golden --input $dir/empty.csv" "inspect $
   $vp $cmd --allow-short > /dev/null 2> "$dir/err" || fail "$cmd --allow-short: $(cat "$dir/err")"
 done
 $vp convert "$shared/data/davis346-sample.aedat4" "$dir/s.aedat" --format aedat2 2> /dev/null || fail "convert"
+# A window that stops reading early is not a short input (demo01 declares 319,512 events).
+$vp convert "$shared/data/davis346-emlb-demo01.aedat4" "$dir/w.csv" --to 0.01 2> "$dir/err" ||
+  fail "convert --to: $(cat "$dir/err")"
+$vp run -q -i "$shared/data/davis346-emlb-demo01.aedat4" --to 10000 2> "$dir/err" || fail "run --to: $(cat "$dir/err")"
 size=$(stat -c %s "$dir/s.aedat")
 head -c $((size - 6676 * 8 + 3350 * 8 + 5)) "$dir/s.aedat" > "$dir/cut.aedat"
 $vp inspect "$dir/cut.aedat" > "$dir/out" 2>&1
