@@ -1,6 +1,6 @@
 # The command line: main.cpp plus one cmd_<name>.cpp per subcommand.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(edflow-vp main.cpp ${command_sources})
+add_executable(edflow-vp main.cpp child_runs.cpp fifo_search.cpp ${command_sources})
 target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings)
 # Link every project library that exists; commands pick what they need.

@@ -7,9 +7,6 @@
 // difference from the first configuration (the baseline).
 //   edflow-vp sweep --vary edflow.fifo.abmof_input=70,35
 //       --vary match.npc_fine=3,2 --power --input REC
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,12 +24,11 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/child_runs.h"
 #include "apps/command.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
-
-extern char** environ;
 
 namespace {
 
@@ -86,9 +82,7 @@ std::vector<std::vector<std::string>> combinations(const std::vector<Axis>& axes
 
 struct Job {
   std::vector<std::string> sets;
-  fs::path report, log;
-  pid_t pid = -1;
-  int exit_code = -1;
+  edflow::app::ChildRun run;
   json row;
 };
 
@@ -104,29 +98,6 @@ std::string csv_field(const std::string& v) {
   std::string out = "\"";
   for (char c : v) out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
-}
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
-
-std::string last_line(const fs::path& p) {
-  std::ifstream in(p);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
 }
 
 double stat_value(const json& report, const std::string& group, const std::string& name) {
@@ -264,65 +235,42 @@ int sweep(const Options& o) {
   const fs::path dir = o.keep.empty() ? fs::temp_directory_path() / ("edflow_sweep_" + std::to_string(::getpid()))
                                       : fs::path(o.keep);
   fs::create_directories(dir);
-  const std::string self = fs::read_symlink("/proc/self/exe").string();
   std::vector<Job> jobs;
   for (size_t i = 0; i < combos.size(); ++i) {
     Job j;
     j.sets = combos[i];
-    j.report = dir / fmt::format("config{}.json", i);
-    j.log = dir / fmt::format("config{}.log", i);
+    j.run.report = dir / fmt::format("config{}.json", i);
+    j.run.log = dir / fmt::format("config{}.log", i);
+    if (o.power) j.run.args.push_back("--power");
+    j.run.args.insert(j.run.args.end(), o.run_args.begin(), o.run_args.end());
+    for (const auto& s : j.sets) j.run.args.insert(j.run.args.end(), {"--set", s});
     jobs.push_back(std::move(j));
   }
-
-  const long cores = ::sysconf(_SC_NPROCESSORS_ONLN);
-  const size_t parallel = static_cast<size_t>(o.jobs > 0 ? o.jobs : std::max(1L, cores));
-  size_t next = 0, running = 0, done = 0;
-  std::map<pid_t, size_t> by_pid;
-  while (done < jobs.size()) {
-    while (running < parallel && next < jobs.size()) {
-      Job& j = jobs[next];
-      std::vector<std::string> args = {self, "run", "--quiet", "--report", j.report.string()};
-      if (o.power) args.push_back("--power");
-      args.insert(args.end(), o.run_args.begin(), o.run_args.end());
-      for (const auto& s : j.sets) args.insert(args.end(), {"--set", s});
-      j.pid = spawn(args, j.log);
-      by_pid[j.pid] = next++;
-      ++running;
-    }
-    int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) continue;
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
-    auto it = by_pid.find(pid);
-    if (it == by_pid.end()) continue;
-    Job& j = jobs[it->second];
-    by_pid.erase(it);
-    --running;
-    ++done;
-    j.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::ifstream in(j.report);
-    json report = in ? json::parse(in, nullptr, false) : json();
+  std::vector<edflow::app::ChildRun*> runs;
+  for (Job& j : jobs) runs.push_back(&j.run);
+  size_t done = 0;
+  const size_t parallel = o.jobs > 0 ? static_cast<size_t>(o.jobs) : edflow::app::cores();
+  edflow::app::run_children(runs, parallel, [&](edflow::app::ChildRun& r) {
+    Job& j = *std::find_if(jobs.begin(), jobs.end(), [&](const Job& x) { return &x.run == &r; });
+    const json& report = r.result;
     if (!report.is_discarded() && report.is_object() && report.contains("run")) {
       j.row = summarise(report);
-      if (j.exit_code != 0) j.row["error"] = last_line(j.log);
+      if (r.exit_code != 0) j.row["error"] = r.error;
     } else {
-      j.row = {{"status", "failed"}, {"error", last_line(j.log)}};
+      j.row = {{"status", "failed"}, {"error", edflow::app::last_line(r.log)}};
     }
-    if (!o.quiet) {
-      std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label_of(j), j.row.value("status", "?"));
-    }
-  }
+    ++done;
+    if (!o.quiet) std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label_of(j), j.row.value("status", "?"));
+  });
   print_table(jobs, o.power);
   if (!o.csv.empty()) write_csv(o.csv, jobs);
   if (!o.json_out.empty()) {
     json out = json::array();
-    for (const Job& j : jobs) out.push_back({{"set", j.sets}, {"exit_code", j.exit_code}, {"figures", j.row}, {"report", j.report.string()}});
+    for (const Job& j : jobs) out.push_back({{"set", j.sets}, {"exit_code", j.run.exit_code}, {"figures", j.row}, {"report", j.run.report.string()}});
     edflow::output::write_file(o.json_out, out.dump(2, ' ', false, json::error_handler_t::replace) + "\n");
   }
   if (o.keep.empty()) fs::remove_all(dir);
-  const bool all_ok = std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.exit_code == 0; });
+  const bool all_ok = std::all_of(jobs.begin(), jobs.end(), [](const Job& j) { return j.run.exit_code == 0; });
   return all_ok ? 0 : 1;
 }
 

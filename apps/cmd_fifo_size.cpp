@@ -1,0 +1,358 @@
+// edflow-vp fifo-size: the least depth of every FIFO whose depth is a
+// parameter at which the recordings lose nothing more (drops and skips per
+// place and reason) and keep their throughput and p99 latency (within the
+// tolerances), one FIFO at a time at the others' as-built depths; then all
+// at their advised depths together, confirmed by full runs, and what that
+// saves in BRAM18K by the resource model. Every figure is a full run (a
+// child `edflow-vp run`); fifo_search.h has the method.
+//   edflow-vp fifo-size --input REC [--input REC2] [--time-scale 4] --json F
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "apps/child_runs.h"
+#include "apps/command.h"
+#include "apps/fifo_search.h"
+#include "common/output_file.h"
+#include "common/output_guard.h"
+#include "platforms/davis346zynq/run_platform.h"
+#include "power/profile.h"
+#include "power/report_section.h"
+#include "power/resources.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace edflow::app;
+
+struct Options {
+  std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
+  int jobs = 0;
+  Tolerance tol;
+  std::string csv, json_out;
+  bool quiet = false;
+};
+
+// One configuration run on every recording.
+struct Probe {
+  std::vector<std::string> sets;
+  std::vector<ChildRun> runs;  // one per recording
+  std::vector<Figures> figures;
+};
+
+class Sizer {
+ public:
+  explicit Sizer(const Options& o) : o_(o) {
+    for (const auto& i : o.inputs) sources_.push_back({"--input", i});
+    for (const auto& g : o.generate) sources_.push_back({"--generate", g});
+    dir_ = fs::temp_directory_path() / ("edflow_fifo_size_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    jobs_ = o.jobs > 0 ? static_cast<size_t>(o.jobs) : cores();
+  }
+  ~Sizer() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  // Runs the probes (every recording of each), `jobs` at a time.
+  void run(std::vector<Probe>& probes, size_t runs_left_after) {
+    std::vector<ChildRun*> all;
+    for (auto& p : probes) {
+      p.runs.resize(sources_.size());
+      for (size_t s = 0; s < sources_.size(); ++s) {
+        ChildRun& r = p.runs[s];
+        r.report = dir_ / fmt::format("run{}.json", serial_);
+        r.log = dir_ / fmt::format("run{}.log", serial_++);
+        r.args = {sources_[s].first, sources_[s].second};
+        r.args.insert(r.args.end(), o_.run_args.begin(), o_.run_args.end());
+        for (const auto& set : p.sets) r.args.insert(r.args.end(), {"--set", set});
+        all.push_back(&r);
+      }
+    }
+    size_t done = 0;
+    run_children(all, jobs_, [&](ChildRun& r) {
+      ++done, ++runs_done_, wall_sum_ += r.wall_s;
+      if (o_.quiet) return;
+      const double left = static_cast<double>(all.size() - done + runs_left_after * sources_.size());
+      const double eta = wall_sum_ / runs_done_ * left / static_cast<double>(jobs_);
+      std::cerr << fmt::format("[fifo-size] {} runs done, ~{:.0f} left, ETA {:.0f} s\n", runs_done_, left, eta);
+    });
+    for (auto& p : probes) {
+      p.figures.clear();
+      for (auto& r : p.runs) {
+        p.figures.push_back(figures_of(r.result, r.exit_code, r.error));
+        p.figures.back().wall_s = r.wall_s;
+      }
+    }
+  }
+
+  // "" when every recording passes against its as-built run.
+  std::string verdict_of(const Probe& p) const {
+    for (size_t s = 0; s < p.figures.size(); ++s)
+      if (auto v = verdict(p.figures[s], base_[s], o_.tol); !v.empty())
+        return sources_.size() > 1 ? sources_[s].second + ": " + v : v;
+    return "";
+  }
+
+  const std::vector<Figures>& baseline() {
+    std::vector<Probe> b(1);
+    run(b, 0);
+    for (size_t s = 0; s < sources_.size(); ++s)
+      if (!b[0].figures[s].ran)
+        throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
+    base_ = b[0].figures;
+    base_config_ = b[0].runs[0].result["config"];
+    return base_;
+  }
+  const json& base_config() const { return base_config_; }
+
+  // Bisection of every search at once; `fixed` are the other FIFOs' sets
+  // (empty: as built).
+  void search(std::vector<Search*> searches, const std::vector<std::string>& fixed) {
+    for (;;) {
+      std::vector<Search*> active;
+      for (auto* s : searches)
+        if (!s->done()) active.push_back(s);
+      if (active.empty()) return;
+      const size_t k = std::max<size_t>(1, jobs_ / (active.size() * sources_.size()));
+      std::vector<Probe> probes;
+      std::vector<std::pair<Search*, int>> what;
+      size_t left = 0;
+      for (auto* s : active) {
+        for (int d : s->next(k)) {
+          Probe p{fixed, {}, {}};
+          for (auto& set : s->param.sets(d)) p.sets.push_back(set);
+          probes.push_back(std::move(p));
+          what.emplace_back(s, d);
+        }
+        left += static_cast<size_t>(std::ceil(std::log2(std::max(2, s->hi() - s->lo())))) - 1;
+      }
+      run(probes, left);
+      for (size_t i = 0; i < probes.size(); ++i) {
+        what[i].first->record(what[i].second, verdict_of(probes[i]));
+        for (const auto& [name, q] : probes[i].figures[0].fifos)  // which report FIFOs it sized
+          if (auto b = base_[0].fifos.find(name); b != base_[0].fifos.end() && b->second.first != q.first)
+            what[i].first->report_fifos.insert(name);
+      }
+    }
+  }
+
+ private:
+  const Options& o_;
+  std::vector<std::pair<std::string, std::string>> sources_;
+  fs::path dir_;
+  size_t jobs_ = 1, serial_ = 0, runs_done_ = 0;
+  double wall_sum_ = 0;
+  std::vector<Figures> base_;
+  json base_config_;
+};
+
+// The resource model's BRAM18K total for the run configuration with these
+// depths (-1 when the model rejects them).
+int64_t bram18k(json config, const std::vector<std::string>& sets) {
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (config.contains(s.substr(0, eq))) config[s.substr(0, eq)]["value"] = std::stoi(s.substr(eq + 1));
+  }
+  try {
+    edflow::power::DesignConfig cfg;
+    edflow::power::design_from_config(config, cfg);
+    const auto profile = edflow::power::load_profile(edflow::power::profile_path("xc7z100-1"));
+    return edflow::power::estimate_resources(cfg, profile.calibration).total().bram18k;
+  } catch (const std::exception&) {
+    return -1;
+  }
+}
+
+struct Joint {
+  std::vector<int> depths;  // per FIFO, as confirmed
+  bool confirmed = false;
+  std::vector<std::string> history;  // what each confirmation found
+  std::vector<Figures> figures;
+};
+
+std::vector<std::string> sets_of(const std::vector<Search>& s, const std::vector<int>& depths, size_t skip) {
+  std::vector<std::string> out;
+  for (size_t i = 0; i < s.size(); ++i)
+    if (i != skip)
+      for (auto& set : s[i].param.sets(depths[i])) out.push_back(set);
+  return out;
+}
+
+// All FIFOs at their advised depths, confirmed by full runs. A loss there
+// is traced to the FIFO that alone at its as-built depth removes it, which
+// is then sized again with the others at their advised depths.
+Joint joint(Sizer& sizer, std::vector<Search>& s) {
+  Joint j;
+  for (auto& x : s) j.depths.push_back(x.hi());
+  for (size_t round = 0; round <= s.size(); ++round) {
+    std::vector<Probe> p(1);
+    p[0].sets = sets_of(s, j.depths, s.size());
+    sizer.run(p, 0);
+    const std::string v = sizer.verdict_of(p[0]);
+    j.figures = p[0].figures;
+    j.history.push_back(v.empty() ? "confirmed" : "lost: " + v);
+    if (v.empty()) return j.confirmed = true, j;
+    std::vector<Probe> raise;
+    std::vector<size_t> which;
+    for (size_t i = 0; i < s.size(); ++i) {
+      if (j.depths[i] >= s[i].param.as_built) continue;
+      std::vector<int> d = j.depths;
+      d[i] = s[i].param.as_built;
+      raise.push_back({sets_of(s, d, s.size()), {}, {}});
+      which.push_back(i);
+    }
+    sizer.run(raise, 0);
+    size_t fix = s.size();
+    for (size_t k = 0; k < raise.size() && fix == s.size(); ++k)
+      if (sizer.verdict_of(raise[k]).empty()) fix = which[k];
+    if (fix == s.size()) {
+      j.history.push_back("no single FIFO at its as-built depth removes the loss: not confirmed");
+      return j;
+    }
+    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
+    sizer.search({&again}, sets_of(s, j.depths, fix));
+    j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
+    j.depths[fix] = again.hi();
+  }
+  return j;
+}
+
+json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& sizer, const std::vector<Figures>& base) {
+  json out = {{"fifos", json::array()}};
+  const json& cfg = sizer.base_config();
+  const int64_t b0 = bram18k(cfg, {});
+  for (size_t i = 0; i < s.size(); ++i) {
+    const auto& p = s[i].param;
+    const int adv = s[i].hi();
+    double occ = -1;
+    for (const auto& f : s[i].report_fifos) occ = std::max(occ, base[0].fifos.at(f).second);
+    // The resource model prices a FIFO only if its depth changes the estimate.
+    const bool modelled = bram18k(cfg, p.sets(p.as_built * 2)) != b0;
+    const std::string limit = s[i].probed.count(adv - 1) ? s[i].probed.at(adv - 1)
+                              : adv == p.min                ? "range minimum"
+                                                            : "";
+    json row = {{"name", p.name},
+                {"report_fifos", s[i].report_fifos},
+                {"as_built", p.as_built},
+                {"advised", adv},
+                {"joint", j.depths[i]},
+                {"max_occupancy_as_built", occ < 0 ? json(nullptr) : json(occ)},
+                {"limit_below_advised", limit},
+                {"probes", s[i].probed.size()},
+                {"bram18k_saved", modelled ? json(b0 - bram18k(cfg, p.sets(j.depths[i]))) : json(nullptr)}};
+    if (!p.level.empty()) row["level"] = p.sets(j.depths[i]).back();
+    if (s[i].non_monotone) row["non_monotone"] = s[i].non_monotone_note;
+    out["fifos"].push_back(row);
+  }
+  const int64_t bj = bram18k(cfg, sets_of(s, j.depths, s.size()));
+  out["joint"] = {{"confirmed", j.confirmed}, {"history", j.history}, {"bram18k_as_built", b0},
+                  {"bram18k_joint", bj}, {"bram18k_saved", b0 - bj},
+                  {"note", "BRAM18K from the resource model (power/resources), which prices the DVS FIFO and "
+                           "the IP input FIFOs; the internal HLS streams, the USB and UART FIFOs are not in it"}};
+  for (size_t r = 0; r < base.size(); ++r)
+    out["runs"].push_back({{"throughput_as_built", base[r].throughput}, {"p99_us_as_built", base[r].p99_us},
+                           {"throughput_joint", j.figures.empty() ? 0.0 : j.figures[r].throughput},
+                           {"p99_us_joint", j.figures.empty() ? 0.0 : j.figures[r].p99_us}});
+  return out;
+}
+
+std::string cell(const json& v) {
+  return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
+}
+
+void print_table(const json& r) {
+  std::vector<std::vector<std::string>> rows = {
+      {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
+  for (const auto& f : r["fifos"])
+    rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
+                    cell(f["max_occupancy_as_built"]), cell(f["bram18k_saved"]), cell(f["limit_below_advised"])});
+  std::vector<size_t> w(rows[0].size(), 0);
+  for (const auto& row : rows)
+    for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
+  for (const auto& row : rows) {
+    for (size_t i = 0; i < row.size(); ++i) std::cout << (i ? "  " : "") << row[i] << std::string(w[i] - row[i].size(), ' ');
+    std::cout << "\n";
+  }
+  for (const auto& f : r["fifos"])
+    if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
+  const auto& j = r["joint"];
+  for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
+  std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths (saves {}); {}\n", cell(j["bram18k_as_built"]),
+                           cell(j["bram18k_joint"]), cell(j["bram18k_saved"]), cell(j["note"]));
+}
+
+std::string csv_of(const json& r) {
+  std::ostringstream out;
+  out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,limit_below_advised\n";
+  for (const auto& f : r["fifos"]) {
+    std::string limit = cell(f["limit_below_advised"]);
+    for (size_t p = 0; (p = limit.find('"', p)) != std::string::npos; p += 2) limit.insert(p, "\"");
+    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
+                       f["max_occupancy_as_built"].is_null() ? "" : cell(f["max_occupancy_as_built"]),
+                       f["bram18k_saved"].is_null() ? "" : cell(f["bram18k_saved"]), limit);
+  }
+  return out.str();
+}
+
+int fifo_size(const Options& o) {
+  if (o.inputs.empty() && o.generate.empty()) throw std::invalid_argument("give --input FILE (repeatable) or --generate PATTERN");
+  edflow::output::PathCheck paths;
+  for (const auto& i : o.inputs) paths.input(i, "--input");
+  paths.output(o.csv, "--csv").output(o.json_out, "--json").check();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Search> s;
+  for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}});
+  if (s.empty()) throw std::runtime_error("edflow-vp params lists no FIFO depth");
+  Sizer sizer(o);
+  const auto base = sizer.baseline();
+  std::vector<Search*> all;
+  for (auto& x : s) all.push_back(&x);
+  sizer.search(all, {});
+  const Joint j = joint(sizer, s);
+  json r = result_json(s, j, sizer, base);
+  r["inputs"] = o.inputs;
+  r["generate"] = o.generate;
+  r["run_args"] = o.run_args;
+  r["tolerance"] = {{"latency_pct", o.tol.latency_pct}, {"throughput_pct", o.tol.throughput_pct}};
+  r["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  print_table(r);
+  if (!o.csv.empty()) edflow::output::write_file(o.csv, csv_of(r));
+  if (!o.json_out.empty()) edflow::output::write_file(o.json_out, r.dump(2) + "\n");
+  return j.confirmed ? 0 : 1;
+}
+
+edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
+  auto o = std::make_shared<Options>();
+  sub.add_option("--input", o->inputs, "recording to size for (repeat: the advised depth holds for all)");
+  sub.add_option("--generate", o->generate, "or a generated stream, as run --generate (repeatable)");
+  auto pass = [o](const std::string& flag) {
+    return [o, flag](const std::string& v) { o->run_args.insert(o->run_args.end(), {flag, v}); };
+  };
+  sub.add_option_function<std::string>("--time-scale", pass("--time-scale"),
+                                       "replay N times faster, as run --time-scale (4: a 4x stress)");
+  sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
+  sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
+  sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores)");
+  sub.add_option("--tolerance-latency", o->tol.latency_pct, "p99 latency may grow by this % (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  sub.add_option("--tolerance-throughput", o->tol.throughput_pct, "output events/s may fall by this % (default 0)")
+      ->check(CLI::Range(0.0, 100.0));
+  sub.add_option("--csv", o->csv, "write the table as CSV");
+  sub.add_option("--json", o->json_out, "write the result (every FIFO, the joint confirmation) as JSON");
+  sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
+  return [o] { return fifo_size(*o); };
+};
+
+const edflow::app::RegisterCommand reg{"fifo-size", "the least depth of every FIFO that loses nothing on a recording", setup};
+
+}  // namespace
