@@ -1,6 +1,7 @@
 #include "apps/child_runs.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -55,7 +56,7 @@ std::string last_line(const fs::path& p) {
 size_t cores() { return static_cast<size_t>(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN))); }
 
 void run_children(std::vector<ChildRun*> runs, size_t parallel,
-                  const std::function<void(ChildRun&)>& done) {
+                  const std::function<void(ChildRun&)>& done, double timeout_s) {
   using clock = std::chrono::steady_clock;
   const std::string self = fs::read_symlink("/proc/self/exe").string();
   parallel = std::max<size_t>(1, parallel);
@@ -69,10 +70,17 @@ void run_children(std::vector<ChildRun*> runs, size_t parallel,
       running[spawn(args, r.log)] = {&r, clock::now()};
     }
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, 0);
+    const pid_t pid = ::waitpid(-1, &status, timeout_s > 0 ? WNOHANG : 0);
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+    if (pid == 0) {  // none ended: kill the ones over time, look again shortly
+      for (auto& [p, run] : running)
+        if (std::chrono::duration<double>(clock::now() - run.second).count() > timeout_s && !run.first->timed_out)
+          ::kill(p, SIGKILL), run.first->timed_out = true;
+      ::usleep(20000);
+      continue;
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
@@ -81,6 +89,7 @@ void run_children(std::vector<ChildRun*> runs, size_t parallel,
     running.erase(it);
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     read_result(r);
+    if (r.timed_out) r.error = "timed out after " + std::to_string(static_cast<int>(timeout_s)) + " s (killed)";
     done(r);
   }
 }

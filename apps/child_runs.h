@@ -22,12 +22,14 @@ struct ChildRun {
   nlohmann::json result;          // the report, or discarded JSON if it wrote none
   std::string error;              // the log's last line when the run failed
   double wall_s = 0;              // as the parent saw it
+  bool timed_out = false;
 };
 
 // Runs every child, `parallel` at a time, calling done(run) as each ends
-// (in the parent, in the order they end).
+// (in the parent, in the order they end). A child still running after
+// timeout_s (0: no limit) is killed and fails with "timed out".
 void run_children(std::vector<ChildRun*> runs, size_t parallel,
-                  const std::function<void(ChildRun&)>& done);
+                  const std::function<void(ChildRun&)>& done, double timeout_s = 0);
 
 // The cores (the default of --jobs).
 size_t cores();

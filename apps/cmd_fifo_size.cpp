@@ -37,6 +37,7 @@ using namespace edflow::app;
 struct Options {
   std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
   int jobs = 0;
+  double run_timeout = 0;  // s; 0: max(60 s, 20 x the as-built run)
   Tolerance tol;
   std::string csv, json_out;
   bool quiet = false;
@@ -85,7 +86,7 @@ class Sizer {
       const double left = static_cast<double>(all.size() - done + runs_left_after * sources_.size());
       const double eta = wall_sum_ / runs_done_ * left / static_cast<double>(jobs_);
       std::cerr << fmt::format("[fifo-size] {} runs done, ~{:.0f} left, ETA {:.0f} s\n", runs_done_, left, eta);
-    });
+    }, timeout_s_);
     for (auto& p : probes) {
       p.figures.clear();
       for (auto& r : p.runs) {
@@ -110,6 +111,11 @@ class Sizer {
       if (!b[0].figures[s].ran)
         throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
     base_ = b[0].figures;
+    // A probe that runs far longer than the as-built run is stuck (a small
+    // FIFO can starve a packetiser): killed, it counts as failing.
+    double slowest = 0;
+    for (const auto& f : base_) slowest = std::max(slowest, f.wall_s);
+    timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
     return base_;
   }
@@ -151,7 +157,7 @@ class Sizer {
   std::vector<std::pair<std::string, std::string>> sources_;
   fs::path dir_;
   size_t jobs_ = 1, serial_ = 0, runs_done_ = 0;
-  double wall_sum_ = 0;
+  double wall_sum_ = 0, timeout_s_ = 0;
   std::vector<Figures> base_;
   json base_config_;
 };
@@ -347,6 +353,8 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
       ->check(CLI::NonNegativeNumber);
   sub.add_option("--tolerance-throughput", o->tol.throughput_pct, "output events/s may fall by this % (default 0)")
       ->check(CLI::Range(0.0, 100.0));
+  sub.add_option("--run-timeout", o->run_timeout, "kill a probe run after this many s; it counts as failing "
+                                                "(default: 20 x the as-built run, at least 60 s)");
   sub.add_option("--csv", o->csv, "write the table as CSV");
   sub.add_option("--json", o->json_out, "write the result (every FIFO, the joint confirmation) as JSON");
   sub.add_flag("--quiet,-q", o->quiet, "no progress lines");
