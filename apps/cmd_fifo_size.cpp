@@ -163,8 +163,8 @@ class Sizer {
 };
 
 // The resource model's BRAM18K total for the run configuration with these
-// depths (-1 when the model rejects them).
-int64_t bram18k(json config, const std::vector<std::string>& sets) {
+// depths, or the model's reason for rejecting them (a depth below its range).
+json bram18k(json config, const std::vector<std::string>& sets) {
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     if (config.contains(s.substr(0, eq))) config[s.substr(0, eq)]["value"] = std::stoi(s.substr(eq + 1));
@@ -174,9 +174,16 @@ int64_t bram18k(json config, const std::vector<std::string>& sets) {
     edflow::power::design_from_config(config, cfg);
     const auto profile = edflow::power::load_profile(edflow::power::profile_path("xc7z100-1"));
     return edflow::power::estimate_resources(cfg, profile.calibration).total().bram18k;
-  } catch (const std::exception&) {
-    return -1;
+  } catch (const std::exception& e) {
+    return std::string("the resource model rejects it: ") + e.what();
   }
+}
+
+// as built - with, or the reason there is no figure.
+json saved(const json& as_built, const json& with) {
+  if (!as_built.is_number()) return as_built;
+  if (!with.is_number()) return with;
+  return as_built.get<int64_t>() - with.get<int64_t>();
 }
 
 struct Joint {
@@ -236,7 +243,7 @@ Joint joint(Sizer& sizer, std::vector<Search>& s) {
 json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& sizer, const std::vector<Figures>& base) {
   json out = {{"fifos", json::array()}};
   const json& cfg = sizer.base_config();
-  const int64_t b0 = bram18k(cfg, {});
+  const json b0 = bram18k(cfg, {});
   for (size_t i = 0; i < s.size(); ++i) {
     const auto& p = s[i].param;
     const int adv = s[i].hi();
@@ -255,14 +262,14 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
                 {"max_occupancy_as_built", occ < 0 ? json(nullptr) : json(occ)},
                 {"limit_below_advised", limit},
                 {"probes", s[i].probed.size()},
-                {"bram18k_saved", modelled ? json(b0 - bram18k(cfg, p.sets(j.depths[i]))) : json(nullptr)}};
+                {"bram18k_saved", modelled ? saved(b0, bram18k(cfg, p.sets(j.depths[i]))) : json(nullptr)}};
     if (!p.level.empty()) row["level"] = p.sets(j.depths[i]).back();
     if (s[i].non_monotone) row["non_monotone"] = s[i].non_monotone_note;
     out["fifos"].push_back(row);
   }
-  const int64_t bj = bram18k(cfg, sets_of(s, j.depths, s.size()));
+  const json bj = bram18k(cfg, sets_of(s, j.depths, s.size()));
   out["joint"] = {{"confirmed", j.confirmed}, {"history", j.history}, {"bram18k_as_built", b0},
-                  {"bram18k_joint", bj}, {"bram18k_saved", b0 - bj},
+                  {"bram18k_joint", bj}, {"bram18k_saved", saved(b0, bj)},
                   {"note", "BRAM18K from the resource model (power/resources), which prices the DVS FIFO and "
                            "the IP input FIFOs; the internal HLS streams, the USB and UART FIFOs are not in it"}};
   for (size_t r = 0; r < base.size(); ++r)

@@ -26,3 +26,5 @@ edflow_add_test(platform_replay_plain_path_test SOURCES replay_plain_path_test.c
 edflow_add_test(platform_stream_generator_test SOURCES stream_generator_test.cpp LIBS edflow_platform)
 edflow_add_test(platform_dvs_full_check_test SOURCES dvs_full_check_test.cpp ../firmware/camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+edflow_add_test(platform_fifo_size_test SOURCES fifo_size_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_fifo_size_test edflow-vp)

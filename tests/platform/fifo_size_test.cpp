@@ -1,0 +1,117 @@
+// edflow-vp fifo-size: every advised depth is minimal (one less loses
+// something or breaks the tolerance) and the joint configuration loses
+// nothing, each checked here by full runs of `edflow-vp run` judged by this
+// test itself from the reports (not by the tool's own verdict).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
+// A short window of a shared recording and a stream every event of which
+// is on another row (the AER worst case), 4x faster than it was generated.
+const std::string kSources = "--input " + kSample + " --to 40000";
+const std::string kStress = "--generate rows:rate_meps=4,events=1500 --time-scale 4";
+
+std::string sh(const std::string& cmd, int* code) {
+  std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
+  std::string text;
+  char buf[1024];
+  while (p && std::fgets(buf, sizeof buf, p)) text += buf;
+  const int st = p ? ::pclose(p) : -1;
+  *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return text;
+}
+
+json run(const std::string& source, const std::string& sets) {
+  const fs::path r = fs::temp_directory_path() / ("edflow_fs_test_" + std::to_string(::getpid()) + ".json");
+  int code = 0;
+  const std::string out = sh(kTool + " run --quiet --report " + r.string() + " " + source + sets, &code);
+  std::ifstream in(r);
+  json j = in ? json::parse(in, nullptr, false) : json();
+  fs::remove(r);
+  if (code != 0) j["failed"] = out;
+  return j;
+}
+
+// What this test calls "as good as the as-built run": no more drops at any
+// place for any reason, the same output events/s and p99 latency.
+bool as_good(const json& probe, const json& base) {
+  if (probe.contains("failed") || probe["run"]["status"] != "completed") return false;
+  std::map<std::string, uint64_t> before;
+  for (const auto& d : base["drops"]) before[d["place"].get<std::string>() + d["reason"].get<std::string>()] += d["count"].get<uint64_t>();
+  for (const auto& d : probe["drops"])
+    if (d["count"].get<uint64_t>() > before[d["place"].get<std::string>() + d["reason"].get<std::string>()]) return false;
+  auto rate = [](const json& r) {
+    return r["output"]["host"]["events"].get<double>() / r["run"]["simulated_time_s"].get<double>();
+  };
+  return rate(probe) >= rate(base) && probe["output"]["host"]["latency_us"]["p99"] <= base["output"]["host"]["latency_us"]["p99"];
+}
+
+}  // namespace
+
+TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_" + std::to_string(::getpid()) + ".json");
+  int code = 0;
+  const std::string out = sh(kTool + " fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " --input " + kSample +
+                                 " --to 40000", &code);
+  ASSERT_EQ(code, 0) << out;
+  std::ifstream in(j);
+  const json r = json::parse(in);
+  fs::remove(j);
+  ASSERT_TRUE(r["joint"]["confirmed"].get<bool>()) << r.dump(2);
+  const json base = run(kSources, "");
+  std::string joint_sets;
+  bool some_smaller = false;
+  for (const auto& f : r["fifos"]) {
+    const std::string name = f["name"];
+    const int adv = f["advised"], joint = f["joint"];
+    ASSERT_LE(adv, f["as_built"].get<int>()) << name;
+    ASSERT_GE(joint, adv) << name;
+    joint_sets += " --set " + name + "=" + std::to_string(joint);
+    if (f.contains("level")) joint_sets += " --set " + f["level"].get<std::string>();
+    some_smaller |= adv < f["as_built"].get<int>();
+    if (adv <= 1 || f.contains("level")) continue;  // the range minimum, or a depth with a scaled level
+    EXPECT_FALSE(as_good(run(kSources, " --set " + name + "=" + std::to_string(adv - 1)), base))
+        << name << ": depth " << adv - 1 << " is as good as the as-built run, so " << adv << " is not minimal";
+  }
+  EXPECT_TRUE(some_smaller) << "every FIFO advised at its as-built depth: the search found nothing";
+  EXPECT_TRUE(as_good(run(kSources, joint_sets), base)) << "the joint configuration loses:" << joint_sets;
+}
+
+TEST(FifoSize, AStreamThatFillsAFifoNeedsMoreThanTheQuietRecording) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_s_" + std::to_string(::getpid()) + ".json");
+  int code = 0;
+  const std::string out = sh(kTool + " fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " " + kStress, &code);
+  ASSERT_EQ(code, 0) << out;
+  std::ifstream in(j);
+  const json r = json::parse(in);
+  fs::remove(j);
+  EXPECT_TRUE(r["joint"]["confirmed"].get<bool>()) << r.dump(2);
+  const json base = run(kStress, "");
+  for (const auto& f : r["fifos"]) {
+    const int adv = f["advised"];
+    if (adv <= 1 || f.contains("level")) continue;
+    EXPECT_FALSE(as_good(run(kStress, " --set " + f["name"].get<std::string>() + "=" + std::to_string(adv - 1)), base))
+        << f["name"] << " at " << adv - 1;
+  }
+}
+
+TEST(FifoSize, BadInputIsNamed) {
+  int code = 0;
+  const std::string out = sh(kTool + " fifo-size -q --input /nonexistent.aedat4", &code);
+  EXPECT_NE(code, 0);
+  EXPECT_NE(out.find("/nonexistent.aedat4"), std::string::npos) << out;
+  EXPECT_NE(sh(kTool + " fifo-size -q", &code).find("--input"), std::string::npos);
+}
