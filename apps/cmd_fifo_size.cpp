@@ -283,12 +283,18 @@ std::string cell(const json& v) {
   return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
 }
 
+// A saving the resource model could not price, short for the table (the
+// JSON has the model's message).
+std::string saving_cell(const json& v) {
+  return v.is_string() ? "outside the model's range" : cell(v);
+}
+
 void print_table(const json& r) {
   std::vector<std::vector<std::string>> rows = {
       {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
   for (const auto& f : r["fifos"])
     rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                    cell(f["max_occupancy_as_built"]), cell(f["bram18k_saved"]), cell(f["limit_below_advised"])});
+                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), cell(f["limit_below_advised"])});
   std::vector<size_t> w(rows[0].size(), 0);
   for (const auto& row : rows)
     for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
@@ -300,8 +306,10 @@ void print_table(const json& r) {
     if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
   const auto& j = r["joint"];
   for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
-  std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths (saves {}); {}\n", cell(j["bram18k_as_built"]),
-                           cell(j["bram18k_joint"]), cell(j["bram18k_saved"]), cell(j["note"]));
+  std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths ({}); {}\n", cell(j["bram18k_as_built"]),
+                           saving_cell(j["bram18k_joint"]),
+                           j["bram18k_saved"].is_number() ? "saves " + cell(j["bram18k_saved"]) : cell(j["bram18k_saved"]),
+                           cell(j["note"]));
 }
 
 std::string csv_of(const json& r) {

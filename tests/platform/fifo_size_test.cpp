@@ -19,8 +19,9 @@ namespace {
 
 const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
-// A short window of a shared recording and a stream every event of which
-// is on another row (the AER worst case), 4x faster than it was generated.
+// A short window of a shared recording; a stream every event of which is on
+// another row (the AER worst case) played 4x faster (16 Meps), which fills
+// the DVS FIFO.
 const std::string kSources = "--input " + kSample + " --to 40000";
 const std::string kStress = "--generate rows:rate_meps=4,events=1500 --time-scale 4";
 
@@ -90,7 +91,7 @@ TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
   EXPECT_TRUE(as_good(run(kSources, joint_sets), base)) << "the joint configuration loses:" << joint_sets;
 }
 
-TEST(FifoSize, AStreamThatFillsAFifoNeedsMoreThanTheQuietRecording) {
+TEST(FifoSize, AStressStreamGetsMinimalDepthsToo) {
   const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_s_" + std::to_string(::getpid()) + ".json");
   int code = 0;
   const std::string out = sh(kTool + " fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " " + kStress, &code);
