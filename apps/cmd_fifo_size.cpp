@@ -24,6 +24,7 @@
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
+#include "power/design_config.h"
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
@@ -170,8 +171,7 @@ json bram18k(json config, const std::vector<std::string>& sets) {
     if (config.contains(s.substr(0, eq))) config[s.substr(0, eq)]["value"] = std::stoi(s.substr(eq + 1));
   }
   try {
-    edflow::power::DesignConfig cfg;
-    edflow::power::design_from_config(config, cfg);
+    const edflow::power::DesignConfig cfg = edflow::power::design_from(edflow::power::platform_from_effective(config));
     const auto profile = edflow::power::load_profile(edflow::power::profile_path("xc7z100-1"));
     return edflow::power::estimate_resources(cfg, profile.calibration).total().bram18k;
   } catch (const std::exception& e) {
