@@ -20,9 +20,7 @@ namespace edflow::app {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+pid_t spawn_self(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -38,6 +36,8 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
   return pid;
 }
+
+namespace {
 
 void read_result(ChildRun& r) {
   std::ifstream in(r.report);
@@ -69,7 +69,7 @@ void run_children(std::vector<ChildRun*> runs, size_t parallel,
       ChildRun& r = *runs[next++];
       std::vector<std::string> args = {self, "run", "--quiet", "--report", r.report.string()};
       args.insert(args.end(), r.args.begin(), r.args.end());
-      running[spawn(args, r.log)] = {&r, clock::now()};
+      running[spawn_self(args, r.log)] = {&r, clock::now()};
     }
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, timeout_s > 0 ? WNOHANG : 0);

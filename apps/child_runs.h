@@ -37,4 +37,9 @@ size_t cores();
 // The last non-empty line of a file: a failed child's message.
 std::string last_line(const std::filesystem::path& p);
 
+// Starts this binary again (/proc/self/exe, so a rebuild since does not
+// matter) with args (args[0] its name), stdout and stderr into log.
+// Throws std::runtime_error when it cannot start.
+pid_t spawn_self(const std::vector<std::string>& args, const std::filesystem::path& log);
+
 }  // namespace edflow::app

@@ -93,7 +93,7 @@ void legacy_options(CLI::App& sub, const std::shared_ptr<Options>& o) {
   sub.add_option_function<std::string>("--input", pass("--input"), "with --vary: event file every run replays");
   sub.add_option_function<std::string>("--generate", pass("--generate"), "with --vary: a generated stream");
   sub.add_option_function<std::vector<std::string>>(
-      "--set", [o](const std::vector<std::string>& v) { for (const auto& a : v) o->vary.run_args.insert(o->vary.run_args.end(), {"--set", a}); },
+      "--set", [o](const std::vector<std::string>& sets) { for (const auto& a : sets) o->vary.run_args.insert(o->vary.run_args.end(), {"--set", a}); },
       "with --vary: NAME=VALUE for every run");
   sub.add_option_function<std::string>("--config", pass("--config"), "with --vary: TOML configuration for every run");
   sub.add_option_function<std::string>("--variant", pass("--variant"), "with --vary: as-built or thesis");

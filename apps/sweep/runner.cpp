@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 
+#include "apps/child_runs.h"
 #include "common/output_file.h"
 #include "sim/report.h"
 
@@ -31,28 +32,7 @@ using nlohmann::json;
 // Flags whose value is a file the run reads: the key holds its content.
 const std::set<std::string> kFileFlags = {"--input", "--config", "--script", "--usb-control", "--sd-file"};
 
-std::string last_line(const fs::path& p) {
-  std::ifstream in(p);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
 
 int wait_exit(pid_t pid) {
   int status = 0;
@@ -101,7 +81,7 @@ Child start_run(const std::string& self, const RunSpec& spec, const fs::path& di
     argv.push_back(flag);
     if (!value.empty()) argv.push_back(value);
   }
-  c.pid = spawn(argv, c.log);
+  c.pid = edflow::app::spawn_self(argv, c.log);
   return c;
 }
 
@@ -110,7 +90,7 @@ json finish_run(const Child& c, int exit_code, const RunSpec& spec, const fs::pa
   json report = in ? json::parse(in, nullptr, false) : json();
   const bool have = !report.is_discarded() && report.is_object() && report.contains("run");
   json result = {{"key", key}, {"args", spec.args}, {"columns", spec.columns}, {"exit_code", exit_code}};
-  if (exit_code != 0) result["error"] = last_line(c.log);
+  if (exit_code != 0) result["error"] = edflow::app::last_line(c.log);
   result["report"] = have ? report : json();
   // An interrupted run (Ctrl-C: exit 130; a signal, e.g. Slurm's time limit)
   // is not a result: the next sweep runs it again.

@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "apps/child_runs.h"
 #include "apps/sweep/vary_table.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
@@ -99,28 +100,7 @@ std::string csv_field(const std::string& v) {
   return out + "\"";
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, STDOUT_FILENO, STDERR_FILENO);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + args[0] + ": " + std::strerror(rc));
-  return pid;
-}
 
-std::string last_line(const fs::path& p) {
-  std::ifstream in(p);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
-}
 
 double stat_value(const json& report, const std::string& group, const std::string& name) {
   const auto& s = report["stats"];
@@ -278,7 +258,7 @@ int vary_grid(const Options& o) {
       if (o.power) args.push_back("--power");
       args.insert(args.end(), o.run_args.begin(), o.run_args.end());
       for (const auto& s : j.sets) args.insert(args.end(), {"--set", s});
-      j.pid = spawn(args, j.log);
+      j.pid = edflow::app::spawn_self(args, j.log);
       by_pid[j.pid] = next++;
       ++running;
     }
@@ -299,9 +279,9 @@ int vary_grid(const Options& o) {
     json report = in ? json::parse(in, nullptr, false) : json();
     if (!report.is_discarded() && report.is_object() && report.contains("run")) {
       j.row = summarise(report);
-      if (j.exit_code != 0) j.row["error"] = last_line(j.log);
+      if (j.exit_code != 0) j.row["error"] = edflow::app::last_line(j.log);
     } else {
-      j.row = {{"status", "failed"}, {"error", last_line(j.log)}};
+      j.row = {{"status", "failed"}, {"error", edflow::app::last_line(j.log)}};
     }
     if (!o.quiet) {
       std::cerr << fmt::format("[{}/{}] {}: {}\n", done, jobs.size(), label_of(j), j.row.value("status", "?"));
