@@ -33,10 +33,10 @@ bool whole_number(std::string s, uint64_t* v) {
 
 void check_hold(const std::string& line, const BridgeRequest& req) {
   if (!req.error.empty()) return;
-  std::istringstream in(line.substr(2));
-  std::string us, extra;
+  std::istringstream in(line);  // "u US", blanks around and between the tokens
+  std::string op, us, extra;
   uint64_t v = 0;
-  if (!(in >> us) || (in >> extra) || !whole_number(us, &v))
+  if (!(in >> op >> us) || op != "u" || (in >> extra) || !whole_number(us, &v))
     broken("'" + line + "' was taken for a hold, but its time is not one number >= 0");
   if (v > edflow::sim::kNever / edflow::sim::kPsPerUs)
     broken("'" + line + "' was taken for a hold, but " + us + " us overflows the simulated clock");

@@ -6,6 +6,8 @@
 // hands out lie on the sensor it reports, carry polarity 0 or 1, come in
 // time order, and are the number its counts say.
 #include <cstdint>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -62,6 +64,13 @@ void read_through(const std::string& path, io::BadDataPolicy policy) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  // libhdf5 itself allocates what a mutated file declares (GBs in H5Fopen,
+  // before our checks can run): the auto target leaves HDF5 to its own
+  // target, fuzzed with FUZZ_HDF5=1 (docs/fuzzing.md).
+  static const bool hdf5 = std::getenv("FUZZ_HDF5") != nullptr;
+  if (std::string(EDFLOW_FUZZ_FORMAT) == "auto" && !hdf5 && size >= 8 &&
+      std::memcmp(data, "\x89HDF\r\n\x1a\n", 8) == 0)
+    return 0;
   const std::string& path = edflow::fuzz::write_input(data, size, "");
   read_through(path, io::BadDataPolicy::Stop);
   read_through(path, io::BadDataPolicy::SkipAndCount);

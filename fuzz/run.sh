@@ -101,8 +101,11 @@ if [ "$seconds" -gt 0 ]; then
 fi
 
 if [ ${#test_targets[@]} -gt 0 ]; then
-  log "tests on the sanitized build: ctest -L '$tests' (${#test_targets[@]} executables)"
-  ctest --test-dir "$build" -L "$tests" --output-on-failure -j"$jobs" || failed+=("ctest")
+  log "tests on the sanitized build: ${#test_targets[@]} executables matching '$tests'"
+  # Only the executables built above have their tests discovered; the rest
+  # are placeholders named *_NOT_BUILT.
+  ctest --test-dir "$build" -L '^(io|sim|platform)$' -E '_NOT_BUILT$' --output-on-failure -j"$jobs" --no-tests=error ||
+    failed+=("ctest")
 fi
 
 if [ ${#failed[@]} -gt 0 ]; then

@@ -459,7 +459,9 @@ class TimedFifo : public FifoBase {
     if (iw < nw && ir < nr) {
       Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
       for (;;) {
-        if (tr <= tw) {  // reads first at equal times
+        // Reads first at equal times, but never an item's read before its
+        // write (a FIFO of latency 0 reads an item at its write time).
+        if (tr <= tw && ir < iw) {
           occupancy_.add(level, tr - at);
           at = tr;
           --level;
@@ -512,7 +514,7 @@ class TimedFifo : public FifoBase {
   [[gnu::noinline]] void merge_pending_observed() {
     while (acct_w_ < n_push_ && acct_r_ < n_pop_) {
       const Tick tw = slot(acct_w_).written, tr = slot(acct_r_).read;
-      if (tr <= tw) {
+      if (tr <= tw && acct_r_ < acct_w_) {
         apply(tr, false);
         ++acct_r_;
       } else {
