@@ -43,7 +43,9 @@ if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
     mapfile -t test_targets < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([A-Za-z0-9_]*\).*/\1/p' |
                                 grep -E "$tests" || true)
   fi
-  cmake --build "$build" -j"$jobs" --target edflow_fuzzers "${test_targets[@]}"
+  # One target per invocation: several in one make run race on the targets
+  # they share (two links of one executable: "Text file busy").
+  for target in edflow_fuzzers "${test_targets[@]}"; do cmake --build "$build" -j"$jobs" --target "$target"; done
 fi
 
 work=$(mktemp -d)
