@@ -51,14 +51,14 @@ double work_cycles(const json& r, const std::string& pe) {
 double matched_cycles(const json& r, const std::string& pe, const std::string& time = "work_time") {
   const auto& s = r["stats"][pe];
   const double items = s["items_in"]["value"].get<double>();
-  const double matched = r["stats"]["top.edflow.abmof_dvs_interface"]["selected"]["value"].get<double>();
+  const double matched = r["stats"]["top.edflow.abmof.dvs_interface"]["selected"]["value"].get<double>();
   return (s[time]["value"].get<double>() / period_ps(r) - (items - matched)) / matched;
 }
 
 // Simulated time per event that went through the whole pipeline.
 double us_per_event(const json& r) {
   return r["run"]["simulated_time_s"].get<double>() * 1e6 /
-         r["stats"]["top.edflow.abmof_density_check_and_feedback"]["items_in"]["value"].get<double>();
+         r["stats"]["top.edflow.abmof.density_check_and_feedback"]["items_in"]["value"].get<double>();
 }
 
 struct Row {
@@ -75,7 +75,7 @@ std::vector<Row> measure(const std::string& stream) {
   const std::string sparse = " --generate random:rate_meps=40,events=200000" + std::string(kIdealIo);
   json db = run_scenario(dense), dt = run_scenario(dense + " --variant thesis");
   json sb = run_scenario(sparse), st = run_scenario(sparse + " --variant thesis");
-  const std::string s0 = "top.edflow.abmof_s0_col_sad";
+  const std::string s0 = "top.edflow.abmof.s0.col_sad";
   rows.push_back({"ABMOF fine-scale ColSad cycles per flow event", "91 (NPC 2)", matched_cycles(db, s0),
                   matched_cycles(dt, s0), "cycles", "as built NPC 3: 63 iterations + 5 (HLS 68)"});
   double worst_b = 0, worst_t = 0;
@@ -92,12 +92,12 @@ std::vector<Row> measure(const std::string& stream) {
   rows.push_back({"dense ABMOF time per flow event (whole run)", "1 us", us_per_event(db), us_per_event(dt),
                   "us", "every event matched, saturated"});
   const double sads_b = db["stats"][s0]["sad_ops"]["value"].get<double>() +
-                        db["stats"]["top.edflow.abmof_s1_col_sad"]["sad_ops"]["value"].get<double>() +
-                        db["stats"]["top.edflow.abmof_s2_col_sad"]["sad_ops"]["value"].get<double>();
-  const double matched_b = db["stats"]["top.edflow.abmof_dvs_interface"]["selected"]["value"].get<double>();
+                        db["stats"]["top.edflow.abmof.s1.col_sad"]["sad_ops"]["value"].get<double>() +
+                        db["stats"]["top.edflow.abmof.s2.col_sad"]["sad_ops"]["value"].get<double>();
+  const double matched_b = db["stats"]["top.edflow.abmof.dvs_interface"]["selected"]["value"].get<double>();
   rows.push_back({"SADs per flow event", "41307", sads_b / matched_b, sads_b / matched_b, "ops", "b = 7/13/25, r = 3"});
   double sf_b = 0, sf_t = 0;
-  for (const char* pe : {"top.edflow.sfast_pre_process_stream", "top.edflow.sfast_rw_sae"}) {
+  for (const char* pe : {"top.edflow.sfast.pre_process_stream", "top.edflow.sfast.rw_sae"}) {
     sf_b = std::max(sf_b, work_cycles(sb, pe));
     sf_t = std::max(sf_t, work_cycles(st, pe));
   }
@@ -110,7 +110,7 @@ std::vector<Row> measure(const std::string& stream) {
   // a saturated run.
   const std::string efast_in = stream.empty() ? sparse : " --input " + stream + std::string(kIdealIo);
   json ef = run_scenario(efast_in + " --set edflow.corner_detector=efast");
-  const std::string ef_pe = "top.edflow.efast_rw_sae";
+  const std::string ef_pe = "top.edflow.efast.rw_sae";
   const double ef_cycles = work_cycles(ef, ef_pe);
   const double both = ef["stats"][ef_pe]["outer_passes"]["value"].get<double>() /
                       ef["stats"][ef_pe]["items_in"]["value"].get<double>();
@@ -121,7 +121,7 @@ std::vector<Row> measure(const std::string& stream) {
     const std::string replay = " --input " + stream + " --time-scale 1000" + std::string(kIdealIo);
     json rb = run_scenario(replay), rt = run_scenario(replay + " --variant thesis");
     auto per_event = us_per_event;
-    const double corners = rb["stats"]["top.edflow.sfast_output_combine"]["corners"]["value"].get<double>();
+    const double corners = rb["stats"]["top.edflow.sfast.output_combine"]["corners"]["value"].get<double>();
     rows.push_back({"ABMOF+SFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(rb), per_event(rt), "us",
                     fmt::format("{:.0f} % corners as built", 100 * corners / rb["run"]["events_in"].get<double>())});
@@ -141,7 +141,7 @@ std::vector<Row> measure(const std::string& stream) {
                     fmt::format("as built: {} per {} event; thesis: {} per {} event", pe_b, kind_b, pe_t, kind_t)});
     const std::string with_efast = replay + " --set edflow.corner_detector=efast";
     json eb = run_scenario(with_efast), et = run_scenario(with_efast + " --variant thesis");
-    const double ef_corners = eb["stats"]["top.edflow.efast_output_combine"]["corners"]["value"].get<double>();
+    const double ef_corners = eb["stats"]["top.edflow.efast.output_combine"]["corners"]["value"].get<double>();
     rows.push_back({"ABMOF+EFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(eb), per_event(et), "us",
                     fmt::format("{:.0f} % corners (replayed 1000x faster)", 100 * ef_corners / eb["run"]["events_in"].get<double>())});

@@ -13,7 +13,7 @@
 #include "apps/command.h"
 #include "apps/flow_render.h"
 #include "io/event_stream.h"
-#include "platforms/davis346zynq/png_file.h"
+#include "platforms/davis346zynq/pl/png_file.h"
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 #include "apps/command.h"
 #include "models/memory/efast_sae_memory.h"
-#include "platforms/davis346zynq/edflow_ip.h"
+#include "platforms/davis346zynq/edflow/edflow_ip.h"
 #include "power/calibrate.h"
 #include "power/estimator.h"
 #include "power/operating_point.h"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fuzz/fuzz_input.h"
-#include "platforms/davis346zynq/ps_bridge.h"
+#include "platforms/davis346zynq/ps/ps_bridge.h"
 
 namespace {
 

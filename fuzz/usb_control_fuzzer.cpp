@@ -7,7 +7,7 @@
 
 #include "fuzz/fuzz_input.h"
 #include "fuzz/script_time.h"
-#include "platforms/davis346zynq/usb_control_script.h"
+#include "platforms/davis346zynq/host/usb_control_script.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -71,8 +71,8 @@ bool is_scale(const std::string& t) {
   return true;
 }
 
-// The platform's names (platforms/davis346zynq): PEs "top.edflow.abmof_s0_rw_slices",
-// "top.edflow.sfast_rw_sae"; FIFOs "top.edflow.abmof.s0.columns",
+// The platform's names (platforms/davis346zynq): PEs "top.edflow.abmof.s0.rw_slices",
+// "top.edflow.sfast.rw_sae"; FIFOs "top.edflow.abmof.s0.columns",
 // "top.edflow.sfast.pre_to_rw". A PE maps to "<ip>.<pe>" without its scale
 // (abmof.rw_slices), every FIFO of an IP to "<ip>.streams".
 std::string module_of(const std::string& path, bool fifo) {

@@ -1,5 +1,6 @@
 #include "sim/report_service.h"
 
+#include <algorithm>
 #include <map>
 
 #include <fmt/format.h>
@@ -49,8 +50,9 @@ static json bound_json(const json& pes, const std::string& name) {
 }
 
 void add_service_sections(json& r, Tick span) {
-  // The most work overall, and within each module holding PEs (the EDFLOW
-  // IP's own bound, beside the camera's AER and USB links).
+  // The most work overall, and within each module of the hierarchy (the
+  // EDFLOW IP's own bound beside the camera's AER and USB links, SFAST's,
+  // ABMOF's, each scale's): a PE counts for every module above it.
   std::map<std::string, std::pair<double, std::string>> by_module;
   std::pair<double, std::string> top{-1.0, ""};
   for (auto* pe : Pe::all()) {
@@ -59,9 +61,10 @@ void add_service_sections(json& r, Tick span) {
     if (const auto* d = dynamic_cast<const Distribution*>(pe->stats().find("latency_stream_end")))
       if (d->count()) pe->stats().to_json(*d, p["latency_stream_end_cycles"]);
     const std::pair<double, std::string> u{p["service_cycles"]["utilisation"].get<double>(), pe->name()};
-    const auto* parent = pe->get_parent_object();
-    auto& m = by_module[parent ? parent->name() : ""];
-    if (m.second.empty() || u.first > m.first) m = u;
+    for (const auto* up = pe->get_parent_object(); up; up = up->get_parent_object()) {
+      auto& m = by_module[up->name()];
+      if (m.second.empty() || u.first > m.first) m = u;
+    }
     if (u.first > top.first) top = u;
   }
   if (top.second.empty()) return;
@@ -86,8 +89,11 @@ std::string bottleneck_line(const json& r) {
   if (!r.contains("bottleneck")) return {};
   const auto& b = r["bottleneck"];
   std::string s = bound_line("", b);
+  // On the terminal the blocks of the camera (top.edflow, top.davis_controller),
+  // where their bound is not the overall one; the JSON has every level.
   for (auto& [module, m] : b["by_module"].items())
-    if (m["pe"] != b["pe"] && !module.empty() && m["work_cycles"].get<double>() > 0)
+    if (m["pe"] != b["pe"] && std::count(module.begin(), module.end(), '.') == 1 &&
+        m["work_cycles"].get<double>() > 0)
       s += bound_line(" of " + module, m);
   return s;
 }

@@ -65,7 +65,7 @@ def latency_cdfs(report, out):
     fig, ax = plt.subplots(figsize=(7, 4))
     stats = report["stats"]
     quantile_cdf(ax, stats.get("top.output_packer", {}).get("flow_latency"), "sensor to result (output packer)")
-    for name in ["top.edflow.abmof_s1_reorder_stream", "top.edflow.abmof_s1_col_sad", "top.edflow.abmof_s0_col_sad"]:
+    for name in ["top.edflow.abmof.s1.reorder_stream", "top.edflow.abmof.s1.col_sad", "top.edflow.abmof.s0.col_sad"]:
         quantile_cdf(ax, stats.get(name, {}).get("latency_stream_end"), short(name) + " to its last column")
     ax.set_xscale("log")
     ax.set_xlabel("latency, cycles")

@@ -157,7 +157,7 @@ int main(int argc, char** argv) {
         json t = throughput(c, key + " synthetic, dense ABMOF");
         // Events that ran the block match: scale-0 SADs / (b^2 (2r+1)^2).
         const double matched =
-            c.ok ? c.report["stats"]["top.edflow.abmof_s0_col_sad"]["sad_ops"]["value"].get<double>() / (25.0 * 25 * 49) : 0;
+            c.ok ? c.report["stats"]["top.edflow.abmof.s0.col_sad"]["sad_ops"]["value"].get<double>() / (25.0 * 25 * 49) : 0;
         t["flow_vectors"] = matched;
         t["flow_vectors_per_s"] = c.cpu_s > 0 ? matched / c.cpu_s : 0;
         o["dense"][key] = t;

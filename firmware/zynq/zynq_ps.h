@@ -4,7 +4,7 @@
  * private timer, global timer and GIC of chapters 7 and 8, the memory map
  * of chapter 4), and the paravirtual SD-card call. One source for both
  * sides: the firmware (firmware/zynq/hal_zynq.c) and the instruction-set
- * simulator's PS model (platforms/davis346zynq/ps_iss*.cpp) include it.
+ * simulator's PS model (platforms/davis346zynq/ps/ps_iss*.cpp) include it.
  * Plain C, no simulator types. */
 #ifndef EDFLOW_ZYNQ_PS_H
 #define EDFLOW_ZYNQ_PS_H

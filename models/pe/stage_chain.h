@@ -21,7 +21,7 @@
 // process writes) must be the head of its chain. Answering it may need
 // the stages before it to have run ahead, which they cannot while the
 // chain's one thread waits inside it. Stage::input() enforces this for
-// the input level; EdflowIp (platforms/davis346zynq/edflow_ip.cpp) starts
+// the input level; EdflowIp (platforms/davis346zynq/edflow/edflow_ip.cpp) starts
 // a chain at each stage that reads a config register.
 //
 // The rule is needed, not enough: a chain holds fewer items in flight than

@@ -1,14 +1,16 @@
-# The virtual DAVIS346Zynq camera.
-# The PS side (register map, register files, PS model, UART, bridge): ps_*.cpp, *register*.cpp.
-file(GLOB EDFLOW_PS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ps_*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/*register*.cpp)
-add_library(edflow_platform STATIC
-  davis346zynq.cpp dvs_state_machine.cpp edflow_ip.cpp host_sink.cpp multiplexer_state_machine.cpp
-  multiplexer_switch.cpp event_stream_to_frame.cpp events_generator.cpp output_packer.cpp sd_card.cpp
-  stream_generator.cpp
-  png_file.cpp usb_control_endpoint.cpp usb_control_script.cpp vga_output.cpp
-  camera_params.cpp run_platform.cpp sensor_replay.cpp usb_word_format.cpp
-  ${EDFLOW_PS_SOURCES})
+# The virtual DAVIS346Zynq camera, one folder per side of the block diagram
+# (thesis Fig. 5.1): the top (the camera, its parameters, the register map),
+# sensor/ (the DAVIS346 pixel array replayed or generated), pl/ (the DAVIS
+# controller and the PL blocks around the EDFLOW IP: AER, multiplexer,
+# playback generator, stream switch and duplicate, VGA path, USB output),
+# edflow/ (the EDFLOW IP: SFAST and ABMOF), ps/ (the Zynq PS: firmware,
+# console UART, AXI4-Lite master, SD card, the ISS) and host/ (the PC at the
+# far end of the USB cable).
+file(GLOB EDFLOW_PLATFORM_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sensor/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/pl/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/edflow/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/ps/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/host/*.cpp)
+add_library(edflow_platform STATIC ${EDFLOW_PLATFORM_SOURCES})
 # The VGA frames (event_stream_to_frame.cpp) are PNG files written with
 # libpng (png_file.cpp), not OpenCV's imgcodecs: that one loads ~120 more
 # shared libraries (GDAL, GDCM, ...) at every start of edflow-vp.

@@ -12,7 +12,7 @@
 #include "models/memory/efast_sae_memory.h"
 #include "models/pe/edflow_timing.h"
 #include "platforms/davis346zynq/platform_config.h"
-#include "platforms/davis346zynq/ps_config.h"
+#include "platforms/davis346zynq/ps/ps_config.h"
 #include "reference/edflow_reference.h"
 #include "reference/efast.h"
 

@@ -41,8 +41,6 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       clk_(cfg.kernel.clock_mhz),
       aer_requests_(child(*this, "aer_requests"), static_cast<size_t>(cfg.aer.sensor_backlog.get()),
                     clk_.period(), clk_.period()),
-      dvs_fifo_(child(*this, "dvs_fifo"), static_cast<size_t>(cfg.aer.dvs_fifo_depth.get()),
-                clk_.period(), clk_.period()),
       edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr,
                                                                    cfg.kernel.fuse_stages)
                                  : std::nullopt),
@@ -55,19 +53,18 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
                 clk_.period()),
       host_(child(*this, "host"), std::move(host_output)),
       sensor_("sensor", clk_, input, aer_requests_, progress),
-      dvs_sm_("dvs_state_machine", clk_, cfg.aer, aer_requests_, dvs_fifo_),
-      mux_("multiplexer", clk_, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()), dvs_fifo_,
-           edflow_ ? edflow_->input() : *bypass_, tokens_),
+      controller_("davis_controller", clk_, cfg.aer, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()),
+                  aer_requests_, edflow_ ? edflow_->input() : *bypass_, tokens_),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
-  aer_requests_.bind(sensor_.local(), dvs_sm_.local());
-  dvs_fifo_.bind(dvs_sm_.local(), mux_.local());
+  sim::Pe& mux = controller_.multiplexer();
+  aer_requests_.bind(sensor_.local(), controller_.dvs_state_machine().local());
   if (edflow_) {
-    edflow_->input().set_writer(mux_.local());
+    edflow_->input().set_writer(mux.local());
     edflow_->output().set_reader(packer_.local());
   } else {
-    bypass_->bind(mux_.local(), packer_.local());
+    bypass_->bind(mux.local(), packer_.local());
   }
   usb_fifo_.bind(packer_.local(), usb_.local());
 }
@@ -85,10 +82,10 @@ void Davis346Zynq::enable_playback(sim::LocalClock& ps) {
   generator_ = std::make_unique<EventsGeneratorViaFile>("events_generator", clk_, *generator_input_,
                                                         *playback_fifo_);
   generator_input_->bind(ps, generator_->local());
-  playback_fifo_->bind(generator_->local(), mux_.local());
+  playback_fifo_->bind(generator_->local(), multiplexer().local());
   pl_regs_.generator_input = generator_input_.get();
-  mux_.attach_playback(*playback_fifo_, pl_regs_.play_source);
-  pl_regs_.play_source.bind_reader(mux_.local());
+  multiplexer().attach_playback(*playback_fifo_, pl_regs_.play_source);
+  pl_regs_.play_source.bind_reader(multiplexer().local());
 }
 
 void Davis346Zynq::end_playback(sim::Tick t) {
@@ -118,10 +115,11 @@ std::vector<Finding> Davis346Zynq::findings() const {
 std::vector<sim::Drop> Davis346Zynq::drops() const {
   std::vector<sim::Drop> d = {
       {sensor_.name(), "aer_backlog_full", sensor_.dropped_backlog_full(), sensor_.first_drop()},
-      {dvs_sm_.name(), "dvs_fifo_full", dvs_sm_.dropped_fifo_full(), dvs_sm_.first_drop()},
+      {controller_.dvs_state_machine().name(), "dvs_fifo_full",
+       controller_.dvs_state_machine().dropped_fifo_full(), controller_.dvs_state_machine().first_drop()},
       {packer_.name(), "usb_fifo_full (words)", packer_.words_dropped(), packer_.first_drop()}};
   if (edflow_)
-    d.push_back({"top.edflow.abmof_dvs_interface", "flow_skipped_half_full", edflow_->skipped(),
+    d.push_back({edflow_->skip_place(), "flow_skipped_half_full", edflow_->skipped(),
                  edflow_->first_skip()});
   return d;
 }

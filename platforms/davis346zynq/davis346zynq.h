@@ -13,15 +13,14 @@
 #include "common/finding.h"
 #include "io/event_stream.h"
 #include "models/bus/usb_bulk_link.h"
-#include "platforms/davis346zynq/dvs_state_machine.h"
-#include "platforms/davis346zynq/edflow_ip.h"
-#include "platforms/davis346zynq/events_generator.h"
-#include "platforms/davis346zynq/host_sink.h"
-#include "platforms/davis346zynq/multiplexer_state_machine.h"
-#include "platforms/davis346zynq/output_packer.h"
-#include "platforms/davis346zynq/pl_registers.h"
+#include "platforms/davis346zynq/pl/davis_controller.h"
+#include "platforms/davis346zynq/edflow/edflow_ip.h"
+#include "platforms/davis346zynq/pl/events_generator.h"
+#include "platforms/davis346zynq/host/host_sink.h"
+#include "platforms/davis346zynq/pl/output_packer.h"
+#include "platforms/davis346zynq/pl/pl_registers.h"
 #include "platforms/davis346zynq/camera_config.h"
-#include "platforms/davis346zynq/sensor_replay.h"
+#include "platforms/davis346zynq/sensor/sensor_replay.h"
 #include "sim/report.h"
 
 namespace edflow::davis {
@@ -38,7 +37,8 @@ class Davis346Zynq : public sc_core::sc_module {
   HostSink& host() { return host_; }
   OutputPacker& packer() { return packer_; }
   EdflowIp* edflow() { return edflow_ ? &*edflow_ : nullptr; }
-  MultiplexerStateMachine& multiplexer() { return mux_; }
+  MultiplexerStateMachine& multiplexer() { return controller_.multiplexer(); }
+  DavisController& davis_controller() { return controller_; }
   const PlatformConfig& config() const { return cfg_; }
   // The registers of the PL blocks around the IPs (play and display mode...).
   PlControlRegisters& pl_registers() { return pl_regs_; }
@@ -63,14 +63,12 @@ class Davis346Zynq : public sc_core::sc_module {
   // streams in between carry its handle (models/pe/token_pool.h).
   pe::TokenPool tokens_;
   sim::TimedFifo<DvsEvent> aer_requests_;
-  sim::TimedFifo<DvsEvent> dvs_fifo_;
   std::optional<EdflowIp> edflow_;
   std::optional<pe::TokenFifo> bypass_;  // without EDFLOW
   sim::TimedFifo<bus::UsbWord> usb_fifo_;
   HostSink host_;
   SensorReplay sensor_;
-  DvsStateMachine dvs_sm_;
-  MultiplexerStateMachine mux_;
+  DavisController controller_;
   OutputPacker packer_;
   bus::UsbBulkLink usb_;
   PlControlRegisters pl_regs_;

@@ -3,8 +3,8 @@
 // config write reaches the TimedRegister at its access time.
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/abmof_register_file.h"
-#include "platforms/davis346zynq/sfast_register_file.h"
+#include "platforms/davis346zynq/edflow/abmof_register_file.h"
+#include "platforms/davis346zynq/edflow/sfast_register_file.h"
 #include "platforms/davis346zynq/timed_register_binding.h"
 #include "tests/support/isolated.h"
 

@@ -15,8 +15,8 @@
 #include <chrono>
 #include <thread>
 
-#include "platforms/davis346zynq/ps_bridge.h"
-#include "platforms/davis346zynq/ps_subsystem.h"
+#include "platforms/davis346zynq/ps/ps_bridge.h"
+#include "platforms/davis346zynq/ps/ps_subsystem.h"
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"

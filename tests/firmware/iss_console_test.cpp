@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/ps_iss.h"
+#include "platforms/davis346zynq/ps/ps_iss.h"
 #include "tests/firmware/camera_run.h"
 
 using namespace edflow;

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/ps_iss.h"
+#include "platforms/davis346zynq/ps/ps_iss.h"
 #include "sim/interrupt.h"
 #include "tests/firmware/arm_image.h"
 #include "tests/firmware/camera_run.h"

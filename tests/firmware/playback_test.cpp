@@ -10,7 +10,7 @@
 
 #include "common/event.h"
 #include "io/event_stream.h"
-#include "platforms/davis346zynq/generator_word.h"
+#include "platforms/davis346zynq/pl/generator_word.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "tests/firmware/camera_run.h"
 #include "tests/support/isolated.h"

@@ -7,8 +7,8 @@
 // the PL's counters.
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/ps_console_script.h"
-#include "platforms/davis346zynq/ps_subsystem.h"
+#include "platforms/davis346zynq/ps/ps_console_script.h"
+#include "platforms/davis346zynq/ps/ps_subsystem.h"
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"

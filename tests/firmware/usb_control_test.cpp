@@ -10,8 +10,8 @@
 #include "common/event.h"
 #include "io/event_stream.h"
 #include "platforms/davis346zynq/run_platform.h"
-#include "platforms/davis346zynq/usb_control_endpoint.h"
-#include "platforms/davis346zynq/usb_control_script.h"
+#include "platforms/davis346zynq/pl/usb_control_endpoint.h"
+#include "platforms/davis346zynq/host/usb_control_script.h"
 #include "tests/firmware/camera_run.h"
 
 using namespace edflow;

@@ -9,7 +9,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "platforms/davis346zynq/event_stream_to_frame.h"
+#include "platforms/davis346zynq/pl/event_stream_to_frame.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "tests/support/isolated.h"
 

@@ -32,7 +32,7 @@ uint64_t dropped(const json& r, const std::string& reason) {
 TEST(AerLimits, DifferentRowsAbove5MepsAreDroppedAtTheSensorInterface) {
   const json r = run_edflow("--generate rows:rate_meps=8,events=100000 --set edflow.enabled=false");
   ASSERT_FALSE(r.is_discarded());
-  EXPECT_DOUBLE_EQ(r["pes"]["top.dvs_state_machine"]["ii_cycles"]["min"].get<double>(), 20.0);
+  EXPECT_DOUBLE_EQ(r["pes"]["top.davis_controller.dvs_state_machine"]["ii_cycles"]["min"].get<double>(), 20.0);
   // 20 cycles per event at 100 MHz carry 5 Meps: of 8 Meps, about 3/8 are lost.
   const double lost = static_cast<double>(dropped(r, "aer_backlog_full")) / 100000;
   EXPECT_NEAR(lost, 3.0 / 8.0, 0.03);
@@ -45,7 +45,7 @@ TEST(AerLimits, TheSameRateOnOneRowPassesWhole) {
   EXPECT_EQ(dropped(r, "aer_backlog_full"), 0u);
   EXPECT_EQ(dropped(r, "dvs_fifo_full"), 0u);
   EXPECT_EQ(r["output"]["host"]["events"].get<uint64_t>(), 100000u);
-  EXPECT_DOUBLE_EQ(r["pes"]["top.dvs_state_machine"]["ii_cycles"]["min"].get<double>(), 5.0);
+  EXPECT_DOUBLE_EQ(r["pes"]["top.davis_controller.dvs_state_machine"]["ii_cycles"]["min"].get<double>(), 5.0);
 }
 
 TEST(UsbLimits, ASlowLinkBacksUpIntoTheDvsFifoWhereEventsAreDropped) {
@@ -54,7 +54,7 @@ TEST(UsbLimits, ASlowLinkBacksUpIntoTheDvsFifoWhereEventsAreDropped) {
   // The USB FIFO sits at its programmable full level, the IPs' FIFOs fill,
   // and the DVS state machine skips what finds its FIFO full.
   EXPECT_GE(r["fifos"]["top.usb_fifo"]["occupancy"]["max"].get<int>(), 10001);
-  EXPECT_GE(r["fifos"]["top.dvs_fifo"]["occupancy"]["max"].get<int>(), 2048 - 18);
+  EXPECT_GE(r["fifos"]["top.davis_controller.dvs_fifo"]["occupancy"]["max"].get<int>(), 2048 - 18);
   EXPECT_GT(dropped(r, "dvs_fifo_full"), 10000u);
   EXPECT_EQ(r["output"]["host"]["events"].get<uint64_t>() + dropped(r, "dvs_fifo_full"), 100000u);
 }

@@ -12,7 +12,7 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/dvs_state_machine.h"
+#include "platforms/davis346zynq/pl/dvs_state_machine.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "tests/firmware/camera_run.h"
 
@@ -44,7 +44,7 @@ uint64_t expect_same_both_ways(const std::string& name, const std::function<void
   }
   const json patch = json::diff(b, a);
   EXPECT_TRUE(patch.empty()) << name << ": " << patch.dump().substr(0, 2000);
-  return fast["report"]["stats"]["top.dvs_state_machine"]["dropped_fifo_full"]["value"].get<uint64_t>();
+  return fast["report"]["stats"]["top.davis_controller.dvs_state_machine"]["dropped_fifo_full"]["value"].get<uint64_t>();
 }
 
 // A synthetic stream run both ways; the DVS FIFO must drop events there.

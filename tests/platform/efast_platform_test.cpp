@@ -18,7 +18,7 @@
 
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
-#include "platforms/davis346zynq/stream_generator.h"
+#include "platforms/davis346zynq/sensor/stream_generator.h"
 #include "reference/efast.h"
 #include "tests/support/run_tool.h"
 
@@ -83,7 +83,7 @@ void expect_same_corners(const TimedRun& timed, const std::vector<int>& untimed)
   EXPECT_EQ(differ, 0u);
   EXPECT_GT(corners, 0u) << "a stream without corners would check nothing";
   EXPECT_EQ(timed.report["output"]["efast"]["corners"].get<uint64_t>(), corners);
-  EXPECT_EQ(timed.report["stats"]["top.edflow.efast_output_combine"]["corners"]["value"].get<uint64_t>(),
+  EXPECT_EQ(timed.report["stats"]["top.edflow.efast.output_combine"]["corners"]["value"].get<uint64_t>(),
             corners);
 }
 
@@ -128,14 +128,14 @@ TEST(EfastPlatform, CostsOneHundredOrTwoHundredNanosecondsPerEvent) {
   // rwSAE and sortedIdx set the pace: 10 cycles for an event whose inner
   // circle holds no streak, 19 for one tested on both circles, 2 at the border.
   // On average (border events are 1 % of demo01) inside the thesis's range.
-  for (const char* pe : {"efast_rw_sae", "efast_sorted_idx"}) {
+  for (const char* pe : {"efast.rw_sae", "efast.sorted_idx"}) {
     const double ns = ns_per_event(r, pe);
     EXPECT_GE(ns, 100.0) << pe;
     EXPECT_LE(ns, 200.0) << pe;
   }
-  for (const char* pe : {"efast_check_idx", "efast_output_combine"})
-    EXPECT_LT(ns_per_event(r, pe), ns_per_event(r, "efast_rw_sae")) << pe;
-  const auto& cycles = r["stats"]["top.edflow.efast_rw_sae"]["event_cycles"];
+  for (const char* pe : {"efast.check_idx", "efast.output_combine"})
+    EXPECT_LT(ns_per_event(r, pe), ns_per_event(r, "efast.rw_sae")) << pe;
+  const auto& cycles = r["stats"]["top.edflow.efast.rw_sae"]["event_cycles"];
   uint64_t inner_only = 0, both = 0;
   for (auto& [value, count] : cycles["histogram"].get<std::vector<std::pair<double, uint64_t>>>()) {
     EXPECT_TRUE(value == 2 || value == 10 || value == 19) << value << " cycles";
@@ -144,10 +144,10 @@ TEST(EfastPlatform, CostsOneHundredOrTwoHundredNanosecondsPerEvent) {
   }
   EXPECT_GT(inner_only, 0u);
   EXPECT_GT(both, 0u);
-  EXPECT_EQ(both, r["stats"]["top.edflow.efast_rw_sae"]["outer_passes"]["value"].get<uint64_t>());
+  EXPECT_EQ(both, r["stats"]["top.edflow.efast.rw_sae"]["outer_passes"]["value"].get<uint64_t>());
   // The whole camera moves no faster than its corner PE allows.
   const double events = r["run"]["events_in"].get<double>();
-  EXPECT_GE(r["run"]["simulated_time_s"].get<double>() * 1e9 / events, ns_per_event(r, "efast_rw_sae"));
+  EXPECT_GE(r["run"]["simulated_time_s"].get<double>() * 1e9 / events, ns_per_event(r, "efast.rw_sae"));
   // Its memory is in the report: 2 RAMs of 4086 x 1024 bits.
   EXPECT_EQ(r["output"]["efast"]["sae"]["words_per_ram"].get<int>(), 4086);
   EXPECT_EQ(r["output"]["efast"]["sae"]["bram18k"].get<int>(), 512);
@@ -162,8 +162,8 @@ TEST(EfastPlatform, SfastStaysTheDefaultAndEfastIsAListedChoice) {
   const json r = edflow::test::run_edflow("--generate random:rate_meps=1,events=2000");
   ASSERT_FALSE(r.is_discarded());
   EXPECT_EQ(r["config"]["edflow.corner_detector"]["value"], "sfast");
-  EXPECT_TRUE(r["stats"].contains("top.edflow.sfast_rw_sae"));
-  EXPECT_FALSE(r["stats"].contains("top.edflow.efast_rw_sae"));
+  EXPECT_TRUE(r["stats"].contains("top.edflow.sfast.rw_sae"));
+  EXPECT_FALSE(r["stats"].contains("top.edflow.efast.rw_sae"));
   EXPECT_FALSE(r["output"].contains("efast"));
 }
 

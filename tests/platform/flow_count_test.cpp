@@ -63,9 +63,9 @@ TEST(FlowCount, ReportedVectorsAreTheRowsValidVectors) {
     std::ifstream f(report);
     const json r = json::parse(f);
     const uint64_t reported =
-        r["stats"]["top.edflow.abmof_density_check_and_feedback"]["valid_vectors"]["value"].get<uint64_t>();
+        r["stats"]["top.edflow.abmof.density_check_and_feedback"]["valid_vectors"]["value"].get<uint64_t>();
     const uint64_t rotations =
-        r["stats"]["top.edflow.abmof_density_check_and_feedback"]["rotation_words"]["value"].get<uint64_t>();
+        r["stats"]["top.edflow.abmof.density_check_and_feedback"]["rotation_words"]["value"].get<uint64_t>();
     EXPECT_GT(rotations, 0u) << in;  // the case in question occurs only with rotations
     EXPECT_EQ(reported, valid_rows(rows)) << in;
     fs::remove(rows);

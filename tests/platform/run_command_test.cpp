@@ -60,7 +60,7 @@ TEST(RunCommand, SampleRecordingGivesReportFromModelActivity) {
   // Every event reaches the host at this low rate; the II of the DVS state
   // machine is the AER handshake cost (5, 8 or 20 cycles, or more when idle).
   EXPECT_EQ(j["output"]["host"]["events"], 6676);
-  const auto& sm = j["pes"]["top.dvs_state_machine"];
+  const auto& sm = j["pes"]["top.davis_controller.dvs_state_machine"];
   EXPECT_EQ(sm["items_in"], 6676);
   EXPECT_GE(sm["ii_cycles"]["min"].get<double>(), 5.0);
   EXPECT_GT(j["fifos"]["top.usb_fifo"]["occupancy"]["max"].get<int>(), 0);

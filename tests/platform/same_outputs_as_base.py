@@ -12,18 +12,44 @@ wall-clock figures. Exits 1 naming the first differing file or field.
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
 
 # Report fields that differ by design or by the machine's load.
-VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",)}
+VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",),
+            # by design: each level of the hierarchy has its bound (sim/report_service.cpp)
+            ("bottleneck", "by_module")}
 PARAMETER_FIELDS = {"config", "parameters", "registers", "variant"}
 
 
+# Instance names of the hierarchy that follows the block diagram (sim/block.h):
+# a base binary with flat PE names is compared under the nested names.
+_PE = r"(?<![/\w])"
+_END = r"(?!\w)"
+RENAMES = [
+    (re.compile(r"\btop\.(dvs_state_machine|dvs_fifo|multiplexer)\b"), r"top.davis_controller.\1"),
+    (re.compile(_PE + r"sfast_(pre_process_stream|rw_sae|streak_ranker|streak_detector|final_corner_checking|"
+                r"output_combine)" + _END), r"sfast.\1"),
+    (re.compile(_PE + r"efast_(rw_sae|sorted_idx|check_idx|output_combine)" + _END), r"efast.\1"),
+    (re.compile(_PE + r"abmof_(dvs_interface|slice_rotator|density_check_and_feedback)" + _END), r"abmof.\1"),
+    (re.compile(_PE + r"abmof_s([0-9])_(rw_slices|reorder_stream|col_sad|row_summer|find_stream_min|"
+                r"get_init_offset)" + _END), r"abmof.s\1.\2"),
+]
+
+
+def renamed(s):
+    for pattern, new in RENAMES:
+        s = pattern.sub(new, s)
+    return s
+
+
 def scrub(j, path=()):
+    if isinstance(j, str):
+        return renamed(j)
     if isinstance(j, dict):
-        return {k: scrub(v, path + (k,)) for k, v in j.items()
+        return {renamed(k): scrub(v, path + (k,)) for k, v in j.items()
                 if not (len(path) == 0 and k in PARAMETER_FIELDS) and (path[-1:] + (k,)) not in VOLATILE
                 and k != "wall_s"}
     if isinstance(j, list):

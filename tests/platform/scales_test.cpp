@@ -91,10 +91,10 @@ void expect_timed_equals_untimed(const std::string& sets) {
     // The matching PEs of scale s exist only for s < n.
     for (int s = 0; s < 3; ++s)
       for (const char* pe : {"rw_slices", "col_sad", "row_summer", "find_stream_min"})
-        EXPECT_EQ(r.report["pes"].contains(fmt::format("top.edflow.abmof_s{}_{}", s, pe)), s < n)
+        EXPECT_EQ(r.report["pes"].contains(fmt::format("top.edflow.abmof.s{}.{}", s, pe)), s < n)
             << "scale " << s << " " << pe;
     for (int s = 1; s < 3; ++s)
-      EXPECT_EQ(r.report["pes"].contains(fmt::format("top.edflow.abmof_s{}_get_init_offset", s)), s < n);
+      EXPECT_EQ(r.report["pes"].contains(fmt::format("top.edflow.abmof.s{}.get_init_offset", s)), s < n);
     const size_t valid = valid_rows(r.timed);
     std::printf("abmof.scales=%d%s: %zu valid vectors of %zu events\n", n, sets.c_str(), valid,
                 r.timed.size() - 1);

@@ -19,7 +19,7 @@ namespace {
 
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
-const std::string kReorder1 = "top.edflow.abmof_s1_reorder_stream";
+const std::string kReorder1 = "top.edflow.abmof.s1.reorder_stream";
 
 std::string output_of(const std::string& cmd) {
   std::string out;
@@ -56,10 +56,10 @@ TEST(Service, Demo01NamesReorderStreamScale1AsTheIpsBound) {
   // last after the 100 (the latency to the first is all the old report had).
   EXPECT_LE(pe["latency_cycles"]["p99"].get<double>(), 3.0);
   EXPECT_EQ(pe["latency_stream_end_cycles"]["count"],
-            r["stats"]["top.edflow.abmof_dvs_interface"]["selected"]["value"]);  // matched ones, rotations too
+            r["stats"]["top.edflow.abmof.dvs_interface"]["selected"]["value"]);  // matched ones, rotations too
   EXPECT_GE(pe["latency_stream_end_cycles"]["min"].get<double>(), 100.0);
   // ColSad at scale 1: 91 iterations + 4 (HLS 95) per matched event.
-  EXPECT_DOUBLE_EQ(r["pes"]["top.edflow.abmof_s1_col_sad"]["service_cycles"]["by_kind"]["matched"]["mean"].get<double>(),
+  EXPECT_DOUBLE_EQ(r["pes"]["top.edflow.abmof.s1.col_sad"]["service_cycles"]["by_kind"]["matched"]["mean"].get<double>(),
                    95.0);
   // The column streams are full at times (1-2 %); the offsets never.
   const auto& full = r["fifos"]["top.edflow.abmof.s1.columns"]["first_full"];
@@ -68,7 +68,7 @@ TEST(Service, Demo01NamesReorderStreamScale1AsTheIpsBound) {
   EXPECT_GE(full["write_index"].get<uint64_t>(), 1u);
   EXPECT_TRUE(r["fifos"]["top.edflow.abmof.s1.offset"]["first_full"].is_null());
   // A PE outside the stages: its II is its cost.
-  EXPECT_EQ(r["pes"]["top.dvs_state_machine"]["service_cycles"]["source"], "ii");
+  EXPECT_EQ(r["pes"]["top.davis_controller.dvs_state_machine"]["service_cycles"]["source"], "ii");
 }
 
 TEST(Service, TheSummaryNamesTheBoundAndBothStalls) {
@@ -94,7 +94,7 @@ TEST(Service, FirstDropIsReportedWithItsEvent) {
       EXPECT_TRUE(d["first"].is_null()) << d;
       continue;
     }
-    seen = seen || d["place"] == "top.dvs_state_machine";
+    seen = seen || d["place"] == "top.davis_controller.dvs_state_machine";
     EXPECT_GE(d["first"]["t_us"].get<double>(), 0.0) << d;
     EXPECT_LT(d["first"]["event_index"].get<uint64_t>(), r["run"]["events_in"].get<uint64_t>()) << d;
   }

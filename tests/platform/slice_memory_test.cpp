@@ -35,7 +35,7 @@ uint64_t work_cycles(const json& r, const std::string& name) {
   return static_cast<uint64_t>(pe(r, name)["work_time"]["value"].get<double>() / period_ps + 0.5);
 }
 
-std::string rw(int s) { return "abmof_s" + std::to_string(s) + "_rw_slices"; }
+std::string rw(int s) { return "abmof.s" + std::to_string(s) + ".rw_slices"; }
 
 // Runs with --rows and returns the per-event output rows (SFAST flag, ABMOF word).
 json run_rows(const std::string& args, std::string* rows) {
@@ -118,7 +118,7 @@ TEST(SliceMemory, BackgroundClearCountsEarlyRotations) {
   const json r = edflow::test::run_edflow("--input " + kDemo + kFrequent +
                                           " --set abmof.slice_clear=background");
   ASSERT_FALSE(r.is_discarded());
-  const uint64_t rotations = value(r, "abmof_slice_rotator", "rotations");
+  const uint64_t rotations = value(r, "abmof.slice_rotator", "rotations");
   ASSERT_GT(rotations, 10u);
   EXPECT_GT(value(r, rw(0), "early_rotations"), 0u);
   EXPECT_GT(value(r, rw(0), "dirty_words"), 0u);
@@ -142,8 +142,8 @@ TEST(SliceMemory, BackgroundClearStallsEarlyRotations) {
   EXPECT_EQ(value(stall, rw(0), "early_rotations"), 0u);
   EXPECT_GT(value(stall, rw(0), "rotation_stall_cycles"), 0u);
   // The stall shows as back-pressure on SliceRotator.
-  EXPECT_GT(value(stall, "abmof_slice_rotator", "backpressure_time"),
-            value(full, "abmof_slice_rotator", "backpressure_time"));
+  EXPECT_GT(value(stall, "abmof.slice_rotator", "backpressure_time"),
+            value(full, "abmof.slice_rotator", "backpressure_time"));
   // Waiting for the clear, every slice is clean when written: every event's
   // output is that of the ideal full clear, only later.
   ASSERT_GT(stall_rows.size(), 1000u);
@@ -155,7 +155,7 @@ TEST(SliceMemory, BackgroundClearKeepsUpWithInfrequentRotations) {
   const json r = run_rows("--input " + kDemo + " --set abmof.slice_clear=background", &rows);
   const json full = run_rows("--input " + kDemo + " --set abmof.clear=Full", &full_rows);
   ASSERT_FALSE(r.is_discarded());
-  ASSERT_GT(value(r, "abmof_slice_rotator", "rotations"), 1u);
+  ASSERT_GT(value(r, "abmof.slice_rotator", "rotations"), 1u);
   for (int s = 0; s < 3; ++s) {
     EXPECT_EQ(value(r, rw(s), "early_rotations"), 0u);
     EXPECT_EQ(value(r, rw(s), "port_wait_cycles"), 0u);  // no access lands on a slice being cleared

@@ -11,7 +11,7 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/stream_generator.h"
+#include "platforms/davis346zynq/sensor/stream_generator.h"
 
 using namespace edflow;
 using davis::StreamGenerator;

@@ -36,7 +36,7 @@ double work_cycles(const json& r, const std::string& pe) {
 
 double us_per_event(const json& r) {
   return r["run"]["simulated_time_s"].get<double>() * 1e6 /
-         r["stats"]["top.edflow.abmof_density_check_and_feedback"]["items_in"]["value"].get<double>();
+         r["stats"]["top.edflow.abmof.density_check_and_feedback"]["items_in"]["value"].get<double>();
 }
 
 }  // namespace
@@ -47,10 +47,10 @@ TEST(TimingGrid, ColSadAndRowSummerFollowBlockAndNpc) {
       const json r = run(fmt::format("--set match.block_fine={} --set match.npc_fine={}", b, npc));
       ASSERT_FALSE(r.is_discarded());
       const double want = 7.0 * std::ceil(static_cast<double>(b) / npc);
-      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_col_sad"), want) << "b " << b << " npc " << npc;
-      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_row_summer"), want) << "b " << b << " npc " << npc;
-      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_find_stream_min"), 7.0);
-      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof_s0_rw_slices"), b + 6.0 + 6.0);  // b + 2r columns + overhead
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof.s0.col_sad"), want) << "b " << b << " npc " << npc;
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof.s0.row_summer"), want) << "b " << b << " npc " << npc;
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof.s0.find_stream_min"), 7.0);
+      EXPECT_DOUBLE_EQ(work_cycles(r, "abmof.s0.rw_slices"), b + 6.0 + 6.0);  // b + 2r columns + overhead
     }
 }
 
@@ -67,7 +67,7 @@ TEST(TimingGrid, TheSlowestPeSetsTheFlowRate) {
 TEST(TimingGrid, TimeScalesWithTheClock) {
   const json a = run("--set match.npc_fine=2 --set clock_mhz=100");
   const json b = run("--set match.npc_fine=2 --set clock_mhz=200");
-  EXPECT_DOUBLE_EQ(work_cycles(a, "abmof_s0_col_sad"), work_cycles(b, "abmof_s0_col_sad"));
+  EXPECT_DOUBLE_EQ(work_cycles(a, "abmof.s0.col_sad"), work_cycles(b, "abmof.s0.col_sad"));
   EXPECT_NEAR(us_per_event(a) / us_per_event(b), 2.0, 0.05);
 }
 
@@ -88,7 +88,7 @@ TEST(TimingGrid, TheSlowestPeOfTheScalesPresentSetsTheFlowRate) {
     ASSERT_FALSE(r.is_discarded());
     EXPECT_NEAR(us_per_event(r) * 100, bottleneck[n - 1], 0.5);  // 100 MHz
     for (int s = 0; s < 3; ++s) {
-      const std::string pe = fmt::format("abmof_s{}_col_sad", s);
+      const std::string pe = fmt::format("abmof.s{}.col_sad", s);
       ASSERT_EQ(r["stats"].contains("top.edflow." + pe), s < n) << pe;
       if (s < n) {
         EXPECT_DOUBLE_EQ(work_cycles(r, pe), colsad[s]) << pe;

@@ -146,7 +146,7 @@ TEST(Traces, TimelineVcdAndDotOfAWindow) {
   }
   bool matched_slice = false;
   for (const auto& e : j["traceEvents"])
-    if (e["ph"] == "X" && e["name"] == "matched" && tracks[e["tid"].get<int>()] == "top.edflow.abmof_s1_reorder_stream")
+    if (e["ph"] == "X" && e["name"] == "matched" && tracks[e["tid"].get<int>()] == "top.edflow.abmof.s1.reorder_stream")
       matched_slice = matched_slice || e["dur"].get<double>() >= 1.0;  // 100 cycles: 1 us
   EXPECT_TRUE(matched_slice);
   EXPECT_TRUE(counters.count("top.edflow.abmof.s1.columns"));
@@ -154,10 +154,10 @@ TEST(Traces, TimelineVcdAndDotOfAWindow) {
   std::set<std::string> names;
   for (auto& [id, v] : vars) names.insert(v.first);
   EXPECT_TRUE(names.count("top.edflow.abmof.s1.columns.level"));
-  EXPECT_TRUE(names.count("top.edflow.abmof_s1_reorder_stream.state"));
+  EXPECT_TRUE(names.count("top.edflow.abmof.s1.reorder_stream.state"));
   const std::string g = text_of(dot);
   EXPECT_EQ(g.rfind("digraph", 0), 0u);
-  EXPECT_NE(g.find("\"top.edflow.abmof_s1_col_sad\" -> \"top.edflow.abmof_s1_row_summer\""), std::string::npos) << g;
+  EXPECT_NE(g.find("\"top.edflow.abmof.s1.col_sad\" -> \"top.edflow.abmof.s1.row_summer\""), std::string::npos) << g;
   for (auto& p : {tl, vcd, dot}) fs::remove(p);
 }
 
@@ -165,7 +165,7 @@ TEST(Traces, RotationsDropsAndSelectedSignals) {
   const auto tl = tmp("r.json"), vcd = tmp("r.vcd");
   ASSERT_EQ(run("--input " + kSample + " --time-scale 1000 --set aer.sensor_backlog=1048576"
                 " --set aer.dvs_fifo_depth=20 --timeline " + tl.string() + " --vcd " + vcd.string() +
-                " --vcd-signals '*.level' --vcd-signals 'top.dvs_state_machine.*' --trace-from-us 1200 --trace-to-us 1300"),
+                " --vcd-signals '*.level' --vcd-signals 'top.davis_controller.dvs_state_machine.*' --trace-from-us 1200 --trace-to-us 1300"),
             0);
   const json j = check_timeline(tl, 1200, 1300);  // a rotation at 1254 us, drops from 1248 us
   std::set<std::string> instants;
@@ -174,7 +174,7 @@ TEST(Traces, RotationsDropsAndSelectedSignals) {
   EXPECT_TRUE(instants.count("rotation"));
   EXPECT_TRUE(instants.count("dvs_fifo_full"));
   for (auto& [id, v] : check_vcd(vcd))
-    EXPECT_TRUE(v.first.ends_with(".level") || v.first.rfind("top.dvs_state_machine.", 0) == 0) << v.first;
+    EXPECT_TRUE(v.first.ends_with(".level") || v.first.rfind("top.davis_controller.dvs_state_machine.", 0) == 0) << v.first;
   fs::remove(tl);
   fs::remove(vcd);
 }

@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/usb_word_format.h"
+#include "platforms/davis346zynq/pl/usb_word_format.h"
 #include "tests/support/run_tool.h"
 
 using namespace edflow;

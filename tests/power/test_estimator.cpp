@@ -122,15 +122,15 @@ TEST(Estimator, PowerMovesWithTheDesignAsTheFormulasSay) {
 TEST(Estimator, ReadsTheStatsSectionOfAReport) {
   // Names as the platform registers them (platforms/davis346zynq).
   nlohmann::json stats = {
-      {"top.edflow.abmof_s0_rw_slices", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
-      {"top.edflow.abmof_s2_rw_slices", {{"words_read", {{"value", 10}}}}},
-      {"top.edflow.abmof_s1_col_sad", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
-      {"top.edflow.sfast_rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
+      {"top.edflow.abmof.s0.rw_slices", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
+      {"top.edflow.abmof.s2.rw_slices", {{"words_read", {{"value", 10}}}}},
+      {"top.edflow.abmof.s1.col_sad", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
+      {"top.edflow.sfast.rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
       {"top.edflow.abmof.s0.columns", {{"pushes", {{"value", 31}}}, {"pops", {{"value", 31}}}}},
       {"top.usb", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
-      {"top.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.davis_controller.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
       {"top.edflow.ip_input", {{"pushes", {{"value", 7}}}, {"pops", {{"value", 7}}}}},
-      {"top.dvs_state_machine", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
+      {"top.davis_controller.dvs_state_machine", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
       {"top.host", {{"packets", {{"value", 4}}}}}};
   const auto a = activity_from_stats(stats, 1e-3, SliceAccessWidth{});
   EXPECT_EQ(a.count("abmof.rw_slices", Action::BramRead), 10 * 64 + 10 * 8);
@@ -167,7 +167,7 @@ TEST(Estimator, TimeSeriesUsesWindowDeltas) {
 TEST(ReportSection, UsesTheRunConfigurationAndStats) {
   const nlohmann::json stats = {
       {"top.sensor", {{"items_in", {{"value", 1000}}}}},
-      {"top.edflow.abmof_s0_rw_slices", {{"words_read", {{"value", 1000}}}}}};
+      {"top.edflow.abmof.s0.rw_slices", {{"words_read", {{"value", 1000}}}}}};
   const nlohmann::json config = {{"match.npc_fine", {{"value", 2}}},
                                  {"abmof.sensor_width", {{"value", 640}}},
                                  {"abmof.sensor_height", {{"value", 480}}},
@@ -209,8 +209,8 @@ TEST(Estimator, TimedRunWindowsHoldTheirOwnActions) {
   edflow::sim::WindowedStats w;
   w.length = 1'000'000'000;  // 1 ms
   w.max_windows = 100;
-  w.groups = {{"top.edflow.abmof_s0_rw_slices", {{"words_read", {{0, 10}, {2, 5}, {3, 1}}}}},
-              {"top.dvs_fifo", {{"pushes", {{1, 4}}}, {"pops", {{1, 3}, {2, 1}}}}},
+  w.groups = {{"top.edflow.abmof.s0.rw_slices", {{"words_read", {{0, 10}, {2, 5}, {3, 1}}}}},
+              {"top.davis_controller.dvs_fifo", {{"pushes", {{1, 4}}}, {"pops", {{1, 3}, {2, 1}}}}},
               {"top.sensor", {{"items_in", {{0, 2}, {1, 2}}}}}};
   const auto series = run_power_timeline(w, 3e-3, nlohmann::json::object(), "xc7z100-1");
   ASSERT_EQ(series.windows().size(), 3u);

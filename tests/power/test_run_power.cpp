@@ -258,7 +258,7 @@ TEST(RunPower, ScalesChangeBramAndDspByTheirShare) {
     EXPECT_EQ(res["bram18k"].get<int64_t>(), bram[n - 1]);
     EXPECT_EQ(res["dsp"].get<int64_t>(), dsp[n - 1]);
     for (int s = 0; s < 3; ++s)
-      EXPECT_EQ(r["stats"].contains("top.edflow.abmof_s" + std::to_string(s) + "_rw_slices"), s < n);
+      EXPECT_EQ(r["stats"].contains("top.edflow.abmof.s" + std::to_string(s) + ".rw_slices"), s < n);
 
     const fs::path out = temp("resources.json");
     const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp resources --json" + set +

@@ -1,0 +1,19 @@
+#include "platforms/davis346zynq/pl/davis_controller.h"
+
+#include <string>
+
+namespace edflow::davis {
+
+DavisController::DavisController(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                                 const AerConfig& aer, size_t ip_throttle,
+                                 sim::TimedFifo<DvsEvent>& aer_requests,
+                                 pe::TokenFifo& to_ip, pe::TokenPool& tokens)
+    : sc_module(name),
+      dvs_fifo_(std::string(this->name()) + ".dvs_fifo", static_cast<size_t>(aer.dvs_fifo_depth.get()),
+                clk.period(), clk.period()),
+      dvs_sm_("dvs_state_machine", clk, aer, aer_requests, dvs_fifo_),
+      mux_("multiplexer", clk, ip_throttle, dvs_fifo_, to_ip, tokens) {
+  dvs_fifo_.bind(dvs_sm_.local(), mux_.local());
+}
+
+}  // namespace edflow::davis

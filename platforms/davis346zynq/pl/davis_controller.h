@@ -1,0 +1,31 @@
+// The DAVIS controller of the PL (thesis §5.3.3, Fig. 5.3/5.4): the DVS
+// state machine answering the sensor's AER handshake, the DVS FIFO it
+// fills, and the multiplexer state machine handing the events on to the
+// EDFLOW IP's input stream (or, without the IPs, to the output packer).
+#pragma once
+#include "models/pe/token_pool.h"
+#include "platforms/davis346zynq/platform_config.h"
+#include "platforms/davis346zynq/pl/dvs_state_machine.h"
+#include "platforms/davis346zynq/pl/multiplexer_state_machine.h"
+#include "sim/timed_fifo.h"
+
+namespace edflow::davis {
+
+class DavisController : public sc_core::sc_module {
+ public:
+  DavisController(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                  const AerConfig& aer, size_t ip_throttle, sim::TimedFifo<DvsEvent>& aer_requests,
+                  pe::TokenFifo& to_ip, pe::TokenPool& tokens);
+
+  DvsStateMachine& dvs_state_machine() { return dvs_sm_; }
+  const DvsStateMachine& dvs_state_machine() const { return dvs_sm_; }
+  MultiplexerStateMachine& multiplexer() { return mux_; }
+  sim::TimedFifo<DvsEvent>& dvs_fifo() { return dvs_fifo_; }
+
+ private:
+  sim::TimedFifo<DvsEvent> dvs_fifo_;
+  DvsStateMachine dvs_sm_;
+  MultiplexerStateMachine mux_;
+};
+
+}  // namespace edflow::davis

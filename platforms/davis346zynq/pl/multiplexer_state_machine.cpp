@@ -1,0 +1,46 @@
+#include "platforms/davis346zynq/pl/multiplexer_state_machine.h"
+
+
+namespace edflow::davis {
+
+MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& name,
+                                                 const sim::ClockDomain& clk, size_t throttle_level,
+                                                 sim::TimedFifo<DvsEvent>& dvs_fifo,
+                                                 pe::TokenFifo& ip_fifo, pe::TokenPool& tokens)
+    : Pe(name, clk),
+      throttle_level_(throttle_level),
+      in_(dvs_fifo),
+      out_(ip_fifo),
+      tokens_(tokens),
+      throttled_(stat_group().counter("throttled_time", "ps",
+                                      "time paused: IP input FIFO above its full level")),
+      live_(stat_group().counter("live_events", "events", "events passed from the DVS FIFO")),
+      playback_(stat_group().counter("playback_events", "events",
+                                     "events passed from the SD-card playback generator")),
+      clamped_(stat_group().counter("timestamps_clamped", "events",
+                                    "events older than the last one passed: given its timestamp")) {
+  SC_THREAD(run);
+}
+
+void MultiplexerStateMachine::attach_playback(sim::TimedFifo<PlaybackItem>& playback,
+                                              sim::TimedRegister<uint32_t>& mode) {
+  playback_in_ = &playback;
+  mode_ = &mode;
+}
+
+void MultiplexerStateMachine::run() {
+  if (playback_in_) return run_switch();
+  for (;;) {
+    throttled_ += pause_until_level_at_most(out_, throttle_level_);
+    auto e = accept(in_);
+    if (!e) break;
+    pe::TokenRef tok = tokens_.make();
+    tok->e = *e;
+    emit(out_, std::move(tok), 1);
+    ++live_;
+    retire(1);
+  }
+  finish(out_);
+}
+
+}  // namespace edflow::davis

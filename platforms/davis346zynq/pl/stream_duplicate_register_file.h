@@ -1,0 +1,14 @@
+// The AXI4-Lite slave of the stream duplicate (eventStreamDuplicate, 0x43C40000): the display mode, built from its table in register_map.cpp
+// and joined to the TimedRegisters the timed models use.
+#pragma once
+#include "models/bus/register_file.h"
+#include "platforms/davis346zynq/pl/pl_registers.h"
+
+namespace edflow::davis {
+
+class StreamDuplicateRegisterFile : public bus::RegisterFile {
+ public:
+  StreamDuplicateRegisterFile(const sc_core::sc_module_name& name, PlControlRegisters& regs, const sim::ClockDomain& clk);
+};
+
+}  // namespace edflow::davis

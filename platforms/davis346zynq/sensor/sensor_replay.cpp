@@ -1,0 +1,56 @@
+#include "platforms/davis346zynq/sensor/sensor_replay.h"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim/interrupt.h"
+#include "sim/trace_hub.h"
+
+namespace edflow::davis {
+
+SensorReplay::SensorReplay(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
+                           io::EventReader& reader, sim::TimedFifo<DvsEvent>& out,
+                           sim::Progress* progress)
+    : Pe(name, clk),
+      reader_(reader),
+      out_(out),
+      progress_(progress),
+      dropped_(stat_group().counter("dropped_backlog_full", "events",
+                                    "events lost at the sensor: AER backlog full")) {
+  SC_THREAD(run);
+}
+
+void SensorReplay::run() {
+  std::vector<Event> batch(4096);
+  try {
+    while (size_t n = reader_.read(batch)) {
+      for (size_t i = 0; i < n; ++i) {
+        const Event& e = batch[i];
+        // ps ticks hold 213 days; replayed streams start near t = 0.
+        if (e.t_us < 0 || e.t_us > int64_t{18'000'000'000'000})
+          throw std::runtime_error("event " + std::to_string(read_) + ": timestamp " +
+                                   std::to_string(e.t_us) + " us is outside the replayable range");
+        const sim::Tick t = static_cast<sim::Tick>(e.t_us) * sim::kPsPerUs;
+        start_item_at(t);
+        if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) {
+          ++dropped_;
+          first_drop_.note(accepted_at(), read_);
+          sim::trace_instant(name(), "aer_backlog_full", accepted_at(), read_);
+        }
+        ++read_;
+        retire(0);
+        if (progress_) progress_->update(read_, ready());
+      }
+      if (sim::interrupt_requested()) {
+        interrupted_ = true;
+        break;
+      }
+    }
+  } catch (...) {
+    error_ = std::current_exception();
+  }
+  finish(out_);
+}
+
+}  // namespace edflow::davis
