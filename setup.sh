@@ -5,6 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")"
 
 PACKAGES=(
+  chromium
   clang-14
   cmake
   flatbuffers-compiler
@@ -23,6 +24,7 @@ PACKAGES=(
   libopencv-core-dev
   libopencv-imgcodecs-dev
   libopencv-imgproc-dev
+  libopencv-videoio-dev
   python3-matplotlib
   libpng-dev
   libssl-dev
