@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/command.h"
+#include "apps/series_power.h"
 #include "apps/trace_options.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
@@ -48,14 +49,35 @@ std::optional<edflow::power::PowerTimeSeries> power_timeline(const RunOptions& o
                                                              std::string* error) {
   try {
     auto series = edflow::power::run_power_timeline(
-        r.windows, r.report["run"]["simulated_time_s"].get<double>(), r.report["config"],
-        o.power_profile);
+        edflow::app::coarser_windows(r.windows, window_ticks(o.power_window_us)),
+        r.report["run"]["simulated_time_s"].get<double>(), r.report["config"], o.power_profile);
     r.report["power"]["timeline"] = {{"path", o.power_timeline},
                                      {"window_us", o.power_window_us},
                                      {"windows", series.windows().size()}};
     return series;
   } catch (const std::invalid_argument& e) {
     *error = e.what();
+    return std::nullopt;
+  }
+}
+
+// Power per --series window (apps/series_power.h) into the report; the
+// series CSV gains it after the report is written. An error is kept as above.
+std::optional<edflow::power::PowerTimeSeries> series_power(const RunOptions& o, edflow::davis::RunResult& r,
+                                                           std::string* error) {
+  const auto& trace = o.req.trace;
+  const double window_us = static_cast<double>(trace.series_window) / edflow::sim::kPsPerUs;
+  try {
+    auto series = edflow::power::run_power_timeline(edflow::app::coarser_windows(r.windows, trace.series_window),
+                                                    r.report["run"]["simulated_time_s"].get<double>(),
+                                                    r.report["config"], o.power_profile);
+    r.report["power"]["series"] = edflow::app::series_power_json(
+        series, window_us, edflow::power::run_power_model(r.report["config"], o.power_profile).profile.calibration,
+        o.power_profile);
+    return series;
+  } catch (const std::invalid_argument& e) {
+    *error = fmt::format("--series with --power: {} (the series' windows are priced too; give a longer "
+                         "--series-window-us)", e.what());
     return std::nullopt;
   }
 }
@@ -163,10 +185,13 @@ std::function<int()> setup(CLI::App& sub) {
     o->req.tool_version = EDFLOW_VP_VERSION;
     if (!o->crop.empty()) o->req.replay.crop = edflow::io::parse_crop(o->crop);
     check_paths(*o);
-    if (!o->power_timeline.empty()) {
-      o->power = true;
-      o->req.stat_windows = {window_ticks(o->power_window_us), edflow::power::counters_read()};
-    }
+    if (!o->power_timeline.empty()) o->power = true;
+    // Power over time, per --power-timeline window and per --series window
+    // with --power: the counters bucketed at a length both are made of.
+    const edflow::sim::Tick power_window = o->power_timeline.empty() ? 0 : window_ticks(o->power_window_us);
+    const edflow::sim::Tick series_window = o->power && !o->req.trace.series.empty() ? o->req.trace.series_window : 0;
+    if (power_window || series_window)
+      o->req.stat_windows = {edflow::app::common_window(power_window, series_window), edflow::power::counters_read()};
     auto result = edflow::davis::run_platform(o->req);
     if (o->power) {
       auto& power = result.report["power"] = edflow::power::power_section(
@@ -179,6 +204,8 @@ std::function<int()> setup(CLI::App& sub) {
     std::string timeline_error;
     std::optional<edflow::power::PowerTimeSeries> timeline;
     if (!o->power_timeline.empty() && result.ok) timeline = power_timeline(*o, result, &timeline_error);
+    std::optional<edflow::power::PowerTimeSeries> series;
+    if (series_window && result.ok && timeline_error.empty()) series = series_power(*o, result, &timeline_error);
     if (!o->report.empty()) edflow::sim::write_report(o->report, result.report);
     if (!o->req.trace.dot.empty()) edflow::sim::write_dot(o->req.trace.dot, result.report);
     if (!o->quiet) std::cout << edflow::sim::human_summary(result.report);
@@ -190,6 +217,7 @@ std::function<int()> setup(CLI::App& sub) {
         std::cout << fmt::format("  power timeline: {} windows of {:g} us -> {}\n",
                                  timeline->windows().size(), o->power_window_us, o->power_timeline);
     }
+    if (series) edflow::app::add_power_to_series_csv(o->req.trace.series, *series, series_window / 1e6);
     if (!timeline_error.empty()) {  // the report is written: the run is not lost
       std::cerr << "edflow-vp: error: " << timeline_error << "\n";
       return 1;

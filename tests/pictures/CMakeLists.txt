@@ -3,6 +3,6 @@
 # chromium.
 find_library(EDFLOW_OPENCV_IMGCODECS opencv_imgcodecs REQUIRED)
 find_library(EDFLOW_OPENCV_VIDEOIO opencv_videoio REQUIRED)
-edflow_add_test(pictures_render_test SOURCES render_video_test.cpp event_view_test.cpp
+edflow_add_test(pictures_render_test SOURCES render_video_test.cpp event_view_test.cpp series_power_test.cpp
                 LIBS edflow_opencv ${EDFLOW_OPENCV_IMGCODECS} ${EDFLOW_OPENCV_VIDEOIO} nlohmann_json::nlohmann_json)
 add_dependencies(pictures_render_test edflow-vp)
