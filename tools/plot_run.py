@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Plots of one edflow-vp run, as PNG (Debian's python3-matplotlib).
 
-  tools/plot_run.py --report r.json [--series s.csv] [--vcd k.vcd] --out DIR
+  tools/plot_run.py --report r.json [--series s.csv] [--vcd k.vcd] [--power-timeline p.csv] --out DIR
+  tools/plot_run.py ... --html DIR     # the plots and the report's tables as DIR/index.html
 
 From the report: service-II histograms per PE (by kind of item) and latency
 CDFs through the reported quantiles (sensor to result; accept to the last
@@ -9,7 +10,10 @@ column of a streamed result). From
 --series (run --series): FIFO occupancy over time. From --vcd (run --vcd
 --vcd-signals '*threshold.value' --vcd-signals '*delta_ts.value'): the area
 threshold k, the feedback threshold and the slice duration over time (the
-status registers the PEs publish at each rotation).
+status registers the PEs publish at each rotation). Power over time and per
+module (tools/plot_power.py): from the report (run --series S --power, or
+--power) or a run --power-timeline CSV. --html: one self-contained page
+(tools/run_page.py).
 """
 import argparse
 import csv
@@ -21,6 +25,10 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_power import power_plots  # noqa: E402
+from run_page import write_page  # noqa: E402
 
 
 def short(name):
@@ -145,26 +153,41 @@ def k_and_slices(vcd, out):
     plt.close(fig)
 
 
+TITLES = {"fifo_occupancy.png": "FIFO occupancy over time", "service_ii.png": "Service II per PE",
+          "latency_cdf.png": "Latency CDF", "k_and_slice_duration.png": "k and slice duration over time",
+          "power_over_time.png": "Power over time", "power_per_module.png": "Power per module"}
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--report", required=True)
     ap.add_argument("--series")
     ap.add_argument("--vcd", help="a run's --vcd with '*threshold.value' '*delta_ts.value'")
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--power-timeline", help="a run's --power-timeline CSV (power over time without --series)")
+    ap.add_argument("--out", help="folder for the PNGs (default: the --html folder)")
+    ap.add_argument("--html", help="folder for index.html with the plots and the report's tables")
     a = ap.parse_args()
+    out = a.out or a.html
+    if not out:
+        sys.exit("plot_run.py: give --out DIR, --html DIR or both")
     try:
         with open(a.report) as f:
             report = json.load(f)
     except (OSError, ValueError) as e:
         sys.exit(f"plot_run.py: cannot read the report {a.report}: {e}")
-    os.makedirs(a.out, exist_ok=True)
-    service_histograms(report, a.out)
-    latency_cdfs(report, a.out)
+    os.makedirs(out, exist_ok=True)
+    service_histograms(report, out)
+    latency_cdfs(report, out)
     if a.series:
-        fifo_occupancy(a.series, report, a.out)
+        fifo_occupancy(a.series, report, out)
     if a.vcd:
-        k_and_slices(a.vcd, a.out)
-    print(f"plots -> {a.out}")
+        k_and_slices(a.vcd, out)
+    power_plots(report, a.power_timeline, out)
+    print(f"plots -> {out}")
+    if a.html:
+        os.makedirs(a.html, exist_ok=True)
+        plots = [(t, os.path.join(out, n)) for n, t in TITLES.items() if os.path.exists(os.path.join(out, n))]
+        print(f"page -> {write_page(report, plots, a.html)}")
 
 
 if __name__ == "__main__":
