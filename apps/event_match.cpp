@@ -36,6 +36,8 @@ ScaleView view_of(const EventMatch& m, const ref::AbmofAsBuilt& abmof, const ref
   v.block = blocks[si];
   // As AbmofAsBuilt's constructor sets the density check's limits.
   v.sad_limit = static_cast<int>(15.0 * v.block * v.block * cfg.match.sad_limit_fraction + 1e-9);
+  v.sensor_w = cfg.sensor_width >> s;
+  v.sensor_h = cfg.sensor_height >> s;
   v.x = m.event.x >> s;
   v.y = m.event.y >> s;
   v.init = m.result.init[si];

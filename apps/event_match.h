@@ -26,6 +26,7 @@ struct ScaleView {
   bool present = false;  // abmof.scales includes this scale
   int block = 0;         // b
   int x = 0, y = 0;      // the event in this scale's pixels
+  int sensor_w = 0, sensor_h = 0;  // the sensor in this scale's pixels (the density check's border)
   ref::InitOffset init;  // where SA is centred, relative to the event
   ref::ScaleMatch match; // best offset code and its SAD (code 0x3f: none)
   int sad_limit = 0;     // a minimum SAD at or above it is rejected

@@ -29,12 +29,12 @@ Crop crop_of(const ScaleView& v) {
   return {x0, y0, side, std::max(2, kPanel / side)};
 }
 
-// The crop of a slice, counts 0..15 as grey, outside the slice array dark blue.
-void draw_slice(cv::Mat& img, const cv::Mat& slice, const Crop& c, cv::Point o) {
+// The crop of a slice, counts 0..15 as grey, outside the sensor dark blue.
+void draw_slice(cv::Mat& img, const cv::Mat& slice, const ScaleView& v, const Crop& c, cv::Point o) {
   for (int y = 0; y < c.side; ++y)
     for (int x = 0; x < c.side; ++x) {
       const int sx = c.x0 + x, sy = c.y0 + y;
-      const bool in = sx >= 0 && sy >= 0 && sx < slice.cols && sy < slice.rows;
+      const bool in = sx >= 0 && sy >= 0 && sx < std::min(slice.cols, v.sensor_w) && sy < std::min(slice.rows, v.sensor_h);
       const cv::Scalar col = in ? cv::Scalar::all(std::min(255, 17 * slice.at<uint8_t>(sy, sx))) : cv::Scalar(80, 0, 0);
       cv::rectangle(img, {o.x + x * c.zoom, o.y + y * c.zoom}, {o.x + (x + 1) * c.zoom - 1, o.y + (y + 1) * c.zoom - 1},
                     col, cv::FILLED);
@@ -58,8 +58,8 @@ json draw_scale(cv::Mat& img, const EventMatch& m, int s, int top) {
   const cv::Point ref_o(kGap, top + 20), tag_o(2 * kGap + kPanel, top + 20);
   text(img, fmt::format("scale {}: slice t-1 (RB)", s), {ref_o.x, top + 14});
   text(img, fmt::format("scale {}: slice t-2, matched against (SA, TB)", s), {tag_o.x, top + 14});
-  draw_slice(img, v.reference, c, ref_o);
-  draw_slice(img, v.target, c, tag_o);
+  draw_slice(img, v.reference, v, c, ref_o);
+  draw_slice(img, v.target, v, c, tag_o);
   json j = {{"scale", s}, {"block", v.block}, {"event", {v.x, v.y}}, {"init", {v.init.dx, v.init.dy}},
             {"sad_limit", v.sad_limit}, {"inside", v.inside}, {"zoom", c.zoom}};
   j["rb"] = draw_box(img, v.rb, c, ref_o, kRbColour, 2);
@@ -88,6 +88,7 @@ json draw_scale(cv::Mat& img, const EventMatch& m, int s, int top) {
   text(img, "RB", {tx, ty + 140}, 0.45, kRbColour);
   text(img, "SA", {tx + 40, ty + 140}, 0.45, kSaColour);
   text(img, "TB (best)", {tx + 80, ty + 140}, 0.45, kTbColour);
+  text(img, "outside the sensor", {tx + 170, ty + 140}, 0.45, {200, 90, 90});
   return j;
 }
 
