@@ -70,7 +70,7 @@ def power_table(r):
     if not p:
         return "<p>No power section (run with --power).</p>"
     c = r["power"]["profile"].get("calibration", {})
-    rows = [(m, f"{v['idle_w']:.4f}", f"{v['activity_w']:.5f}", f"{v['dynamic_w']:.4f}") for m, v in p["modules"].items()]
+    rows = [(m, f"{v['idle_w']:.5f}", f"{v['activity_w']:.5f}", f"{v['dynamic_w']:.5f}") for m, v in p["modules"].items()]
     rows.append(("fixed (PS7, clocking, other PL)", "", "", f"{p['fixed_w']:.4f}"))
     rows.append(("total on-chip dynamic", "", f"{p['activity_w']:.5f}", f"{p['total_dynamic_w']:.4f}"))
     note = (f"<p>Profile {html.escape(p['profile'])}. Fitted factors (power/profiles, [calibration]): activity "
