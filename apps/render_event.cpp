@@ -57,8 +57,8 @@ int render_event(const RenderOptions& o) {
              base);
   if (row && !v.boxes["row"]["same_as_reference"].get<bool>()) {
     std::cerr << fmt::format("edflow-vp render: event {}: the run's row (word {}) differs from the reference's "
-                             "result (word {}): the run's parameters (--set, --variant, -c) must be given here "
-                             "too\n", o.event, row->word, m.result.word);
+                             "result (word {}): give the run's parameters (--set, --variant, -c) here too; register "
+                             "writes at run time (--script, --usb-control) the reference does not replay\n", o.event, row->word, m.result.word);
     return 1;
   }
   return 0;
