@@ -99,7 +99,7 @@ void VideoOutput::add(const cv::Mat& bgr) {
 
 void VideoOutput::commit() {
   if (!encoder_) throw output::OutputError(path_, "no frame to write");
-  if (!encoder_->close()) throw output::OutputError(path_, "the video encoder failed");
+  if (!encoder_->close()) throw output::OutputError(path_, "the encoded video does not hold every frame (a full disk?)");
   encoder_.reset();
   std::ifstream in(temp_, std::ios::binary);
   if (!in || fs::file_size(temp_) == 0) throw output::OutputError(path_, "the video encoder wrote nothing");

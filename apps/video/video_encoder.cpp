@@ -19,15 +19,24 @@ using edflow::app::VideoEncoder;
 
 class CvVideoEncoder final : public VideoEncoder {
  public:
-  explicit CvVideoEncoder(cv::VideoWriter w) : w_(std::move(w)) {}
-  void write(const cv::Mat& bgr) override { w_.write(bgr); }
+  CvVideoEncoder(cv::VideoWriter w, std::string path, int api) : w_(std::move(w)), path_(std::move(path)), api_(api) {}
+  void write(const cv::Mat& bgr) override {
+    w_.write(bgr);
+    ++frames_;
+  }
+  // VideoWriter reports no failed write (a full disk): the finished file's
+  // index must list every frame written.
   bool close() override {
     w_.release();
-    return true;
+    cv::VideoCapture back(path_, api_);
+    return back.isOpened() && static_cast<uint64_t>(back.get(cv::CAP_PROP_FRAME_COUNT)) == frames_;
   }
 
  private:
   cv::VideoWriter w_;
+  std::string path_;
+  int api_;
+  uint64_t frames_ = 0;
 };
 
 // The backend and codec for a file name's extension; false if none fits.
@@ -64,7 +73,7 @@ extern "C" VideoEncoder* edflow_open_video_encoder(const std::string& path, doub
       *error = "OpenCV could not open a video writer for it";
       return nullptr;
     }
-    return new CvVideoEncoder(std::move(w));
+    return new CvVideoEncoder(std::move(w), path, api);
   } catch (const cv::Exception& e) {
     *error = std::string("OpenCV: ") + e.what();
     return nullptr;

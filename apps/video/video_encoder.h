@@ -15,7 +15,7 @@ class VideoEncoder {
   virtual ~VideoEncoder() = default;
   // Appends one BGR frame of the size given to open (checked by the caller).
   virtual void write(const cv::Mat& bgr) = 0;
-  // Finishes the container; false if the encoder reports a failure.
+  // Finishes the container; false if the file does not hold every frame.
   virtual bool close() = 0;
 };
 
