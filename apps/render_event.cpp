@@ -12,7 +12,7 @@
 
 #include "apps/render_options.h"
 #include "common/output_file.h"
-#include "platforms/davis346zynq/png_file.h"
+#include "platforms/davis346zynq/pl/png_file.h"
 #include "sim/report.h"
 
 namespace edflow::app {

@@ -1,7 +1,7 @@
 // The interface between edflow-vp and its video module (libedflow_video.so,
 // apps/video/video_encoder.cpp). OpenCV's videoio links some 240 shared
 // libraries (FFmpeg, GStreamer, ...); loading them in every edflow-vp run
-// would cost each run what imgcodecs did (platforms/davis346zynq/png_file.h),
+// would cost each run what imgcodecs did (platforms/davis346zynq/pl/png_file.h),
 // so edflow-vp loads the module only when `render --video` asks for a video.
 #pragma once
 #include <string>

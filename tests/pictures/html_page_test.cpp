@@ -38,7 +38,7 @@ TEST(HtmlPage, LoadsInChromiumWithEveryImageDecoded) {
   EXPECT_NE(dom.find("images: 6 of 6 decoded"), std::string::npos) << dom.substr(dom.size() > 600 ? dom.size() - 600 : 0);
   for (const char* heading : {"Processing elements", "FIFOs", "Power over time", "Power per module", "Findings"})
     EXPECT_NE(dom.find(heading), std::string::npos) << heading;
-  EXPECT_NE(dom.find("abmof_s1_reorder_stream"), std::string::npos);
+  EXPECT_NE(dom.find("abmof.s1.reorder_stream"), std::string::npos);
   ASSERT_EQ(run_command(chromium(dir, "--screenshot=" + (dir / "shot.png") + " --window-size=1280,1600 " + page), dir), 0);
   const cv::Mat shot = cv::imread(dir / "shot.png");
   ASSERT_EQ(shot.cols, 1280);
