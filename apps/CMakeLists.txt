@@ -5,7 +5,7 @@ file(GLOB sweep_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cp
 add_executable(edflow-vp main.cpp child_runs.cpp fifo_search.cpp flow_render.cpp trace_options.cpp ${command_sources} ${sweep_sources})
 target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings
-                      OpenSSL::Crypto tomlplusplus::tomlplusplus)
+                      OpenSSL::Crypto edflow_toml)
 # Link every project library that exists; commands pick what they need.
 foreach(lib edflow_io edflow_reference edflow_synth edflow_metrics edflow_sim edflow_models edflow_power
             edflow_platform edflow_firmware)

@@ -32,9 +32,9 @@ int run_synth(const SynthOptions& o) {
   if (o.duration_s) {
     // Re-load with the duration replaced would need the TOML again; scenes
     // take their duration at construction, so the override goes through it.
-    toml::table t = synth::parse_toml_file(o.scene);
-    t["scene"].as_table()->insert_or_assign("duration_s", *o.duration_s);
-    spec = synth::parse_scene_spec(t, o.scene);
+    TomlFile f = TomlFile::parse(o.scene);
+    if (auto* scene = f.root["scene"].as_table()) scene->insert_or_assign("duration_s", *o.duration_s);
+    spec = synth::parse_scene_spec(f);
     if (o.seed) spec.dvs.seed = *o.seed;
   }
   io::StreamInfo info;

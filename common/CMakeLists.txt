@@ -6,9 +6,15 @@ target_include_directories(edflow_output PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(edflow_output PRIVATE edflow_warnings)
 target_link_libraries(edflow_common INTERFACE edflow_output)
 
+# The one strict TOML reader (strict_toml.h) of every file the tool reads.
+find_package(tomlplusplus REQUIRED)
+find_package(fmt REQUIRED)
+add_library(edflow_toml STATIC strict_toml.cpp)
+target_include_directories(edflow_toml PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(edflow_toml PUBLIC tomlplusplus::tomlplusplus PRIVATE fmt::fmt edflow_warnings)
+
 # The parameter registry (param_tree.h): every command's one parser and
 # TOML reader/writer of the parameter tree. No SystemC.
-find_package(tomlplusplus REQUIRED)
 add_library(edflow_param STATIC param_tree.cpp)
 target_link_libraries(edflow_param PUBLIC edflow_common nlohmann_json::nlohmann_json
-                      PRIVATE tomlplusplus::tomlplusplus edflow_warnings)
+                      PRIVATE edflow_toml edflow_warnings)

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include <toml++/toml.h>
+#include "common/strict_toml.h"
 
 namespace edflow {
 
@@ -41,47 +41,29 @@ void ParamTree::set_assignment(const std::string& a, const std::string& origin) 
   set(a.substr(0, eq), a.substr(eq + 1), origin);
 }
 
-// TOML's own types become the text the one parser reads: a TOML float
-// nan or inf is refused there, like the same text after --set.
-static std::string node_text(const toml::node& n) {
-  if (auto v = n.as_boolean()) return v->get() ? "true" : "false";
-  if (auto v = n.as_integer()) return std::to_string(v->get());
-  if (auto v = n.as_floating_point()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", v->get());
-    return buf;
-  }
-  if (auto v = n.as_string()) return v->get();
-  throw std::invalid_argument("unsupported value type (expected a number, boolean or string)");
-}
-
 void ParamTree::load_toml(const std::string& path, const std::string& label) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw std::invalid_argument(path + ":" + std::to_string(e.source().begin.line) + ": " +
-                                std::string(e.description()));
-  }
+  const TomlFile file = TomlFile::parse(path);
   std::function<void(const toml::table&, const std::string&)> walk =
       [&](const toml::table& t, const std::string& prefix) {
         for (auto& [k, v] : t) {
           const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-          const std::string at = path + ":" + std::to_string(v.source().begin.line);
+          const std::string at = file.where(v);
           const std::string origin = label.empty() ? at : label + " (" + at + ")";
           if (auto sub = v.as_table()) {
             walk(*sub, key);
             continue;
           }
           try {
-            set(key, node_text(v), origin);
+            // TOML's own types become the text the one parser reads: a TOML
+            // float nan or inf is refused there, like the same text after --set.
+            set(key, value_text(v), origin);
           } catch (const std::invalid_argument& e) {
             const std::string msg = e.what();
             throw std::invalid_argument(msg.rfind(origin, 0) == 0 ? msg : origin + ": " + msg);
           }
         }
       };
-  walk(root, "");
+  walk(file.root, "");
 }
 
 nlohmann::json ParamTree::effective() const {

@@ -10,7 +10,8 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <toml++/toml.h>
+
+#include "common/strict_toml.h"
 
 #ifndef EDFLOW_SOURCE_DIR
 #define EDFLOW_SOURCE_DIR "."
@@ -20,44 +21,50 @@ namespace edflow::power {
 
 namespace {
 
+// The profile's entries, table.key, through the one strict reader: every
+// entry must be there with its type, and no other may be.
 class Reader {
  public:
-  Reader(const toml::table& t, std::string where) : t_(t), where_(std::move(where)) {}
+  explicit Reader(const TomlFile& f) : f_(f) {}
 
   std::string text(const std::string& table, const std::string& key) {
-    seen_.insert(table + "." + key);
-    auto v = t_[table][key].value<std::string>();
-    if (!v) fail(table + "." + key, "is missing or not a string");
-    return *v;
+    const toml::node& n = entry(table, key);
+    if (!n.is_string()) fail(&n, table + "." + key, "is not a string");
+    return n.as_string()->get();
   }
   double number(const std::string& table, const std::string& key) {
-    const std::string entry = table + "." + key;
-    seen_.insert(entry);
-    auto node = t_[table][key];
-    if (!node) fail(entry, "is missing");
-    auto v = node.value<double>();
-    if (!v || (!node.is_floating_point() && !node.is_integer())) fail(entry, "is not a number");
-    if (*v < 0) fail(entry, "is negative (" + std::to_string(*v) + ")");
-    return *v;
+    const std::string name = table + "." + key;
+    const toml::node& n = entry(table, key);
+    if (!n.is_floating_point() && !n.is_integer()) fail(&n, name, "is not a number");
+    const double v = *n.value<double>();
+    if (v < 0) fail(&n, name, "is negative (" + std::to_string(v) + ")");
+    return v;
   }
   // Every key of the file must have been read.
   void reject_unknown() const {
-    for (auto& [tk, tv] : t_) {
+    for (auto& [tk, tv] : f_.root) {
       const auto* sub = tv.as_table();
-      if (!sub) fail(std::string(tk.str()), "is not a table of entries");
+      if (!sub) fail(&tv, std::string(tk.str()), "is not a table of entries");
       for (auto& [k, v] : *sub) {
-        const std::string entry = std::string(tk.str()) + "." + std::string(k.str());
-        if (!seen_.count(entry)) fail(entry, "is not a known entry");
+        const std::string name = std::string(tk.str()) + "." + std::string(k.str());
+        if (!seen_.count(name)) fail(&v, name, "is not a known entry");
       }
     }
   }
-  [[noreturn]] void fail(const std::string& entry, const std::string& why) const {
-    throw std::invalid_argument("power profile " + where_ + ": " + entry + " " + why);
-  }
 
  private:
-  const toml::table& t_;
-  std::string where_;
+  const toml::node& entry(const std::string& table, const std::string& key) {
+    seen_.insert(table + "." + key);
+    const toml::table* t = f_.root[table].as_table();
+    const toml::node* n = t ? t->get(key) : nullptr;
+    if (!n) fail(nullptr, table + "." + key, "is missing");
+    return *n;
+  }
+  [[noreturn]] void fail(const toml::node* at, const std::string& name, const std::string& why) const {
+    throw std::invalid_argument("power profile " + (at ? f_.where(*at) : f_.path) + ": " + name + " " + why);
+  }
+
+  const TomlFile& f_;
   std::set<std::string> seen_;
 };
 
@@ -69,16 +76,13 @@ PerResource per_resource(Reader& r, const std::string& table) {
 }  // namespace
 
 TechProfile parse_profile(const std::string& toml_text, const std::string& where) {
-  toml::table t;
+  TomlFile file;
   try {
-    t = toml::parse(toml_text, where);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream msg;
-    msg << "power profile " << where << ": " << e.description() << " at line "
-        << e.source().begin.line;
-    throw std::invalid_argument(msg.str());
+    file = TomlFile::parse_text(toml_text, where);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("power profile ") + e.what());
   }
-  Reader r(t, where);
+  Reader r(file);
   TechProfile p;
   p.name = r.text("profile", "name");
   p.technology = r.text("profile", "technology");

@@ -9,10 +9,7 @@ if(NOT TARGET edflow_opencv)
   target_include_directories(edflow_opencv SYSTEM INTERFACE ${EDFLOW_OPENCV_INCLUDE})
   target_link_libraries(edflow_opencv INTERFACE ${EDFLOW_OPENCV_IMGPROC} ${EDFLOW_OPENCV_CORE})
 endif()
-find_package(tomlplusplus REQUIRED)
-
 add_library(edflow_synth STATIC
-  strict_toml.cpp
   texture_scene.cpp
   rotating_scene.cpp
   shapes_scene.cpp
@@ -20,5 +17,5 @@ add_library(edflow_synth STATIC
   scene_spec.cpp
   dvs_emulator.cpp
   ground_truth.cpp)
-target_link_libraries(edflow_synth PUBLIC edflow_common edflow_opencv tomlplusplus::tomlplusplus
+target_link_libraries(edflow_synth PUBLIC edflow_common edflow_opencv edflow_toml
                       fmt::fmt PRIVATE edflow_warnings)

@@ -11,18 +11,18 @@
 namespace edflow::synth {
 namespace {
 
-double positive(StrictTable& t, const std::string& key, std::optional<double> fallback = {}) {
+double positive(TomlSection& t, const std::string& key, std::optional<double> fallback = {}) {
   const double v = t.number(key, fallback);
   if (!(v > 0)) t.fail(key, "must be > 0");
   return v;
 }
 
-Velocity velocity(StrictTable& t, const std::string& key) {
+Velocity velocity(TomlSection& t, const std::string& key) {
   const auto v = t.pair(key);
   return {v[0], v[1]};
 }
 
-std::unique_ptr<Scene> texture(StrictTable& s, cv::Size size, double duration) {
+std::unique_ptr<Scene> texture(TomlSection& s, cv::Size size, double duration) {
   TextureParams p;
   p.size = size;
   p.duration_s = duration;
@@ -37,7 +37,7 @@ std::unique_ptr<Scene> texture(StrictTable& s, cv::Size size, double duration) {
   return std::make_unique<TextureScene>(p);
 }
 
-std::unique_ptr<Scene> rotating(StrictTable& s, cv::Size size, double duration) {
+std::unique_ptr<Scene> rotating(TomlSection& s, cv::Size size, double duration) {
   RotatingParams p;
   p.size = size;
   p.duration_s = duration;
@@ -59,12 +59,12 @@ std::unique_ptr<Scene> rotating(StrictTable& s, cv::Size size, double duration) 
 }
 
 // Rates about the camera's axes, deg/s: KEY_tilt_dps, KEY_pan_dps, KEY_roll_dps.
-std::array<double, 3> axes(StrictTable& t, const std::string& key, std::array<double, 3> fallback) {
+std::array<double, 3> axes(TomlSection& t, const std::string& key, std::array<double, 3> fallback) {
   return {t.number(key + "_tilt_dps", fallback[0]), t.number(key + "_pan_dps", fallback[1]),
           t.number(key + "_roll_dps", fallback[2])};
 }
 
-std::unique_ptr<Scene> camera_rotation(StrictTable& s, cv::Size size, double duration) {
+std::unique_ptr<Scene> camera_rotation(TomlSection& s, cv::Size size, double duration) {
   CameraRotationParams p;
   p.size = size;
   p.duration_s = duration;
@@ -78,7 +78,7 @@ std::unique_ptr<Scene> camera_rotation(StrictTable& s, cv::Size size, double dur
   return std::make_unique<CameraRotationScene>(p);
 }
 
-Shape shape(StrictTable& t) {
+Shape shape(TomlSection& t) {
   Shape sh;
   const std::string type = t.string("type");
   const auto pos = t.pair("position");
@@ -103,12 +103,12 @@ Shape shape(StrictTable& t) {
   return sh;
 }
 
-std::unique_ptr<Scene> shapes(StrictTable& s, cv::Size size, double duration) {
+std::unique_ptr<Scene> shapes(TomlSection& s, cv::Size size, double duration) {
   ShapesParams p;
   p.size = size;
   p.duration_s = duration;
   p.background = positive(s, "background", p.background);
-  for (StrictTable* t : s.tables("shape")) p.shapes.push_back(shape(*t));
+  for (TomlSection* t : s.tables("shape")) p.shapes.push_back(shape(*t));
   if (p.shapes.empty()) s.fail("shape", "at least one [[scene.shape]] is needed");
   try {
     return std::make_unique<ShapesScene>(std::move(p));
@@ -117,7 +117,7 @@ std::unique_ptr<Scene> shapes(StrictTable& s, cv::Size size, double duration) {
   }
 }
 
-DvsParams dvs(StrictTable* t) {
+DvsParams dvs(TomlSection* t) {
   DvsParams p;
   if (!t) return p;
   p.contrast_on = positive(*t, "contrast_on", p.contrast_on);
@@ -144,19 +144,19 @@ DvsParams dvs(StrictTable* t) {
 
 }  // namespace
 
-SceneSpec parse_scene_spec(const toml::table& root, const std::string& source) {
-  StrictTable top(root, source, "");
+SceneSpec parse_scene_spec(const TomlFile& file) {
+  TomlSection top(file, file.root, "");
   SceneSpec spec;
   spec.name = top.string("name");
   spec.description = top.string("description", "");
   cv::Size size{346, 260};  // the DAVIS346
-  if (StrictTable* sensor = top.table("sensor", true)) {
+  if (TomlSection* sensor = top.table("sensor", true)) {
     size.width = static_cast<int>(sensor->integer("width", size.width));
     size.height = static_cast<int>(sensor->integer("height", size.height));
     if (size.width < 1 || size.width > 4096) sensor->fail("width", "must be in [1, 4096]");
     if (size.height < 1 || size.height > 4096) sensor->fail("height", "must be in [1, 4096]");
   }
-  StrictTable& s = *top.table("scene");
+  TomlSection& s = *top.table("scene");
   const std::string kind = s.string("kind");
   const double duration = positive(s, "duration_s");
   if (kind == "translating_texture") spec.scene = texture(s, size, duration);
@@ -170,7 +170,7 @@ SceneSpec parse_scene_spec(const toml::table& root, const std::string& source) {
 }
 
 SceneSpec load_scene_spec(const std::string& path) {
-  return parse_scene_spec(parse_toml_file(path), path);
+  return parse_scene_spec(TomlFile::parse(path));
 }
 
 }  // namespace edflow::synth

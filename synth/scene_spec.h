@@ -7,7 +7,7 @@
 
 #include "synth/dvs_emulator.h"
 #include "synth/scene.h"
-#include "synth/strict_toml.h"
+#include "common/strict_toml.h"
 
 namespace edflow::synth {
 
@@ -18,8 +18,8 @@ struct SceneSpec {
   DvsParams dvs;
 };
 
-// Throws SpecError naming the file and key on any problem.
+// Throws std::invalid_argument naming the file, line and key on any problem.
 SceneSpec load_scene_spec(const std::string& path);
-SceneSpec parse_scene_spec(const toml::table& root, const std::string& source);
+SceneSpec parse_scene_spec(const TomlFile& file);
 
 }  // namespace edflow::synth

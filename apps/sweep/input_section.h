@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "apps/sweep/runner.h"
-#include "apps/sweep/toml_strict.h"
+#include "common/strict_toml.h"
 
 namespace edflow::sweep {
 

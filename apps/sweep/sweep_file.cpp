@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "apps/sweep/input_section.h"
-#include "apps/sweep/toml_strict.h"
+#include "common/strict_toml.h"
 #include "platforms/davis346zynq/run_platform.h"
 
 namespace edflow::sweep {

@@ -64,7 +64,7 @@ TEST(RotatingScene, SpeedRampsOverTwoDecadesAndFlowIsRigidRotation) {
   EXPECT_FLOAT_EQ(img.at<float>(130, 173), 0.2f);  // the centre is background
 }
 
-toml::table parse(const std::string& text) { return toml::parse(text); }
+TomlFile parse(const std::string& text) { return TomlFile::parse_text(text, "mem"); }
 
 const char* kMinimal = R"(
 name = "t"
@@ -75,7 +75,7 @@ velocity_pps = [90.5, 0]
 )";
 
 TEST(SceneSpec, LoadsAMinimalSpecWithDefaults) {
-  SceneSpec s = parse_scene_spec(parse(kMinimal), "mem");
+  SceneSpec s = parse_scene_spec(parse(kMinimal));
   EXPECT_EQ(s.name, "t");
   EXPECT_EQ(s.scene->kind(), "translating_texture");
   EXPECT_EQ(s.scene->size(), cv::Size(346, 260));
@@ -85,9 +85,9 @@ TEST(SceneSpec, LoadsAMinimalSpecWithDefaults) {
 
 void expect_error(const std::string& text, const std::string& fragment) {
   try {
-    parse_scene_spec(parse(text), "mem");
+    parse_scene_spec(parse(text));
     ADD_FAILURE() << "no error for: " << text;
-  } catch (const SpecError& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
 }
