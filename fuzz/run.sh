@@ -105,13 +105,9 @@ fi
 if [ ${#test_targets[@]} -gt 0 ]; then
   log "tests on the sanitized build: ${#test_targets[@]} executables matching '$tests'"
   # Only the executables built above have their tests discovered; the rest
-  # are placeholders named *_NOT_BUILT. Known findings left out until fixed
-  # (docs/fuzzing.md): a misaligned flatbuffer read in the test's own
-  # header check (Aedat4.WrongFileTableOffsetLosesNoEvent), a too-short
-  # buffer handed to H5Dwrite by the test (Hdf5Hostile.SizeAttributeAndTypeChecks),
-  # and libhdf5 1.10.8's own over-read inside H5Dread on corrupt chunks
-  # (Hdf5Hostile.EveryCorruptByteIsAnErrorOrHarmless).
-  known='^(Aedat4\.WrongFileTableOffsetLosesNoEvent|Hdf5Hostile\.SizeAttributeAndTypeChecks|Hdf5Hostile\.EveryCorruptByteIsAnErrorOrHarmless)$'
+  # are placeholders named *_NOT_BUILT. Left out (docs/fuzzing.md):
+  # libhdf5 1.10.8's own over-read inside H5Dread on corrupt chunks.
+  known='^Hdf5Hostile\.EveryCorruptByteIsAnErrorOrHarmless$'
   ctest --test-dir "$build" -L '^(io|sim|platform)$' -E "_NOT_BUILT\$|$known" --output-on-failure -j"$jobs" \
     --no-tests=error || failed+=("ctest")
 fi

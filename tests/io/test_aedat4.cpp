@@ -186,12 +186,15 @@ TEST(Aedat4, WrongFileTableOffsetLosesNoEvent) {
   std::string bytes = test::read_bytes(shared("data/davis346-sample.aedat4"));
   int32_t len = 0;
   std::memcpy(&len, bytes.data() + 14, 4);
-  const auto* h = fb::GetIOHeader(bytes.data() + 18);
+  // The header starts at offset 18, not aligned for its own fields: the
+  // flatbuffer is read from an aligned copy, and its offset applied to the file.
+  const std::vector<uint8_t> header(bytes.begin() + 18, bytes.begin() + 18 + len);
+  const auto* h = fb::GetIOHeader(header.data());
   const uint8_t* field =
       reinterpret_cast<const flatbuffers::Table*>(h)->GetAddressOf(fb::IOHeader::VT_DATA_TABLE_POSITION);
   ASSERT_NE(field, nullptr);
   const int64_t header_end = 18 + len;
-  std::memcpy(bytes.data() + (field - reinterpret_cast<const uint8_t*>(bytes.data())), &header_end, 8);
+  std::memcpy(bytes.data() + 18 + (field - header.data()), &header_end, 8);
   test::write_bytes(dir.file("w.aedat4"), bytes);
   auto r = open_reader(dir.file("w.aedat4"));
   EXPECT_EQ(test::read_all(*r).size(), 6676u);

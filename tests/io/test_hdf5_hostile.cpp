@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -113,7 +114,8 @@ TEST(Hdf5Hostile, SizeAttributeAndTypeChecks) {
   H5Ldelete(f, "x", H5P_DEFAULT);
   hid_t str = H5Tcopy(H5T_C_S1);
   H5Tset_size(str, 4);
-  dataset(f, "x", str, std::vector<char>(12, 'a'));
+  // Three 4-byte strings: the buffer holds exactly the dataset's 12 bytes.
+  dataset(f, "x", str, std::vector<std::array<char, 4>>(3, {'a', 'a', 'a', 'a'}));
   H5Tclose(str);
   H5Fclose(f);
   EXPECT_ERROR(dir.file("s.h5"), "/x: type class 3 of 4 bytes: expected an integer or float");
