@@ -4,18 +4,6 @@
 
 namespace edflow::io {
 
-namespace {
-
-output::OutputFile open_output(const std::string& path) {
-  try {
-    return output::OutputFile(path);
-  } catch (const output::OutputError& e) {
-    throw FormatError(path, "", e.reason());
-  }
-}
-
-}  // namespace
-
 BinarySink::BinarySink(const std::string& path) : out_(open_output(path)) {}
 
 void BinarySink::write(const void* data, size_t n) {

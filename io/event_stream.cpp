@@ -7,6 +7,7 @@
 #include <array>
 #include <utility>
 
+#include "common/output_file.h"
 #include "io/detect.h"
 #include "io/formats.h"
 
@@ -50,6 +51,14 @@ FormatError::FormatError(const std::string& file, std::string where, const std::
                                        : fmt::format("{}: {}: {}", file, where, what)),
       file_(file),
       where_(std::move(where)) {}
+
+output::OutputFile open_output(const std::string& path) {
+  try {
+    return output::OutputFile(path);
+  } catch (const output::OutputError& e) {
+    throw FormatError(path, "", e.reason());
+  }
+}
 
 std::unique_ptr<EventReader> open_reader(const std::string& path, const ReaderOptions& opts) {
   Format f = opts.format ? *opts.format : detect_format(path);

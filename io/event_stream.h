@@ -13,6 +13,10 @@
 #include "common/event.h"
 #include "common/imu_sample.h"
 
+namespace edflow::output {
+class OutputFile;
+}  // namespace edflow::output
+
 namespace edflow::io {
 
 // Csv: the `[i,]t_us,x,y,p` table the golden files use (optionally .csv.gz).
@@ -47,6 +51,10 @@ class FormatError : public std::runtime_error {
   std::string file_;
   std::string where_;
 };
+
+// A writer's output file (common/output_file.h), its opening errors (no
+// folder, no permission, an input's name) thrown as FormatError naming it.
+output::OutputFile open_output(const std::string& path);
 
 // How a reader treats data that is readable but wrong (coordinates outside
 // the sensor, timestamps going backwards). The default stops with an error:

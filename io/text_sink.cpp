@@ -11,18 +11,6 @@
 
 namespace edflow::io {
 
-namespace {
-
-output::OutputFile open_output(const std::string& path) {
-  try {
-    return output::OutputFile(path);
-  } catch (const output::OutputError& e) {
-    throw FormatError(path, "", e.reason());
-  }
-}
-
-}  // namespace
-
 TextSink::TextSink(const std::string& path) : out_(open_output(path)) {
   const bool gz = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
   if (!gz) return;

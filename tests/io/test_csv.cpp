@@ -97,5 +97,24 @@ TEST(Csv, TruncatedAndCorruptGzip) {
   EXPECT_NE(err.find("offset 0: cannot decompress the file's first bytes"), std::string::npos) << err;
 }
 
+// Both sinks (text: CSV; binary: EVT 3.0) open their file the same way: a
+// folder that is not there is a FormatError naming the file.
+TEST(Csv, WritersIntoAMissingFolderNameTheFile) {
+  test::TempDir dir;
+  StreamInfo info;
+  info.width = 346;
+  info.height = 260;
+  for (const std::string name : {"no/such/folder/o.csv", "no/such/folder/o.raw"}) {
+    const std::string path = dir.file(name);
+    try {
+      open_writer(path, info, name.ends_with(".raw") ? Format::Evt3 : Format::Csv);
+      ADD_FAILURE() << path << ": no error";
+    } catch (const FormatError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace edflow::io
