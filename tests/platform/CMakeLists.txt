@@ -11,7 +11,7 @@ edflow_add_test(platform_timing_grid_test SOURCES timing_grid_test.cpp LIBS edfl
 add_dependencies(platform_timing_grid_test edflow-vp)
 edflow_add_test(platform_sensor_size_test SOURCES sensor_size_test.cpp LIBS edflow_test_support edflow_io edflow_reference)
 add_dependencies(platform_sensor_size_test edflow-vp)
-edflow_add_test(platform_sweep_test SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json)
+edflow_add_test(platform_sweep_test SOURCES sweep_test.cpp LIBS nlohmann_json::nlohmann_json edflow_test_support)
 add_dependencies(platform_sweep_test edflow-vp)
 edflow_add_test(platform_slice_memory_test SOURCES slice_memory_test.cpp LIBS edflow_test_support)
 add_dependencies(platform_slice_memory_test edflow-vp)

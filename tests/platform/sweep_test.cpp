@@ -1,6 +1,5 @@
 // edflow-vp sweep: one run per combination of the --vary lists, compared in
 // one table; the figures come from each run's own report.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,30 +8,17 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 
-struct Out {
-  int code;
-  std::string text;
-};
-
-Out sh(const std::string& args) {
-  const std::string cmd = kTool + " sweep -q " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  Out o{-1, ""};
-  if (!p) return o;
-  char buf[1024];
-  while (std::fgets(buf, sizeof buf, p)) o.text += buf;
-  const int st = ::pclose(p);
-  o.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
+using Out = edflow::test::ToolOutput;
+Out sh(const std::string& args) { return edflow::test::run_tool("sweep -q " + args); }
 
 }  // namespace
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <thread>
 
 #include <sys/wait.h>
@@ -19,6 +20,10 @@ Spawned spawn_edflow(const std::vector<std::string>& args, const SpawnOptions& o
   const pid_t pid = fork();
   if (pid < 0) return {};
   if (pid == 0) {
+    if (opts.quiet) {
+      std::freopen("/dev/null", "w", stdout);
+      std::freopen("/dev/null", "w", stderr);
+    }
     execv(tool.c_str(), argv.data());
     _exit(127);
   }
@@ -29,7 +34,7 @@ Spawned spawn_edflow(const std::vector<std::string>& args, const SpawnOptions& o
     const pid_t done = waitpid(pid, &status, WNOHANG);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (done == pid) break;
-    if (!signalled && out.wall_s >= opts.signal_after_s) {
+    if (!signalled && out.wall_s >= opts.signal_after_s && (!opts.signal_when || opts.signal_when())) {
       kill(pid, opts.send_signal);
       signalled = true;
     }

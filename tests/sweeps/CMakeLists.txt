@@ -1,5 +1,5 @@
 # Scenarios and sweeps (apps/sweep): resuming, file errors, expectations.
-edflow_add_test(sweep_resume_test SOURCES sweep_resume_test.cpp)
+edflow_add_test(sweep_resume_test SOURCES sweep_resume_test.cpp LIBS edflow_test_support)
 add_dependencies(sweep_resume_test edflow-vp)
 # Every shipped scenario, short CI windows (scenarios/*.toml).
 file(GLOB shipped_scenarios CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.toml)

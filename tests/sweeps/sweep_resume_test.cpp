@@ -1,11 +1,9 @@
 // Sweep files: a killed sweep resumes with only the remaining runs, a repeated
 // one reuses everything, and the CSV equals that of an uninterrupted sweep.
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -15,29 +13,17 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/run_tool.h"
+#include "tests/support/spawn_tool.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kShared = EDFLOW_SHARED_DIR;
 
-struct Out {
-  int code;
-  std::string text;
-};
-
-Out sh(const std::string& args) {
-  const std::string cmd = kTool + " " + args + " 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  Out o{-1, ""};
-  if (!p) return o;
-  char buf[1024];
-  while (std::fgets(buf, sizeof buf, p)) o.text += buf;
-  const int st = ::pclose(p);
-  o.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return o;
-}
+using edflow::test::run_tool;
+using Out = edflow::test::ToolOutput;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -74,42 +60,37 @@ TEST(SweepResume, AKilledSweepRunsOnlyWhatIsLeftAndGivesTheSameCsv) {
   Folder f;
   const fs::path whole = f.sweep("whole"), killed = f.sweep("killed");
   // Pareto over a parameter is no figure: found after the first run, naming the closest figures.
-  Out o = sh("sweep -q " + f.sweep("typo", "match.npc_fine").string() + " --shared-dir " + kShared);
+  Out o = run_tool("sweep -q " + f.sweep("typo", "match.npc_fine").string() + " --shared-dir " + kShared);
   ASSERT_NE(o.code, 0);
   EXPECT_NE(o.text.find("no figure 'match.npc_fine'"), std::string::npos) << o.text;
   EXPECT_EQ(results_in(f.dir / "typo.results"), 1u);
-  o = sh("sweep -q -j 1 " + whole.string() + " --shared-dir " + kShared);
+  o = run_tool("sweep -q -j 1 " + whole.string() + " --shared-dir " + kShared);
   ASSERT_EQ(o.code, 0) << o.text;
   EXPECT_NE(o.text.find("ran 8, reused 0"), std::string::npos) << o.text;
 
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    ::execl(kTool.c_str(), kTool.c_str(), "sweep", "-j", "1", killed.c_str(), "--shared-dir", kShared.c_str(), nullptr);
-    ::_exit(127);
-  }
   const fs::path res = f.dir / "killed.results";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (results_in(res) < 3 && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  ::kill(pid, SIGKILL);
-  ::waitpid(pid, nullptr, 0);
+  edflow::test::SpawnOptions kill_at_3;
+  kill_at_3.limit_s = 60;
+  kill_at_3.send_signal = SIGKILL;
+  kill_at_3.signal_when = [&] { return results_in(res) >= 3; };
+  kill_at_3.quiet = true;
+  edflow::test::spawn_edflow({"sweep", "-j", "1", killed.string(), "--shared-dir", kShared}, kill_at_3);
   std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // the orphaned run in flight ends
   const size_t done = results_in(res);
   ASSERT_GE(done, 3u);
   ASSERT_LT(done, 8u) << "the sweep finished before it was killed";
 
-  o = sh("sweep -j 1 " + killed.string() + " --shared-dir " + kShared);
+  o = run_tool("sweep -j 1 " + killed.string() + " --shared-dir " + kShared);
   ASSERT_EQ(o.code, 0) << o.text;
   EXPECT_NE(o.text.find("ran " + std::to_string(8 - done) + ", reused " + std::to_string(done)), std::string::npos)
       << o.text;
   EXPECT_EQ(slurp(res / "sweep.csv"), slurp(f.dir / "whole.results" / "sweep.csv"));
   EXPECT_NE(slurp(res / "sweep.csv").find(",pareto\n"), std::string::npos);
 
-  o = sh("sweep -q " + killed.string() + " --shared-dir " + kShared);  // all done: nothing runs
+  o = run_tool("sweep -q " + killed.string() + " --shared-dir " + kShared);  // all done: nothing runs
   EXPECT_NE(o.text.find("ran 0, reused 8"), std::string::npos) << o.text;
-  o = sh("sweep collect " + killed.string() + " --shared-dir " + kShared + " --csv " + (f.dir / "c.csv").string());
+  o = run_tool("sweep collect " + killed.string() + " --shared-dir " + kShared + " --csv " +
+               (f.dir / "c.csv").string());
   ASSERT_EQ(o.code, 0) << o.text;
   EXPECT_EQ(slurp(f.dir / "c.csv"), slurp(res / "sweep.csv"));
 }
@@ -118,11 +99,11 @@ TEST(SweepFile, MistakesNameFileAndLine) {
   Folder f;
   const fs::path p = f.dir / "bad.toml";
   std::ofstream(p) << "[sweep]\n[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc_fine\"\nvalue = [1]\n";
-  Out o = sh("sweep " + p.string() + " --shared-dir " + kShared);
+  Out o = run_tool("sweep " + p.string() + " --shared-dir " + kShared);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find(p.string() + ":6: unknown key 'value' in [[axis]]"), std::string::npos) << o.text;
   std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc_fin\"\nvalues = [1]\n";
-  o = sh("sweep " + p.string() + " --shared-dir " + kShared);
+  o = run_tool("sweep " + p.string() + " --shared-dir " + kShared);
   EXPECT_NE(o.text.find(":3: no parameter 'match.npc_fin'"), std::string::npos) << o.text;
 }
 
@@ -132,16 +113,16 @@ TEST(Scenario, FailedExpectationsAreNamedWithTheirValues) {
   std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[ci]\nto_us = 100000\n"
                    << "[expect]\n\"drops.total\" = { eq = 0 }\n\"run.events_in\" = { ge = 5000 }\n"
                    << "\"output.corners\" = { approx = 100, tolerance = 5 }\n";
-  Out o = sh("scenario run " + p.string() + " --shared-dir " + kShared);
+  Out o = run_tool("scenario run " + p.string() + " --shared-dir " + kShared);
   EXPECT_EQ(o.code, 1) << o.text;
   EXPECT_NE(o.text.find(":7: run.events_in = 3938, expected ge 5000"), std::string::npos) << o.text;
   EXPECT_NE(o.text.find(":8: output.corners = 340, expected approx 100 +- 5"), std::string::npos) << o.text;
   EXPECT_EQ(o.text.find("drops.total ="), std::string::npos) << o.text;  // that one holds
-  o = sh("scenario run --full " + p.string() + " --shared-dir " + kShared);  // the whole sample
+  o = run_tool("scenario run --full " + p.string() + " --shared-dir " + kShared);  // the whole sample
   EXPECT_NE(o.text.find("output.corners = 1050"), std::string::npos) << o.text;  // the golden sample's
   EXPECT_EQ(o.text.find("run.events_in ="), std::string::npos) << o.text;  // 6676 >= 5000 holds
   std::ofstream(p) << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n[expect]\n\"fifo.edflow.abmof_inputs.max\" = { le = 3 }\n";
-  o = sh("scenario run " + p.string() + " --shared-dir " + kShared);
+  o = run_tool("scenario run " + p.string() + " --shared-dir " + kShared);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find(":4: no figure 'fifo.edflow.abmof_inputs.max'; closest: fifo.edflow.abmof_input.max"),
             std::string::npos) << o.text;
@@ -154,7 +135,7 @@ TEST(SweepFile, LatinHypercubeSamplesAreSeededAndStratified) {
                    << "[[axis]]\nname = \"input.time_scale\"\nvalues = [1, 2]\n"
                    << "[sample]\nmethod = \"latin-hypercube\"\ncount = 4\nseed = 3\n"
                    << "[[sample.axis]]\nname = \"edflow.fifo.abmof_input\"\nmin = 10\nmax = 49\ninteger = true\n";
-  Out o = sh("sweep -q " + p.string());  // a generated stream needs no shared folder
+  Out o = run_tool("sweep -q " + p.string());  // a generated stream needs no shared folder
   ASSERT_EQ(o.code, 0) << o.text;
   const std::string csv = slurp(f.dir / "lhs.results" / "sweep.csv");
   std::istringstream in(csv);
@@ -172,6 +153,6 @@ TEST(SweepFile, LatinHypercubeSamplesAreSeededAndStratified) {
   }
   EXPECT_EQ(quarter_seen, std::vector<int>(4, 1)) << csv;  // one sample per stratum
   fs::remove_all(f.dir / "lhs.results");
-  EXPECT_EQ(sh("sweep -q " + p.string()).code, 0);
+  EXPECT_EQ(run_tool("sweep -q " + p.string()).code, 0);
   EXPECT_EQ(slurp(f.dir / "lhs.results" / "sweep.csv"), csv);  // the seed fixes the samples
 }
