@@ -11,30 +11,12 @@ namespace {
 constexpr double kStepS = 10e-6;  // orientation integration step
 constexpr double kRad = std::numbers::pi / 180;
 
-using Mat3 = std::array<std::array<double, 3>, 3>;
-
 Mat3 multiply(const Mat3& a, const Mat3& b) {
   Mat3 c{};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
       for (int k = 0; k < 3; ++k) c[i][j] += a[i][k] * b[k][j];
   return c;
-}
-
-// exp([w]x t) by Rodrigues' formula: the turn of a constant rate w over t.
-Mat3 turn(const std::array<double, 3>& w, double t) {
-  Mat3 r{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  const double n = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]), th = n * t;
-  if (th == 0) return r;
-  const double k[3] = {w[0] / n, w[1] / n, w[2] / n};
-  const double K[3][3] = {{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      double kk = 0;
-      for (int m = 0; m < 3; ++m) kk += K[i][m] * K[m][j];
-      r[i][j] += std::sin(th) * K[i][j] + (1 - std::cos(th)) * kk;
-    }
-  return r;
 }
 
 }  // namespace
@@ -57,7 +39,7 @@ std::array<double, 3> CameraRotationScene::rate_rad_s(double t_s) const {
           (p_.rate_dps[2] + p_.amplitude_dps[2] * s) * kRad};
 }
 
-CameraRotationScene::Mat3 CameraRotationScene::orientation(double t_s) const {
+Mat3 CameraRotationScene::orientation(double t_s) const {
   const double at = std::max(0.0, t_s) / kStepS;
   const size_t i = std::min(steps_.size() - 1, static_cast<size_t>(at));
   const double rest = t_s - double(i) * kStepS;

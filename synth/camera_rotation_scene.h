@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "common/imu_sample.h"
+#include "synth/rotation.h"
 #include "synth/rotational_flow.h"
 #include "synth/texture_scene.h"
 
@@ -45,7 +46,6 @@ class CameraRotationScene : public Scene {
   const PinholeIntrinsics& intrinsics() const { return k_; }
 
  private:
-  using Mat3 = std::array<std::array<double, 3>, 3>;
   Mat3 orientation(double t_s) const;  // camera to wall frame
 
   CameraRotationParams p_;

@@ -9,35 +9,17 @@
 #include <numbers>
 
 #include "metrics/imu_flow.h"
+#include "synth/rotation.h"
 
 namespace edflow::metrics {
 namespace {
-
-using M3 = std::array<std::array<double, 3>, 3>;
-
-// exp([w]x t): Rodrigues' formula, independent of rotational_flow.
-M3 rotation(const Rate& w, double t) {
-  const double th = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) * t;
-  M3 r{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  if (th == 0) return r;
-  const double n = th / t;
-  const double k[3] = {w[0] / n, w[1] / n, w[2] / n};
-  const double K[3][3] = {{0, -k[2], k[1]}, {k[2], 0, -k[0]}, {-k[1], k[0], 0}};
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      double kk = 0;
-      for (int m = 0; m < 3; ++m) kk += K[i][m] * K[m][j];
-      r[i][j] += std::sin(th) * K[i][j] + (1 - std::cos(th)) * kk;
-    }
-  return r;
-}
 
 // Where the scene point seen at (x, y) at t = 0 appears at t: the camera
 // turned by R = exp([w] t) (camera to world), so P_c(t) = R^T P_c(0).
 std::array<double, 2> reproject(const Intrinsics& k, const Rate& w, double x, double y, double t) {
   const double depth = 3.7;  // any: a pure rotation does not see depth
   const double p[3] = {(x - k.cx) / k.f_px * depth, (y - k.cy) / k.f_px * depth, depth};
-  const M3 r = rotation(w, t);
+  const synth::Mat3 r = synth::turn(w, t);  // independent of rotational_flow
   double q[3] = {0, 0, 0};
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) q[i] += r[j][i] * p[j];
