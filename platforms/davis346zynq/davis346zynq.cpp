@@ -35,7 +35,7 @@ static std::string child(const sc_core::sc_module& m, const char* n) {
 
 Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
                            io::EventReader& input, std::unique_ptr<io::EventWriter> host_output,
-                           sim::Progress* progress)
+                           sim::Progress* progress, DvsStateMachine::FullCheck dvs_full_check)
     : sc_module(name),
       cfg_(cfg),
       clk_(cfg.kernel.clock_mhz),
@@ -55,7 +55,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
                 clk_.period()),
       host_(child(*this, "host"), std::move(host_output)),
       sensor_("sensor", clk_, input, aer_requests_, progress),
-      dvs_sm_("dvs_state_machine", clk_, cfg.aer, aer_requests_, dvs_fifo_),
+      dvs_sm_("dvs_state_machine", clk_, cfg.aer, aer_requests_, dvs_fifo_, dvs_full_check),
       mux_("multiplexer", clk_, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()), dvs_fifo_,
            edflow_ ? edflow_->input() : *bypass_, tokens_),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),

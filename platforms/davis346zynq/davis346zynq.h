@@ -30,7 +30,8 @@ class Davis346Zynq : public sc_core::sc_module {
  public:
   Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
                io::EventReader& input, std::unique_ptr<io::EventWriter> host_output,
-               sim::Progress* progress);
+               sim::Progress* progress,
+               DvsStateMachine::FullCheck dvs_full_check = DvsStateMachine::FullCheck::Fast);
 
   std::vector<sim::Drop> drops() const;
   std::vector<Finding> findings() const;

@@ -6,9 +6,11 @@ namespace edflow::davis {
 
 DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
                                  const sim::ClockDomain& clk, const AerConfig& cfg,
-                                 sim::TimedFifo<DvsEvent>& aer, sim::TimedFifo<DvsEvent>& dvs_fifo)
+                                 sim::TimedFifo<DvsEvent>& aer, sim::TimedFifo<DvsEvent>& dvs_fifo,
+                                 FullCheck full_check)
     : Pe(name, clk),
       cfg_(cfg),
+      full_check_(full_check),
       aer_(aer),
       fifo_(dvs_fifo),
       dropped_(stat_group().counter("dropped_fifo_full", "events",
@@ -40,11 +42,11 @@ void DvsStateMachine::run() {
   const size_t full_at = fifo_.depth() > static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              ? fifo_.depth() - static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
                              : 1;
-  const bool simple = simple_full_check_;
+  const bool search = full_check_ == FullCheck::Search;
   while (auto e = accept(aer_)) {
     const uint64_t c = cycles_for(*e, cyc);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
-    if (simple ? fifo_.at_least_at_writer_search(full_at, accepted_at())
+    if (search ? fifo_.at_least_at_writer_search(full_at, accepted_at())
                : fifo_.at_least_at_writer(full_at, accepted_at())) {
       count(dropped_, 1);
       first_drop_.note(accepted_at(), e->index);

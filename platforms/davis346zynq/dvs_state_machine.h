@@ -19,18 +19,19 @@ namespace edflow::davis {
 
 class DvsStateMachine : public sim::Pe {
  public:
+  // How the FIFO-full check is answered: Fast, TimedFifo's
+  // at_least_at_writer (the platform's); Search, its search form
+  // at_least_at_writer_search, which a test compares with Fast bit for bit.
+  enum class FullCheck : uint8_t { Fast, Search };
+
   SC_HAS_PROCESS(DvsStateMachine);
   DvsStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                   const AerConfig& cfg, sim::TimedFifo<DvsEvent>& aer,
-                  sim::TimedFifo<DvsEvent>& dvs_fifo);
+                  sim::TimedFifo<DvsEvent>& dvs_fifo, FullCheck full_check = FullCheck::Fast);
 
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   uint64_t handshakes() const { return row_words_.value() + col_words_.value(); }
-
-  // Tests: decide every FIFO-full check with TimedFifo's search form,
-  // at_least_at_writer_search (before the platform is built).
-  static void use_simple_full_check(bool on) { simple_full_check_ = on; }
 
  private:
   void run();
@@ -41,9 +42,8 @@ class DvsStateMachine : public sim::Pe {
   };
   uint64_t cycles_for(const DvsEvent& e, const Cycles& cyc);
 
-  static inline bool simple_full_check_ = false;
-
   const AerConfig& cfg_;
+  const FullCheck full_check_;
   sim::TimedFifo<DvsEvent>& aer_;
   sim::TimedFifo<DvsEvent>& fifo_;
   sim::Counter& dropped_;

@@ -116,7 +116,9 @@ RunResult run_platform(const RunRequest& req) {
     explicit WindowsOn(const sim::WindowSpec& s) { sim::StatRegistry::instance().enable_windows(s); }
     ~WindowsOn() { sim::StatRegistry::instance().disable_windows(); }
   } windows_on(req.stat_windows);
-  Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress);
+  Davis346Zynq top("top", cfg, *reader, std::move(host_out), &progress,
+                   req.dvs_full_check_by_search ? DvsStateMachine::FullCheck::Search
+                                                : DvsStateMachine::FullCheck::Fast);
   PsRunOptions ps_opt;
   ps_opt.console = req.console;
   ps_opt.script = req.console_script;

@@ -46,6 +46,9 @@ struct RunRequest {
   std::string tool_version;
   sim::WindowSpec stat_windows;          // length > 0: bucket these counters per window (power over time)
   sim::TraceOptions trace;               // --timeline, --vcd (sim/trace_session.h)
+  // Tests: the DVS state machine answers its FIFO-full check by search
+  // (DvsStateMachine::FullCheck::Search), to compare with the fast form.
+  bool dvs_full_check_by_search = false;
 };
 
 struct RunResult {

@@ -12,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include "platforms/davis346zynq/dvs_state_machine.h"
 #include "platforms/davis346zynq/run_platform.h"
 #include "tests/firmware/camera_run.h"
 
@@ -26,11 +25,11 @@ const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-
 // Runs the request both ways; returns the fast form's drops at the DVS FIFO.
 uint64_t expect_same_both_ways(const std::string& name, const std::function<void(davis::RunRequest&)>& setup) {
   json runs[2];
-  for (int simple = 0; simple < 2; ++simple)
-    runs[simple] = test::run_camera(name + (simple ? "_simple" : "_fast"),
+  for (int search = 0; search < 2; ++search)
+    runs[search] = test::run_camera(name + (search ? "_search" : "_fast"),
                                     [&](davis::RunRequest& req, const std::string&) {
                                       setup(req);
-                                      davis::DvsStateMachine::use_simple_full_check(simple != 0);
+                                      req.dvs_full_check_by_search = search != 0;
                                     });
   const json &fast = runs[0], &simple = runs[1];
   EXPECT_TRUE(fast["ok"].get<bool>()) << name << ": " << fast["error"];
