@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "metrics/efast.h"
 #include "reference/abmof_as_built.h"
 #include "reference/edflow_reference.h"
 
@@ -40,7 +39,7 @@ struct FlowRun::Pipeline {
   }
   const ref::AbmofAsBuilt& abmof_now() const { return edflow ? edflow->abmof() : abmof; }
   ref::AbmofAsBuilt abmof;
-  Efast efast;
+  ref::Efast efast;
   std::unique_ptr<ref::EdflowReference> edflow;
 };
 

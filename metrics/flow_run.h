@@ -11,7 +11,7 @@
 #include <string>
 
 #include "metrics/flow_scoring.h"
-#include "metrics/efast.h"
+#include "reference/efast.h"
 #include "reference/abmof_as_built.h"
 #include "reference/sfast_as_built.h"
 #include "metrics/slice_clock.h"
@@ -25,7 +25,7 @@ namespace edflow::metrics {
 struct PipelineConfig {
   ref::AbmofConfig abmof;
   ref::SfastConfig sfast;
-  EfastConfig efast;
+  ref::EfastConfig efast;
 };
 
 enum class CornerMode { Dense, Sfast, Efast };

@@ -77,13 +77,13 @@ std::optional<Rate> ImuFlowField::mean_rate(double t0, double t1) const {
 std::optional<synth::Velocity> ImuFlowField::flow_at(double x, double y, double t_us) const {
   const auto w = rate_at(t_us);
   if (!w) return std::nullopt;
-  return rotational_flow(k_, *w, x, y);
+  return synth::rotational_flow(k_, *w, x, y);
 }
 
 std::optional<synth::Velocity> ImuFlowField::flow_over(double x, double y, double t0_us, double t1_us) const {
   const auto w = mean_rate(t0_us, t1_us);
   if (!w) return std::nullopt;
-  return rotational_flow(k_, *w, x, y);
+  return synth::rotational_flow(k_, *w, x, y);
 }
 
 }  // namespace edflow::metrics

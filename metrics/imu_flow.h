@@ -18,8 +18,6 @@ namespace edflow::metrics {
 
 using Rate = std::array<double, 3>;  // camera angular velocity, rad/s
 
-using synth::rotational_flow;
-
 class ImuFlowField {
  public:
   // samples in time order (throws std::invalid_argument if not, if there

@@ -6,7 +6,7 @@
 // 4..8 pixels whose timestamps are all newer than every other pixel of the
 // circle. Events within 4 px of the border are never corners.
 //
-// The untimed function, shared by the accuracy metrics (metrics/efast.h)
+// The untimed function, shared by the accuracy metrics (metrics/flow_run.h)
 // and the timed EFAST PEs (models/pe/efast_*.h), so both decide alike.
 // step() also says which circle tests ran: the hardware tests the outer
 // circle only after the inner one found a streak (§4.4.3: "100 ns or

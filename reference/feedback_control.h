@@ -10,7 +10,7 @@
 #include <cstdint>
 
 #include "reference/finding_log.h"
-#include "reference/param.h"
+#include "common/param.h"
 
 namespace edflow::ref {
 

@@ -9,7 +9,7 @@
 
 #include "common/event.h"
 #include "reference/finding_log.h"
-#include "reference/param.h"
+#include "common/param.h"
 #include "reference/multiscale_slices.h"
 #include "reference/sfast_condition2.h"
 #include "reference/sfast_pre_process.h"

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "reference/finding_log.h"
-#include "reference/param.h"
+#include "common/param.h"
 #include "reference/slice_geometry.h"
 
 namespace edflow::ref {

@@ -60,7 +60,6 @@ class LocalClock {
       signal_progress();
     }
   }
-  void advance_by(Tick dt) { advance_to(now_ + dt); }
   // advance_to(t), then maybe_sync(), with every call in tail position:
   // the common case (no waiter, before the sync point) needs no registers
   // saved (Pe::retire_after, once per PE and item).

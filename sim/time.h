@@ -28,7 +28,6 @@ class ClockDomain {
   explicit ClockDomain(double mhz = 100.0) { set_mhz(mhz); }
   ClockDomain(const ClockDomain&) = delete;
   ClockDomain& operator=(const ClockDomain&) = delete;
-  double mhz() const { return mhz_; }
   Tick period() const { return period_; }
   Tick cycles(uint64_t n) const { return n * period_; }
 
@@ -37,10 +36,8 @@ class ClockDomain {
     if (!(mhz > 0.0 && mhz <= 10'000.0))
       throw std::invalid_argument("clock frequency " + std::to_string(mhz) +
                                   " MHz is outside (0, 10000] MHz");
-    mhz_ = mhz;
     period_ = static_cast<Tick>(1e6 / mhz + 0.5);
   }
-  double mhz_ = 100.0;
   Tick period_ = 10'000;
 };
 

@@ -4,9 +4,9 @@
 
 #include <functional>
 
-#include "metrics/efast.h"
+#include "reference/efast.h"
 
-namespace edflow::metrics {
+namespace edflow::ref {
 namespace {
 
 constexpr int cx = 50, cy = 40;
@@ -63,4 +63,4 @@ TEST(Efast, BorderEventsAreNeverCorners) {
 }
 
 }  // namespace
-}  // namespace edflow::metrics
+}  // namespace edflow::ref

@@ -32,7 +32,7 @@ TEST(ImuFlow, EquationsMatchTheMotionOfRotatedScenePoints) {
     for (const auto& [x, y] : {std::pair{172.5, 129.5}, {10.0, 20.0}, {340.0, 250.0}, {300.0, 5.0}}) {
       const double dt = 1e-5;
       const auto a = reproject(k, w, x, y, -dt), b = reproject(k, w, x, y, dt);
-      const synth::Velocity v = rotational_flow(k, w, x, y);
+      const synth::Velocity v = synth::rotational_flow(k, w, x, y);
       EXPECT_NEAR(v.vx, (b[0] - a[0]) / (2 * dt), 1e-3 * (1 + std::abs(v.vx))) << x << "," << y;
       EXPECT_NEAR(v.vy, (b[1] - a[1]) / (2 * dt), 1e-3 * (1 + std::abs(v.vy))) << x << "," << y;
     }

@@ -113,7 +113,7 @@ class NeverReads : public sim::Pe {
  private:
   void run() {
     for (;;) {
-      local().advance_by(50 * kCycle);
+      local().advance_to(local().now() + 50 * kCycle);
       local().maybe_sync();
     }
   }
