@@ -31,6 +31,7 @@ DesignConfig design_from(const davis::PlatformConfig& cfg) {
   d.aer_fifo_width = cfg.aer.dvs_fifo_width;
   d.ip_fifo_depth = ip.fifo.ip_input;
   d.dvs_fifo_depth = cfg.aer.dvs_fifo_depth;
+  d.usb_fifo_depth = cfg.usb.fifo_depth;
   d.sfast_stream_depth = ip.fifo.sfast_stream;
   d.abmof_input_depth = ip.fifo.abmof_input;
   d.abmof_event_depth = ip.fifo.abmof_event;

@@ -149,7 +149,7 @@ Resources sfast_raw(const DesignConfig& cfg) {
 // - EVMUXDataToXYTSStream: HLS, no RAM (HLS_SYN_MEM=0 in its RTL);
 // - the four fifo_generator FIFOs of the block design (brd_bd.tcl) into
 //   SFAST: x and y 1024 x 16, ts 1024 x 64, pol 1024 x 8.
-// Not in the AER row: the USB FIFO (16384 x 16 in, 8 out: 16 BRAM18K).
+// Not in the AER row: the USB FIFO (below).
 std::vector<AerMemory> aer_memories(const DesignConfig& cfg) {
   std::vector<AerMemory> out{{"dvs_fifo", cfg.dvs_fifo_depth, cfg.aer_fifo_width},
                              {"x_fifo", cfg.ip_fifo_depth, 16},
@@ -158,6 +158,18 @@ std::vector<AerMemory> aer_memories(const DesignConfig& cfg) {
                              {"pol_fifo", cfg.ip_fifo_depth, 8}};
   for (auto& m : out) m.bram18k = map_to_bram18k(m.depth, m.width, PortMode::SimpleDual).primitives();
   return out;
+}
+
+// The USB FIFO (the block design's fifo_generator_0, 16384 x 16 bits in at
+// 100 MHz, 8 out at 60 MHz: 16 BRAM18K by the same rule, on its 16-bit write
+// side) alone exceeds Table 6.5's AER row, so the thesis does not count it
+// there (docs/power.md). The table lists it on its own row, which total()
+// leaves out so the total stays Table 6.5's; block RAM only (its control
+// logic is in no public figure).
+AerMemory usb_fifo(const DesignConfig& cfg) {
+  AerMemory m{"usb_fifo", cfg.usb_fifo_depth, 16};
+  m.bram18k = map_to_bram18k(m.depth, m.width, PortMode::SimpleDual).primitives();
+  return m;
 }
 
 ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal) {
@@ -188,6 +200,7 @@ ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal
   t.rows.push_back({"abmof.row_summer", a.row_summer});
   t.rows.push_back({"abmof.find_stream_min", a.find_stream_min});
   t.rows.push_back({"abmof.control", a.control});
+  t.rows.push_back({"usb.fifo", Resources{0, 0, usb_fifo(cfg).bram18k, 0}});
   return t;
 }
 
@@ -198,7 +211,7 @@ const Resources& ResourceTable::at(const std::string& module) const {
 }
 
 Resources ResourceTable::total() const {
-  Resources r;
+  Resources r;  // "usb.fifo" has a dot too: outside Table 6.5's total
   for (auto& row : rows)
     if (row.module.find('.') == std::string::npos) r += row.r;
   return r;

@@ -30,6 +30,7 @@ struct DesignConfig {
   int aer_fifo_width = 15;             // aer.dvs_fifo_width
   int ip_fifo_depth = 1024;            // edflow.fifo.ip_input
   int dvs_fifo_depth = 2048;           // aer.dvs_fifo_depth
+  int usb_fifo_depth = 16384;          // usb.fifo_depth (16-bit words in)
   // The HLS streams between the PEs (stream_fifos.h), edflow.fifo.*.
   int sfast_stream_depth = 10, abmof_input_depth = 70, abmof_event_depth = 30, output_depth = 20;
 
@@ -49,7 +50,7 @@ struct ResourceRow {
 };
 
 struct ResourceTable {
-  std::vector<ResourceRow> rows;  // IPs, then each IP's PEs (module "ip.pe")
+  std::vector<ResourceRow> rows;  // IPs, each IP's PEs (module "ip.pe"), then "usb.fifo"
   const Resources& at(const std::string& module) const;  // throws if absent
   Resources total() const;  // the IP rows (no dot in the name)
   nlohmann::json to_json() const;
@@ -66,6 +67,10 @@ struct AerMemory {
   int64_t bram18k = 0;
 };
 std::vector<AerMemory> aer_memories(const DesignConfig& cfg);
+// The USB FIFO (usb.fifo_depth x 16 bits in): its BRAM18K by the same rule.
+// It is the table's row "usb.fifo", outside total(): Table 6.5 does not
+// count it (resources.cpp).
+AerMemory usb_fifo(const DesignConfig& cfg);
 
 // The raw (uncalibrated) LUT/FF formula totals, for fitting the factors.
 Resources abmof_raw(const DesignConfig& cfg);

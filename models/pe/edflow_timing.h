@@ -56,6 +56,8 @@ struct AbmofTiming {
   Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000, Unit::cycles};
   Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000, Unit::cycles};
   // reOrderStream 88/100 = (2r+1) ceil(b/NPC) + o; absent in the thesis.
+  // Unmodelled: no public source gives its buffer or logic apart from the
+  // fitted ABMOF row (docs/power.md), so its removal cannot be priced.
   Param<bool> reorder{true, "abmof.timing.reorder", "reOrderStream PEs at scales 1 and 0 (as built)", false, true, Unit::none, Hw::unmodelled};
   Param<int> reorder_overhead_fine{25, "abmof.timing.reorder_overhead_fine", "reOrderStream extra, scale 0", 0, 1000, Unit::cycles};
   Param<int> reorder_overhead_medium{9, "abmof.timing.reorder_overhead_medium", "reOrderStream extra, scale 1", 0, 1000, Unit::cycles};

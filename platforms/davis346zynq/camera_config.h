@@ -30,6 +30,8 @@ struct edflow::EnumNames<edflow::davis::CornerDetector> {
 namespace edflow::davis {
 
 struct EdflowConfig {
+  // Unmodelled: EFAST has no LUT/FF formulas (docs/power.md); its timestamp
+  // surface's BRAM18K is priced on its own (efast.sae.*, `resources`).
   Param<CornerDetector> corner_detector{
       CornerDetector::Sfast, "edflow.corner_detector",
       "corner PE before ABMOF: sfast (as built, §6.4.2) or efast (chapter 4: timestamp surface, "

@@ -42,7 +42,7 @@ struct AerConfig {
 
 struct UsbConfig {
   Param<int> fifo_depth{16384, "usb.fifo_depth", "USB FIFO depth in 16-bit words (as built)", 1,
-                        1 << 24, Unit::words, Hw::unmodelled};
+                        1 << 24, Unit::words, Hw::estimated};
   Param<int> throttle_level{10001, "usb.throttle_level",
                             "USB FIFO level above which the controller stops reading the DVS "
                             "FIFO (programmable full flag, as built)",

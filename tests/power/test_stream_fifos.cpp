@@ -6,6 +6,8 @@
 
 #include "power/stream_fifos.h"
 
+#include <utility>
+
 namespace edflow::power {
 namespace {
 
@@ -35,6 +37,20 @@ TEST(StreamFifos, TheAsBuiltDepthsAddNothingAndOthersMove) {
   EXPECT_EQ(stream_fifo_delta(c, true).bram18k, 13);
   const auto t = estimate_resources(c, Calibration{});
   EXPECT_EQ(t.at("abmof").bram18k, 348 + 13);
+}
+
+// The USB FIFO (fifo_generator_0, 16384 x 16 bits in: 16 BRAM18K) has its
+// own row, outside Table 6.5's total (and the AER row); its depth moves it
+// ("can I halve it?": 8 fewer) and nothing else.
+TEST(StreamFifos, TheUsbFifoHasItsOwnRowOutsideTheTotal) {
+  DesignConfig c;
+  for (auto [depth, bram] : {std::pair{16384, 16}, {8192, 8}, {32768, 32}, {13, 1}}) {
+    c.usb_fifo_depth = depth;
+    const auto t = estimate_resources(c, Calibration{});
+    EXPECT_EQ(t.at("usb.fifo").bram18k, bram) << depth;
+    EXPECT_EQ(t.at("aer").bram18k, 9) << depth;
+    EXPECT_EQ(t.total().bram18k, 348 + 32 + 9) << depth;
+  }
 }
 
 }  // namespace
