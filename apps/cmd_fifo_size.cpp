@@ -270,8 +270,10 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
   const json bj = bram18k(cfg, sets_of(s, j.depths, s.size()));
   out["joint"] = {{"confirmed", j.confirmed}, {"history", j.history}, {"bram18k_as_built", b0},
                   {"bram18k_joint", bj}, {"bram18k_saved", saved(b0, bj)},
-                  {"note", "BRAM18K from the resource model (power/resources), which prices the DVS FIFO and "
-                           "the IP input FIFOs; the internal HLS streams, the USB and UART FIFOs are not in it"}};
+                  {"note", "BRAM18K total of the resource model (power/resources, Table 6.5's scope): the DVS "
+                           "and IP input FIFOs as block RAM, the HLS streams in LUTs up to 8192 bits (not "
+                           "counted here); the USB FIFO is its row usb.fifo, outside the total; the PS's "
+                           "UART FIFO is not in it"}};
   for (size_t r = 0; r < base.size(); ++r)
     out["runs"].push_back({{"throughput_as_built", base[r].throughput}, {"p99_us_as_built", base[r].p99_us},
                            {"throughput_joint", j.figures.empty() ? 0.0 : j.figures[r].throughput},
