@@ -3,7 +3,9 @@
 // timestamp and coordinate anomalies found in it.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -13,6 +15,7 @@
 #include "apps/command.h"
 #include "sim/report.h"
 #include "io/event_stream.h"
+#include "io/replay_filter.h"
 #include "io/stream_stats.h"
 
 namespace {
@@ -28,9 +31,21 @@ struct InspectArgs {
 
 // error: what stopped the reading (a cut or corrupt file), after the
 // events before it were counted.
+// What `run` would refuse in the file's times (io::replay_time_problem), or "".
+std::string unreplayable(const StreamStats& s) {
+  if (!s.events) return "";
+  // last_t >= first_t (readers hand out times in order): the difference
+  // fits in uint64 even across the whole int64 range.
+  const uint64_t span = static_cast<uint64_t>(s.last_t) - static_cast<uint64_t>(s.first_t);
+  constexpr uint64_t kMax = std::numeric_limits<int64_t>::max();
+  const std::string why = replay_time_problem(static_cast<int64_t>(std::min(span, kMax)));
+  return why.empty() ? "" : "the last event's " + why + ": `run` cannot replay it";
+}
+
 std::vector<std::string> anomalies(const ReaderCounts& c, const StreamStats& s, const std::string& error) {
   std::vector<std::string> out;
   if (!error.empty()) out.push_back(fmt::format("reading stopped after {} events: {}", s.events, error));
+  if (std::string why = unreplayable(s); !why.empty()) out.push_back(why);
   for (const auto& note : c.notes) out.push_back(note);
   if (c.unknown_stream_packets && c.notes.empty())
     out.push_back(
@@ -126,6 +141,10 @@ int run(const InspectArgs& a) {
     print_text(a, reader->info(), reader->counts(), stats, error);
   if (!error.empty()) {
     std::cerr << "edflow-vp inspect: stopped: " << error << "\n";
+    return 1;
+  }
+  if (std::string why = unreplayable(stats); !why.empty()) {
+    std::cerr << "edflow-vp inspect: " << a.file << ": " << why << "\n";
     return 1;
   }
   if (std::string why = short_input(*reader); !why.empty() && !a.allow_short) {

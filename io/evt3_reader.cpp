@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <exception>
 
 #include "io/byte_source.h"
 #include "io/endian.h"
@@ -45,15 +46,22 @@ class Evt3Reader final : public ReaderBase {
 
   void fill(std::span<Event> out, size_t& n) override {
     // A vector word yields up to 12 events: small requests, and what is left
-    // of an earlier one, go through a staging buffer.
-    if (out.size() < kMaxPerWord && staged_next_ == staged_) {
+    // of an earlier one, go through a staging buffer. An error while staging
+    // waits until the events staged before it are handed out.
+    if (out.size() < kMaxPerWord && staged_next_ == staged_ && !staging_error_) {
       staged_ = staged_next_ = 0;
-      decode(staging_, staged_);
+      try {
+        decode(staging_, staged_);
+      } catch (const FormatError&) {
+        staging_error_ = std::current_exception();
+      }
     }
     if (staged_next_ < staged_) {
       n = std::min(out.size(), staged_ - staged_next_);
       std::copy_n(staging_.begin() + static_cast<long>(staged_next_), n, out.begin());
       staged_next_ += n;
+    } else if (staging_error_) {
+      std::rethrow_exception(staging_error_);
     } else {
       decode(out, n);
     }
@@ -76,74 +84,75 @@ class Evt3Reader final : public ReaderBase {
       }
       const size_t words = std::min(buf.size() / 2, (out.size() - n) / kMaxPerWord);
       const uint64_t base = src_.offset();
-      for (size_t i = 0; i < words; ++i) n = word(load_le16(buf.data() + 2 * i), out, n, base + 2 * i);
+      for (size_t i = 0; i < words; ++i) word(load_le16(buf.data() + 2 * i), out, n, base + 2 * i);
       src_.consume(words * 2);
     }
   }
 
-  size_t word(uint16_t w, std::span<Event> out, size_t n, uint64_t off) {
+  // n advances with every event handed out, so that a FormatError (an
+  // event outside the sensor under BadDataPolicy::Stop) leaves it counting
+  // the events before it, those of the same vector word included.
+  void word(uint16_t w, std::span<Event> out, size_t& n, uint64_t off) {
     const uint16_t payload = w & 0x0FFFu;
     switch (w >> 12) {
       case kAddrY:
         y_ = payload & 0x7FFu;
         have_y_ = true;
-        return n;
+        return;
       case kAddrX:
         return emit(out, n, payload & 0x7FFu, (payload >> 11) & 1u, off);
       case kVectBaseX:
         base_x_ = payload & 0x7FFu;
         pol_ = (payload >> 11) & 1u;
-        return n;
+        return;
       case kVect12:
         return vector(out, n, payload, 12, off);
       case kVect8:
         return vector(out, n, payload & 0xFFu, 8, off);
       case kTimeLow:
         time_ = epoch_ + (int64_t{high_} << 12) + payload;
-        return n;
+        return;
       case kTimeHigh:
         // A drop by more than half the 12-bit range is the 24-bit time wrapping.
         if (have_time_ && payload < high_ && high_ - payload > 2048) epoch_ += int64_t{1} << 24;
         high_ = payload;
         have_time_ = true;
         time_ = epoch_ + (int64_t{high_} << 12);
-        return n;
+        return;
       case kExtTrigger:
         ++counts_.triggers;
         ++counts_.skipped_non_dvs;
-        return n;
+        return;
       case kContinued4:
       case kOthers:
       case kContinued12:
         ++counts_.skipped_non_dvs;
-        return n;
+        return;
       default:
         if (opts_.policy == BadDataPolicy::Stop)
           src_.fail(off,
                     fmt::format("reserved EVT 3.0 word type 0x{:X} (word 0x{:04X}): not an EVT 3.0 stream?",
                                 w >> 12, w));
         ++counts_.skipped_invalid;
-        return n;
+        return;
     }
   }
 
-  size_t vector(std::span<Event> out, size_t n, uint32_t mask, uint16_t width, uint64_t off) {
+  void vector(std::span<Event> out, size_t& n, uint32_t mask, uint16_t width, uint64_t off) {
     for (; mask; mask &= mask - 1)
-      n = emit(out, n, base_x_ + static_cast<uint16_t>(__builtin_ctz(mask)), pol_, off);
+      emit(out, n, base_x_ + static_cast<uint16_t>(__builtin_ctz(mask)), pol_, off);
     base_x_ = static_cast<uint16_t>(base_x_ + width);
-    return n;
   }
 
-  size_t emit(std::span<Event> out, size_t n, uint16_t x, uint8_t p, uint64_t off) {
+  void emit(std::span<Event> out, size_t& n, uint16_t x, uint8_t p, uint64_t off) {
     // Before the first EVT_TIME_HIGH and EVT_ADDR_Y an event has no time or row.
     if (!have_time_ || !have_y_) [[unlikely]] {
       ++counts_.skipped_invalid;
       untimed_ += !have_time_;
-      return n;
+      return;
     }
     const Event e{time_, x, y_, p};
     if (accept(e, {Where::Offset, off})) out[n++] = e;
-    return n;
   }
 
   ByteSource src_;
@@ -154,6 +163,7 @@ class Evt3Reader final : public ReaderBase {
   int64_t epoch_ = 0, time_ = 0;
   std::array<Event, 4096> staging_{};
   size_t staged_ = 0, staged_next_ = 0;
+  std::exception_ptr staging_error_;  // stopped the staging, after staged_ events
 };
 
 }  // namespace

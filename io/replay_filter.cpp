@@ -8,6 +8,12 @@
 
 namespace edflow::io {
 
+std::string replay_time_problem(int64_t t_us) {
+  if (t_us >= 0 && t_us <= kMaxReplayUs) return "";
+  return fmt::format("timestamp {} us after the first event is beyond the {} us (208 days) a replay can hold",
+                     t_us, kMaxReplayUs);
+}
+
 Crop parse_crop(const std::string& text) {
   std::istringstream in(text);
   long v[4];

@@ -40,6 +40,14 @@ struct Crop {
 // Parses "X,Y,WIDTH,HEIGHT"; throws std::invalid_argument.
 Crop parse_crop(const std::string& text);
 
+// The longest time after its first event a replay reaches: the platform
+// counts time in 64-bit picoseconds (sim/time.h), which hold 213 days.
+inline constexpr int64_t kMaxReplayUs = 18'000'000'000'000;  // 208 days
+// Why an event t_us into a replay (the replay's output time, or a file's
+// time after its first event) cannot be replayed; "" if it can. The one
+// check `run` (the sensor) and `inspect` (the file's span) make.
+std::string replay_time_problem(int64_t t_us);
+
 enum class RateCapMode { Drop, Delay };
 
 struct ReplayOptions {

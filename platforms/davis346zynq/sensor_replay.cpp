@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "io/replay_filter.h"
 #include "sim/interrupt.h"
 #include "sim/trace_hub.h"
 
@@ -27,10 +28,9 @@ void SensorReplay::run() {
     while (size_t n = reader_.read(batch)) {
       for (size_t i = 0; i < n; ++i) {
         const Event& e = batch[i];
-        // ps ticks hold 213 days; replayed streams start near t = 0.
-        if (e.t_us < 0 || e.t_us > int64_t{18'000'000'000'000})
-          throw std::runtime_error("event " + std::to_string(read_) + ": timestamp " +
-                                   std::to_string(e.t_us) + " us is outside the replayable range");
+        // Replayed streams start near t = 0 (io::ReplayFilter).
+        if (const std::string why = io::replay_time_problem(e.t_us); !why.empty()) [[unlikely]]
+          throw std::runtime_error("event " + std::to_string(read_) + ": " + why);
         const sim::Tick t = static_cast<sim::Tick>(e.t_us) * sim::kPsPerUs;
         start_item_at(t);
         if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) {

@@ -35,4 +35,16 @@ rc=$?
 grep -q "^events:     3350 " "$dir/out" || fail "inspect of the cut file: $(cat "$dir/out")"
 grep -q "reading stopped after 3350 events: .*truncated: the last record has 5 of its 8 bytes" "$dir/out" ||
   fail "inspect of the cut file: $(cat "$dir/out")"
+# A file spanning more than a replay holds (208 days): inspect refuses what
+# run refuses, with the same reason.
+printf 't_us,x,y,p\n0,1,1,1\n18000000000001,2,2,1\n' > "$dir/long.csv"
+for cmd in "inspect $dir/long.csv --width 346 --height 260" "run -q -i $dir/long.csv --width 346 --height 260"; do
+  $vp $cmd > "$dir/out" 2> "$dir/err"
+  rc=$?
+  [ $rc = 1 ] || fail "$cmd: exit $rc, expected 1: $(cat "$dir/err")"
+  grep -q "timestamp 18000000000001 us after the first event is beyond the 18000000000000 us (208 days) a replay can hold" \
+    "$dir/err" || fail "$cmd: $(cat "$dir/err")"
+done
+printf 't_us,x,y,p\n5,1,1,1\n18000000000005,2,2,1\n' > "$dir/edge.csv"
+$vp inspect "$dir/edge.csv" --width 346 --height 260 > /dev/null 2> "$dir/err" || fail "inspect at the limit: $(cat "$dir/err")"
 echo "ok"

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <tuple>
+#include <utility>
 
 #include "io/detect.h"
 #include "tests/io/io_test_util.h"
@@ -117,6 +119,39 @@ void round_trip(Format f, const std::string& name, const std::vector<Event>& ev)
   auto back = test::read_all(*r);
   ASSERT_EQ(back.size(), ev.size());
   for (size_t i = 0; i < ev.size(); ++i) ASSERT_EQ(back[i], ev[i]) << i;
+}
+
+// Events decoded before an error reach the caller, the error after them,
+// whatever the batch size: a request for fewer than a word's 12 events
+// (through the staging buffer) lost all it had staged, and an event outside
+// the sensor inside a vector word lost the word's events before it.
+std::pair<std::vector<Event>, std::string> read_until_error(const std::string& path, size_t batch) {
+  auto r = open_reader(path);
+  std::vector<Event> got, buf(batch);
+  try {
+    while (size_t n = r->read(buf)) got.insert(got.end(), buf.begin(), buf.begin() + static_cast<long>(n));
+  } catch (const FormatError& e) {
+    return {got, e.what()};
+  }
+  return {got, "no error"};
+}
+
+TEST(Evt3, EventsBeforeAnErrorAreDeliveredInAnyBatchSize) {
+  test::TempDir dir;
+  // t = 4096, y = 7, 12 events at x = 100..111, then a reserved word type.
+  test::write_bytes(dir.file("r.raw"), kEvt3Header + words<uint16_t>({0x8001, 0x0007, 0x3064, 0x4FFF, 0x9123}));
+  // The same vector at x = 1275..1286: five inside the 1280-wide sensor.
+  test::write_bytes(dir.file("x.raw"), kEvt3Header + words<uint16_t>({0x8001, 0x0007, 0x3000 | 1275, 0x4FFF}));
+  for (size_t batch : {1, 5, 11, 12, 13, 4096}) {
+    auto [got, err] = read_until_error(dir.file("r.raw"), batch);
+    ASSERT_EQ(got.size(), 12u) << "batch " << batch << ": " << err;
+    EXPECT_EQ(got[11], (Event{4096, 111, 7, 0}));
+    EXPECT_NE(err.find("reserved EVT 3.0 word type 0x9"), std::string::npos) << err;
+    std::tie(got, err) = read_until_error(dir.file("x.raw"), batch);
+    ASSERT_EQ(got.size(), 5u) << "batch " << batch << ": " << err;
+    EXPECT_EQ(got[4], (Event{4096, 1279, 7, 0}));
+    EXPECT_NE(err.find("outside the 1280x720 sensor"), std::string::npos) << err;
+  }
 }
 
 TEST(Evt3, RoundTripWithVectorsAndALongGap) {
