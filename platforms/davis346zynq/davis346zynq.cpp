@@ -35,7 +35,7 @@ static std::string child(const sc_core::sc_module& m, const char* n) {
 
 Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
                            io::EventReader& input, std::unique_ptr<io::EventWriter> host_output,
-                           sim::Progress* progress)
+                           sim::Progress* progress, DvsStateMachine::FullCheck dvs_full_check)
     : sc_module(name),
       cfg_(cfg),
       clk_(cfg.kernel.clock_mhz),
@@ -54,7 +54,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       host_(child(*this, "host"), std::move(host_output)),
       sensor_("sensor", clk_, input, aer_requests_, progress),
       controller_("davis_controller", clk_, cfg.aer, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()),
-                  aer_requests_, edflow_ ? edflow_->input() : *bypass_, tokens_),
+                  aer_requests_, edflow_ ? edflow_->input() : *bypass_, tokens_, dvs_full_check),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
