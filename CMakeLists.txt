@@ -41,7 +41,7 @@ enable_testing()
 include(fuzz/sanitize.cmake)
 
 # Each folder has one job and its own CMakeLists.txt; libraries first.
-foreach(dir common io reference synth metrics sim models power platforms firmware apps bench tests fuzz)
+foreach(dir common io reference synth metrics sim models power retime platforms firmware apps bench tests fuzz)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -3,8 +3,13 @@
 // place and reason) and keep their throughput and p99 latency (within the
 // tolerances), one FIFO at a time at the others' as-built depths; then all
 // at their advised depths together, confirmed by full runs, and what that
-// saves in BRAM18K by the resource model. Every figure is a full run (a
-// child `edflow-vp run`); fifo_search.h has the method.
+// saves in BRAM18K by the resource model. The as-built run of each
+// recording records its work trace; a probe that changes only what the
+// re-timer covers (the back end: USB FIFO, link, the IP's output FIFO;
+// retime/back_end_retimer.h) is re-timed from it in-process, any other
+// probe, and one the re-timer flags, is a full run (a child `edflow-vp
+// run`); the joint confirmation is always full runs. fifo_search.h has
+// the method.
 //   edflow-vp fifo-size --input REC [--input REC2] [--time-scale 4] --json F
 #include <unistd.h>
 
@@ -28,6 +33,7 @@
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
+#include "retime/back_end_retimer.h"
 
 namespace {
 
@@ -65,10 +71,15 @@ class Sizer {
     fs::remove_all(dir_, ec);
   }
 
-  // Runs the probes (every recording of each), `jobs` at a time.
-  void run(std::vector<Probe>& probes, size_t runs_left_after) {
+  // Runs the probes (every recording of each), `jobs` at a time; those
+  // the re-timer can answer are re-timed instead.
+  void run(std::vector<Probe>& probes, size_t runs_left_after, bool full_only = false) {
+    std::vector<Probe*> full;
+    for (auto& p : probes)
+      if (full_only || !retime(p)) full.push_back(&p);
     std::vector<ChildRun*> all;
-    for (auto& p : probes) {
+    for (auto* pp : full) {
+      Probe& p = *pp;
       p.runs.resize(sources_.size());
       for (size_t s = 0; s < sources_.size(); ++s) {
         ChildRun& r = p.runs[s];
@@ -77,10 +88,12 @@ class Sizer {
         r.args = {sources_[s].first, sources_[s].second};
         r.args.insert(r.args.end(), o_.run_args.begin(), o_.run_args.end());
         for (const auto& set : p.sets) r.args.insert(r.args.end(), {"--set", set});
+        if (record_) r.args.insert(r.args.end(), {"--record-work", trace_path(s).string()});
         all.push_back(&r);
       }
     }
     size_t done = 0;
+    full_runs_ += full.size();
     run_children(all, jobs_, [&](ChildRun& r) {
       ++done, ++runs_done_, wall_sum_ += r.wall_s;
       if (o_.quiet) return;
@@ -88,7 +101,8 @@ class Sizer {
       const double eta = wall_sum_ / runs_done_ * left / static_cast<double>(jobs_);
       std::cerr << fmt::format("[fifo-size] {} runs done, ~{:.0f} left, ETA {:.0f} s\n", runs_done_, left, eta);
     }, timeout_s_);
-    for (auto& p : probes) {
+    for (auto* pp : full) {
+      Probe& p = *pp;
       p.figures.clear();
       for (auto& r : p.runs) {
         p.figures.push_back(figures_of(r.result, r.exit_code, r.error));
@@ -107,7 +121,9 @@ class Sizer {
 
   const std::vector<Figures>& baseline() {
     std::vector<Probe> b(1);
-    run(b, 0);
+    record_ = true;
+    run(b, 0, true);
+    record_ = false;
     for (size_t s = 0; s < sources_.size(); ++s)
       if (!b[0].figures[s].ran)
         throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
@@ -118,7 +134,21 @@ class Sizer {
     for (const auto& f : base_) slowest = std::max(slowest, f.wall_s);
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
+    try {
+      for (size_t s = 0; s < sources_.size(); ++s)
+        traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
+    } catch (const std::exception& e) {
+      traces_.clear();
+      retimer_off_ = e.what();
+    }
     return base_;
+  }
+
+  // How the probes were answered, for the JSON.
+  json method_json() const {
+    return {{"retimed_probes", retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retime_wall_},
+            {"retimer", retimer_off_.empty() ? json(edflow::retime::kCovered) : json("off: " + retimer_off_)},
+            {"fell_back", fell_back_}};
   }
   const json& base_config() const { return base_config_; }
 
@@ -154,6 +184,39 @@ class Sizer {
   }
 
  private:
+  fs::path trace_path(size_t s) const { return dir_ / fmt::format("trace{}.work", s); }
+
+  // The probe's figures by the re-timer on every recording: false (and
+  // nothing set) if a set is not one it covers or it flags a change.
+  bool retime(Probe& p) {
+    if (traces_.empty()) return false;
+    for (const auto& set : p.sets) {
+      const std::string name = set.substr(0, set.find('='));
+      if (std::find(edflow::retime::kCovered.begin(), edflow::retime::kCovered.end(), name) ==
+          edflow::retime::kCovered.end())
+        return false;
+    }
+    std::vector<Figures> f;
+    for (size_t s = 0; s < traces_.size(); ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = edflow::retime::retime_back_end(*traces_[s], edflow::retime::back_end_params(*traces_[s], p.sets));
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      retime_wall_ += wall;
+      if (r.changed) {
+        std::string sets;
+        for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
+        fell_back_.push_back(fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets,
+                                         r.changed->event_index, r.changed->place, r.changed->reason));
+        return false;
+      }
+      f.push_back(figures_of(r.report, 0, ""));
+      f.back().wall_s = wall;
+    }
+    p.figures = std::move(f);
+    ++retimed_;
+    return true;
+  }
+
   const Options& o_;
   std::vector<std::pair<std::string, std::string>> sources_;
   fs::path dir_;
@@ -161,6 +224,12 @@ class Sizer {
   double wall_sum_ = 0, timeout_s_ = 0;
   std::vector<Figures> base_;
   json base_config_;
+  bool record_ = false;  // the runs record their work traces (the as-built one)
+  std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
+  std::string retimer_off_;
+  size_t retimed_ = 0, full_runs_ = 0;
+  double retime_wall_ = 0;
+  std::vector<std::string> fell_back_;
 };
 
 // The resource model's BRAM18K total for the run configuration with these
@@ -210,7 +279,7 @@ Joint joint(Sizer& sizer, std::vector<Search>& s) {
   for (size_t round = 0; round <= s.size(); ++round) {
     std::vector<Probe> p(1);
     p[0].sets = sets_of(s, j.depths, s.size());
-    sizer.run(p, 0);
+    sizer.run(p, 0, /*full_only=*/true);  // the confirmation is a full run
     const std::string v = sizer.verdict_of(p[0]);
     j.figures = p[0].figures;
     j.history.push_back(v.empty() ? "confirmed" : "lost: " + v);
@@ -304,6 +373,10 @@ void print_table(const json& r) {
   }
   for (const auto& f : r["fifos"])
     if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
+  const auto& m = r["method"];
+  std::cout << fmt::format("probes: {} re-timed ({:.2f} s), {} full runs; {} fell back to full runs\n",
+                           m["retimed_probes"].get<size_t>(), m["retime_wall_s"].get<double>(),
+                           m["full_run_probes"].get<size_t>(), m["fell_back"].size());
   const auto& j = r["joint"];
   for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
   std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths ({}); {}\n", cell(j["bram18k_as_built"]),
@@ -345,6 +418,7 @@ int fifo_size(const Options& o) {
   r["generate"] = o.generate;
   r["run_args"] = o.run_args;
   r["tolerance"] = {{"latency_pct", o.tol.latency_pct}, {"throughput_pct", o.tol.throughput_pct}};
+  r["method"] = sizer.method_json();
   r["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   print_table(r);
   if (!o.csv.empty()) edflow::output::write_file(o.csv, csv_of(r));

@@ -72,6 +72,7 @@ void check_paths(const RunOptions& o) {
   for (const auto& f : o.req.sd_files) c.input(f, "--sd-file");
   c.output(o.report, "--report").output(o.req.rows_output, "--rows");
   c.output(o.req.host_output, "--host-output").output(o.req.host_flow, "--host-flow");
+  c.output(o.req.record_work, "--record-work");
   c.output(o.power_timeline, "--power-timeline");
   c.output_folder(o.req.vga_frames, "--vga-frames");
   c.check();
@@ -118,6 +119,8 @@ std::function<int()> setup(CLI::App& sub) {
   sub.add_option("--rows", o->req.rows_output,
                  "write per-event SFAST/ABMOF results (golden layout: i,sfast_corner,abmof_word,...)");
   sub.add_option("--host-output", o->req.host_output, "file the virtual host writes what USB delivered");
+  sub.add_option("--record-work", o->req.record_work,
+                 "write the back end's work trace here, for edflow-vp retime (docs/fifo_sizing.md)");
   sub.add_option("--host-flow", o->req.host_flow,
                  "CSV of what the host received: t_us,x,y,p,abmof_word per event (for accuracy --host)");
   sub.add_option("--time-scale", o->req.replay.time_scale, "replay N times faster (>1) or slower (<1)");

@@ -19,6 +19,7 @@
 #include <systemc>
 
 #include "sim/local_clock.h"
+#include "sim/pe_rules.h"
 #include "sim/stats.h"
 #include "sim/time.h"
 #include "sim/timed_fifo.h"
@@ -92,7 +93,7 @@ class Pe : public sc_core::sc_module {
   // stall so far); returns the write time.
   template <class T, class U>
   Tick emit(TimedFifo<T>& out, U&& item, uint64_t latency_cycles) {
-    const Tick want = accept_ + stall_ + cycles(latency_cycles);
+    const Tick want = pe_rules::emit_want(accept_, stall_, cycles(latency_cycles));
     const Tick w = out.push(std::forward<U>(item), want);
     stall_ += w - want;
     count(items_out_, 1);
@@ -112,7 +113,7 @@ class Pe : public sc_core::sc_module {
     if (!windowed_ && (!has_accepted_ || ii_.sample_fast(accept_ - prev_accept_))) [[likely]] {
       has_accepted_ = true;
       prev_accept_ = accept_;
-      const Tick next = accept_ + ii + stall_;
+      const Tick next = pe_rules::next_ready(accept_, ii, stall_);
       busy_.add(ii, false);
       backpressure_.add(stall_, false);
       return clock_.advance_and_sync(next);
@@ -172,7 +173,7 @@ class Pe : public sc_core::sc_module {
   // advance into chain_step, with always_inline cost 1.5 % more
   // instructions: spills.)
   void begin_item(Tick t) {
-    if (t > ready()) count(starved_, t - ready());
+    if (t > ready()) count(starved_, pe_rules::starved(t, ready()));
     accept_ = t;
     stall_ = 0;
     count(items_in_, 1);
@@ -183,7 +184,7 @@ class Pe : public sc_core::sc_module {
     if (has_accepted_) ii_.sample(accept_ - prev_accept_);
     has_accepted_ = true;
     prev_accept_ = accept_;
-    const Tick next = accept_ + ii + stall_;
+    const Tick next = pe_rules::next_ready(accept_, ii, stall_);
     count(busy_, ii);
     count(backpressure_, stall_);
     clock_.advance_to(next);

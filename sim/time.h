@@ -12,11 +12,9 @@
 
 #include <systemc>
 
-namespace edflow::sim {
+#include "sim/tick.h"
 
-using Tick = uint64_t;  // picoseconds
-inline constexpr Tick kNever = std::numeric_limits<Tick>::max();
-inline constexpr Tick kPsPerUs = 1'000'000;
+namespace edflow::sim {
 
 inline sc_core::sc_time to_sc_time(Tick t) { return sc_core::sc_time::from_value(t); }
 inline Tick kernel_now() { return sc_core::sc_time_stamp().value(); }

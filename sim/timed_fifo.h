@@ -1,11 +1,13 @@
-// A bounded FIFO whose items carry simulated time: the channel between PEs.
+// A bounded FIFO whose items carry simulated time: the channel between PEs,
+// the blocking SystemC shell around the time-stamped FIFO rules
+// (sim/fifo_timing.h: when item n is written and read) and its occupancy
+// accounting (sim/fifo_occupancy.h).
 //
 // Writers and readers run on their own local time (LocalClock) and may be
-// ahead of the kernel. Item n is written at
+// ahead of the kernel. The rules' formulas
 //     w_n = max(t_writer, r_{n-D} + free_latency, w_{n-1})
-// (the slot it needs was freed when item n-D was read) and read at
-//     r_n = max(t_reader, w_n + latency, r_{n-1}).
-// These formulas alone decide the timing; the kernel is only asked to block
+//     r_n = max(t_reader, w_n + latency, r_{n-1})
+// alone decide the timing; the kernel is only asked to block
 // a process when the item or the slot it needs has not been produced yet in
 // simulation order. So the statistics do not depend on how far processes
 // run ahead (the smart-FIFO idea, Helmstetter et al., DATE 2013).
@@ -24,22 +26,15 @@
 
 #include "sim/blocking.h"
 #include "sim/deferred_wakes.h"
+#include "sim/fifo_occupancy.h"
+#include "sim/fifo_timing.h"
 #include "sim/first_occurrence.h"
+#include "sim/level_observer.h"
 #include "sim/local_clock.h"
 #include "sim/stats.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
-
-class FifoBase;
-
-// Told of every change of a FIFO's fill level, in time order, as its
-// occupancy accounting applies them (traces and per-window series).
-class LevelObserver {
- public:
-  virtual ~LevelObserver() = default;
-  virtual void level(const FifoBase& f, Tick t, size_t level) = 0;
-};
 
 // What every FIFO offers regardless of its item type: reports, the
 // end-of-run accounting, and the list of all FIFOs.
@@ -85,20 +80,17 @@ class TimedFifo : public FifoBase {
   TimedFifo(std::string path, size_t depth, Tick latency, Tick free_latency)
       : path_(check_depth(std::move(path), depth)),
         stats_(path_),
-        depth_(depth),
-        mask_(std::bit_ceil(std::max(depth, kMinRing)) - 1),
-        latency_(latency),
-        free_latency_(free_latency),
-        ring_(mask_ + 1),
-        pushes_(stats_.counter("pushes", "items", "items written", &last_push_)),
-        pops_(stats_.counter("pops", "items", "items read", &last_pop_)),
+        q_(depth, latency, free_latency, kMinRing),
+        pushes_(stats_.counter("pushes", "items", "items written", q_.last_push_at())),
+        pops_(stats_.counter("pops", "items", "items read", q_.last_pop_at())),
         writer_blocked_(stats_.counter("writer_blocked_time", "ps",
                                        "time the writer waited for a free slot")),
         reader_starved_(stats_.counter("reader_starved_time", "ps",
                                        "time the reader waited for an item")),
         rejected_(stats_.counter("rejected", "items", "non-blocking writes refused: FIFO full")),
         occupancy_(stats_.level_histogram("occupancy", "fill level over simulated time", depth,
-                                          static_cast<double>(kPsPerUs))) {}
+                                          static_cast<double>(kPsPerUs))),
+        occ_(occupancy_, first_full_, this, &observer_) {}
 
   TimedFifo(const TimedFifo&) = delete;
   TimedFifo& operator=(const TimedFifo&) = delete;
@@ -114,21 +106,26 @@ class TimedFifo : public FifoBase {
   void set_reader(LocalClock& reader) { reader_ = &reader; }
 
   const std::string& path() const override { return path_; }
-  size_t depth() const override { return depth_; }
+  size_t depth() const override { return q_.depth(); }
   const StatGroup& stats() const override { return stats_; }
   const LevelHistogram& occupancy() const override { return occupancy_; }
   std::string writer_name() const override { return writer_ ? writer_->owner() : "?"; }
   std::string reader_name() const override { return reader_ ? reader_->owner() : "?"; }
-  uint64_t pushed() const { return n_push_; }
-  uint64_t popped() const { return n_pop_; }
+  uint64_t pushed() const { return q_.pushed(); }
+  uint64_t popped() const { return q_.popped(); }
   bool closed() const { return closed_; }
+  // When item n was written and read (one of the last items: its slot is
+  // overwritten a ring's size later): what a work trace records.
+  Tick written_at(uint64_t n) const { return q_.slot(n).written; }
+  Tick read_at(uint64_t n) const { return q_.slot(n).read; }
+  Tick free_latency() const { return q_.free_latency(); }
 
   // Blocking write at local time t; returns the time it was written (>= t).
   // By reference: the item is copied once, into its slot.
   Tick push(const T& item, Tick t) { return push(T(item), t); }
   Tick push(T&& item, Tick t) {
-    if (n_push_ >= n_pop_ + depth_) [[unlikely]] wait_for_room();
-    const Tick w = slot_free_from(std::max(t, last_push_));
+    if (q_.full()) [[unlikely]] wait_for_room();
+    const Tick w = q_.write_time(t);
     writer_blocked_.add(w - t, windowed_);
     store(std::move(item), w);
     return w;
@@ -137,13 +134,13 @@ class TimedFifo : public FifoBase {
   // Non-blocking write at t: false (and counted) if there is no room at t.
   bool try_push(T item, Tick t) {
     for (;;) {
-      if (n_push_ < n_pop_ + depth_) {
-        if (slot_free_from(t) > t) break;
-        store(std::move(item), std::max(t, last_push_));
+      if (!q_.full()) {
+        if (q_.slot_free_from(t) > t) break;
+        store(std::move(item), std::max(t, q_.last_push()));
         return true;
       }
       // The slot's occupant is unread: can the reader free it by t?
-      if (reader_->finished() || reader_->horizon() + free_latency_ > t) break;
+      if (reader_->finished() || reader_->horizon() + q_.free_latency() > t) break;
       reader_->wait_for_horizon();
     }
     ++rejected_;
@@ -185,17 +182,18 @@ class TimedFifo : public FifoBase {
   size_t take_written_run(Tick& t, Tick step, size_t max, Tick stop_at, bool any_first,
                           Each&& each) {
     if (writer_waiting_ || windowed_) return 0;
-    const uint64_t nw = n_push_;
-    uint64_t nr = n_pop_;
+    const uint64_t nw = q_.pushed();
+    uint64_t nr = q_.popped();
     // The last read before the batch ends must leave the countdown above 0.
     const size_t budget = until_account_ - 1;
     if (max > budget) max = budget;
-    Tick now = t, last = last_pop_, starved = 0;
+    const Tick latency = q_.latency();
+    Tick now = t, last = q_.last_pop(), starved = 0;
     size_t k = 0;
     while (k < max && nr < nw) {
-      Slot& s = slot(nr);
+      Slot& s = q_.slot(nr);
       if (s.written > now && !(any_first && k == 0)) break;
-      const Tick r = std::max({now, s.written + latency_, last});
+      const Tick r = std::max({now, s.written + latency, last});
       const Tick next = r + step;
       if (next >= stop_at) break;
       s.read = r;
@@ -209,8 +207,7 @@ class TimedFifo : public FifoBase {
     if (k) {
       reader_starved_.add(starved, false);
       pops_.add(k, false);
-      last_pop_ = last;
-      n_pop_ = nr;
+      q_.commit_reads(nr, last);
       until_account_ -= k;
       t = now;
     }
@@ -220,7 +217,7 @@ class TimedFifo : public FifoBase {
   // The writer is done: once drained, pop() returns nullopt.
   void close(Tick t) {
     closed_ = true;
-    close_time_ = std::max(t, last_push_);
+    close_time_ = std::max(t, q_.last_push());
     if (reader_waiting_) notify(push_event_, reader_waiting_);
     writer_->signal_progress();
   }
@@ -235,28 +232,28 @@ class TimedFifo : public FifoBase {
   size_t level_at_reader(Tick t) {
     for (;;) {
       const bool exact = closed_ || writer_needs_a_read() || writer_->finished() ||
-                         n_push_ - n_pop_ == depth_ || writer_->horizon() > t;
-      if (exact) return count_written_by(t);
+                         q_.unread() == q_.depth() || writer_->horizon() > t;
+      if (exact) return q_.count_written_by(t);
       writer_->wait_for_horizon();
     }
   }
 
   // Writer side: are at least n items in the FIFO at t? With fewer than n
-  // unread, item k = n_push_ - n was read, and its read time alone decides,
+  // unread, item k = pushed() - n was read, and its read time alone decides,
   // now and without waiting: read after t, it and the n - 1 after it are in
   // the FIFO at t; read by t, at most n - 1 are (reads only go up, and a
   // read still to come can only lower the level at t). A programmable full
   // flag asked on every event (the DVS state machine, most of whose events
   // are dropped at a high rate) so needs no search of the reads after t.
   bool at_least_at_writer(size_t n, Tick t) {
-    t = std::max(t, last_push_);
-    if (n_push_ - n_pop_ < n) return n <= n_push_ && n <= depth_ && slot(n_push_ - n).read > t;
+    t = std::max(t, q_.last_push());
+    if (q_.unread() < n) return q_.at_least_without_more_reads(n, t);
     return level_at_writer(t) >= n;
   }
   // The same by the level's definition (tests compare the two).
   [[gnu::noinline]] bool at_least_at_writer_search(size_t n, Tick t) {
-    t = std::max(t, last_push_);
-    const uint64_t most = n_push_ - n_pop_ + (n_pop_ - first_read_after(t));
+    t = std::max(t, q_.last_push());
+    const uint64_t most = q_.unread() + (q_.popped() - q_.first_read_after(t));
     if (most < n) return false;
     return level_at_writer(t) >= n;
   }
@@ -268,7 +265,7 @@ class TimedFifo : public FifoBase {
     // search over all of them would walk on every call). Written after t, it
     // also says no later write can come by t: the answer needs no waiting.
     for (;;) {
-      if (n_pop_ < n_push_) return slot(n_pop_).written > t;
+      if (q_.unread()) return q_.slot(q_.popped()).written > t;
       if (closed_ || writer_->finished() || writer_->horizon() > t) return true;
       writer_->wait_for_horizon();  // an item written meanwhile answers at once
     }
@@ -277,10 +274,9 @@ class TimedFifo : public FifoBase {
   // Writer side, at t (not before its last write): how many items are in
   // the FIFO at t: the unread ones plus those read after t.
   size_t level_at_writer(Tick t) {
-    t = std::max(t, last_push_);
+    t = std::max(t, q_.last_push());
     for (;;) {
-      if (n_push_ == n_pop_ || reader_->finished() || reader_->horizon() > t)
-        return static_cast<size_t>(n_push_ - n_pop_ + (n_pop_ - first_read_after(t)));
+      if (q_.unread() == 0 || reader_->finished() || reader_->horizon() > t) return q_.level_at(t);
       reader_->wait_for_horizon();
     }
   }
@@ -289,30 +285,21 @@ class TimedFifo : public FifoBase {
   // at which at most `limit` items are in the FIFO. A programmable full
   // flag: the writer pauses until then. kNever if the reader stopped.
   Tick when_level_at_most(size_t limit, Tick from) {
-    from = std::max(from, last_push_);
+    from = std::max(from, q_.last_push());
     // The flag is mostly clear at once: within the limit already and no read
     // after `from` (reads only go up), so the level at `from` is the unread
     // count. A subset of the cases in which the search returns `from`; kept
     // here so that the check inlines into the writer's loop (the search's
     // call was ~50 instructions per item for the output packer and the
     // multiplexer).
-    if (limit >= depth_ || (n_push_ - n_pop_ <= limit && last_pop_ <= from)) return from;
+    if (limit >= q_.depth() || (q_.unread() <= limit && q_.last_pop() <= from)) return from;
     return when_level_at_most_search(limit, from);
   }
   // The same without the inline case (tests compare the two).
   [[gnu::noinline]] Tick when_level_at_most_search(size_t limit, Tick from) {
-    from = std::max(from, last_push_);
-    if (limit >= depth_) return from;
+    from = std::max(from, q_.last_push());
     for (;;) {
-      const uint64_t unread = n_push_ - n_pop_;
-      if (unread <= limit) {
-        const uint64_t allowed = limit - unread;  // reads still allowed after the time found
-        // Reads only go up: once the latest is by `from`, so is the one needed
-        // (which sits ~limit reads back in the ring, cold in the cache).
-        if (n_pop_ <= allowed || last_pop_ <= from) return from;
-        const Tick need = slot(n_pop_ - allowed - 1).read;
-        return std::max(from, need);
-      }
+      if (q_.unread() <= limit) return q_.level_at_most_from(limit, from);
       if (reader_->finished()) return kNever;
       paused_at_most_ = limit;  // level_at_reader
       reader_->wait_for_horizon();
@@ -322,19 +309,15 @@ class TimedFifo : public FifoBase {
 
   // ArrivalBound: the earliest time a next item could be readable.
   Tick earliest_arrival(int depth) const override {
-    if (n_pop_ < n_push_) return slot(n_pop_).written + latency_;
+    if (q_.unread()) return q_.next_readable();
     if (closed_ || !writer_) return kNever;
     const Tick h = writer_->horizon(depth);
-    return h == kNever ? kNever : h + latency_;
+    return h == kNever ? kNever : h + q_.latency();
   }
 
   // Closes the occupancy accounting at the end of the run.
-  void finalize(Tick end) override {
-    account(true);
-    if (end > acct_time_) occupancy_.add(level_, end - acct_time_);
-    acct_time_ = std::max(acct_time_, end);
-  }
-  Tick last_activity() const override { return std::max(last_push_, last_pop_); }
+  void finalize(Tick end) override { occ_.finish(q_, end); }
+  Tick last_activity() const override { return std::max(q_.last_push(), q_.last_pop()); }
   void add_blocked(std::vector<BlockedProcess>& out) const override {
     if (writer_waiting_) out.push_back({writer_->owner(), path_, "full", writer_blocked_at_});
     if (reader_waiting_) out.push_back({reader_->owner(), path_, "empty", reader_blocked_at_});
@@ -346,9 +329,6 @@ class TimedFifo : public FifoBase {
     Tick written = 0;
     Tick read = 0;
   };
-
-  Slot& slot(uint64_t n) { return ring_[n & mask_]; }
-  const Slot& slot(uint64_t n) const { return ring_[n & mask_]; }
 
   // The path, once the depth is known to be valid.
   static std::string check_depth(std::string path, size_t depth) {
@@ -362,17 +342,14 @@ class TimedFifo : public FifoBase {
   // and returns its slot (the item still in it, to be moved out before the
   // process next yields), or nullptr at the end of the stream.
   Slot* take(Tick t) {
-    if (n_pop_ == n_push_) [[unlikely]] {
+    if (q_.unread() == 0) [[unlikely]] {
       if (closed_) return nullptr;
       wait_for_item();
-      if (n_pop_ == n_push_) return nullptr;
+      if (q_.unread() == 0) return nullptr;
     }
-    Slot& s = slot(n_pop_);
-    const Tick r = std::max({t, s.written + latency_, last_pop_});
+    const Tick r = q_.read_time(t);
     reader_starved_.add(r - t, windowed_);
-    s.read = r;
-    last_pop_ = r;
-    ++n_pop_;
+    Slot& s = q_.read(r);
     pops_.add(1, windowed_);
     if (writer_waiting_) [[unlikely]] wake_writer();
     reader_->signal_progress();
@@ -380,36 +357,20 @@ class TimedFifo : public FifoBase {
     return &s;
   }
 
-  // The earliest time from t on at which the next write's slot is free: its
-  // last occupant, item n_push_ - depth, was read free_latency before. Read
-  // times only go up, so when even the latest read is that far before t the
-  // occupant's own read time (last touched depth items ago) is not loaded.
-  Tick slot_free_from(Tick t) const {
-    if (n_push_ < depth_ || last_pop_ + free_latency_ <= t) return t;
-    return std::max(t, slot(n_push_ - depth_).read + free_latency_);
-  }
-
   void store(T&& item, Tick w) {
-    Slot& s = slot(n_push_);
-    s.item = std::move(item);
-    s.written = w;
-    last_push_ = w;
-    ++n_push_;
+    q_.write(w).item = std::move(item);
     pushes_.add(1, windowed_);
     if (reader_waiting_) [[unlikely]] wake_reader();
     writer_->signal_progress();
     maybe_account();
   }
 
-  // Occupancy over time: writes and reads merged in time order (reads
-  // first at equal times). The two sides run on their own local times, so
-  // a write or read is added only once the other side's horizon shows that
-  // nothing earlier can still come; at the end everything is added. The
-  // times not added yet are those of items [acct_w_, n_push_) (written) and
-  // [acct_r_, n_pop_) (read), still in their slots: a slot's times are
-  // overwritten only by the item ring-size later (see account_batch()).
+  // Occupancy over time (sim/fifo_occupancy.h). The two sides run on their
+  // own local times, so a write or read is added only once the other side's
+  // horizon shows that nothing earlier can still come; at the end
+  // everything is added.
   void account(bool all) {
-    merge_pending();
+    occ_.merge(q_);
     // Now at most one side has times pending.
     apply_past_other_side<true>(all);
     apply_past_other_side<false>(all);
@@ -422,8 +383,8 @@ class TimedFifo : public FifoBase {
   // it depends on.
   template <bool kReads>
   void apply_past_other_side(bool all) {
-    uint64_t& next = kReads ? acct_r_ : acct_w_;
-    const uint64_t end = kReads ? n_pop_ : n_push_;
+    uint64_t& next = kReads ? occ_.next_read() : occ_.next_write();
+    const uint64_t end = kReads ? q_.popped() : q_.pushed();
     if (next >= end) return;
     LocalClock& other = kReads ? *writer_ : *reader_;
     const bool any = all || (kReads ? writer_done() : reader_->finished());
@@ -431,55 +392,15 @@ class TimedFifo : public FifoBase {
     const auto past = [&](Tick t) { return kReads ? h >= t : h > t; };
     bool walked = false;
     for (; next < end; ++next) {
-      const Tick t = kReads ? slot(next).read : slot(next).written;
+      const Tick t = kReads ? q_.slot(next).read : q_.slot(next).written;
       if (!any && !past(t)) {
         if (walked) break;
         h = other.horizon();
         walked = true;
         if (!past(t)) break;
       }
-      apply(t, !kReads);
+      occ_.apply(q_, t, !kReads);
     }
-  }
-  // While both sides have times pending the earlier goes in, whatever the
-  // horizons. The level, the time and the positions are kept in locals: the
-  // histogram's stores are of the same type as the FIFO's counters, so
-  // with members the compiler reloaded them all after every store.
-  void merge_pending() {
-    if (observer_) [[unlikely]] return merge_pending_observed();
-    const Slot* ring = ring_.data();
-    const uint64_t mask = mask_, nw = n_push_, nr = n_pop_;
-    uint64_t iw = acct_w_, ir = acct_r_;
-    size_t level = level_;
-    const size_t full = depth_;
-    Tick at = acct_time_;
-    // The next write and read time are kept, and only the one that went
-    // in is loaded again: with both loaded (and the earlier chosen) on
-    // every step the loop was ~20 instructions per time, two per hop.
-    if (iw < nw && ir < nr) {
-      Tick tw = ring[iw & mask].written, tr = ring[ir & mask].read;
-      for (;;) {
-        // Reads first at equal times, but never an item's read before its
-        // write (a FIFO of latency 0 reads an item at its write time).
-        if (tr <= tw && ir < iw) {
-          occupancy_.add(level, tr - at);
-          at = tr;
-          --level;
-          if (++ir == nr) break;
-          tr = ring[ir & mask].read;
-        } else {
-          occupancy_.add(level, tw - at);
-          at = tw;
-          if (++level == full) [[unlikely]] first_full_.note(tw, iw);
-          if (++iw == nw) break;
-          tw = ring[iw & mask].written;
-        }
-      }
-    }
-    acct_w_ = iw;
-    acct_r_ = ir;
-    level_ = level;
-    acct_time_ = at;
   }
   // The merge asks the other side's horizon, which walks the pipeline's
   // lookahead chain; batching it keeps that off the per-item path. A
@@ -491,100 +412,34 @@ class TimedFifo : public FifoBase {
   // restored on every push and read.
   [[gnu::noinline]] void account_batch_now() {
     account(false);
-    until_account_ = account_batch();
-  }
-  // Writes and reads until the next account: kAccountBatch, or fewer when
-  // the times pending on one side would otherwise be overwritten first (a
-  // write overwrites the write time of the item a ring's size before it, a
-  // read that item's read time). After account() one side has none pending
-  // and the other p <= depth; k more items leave at most p + k - 1 pending
-  // before the k-th, which must stay below the ring's size. When p is the
-  // ring's size (a depth that is a power of two, >= kMinRing) the FIFO is
-  // full of pending writes or empty after pending reads, so the next item
-  // is of the other side and safe: at least one more.
-  size_t account_batch() const {
-    const uint64_t pending = std::max(n_push_ - acct_w_, n_pop_ - acct_r_);
-    const uint64_t room = ring_.size() - pending;
-    return static_cast<size_t>(std::clamp<uint64_t>(room, 1, kAccountBatch));
+    until_account_ = occ_.batch(q_, kAccountBatch);
   }
   static constexpr size_t kAccountBatch = 64;
+  // The ring holds at least two batches, so that the times the occupancy
+  // accounting still needs are not overwritten within a batch.
   static constexpr size_t kMinRing = 2 * kAccountBatch;
   bool writer_done() const { return closed_ || writer_->finished(); }
-  // The same one time at a time, each told to the observer.
-  [[gnu::noinline]] void merge_pending_observed() {
-    while (acct_w_ < n_push_ && acct_r_ < n_pop_) {
-      const Tick tw = slot(acct_w_).written, tr = slot(acct_r_).read;
-      if (tr <= tw && acct_r_ < acct_w_) {
-        apply(tr, false);
-        ++acct_r_;
-      } else {
-        apply(tw, true);
-        ++acct_w_;
-      }
-    }
-  }
-  // A write's index is acct_w_ while it is applied.
-  void apply(Tick t, bool write) {
-    occupancy_.add(level_, t - acct_time_);
-    acct_time_ = t;
-    if (!write) --level_;
-    else if (++level_ == depth_) [[unlikely]] first_full_.note(t, acct_w_);
-    if (observer_) [[unlikely]] observer_->level(*this, t, level_);
-  }
-
-  // Unread items written at or before t (write times are monotone).
-  size_t count_written_by(Tick t) const {
-    uint64_t lo = n_pop_, hi = n_push_;
-    while (lo < hi) {
-      const uint64_t mid = lo + (hi - lo) / 2;
-      if (slot(mid).written <= t) lo = mid + 1; else hi = mid;
-    }
-    return static_cast<size_t>(lo - n_pop_);
-  }
-
-  // Index of the first read item whose read time is after t (reads are
-  // monotone; only the last depth reads are still in the ring). The reads
-  // after t are the newest few, if any: probed from the newest back in
-  // doubling steps (recent slots, in the cache), then bisected.
-  uint64_t first_read_after(Tick t) const {
-    if (last_pop_ <= t) return n_pop_;
-    uint64_t lo = n_push_ > depth_ ? n_push_ - depth_ : 0, hi = n_pop_;
-    for (uint64_t step = 1; lo < hi; step *= 2) {  // items [hi, n_pop_) were read after t
-      const uint64_t probe = hi - std::min(step, hi - lo);
-      if (slot(probe).read <= t) {
-        lo = probe + 1;
-        break;
-      }
-      hi = probe;
-    }
-    while (lo < hi) {
-      const uint64_t mid = lo + (hi - lo) / 2;
-      if (slot(mid).read <= t) lo = mid + 1; else hi = mid;
-    }
-    return lo;
-  }
 
   // The blocking and waking halves of push() and take(), out of line: a
   // write or read that neither waits nor wakes (every one inside a stage
   // chain) then keeps fewer registers live, and saves and restores fewer.
   [[gnu::noinline]] void wait_for_room() {
-    while (n_push_ >= n_pop_ + depth_)
-      wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
+    while (q_.full()) wait_blocked(pop_event_, writer_waiting_, writer_blocked_at_, *writer_);
   }
   [[gnu::noinline]] void wait_for_item() {
     reader_->set_awaiting(this);
-    while (n_pop_ == n_push_ && !closed_)
+    while (q_.unread() == 0 && !closed_)
       wait_blocked(push_event_, reader_waiting_, reader_blocked_at_, *reader_);
     reader_->set_awaiting(nullptr);
   }
   // A reader woken now could read a batch, a writer write one (deferred_wakes.h).
   [[gnu::noinline]] void wake_reader() {
-    if (n_push_ - n_pop_ >= depth_ - depth_ / 2 || !DeferredWakes::enabled())
+    if (q_.unread() >= q_.depth() - q_.depth() / 2 || !DeferredWakes::enabled())
       notify(push_event_, reader_waiting_);
     else defer_wake();
   }
   [[gnu::noinline]] void wake_writer() {
-    if (n_push_ - n_pop_ <= depth_ / 2 || !DeferredWakes::enabled())
+    if (q_.unread() <= q_.depth() / 2 || !DeferredWakes::enabled())
       notify(pop_event_, writer_waiting_);
     else defer_wake();
   }
@@ -623,21 +478,10 @@ class TimedFifo : public FifoBase {
   Tick writer_blocked_at_ = 0, reader_blocked_at_ = 0;  // local time when it blocked
 
   // What push() and take() touch on every item, from a line's start: the
-  // positions, times and timing in the first line, the ring, the sides and
-  // the flags in the second, then the counters (next to each other in
-  // stats_'s arena) and the occupancy accounting.
-  alignas(64) uint64_t n_push_ = 0, n_pop_ = 0;
-  Tick last_push_ = 0, last_pop_ = 0;
-  size_t depth_;
-  // Item n in slot n & mask_: the ring is the depth rounded up to a power of
-  // two, so finding a slot is a mask, not a division (several per item),
-  // and at least kMinRing slots, so that the times the occupancy accounting
-  // still needs are not overwritten within a batch (account_batch()).
-  // Slots beyond the depth only hold items already read.
-  uint64_t mask_;
-  Tick latency_;
-  Tick free_latency_;
-  std::vector<Slot> ring_;
+  // positions, times and timing in the first line (the rules' own fields),
+  // the ring, the sides and the flags in the second, then the counters
+  // (next to each other in stats_'s arena) and the occupancy accounting.
+  alignas(64) FifoTiming<Slot> q_;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
   // Writes and reads until the next account() (the ring holds two batches).
@@ -649,7 +493,7 @@ class TimedFifo : public FifoBase {
   // not yet woken it: the flag alone would be stale).
   static constexpr uint64_t kNotPaused = ~uint64_t{0};
   uint64_t paused_at_most_ = kNotPaused;
-  bool writer_needs_a_read() const { return n_push_ - n_pop_ > paused_at_most_; }
+  bool writer_needs_a_read() const { return q_.unread() > paused_at_most_; }
   bool wake_deferred_ = false;  // in DeferredWakes' list
   // Windows (stat_windows.h) are on or off for every counter made while the
   // platform is built: one flag for the counters of a write or read
@@ -665,9 +509,7 @@ class TimedFifo : public FifoBase {
   Counter& reader_starved_;
   Counter& rejected_;
   LevelHistogram& occupancy_;
-  size_t level_ = 0;
-  Tick acct_time_ = 0;
-  uint64_t acct_w_ = 0, acct_r_ = 0;  // the first write and read not yet in the histogram
+  FifoOccupancy<Slot> occ_;
 };
 
 }  // namespace edflow::sim

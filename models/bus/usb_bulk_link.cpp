@@ -14,14 +14,13 @@ UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDo
       fifo_(fifo),
       host_(host),
       findings_(std::move(findings)),
-      ps_per_byte_(static_cast<sim::Tick>(1e6 / timing.bandwidth_mbyte_s + 0.5)),
+      ps_per_byte_(usb_ps_per_byte(timing)),
       packets_(stat_group().counter("packets", "packets", "bulk IN packets sent")),
       bytes_(stat_group().counter("bytes", "bytes", "payload bytes sent")),
       oversize_(stat_group().counter("oversize_packets", "packets",
                                      "packets above the USB 2.0 high-speed bulk limit (512 B)")),
       packet_bytes_(stat_group().distribution("packet_bytes", "bytes", "payload per packet")) {
-  // At least one word: a limit below 2 bytes still sends each word.
-  packet_.resize(std::max<size_t>(1, static_cast<size_t>(timing.max_packet_bytes / 2)));
+  packet_.resize(usb_packet_words(timing));
   SC_THREAD(run);
 }
 
@@ -31,7 +30,7 @@ void UsbBulkLink::end_packet(size_t words) {
   bytes_ += n;
   packet_bytes_.sample(n);
   // The packet is on the wire for its payload plus the protocol overhead.
-  const sim::Tick arrival = ready() + timing_.packet_overhead_bytes * ps_per_byte_;
+  const sim::Tick arrival = usb_packet_arrival(timing_, ps_per_byte_, ready());
   if (n > static_cast<size_t>(kUsb2HighSpeedBulkMaxPacket)) {
     ++oversize_;
     if (findings_)
@@ -51,7 +50,7 @@ void UsbBulkLink::run() {
   // subtract and shift per word, with their fields reloaded after every
   // store of the FIFO and the statistics.
   const size_t max_words = packet_.size();
-  const sim::Tick word_time = 2 * ps_per_byte_;
+  const sim::Tick word_time = usb_word_time(ps_per_byte_);
   UsbWord* const buf = packet_.data();
   size_t n = 0;
   for (;;) {
@@ -69,7 +68,7 @@ void UsbBulkLink::run() {
       buf[n++] = *w;
       retire_after(word_time);
     }
-    if (n >= max_words || fifo_.empty_at_reader(ready())) {
+    if (usb_packet_full(n, max_words) || fifo_.empty_at_reader(ready())) {
       end_packet(n);
       n = 0;
     }

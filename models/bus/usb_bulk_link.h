@@ -8,16 +8,11 @@
 #include <vector>
 
 #include "common/finding.h"
+#include "models/bus/usb_link_timing.h"
 #include "models/bus/usb_types.h"
 #include "sim/pe.h"
 
 namespace edflow::bus {
-
-struct UsbLinkTiming {
-  int max_packet_bytes = 1024;
-  double bandwidth_mbyte_s = 40.0;  // sustained payload bandwidth
-  int packet_overhead_bytes = 20;
-};
 
 class UsbBulkLink : public sim::Pe {
  public:

@@ -7,7 +7,7 @@ add_library(edflow_platform STATIC
   multiplexer_switch.cpp event_stream_to_frame.cpp events_generator.cpp output_packer.cpp sd_card.cpp
   stream_generator.cpp
   png_file.cpp usb_control_endpoint.cpp usb_control_script.cpp vga_output.cpp
-  camera_params.cpp run_platform.cpp sensor_replay.cpp usb_word_format.cpp
+  camera_params.cpp run_platform.cpp sensor_replay.cpp usb_word_format.cpp work_recording.cpp
   ${EDFLOW_PS_SOURCES})
 # The VGA frames (event_stream_to_frame.cpp) are PNG files written with
 # libpng (png_file.cpp), not OpenCV's imgcodecs: that one loads ~120 more
@@ -15,5 +15,5 @@ add_library(edflow_platform STATIC
 find_package(PNG REQUIRED)
 # camera_params.cpp finds scenarios/variants/ there, as power/ finds its profiles.
 target_compile_definitions(edflow_platform PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io edflow_opencv
+target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io edflow_opencv edflow_retime
                       PRIVATE PNG::PNG edflow_warnings)

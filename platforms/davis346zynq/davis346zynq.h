@@ -26,6 +26,9 @@
 
 namespace edflow::davis {
 
+// The ULPI clock the USB link runs on (60 MHz).
+inline constexpr double kUlpiMhz = 60.0;
+
 class Davis346Zynq : public sc_core::sc_module {
  public:
   Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
@@ -57,7 +60,7 @@ class Davis346Zynq : public sc_core::sc_module {
 
   const PlatformConfig& cfg_;
   sim::ClockDomain clk_;
-  sim::ClockDomain ulpi_clk_{60.0};
+  sim::ClockDomain ulpi_clk_{kUlpiMhz};
   std::vector<Finding> findings_;
   // Every event's record from the multiplexer to the output packer; the
   // streams in between carry its handle (models/pe/token_pool.h).

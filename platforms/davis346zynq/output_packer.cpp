@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "platforms/davis346zynq/output_packer_timing.h"
 #include "reference/golden_row.h"
 #include "sim/trace_hub.h"
 
@@ -46,14 +47,16 @@ void OutputPacker::run() {
     if (tap_) tap_(*tok, accepted_at());
     if (rows_) ref::write_golden_row(rows_, static_cast<int64_t>(tok->e.index), tok->corner, &tok->result);
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
+    if (work_) [[unlikely]]
+      work_->add(in_.written_at(in_.popped() - 1), accepted_at(), born, words.full_wraps, words.n, words.column);
     // Word k leaves k + 1 cycles after the event was accepted (emit): the
     // full wrap words of a long silence first (none in a busy stream).
     const uint64_t wraps = words.full_wraps, n = wraps + words.n;
     const auto send = [&](uint64_t k, uint16_t word, sim::Tick stamp) {
       const bus::UsbWord w{word, stamp};
-      const sim::Tick at = accepted_at() + cycles(k + 1);
+      const sim::Tick at = accepted_at() + cycles(packer_word_cycles(k));
       if (!drop) {
-        emit(usb_, w, k + 1);
+        emit(usb_, w, packer_word_cycles(k));
       } else if (usb_.try_push(w, at)) {
         ++words_;
       } else {
@@ -65,7 +68,7 @@ void OutputPacker::run() {
     for (uint64_t k = 0; k < wraps; ++k) send(k, UsbWordPacker::kFullWrapWord, 0);
     for (unsigned k = 0; k < words.n; ++k) send(wraps + k, words.w[k], k == words.column ? born : 0);
     if (!drop) words_ += n;
-    retire(std::max<uint64_t>(3, n));
+    retire(packer_ii_cycles(n));
   }
   finish(usb_);
 }

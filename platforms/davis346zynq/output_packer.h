@@ -12,6 +12,7 @@
 #include "models/pe/edflow_token.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "platforms/davis346zynq/usb_word_format.h"
+#include "retime/work_trace.h"
 #include "sim/first_occurrence.h"
 #include "sim/pe.h"
 
@@ -33,6 +34,8 @@ class OutputPacker : public sim::Pe {
   // stream duplicate's VGA output, vga_output.h).
   void set_tap(std::function<void(const pe::EdflowToken&, sim::Tick)> tap) { tap_ = std::move(tap); }
   const sim::Distribution& flow_latency() const { return flow_latency_; }
+  // Records every event it takes into w (run --record-work), before the run.
+  void record_work(retime::WorkTraceWriter* w) { work_ = w; }
 
  private:
   void run();
@@ -43,6 +46,7 @@ class OutputPacker : public sim::Pe {
   sim::TimedFifo<bus::UsbWord>& usb_;
   UsbWordPacker packer_;
   std::FILE* rows_ = nullptr;
+  retime::WorkTraceWriter* work_ = nullptr;
   std::function<void(const pe::EdflowToken&, sim::Tick)> tap_;
   sim::Counter& words_;
   sim::Counter& dropped_words_;

@@ -15,6 +15,7 @@
 #include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
 #include "platforms/davis346zynq/vga_output.h"
+#include "platforms/davis346zynq/work_recording.h"
 #include "sim/interrupt.h"
 #include "sim/progress.h"
 #include "sim/run.h"
@@ -149,6 +150,12 @@ RunResult run_platform(const RunRequest& req) {
     top.packer().record_rows(rows->stream());
   }
   if (host_flow) top.host().record_flow(host_flow->stream());
+  std::unique_ptr<retime::WorkTraceWriter> work;
+  if (!req.record_work.empty())
+    work = start_work_recording(req.record_work,
+                                work_trace_key(work_source_key(req.input, input, req.generate, req.replay),
+                                               tree.effective(), req.variant, cfg),
+                                cfg, top, ps != nullptr);
   const auto quantum = static_cast<sim::Tick>(cfg.kernel.quantum_us * sim::kPsPerUs);
   sim::TraceSession traces(req.trace);
   sim::RunOutcome outcome = sim::run_to_completion(quantum);
@@ -235,6 +242,13 @@ RunResult run_platform(const RunRequest& req) {
   } else if (outcome.deadlock) {
     result.ok = false;
     result.error = outcome.deadlock_message();
+  }
+  if (work && result.ok && !in.interrupted && output_error.empty()) {
+    try {
+      finish_work_recording(*work, result.report);
+    } catch (const std::exception& e) {
+      output_error = e.what();
+    }
   }
   if (!output_error.empty() && result.ok) {
     result.ok = false;

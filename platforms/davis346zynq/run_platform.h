@@ -41,6 +41,7 @@ struct RunRequest {
   std::string vga_frames;                // directory for the VGA path's frames (PNG), optional
   std::string vga_mode = "slice";        // slice | ts | flow (EventStreamToConstantCntFrameStream)
   std::string rows_output;               // per-event results in the golden layout, optional
+  std::string record_work;               // the back end's work trace (work_recording.h), optional
   bool progress = true;
   double max_wall_s = 0;  // > 0: stop as if interrupted after this much wall time (watchdog)
   std::string tool_version;

@@ -1,0 +1,65 @@
+// Re-timing speed (issue 22): events per second of retime_back_end over a
+// work trace, per configuration, on one core, and the trace's bytes per
+// event. The trace comes from a run:
+//   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
+//   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "retime/back_end_retimer.h"
+
+namespace {
+
+using namespace edflow::retime;
+
+const WorkTrace* trace() {
+  static std::unique_ptr<WorkTrace> t = [] {
+    const char* p = std::getenv("EDFLOW_WORK_TRACE");
+    return p ? std::make_unique<WorkTrace>(WorkTrace::load(p)) : nullptr;
+  }();
+  return t.get();
+}
+
+void run(benchmark::State& state, const std::vector<std::string>& sets) {
+  const WorkTrace* t = trace();
+  if (!t) return state.SkipWithError("set EDFLOW_WORK_TRACE to a trace (run --record-work)");
+  const BackEndParams p = back_end_params(*t, sets);
+  uint64_t events = 0;
+  for (auto _ : state) {
+    const Retimed r = retime_back_end(*t, p);
+    benchmark::DoNotOptimize(r.events);
+    events += r.events;
+  }
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+  state.counters["trace_bytes_per_event"] =
+      static_cast<double>(t->record_bytes()) / static_cast<double>(std::max<uint64_t>(1, t->events()));
+}
+
+void BM_RetimeAsBuilt(benchmark::State& s) { run(s, {}); }
+void BM_RetimeSmallUsb(benchmark::State& s) { run(s, {"usb.fifo_depth=40", "usb.throttle_level=24"}); }
+void BM_RetimeSlowLink(benchmark::State& s) {
+  run(s, {"usb.bandwidth_mbyte_s=8", "usb.max_packet_bytes=512", "edflow.fifo.output=64"});
+}
+void BM_DecodeOnly(benchmark::State& state) {
+  const WorkTrace* t = trace();
+  if (!t) return state.SkipWithError("set EDFLOW_WORK_TRACE to a trace (run --record-work)");
+  uint64_t events = 0;
+  for (auto _ : state) {
+    uint64_t sum = 0;
+    t->for_each([&](const WorkItem& it) { sum += it.written; });
+    benchmark::DoNotOptimize(sum);
+    events += t->events();
+  }
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_RetimeAsBuilt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RetimeSmallUsb)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RetimeSlowLink)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DecodeOnly)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

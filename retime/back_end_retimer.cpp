@@ -1,0 +1,313 @@
+#include "retime/back_end_retimer.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "models/bus/usb_link_timing.h"
+#include "models/bus/usb_types.h"
+#include "platforms/davis346zynq/output_packer_timing.h"
+#include "retime/retimed_fifo.h"
+#include "retime/retimed_pe.h"
+
+namespace edflow::retime {
+
+using nlohmann::json;
+using sim::Tick;
+
+namespace {
+
+struct OutSlot {
+  Tick written = 0, read = 0;
+  Tick born = 0;
+  uint64_t wraps = 0;
+  uint8_t words = 0, column = 0;
+};
+
+enum class WordKind : uint8_t { other, event, result };
+struct UsbSlot {
+  Tick written = 0, read = 0;
+  Tick stamp = 0;  // the column word's sensor time (UsbWord::born)
+  WordKind kind = WordKind::other;
+};
+
+// The back end as the platform builds it (davis346zynq.cpp): the IP's
+// output FIFO, the packer, the USB FIFO (both in the PL clock's latency),
+// the link on the ULPI clock, the host.
+class BackEnd {
+ public:
+  BackEnd(const WorkTrace& t, const BackEndParams& p)
+      : p_(p),
+        pl_(t.key().at("clock_period_ps").get<Tick>()),
+        with_result_(t.key().at("with_result").get<bool>()),
+        out_(static_cast<size_t>(p.output_fifo_depth), pl_, pl_),
+        usb_(static_cast<size_t>(p.usb_fifo_depth), pl_, pl_),
+        packer_(static_cast<double>(pl_)),
+        link_(static_cast<double>(t.key().at("usb_period_ps").get<Tick>())),
+        flow_latency_(static_cast<double>(pl_)),
+        timing_{p.usb_max_packet_bytes, p.usb_bandwidth_mbyte_s, p.usb_packet_overhead_bytes},
+        ps_per_byte_(bus::usb_ps_per_byte(timing_)),
+        word_time_(bus::usb_word_time(ps_per_byte_)),
+        max_words_(bus::usb_packet_words(timing_)),
+        throttle_(static_cast<size_t>(p.usb_throttle_level)) {}
+
+  // False at the first event whose IP write time would change.
+  bool event(uint64_t i, const WorkItem& it) {
+    if (!feed(i, it)) return false;
+    pause();
+    const Tick r = out_.read(packer_.ready());
+    packer_.begin(r);
+    const OutSlot& s = out_.q.slot(out_.q.popped() - 1);
+    flow_latency_.sample(r - s.born);
+    const uint64_t n = s.wraps + s.words;
+    for (uint64_t k = 0; k < n; ++k) put_word(s, k);
+    words_ += n;
+    packer_.retire(pl_ * davis::packer_ii_cycles(n));
+    return true;
+  }
+
+  // The IP's output is over: the packer's last pause, its close, the link drains.
+  void finish() {
+    pause();
+    usb_closed_ = true;
+    advance_link([] { return true; });
+  }
+
+  json report(const WorkTrace& t);
+  const std::optional<Change>& changed() const { return changed_; }
+
+ private:
+  // Event i enters the IP output FIFO when it did in the recorded run, or
+  // the function may change (see back_end_retimer.h).
+  bool feed(uint64_t i, const WorkItem& it) {
+    const size_t d = out_.q.depth();
+    const Tick w = out_.q.write_time(it.written);
+    if (it.slot_bound ? !(i >= d && out_.q.slot(i - d).read + out_.q.free_latency() == it.written)
+                      : w != it.written) {
+      changed_ = Change{i, kOutputFifo,
+                        it.slot_bound ? "the IP waited for room here in the recorded run and would not now wait "
+                                        "as long: its timing changes"
+                                      : "full: the IP would wait for room, which it did not in the recorded run"};
+      return false;
+    }
+    OutSlot& s = out_.write(w);
+    s.born = it.born;
+    s.wraps = it.wraps;
+    s.words = it.words;
+    s.column = it.column;
+    return true;
+  }
+
+  // The programmable full flag (TimedFifo::when_level_at_most): the packer
+  // waits until at most throttle words are in the USB FIFO.
+  void pause() {
+    const Tick start = packer_.ready();
+    const Tick from = std::max(start, usb_.q.last_push());
+    Tick t = from;
+    if (throttle_ < usb_.q.depth()) {
+      advance_link([this] { return usb_.q.unread() > throttle_; });
+      t = usb_.q.level_at_most_from(throttle_, from);
+    }
+    throttled_ += t - start;
+    packer_.advance_to(t);
+  }
+
+  // Word k of the event in slot s (OutputPacker::run's send).
+  void put_word(const OutSlot& s, uint64_t k) {
+    const Tick want = packer_.want(pl_ * davis::packer_word_cycles(k));
+    advance_link([this] { return usb_.q.full(); });
+    const Tick w = usb_.write_blocking(want);
+    UsbSlot& u = usb_.q.slot(usb_.q.pushed() - 1);
+    const bool column = k >= s.wraps && k - s.wraps == s.column;
+    const bool result = with_result_ && k >= s.wraps && k - s.wraps == s.words - 1u;
+    u.stamp = column ? s.born : 0;
+    u.kind = column ? WordKind::event : result ? WordKind::result : WordKind::other;
+    packer_.emitted(want, w);
+  }
+
+  // The link (UsbBulkLink::run) goes on while more() or while a packet end
+  // can be decided; it stops where the next word's write time decides.
+  template <class More>
+  void advance_link(More more) {
+    for (;;) {
+      if (check_pending_) {
+        if (!bus::usb_packet_full(n_, max_words_)) {
+          if (usb_.q.unread()) {
+            if (usb_.q.slot(usb_.q.popped()).written <= link_.ready()) {
+              check_pending_ = false;
+              continue;
+            }
+          } else if (!usb_closed_) {
+            return;
+          }
+        }
+        end_packet();
+        check_pending_ = false;
+        continue;
+      }
+      if (link_done_ || !more()) return;
+      if (!usb_.q.unread()) {
+        if (usb_closed_) {
+          if (n_) end_packet();
+          link_done_ = true;
+        }
+        return;
+      }
+      const Tick r = usb_.read(link_.ready());
+      link_.begin(r);
+      link_.retire(word_time_);
+      const UsbSlot& u = usb_.q.slot(usb_.q.popped() - 1);
+      packet_.push_back({u.stamp, u.kind});
+      ++n_;
+      check_pending_ = true;
+    }
+  }
+
+  // UsbBulkLink::end_packet and HostSink::on_packet.
+  void end_packet() {
+    const size_t bytes = n_ * 2;
+    ++packets_;
+    bytes_ += bytes;
+    packet_bytes_.sample(bytes);
+    const Tick arrival = bus::usb_packet_arrival(timing_, ps_per_byte_, link_.ready());
+    if (bytes > static_cast<size_t>(bus::kUsb2HighSpeedBulkMaxPacket)) ++oversize_;
+    ++host_packets_;
+    for (const auto& [stamp, kind] : packet_) {
+      if (kind == WordKind::result) ++host_results_;
+      if (kind != WordKind::event) continue;
+      ++host_events_;
+      if (stamp && arrival >= stamp) host_latency_.sample(arrival - stamp);
+    }
+    link_.advance_to(arrival);
+    packet_.clear();
+    n_ = 0;
+  }
+
+  BackEndParams p_;
+  Tick pl_;
+  bool with_result_;
+  RetimedFifo<OutSlot> out_;
+  RetimedFifo<UsbSlot> usb_;
+  RetimedPe packer_, link_;
+  sim::Distribution flow_latency_;
+  bus::UsbLinkTiming timing_;
+  Tick ps_per_byte_, word_time_;
+  size_t max_words_, throttle_;
+  uint64_t words_ = 0;
+  Tick throttled_ = 0;
+  // The link's packet in progress.
+  size_t n_ = 0;
+  bool check_pending_ = false, usb_closed_ = false, link_done_ = false;
+  std::vector<std::pair<Tick, WordKind>> packet_;
+  uint64_t packets_ = 0, bytes_ = 0, oversize_ = 0;
+  sim::Distribution packet_bytes_{1.0};
+  uint64_t host_packets_ = 0, host_events_ = 0, host_results_ = 0;
+  sim::Distribution host_latency_{static_cast<double>(sim::kPsPerUs)};
+  std::optional<Change> changed_;
+  friend Retimed retime_back_end(const WorkTrace&, const BackEndParams&);
+};
+
+json stat_json(const sim::Stat& s) {
+  json out;
+  s.to_json({"", "", ""}, out);
+  return out;
+}
+
+json BackEnd::report(const WorkTrace& t) {
+  const json& foot = t.footer();
+  Tick end = foot.at("end_time_other_ps").get<Tick>();
+  for (Tick x : {out_.q.last_push(), out_.q.last_pop(), usb_.q.last_push(), usb_.q.last_pop()}) end = std::max(end, x);
+  json r;
+  r["run"] = {{"status", "completed"}, {"simulated_time_s", end / 1e12}, {"events_in", foot.at("events_in")}};
+  r["fifos"] = foot.at("fifos");
+  r["fifos"][kOutputFifo] = out_.report(end, foot.at("output_fifo_writer_blocked_ps").get<Tick>(),
+                                         foot.at("output_fifo_writer").get<std::string>(), kPacker);
+  r["fifos"][kUsbFifo] = usb_.report(end, usb_.writer_blocked, kPacker, kUsbLink);
+  r["pes"][kPacker] = packer_.report(end);
+  r["pes"][kUsbLink] = link_.report(end);
+  r["drops"] = foot.at("drops");
+  r["output"]["host"] = {{"events", host_events_},
+                         {"latency_us", {{"p50", host_latency_.percentile(0.5)},
+                                         {"p95", host_latency_.percentile(0.95)},
+                                         {"p99", host_latency_.percentile(0.99)},
+                                         {"max", host_latency_.max()}}}};
+  json& st = r["stats"];
+  st[kPacker] = {{"words", words_}, {"dropped_words", 0}, {"throttled_time", throttled_},
+                 {"flow_latency", stat_json(flow_latency_)}};
+  st[kUsbLink] = {{"packets", packets_}, {"bytes", bytes_}, {"oversize_packets", oversize_},
+                  {"packet_bytes", stat_json(packet_bytes_)}};
+  st[kHost] = {{"events", host_events_}, {"results", host_results_}, {"packets", host_packets_},
+               {"latency", stat_json(host_latency_)}};
+  return r;
+}
+
+int covered_int(const std::string& name, const std::string& v) {
+  size_t used = 0;
+  const long x = std::stol(v, &used);
+  if (used != v.size()) throw std::invalid_argument(name + "=" + v + ": not an integer");
+  return static_cast<int>(x);
+}
+
+}  // namespace
+
+BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>& sets) {
+  const json& rec = t.key().at("recorded");
+  json values = json::object();
+  for (const auto& n : kCovered) values[n] = rec.at(n).at("value");
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    const std::string name = s.substr(0, eq);
+    if (eq == std::string::npos) throw std::invalid_argument("--set " + s + ": give name=value");
+    if (std::find(kCovered.begin(), kCovered.end(), name) == kCovered.end()) {
+      std::string list;
+      for (const auto& n : kCovered) list += (list.empty() ? "" : ", ") + n;
+      throw std::invalid_argument(name + " is not re-timed (the re-timer covers the back end from the IP's "
+                                  "output FIFO on: " + list + "); run the platform for it");
+    }
+    const std::string v = s.substr(eq + 1);
+    try {
+      values[name] = name == "usb.bandwidth_mbyte_s" ? json(std::stod(v)) : json(covered_int(name, v));
+    } catch (const std::logic_error&) {
+      throw std::invalid_argument("--set " + s + ": not a number");
+    }
+    const auto& range = rec.at(name).at("range");
+    if (values[name].get<double>() < range[0].get<double>() || values[name].get<double>() > range[1].get<double>())
+      throw std::invalid_argument(fmt::format("{} = {} is outside [{}, {}]", name, v, range[0].dump(), range[1].dump()));
+  }
+  BackEndParams p;
+  p.usb_fifo_depth = values["usb.fifo_depth"].get<int>();
+  p.usb_throttle_level = values["usb.throttle_level"].get<int>();
+  p.usb_bandwidth_mbyte_s = values["usb.bandwidth_mbyte_s"].get<double>();
+  p.usb_max_packet_bytes = values["usb.max_packet_bytes"].get<int>();
+  p.usb_packet_overhead_bytes = values["usb.packet_overhead_bytes"].get<int>();
+  p.output_fifo_depth = values["edflow.fifo.output"].get<int>();
+  // The platform's own rules (PlatformConfig::validate).
+  if (p.usb_throttle_level >= p.usb_fifo_depth)
+    throw std::invalid_argument("usb.throttle_level must be below usb.fifo_depth, or the controller never pauses");
+  if (p.usb_max_packet_bytes % 2) throw std::invalid_argument("usb.max_packet_bytes must be even: the FIFO holds 16-bit words");
+  return p;
+}
+
+Retimed retime_back_end(const WorkTrace& t, const BackEndParams& p) {
+  if (t.key().value("with_ps", false))
+    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
+  BackEnd b(t, p);
+  Retimed out;
+  uint64_t i = 0;
+  bool ok = true;
+  t.for_each([&](const WorkItem& it) {
+    if (ok) ok = b.event(i++, it);
+  });
+  out.events = i;
+  if (!ok) {
+    out.changed = b.changed();
+    return out;
+  }
+  b.finish();
+  out.report = b.report(t);
+  out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", i}};
+  return out;
+}
+
+}  // namespace edflow::retime

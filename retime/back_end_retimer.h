@@ -1,0 +1,72 @@
+// The re-timer of the back end (issue 22): replays a work trace
+// (work_trace.h) through the output packer, the USB FIFO, the USB bulk link
+// and the host for other back-end timing parameters, without SystemC and
+// without re-running the rest of the platform. It times items with the
+// FIFO rules of sim/fifo_timing.h and sim/fifo_occupancy.h, the PE rules of
+// sim/pe_rules.h and the packer's and link's own formulas
+// (platforms/davis346zynq/output_packer_timing.h,
+// models/bus/usb_link_timing.h): the ones the SystemC blocks use.
+//
+// Covered: the parameters of kCovered. Everything before the EDFLOW IP's
+// output FIFO keeps its recorded timing, which holds as long as the IP
+// writes every event into that FIFO when it did in the recorded run: a
+// configuration that would hold the IP back longer (a full output FIFO),
+// or release it earlier from a wait the recording had, changes the IP's
+// timing and so possibly the function upstream (a DVS FIFO drop, an ABMOF
+// skip). The re-timer stops at the first such event and says so; the
+// caller then needs a full run.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "retime/work_trace.h"
+
+namespace edflow::retime {
+
+// The parameters a re-timing may change; every other must stay as recorded.
+inline const std::vector<std::string> kCovered = {
+    "usb.fifo_depth",       "usb.throttle_level",        "usb.bandwidth_mbyte_s",
+    "usb.max_packet_bytes", "usb.packet_overhead_bytes", "edflow.fifo.output"};
+
+// The report FIFOs and PEs a re-timing computes (the rest is recorded).
+inline constexpr const char* kOutputFifo = "top.edflow.abmof_output";
+inline constexpr const char* kUsbFifo = "top.usb_fifo";
+inline constexpr const char* kPacker = "top.output_packer";
+inline constexpr const char* kUsbLink = "top.usb";
+inline constexpr const char* kHost = "top.host";
+
+struct BackEndParams {
+  int usb_fifo_depth = 16384;
+  int usb_throttle_level = 10001;
+  double usb_bandwidth_mbyte_s = 40.0;
+  int usb_max_packet_bytes = 1024;
+  int usb_packet_overhead_bytes = 20;
+  int output_fifo_depth = 20;
+};
+
+// The recorded values, then `sets` ("name=value") over them. Throws
+// std::invalid_argument for a parameter not in kCovered (naming what is
+// covered) or a value out of its range.
+BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>& sets);
+
+// Where the function (or the timing before the IP's output) would change.
+struct Change {
+  uint64_t event_index = 0;  // in the trace: the n-th event leaving the IP
+  std::string place;
+  std::string reason;
+};
+
+struct Retimed {
+  // Report-shaped (run, fifos, pes, drops, output.host, stats of the
+  // back end's blocks); only when !changed.
+  nlohmann::json report;
+  std::optional<Change> changed;
+  uint64_t events = 0;
+};
+
+Retimed retime_back_end(const WorkTrace& t, const BackEndParams& p);
+
+}  // namespace edflow::retime

@@ -1,0 +1,121 @@
+// The work trace of a run, from the EDFLOW IP's output FIFO on (issue 22):
+// per event leaving the IP, what the back end's timing needs that the rest
+// of the platform decided: when the IP wrote it into
+// top.edflow.abmof_output, when it left the sensor, and the words the
+// output packer makes of it (their number, the column word's place, full
+// wrap words). A re-timer (back_end_retimer.h) replays it for other
+// back-end timing parameters without SystemC.
+//
+// File: one line "edflow-vp work trace 1", one line of JSON (the key: the
+// input, the replay window and scale, the recorded effective parameters
+// and their hash), the records, the footer JSON (what the recorded run
+// measured elsewhere) and its length as 8 bytes little endian. Written to
+// a temporary file and renamed when complete (common/output_file.h).
+//
+// A record: a flag byte (bits 0-2 words, 3-4 column word, 5 wrap words
+// follow, 6 slot-bound: the recorded write time equalled the time its slot
+// was freed, 7 raw: times in ps), then the wrap count (varint, if any), the
+// write time's delta from the previous record's (varint, in quanta of the
+// key's time_quantum_ps unless raw) and the sensor time's delta (zigzag
+// varint, in us unless raw).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/tick.h"
+
+namespace edflow::output {
+class OutputFile;
+}
+
+namespace edflow::retime {
+
+inline constexpr const char* kTraceMagic = "edflow-vp work trace 1";
+
+struct WorkItem {
+  sim::Tick written = 0;  // into the IP's output FIFO
+  sim::Tick born = 0;     // left the sensor (the packer's latency and the host's)
+  uint64_t wraps = 0;     // full wrap words before the event's words
+  uint8_t words = 0;      // the event's words (1-7)
+  uint8_t column = 0;     // index of its column word among them (0-3)
+  bool slot_bound = false;
+};
+
+class WorkTraceWriter {
+ public:
+  // key: the header JSON; out_depth and free_latency: the IP output FIFO's
+  // as recorded (for the slot-bound flag), quantum: write times' unit.
+  WorkTraceWriter(const std::string& path, const nlohmann::json& key, size_t out_depth,
+                  sim::Tick free_latency, sim::Tick quantum);
+  ~WorkTraceWriter();
+  // Item n of the IP output FIFO: written at w, read at r by the packer.
+  void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t wraps, unsigned words, unsigned column);
+  // Writes the footer and puts the file in place.
+  void finish(const nlohmann::json& footer);
+  uint64_t events() const { return n_; }
+  uint64_t record_bytes() const { return bytes_; }
+
+ private:
+  void flush();
+  std::unique_ptr<output::OutputFile> file_;
+  std::vector<uint8_t> buf_;
+  std::vector<sim::Tick> reads_;  // the last out_depth read times, ring
+  sim::Tick free_latency_, quantum_;
+  sim::Tick last_w_ = 0, last_born_ = 0;
+  uint64_t n_ = 0, bytes_ = 0;
+};
+
+// A trace read whole (records stay encoded; for_each decodes them).
+class WorkTrace {
+ public:
+  // Throws std::runtime_error naming the file and what is wrong with it.
+  static WorkTrace load(const std::string& path);
+  const nlohmann::json& key() const { return key_; }
+  const nlohmann::json& footer() const { return footer_; }
+  uint64_t events() const { return footer_.value("events", uint64_t{0}); }
+  size_t record_bytes() const { return records_.size(); }
+  const std::string& path() const { return path_; }
+
+  // f(const WorkItem&) for every record in order.
+  template <class F>
+  void for_each(F&& f) const {
+    const uint8_t* p = records_.data();
+    const uint8_t* const end = p + records_.size();
+    WorkItem it;
+    const sim::Tick q = quantum_;
+    while (p < end) {
+      const uint8_t flags = *p++;
+      it.words = flags & 7;
+      it.column = (flags >> 3) & 3;
+      it.wraps = (flags & 0x20) ? varint(p, end) : 0;
+      it.slot_bound = flags & 0x40;
+      const bool raw = flags & 0x80;
+      it.written += varint(p, end) * (raw ? 1 : q);
+      const uint64_t z = varint(p, end);
+      const int64_t d = static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
+      it.born += static_cast<sim::Tick>(d) * (raw ? 1 : sim::kPsPerUs);
+      f(static_cast<const WorkItem&>(it));
+    }
+  }
+
+ private:
+  static uint64_t varint(const uint8_t*& p, const uint8_t* end) {
+    uint64_t v = 0;
+    for (int shift = 0; p < end && shift < 64; shift += 7) {
+      const uint8_t b = *p++;
+      v |= static_cast<uint64_t>(b & 0x7f) << shift;
+      if (!(b & 0x80)) return v;
+    }
+    return v;  // a cut record: load() checked the count, for_each stays in bounds
+  }
+  std::string path_;
+  nlohmann::json key_, footer_;
+  std::vector<uint8_t> records_;
+  sim::Tick quantum_ = 1;
+};
+
+}  // namespace edflow::retime

@@ -1,0 +1,149 @@
+// The work trace's file (retime/work_trace.h) and the FIFO rules the
+// re-timer shares with the SystemC channel (sim/fifo_timing.h,
+// sim/fifo_occupancy.h), without SystemC.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "retime/retimed_fifo.h"
+#include "retime/work_trace.h"
+
+namespace {
+
+using namespace edflow;
+using sim::Tick;
+namespace fs = std::filesystem;
+
+fs::path temp(const std::string& name) {
+  return fs::temp_directory_path() / ("edflow_retime_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
+  const fs::path p = temp("roundtrip");
+  const Tick q = 10'000;
+  std::vector<retime::WorkItem> items;
+  {
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}, {"what", "test"}}, 2, q, q);
+    Tick t = 0, born = 5 * sim::kPsPerUs, r = 0;
+    for (int i = 0; i < 1000; ++i) {
+      t += (i % 7 == 3) ? 1234 : q * static_cast<Tick>(1 + i % 300);  // some not on the quantum
+      born += i % 11 == 5 ? 3 * sim::kPsPerUs : 0;
+      if (i == 500) born -= 2 * sim::kPsPerUs;  // a timestamp going back: zigzag
+      // Item i's slot was freed when item i - 2 was read (+ free): bound
+      // when the write time equals that.
+      r = t + q;
+      const unsigned words = 2 + i % 4, column = i % 2;
+      const uint64_t wraps = i == 700 ? 40000 : 0;
+      w.add(t, r, born, wraps, words, column);
+      items.push_back({t, born, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false});
+    }
+    w.finish({{"end_time_other_ps", 7}});
+    EXPECT_EQ(w.events(), 1000u);
+    EXPECT_LT(w.record_bytes(), 8 * 1000u);
+  }
+  const auto t = retime::WorkTrace::load(p.string());
+  EXPECT_EQ(t.events(), 1000u);
+  EXPECT_EQ(t.key().at("what"), "test");
+  EXPECT_EQ(t.footer().at("end_time_other_ps"), 7);
+  size_t i = 0;
+  t.for_each([&](const retime::WorkItem& it) {
+    ASSERT_LT(i, items.size());
+    EXPECT_EQ(it.written, items[i].written) << i;
+    EXPECT_EQ(it.born, items[i].born) << i;
+    EXPECT_EQ(it.wraps, items[i].wraps) << i;
+    EXPECT_EQ(it.words, items[i].words) << i;
+    EXPECT_EQ(it.column, items[i].column) << i;
+    ++i;
+  });
+  EXPECT_EQ(i, items.size());
+  fs::remove(p);
+}
+
+TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
+  const fs::path p = temp("bound");
+  {
+    // Depth 1, free latency 5: item 1 written when item 0's read + 5 is bound.
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 1, 5, 1);
+    w.add(10, 20, 0, 0, 2, 0);
+    w.add(25, 30, 0, 0, 2, 0);  // 20 + 5: bound
+    w.add(40, 50, 0, 0, 2, 0);  // 30 + 5 = 35 < 40: not
+    w.finish({});
+  }
+  std::vector<bool> bound;
+  retime::WorkTrace::load(p.string()).for_each([&](const retime::WorkItem& it) { bound.push_back(it.slot_bound); });
+  EXPECT_EQ(bound, (std::vector<bool>{false, true, false}));
+  fs::remove(p);
+}
+
+TEST(WorkTrace, RefusesWhatIsNotACompleteTrace) {
+  const fs::path p = temp("bad");
+  { std::ofstream(p) << "hello\n"; }
+  EXPECT_THROW(retime::WorkTrace::load(p.string()), std::runtime_error);
+  {
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
+    for (Tick t = 1; t < 100; ++t) w.add(t * 3, t * 3 + 1, 0, 0, 3, 1);
+    w.finish({});
+  }
+  EXPECT_NO_THROW(retime::WorkTrace::load(p.string()));
+  fs::resize_file(p, fs::file_size(p) - 20);  // cut short
+  try {
+    retime::WorkTrace::load(p.string());
+    ADD_FAILURE() << "a cut trace loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(retime::WorkTrace::load((p.string() + ".none")), std::runtime_error);
+  fs::remove(p);
+}
+
+TEST(WorkTrace, AnUnfinishedTraceLeavesNoFile) {
+  const fs::path p = temp("unfinished");
+  {
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
+    w.add(1, 2, 0, 0, 3, 1);
+  }  // an interrupted run: no finish()
+  EXPECT_FALSE(fs::exists(p));
+}
+
+// w_n = max(t, r_{n-D} + free, w_{n-1}), r_n = max(t, w_n + lat, r_{n-1}).
+TEST(FifoTiming, WriteAndReadTimesFollowTheRules) {
+  sim::FifoTiming<sim::TimesOnly> q(2, 10, 3, 4);
+  q.write(q.write_time(0));     // item 0 at 0
+  q.write(q.write_time(5));     // item 1 at 5
+  EXPECT_TRUE(q.full());
+  EXPECT_EQ(q.read_time(0), 10u);  // 0 + latency
+  q.read(q.read_time(0));          // item 0 read at 10
+  EXPECT_EQ(q.write_time(6), 13u);  // slot of item 0 free at 10 + 3
+  EXPECT_EQ(q.write_time(20), 20u);
+  q.write(13);
+  EXPECT_EQ(q.read_time(11), 15u);  // item 1: 5 + 10
+  q.read(15);
+  // At most 1 item in the FIFO from 14 on? Item 1 is in it until its read
+  // at 15, item 2 after: from 15.
+  EXPECT_EQ(q.level_at_most_from(1, 14), 15u);
+  EXPECT_EQ(q.level_at_most_from(1, 16), 16u);
+  EXPECT_EQ(q.level_at(14), 2u);  // item 1 (read at 15) and item 2
+  EXPECT_EQ(q.level_at(15), 1u);
+}
+
+TEST(RetimedFifo, OccupancyIsTimeWeighted) {
+  struct Slot {
+    Tick written = 0, read = 0;
+  };
+  retime::RetimedFifo<Slot> f(4, 1, 1);
+  f.write(0);    // level 1 from 0
+  f.write(10);   // 2 from 10
+  f.read(20);    // item 0 read at 20: 1
+  f.read(30);    // item 1 at 30: 0
+  const auto j = f.report(40, 0, "w", "r");
+  EXPECT_EQ(j["occupancy"]["max"], 2);
+  EXPECT_DOUBLE_EQ(j["occupancy"]["mean"].get<double>(), (10 * 1 + 10 * 2 + 10 * 1) / 40.0);
+  EXPECT_EQ(j["pushes"], 2);
+  EXPECT_EQ(j["reader_starved_time"], 20 - 20 + 30 - 30);
+}
+
+}  // namespace
