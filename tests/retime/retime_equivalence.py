@@ -22,11 +22,12 @@ import sys
 import tempfile
 
 VP, DATA = sys.argv[1], sys.argv[2]
-PER = int(sys.argv[3]) if len(sys.argv) > 3 else 16
+PER = int(sys.argv[3]) if len(sys.argv) > 3 else 24
 RECORDINGS = {
     "davis346-emlb-demo01.aedat4": ["--from", "100000", "--to", "130000", "--time-scale", "4"],
     "davis346-sample.aedat4": ["--to", "60000"],
 }
+LOSSY = "davis346-emlb-demo01.aedat4"
 REFUSED = 1  # exit code of an error
 CHANGED = 3  # exit code of a configuration the re-timer cannot time
 OUT, USB, PACKER, LINK, HOST = ("top.edflow.abmof_output", "top.usb_fifo", "top.output_packer",
@@ -86,18 +87,22 @@ def first_difference(a, b, path=""):
 
 
 def random_sets(rng):
-    depth = rng.choice([2, 3, 5, 8, 13, 24, 40, 64, 200, 16384])
+    # Small USB FIFOs hold the IP back at 4x (flagged); larger ones, and
+    # throttles in the FIFO's upper half, mostly not (re-timed).
+    depth = rng.choice([2, 5, 13, 40, 64, 120, 200, 500, 1000, 4096, 16384])
     return [f"usb.fifo_depth={depth}",
-            f"usb.throttle_level={rng.randint(1, depth - 1)}",
-            f"usb.bandwidth_mbyte_s={rng.choice([3.5, 8, 12.25, 20, 40, 55])}",
-            f"usb.max_packet_bytes={rng.choice([2, 16, 64, 512, 1024, 4096])}",
+            f"usb.throttle_level={rng.randint(max(1, depth // 2), depth - 1)}",
+            # A slow link or small packets saturate the link at 4x (flagged).
+            f"usb.bandwidth_mbyte_s={rng.choice([12.25, 20, 30, 40, 40, 55])}",
+            f"usb.max_packet_bytes={rng.choice([16, 64, 512, 1024, 1024, 4096])}",
             f"usb.packet_overhead_bytes={rng.choice([0, 5, 20, 64])}",
-            f"edflow.fifo.output={rng.choice([1, 2, 4, 20, 64])}"]
+            f"edflow.fifo.output={rng.choice([1, 2, 4, 20, 20, 64])}"]
 
 
 def main():
     rng = random.Random(22)
     timed = flagged = 0
+    per_rec = {}
     with tempfile.TemporaryDirectory() as tmp:
         for rec, window in RECORDINGS.items():
             src = ["--input", os.path.join(DATA, rec)] + window
@@ -131,29 +136,40 @@ def main():
                     sys.exit(f"FAIL: {rec} {sets}: {d}")
                 timed += 1
             # A configuration that makes the platform lose events (the IP
-            # held back by a slow link, the DVS FIFO overflowing) is flagged.
-            lossy = ["--set", "usb.fifo_depth=2", "--set", "usb.throttle_level=1", "--set",
+            # held back by a slow link, the DVS FIFO overflowing) is flagged
+            # (on the 4x window: at the sample's real rate nothing overflows).
+            if rec == LOSSY:
+                check_lossy(src, trace, tmp, base_drops)
+            refusals(rec, window, src, trace)
+            per_rec[rec] = (timed - sum(t for t, _ in per_rec.values()), flagged - sum(f for _, f in per_rec.values()))
+    if timed < 30:  # at least 30 configurations re-timed and identical, not flagged
+        sys.exit(f"FAIL: only {timed} configurations re-timed ({flagged} flagged; per recording {per_rec})")
+    print(f"ok: {timed} configurations identical, {flagged} flagged and confirmed by full runs "
+          f"(identical, flagged per recording: {per_rec})")
+
+
+def check_lossy(src, trace, tmp, base_drops):
+    lossy = ["--set", "usb.fifo_depth=2", "--set", "usb.throttle_level=1", "--set",
                      "usb.bandwidth_mbyte_s=0.5", "--set", "edflow.fifo.output=1"]
-            full = os.path.join(tmp, "lossy.json")
-            run([VP, "run", "-q"] + src + lossy + ["-r", full], ok=(0, 1))
-            lost = sum(d["count"] for d in json.load(open(full))["drops"])
-            if lost <= base_drops:
-                sys.exit(f"FAIL: {rec}: the lossy configuration lost {lost} (recorded {base_drops}): pick another")
-            p = run([VP, "retime", "-q", "--trace", trace] + src + lossy, ok=(CHANGED,))
-            if "event" not in p.stderr or OUT not in p.stderr:
-                sys.exit(f"FAIL: {rec}: the flag does not name the event and place: {p.stderr}")
-            # Refused: another input, another function parameter, an uncovered one.
-            other = [r for r in RECORDINGS if r != rec][0]
-            p = run([VP, "retime", "-q", "--trace", trace, "--input", os.path.join(DATA, other)] + window,
-                    ok=(REFUSED,))
-            if "does not fit" not in p.stderr:
-                sys.exit(f"FAIL: another input was not refused clearly: {p.stderr}")
-            p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_depth=100"], ok=(REFUSED,))
-            if "aer.dvs_fifo_depth" not in p.stderr:
-                sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
-    if timed < PER:  # at least half of all configurations re-timed, not flagged
-        sys.exit(f"FAIL: only {timed} configurations re-timed ({flagged} flagged)")
-    print(f"ok: {timed} configurations identical, {flagged} flagged and confirmed by full runs")
+    full = os.path.join(tmp, "lossy.json")
+    run([VP, "run", "-q", "--max-wall-s", "60"] + src + lossy + ["-r", full], ok=(0, 1))
+    lost = sum(d["count"] for d in json.load(open(full))["drops"])
+    if lost <= base_drops:
+        sys.exit(f"FAIL: the lossy configuration lost {lost} (recorded {base_drops}): pick another")
+    p = run([VP, "retime", "-q", "--trace", trace] + src + lossy, ok=(CHANGED,))
+    if "event" not in p.stderr or OUT not in p.stderr:
+        sys.exit(f"FAIL: the flag does not name the event and place: {p.stderr}")
+
+
+def refusals(rec, window, src, trace):
+    """Another input, another function parameter: refused, named."""
+    other = [r for r in RECORDINGS if r != rec][0]
+    p = run([VP, "retime", "-q", "--trace", trace, "--input", os.path.join(DATA, other)] + window, ok=(REFUSED,))
+    if "does not fit" not in p.stderr:
+        sys.exit(f"FAIL: another input was not refused clearly: {p.stderr}")
+    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_depth=100"], ok=(REFUSED,))
+    if "aer.dvs_fifo_depth" not in p.stderr:
+        sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
 
 
 main()
