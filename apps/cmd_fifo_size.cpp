@@ -43,6 +43,7 @@ using namespace edflow::app;
 
 struct Options {
   std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
+  std::vector<std::string> only;  // --fifo: size these depth parameters alone
   int jobs = 0;
   double run_timeout = 0;  // s; 0: max(60 s, 20 x the as-built run)
   Tolerance tol;
@@ -407,6 +408,19 @@ int fifo_size(const Options& o) {
   std::vector<Search> s;
   for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}});
   if (s.empty()) throw std::runtime_error("edflow-vp params lists no FIFO depth");
+  if (!o.only.empty()) {
+    std::vector<Search> kept;
+    for (const auto& name : o.only) {
+      auto it = std::find_if(s.begin(), s.end(), [&](const Search& x) { return x.param.name == name; });
+      if (it == s.end()) {
+        std::string list;
+        for (const auto& x : s) list += (list.empty() ? "" : ", ") + x.param.name;
+        throw std::invalid_argument("--fifo " + name + " is not a FIFO depth parameter (they are: " + list + ")");
+      }
+      kept.push_back(*it);
+    }
+    s = std::move(kept);
+  }
   Sizer sizer(o);
   const auto base = sizer.baseline();
   std::vector<Search*> all;
@@ -437,6 +451,9 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
                                        "replay N times faster, as run --time-scale (4: a 4x stress)");
   sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
   sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
+  sub.add_option("--fifo", o->only,
+                 "size only this FIFO depth parameter (repeatable; default all); usb.fifo_depth and "
+                 "edflow.fifo.output are re-timed, not run");
   sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores)");
   sub.add_option("--tolerance-latency", o->tol.latency_pct, "p99 latency may grow by this % (default 0)")
       ->check(CLI::NonNegativeNumber);
