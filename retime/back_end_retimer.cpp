@@ -64,6 +64,10 @@ class BackEnd {
     for (uint64_t k = 0; k < n; ++k) put_word(s, k);
     words_ += n;
     packer_.retire(pl_ * davis::packer_ii_cycles(n));
+    // The link as far as the words so far take it: any order gives the same
+    // times, and close behind the packer its slots are still in the cache
+    // (lagging by the throttle's 10001 words, each read was a miss).
+    advance_link([] { return true; });
     return true;
   }
 
