@@ -110,7 +110,7 @@ TEST(WorkTrace, AnUnfinishedTraceLeavesNoFile) {
 }
 
 // w_n = max(t, r_{n-D} + free, w_{n-1}), r_n = max(t, w_n + lat, r_{n-1}).
-TEST(FifoTiming, WriteAndReadTimesFollowTheRules) {
+TEST(FifoRules, WriteAndReadTimesFollowTheRules) {
   sim::FifoTiming<sim::TimesOnly> q(2, 10, 3, 4);
   q.write(q.write_time(0));     // item 0 at 0
   q.write(q.write_time(5));     // item 1 at 5
