@@ -162,7 +162,8 @@ class BackEnd {
       link_.begin(r);
       link_.retire(word_time_);
       const UsbSlot& u = usb_.q.slot(usb_.q.popped() - 1);
-      packet_.push_back({u.stamp, u.kind});
+      if (u.kind == WordKind::event) packet_events_.push_back(u.stamp);
+      packet_results_ += u.kind == WordKind::result;
       ++n_;
       check_pending_ = true;
     }
@@ -177,14 +178,13 @@ class BackEnd {
     const Tick arrival = bus::usb_packet_arrival(timing_, ps_per_byte_, link_.ready());
     if (bytes > static_cast<size_t>(bus::kUsb2HighSpeedBulkMaxPacket)) ++oversize_;
     ++host_packets_;
-    for (const auto& [stamp, kind] : packet_) {
-      if (kind == WordKind::result) ++host_results_;
-      if (kind != WordKind::event) continue;
-      ++host_events_;
+    host_results_ += packet_results_;
+    host_events_ += packet_events_.size();
+    for (const Tick stamp : packet_events_)
       if (stamp && arrival >= stamp) host_latency_.sample(arrival - stamp);
-    }
     link_.advance_to(arrival);
-    packet_.clear();
+    packet_events_.clear();
+    packet_results_ = 0;
     n_ = 0;
   }
 
@@ -203,7 +203,8 @@ class BackEnd {
   // The link's packet in progress.
   size_t n_ = 0;
   bool check_pending_ = false, usb_closed_ = false, link_done_ = false;
-  std::vector<std::pair<Tick, WordKind>> packet_;
+  std::vector<Tick> packet_events_;  // the packet's event words' sensor times
+  uint64_t packet_results_ = 0;
   uint64_t packets_ = 0, bytes_ = 0, oversize_ = 0;
   sim::Distribution packet_bytes_{1.0};
   uint64_t host_packets_ = 0, host_events_ = 0, host_results_ = 0;
