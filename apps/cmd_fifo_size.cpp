@@ -145,6 +145,21 @@ class Sizer {
     return base_;
   }
 
+  // Events lost beyond the as-built runs', over every recording (a run
+  // that failed: the most there can be).
+  uint64_t extra_loss(const Probe& p) const {
+    uint64_t n = 0;
+    for (size_t s = 0; s < p.figures.size(); ++s) {
+      if (!p.figures[s].ran) return UINT64_MAX;
+      for (const auto& [where, c] : p.figures[s].losses) {
+        const auto it = base_[s].losses.find(where);
+        const uint64_t before = it == base_[s].losses.end() ? 0 : it->second;
+        if (c > before) n += c - before;
+      }
+    }
+    return n;
+  }
+
   // How the probes were answered, for the JSON.
   json method_json() const {
     return {{"retimed_probes", retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retime_wall_},
@@ -206,7 +221,7 @@ class Sizer {
       if (r.changed) {
         std::string sets;
         for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
-        fell_back_.push_back(fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets,
+        fell_back_.push_back(fmt::format("{}: {}: event {} (out of the IP) at {}: {}", sources_[s].second, sets,
                                          r.changed->event_index, r.changed->place, r.changed->reason));
         return false;
       }
@@ -271,42 +286,80 @@ std::vector<std::string> sets_of(const std::vector<Search>& s, const std::vector
   return out;
 }
 
+// One FIFO to raise after the joint run lost `v` (`lost` events more than
+// as built): the one that alone at its as-built depth removes the loss,
+// sized again with the others where they are; else the one whose raise
+// loses least, held at its as-built depth (several FIFOs share the load:
+// each holds what the others at their advised depths cannot, so they are
+// raised together, one per round) and sized again once the joint run
+// passes. False when no raise lowers the loss.
+bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string& v, uint64_t lost,
+               std::vector<size_t>& held) {
+  std::vector<Probe> raise;
+  std::vector<size_t> which;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (j.depths[i] >= s[i].param.as_built) continue;
+    std::vector<int> d = j.depths;
+    d[i] = s[i].param.as_built;
+    raise.push_back({sets_of(s, d, s.size()), {}, {}});
+    which.push_back(i);
+  }
+  sizer.run(raise, 0);
+  for (size_t k = 0; k < raise.size(); ++k) {
+    if (!sizer.verdict_of(raise[k]).empty()) continue;
+    const size_t fix = which[k];
+    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
+    sizer.search({&again}, sets_of(s, j.depths, fix));
+    j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
+    j.depths[fix] = again.hi();
+    return true;
+  }
+  size_t best = raise.size();
+  uint64_t least = lost;
+  for (size_t k = 0; k < raise.size(); ++k)
+    if (const uint64_t n = sizer.extra_loss(raise[k]); n < least) least = n, best = k;
+  if (best == raise.size()) {
+    j.history.push_back("no single FIFO at its as-built depth removes or lowers the loss: not confirmed");
+    return false;
+  }
+  const size_t h = which[best];
+  j.history.push_back(fmt::format("no single FIFO removes the loss; {} held at its as-built {} (the loss falls from "
+                                  "{} to {}), to be raised with others",
+                                  s[h].param.name, s[h].param.as_built, lost, least));
+  j.depths[h] = s[h].param.as_built;
+  held.push_back(h);
+  return true;
+}
+
 // All FIFOs at their advised depths, confirmed by full runs. A loss there
-// is traced to the FIFO that alone at its as-built depth removes it, which
-// is then sized again with the others at their advised depths.
+// is traced to the FIFOs to raise (raise_one); once the joint run passes,
+// each FIFO held at its as-built depth is sized down again with the others
+// where they are, and the joint run repeated.
 Joint joint(Sizer& sizer, std::vector<Search>& s) {
   Joint j;
   for (auto& x : s) j.depths.push_back(x.hi());
-  for (size_t round = 0; round <= s.size(); ++round) {
+  std::vector<size_t> held;
+  for (size_t round = 0; round <= 3 * s.size(); ++round) {
     std::vector<Probe> p(1);
     p[0].sets = sets_of(s, j.depths, s.size());
     sizer.run(p, 0, /*full_only=*/true);  // the confirmation is a full run
     const std::string v = sizer.verdict_of(p[0]);
     j.figures = p[0].figures;
     j.history.push_back(v.empty() ? "confirmed" : "lost: " + v);
-    if (v.empty()) return j.confirmed = true, j;
-    std::vector<Probe> raise;
-    std::vector<size_t> which;
-    for (size_t i = 0; i < s.size(); ++i) {
-      if (j.depths[i] >= s[i].param.as_built) continue;
-      std::vector<int> d = j.depths;
-      d[i] = s[i].param.as_built;
-      raise.push_back({sets_of(s, d, s.size()), {}, {}});
-      which.push_back(i);
+    if (v.empty() && held.empty()) return j.confirmed = true, j;
+    if (v.empty()) {
+      const size_t h = held.back();
+      held.pop_back();
+      Search again{s[h].param, {}, {}, false, {}};
+      sizer.search({&again}, sets_of(s, j.depths, h));
+      j.history.push_back(fmt::format("{} sized again with the others at their joint depths: {}", s[h].param.name,
+                                      again.hi()));
+      j.depths[h] = again.hi();
+      continue;
     }
-    sizer.run(raise, 0);
-    size_t fix = s.size();
-    for (size_t k = 0; k < raise.size() && fix == s.size(); ++k)
-      if (sizer.verdict_of(raise[k]).empty()) fix = which[k];
-    if (fix == s.size()) {
-      j.history.push_back("no single FIFO at its as-built depth removes the loss: not confirmed");
-      return j;
-    }
-    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
-    sizer.search({&again}, sets_of(s, j.depths, fix));
-    j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
-    j.depths[fix] = again.hi();
+    if (!raise_one(sizer, s, j, v, sizer.extra_loss(p[0]), held)) return j;
   }
+  j.history.push_back("no confirmation within the rounds allowed: not confirmed");
   return j;
 }
 
