@@ -1,12 +1,17 @@
 // Re-timing speed (issue 22): events per second of retime_back_end over a
 // work trace, per configuration, on one core, and the trace's bytes per
-// event. The trace comes from a run:
+// event. The trace is EDFLOW_WORK_TRACE's, else demo01's, recorded first
+// with the built edflow-vp:
 //   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
 //   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
+#include <string>
 
 #include "retime/back_end_retimer.h"
 
@@ -14,17 +19,29 @@ namespace {
 
 using namespace edflow::retime;
 
+// demo01's trace, recorded now into a temporary file (null if that fails).
+std::unique_ptr<WorkTrace> record_demo01() {
+  const std::string input = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
+  const auto path = std::filesystem::temp_directory_path() / ("bench_retime_" + std::to_string(::getpid()) + ".work");
+  const std::string cmd = std::string(EDFLOW_VP) + " run -q -i " + input + " --record-work " + path.string() +
+                          " -r /dev/null";
+  if (std::system(cmd.c_str()) != 0) return nullptr;
+  auto t = std::make_unique<WorkTrace>(WorkTrace::load(path.string()));
+  std::filesystem::remove(path);
+  return t;
+}
+
 const WorkTrace* trace() {
   static std::unique_ptr<WorkTrace> t = [] {
     const char* p = std::getenv("EDFLOW_WORK_TRACE");
-    return p ? std::make_unique<WorkTrace>(WorkTrace::load(p)) : nullptr;
+    return p ? std::make_unique<WorkTrace>(WorkTrace::load(p)) : record_demo01();
   }();
   return t.get();
 }
 
 void run(benchmark::State& state, const std::vector<std::string>& sets) {
   const WorkTrace* t = trace();
-  if (!t) return state.SkipWithError("set EDFLOW_WORK_TRACE to a trace (run --record-work)");
+  if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
   const BackEndParams p = back_end_params(*t, sets);
   uint64_t events = 0;
   for (auto _ : state) {
@@ -44,7 +61,7 @@ void BM_RetimeSlowLink(benchmark::State& s) {
 }
 void BM_DecodeOnly(benchmark::State& state) {
   const WorkTrace* t = trace();
-  if (!t) return state.SkipWithError("set EDFLOW_WORK_TRACE to a trace (run --record-work)");
+  if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
   uint64_t events = 0;
   for (auto _ : state) {
     uint64_t sum = 0;
