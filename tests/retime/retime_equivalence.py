@@ -11,7 +11,8 @@ figures for every re-timed FIFO and PE, the host, the drops and the end
 time. A configuration the re-timer flags (the IP's timing would change)
 is checked by a full run to really change it. Also: a configuration that
 makes the platform lose events must be flagged, not re-timed; a trace is
-refused for another input or another function parameter. Exits 1 naming
+refused for another input or another function parameter; fifo-size re-times
+the probes it covers and confirms the joint result by a full run. Exits 1 naming
 the first difference.
 """
 import json
@@ -142,10 +143,23 @@ def main():
                 check_lossy(src, trace, tmp, base_drops)
             refusals(rec, window, src, trace)
             per_rec[rec] = (timed - sum(t for t, _ in per_rec.values()), flagged - sum(f for _, f in per_rec.values()))
+        check_fifo_size(tmp)
     if timed < 30:  # at least 30 configurations re-timed and identical, not flagged
         sys.exit(f"FAIL: only {timed} configurations re-timed ({flagged} flagged; per recording {per_rec})")
     print(f"ok: {timed} configurations identical, {flagged} flagged and confirmed by full runs "
           f"(identical, flagged per recording: {per_rec})")
+
+
+def check_fifo_size(tmp):
+    """fifo-size answers the FIFOs the re-timer covers by re-timing, and
+    confirms the joint result by a full run."""
+    out = os.path.join(tmp, "sizes.json")
+    run([VP, "fifo-size", "-q", "-j", "2", "--input", os.path.join(DATA, "davis346-sample.aedat4"), "--to", "60000",
+         "--fifo", "usb.fifo_depth", "--fifo", "edflow.fifo.output", "--json", out])
+    r = json.load(open(out))
+    m = r["method"]
+    if m["retimed_probes"] < 10 or m["full_run_probes"] != 2 or not r["joint"]["confirmed"]:
+        sys.exit(f"FAIL: fifo-size did not re-time its probes (method {m}, joint {r['joint']['history']})")
 
 
 def check_lossy(src, trace, tmp, base_drops):
