@@ -221,7 +221,7 @@ class Sizer {
       if (r.changed) {
         std::string sets;
         for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
-        fell_back_.push_back(fmt::format("{}: {}: event {} (out of the IP) at {}: {}", sources_[s].second, sets,
+        fell_back_.push_back(fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets,
                                          r.changed->event_index, r.changed->place, r.changed->reason));
         return false;
       }

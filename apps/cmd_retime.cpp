@@ -70,15 +70,15 @@ int retime(const Options& o) {
   json out = r.report;
   if (r.changed) {
     out = {{"retime", {{"trace", o.trace}, {"events", r.events}}},
-           {"changed", {{"ip_output_event", r.changed->event_index}, {"place", r.changed->place},
+           {"changed", {{"event_index", r.changed->event_index}, {"ip_output_event", r.changed->ip_output}, {"place", r.changed->place},
                         {"reason", r.changed->reason}}}};
   }
   out["retime"]["wall_s"] = wall;
   if (!o.json_out.empty()) edflow::output::write_file(o.json_out, out.dump(2) + "\n");
   if (r.changed) {
-    std::cerr << fmt::format("edflow-vp retime: event {} (counted as they leave the IP) at {}: {}; this "
+    std::cerr << fmt::format("edflow-vp retime: event {} (the {}th to leave the IP) at {}: {}; this "
                              "configuration needs a full run\n",
-                             r.changed->event_index, r.changed->place, r.changed->reason);
+                             r.changed->event_index, r.changed->ip_output + 1, r.changed->place, r.changed->reason);
     return 3;
   }
   if (!o.quiet)

@@ -89,7 +89,7 @@ class BackEnd {
     const Tick w = out_.q.write_time(it.written);
     if (it.slot_bound ? !(i >= d && out_.q.slot(i - d).read + out_.q.free_latency() == it.written)
                       : w != it.written) {
-      changed_ = Change{i, kOutputFifo,
+      changed_ = Change{it.index, i, kOutputFifo,
                         it.slot_bound ? "the IP waited for room here in the recorded run and would not now wait "
                                         "as long: its timing changes"
                                       : "full: the IP would wait for room, which it did not in the recorded run"};

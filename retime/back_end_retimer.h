@@ -54,7 +54,8 @@ BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>
 
 // Where the function (or the timing before the IP's output) would change.
 struct Change {
-  uint64_t event_index = 0;  // in the trace: the n-th event leaving the IP
+  uint64_t event_index = 0;  // the input event's index (as the report's drops count it)
+  uint64_t ip_output = 0;    // the n-th event leaving the IP
   std::string place;
   std::string reason;
 };

@@ -39,12 +39,16 @@ WorkTraceWriter::WorkTraceWriter(const std::string& path, const json& key, size_
 
 WorkTraceWriter::~WorkTraceWriter() = default;
 
-void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t wraps, unsigned words,
-                          unsigned column) {
+void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps,
+                          unsigned words, unsigned column) {
   if (words == 0 || words > 7 || column > 3 || column >= words)
     throw std::logic_error("work trace: event " + std::to_string(n_) + " has " + std::to_string(words) +
                            " words, column word " + std::to_string(column) + ": outside the record's fields");
   if (w < last_w_) throw std::logic_error("work trace: write times went back at event " + std::to_string(n_));
+  if (index < next_index_)
+    throw std::logic_error("work trace: input event indices went back at event " + std::to_string(n_));
+  const uint64_t gap = index - next_index_;
+  next_index_ = index + 1;
   // The write waited for (or met) the time item n - depth's slot was freed:
   // a re-timing must free it at the same time (back_end_retimer.h).
   const size_t depth = reads_.size();
@@ -53,9 +57,12 @@ void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t wra
   const sim::Tick dw = w - last_w_;
   const int64_t db = static_cast<int64_t>(born) - static_cast<int64_t>(last_born_);
   const bool raw = dw % quantum_ != 0 || db % static_cast<int64_t>(sim::kPsPerUs) != 0;
-  buf_.push_back(static_cast<uint8_t>(words | column << 3 | (wraps ? 0x20 : 0) | (slot_bound ? 0x40 : 0) |
+  const uint64_t extras = (wraps ? 1 : 0) | (gap ? 2 : 0);
+  buf_.push_back(static_cast<uint8_t>(words | column << 3 | (extras ? 0x20 : 0) | (slot_bound ? 0x40 : 0) |
                                       (raw ? 0x80 : 0)));
+  if (extras) put_varint(buf_, extras);
   if (wraps) put_varint(buf_, wraps);
+  if (gap) put_varint(buf_, gap);
   put_varint(buf_, raw ? dw : dw / quantum_);
   put_varint(buf_, zigzag(raw ? db : db / static_cast<int64_t>(sim::kPsPerUs)));
   last_w_ = w;

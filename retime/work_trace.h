@@ -12,12 +12,14 @@
 // measured elsewhere) and its length as 8 bytes little endian. Written to
 // a temporary file and renamed when complete (common/output_file.h).
 //
-// A record: a flag byte (bits 0-2 words, 3-4 column word, 5 wrap words
+// A record: a flag byte (bits 0-2 words, 3-4 column word, 5 extras
 // follow, 6 slot-bound: the recorded write time equalled the time its slot
-// was freed, 7 raw: times in ps), then the wrap count (varint, if any), the
-// write time's delta from the previous record's (varint, in quanta of the
-// key's time_quantum_ps unless raw) and the sensor time's delta (zigzag
-// varint, in us unless raw).
+// was freed, 7 raw: times in ps), then the extras (a varint mask: 1 the
+// wrap count follows, 2 the gap in input event indices, both varints;
+// rare: a long silence, events lost before the IP), the write time's delta
+// from the previous record's (varint, in quanta of the key's
+// time_quantum_ps unless raw) and the sensor time's delta (zigzag varint,
+// in us unless raw).
 #pragma once
 #include <cstdint>
 #include <memory>
@@ -39,6 +41,7 @@ inline constexpr const char* kTraceMagic = "edflow-vp work trace 1";
 struct WorkItem {
   sim::Tick written = 0;  // into the IP's output FIFO
   sim::Tick born = 0;     // left the sensor (the packer's latency and the host's)
+  uint64_t index = 0;     // the input event's index (as the report counts drops)
   uint64_t wraps = 0;     // full wrap words before the event's words
   uint8_t words = 0;      // the event's words (1-7)
   uint8_t column = 0;     // index of its column word among them (0-3)
@@ -53,7 +56,8 @@ class WorkTraceWriter {
                   sim::Tick free_latency, sim::Tick quantum);
   ~WorkTraceWriter();
   // Item n of the IP output FIFO: written at w, read at r by the packer.
-  void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t wraps, unsigned words, unsigned column);
+  void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps, unsigned words,
+           unsigned column);
   // Writes the footer and puts the file in place.
   void finish(const nlohmann::json& footer);
   uint64_t events() const { return n_; }
@@ -66,6 +70,7 @@ class WorkTraceWriter {
   std::vector<sim::Tick> reads_;  // the last out_depth read times, ring
   sim::Tick free_latency_, quantum_;
   sim::Tick last_w_ = 0, last_born_ = 0;
+  uint64_t next_index_ = 0;  // the index that needs no gap
   uint64_t n_ = 0, bytes_ = 0;
 };
 
@@ -87,11 +92,15 @@ class WorkTrace {
     const uint8_t* const end = p + records_.size();
     WorkItem it;
     const sim::Tick q = quantum_;
+    uint64_t next_index = 0;
     while (p < end) {
       const uint8_t flags = *p++;
       it.words = flags & 7;
       it.column = (flags >> 3) & 3;
-      it.wraps = (flags & 0x20) ? varint(p, end) : 0;
+      const uint64_t extras = (flags & 0x20) ? varint(p, end) : 0;
+      it.wraps = (extras & 1) ? varint(p, end) : 0;
+      it.index = next_index + ((extras & 2) ? varint(p, end) : 0);
+      next_index = it.index + 1;
       it.slot_bound = flags & 0x40;
       const bool raw = flags & 0x80;
       it.written += varint(p, end) * (raw ? 1 : q);

@@ -48,7 +48,8 @@ void OutputPacker::run() {
     if (rows_) ref::write_golden_row(rows_, static_cast<int64_t>(tok->e.index), tok->corner, &tok->result);
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
     if (work_) [[unlikely]]
-      work_->add(in_.written_at(in_.popped() - 1), accepted_at(), born, words.full_wraps, words.n, words.column);
+      work_->add(in_.written_at(in_.popped() - 1), accepted_at(), born, tok->e.index, words.full_wraps, words.n,
+                 words.column);
     // Word k leaves k + 1 cycles after the event was accepted (emit): the
     // full wrap words of a long silence first (none in a busy stream).
     const uint64_t wraps = words.full_wraps, n = wraps + words.n;

@@ -29,7 +29,9 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}, {"what", "test"}}, 2, q, q);
     Tick t = 0, born = 5 * sim::kPsPerUs, r = 0;
+    uint64_t index = 3;  // events 0-2 lost before the IP
     for (int i = 0; i < 1000; ++i) {
+      index += i % 97 == 50 ? 1 + i : 1;  // and some later
       t += (i % 7 == 3) ? 1234 : q * static_cast<Tick>(1 + i % 300);  // some not on the quantum
       born += i % 11 == 5 ? 3 * sim::kPsPerUs : 0;
       if (i == 500) born -= 2 * sim::kPsPerUs;  // a timestamp going back: zigzag
@@ -38,8 +40,8 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
       r = t + q;
       const unsigned words = 2 + i % 4, column = i % 2;
       const uint64_t wraps = i == 700 ? 40000 : 0;
-      w.add(t, r, born, wraps, words, column);
-      items.push_back({t, born, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false});
+      w.add(t, r, born, index, wraps, words, column);
+      items.push_back({t, born, index, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false});
     }
     w.finish({{"end_time_other_ps", 7}});
     EXPECT_EQ(w.events(), 1000u);
@@ -55,6 +57,7 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
     EXPECT_EQ(it.written, items[i].written) << i;
     EXPECT_EQ(it.born, items[i].born) << i;
     EXPECT_EQ(it.wraps, items[i].wraps) << i;
+    EXPECT_EQ(it.index, items[i].index) << i;
     EXPECT_EQ(it.words, items[i].words) << i;
     EXPECT_EQ(it.column, items[i].column) << i;
     ++i;
@@ -68,9 +71,9 @@ TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
   {
     // Depth 1, free latency 5: item 1 written when item 0's read + 5 is bound.
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 1, 5, 1);
-    w.add(10, 20, 0, 0, 2, 0);
-    w.add(25, 30, 0, 0, 2, 0);  // 20 + 5: bound
-    w.add(40, 50, 0, 0, 2, 0);  // 30 + 5 = 35 < 40: not
+    w.add(10, 20, 0, 0, 0, 2, 0);
+    w.add(25, 30, 0, 1, 0, 2, 0);  // 20 + 5: bound
+    w.add(40, 50, 0, 2, 0, 2, 0);  // 30 + 5 = 35 < 40: not
     w.finish({});
   }
   std::vector<bool> bound;
@@ -85,7 +88,7 @@ TEST(WorkTrace, RefusesWhatIsNotACompleteTrace) {
   EXPECT_THROW(retime::WorkTrace::load(p.string()), std::runtime_error);
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
-    for (Tick t = 1; t < 100; ++t) w.add(t * 3, t * 3 + 1, 0, 0, 3, 1);
+    for (Tick t = 1; t < 100; ++t) w.add(t * 3, t * 3 + 1, 0, t, 0, 3, 1);
     w.finish({});
   }
   EXPECT_NO_THROW(retime::WorkTrace::load(p.string()));
@@ -104,7 +107,7 @@ TEST(WorkTrace, AnUnfinishedTraceLeavesNoFile) {
   const fs::path p = temp("unfinished");
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
-    w.add(1, 2, 0, 0, 3, 1);
+    w.add(1, 2, 0, 0, 0, 3, 1);
   }  // an interrupted run: no finish()
   EXPECT_FALSE(fs::exists(p));
 }
