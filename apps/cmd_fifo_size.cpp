@@ -3,8 +3,13 @@
 // place and reason) and keep their throughput and p99 latency (within the
 // tolerances), one FIFO at a time at the others' as-built depths; then all
 // at their advised depths together, confirmed by full runs, and what that
-// saves in BRAM18K by the resource model. Every figure is a full run (a
-// child `edflow-vp run`); fifo_search.h has the method.
+// saves in BRAM18K by the resource model. The as-built run of each
+// recording records its work trace; a probe that changes only what the
+// re-timer covers (the back end: USB FIFO, link, the IP's output FIFO;
+// retime/back_end_retimer.h) is re-timed from it in-process, any other
+// probe, and one the re-timer flags, is a full run (a child `edflow-vp
+// run`); the joint confirmation is always full runs. fifo_search.h has
+// the method.
 //   edflow-vp fifo-size --input REC [--input REC2] [--time-scale 4] --json F
 #include <unistd.h>
 
@@ -28,6 +33,7 @@
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
+#include "retime/back_end_retimer.h"
 
 namespace {
 
@@ -37,6 +43,7 @@ using namespace edflow::app;
 
 struct Options {
   std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
+  std::vector<std::string> only;  // --fifo: size these depth parameters alone
   int jobs = 0;
   double run_timeout = 0;  // s; 0: max(60 s, 20 x the as-built run)
   Tolerance tol;
@@ -65,10 +72,15 @@ class Sizer {
     fs::remove_all(dir_, ec);
   }
 
-  // Runs the probes (every recording of each), `jobs` at a time.
-  void run(std::vector<Probe>& probes, size_t runs_left_after) {
+  // Runs the probes (every recording of each), `jobs` at a time; those
+  // the re-timer can answer are re-timed instead.
+  void run(std::vector<Probe>& probes, size_t runs_left_after, bool full_only = false) {
+    std::vector<Probe*> full;
+    for (auto& p : probes)
+      if (full_only || !retime(p)) full.push_back(&p);
     std::vector<ChildRun*> all;
-    for (auto& p : probes) {
+    for (auto* pp : full) {
+      Probe& p = *pp;
       p.runs.resize(sources_.size());
       for (size_t s = 0; s < sources_.size(); ++s) {
         ChildRun& r = p.runs[s];
@@ -77,10 +89,12 @@ class Sizer {
         r.args = {sources_[s].first, sources_[s].second};
         r.args.insert(r.args.end(), o_.run_args.begin(), o_.run_args.end());
         for (const auto& set : p.sets) r.args.insert(r.args.end(), {"--set", set});
+        if (record_) r.args.insert(r.args.end(), {"--record-work", trace_path(s).string()});
         all.push_back(&r);
       }
     }
     size_t done = 0;
+    full_runs_ += full.size();
     run_children(all, jobs_, [&](ChildRun& r) {
       ++done, ++runs_done_, wall_sum_ += r.wall_s;
       if (o_.quiet) return;
@@ -88,7 +102,8 @@ class Sizer {
       const double eta = wall_sum_ / runs_done_ * left / static_cast<double>(jobs_);
       std::cerr << fmt::format("[fifo-size] {} runs done, ~{:.0f} left, ETA {:.0f} s\n", runs_done_, left, eta);
     }, timeout_s_);
-    for (auto& p : probes) {
+    for (auto* pp : full) {
+      Probe& p = *pp;
       p.figures.clear();
       for (auto& r : p.runs) {
         p.figures.push_back(figures_of(r.result, r.exit_code, r.error));
@@ -107,7 +122,9 @@ class Sizer {
 
   const std::vector<Figures>& baseline() {
     std::vector<Probe> b(1);
-    run(b, 0);
+    record_ = true;
+    run(b, 0, true);
+    record_ = false;
     for (size_t s = 0; s < sources_.size(); ++s)
       if (!b[0].figures[s].ran)
         throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
@@ -118,7 +135,36 @@ class Sizer {
     for (const auto& f : base_) slowest = std::max(slowest, f.wall_s);
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
+    try {
+      for (size_t s = 0; s < sources_.size(); ++s)
+        traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
+    } catch (const std::exception& e) {
+      traces_.clear();
+      retimer_off_ = e.what();
+    }
     return base_;
+  }
+
+  // Events lost beyond the as-built runs', over every recording (a run
+  // that failed: the most there can be).
+  uint64_t extra_loss(const Probe& p) const {
+    uint64_t n = 0;
+    for (size_t s = 0; s < p.figures.size(); ++s) {
+      if (!p.figures[s].ran) return UINT64_MAX;
+      for (const auto& [where, c] : p.figures[s].losses) {
+        const auto it = base_[s].losses.find(where);
+        const uint64_t before = it == base_[s].losses.end() ? 0 : it->second;
+        if (c > before) n += c - before;
+      }
+    }
+    return n;
+  }
+
+  // How the probes were answered, for the JSON.
+  json method_json() const {
+    return {{"retimed_probes", retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retime_wall_},
+            {"retimer", retimer_off_.empty() ? json(edflow::retime::kCovered) : json("off: " + retimer_off_)},
+            {"fell_back", fell_back_}};
   }
   const json& base_config() const { return base_config_; }
 
@@ -154,6 +200,39 @@ class Sizer {
   }
 
  private:
+  fs::path trace_path(size_t s) const { return dir_ / fmt::format("trace{}.work", s); }
+
+  // The probe's figures by the re-timer on every recording: false (and
+  // nothing set) if a set is not one it covers or it flags a change.
+  bool retime(Probe& p) {
+    if (traces_.empty()) return false;
+    for (const auto& set : p.sets) {
+      const std::string name = set.substr(0, set.find('='));
+      if (std::find(edflow::retime::kCovered.begin(), edflow::retime::kCovered.end(), name) ==
+          edflow::retime::kCovered.end())
+        return false;
+    }
+    std::vector<Figures> f;
+    for (size_t s = 0; s < traces_.size(); ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = edflow::retime::retime_back_end(*traces_[s], edflow::retime::back_end_params(*traces_[s], p.sets));
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      retime_wall_ += wall;
+      if (r.changed) {
+        std::string sets;
+        for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
+        fell_back_.push_back(fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets,
+                                         r.changed->event_index, r.changed->place, r.changed->reason));
+        return false;
+      }
+      f.push_back(figures_of(r.report, 0, ""));
+      f.back().wall_s = wall;
+    }
+    p.figures = std::move(f);
+    ++retimed_;
+    return true;
+  }
+
   const Options& o_;
   std::vector<std::pair<std::string, std::string>> sources_;
   fs::path dir_;
@@ -161,6 +240,12 @@ class Sizer {
   double wall_sum_ = 0, timeout_s_ = 0;
   std::vector<Figures> base_;
   json base_config_;
+  bool record_ = false;  // the runs record their work traces (the as-built one)
+  std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
+  std::string retimer_off_;
+  size_t retimed_ = 0, full_runs_ = 0;
+  double retime_wall_ = 0;
+  std::vector<std::string> fell_back_;
 };
 
 // The resource model's BRAM18K total for the run configuration with these
@@ -201,42 +286,80 @@ std::vector<std::string> sets_of(const std::vector<Search>& s, const std::vector
   return out;
 }
 
-// All FIFOs at their advised depths, confirmed by full runs. A loss there
-// is traced to the FIFO that alone at its as-built depth removes it, which
-// is then sized again with the others at their advised depths.
-Joint joint(Sizer& sizer, std::vector<Search>& s) {
-  Joint j;
-  for (auto& x : s) j.depths.push_back(x.hi());
-  for (size_t round = 0; round <= s.size(); ++round) {
-    std::vector<Probe> p(1);
-    p[0].sets = sets_of(s, j.depths, s.size());
-    sizer.run(p, 0);
-    const std::string v = sizer.verdict_of(p[0]);
-    j.figures = p[0].figures;
-    j.history.push_back(v.empty() ? "confirmed" : "lost: " + v);
-    if (v.empty()) return j.confirmed = true, j;
-    std::vector<Probe> raise;
-    std::vector<size_t> which;
-    for (size_t i = 0; i < s.size(); ++i) {
-      if (j.depths[i] >= s[i].param.as_built) continue;
-      std::vector<int> d = j.depths;
-      d[i] = s[i].param.as_built;
-      raise.push_back({sets_of(s, d, s.size()), {}, {}});
-      which.push_back(i);
-    }
-    sizer.run(raise, 0);
-    size_t fix = s.size();
-    for (size_t k = 0; k < raise.size() && fix == s.size(); ++k)
-      if (sizer.verdict_of(raise[k]).empty()) fix = which[k];
-    if (fix == s.size()) {
-      j.history.push_back("no single FIFO at its as-built depth removes the loss: not confirmed");
-      return j;
-    }
+// One FIFO to raise after the joint run lost `v` (`lost` events more than
+// as built): the one that alone at its as-built depth removes the loss,
+// sized again with the others where they are; else the one whose raise
+// loses least, held at its as-built depth (several FIFOs share the load:
+// each holds what the others at their advised depths cannot, so they are
+// raised together, one per round) and sized again once the joint run
+// passes. False when no raise lowers the loss.
+bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string& v, uint64_t lost,
+               std::vector<size_t>& held) {
+  std::vector<Probe> raise;
+  std::vector<size_t> which;
+  for (size_t i = 0; i < s.size(); ++i) {
+    if (j.depths[i] >= s[i].param.as_built) continue;
+    std::vector<int> d = j.depths;
+    d[i] = s[i].param.as_built;
+    raise.push_back({sets_of(s, d, s.size()), {}, {}});
+    which.push_back(i);
+  }
+  sizer.run(raise, 0);
+  for (size_t k = 0; k < raise.size(); ++k) {
+    if (!sizer.verdict_of(raise[k]).empty()) continue;
+    const size_t fix = which[k];
     Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
     sizer.search({&again}, sets_of(s, j.depths, fix));
     j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
     j.depths[fix] = again.hi();
+    return true;
   }
+  size_t best = raise.size();
+  uint64_t least = lost;
+  for (size_t k = 0; k < raise.size(); ++k)
+    if (const uint64_t n = sizer.extra_loss(raise[k]); n < least) least = n, best = k;
+  if (best == raise.size()) {
+    j.history.push_back("no single FIFO at its as-built depth removes or lowers the loss: not confirmed");
+    return false;
+  }
+  const size_t h = which[best];
+  j.history.push_back(fmt::format("no single FIFO removes the loss; {} held at its as-built {} (the loss falls from "
+                                  "{} to {}), to be raised with others",
+                                  s[h].param.name, s[h].param.as_built, lost, least));
+  j.depths[h] = s[h].param.as_built;
+  held.push_back(h);
+  return true;
+}
+
+// All FIFOs at their advised depths, confirmed by full runs. A loss there
+// is traced to the FIFOs to raise (raise_one); once the joint run passes,
+// each FIFO held at its as-built depth is sized down again with the others
+// where they are, and the joint run repeated.
+Joint joint(Sizer& sizer, std::vector<Search>& s) {
+  Joint j;
+  for (auto& x : s) j.depths.push_back(x.hi());
+  std::vector<size_t> held;
+  for (size_t round = 0; round <= 3 * s.size(); ++round) {
+    std::vector<Probe> p(1);
+    p[0].sets = sets_of(s, j.depths, s.size());
+    sizer.run(p, 0, /*full_only=*/true);  // the confirmation is a full run
+    const std::string v = sizer.verdict_of(p[0]);
+    j.figures = p[0].figures;
+    j.history.push_back(v.empty() ? "confirmed" : "lost: " + v);
+    if (v.empty() && held.empty()) return j.confirmed = true, j;
+    if (v.empty()) {
+      const size_t h = held.back();
+      held.pop_back();
+      Search again{s[h].param, {}, {}, false, {}};
+      sizer.search({&again}, sets_of(s, j.depths, h));
+      j.history.push_back(fmt::format("{} sized again with the others at their joint depths: {}", s[h].param.name,
+                                      again.hi()));
+      j.depths[h] = again.hi();
+      continue;
+    }
+    if (!raise_one(sizer, s, j, v, sizer.extra_loss(p[0]), held)) return j;
+  }
+  j.history.push_back("no confirmation within the rounds allowed: not confirmed");
   return j;
 }
 
@@ -306,6 +429,10 @@ void print_table(const json& r) {
   }
   for (const auto& f : r["fifos"])
     if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
+  const auto& m = r["method"];
+  std::cout << fmt::format("probes: {} re-timed ({:.2f} s), {} full runs; {} fell back to full runs\n",
+                           m["retimed_probes"].get<size_t>(), m["retime_wall_s"].get<double>(),
+                           m["full_run_probes"].get<size_t>(), m["fell_back"].size());
   const auto& j = r["joint"];
   for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
   std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths ({}); {}\n", cell(j["bram18k_as_built"]),
@@ -336,6 +463,19 @@ int fifo_size(const Options& o) {
   std::vector<Search> s;
   for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}});
   if (s.empty()) throw std::runtime_error("edflow-vp params lists no FIFO depth");
+  if (!o.only.empty()) {
+    std::vector<Search> kept;
+    for (const auto& name : o.only) {
+      auto it = std::find_if(s.begin(), s.end(), [&](const Search& x) { return x.param.name == name; });
+      if (it == s.end()) {
+        std::string list;
+        for (const auto& x : s) list += (list.empty() ? "" : ", ") + x.param.name;
+        throw std::invalid_argument("--fifo " + name + " is not a FIFO depth parameter (they are: " + list + ")");
+      }
+      kept.push_back(*it);
+    }
+    s = std::move(kept);
+  }
   Sizer sizer(o);
   const auto base = sizer.baseline();
   std::vector<Search*> all;
@@ -347,6 +487,7 @@ int fifo_size(const Options& o) {
   r["generate"] = o.generate;
   r["run_args"] = o.run_args;
   r["tolerance"] = {{"latency_pct", o.tol.latency_pct}, {"throughput_pct", o.tol.throughput_pct}};
+  r["method"] = sizer.method_json();
   r["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   print_table(r);
   if (!o.csv.empty()) edflow::output::write_file(o.csv, csv_of(r));
@@ -365,6 +506,9 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
                                        "replay N times faster, as run --time-scale (4: a 4x stress)");
   sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
   sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
+  sub.add_option("--fifo", o->only,
+                 "size only this FIFO depth parameter (repeatable; default all); usb.fifo_depth and "
+                 "edflow.fifo.output are re-timed, not run");
   sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores)");
   sub.add_option("--tolerance-latency", o->tol.latency_pct, "p99 latency may grow by this % (default 0)")
       ->check(CLI::NonNegativeNumber);

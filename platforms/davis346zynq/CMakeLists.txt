@@ -17,5 +17,5 @@ add_library(edflow_platform STATIC ${EDFLOW_PLATFORM_SOURCES})
 find_package(PNG REQUIRED)
 # camera_params.cpp finds scenarios/variants/ there, as power/ finds its profiles.
 target_compile_definitions(edflow_platform PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io edflow_opencv
+target_link_libraries(edflow_platform PUBLIC edflow_sim edflow_models edflow_io edflow_opencv edflow_retime
                       PRIVATE PNG::PNG edflow_warnings)
