@@ -6,7 +6,13 @@
 // whatever the kernel's interleaving: if the writer could still write
 // before t (its horizon is below t), the reader waits for it. A write at t
 // takes effect for reads after t, as a register clocked at t would.
+//
+// An observer (optional) learns each write and the first read that
+// returned its value: when a configuration write reached the PL and when
+// a PE first used it (models/bus/register_write_log.h). Without one a read
+// pays a single null test.
 #pragma once
+#include <cstdint>
 #include <deque>
 #include <string>
 #include <utility>
@@ -16,6 +22,19 @@
 #include "sim/time.h"
 
 namespace edflow::sim {
+
+inline constexpr uint64_t kNoItem = ~uint64_t{0};  // a read not made for an item
+
+class RegisterObserver {
+ public:
+  virtual ~RegisterObserver() = default;
+  // Write number n (from 1) of value v, taking effect at t.
+  virtual void written(uint64_t n, uint64_t v, Tick t) = 0;
+  // The first read that returned write n's value: at t, for item `item`
+  // (kNoItem if the reader named none). A write overwritten before any
+  // read is never reported here.
+  virtual void first_read(uint64_t n, Tick t, uint64_t item) = 0;
+};
 
 template <class T>
 class TimedRegister {
@@ -28,43 +47,62 @@ class TimedRegister {
   // only the latest value is kept.
   void bind_reader(LocalClock& reader) { reader_ = &reader; }
   const std::string& name() const { return name_; }
+  void observe(RegisterObserver* o) { observer_ = o; }
 
   // Writes at t (t must not go back: writes from one process are in order).
   void write(T v, Tick t) {
     trace_value(name_, t, static_cast<uint64_t>(v));
+    ++writes_;
     if (!reader_) {
+      if (observer_) observer_->written(writes_, static_cast<uint64_t>(v), t);
       value_ = v;
+      value_no_ = writes_;
       return;
     }
-    if (!pending_.empty() && t < pending_.back().first) t = pending_.back().first;
-    pending_.emplace_back(t, v);
+    if (!pending_.empty() && t < pending_.back().t) t = pending_.back().t;
+    if (observer_) observer_->written(writes_, static_cast<uint64_t>(v), t);
+    pending_.push_back({t, v, writes_});
     const Tick h = reader_->horizon();
-    while (!pending_.empty() && pending_.front().first < h) {  // reads come at >= h
-      value_ = pending_.front().second;
-      pending_.pop_front();
-    }
+    while (!pending_.empty() && pending_.front().t < h) apply_front();  // reads come at >= h
   }
 
-  T read(Tick t) {
+  // `item`: the item (event index) the reader reads it for, for the observer.
+  T read(Tick t, uint64_t item = kNoItem) {
     // The reader acts at t: saying so first lets a writer that waits for
     // the reader's horizon (the firmware polling a status) go on.
     if (reader_) reader_->advance_to(t);
     while (writer_ && !writer_->finished() && writer_->horizon() < t)
       writer_->wait_for_horizon();
-    while (!pending_.empty() && pending_.front().first < t) {
-      value_ = pending_.front().second;
-      pending_.pop_front();
+    while (!pending_.empty() && pending_.front().t < t) apply_front();
+    if (observer_ && value_no_ != read_no_) [[unlikely]] {
+      read_no_ = value_no_;
+      observer_->first_read(value_no_, t, item);
     }
     return value_;
   }
 
   // The latest value written, ignoring time (for end-of-run reports).
-  T last() const { return pending_.empty() ? value_ : pending_.back().second; }
+  T last() const { return pending_.empty() ? value_ : pending_.back().v; }
 
  private:
+  struct Pending {
+    Tick t;
+    T v;
+    uint64_t no;  // the write's number
+  };
+  void apply_front() {
+    value_ = pending_.front().v;
+    value_no_ = pending_.front().no;
+    pending_.pop_front();
+  }
+
   std::string name_;
   T value_;
-  std::deque<std::pair<Tick, T>> pending_;
+  std::deque<Pending> pending_;
+  uint64_t writes_ = 0;    // writes so far
+  uint64_t value_no_ = 0;  // the write value_ holds (0: the reset value)
+  uint64_t read_no_ = 0;   // the write the last read returned
+  RegisterObserver* observer_ = nullptr;
   LocalClock* writer_ = nullptr;
   LocalClock* reader_ = nullptr;
 };

@@ -30,6 +30,12 @@ class TraceSink {
   virtual void instant(std::string_view place, const char* what, Tick t, uint64_t index) = 0;
   // A register's (or a PE's state variable's) new value.
   virtual void value(std::string_view name, Tick t, uint64_t v) = 0;
+  // A cause at one place and its effect at another (a register write
+  // issued, then first used by a PE); `id` is unique per arrow.
+  virtual void flow(std::string_view from, Tick t_from, std::string_view to, Tick t_to,
+                    const char* what, uint64_t id) {
+    (void)from, (void)t_from, (void)to, (void)t_to, (void)what, (void)id;
+  }
   // The run ended at `end` (also after an interrupt or an error).
   virtual void finish(Tick end) = 0;
 };
@@ -54,6 +60,10 @@ class TraceHub final : public LevelObserver {
   void value(std::string_view name, Tick t, uint64_t v) {
     for (auto* s : sinks_) s->value(name, t, v);
   }
+  void flow(std::string_view from, Tick t_from, std::string_view to, Tick t_to, const char* what,
+            uint64_t id) {
+    for (auto* s : sinks_) s->flow(from, t_from, to, t_to, what, id);
+  }
 
  private:
   inline static bool on_ = false;
@@ -66,6 +76,10 @@ inline void trace_instant(std::string_view place, const char* what, Tick t, uint
 }
 inline void trace_value(std::string_view name, Tick t, uint64_t v) {
   if (TraceHub::on()) [[unlikely]] TraceHub::instance().value(name, t, v);
+}
+inline void trace_flow(std::string_view from, Tick t_from, std::string_view to, Tick t_to,
+                       const char* what, uint64_t id) {
+  if (TraceHub::on()) [[unlikely]] TraceHub::instance().flow(from, t_from, to, t_to, what, id);
 }
 
 }  // namespace edflow::sim

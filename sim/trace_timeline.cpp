@@ -23,6 +23,9 @@ std::string us(Tick t) {
 
 std::string json_str(std::string_view s) { return nlohmann::json(std::string(s)).dump(); }
 
+// Instants whose number is a register value, not an event index.
+bool value_instant(std::string_view what) { return what == "register_write" || what == "register_issued"; }
+
 }  // namespace
 
 bool name_matches(const std::string& p, const std::string& n) {
@@ -104,7 +107,22 @@ void TimelineTrace::instant(std::string_view place, const char* what, Tick t, ui
   if (!take(t)) return;
   put(fmt::format(R"({{"name":"{}","cat":"instant","ph":"i","s":"t","ts":{},"pid":{},"tid":{},"args":{{"{}":{}}}}})",
                   what, us(t), kPePid, track(place, kPePid),
-                  std::string_view(what) == "register_write" ? "value" : "event", index));
+                  value_instant(what) ? "value" : "event", index));
+}
+
+// Both ends inside the window, or neither is drawn (a dangling arrow).
+void TimelineTrace::flow(std::string_view from, Tick t_from, std::string_view to, Tick t_to,
+                         const char* what, uint64_t id) {
+  if (done_ || !o_.in_window(t_from) || !o_.in_window(t_to)) return;
+  if (records_ + 2 > o_.max_records) {
+    truncated_ = true;
+    return;
+  }
+  records_ += 2;
+  put(fmt::format(R"({{"name":{},"cat":"register_flow","ph":"s","id":{},"ts":{},"pid":{},"tid":{}}})",
+                  json_str(what), id, us(t_from), kPePid, track(from, kPePid)));
+  put(fmt::format(R"({{"name":{},"cat":"register_flow","ph":"f","bp":"e","id":{},"ts":{},"pid":{},"tid":{}}})",
+                  json_str(what), id, us(t_to), kPePid, track(to, kPePid)));
 }
 
 void TimelineTrace::value(std::string_view name, Tick t, uint64_t v) {

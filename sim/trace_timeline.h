@@ -30,6 +30,8 @@ class TimelineTrace final : public TraceSink {
   void level(const FifoBase& f, Tick t, size_t level) override;
   void instant(std::string_view place, const char* what, Tick t, uint64_t index) override;
   void value(std::string_view name, Tick t, uint64_t v) override;
+  void flow(std::string_view from, Tick t_from, std::string_view to, Tick t_to, const char* what,
+            uint64_t id) override;
   void finish(Tick end) override;
   uint64_t records() const { return records_; }
   bool truncated() const { return truncated_; }

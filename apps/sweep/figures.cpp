@@ -74,6 +74,23 @@ void add_drops(Figures& f, const json& drops) {
   f["skips.total"] = skipped;
 }
 
+// register_write.<register>.<n>.<time>: a configuration write's issued,
+// accepted and first-used times (us), its value and the event that first
+// used it, and the two steps between (the bus; the wait for the PE's next
+// item); a write never used has no first-use figures.
+void add_register_writes(Figures& f, const json& writes) {
+  for (const auto& w : writes) {
+    const std::string p =
+        "register_write." + w.value("register", std::string("?")) + "." + std::to_string(w.value("write", 0)) + ".";
+    for (const char* k : {"value", "issued_us", "accepted_us", "first_used_us", "event"})
+      if (w.contains(k) && w[k].is_number()) f[p + k] = w[k].get<double>();
+    if (f.count(p + "issued_us") && f.count(p + "accepted_us"))
+      f[p + "issued_to_accepted_us"] = f[p + "accepted_us"] - f[p + "issued_us"];
+    if (f.count(p + "accepted_us") && f.count(p + "first_used_us"))
+      f[p + "accepted_to_used_us"] = f[p + "first_used_us"] - f[p + "accepted_us"];
+  }
+}
+
 void add_output(Figures& f, const json& r) {
   const json& out = sub(r, "output");
   const json& host = sub(out, "host");
@@ -85,6 +102,7 @@ void add_output(Figures& f, const json& r) {
   for (const auto& [ip, regs] : registers.items())
     put_numbers(f, "registers." + ip + ".", regs);
   put_numbers(f, "replay.", sub(out, "replay"));
+  add_register_writes(f, sub(out, "register_writes"));
   f["output.corners"] = f.count("registers.sfast.corners") ? f["registers.sfast.corners"] : 0;
   const json& stats = sub(r, "stats");
   const std::string feedback = "top.edflow.abmof_density_check_and_feedback";

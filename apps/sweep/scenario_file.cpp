@@ -7,6 +7,7 @@
 
 #include "apps/sweep/input_section.h"
 #include "common/output_file.h"
+#include "platforms/davis346zynq/ps_iss.h"
 
 namespace edflow::sweep {
 
@@ -70,7 +71,7 @@ void parse_actions(const TomlFile& f, const toml::array& list, const fs::path& w
 }
 
 void parse_header(const TomlFile& f, const toml::table& t, Scenario& s) {
-  f.only(t, {"name", "description", "platform", "variant", "sensor", "power"}, "[scenario]");
+  f.only(t, {"name", "description", "platform", "variant", "sensor", "power", "firmware"}, "[scenario]");
   s.name = f.text(t, "name").value_or(fs::path(s.path).stem().string());
   s.description = f.text(t, "description").value_or("");
   if (auto p = f.text(t, "platform"); p && *p != "davis346zynq")
@@ -78,6 +79,16 @@ void parse_header(const TomlFile& f, const toml::table& t, Scenario& s) {
   if (auto v = f.text(t, "variant")) s.spec.args.emplace_back("--variant", *v);
   if (auto v = f.text(t, "sensor")) s.spec.args.emplace_back("--sensor", *v);
   if (f.flag(t, "power").value_or(false)) s.spec.args.emplace_back("--power", "");
+  // The PS firmware: "host" (the host-compiled build) or "arm" (the shipped
+  // ELF on the Cortex-A9 simulator; without a choice, run's default).
+  if (auto fw = f.text(t, "firmware")) {
+    const std::string elf = davis::shipped_firmware_elf();
+    if (*fw == "host") s.spec.args.emplace_back("--firmware", "host");
+    else if (*fw != "arm") f.fail(*t.get("firmware"), "firmware '" + *fw + "': host or arm");
+    else if (elf.empty())
+      f.fail(*t.get("firmware"), "firmware 'arm': the ARM ELF was not built (gcc-arm-none-eabi, docs/firmware_iss.md)");
+    else s.spec.args.emplace_back("--firmware", elf);
+  }
 }
 
 }  // namespace

@@ -20,15 +20,20 @@ namespace edflow::bus {
 
 struct AccessTime : tlm::tlm_extension<AccessTime> {
   sim::Tick t = 0;
+  // When the initiator started the transfer (before its own path to the
+  // interconnect): the "issued" time of a register write's record.
+  sim::Tick issued = 0;
   sim::LocalClock* initiator = nullptr;
   tlm::tlm_extension_base* clone() const override {
     auto* e = new AccessTime;
     e->t = t;
+    e->issued = issued;
     e->initiator = initiator;
     return e;
   }
   void copy_from(const tlm::tlm_extension_base& o) override {
     t = static_cast<const AccessTime&>(o).t;
+    issued = static_cast<const AccessTime&>(o).issued;
     initiator = static_cast<const AccessTime&>(o).initiator;
   }
 };
@@ -36,6 +41,13 @@ struct AccessTime : tlm::tlm_extension<AccessTime> {
 // The time an access starts at the target: the extension's if present.
 inline sim::Tick access_start(tlm::tlm_generic_payload& p, const sc_core::sc_time& delay) {
   if (auto* at = p.get_extension<AccessTime>()) return at->t;
+  return sim::kernel_now() + delay.value();
+}
+
+// When the initiator issued the access: the extension's if present, else
+// its start at the target.
+inline sim::Tick access_issued(tlm::tlm_generic_payload& p, const sc_core::sc_time& delay) {
+  if (auto* at = p.get_extension<AccessTime>()) return at->issued;
   return sim::kernel_now() + delay.value();
 }
 

@@ -21,11 +21,13 @@ struct AxiLiteResult {
 // `delay` goes in as the initiator's offset from kernel time and comes out
 // increased by what the transfer cost. With `at`, the access carries that
 // absolute time (AccessTime) and *at comes out as the time it completed;
-// `initiator` is the clock that moves with it (see access_time.h).
+// `initiator` is the clock that moves with it (see access_time.h);
+// `issued`, when the initiator started it (default: *at).
 template <class Socket>
 AxiLiteResult axi_lite_transfer(Socket& socket, bool is_write, uint64_t addr, uint32_t data,
                                 sc_core::sc_time& delay, sim::Tick* at = nullptr,
-                                sim::LocalClock* initiator = nullptr) {
+                                sim::LocalClock* initiator = nullptr,
+                                sim::Tick issued = sim::kNever) {
   tlm::tlm_generic_payload p;
   unsigned char buf[4];
   std::memcpy(buf, &data, 4);
@@ -40,6 +42,7 @@ AxiLiteResult axi_lite_transfer(Socket& socket, bool is_write, uint64_t addr, ui
   AccessTime when;
   if (at) {
     when.t = *at;
+    when.issued = issued == sim::kNever ? *at : issued;
     when.initiator = initiator;
     p.set_extension(&when);
   }

@@ -60,8 +60,9 @@ Register& RegisterFile::reg(const std::string& name) {
 }
 
 tlm::tlm_response_status RegisterFile::access(bool is_write, uint32_t offset, uint32_t* data,
-                                              sim::Tick t, uint32_t strobe_mask) {
+                                              sim::Tick t, uint32_t strobe_mask, sim::Tick issued) {
   access_time_ = t;
+  issued_ = issued == sim::kNever ? t : issued;
   if (offset % 4 != 0 || offset >= spec_.size) {
     ++errors_;
     return tlm::TLM_ADDRESS_ERROR_RESPONSE;
@@ -100,6 +101,7 @@ void RegisterFile::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& de
   }
   // The handshake first: the access takes effect at its end.
   const sim::Tick t = access_start(p, delay) + clk_.cycles(access_cycles_);
+  const sim::Tick issued = access_issued(p, delay);
   add_access_cost(p, delay, clk_.cycles(access_cycles_));
   uint32_t word = 0;
   const bool is_write = p.is_write();
@@ -107,7 +109,7 @@ void RegisterFile::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& de
   const auto offset = static_cast<uint32_t>(p.get_address());
   const auto status = p.get_address() > 0xFFFFFFFFull
                           ? tlm::TLM_ADDRESS_ERROR_RESPONSE
-                          : access(is_write, offset, &word, t, mask);
+                          : access(is_write, offset, &word, t, mask, issued);
   if (!is_write && status == tlm::TLM_OK_RESPONSE) std::memcpy(p.get_data_ptr(), &word, 4);
   p.set_response_status(status);
 }

@@ -78,11 +78,14 @@ class RegisterFile : public sc_core::sc_module {
   // The slave's handshake cost, cycles of its clock, per access.
   void set_access_cycles(uint32_t c) { access_cycles_ = c; }
   uint32_t access_cycles() const { return access_cycles_; }
+  // While a hook runs: when the access's initiator issued it (the PS's
+  // start, before its path to the PL; the access time for a direct call).
+  sim::Tick issued_at() const { return issued_; }
 
   // The same access as a b_transport would do, at time t, for callers
   // without a socket (tests, the debug path). Returns the TLM response.
   tlm::tlm_response_status access(bool is_write, uint32_t offset, uint32_t* data, sim::Tick t,
-                                  uint32_t strobe_mask = 0xF);
+                                  uint32_t strobe_mask = 0xF, sim::Tick issued = sim::kNever);
 
  protected:
   sim::StatGroup& stat_group() { return stats_; }
@@ -96,6 +99,7 @@ class RegisterFile : public sc_core::sc_module {
   std::vector<Register> regs_;
   std::map<uint32_t, size_t> by_offset_;
   sim::Tick access_time_ = 0;  // of the access being answered: its counters' time
+  sim::Tick issued_ = 0;       // of the access being answered: its issue time
   sim::StatGroup stats_;
   sim::Counter& reads_;
   sim::Counter& writes_;

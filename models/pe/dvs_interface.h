@@ -24,7 +24,7 @@ class DvsInterface : public Stage<EdflowToken> {
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
-    t.abmof_config = ctx_.abmof_regs.config.read(accepted_at());
+    t.abmof_config = ctx_.abmof_regs.config.read(accepted_at(), t.e.index);
     t.matched = ctx_.abmof_config.match.dense || t.corner;
     if (t.matched && ctx_.abmof_timing.skip_when_half_full) {
       // This event plus what is still waiting behind it.

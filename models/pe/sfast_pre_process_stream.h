@@ -17,7 +17,7 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
-    t.sfast_config = ctx_.sfast_regs.config.read(accepted_at());
+    t.sfast_config = ctx_.sfast_regs.config.read(accepted_at(), t.e.index);
     ctx_.sfast.set_config(t.sfast_config);
     ctx_.at(t.e);
     // Thesis (loop closed in hardware): ABMOF's feedback k is SFAST's area

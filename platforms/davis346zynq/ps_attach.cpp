@@ -49,6 +49,9 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
     const std::string base = ip->name();
     bind_config_reader(sfast.config, base + ".sfast_pre_process_stream");
     bind_config_reader(abmof.config, base + ".abmof_dvs_interface");
+    // EFAST in SFAST's place reads no sfast.config: its writes are never used.
+    writes_.watch(sub_->sfast_regs(), sfast.config, base + ".sfast_pre_process_stream");
+    writes_.watch(sub_->abmof_regs(), abmof.config, base + ".abmof_dvs_interface");
   }
   if (!opt.sd_files.empty() || opt.boot_playback) {
     sd_ = std::make_unique<SdCard>(opt.sd_files, opt.reader, opt.replay, cfg);

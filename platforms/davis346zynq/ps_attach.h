@@ -10,6 +10,7 @@
 #include "io/event_stream.h"
 #include "io/replay_filter.h"
 
+#include "models/bus/register_write_log.h"
 #include "platforms/davis346zynq/ps_bridge.h"
 #include "platforms/davis346zynq/ps_iss.h"
 #include "platforms/davis346zynq/ps_subsystem.h"
@@ -44,6 +45,8 @@ class PsAttachment {
   PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz, const PsRunOptions& opt);
   PsSubsystem& subsystem() { return *sub_; }
   nlohmann::json report() const;
+  // The EDFLOW configuration writes: issued, accepted, first used.
+  const bus::RegisterWriteLog& register_writes() const { return writes_; }
   // Why the SD card could not be read on (empty: it could).
   std::string sd_error() const { return sd_ ? sd_->error() : std::string(); }
   // Why the ARM firmware stopped with an error (empty: it did not).
@@ -56,6 +59,8 @@ class PsAttachment {
   std::unique_ptr<pe::SfastRegisters> own_sfast_;
   std::unique_ptr<pe::AbmofRegisters> own_abmof_;
   void end_playback_when_idle(Davis346Zynq& top);
+  // After the register sets it watches (own_sfast_, own_abmof_ or the IP's).
+  bus::RegisterWriteLog writes_;
 
   sim::ClockDomain pl_clk_;
   PlControlRegisters* pl_ = nullptr;  // the camera's (play and display mode)

@@ -82,7 +82,7 @@ bool PsProcessor::transfer(bool is_write, uint32_t addr, uint32_t* data) {
   const sim::Tick k = sim::kernel_now();
   sc_core::sc_time delay = sim::to_sc_time(at > k ? at - k : 0);
   const auto r =
-      bus::axi_lite_transfer(out, is_write, addr, is_write ? *data : 0, delay, &at, &clock_);
+      bus::axi_lite_transfer(out, is_write, addr, is_write ? *data : 0, delay, &at, &clock_, start);
   access_done_ = at;
   bus_time_ += at - start;
   if ((addr & 0xFFFF0000u) == kEventsGeneratorBase) push_time_ += at - start;

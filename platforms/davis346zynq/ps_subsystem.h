@@ -44,6 +44,8 @@ class PsSubsystem : public sc_core::sc_module {
   PsUart& uart() { return uart_; }
   bus::AxiLiteInterconnect& interconnect() { return xbar_; }
   StreamSwitchRegisterFile& stream_switch() { return stream_switch_rf_; }
+  const SfastRegisterFile& sfast_regs() const { return sfast_rf_; }
+  const AbmofRegisterFile& abmof_regs() const { return abmof_rf_; }
   const EventsGeneratorRegisterFile& events_generator() const { return events_generator_rf_; }
   // Console transcript, script progress, bus statistics, for the report.
   nlohmann::json report() const;

@@ -194,6 +194,7 @@ RunResult run_platform(const RunRequest& req) {
     if (cfg.edflow.efast()) in.extra["efast"] = ip->efast_json();
   }
   if (ps) in.extra["ps"] = ps->report();
+  if (ps && top.edflow()) in.extra["register_writes"] = ps->register_writes().json();
   if (vga) in.extra["vga"] = vga->report();
   if (top.playback_enabled()) {
     const sim::Tick first = top.multiplexer().first_playback_at();

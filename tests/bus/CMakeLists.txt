@@ -2,4 +2,5 @@ edflow_add_test(bus_axi_lite_test SOURCES axi_lite_test.cpp LIBS edflow_models e
 edflow_add_test(bus_register_map_test SOURCES register_map_test.cpp LIBS edflow_platform)
 target_compile_definitions(bus_register_map_test PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 edflow_add_test(bus_status_register_test SOURCES status_register_test.cpp LIBS edflow_platform edflow_test_support)
+edflow_add_test(bus_register_write_log_test SOURCES register_write_log_test.cpp LIBS edflow_platform edflow_test_support)
 edflow_add_test(bus_usb_bulk_link_test SOURCES usb_bulk_link_test.cpp LIBS edflow_models edflow_test_support)

@@ -69,8 +69,13 @@ TEST(PlatformConsole, SfastThresholdChangesCornersFromItsTime) {
   EXPECT_EQ(baseline()["report"]["output"]["registers"]["sfast"]["threshold"], 3);
 }
 
+const json& console_k() {
+  static const json j = run("console_k", "at 200 ms set k 1000\n");
+  return j;
+}
+
 TEST(PlatformConsole, AreaThresholdChangesRotationsFromItsTime) {
-  const json j = run("console_k", "at 200 ms set k 1000\n");
+  const json& j = console_k();
   expect_changes_from_script_time(j, "k 1000");
   EXPECT_EQ(j["report"]["output"]["registers"]["abmof"]["area_threshold"], 1000);
   EXPECT_EQ(j["report"]["output"]["registers"]["sfast"]["area_threshold"], 1000);
@@ -86,4 +91,37 @@ TEST(PlatformConsole, CornersOnlyModeFromItsTime) {
 TEST(PlatformConsole, WithoutScriptNoPsSection) {
   EXPECT_FALSE(baseline()["report"]["output"].contains("ps"))
       << "a run without console or script builds no PS";
+}
+
+// The k write's three times (report output.register_writes): the firmware
+// issues ABMOF's config write once the last of "j1000\r" (6 bytes of 10
+// bits at 115200 baud) has arrived, the slave accepts it one PS-to-PL
+// access later (150 ns + 2 interconnect + 2 slave cycles at 100 MHz), and
+// DVSInterface first uses it for the next event it takes; SFAST's follows.
+TEST(PlatformConsole, AreaThresholdWriteIssuedAcceptedFirstUsed) {
+  const json& j = console_k();
+  ASSERT_TRUE(j["ok"].get<bool>());
+  const json& writes = j["report"]["output"]["register_writes"];
+  ASSERT_EQ(writes.size(), 2u) << writes.dump(1);
+  const json& a = writes[0];
+  const json& s = writes[1];
+  EXPECT_EQ(a["register"], "abmof.config");
+  EXPECT_EQ(a["value"], (1000u << 8) | 1u);
+  EXPECT_EQ(s["register"], "sfast.config");
+  const double last_byte_us = kChangeUs + 6 * 10 / 115200.0 * 1e6;
+  EXPECT_GE(a["issued_us"].get<double>(), last_byte_us);
+  EXPECT_LT(a["issued_us"].get<double>(), last_byte_us + 20);
+  EXPECT_NEAR(a["accepted_us"].get<double>() - a["issued_us"].get<double>(), 0.19, 1e-6);
+  EXPECT_GT(s["issued_us"].get<double>(), a["accepted_us"].get<double>());
+  for (const json* w : {&a, &s}) {
+    ASSERT_TRUE((*w)["first_used_us"].is_number()) << (*w).dump();
+    EXPECT_GT((*w)["first_used_us"].get<double>(), (*w)["accepted_us"].get<double>());
+    EXPECT_LT((*w)["first_used_us"].get<double>(), (*w)["accepted_us"].get<double>() + 50);
+    const auto t = test::event_times(kInput);
+    const auto e = (*w)["event"].get<size_t>();
+    ASSERT_LT(e, t.size());
+    EXPECT_LE(t[e], (*w)["first_used_us"].get<double>()) << "the event is sensed before it is processed";
+  }
+  EXPECT_EQ(a["pe"], "top.edflow.abmof_dvs_interface");
+  EXPECT_EQ(s["pe"], "top.edflow.sfast_pre_process_stream");
 }

@@ -50,7 +50,7 @@ json check_timeline(const fs::path& p, double from_us, double to_us) {
     EXPECT_TRUE(e["name"].is_string()) << e;
     EXPECT_TRUE(e["pid"].is_number_integer()) << e;
     const std::string ph = e["ph"];
-    EXPECT_TRUE(ph == "X" || ph == "i" || ph == "C" || ph == "M") << e;
+    EXPECT_TRUE(ph == "X" || ph == "i" || ph == "C" || ph == "M" || ph == "s" || ph == "f") << e;
     if (ph == "M") {
       EXPECT_TRUE(e["args"]["name"].is_string()) << e;
       continue;
@@ -67,6 +67,10 @@ json check_timeline(const fs::path& p, double from_us, double to_us) {
     }
     if (ph == "C") {
       for (auto& [k, v] : e["args"].items()) EXPECT_TRUE(v.is_number()) << e;
+    }
+    if (ph == "s" || ph == "f") {  // flow: start and end share an id
+      EXPECT_TRUE(e["id"].is_number_integer()) << e;
+      EXPECT_TRUE(e["tid"].is_number_integer()) << e;
     }
   }
   return j;
@@ -177,6 +181,40 @@ TEST(Traces, RotationsDropsAndSelectedSignals) {
     EXPECT_TRUE(v.first.ends_with(".level") || v.first.rfind("top.dvs_state_machine.", 0) == 0) << v.first;
   fs::remove(tl);
   fs::remove(vcd);
+}
+
+// The console's k at 200 ms: each config write is issued on its register's
+// track, accepted there, first used on the reading PE's track, and a flow
+// joins issue to use.
+TEST(Traces, RegisterWriteIssuedAcceptedFirstUsed) {
+  const auto tl = tmp("k.json"), script = tmp("k.txt");
+  std::ofstream(script) << "at 200 ms set k 1000\n";
+  ASSERT_EQ(run("--input " + kDemo + " --to 201000 --script " + script.string() + " --timeline " + tl.string() +
+                " --trace-from-us 200500 --trace-to-us 200600"),
+            0);
+  const json j = check_timeline(tl, 200500, 200600);
+  std::map<int, std::string> tracks;
+  std::multiset<std::string> at;  // "what@track"
+  std::map<uint64_t, std::pair<std::string, std::string>> flows;  // id -> start, end tracks
+  for (const auto& e : j["traceEvents"]) {
+    if (e["ph"] == "M" && e["name"] == "thread_name") tracks[e["tid"].get<int>()] = e["args"]["name"];
+    if (e["ph"] == "i") at.insert(e["name"].get<std::string>() + "@" + tracks[e["tid"].get<int>()]);
+    if (e["ph"] == "s") flows[e["id"].get<uint64_t>()].first = tracks[e["tid"].get<int>()];
+    if (e["ph"] == "f") flows[e["id"].get<uint64_t>()].second = tracks[e["tid"].get<int>()];
+  }
+  for (const char* reg : {"abmof.config", "sfast.config"}) {
+    EXPECT_EQ(at.count(std::string("register_issued@") + reg), 1u) << reg;
+    EXPECT_EQ(at.count(std::string("register_write@") + reg), 1u) << reg;
+  }
+  EXPECT_EQ(at.count("register_first_used@top.edflow.abmof_dvs_interface"), 1u);
+  EXPECT_EQ(at.count("register_first_used@top.edflow.sfast_pre_process_stream"), 1u);
+  std::set<std::pair<std::string, std::string>> arrows;
+  for (auto& [id, ends] : flows) arrows.insert(ends);
+  EXPECT_EQ(flows.size(), 2u);
+  EXPECT_TRUE(arrows.count({"abmof.config", "top.edflow.abmof_dvs_interface"}));
+  EXPECT_TRUE(arrows.count({"sfast.config", "top.edflow.sfast_pre_process_stream"}));
+  fs::remove(tl);
+  fs::remove(script);
 }
 
 TEST(Traces, BoundedBySizeAndSaysSo) {
