@@ -49,6 +49,9 @@ T parse_param_text(const char* name, const std::string& text, T lo, T hi) {
     throw bad(name, text, "a boolean (true/false, on/off, yes/no, 1/0)");
   } else if constexpr (std::is_enum_v<T>) {
     return parse_enum<T>(name, text);
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    (void)lo, (void)hi;  // the Param checks its own range on assignment
+    return text;
   } else if constexpr (std::is_integral_v<T>) {
     static_assert(std::is_signed_v<T>, "unsigned parameters: add a branch with strtoull");
     if (!param_text_detail::integer_token(text)) throw bad(name, text, "an integer (decimal or 0x hex)");

@@ -110,7 +110,7 @@ std::string ParamTree::to_toml() const {
     out += "\n# " + e.description + (unit.empty() ? "" : " [" + unit + "]") + "; range " +
            e.range[0].dump() + " .. " + e.range[1].dump() + "; hardware: " + hw_name(e.hardware) + "\n";
     const std::string v = e.text();
-    out += name + " = " + (e.type == "enum" ? toml_quoted(v) : v) + "\n";
+    out += name + " = " + (e.type == "enum" || e.type == "string" ? toml_quoted(v) : v) + "\n";
   }
   return out;
 }

@@ -21,7 +21,7 @@ namespace edflow {
 class ParamTree {
  public:
   struct Entry {
-    std::string type;  // "int", "int64", "real", "bool" or "enum"
+    std::string type;  // "int", "int64", "real", "bool", "enum" or "string"
     std::string description;
     Unit unit = Unit::none;
     Hw hardware = Hw::no;
@@ -80,18 +80,20 @@ class ParamTree {
   static const char* type_name() {
     if constexpr (std::is_same_v<T, bool>) return "bool";
     else if constexpr (std::is_enum_v<T>) return "enum";
+    else if constexpr (std::is_same_v<T, std::string>) return "string";
     else if constexpr (std::is_integral_v<T>) return sizeof(T) > 4 ? "int64" : "int";
     else return "real";
   }
   template <class T>
-  static nlohmann::json to_json_value(T v) {
+  static nlohmann::json to_json_value(const T& v) {
     if constexpr (std::is_enum_v<T>) return enum_name(v);
     else return v;
   }
   template <class T>
-  static std::string to_text(T v) {
+  static std::string to_text(const T& v) {
     if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
     else if constexpr (std::is_enum_v<T>) return enum_name(v);
+    else if constexpr (std::is_same_v<T, std::string>) return v;
     else if constexpr (std::is_integral_v<T>) return std::to_string(v);
     else return real_text(static_cast<double>(v));
   }

@@ -25,6 +25,8 @@
 
 namespace edflow::sim {
 
+class StallInjector;
+
 class Pe : public sc_core::sc_module {
  public:
   Pe(const sc_core::sc_module_name& name, const ClockDomain& clk);
@@ -44,6 +46,15 @@ class Pe : public sc_core::sc_module {
   // Every PE constructed, for the end-of-run deadlock check and reports.
   static const std::vector<Pe*>& all();
   ~Pe() override;
+
+  // Injected stalls (stall_injection.h): the PE pauses after an item as
+  // the injector says; it takes the general path (windowed_) from now on.
+  // The injector, made with stall_stats(), outlives the run.
+  void inject_stalls(StallInjector* s) {
+    injected_ = s;
+    windowed_ = true;
+  }
+  StatGroup& stall_stats() { return stats_; }
 
  protected:
   Tick ready() const { return clock_.now(); }
@@ -183,9 +194,10 @@ class Pe : public sc_core::sc_module {
     if (has_accepted_) ii_.sample(accept_ - prev_accept_);
     has_accepted_ = true;
     prev_accept_ = accept_;
-    const Tick next = accept_ + ii + stall_;
+    Tick next = accept_ + ii + stall_;
     count(busy_, ii);
     count(backpressure_, stall_);
+    if (injected_) next += cycles(injected_next());  // a pause before the next item
     clock_.advance_to(next);
     clock_.maybe_sync();
   }
@@ -202,7 +214,9 @@ class Pe : public sc_core::sc_module {
   Tick prev_accept_ = 0;
   const Tick period_;
   bool has_accepted_ = false;
-  const bool windowed_;  // windows on when the PE was made: count() takes Counter's path
+  // Windows on when the PE was made (count() takes Counter's path), or an
+  // injected stall: retire takes retire_slow, accept_run takes no run.
+  bool windowed_;
   // The distributions are made first: each takes three lines of stats_'s
   // arena (aligned to one, its hot fields in the first), and the counters
   // after them, 32 bytes each, then share lines with Stage's work_time:
@@ -216,6 +230,8 @@ class Pe : public sc_core::sc_module {
   Counter& starved_;
   Counter& backpressure_;
   LocalClock clock_;
+  StallInjector* injected_ = nullptr;
+  uint64_t injected_next();  // stall_injection.cpp: the injector's next pause, cycles
 };
 
 }  // namespace edflow::sim

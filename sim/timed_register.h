@@ -47,19 +47,19 @@ class TimedRegister {
   // only the latest value is kept.
   void bind_reader(LocalClock& reader) { reader_ = &reader; }
   const std::string& name() const { return name_; }
+  // Observes the writes and their first reads; only with a reader bound
+  // (a register nobody reads has no first use).
   void observe(RegisterObserver* o) { observer_ = o; }
 
   // Writes at t (t must not go back: writes from one process are in order).
   void write(T v, Tick t) {
     trace_value(name_, t, static_cast<uint64_t>(v));
-    ++writes_;
-    if (!reader_) {
-      if (observer_) observer_->written(writes_, static_cast<uint64_t>(v), t);
+    if (!reader_) {  // a status register written on every event: nothing more
       value_ = v;
-      value_no_ = writes_;
       return;
     }
     if (!pending_.empty() && t < pending_.back().t) t = pending_.back().t;
+    ++writes_;
     if (observer_) observer_->written(writes_, static_cast<uint64_t>(v), t);
     pending_.push_back({t, v, writes_});
     const Tick h = reader_->horizon();

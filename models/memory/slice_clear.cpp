@@ -6,18 +6,26 @@
 namespace edflow::memory {
 
 BackgroundClear::BackgroundClear(int64_t words_per_slice, int words_per_cycle,
-                                 bool stall_early_rotation)
+                                 bool stall_early_rotation, bool spare)
     : words_per_slice_(words_per_slice),
       words_per_cycle_(words_per_cycle),
       clear_cycles_(words_per_cycle > 0 ? (words_per_slice + words_per_cycle - 1) / words_per_cycle
                                         : 0),
-      stall_(stall_early_rotation) {
+      stall_(stall_early_rotation),
+      spare_(spare) {
   if (words_per_slice < 1 || words_per_cycle < 1)
     throw std::invalid_argument("BackgroundClear: words per slice and per cycle must be >= 1");
 }
 
 uint64_t BackgroundClear::rotate(uint64_t cycle) {
   ++counts_.rotations;
+  if (!spare_) {  // the new slice t is cleared now, the event waits for it
+    counts_.stall_cycles += static_cast<uint64_t>(clear_cycles_);
+    counts_.words_cleared += static_cast<uint64_t>(words_per_slice_);
+    started_at_ = cycle;
+    done_at_ = cycle + static_cast<uint64_t>(clear_cycles_);
+    return done_at_;
+  }
   uint64_t at = cycle;
   if (counts_.rotations > 1) {
     if (cycle < done_at_) {

@@ -8,6 +8,11 @@
 // with stall_early_rotation the rotation waits instead, and the wait is
 // counted (what hardware must do to stay correct).
 //
+// Without a spare (memory.slices = 3, the jAER software's way, §6.4.1)
+// the slice that becomes t is the oldest one, cleared at the rotation:
+// the rotating event waits the whole clear, every time (the "41 us" the
+// thesis added the spare slice to avoid).
+//
 // As built, rwSlices clears a few words of the spare slice with every
 // event instead (models/memory/multiscale_slice_memory.h).
 #pragma once
@@ -26,8 +31,10 @@ struct ClearCounts {
 class BackgroundClear {
  public:
   // words_per_slice of the slowest RAM; words_per_cycle = write ports (2 at
-  // true dual port).
-  BackgroundClear(int64_t words_per_slice, int words_per_cycle, bool stall_early_rotation);
+  // true dual port); spare = false: 3 slices, the clear at each rotation.
+  BackgroundClear(int64_t words_per_slice, int words_per_cycle, bool stall_early_rotation,
+                  bool spare = true);
+  bool spare() const { return spare_; }
   int64_t clear_cycles() const { return clear_cycles_; }
   // A rotation wanted at `cycle`; returns the cycle it happens (later only
   // when stalling). The clear of the new spare starts then.
@@ -41,6 +48,7 @@ class BackgroundClear {
   int words_per_cycle_;
   int64_t clear_cycles_;
   bool stall_;
+  bool spare_;
   uint64_t started_at_ = 0;
   uint64_t done_at_ = 0;  // the first slice starts clean
   ClearCounts counts_;

@@ -122,9 +122,13 @@ struct SliceMemoryTiming {
   // The slice RAMs' layout beyond what the sensor and scales fix (§6.4.1);
   // the simulated slices are the as-built layout, so these are what-ifs of
   // the resource estimate.
+  // Simulated: 4 and 3 (no spare: each rotation waits while the oldest
+  // slice is cleared, slice_clear.h); 5 to 8 price the estimate only.
   Param<int> slices{4, "memory.slices",
-                    "slices per scale (t, t-d1, t-d2, spare; §6.4.1: the spare makes rotation free)",
-                    3, 8, Unit::none, Hw::estimate_only};
+                    "slices per scale: 4 (t, t-d1, t-d2 and the spare cleared meanwhile, as built; "
+                    "§6.4.1) or 3 (no spare: each rotation waits for the clear of the oldest slice; "
+                    "needs abmof.slice_clear=background); 5-8 for the resource estimate only",
+                    3, 8, Unit::none, Hw::estimated};
   Param<int> bits_per_pixel{4, "memory.bits_per_pixel", "bits of one slice pixel count", 1, 16,
                             Unit::bits, Hw::estimate_only};
   Param<int> pixels_per_word{32, "memory.pixels_per_word",

@@ -71,7 +71,8 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
   ports_per_kind_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
   closed_form_ = !ctx.memory.per_access_ports;
   if (ctx.memory.slice_clear == SliceClearMode::Background)
-    clear_.emplace(ram.words_per_slice(), clear_words_per_cycle_, ctx.memory.stall_early_rotation);
+    clear_.emplace(ram.words_per_slice(), clear_words_per_cycle_, ctx.memory.stall_early_rotation,
+                   ctx.memory.slices > 3);
 }
 
 int64_t RwSlices::address(int64_t col, int64_t row) const {
@@ -113,9 +114,10 @@ uint64_t RwSlices::read_column(int slot, uint64_t cycle, int64_t col, int64_t ro
 }
 
 uint64_t RwSlices::rotate(const EdflowToken& t, uint64_t cycle) {
+  const int slot = t.step.slot;
+  if (!clear_->spare()) return rotate_without_spare(slot, cycle);
   // The new slice t is the old spare, which the state machine has been
   // clearing since the last rotation; the new spare is the old t-2.
-  const int slot = t.step.slot;
   const memory::ClearCounts before = clear_->counts();
   const uint64_t at = clear_->rotate(cycle);
   const memory::ClearCounts& after = clear_->counts();
@@ -137,6 +139,21 @@ uint64_t RwSlices::rotate(const EdflowToken& t, uint64_t cycle) {
   }
   banks_[static_cast<size_t>((slot + 3) & 3)].hold(
       at, at + static_cast<uint64_t>(clear_->clear_cycles()), clear_words_per_cycle_);
+  return at;
+}
+
+// 3 slices: the slice t takes is the oldest (its slot in the reference's
+// four holds what t-2 held: nothing else ever writes it), cleared through
+// the write ports while the event waits; t-1 and t-2 are as with a spare.
+uint64_t RwSlices::rotate_without_spare(int slot, uint64_t cycle) {
+  const uint64_t at = clear_->rotate(cycle);
+  auto& bank = banks_[static_cast<size_t>(slot & 3)];
+  bank.hold(cycle, at, clear_words_per_cycle_);
+  const uint64_t words = bank.release(at);
+  bank_stats_[static_cast<size_t>(slot & 3)].clears += words;
+  words_cleared_ += words;
+  ctx_.abmof.clear_slice_words(scale_, static_cast<uint8_t>(slot), static_cast<int64_t>(words));
+  stall_cycles_ += at - cycle;
   return at;
 }
 

@@ -68,6 +68,7 @@ class RwSlices : public Stage<EdflowToken, PatchToken> {
   uint64_t read_column(int slot, uint64_t cycle, int64_t col, int64_t row0);
   // Background clear: the rotation to write slot `slot` reaches this scale
   // at `cycle`; returns the cycle it takes effect (later when stalling).
+  uint64_t rotate_without_spare(int slot, uint64_t cycle);
   uint64_t rotate(const EdflowToken& t, uint64_t cycle);
   int64_t address(int64_t col, int64_t row) const;
 

@@ -13,6 +13,7 @@
 #include "models/pe/edflow_timing.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "platforms/davis346zynq/ps_config.h"
+#include "sim/stall_config.h"
 #include "reference/edflow_reference.h"
 #include "reference/efast.h"
 
@@ -82,6 +83,7 @@ struct PlatformConfig {
   Param<bool> edflow_enabled{true, "edflow.enabled", "the EDFLOW IPs (SFAST + ABMOF) are in the path",
                              false, true, Unit::none, Hw::unmodelled};
   EdflowConfig edflow;
+  sim::StallConfig stall;  // a simulation what-if: no hardware
 
   template <class F>
   void visit(F&& f) const {
@@ -92,6 +94,7 @@ struct PlatformConfig {
     f(vga_frame_ms);
     f(edflow_enabled);
     edflow.visit(f);
+    stall.visit(f);
   }
   // Rules across parameters; throws std::invalid_argument naming them.
   void validate() const;

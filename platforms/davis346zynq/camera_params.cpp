@@ -32,6 +32,21 @@ static void refuse_estimate_only(const ParamTree& tree) {
                                   e.default_value.dump());
 }
 
+// The simulated ABMOF has a spare slice (4) or none (3, cleared at the
+// rotation by the background state machine); more are priced only.
+static void check_simulated_slices(const PlatformConfig& cfg, const ParamTree& tree) {
+  const auto& m = cfg.edflow.memory;
+  const std::string origin = tree.entries().at("memory.slices").origin;
+  if (m.slices > 4)
+    throw std::invalid_argument(origin + ": parameter memory.slices = " + std::to_string(m.slices) +
+                                " is a what-if of the resource estimate only (the simulated ABMOF has 3 "
+                                "or 4 slices per scale)");
+  if (m.slices == 3 && m.slice_clear != pe::SliceClearMode::Background)
+    throw std::invalid_argument(origin + ": parameter memory.slices = 3 needs abmof.slice_clear=background "
+                                "(as built the spare slice is cleared a few words per event: without a "
+                                "spare there is nothing to clear meanwhile)");
+}
+
 void configure(PlatformConfig& cfg, ParamTree& tree, const ParamSources& src) {
   tree.bind(cfg);
   if (!src.variant.empty() && src.variant != "as-built")
@@ -43,7 +58,10 @@ void configure(PlatformConfig& cfg, ParamTree& tree, const ParamSources& src) {
     for (auto& a : ref::sensor_assignments(src.sensor, "--sensor")) tree.set_assignment(a, "--sensor");
   for (auto& a : src.assignments) tree.set_assignment(a, "--set");
   cfg.validate();
-  if (src.simulated) refuse_estimate_only(tree);
+  if (src.simulated) {
+    refuse_estimate_only(tree);
+    check_simulated_slices(cfg, tree);
+  }
 }
 
 }  // namespace edflow::davis

@@ -70,6 +70,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
     bypass_->bind(mux_.local(), packer_.local());
   }
   usb_fifo_.bind(packer_.local(), usb_.local());
+  stalls_ = sim::inject_stalls(cfg.stall);
 }
 
 void Davis346Zynq::enable_playback(sim::LocalClock& ps) {

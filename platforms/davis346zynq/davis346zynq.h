@@ -13,6 +13,7 @@
 #include "common/finding.h"
 #include "io/event_stream.h"
 #include "models/bus/usb_bulk_link.h"
+#include "sim/stall_injection.h"
 #include "platforms/davis346zynq/dvs_state_machine.h"
 #include "platforms/davis346zynq/edflow_ip.h"
 #include "platforms/davis346zynq/events_generator.h"
@@ -78,6 +79,7 @@ class Davis346Zynq : public sc_core::sc_module {
   std::unique_ptr<sim::TimedFifo<GeneratorInput>> generator_input_;
   std::unique_ptr<sim::TimedFifo<PlaybackItem>> playback_fifo_;
   std::unique_ptr<EventsGeneratorViaFile> generator_;
+  std::vector<std::unique_ptr<sim::StallInjector>> stalls_;  // stall.*: the stages' injectors
 };
 
 }  // namespace edflow::davis

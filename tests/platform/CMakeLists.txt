@@ -64,3 +64,7 @@ target_compile_definitions(platform_thesis_feedback_test PRIVATE EDFLOW_SOURCE_D
 add_dependencies(platform_thesis_feedback_test edflow-vp)
 edflow_add_test(platform_fifo_size_test SOURCES fifo_size_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_fifo_size_test edflow-vp)
+edflow_add_test(platform_stall_injection_test SOURCES stall_injection_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_stall_injection_test edflow-vp)
+edflow_add_test(platform_slice_count_test SOURCES slice_count_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_slice_count_test edflow-vp)

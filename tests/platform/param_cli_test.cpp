@@ -137,6 +137,9 @@ TEST(ParamCli, ResourcesAndRunPowerAgreeForEveryPricedParameter) {
   for (auto& [name, p] : params.items()) {
     if (p["hardware"] != "estimated") continue;  // estimate_only ones: run refuses them
     if (name == "edflow.corner_detector") continue;
+    // Simulated at 3 (with the background clear) and 4 only, 5-8 priced
+    // only: tests/platform/slice_count_test.cpp checks 3 both ways.
+    if (name == "memory.slices") continue;
     const std::string set = " --set " + name + "=" + second_value(p);
     const Shell res = shell(tool() + " resources --json" + set);
     const fs::path r = temp("agree.json");

@@ -49,6 +49,7 @@ std::vector<std::string> others(const ParamTree::Entry& e) {
       if (c != d.get<std::string>()) out.push_back(c);
     return out;
   }
+  if (e.type == "string") return {d.get<std::string>().empty() ? "top.edflow.*" : ""};
   if (e.type == "real") {
     const double v = d.get<double>();
     for (double c : {v * 2, v * 1.5, v / 2, lo.get<double>(), hi.get<double>()})
