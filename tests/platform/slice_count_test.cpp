@@ -33,15 +33,15 @@ std::string text_of(const fs::path& p) {
   return ss.str();
 }
 
-struct Run {
+struct Outcome {
   int code = -1;
   json report;
   std::string rows, err;
 };
 
-Run run(const std::string& name, const std::string& sets) {
+Outcome run(const std::string& name, const std::string& sets) {
   const auto r = tmp(name + ".json"), rows = tmp(name + ".rows"), err = tmp(name + ".err");
-  Run out;
+  Outcome out;
   out.code = std::system((kTool + " run --quiet --power -i " + kDemo + " --to 60000 -r " + r.string() +
                           " --rows " + rows.string() + " --set abmof.slice_clear=background " + sets + " 2> " +
                           err.string())
@@ -61,20 +61,21 @@ uint64_t stat(const json& report, const std::string& pe, const char* name) {
 }  // namespace
 
 TEST(SliceCount, ThreeSlicesWaitForTheClearAtEveryRotation) {
-  const Run four = run("four", "");
-  const Run three = run("three", "--set memory.slices=3");
+  const Outcome four = run("four", "");
+  const Outcome three = run("three", "--set memory.slices=3");
   ASSERT_EQ(four.code, 0) << four.err;
   ASSERT_EQ(three.code, 0) << three.err;
   ASSERT_GT(four.rows.size(), 1000u);
   EXPECT_TRUE(four.rows == three.rows) << "the slices t-1 and t-2 are the same with or without a spare";
+  const uint64_t rotations = stat(three.report, "top.edflow.abmof_slice_rotator", "rotations");
+  ASSERT_GE(rotations, 2u);
+  // The whole slice through both write ports at every rotation: 4096
+  // cycles at the fine scale as built (§6.4.1: "about 4086", 41 us), a
+  // quarter per coarser scale (subsampled by 2 each way).
   for (int s = 0; s < 3; ++s) {
     const std::string pe = "top.edflow.abmof_s" + std::to_string(s) + "_rw_slices";
     EXPECT_EQ(stat(four.report, pe, "rotation_stall_cycles"), 0u) << pe;
-    const uint64_t stalled = stat(three.report, pe, "rotation_stall_cycles");
-    const uint64_t rotations = stat(three.report, "top.edflow.abmof_slice_rotator", "rotations");
-    ASSERT_GT(rotations, 10u);
-    EXPECT_GT(stalled, 0u) << pe;
-    EXPECT_EQ(stalled % rotations, 0u) << pe << ": the same whole clear at every rotation";
+    EXPECT_EQ(stat(three.report, pe, "rotation_stall_cycles"), rotations * (4096u >> (2 * s))) << pe;
   }
   EXPECT_GT(three.report["output"]["host"]["latency_us"]["max"].get<double>(),
             four.report["output"]["host"]["latency_us"]["max"].get<double>());
@@ -91,10 +92,10 @@ TEST(SliceCount, ThreeSlicesWaitForTheClearAtEveryRotation) {
 }
 
 TEST(SliceCount, UnsimulatedCountsAreRefused) {
-  const Run five = run("five", "--set memory.slices=5");
+  const Outcome five = run("five", "--set memory.slices=5");
   EXPECT_NE(five.code, 0);
   EXPECT_NE(five.err.find("memory.slices = 5"), std::string::npos) << five.err;
-  const Run incremental = run("inc", "--set memory.slices=3 --set abmof.slice_clear=incremental");
+  const Outcome incremental = run("inc", "--set memory.slices=3 --set abmof.slice_clear=incremental");
   EXPECT_NE(incremental.code, 0);
   EXPECT_NE(incremental.err.find("abmof.slice_clear=background"), std::string::npos) << incremental.err;
 }

@@ -33,17 +33,17 @@ std::string text_of(const fs::path& p) {
   return ss.str();
 }
 
-struct Run {
+struct Outcome {
   int code = -1;
   json report;
   std::string rows, host, err;
 };
 
 // demo01's first 60 ms with the given --set options.
-Run run(const std::string& name, const std::string& sets) {
+Outcome run(const std::string& name, const std::string& sets) {
   const auto r = tmp(name + ".json"), rows = tmp(name + ".rows"), host = tmp(name + ".aedat4"),
              err = tmp(name + ".err");
-  Run out;
+  Outcome out;
   out.code = std::system((kTool + " run --quiet -i " + kDemo + " --to 60000 -r " + r.string() + " --rows " +
                           rows.string() + " --host-output " + host.string() + " " + sets + " 2> " + err.string())
                              .c_str());
@@ -55,8 +55,8 @@ Run run(const std::string& name, const std::string& sets) {
   return out;
 }
 
-const Run& baseline() {
-  static const Run b = run("base", "");
+const Outcome& baseline() {
+  static const Outcome b = run("base", "");
   return b;
 }
 
@@ -68,8 +68,8 @@ uint64_t stat(const json& report, const std::string& pe, const char* name) {
 }  // namespace
 
 TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
-  const Run& b = baseline();
-  const Run s = run("colsad", "--set " + kColSads + " --set stall.cycles=100 --set stall.probability=0.5");
+  const Outcome& b = baseline();
+  const Outcome s = run("colsad", "--set " + kColSads + " --set stall.cycles=100 --set stall.probability=0.5");
   ASSERT_EQ(b.code, 0) << b.err;
   ASSERT_EQ(s.code, 0) << s.err;
   ASSERT_GT(b.rows.size(), 1000u);
@@ -95,15 +95,15 @@ TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
 TEST(StallInjection, SeededAndPatterned) {
   const std::string pe = "top.edflow.abmof_s1_col_sad";
   const std::string sets = "--set 'stall.pes=" + pe + "' --set stall.cycles=30";
-  const Run a = run("seed1", sets + " --set stall.seed=7");
-  const Run again = run("seed1b", sets + " --set stall.seed=7");
-  const Run other = run("seed2", sets + " --set stall.seed=8");
+  const Outcome a = run("seed1", sets + " --set stall.seed=7");
+  const Outcome again = run("seed1b", sets + " --set stall.seed=7");
+  const Outcome other = run("seed2", sets + " --set stall.seed=8");
   ASSERT_EQ(a.code, 0) << a.err;
   EXPECT_EQ(stat(a.report, pe, "injected_stalls"), stat(again.report, pe, "injected_stalls"));
   EXPECT_EQ(a.report["output"]["host"], again.report["output"]["host"]) << "the same seed, the same timing";
   EXPECT_NE(stat(a.report, pe, "injected_stalls"), stat(other.report, pe, "injected_stalls"));
   // Items n with n mod 10 < 3 stall: 3 of every 10, from item 0.
-  const Run p = run("pattern", sets + " --set stall.mode=pattern --set stall.every=10 --set stall.burst=3");
+  const Outcome p = run("pattern", sets + " --set stall.mode=pattern --set stall.every=10 --set stall.burst=3");
   ASSERT_EQ(p.code, 0) << p.err;
   const uint64_t items = p.report["pes"][pe]["items_in"].get<uint64_t>();
   EXPECT_EQ(stat(p.report, pe, "injected_stalls"), items / 10 * 3 + std::min<uint64_t>(items % 10, 3));
@@ -111,7 +111,7 @@ TEST(StallInjection, SeededAndPatterned) {
 }
 
 TEST(StallInjection, APatternMatchingNoPeIsAnError) {
-  const Run r = run("nomatch", "--set 'stall.pes=top.edflow.no_such_pe'");
+  const Outcome r = run("nomatch", "--set 'stall.pes=top.edflow.no_such_pe'");
   EXPECT_NE(r.code, 0);
   EXPECT_NE(r.err.find("stall.pes"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("matches no PE"), std::string::npos) << r.err;
