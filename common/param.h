@@ -50,6 +50,14 @@ class Param {
         unit_(unit), hw_(hw) {}
 
   Param& operator=(T v) {
+    if constexpr (std::is_same_v<T, std::string>) {  // text: printable ASCII, no range
+      for (char c : v)
+        if (c < 0x20 || c > 0x7e)
+          throw std::invalid_argument(std::string("parameter ") + name_ + ": only printable ASCII (" +
+                                      description_ + ")");
+      value_ = std::move(v);
+      return *this;
+    }
     // Written so that NaN, which compares false with everything, fails.
     if (!(lo_ <= v && v <= hi_)) {
       std::ostringstream msg;

@@ -107,8 +107,10 @@ std::string ParamTree::to_toml() const {
   std::string out = "# edflow-vp parameters (`edflow-vp params --toml`); every key reads back with -c\n";
   for (auto& [name, e] : entries_) {
     const std::string unit = unit_name(e.unit);
-    out += "\n# " + e.description + (unit.empty() ? "" : " [" + unit + "]") + "; range " +
-           e.range[0].dump() + " .. " + e.range[1].dump() + "; hardware: " + hw_name(e.hardware) + "\n";
+    const std::string range =
+        e.type == "string" ? "printable ASCII" : "range " + e.range[0].dump() + " .. " + e.range[1].dump();
+    out += "\n# " + e.description + (unit.empty() ? "" : " [" + unit + "]") + "; " + range +
+           "; hardware: " + hw_name(e.hardware) + "\n";
     const std::string v = e.text();
     out += name + " = " + (e.type == "enum" || e.type == "string" ? toml_quoted(v) : v) + "\n";
   }

@@ -21,7 +21,7 @@ struct StallConfig {
   Param<std::string> pes{"", "stall.pes",
                          "PEs (glob over hierarchical names, e.g. top.edflow.abmof_s*_col_sad) that pause "
                          "after some items (injected stalls); empty: off",
-                         "", "\x7f"};
+                         "", ""};  // text: no range
   Param<StallMode> mode{StallMode::Random, "stall.mode",
                         "random: each item stalls with stall.probability; pattern: item n stalls when "
                         "n mod stall.every < stall.burst (n counted per PE from 0)",
