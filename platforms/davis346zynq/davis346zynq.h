@@ -19,6 +19,7 @@
 #include "platforms/davis346zynq/host/host_sink.h"
 #include "platforms/davis346zynq/pl/output_packer.h"
 #include "platforms/davis346zynq/pl/pl_registers.h"
+#include "sim/stall_injection.h"
 #include "platforms/davis346zynq/camera_config.h"
 #include "platforms/davis346zynq/sensor/sensor_replay.h"
 #include "sim/report.h"
@@ -80,6 +81,7 @@ class Davis346Zynq : public sc_core::sc_module {
   std::unique_ptr<sim::TimedFifo<GeneratorInput>> generator_input_;
   std::unique_ptr<sim::TimedFifo<PlaybackItem>> playback_fifo_;
   std::unique_ptr<EventsGeneratorViaFile> generator_;
+  std::vector<std::unique_ptr<sim::StallInjector>> stalls_;  // stall.*: the stages' injectors
 };
 
 }  // namespace edflow::davis
