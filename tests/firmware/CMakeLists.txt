@@ -18,3 +18,6 @@ edflow_add_test(firmware_iss_errors_test SOURCES iss_errors_test.cpp arm_image.c
                 LIBS edflow_platform edflow_io edflow_test_support)
 edflow_add_test(firmware_iss_console_test SOURCES iss_console_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+# Reset values follow their parameters, over the PS path and over EP0.
+edflow_add_test(firmware_register_reset_test SOURCES register_reset_test.cpp camera_run.cpp
+                LIBS edflow_platform edflow_io edflow_test_support)
