@@ -26,6 +26,8 @@
 #include "reference/golden_row.h"
 #include "reference/slice_geometry.h"
 #include "platforms/davis346zynq/camera_params.h"
+#include "platforms/davis346zynq/edflow/described_status.h"
+#include "platforms/davis346zynq/register_map.h"
 
 namespace {
 
@@ -78,11 +80,8 @@ json report(const GoldenArgs& a, const json& tree, const EdflowReference& ref, c
                       {"valid_vectors", t.valid}, {"no_flow", t.no_flow}, {"matched_events", t.matched}}},
           {"work", {{"sad_ops", t.sad_ops}, {"bram_words_read", t.words_read}, {"bram_words_cleared", t.words_cleared}}},
           {"status",
-           {{"sfast", {{"events_in", s.events_in}, {"events_out", s.events_out}, {"corners", s.corners},
-                       {"threshold", s.threshold}, {"area_threshold", s.area_threshold}}},
-            {"abmof", {{"delta_ts", b.delta_ts}, {"area_threshold", b.area_threshold},
-                       {"feedback_threshold", b.feedback_threshold}, {"vector_count", b.vector_count},
-                       {"radius_sum", b.radius_sum}, {"average_target", b.average_target}}}}},
+           {{edflow::davis::sfast_block().name, edflow::davis::described_status(edflow::davis::sfast_block(), s)},
+            {edflow::davis::abmof_block().name, edflow::davis::described_status(edflow::davis::abmof_block(), b)}}},
           {"findings", findings},
           {"config", tree},
           {"registers", {{"sfast_config", a.sfast_register}, {"abmof_config", a.abmof_register}}}};

@@ -1,8 +1,10 @@
 /* Register addresses of the DAVIS346Zynq PL, for the firmware.
- * GENERATED from platforms/davis346zynq/register_map.cpp; do not edit
+ * GENERATED from the register descriptions (register_map.h); do not edit
  * (tests/bus fails when this file differs; EDFLOW_UPDATE_GENERATED=1
  * build-fw/tests/bus/bus_register_map_test rewrites it). See
- * docs/register_map.md for the meaning of every register. */
+ * docs/register_map.md for the meaning of every register. _RESET: the
+ * as-built reset value of a register that does not reset to 0 (the
+ * parameter it follows may change it in a run). */
 #ifndef EDFLOW_REGS_H
 #define EDFLOW_REGS_H
 
@@ -45,6 +47,8 @@
 #define EDFLOW_SFAST_THRESHOLD_VLD (EDFLOW_SFAST_BASE + 0x40u)
 #define EDFLOW_SFAST_AREA_THRESHOLD (EDFLOW_SFAST_BASE + 0x44u)
 #define EDFLOW_SFAST_AREA_THRESHOLD_VLD (EDFLOW_SFAST_BASE + 0x48u)
+#define EDFLOW_SFAST_THRESHOLD_RESET 3u
+#define EDFLOW_SFAST_AREA_THRESHOLD_RESET 700u
 
 /* EVABMOFStreamWithControl: ABMOF optical flow (thesis §6.4.3) */
 #define EDFLOW_ABMOF_BASE 0x43C60000u
@@ -61,5 +65,8 @@
 #define EDFLOW_ABMOF_RADIUS_SUM_VLD (EDFLOW_ABMOF_BASE + 0x3Cu)
 #define EDFLOW_ABMOF_AVERAGE_TARGET (EDFLOW_ABMOF_BASE + 0x40u)
 #define EDFLOW_ABMOF_AVERAGE_TARGET_VLD (EDFLOW_ABMOF_BASE + 0x44u)
+#define EDFLOW_ABMOF_AREA_THRESHOLD_RESET 700u
+#define EDFLOW_ABMOF_FEEDBACK_THRESHOLD_RESET 700u
+#define EDFLOW_ABMOF_AVERAGE_TARGET_RESET 30u
 
 #endif /* EDFLOW_REGS_H */

@@ -127,13 +127,24 @@ struct FlowVelocity {
 };
 FlowVelocity flow_velocity(const AbmofResult& r);
 
-struct AbmofStatus {  // AXI4-Lite status registers at 0x43C60000
-  uint32_t delta_ts = 0;             // 0x18: last rotation delta-ts >> 9
-  uint32_t area_threshold = 700;     // 0x20: k in use
-  uint32_t feedback_threshold = 700; // 0x28
-  uint32_t vector_count = 0;         // 0x30
-  uint32_t radius_sum = 0;           // 0x38
-  uint32_t average_target = 30;      // 0x40
+// The status values of the AXI4-Lite slave (offsets, reset values:
+// platforms/davis346zynq/edflow/abmof_register_desc.cpp), as the IP's
+// state gives them (status()).
+struct AbmofStatus {
+  uint32_t delta_ts = 0;  // last rotation's delta-ts >> 9
+  uint32_t area_threshold = 0;
+  uint32_t feedback_threshold = 0;
+  uint32_t vector_count = 0;
+  uint32_t radius_sum = 0;
+  uint32_t average_target = 0;
+
+  // Each value by its name in the register description.
+  template <class F>
+  void visit(F&& f) const {
+    f("delta_ts", delta_ts), f("area_threshold", area_threshold),
+        f("feedback_threshold", feedback_threshold), f("vector_count", vector_count),
+        f("radius_sum", radius_sum), f("average_target", average_target);
+  }
 };
 
 class AbmofAsBuilt {

@@ -89,12 +89,22 @@ struct SfastResult {
   SfastWork work;
 };
 
-struct SfastStatus {  // AXI4-Lite status registers at 0x43C50000
-  uint64_t events_in = 0;    // 0x18
-  uint64_t events_out = 0;   // 0x24
-  uint64_t corners = 0;      // 0x30 (64-bit)
-  uint32_t threshold = 3;    // 0x3C
-  uint32_t area_threshold = 700;  // 0x44
+// The status values of the AXI4-Lite slave (offsets, reset values:
+// platforms/davis346zynq/edflow/sfast_register_desc.cpp), as the IP's
+// state gives them.
+struct SfastStatus {
+  uint64_t events_in = 0;
+  uint64_t events_out = 0;
+  uint64_t corners = 0;
+  uint32_t threshold = 0;       // set from the configuration at construction
+  uint32_t area_threshold = 0;  // idem
+
+  // Each value by its name in the register description.
+  template <class F>
+  void visit(F&& f) const {
+    f("events_in", events_in), f("events_out", events_out), f("corners", corners),
+        f("threshold", threshold), f("area_threshold", area_threshold);
+  }
 };
 
 class SfastAsBuilt {

@@ -25,6 +25,19 @@ struct RegisterSpec {
   uint32_t reset;
   Access access;
   const char* description;
+  // The parameter the reset value is taken from (nullptr: a constant of
+  // the IP), so the docs can say which setting moves it.
+  const char* reset_from = nullptr;
+};
+
+// A status value as the HLS s_axilite port publishes it: one register of
+// 32 bits (`name`) or two (`name_lo`, `name_hi`), and its clear-on-read
+// valid flag `name_vld` at the next offset.
+struct StatusValue {
+  std::string name;
+  const RegisterSpec* lo;
+  const RegisterSpec* hi;  // nullptr for a 32-bit value
+  const RegisterSpec* vld;
 };
 
 struct BlockSpec {
@@ -36,6 +49,14 @@ struct BlockSpec {
   std::vector<RegisterSpec> registers;
 
   const RegisterSpec* find(const std::string& reg) const;
+  // The register named reg; std::logic_error naming the block if none.
+  const RegisterSpec& at(const std::string& reg) const;
+  // "sfast.threshold": the name a register goes by in traces and reports.
+  std::string path(const std::string& reg) const { return std::string(name) + "." + reg; }
+  // Every status value (a register with a `_vld` flag), in table order.
+  std::vector<StatusValue> status_values() const;
+  // The reset value of a register or of a status value of 64 bits.
+  uint64_t reset_of(const std::string& value) const;
 };
 
 // Checks a table: aligned, in-window, unique offsets and names. Throws

@@ -22,7 +22,7 @@ class SfastOutputCombine : public Stage<EdflowToken> {
     ctx_.at(t.e);
     t.corner = ctx_.sfast.combine(t.corner, &t.sfast);
     const auto& st = ctx_.sfast.status();
-    ctx_.sfast_regs.events_out.write(static_cast<uint32_t>(st.events_out), accepted_at());
+    ctx_.sfast_regs.events_out.write(st.events_out, accepted_at());
     ctx_.sfast_regs.corners.write(st.corners, accepted_at());
     if (t.corner) ++corners_;
     const auto c = static_cast<uint64_t>(ctx_.sfast_timing.combine_cycles.get());

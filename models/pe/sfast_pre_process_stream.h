@@ -26,7 +26,7 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
     if (feedback.closed_loop()) ctx_.sfast.set_area_threshold(feedback.threshold());
     t.sfast.pre = ctx_.sfast.pre_process(t.e.ev);
     t.sfast.work.rotated = t.sfast.pre.rotated;
-    ctx_.sfast_regs.events_in.write(static_cast<uint32_t>(ctx_.sfast.status().events_in), accepted_at());
+    ctx_.sfast_regs.events_in.write(ctx_.sfast.status().events_in, accepted_at());
     if (t.sfast.pre.rotated) {
       ++rotations_;
       sim::trace_instant(name(), "rotation", accepted_at(), t.e.index);

@@ -1,8 +1,13 @@
-// The AXI4-Lite register map of the virtual DAVIS346Zynq: one table per
-// PL block, the single description from which the register files are
-// built, docs/register_map.md is written and the firmware's C header
+// The AXI4-Lite register map of the virtual DAVIS346Zynq: the register
+// descriptions of every PL block, each living with its IP
+// (edflow/sfast_register_desc.*, edflow/abmof_register_desc.*,
+// pl/pl_register_desc.*). Each is the single description from which the
+// block's register file and TimedRegisters are built, its status is
+// reported, docs/register_map.md is written and the firmware's C header
 // firmware/edflow_regs.h is generated (a test checks both files against
-// these tables, so none can drift).
+// the descriptions, so none can drift). The EDFLOW IPs' descriptions are
+// built from the configuration: reset values follow their parameters;
+// register_map() holds the as-built ones (every parameter at its default).
 //
 // Sources: the address segments of the Vivado block design and the
 // Vivado HLS generated driver headers of each IP (SensorsINI/EDFLOW,
@@ -14,26 +19,19 @@
 #include <vector>
 
 #include "models/bus/register_spec.h"
+#include "platforms/davis346zynq/edflow/abmof_register_desc.h"
+#include "platforms/davis346zynq/edflow/sfast_register_desc.h"
+#include "platforms/davis346zynq/pl/pl_register_desc.h"
 
 namespace edflow::davis {
 
-const bus::BlockSpec& sfast_block();             // SFAST_process_data, 0x43C50000
-const bus::BlockSpec& abmof_block();             // EVABMOFStreamWithControl, 0x43C60000
-const bus::BlockSpec& event_mux_block();         // EVMUXDataToXYTSStream, 0x43C30000
-const bus::BlockSpec& stream_switch_block();     // eventStreamSwitch, 0x43C20000
-const bus::BlockSpec& stream_duplicate_block();  // eventStreamDuplicate, 0x43C40000
-const bus::BlockSpec& events_generator_block();  // eventsGeneratorViaFile, 0x43C10000
+// 0x00-0x0C of every HLS s_axilite slave are reserved (no ap_ctrl: the IPs
+// run free with ap_start tied high in the block design).
+inline constexpr const char* kValidFlag =
+    "valid flag of the value below: 1 after the IP updated it, cleared on read";
 
-// Every block, in address order.
+// Every block as built, in address order.
 std::vector<const bus::BlockSpec*> register_map();
-
-// Values of the registers whose bit meanings are this project's choice
-// (marked "assumption" in the tables).
-inline constexpr uint32_t kSwitchLive = 0;      // stream switch: input 0, the DVS
-inline constexpr uint32_t kSwitchPlayback = 1;  // input 1, events from file
-inline constexpr uint32_t kDisplayJaer = 0;     // stream duplicate: USB only
-inline constexpr uint32_t kDisplayVga = 1;      // VGA only
-inline constexpr uint32_t kDisplayMixed = 2;    // both
 
 // The generated texts (docs/register_map.md, firmware/edflow_regs.h).
 std::string register_map_markdown();

@@ -1,4 +1,4 @@
-// The two texts generated from the register tables: docs/register_map.md
+// The two texts generated from the register descriptions: docs/register_map.md
 // and the firmware's firmware/edflow_regs.h. tests/bus checks that the
 // committed files equal these (EDFLOW_UPDATE_GENERATED=1 rewrites them).
 #include <cctype>
@@ -22,8 +22,12 @@ std::string upper(const std::string& s) {
 std::string register_map_markdown() {
   std::string s =
       "# Register map of the virtual DAVIS346Zynq\n\n"
-      "Generated from `platforms/davis346zynq/register_map.cpp` (the tables the register files\n"
-      "are built from); `tests/bus` fails when this file differs. Regenerate with\n"
+      "Generated from the register descriptions, each beside its IP\n"
+      "(`platforms/davis346zynq/edflow/sfast_register_desc.cpp`, `abmof_register_desc.cpp`,\n"
+      "`pl/pl_register_desc.cpp`), from which the register files, the IPs' timed registers and\n"
+      "their status in the report are made; `tests/bus` fails when this file differs. A reset\n"
+      "value that follows a parameter is shown as built, with the parameter (`edflow-vp run\n"
+      "--set sfast.threshold=5` makes the threshold register reset to 5). Regenerate with\n"
       "`EDFLOW_UPDATE_GENERATED=1 build-fw/tests/bus/bus_register_map_test`.\n\n"
       "AXI4-Lite, 32-bit words, from the PS master port M_AXI_GP0 through the interconnect.\n"
       "An address outside every window is answered with a decode error\n"
@@ -42,8 +46,10 @@ std::string register_map_markdown() {
                      b->description);
     s += "| offset | register | access | reset | description |\n|---|---|---|---|---|\n";
     for (auto& r : b->registers)
-      s += fmt::format("| `{:#04x}` | {} | {} | {} | {} |\n", r.offset, r.name,
-                       bus::access_name(r.access), r.reset, r.description);
+      s += fmt::format("| `{:#04x}` | {} | {} | {}{} | {} |\n", r.offset, r.name,
+                       bus::access_name(r.access), r.reset,
+                       r.reset_from ? fmt::format(" (`{}`)", r.reset_from) : std::string(),
+                       r.description);
   }
   s += R"(
 ## What the mode registers drive
@@ -94,10 +100,12 @@ playback packet (as built the USB controller would be a PL master of its own).
 std::string register_map_c_header() {
   std::string s =
       "/* Register addresses of the DAVIS346Zynq PL, for the firmware.\n"
-      " * GENERATED from platforms/davis346zynq/register_map.cpp; do not edit\n"
+      " * GENERATED from the register descriptions (register_map.h); do not edit\n"
       " * (tests/bus fails when this file differs; EDFLOW_UPDATE_GENERATED=1\n"
       " * build-fw/tests/bus/bus_register_map_test rewrites it). See\n"
-      " * docs/register_map.md for the meaning of every register. */\n"
+      " * docs/register_map.md for the meaning of every register. _RESET: the\n"
+      " * as-built reset value of a register that does not reset to 0 (the\n"
+      " * parameter it follows may change it in a run). */\n"
       "#ifndef EDFLOW_REGS_H\n#define EDFLOW_REGS_H\n\n";
   for (auto* b : register_map()) {
     const std::string blk = upper(b->name);
@@ -106,6 +114,8 @@ std::string register_map_c_header() {
     for (auto& r : b->registers)
       s += fmt::format("#define EDFLOW_{}_{} (EDFLOW_{}_BASE + 0x{:02X}u)\n", blk, upper(r.name),
                        blk, r.offset);
+    for (auto& r : b->registers)
+      if (r.reset != 0) s += fmt::format("#define EDFLOW_{}_{}_RESET {}u\n", blk, upper(r.name), r.reset);
     s += "\n";
   }
   s += "#endif /* EDFLOW_REGS_H */\n";

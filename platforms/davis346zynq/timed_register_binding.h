@@ -7,6 +7,9 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <set>
+#include <stdexcept>
+#include <string>
 
 #include "models/bus/register_file.h"
 #include "sim/timed_register.h"
@@ -42,6 +45,38 @@ void bind_status(bus::RegisterFile& rf, const char* lo, const char* hi, const ch
     *seen = v;
     return changed ? 1u : 0u;
   });
+}
+
+// Binds every TimedRegister of an IP's register set (pe::SfastRegisters,
+// pe::AbmofRegisters: each named after its place in the description) to
+// the register file made from the same description: a RW register as a
+// configuration, a status value with its valid flag (and high word). A
+// status value of the description left unbound, or a TimedRegister the
+// description does not hold, is a platform bug (std::logic_error).
+template <class Regs>
+void bind_described(bus::RegisterFile& rf, Regs& regs) {
+  const bus::BlockSpec& spec = rf.spec();
+  const std::string prefix = std::string(spec.name) + ".";
+  const auto values = spec.status_values();
+  std::set<std::string> bound;
+  regs.each([&](auto& r) {
+    const std::string value = r.name().substr(prefix.size());
+    if (r.name().compare(0, prefix.size(), prefix) != 0)
+      throw std::logic_error(r.name() + " is not a register of " + spec.name);
+    if (const bus::RegisterSpec* c = spec.find(value); c && c->access == bus::Access::RW) {
+      if constexpr (std::is_same_v<std::decay_t<decltype(r)>, sim::TimedRegister<uint32_t>>)
+        bind_config(rf, c->name, r);
+      else
+        throw std::logic_error(r.name() + ": a configuration register is 32 bits");
+    } else {
+      for (const bus::StatusValue& v : values)
+        if (v.name == value) bind_status(rf, v.lo->name, v.hi ? v.hi->name : nullptr, v.vld->name, r);
+    }
+    bound.insert(value);
+  });
+  for (const bus::StatusValue& v : values)
+    if (!bound.count(v.name))
+      throw std::logic_error(spec.path(v.name) + " has no TimedRegister to read");
 }
 
 // The PS is the only reader of a status register and the only writer of a

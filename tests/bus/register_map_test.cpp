@@ -82,3 +82,32 @@ TEST(RegisterMap, FirmwareHeaderMatchesTables) {
   EXPECT_EQ(EDFLOW_STREAM_SWITCH_CONFIG, addr(davis::stream_switch_block(), "config"));
   EXPECT_EQ(EDFLOW_EVENTS_GENERATOR_EVENT_VLD, addr(davis::events_generator_block(), "event_vld"));
 }
+
+// The IPs' descriptions are built from their configuration: a reset value
+// that shows a parameter is that parameter's value; the as-built header
+// holds the defaults.
+TEST(RegisterMap, ResetValuesFollowTheirParameters) {
+  ref::SfastConfig s;
+  s.threshold = 6;
+  s.rotation.area_threshold = 1200;
+  const bus::BlockSpec sb = davis::sfast_block(s);
+  EXPECT_EQ(sb.at("threshold").reset, 6u);
+  EXPECT_EQ(sb.at("area_threshold").reset, 1200u);
+  EXPECT_STREQ(sb.at("threshold").reset_from, "sfast.threshold");
+  ref::AbmofConfig a;
+  a.rotation.area_threshold = 900;
+  a.feedback.k_init = 800;
+  a.feedback.target = 44;
+  const bus::BlockSpec ab = davis::abmof_block(a);
+  EXPECT_EQ(ab.reset_of("area_threshold"), 900u);
+  EXPECT_EQ(ab.reset_of("feedback_threshold"), 800u);
+  EXPECT_EQ(ab.reset_of("average_target"), 44u);
+  EXPECT_EQ(EDFLOW_SFAST_THRESHOLD_RESET, 3u);
+  EXPECT_EQ(EDFLOW_ABMOF_AVERAGE_TARGET_RESET, davis::abmof_block().reset_of("average_target"));
+  // A status value of 64 bits: its low and high words and its valid flag.
+  const auto v = davis::sfast_block().status_values();
+  ASSERT_EQ(v.size(), 5u);
+  EXPECT_EQ(v[0].name, "events_in");
+  EXPECT_STREQ(v[0].hi->name, "events_in_hi");
+  EXPECT_EQ(v[3].hi, nullptr);
+}

@@ -3,6 +3,7 @@
 // config write reaches the TimedRegister at its access time.
 #include <gtest/gtest.h>
 
+#include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/edflow/abmof_register_file.h"
 #include "platforms/davis346zynq/edflow/sfast_register_file.h"
 #include "platforms/davis346zynq/timed_register_binding.h"
@@ -21,8 +22,8 @@ uint32_t rd(bus::RegisterFile& rf, uint32_t off, sim::Tick t) {
 
 json scenario() {
   sim::ClockDomain clk(100.0);
-  pe::SfastRegisters s;
-  pe::AbmofRegisters a;
+  pe::SfastRegisters s{davis::sfast_block()};
+  pe::AbmofRegisters a{davis::abmof_block()};
   davis::SfastRegisterFile srf("sfast_regs", s, clk);
   davis::AbmofRegisterFile arf("abmof_regs", a, clk);
   // The PS reads the status registers, a PE the config (history is kept

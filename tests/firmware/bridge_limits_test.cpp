@@ -15,6 +15,7 @@
 #include <chrono>
 #include <thread>
 
+#include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/ps/ps_bridge.h"
 #include "platforms/davis346zynq/ps/ps_subsystem.h"
 #include "sim/pe.h"
@@ -98,8 +99,8 @@ std::vector<std::string> ask(uint16_t port, const std::vector<std::string>& line
 // The platform's PS with a bridge, the client in a thread while it runs.
 json with_bridge(const std::function<json(uint16_t)>& client) {
   sim::ClockDomain clk(100.0);
-  pe::SfastRegisters sfast;
-  pe::AbmofRegisters abmof;
+  pe::SfastRegisters sfast{davis::sfast_block()};
+  pe::AbmofRegisters abmof{davis::abmof_block()};
   davis::PlControlRegisters pl;
   davis::PsConfig cfg;
   davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);

@@ -10,6 +10,7 @@
 
 #include <thread>
 
+#include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/ps/ps_bridge.h"
 #include "platforms/davis346zynq/ps/ps_subsystem.h"
 #include "sim/pe.h"
@@ -80,8 +81,8 @@ std::vector<std::string> client(uint16_t port, const std::vector<std::string>& r
 
 json scenario() {
   sim::ClockDomain clk(100.0);
-  pe::SfastRegisters sfast;
-  pe::AbmofRegisters abmof;
+  pe::SfastRegisters sfast{davis::sfast_block()};
+  pe::AbmofRegisters abmof{davis::abmof_block()};
   davis::PlControlRegisters pl;
   davis::PsConfig cfg;
   davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);

@@ -7,6 +7,7 @@
 // the PL's counters.
 #include <gtest/gtest.h>
 
+#include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/ps/ps_console_script.h"
 #include "platforms/davis346zynq/ps/ps_subsystem.h"
 #include "sim/pe.h"
@@ -68,8 +69,8 @@ const char* kScript =
 
 json scenario(Tick quantum) {
   sim::ClockDomain clk(100.0);
-  pe::SfastRegisters sfast;
-  pe::AbmofRegisters abmof;
+  pe::SfastRegisters sfast{davis::sfast_block()};
+  pe::AbmofRegisters abmof{davis::abmof_block()};
   davis::PlControlRegisters pl;
   davis::PsConfig cfg;
   davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);
@@ -156,8 +157,8 @@ TEST(PsScript, BusLatencyComesFromTheParameters) {
   // with 1 us per access the firmware's bus time grows accordingly.
   auto r = test::run_isolated([] {
     sim::ClockDomain clk(100.0);
-    pe::SfastRegisters sfast;
-    pe::AbmofRegisters abmof;
+    pe::SfastRegisters sfast{davis::sfast_block()};
+    pe::AbmofRegisters abmof{davis::abmof_block()};
     davis::PlControlRegisters pl;
     davis::PsConfig cfg;
     cfg.axi_latency_ns = 930.0;  // + 2 + 5 cycles of 10 ns = 1 us

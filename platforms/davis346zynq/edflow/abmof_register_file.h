@@ -1,4 +1,4 @@
-// The AXI4-Lite slave of the ABMOF IP (EVABMOFStreamWithControl, 0x43C60000), built from its table in register_map.cpp
+// The AXI4-Lite slave of the ABMOF IP (EVABMOFStreamWithControl, 0x43C60000), built from its register description (abmof_register_desc.cpp)
 // and joined to the TimedRegisters the timed models use.
 #pragma once
 #include "models/bus/register_file.h"

@@ -1,5 +1,9 @@
 #include "platforms/davis346zynq/edflow/edflow_ip.h"
 
+#include "platforms/davis346zynq/edflow/abmof_register_desc.h"
+#include "platforms/davis346zynq/edflow/described_status.h"
+#include "platforms/davis346zynq/edflow/sfast_register_desc.h"
+
 #include "models/pe/col_sad.h"
 #include "models/pe/density_check_and_feedback.h"
 #include "models/pe/dvs_interface.h"
@@ -31,6 +35,10 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
       log_(std::move(findings)),
       sfast_(cfg.sfast_ip(), &log_),
       abmof_(cfg.abmof, &log_),
+      sfast_desc_(sfast_block(cfg.sfast_ip())),
+      abmof_desc_(abmof_block(cfg.abmof)),
+      sfast_regs_(sfast_desc_),
+      abmof_regs_(abmof_desc_),
       efast_(cfg.efast() ? std::make_unique<ref::Efast>(cfg.efast_config()) : nullptr),
       ctx_{sfast_,       abmof_,      log_,        cfg.sfast_timing, cfg.abmof_timing,
            cfg.abmof,    sfast_regs_, abmof_regs_, cfg.memory,       efast_.get(),
@@ -196,13 +204,8 @@ const char* EdflowIp::skip_place() const { return dvs_interface_->name(); }
 const sim::FirstOccurrence& EdflowIp::first_skip() const { return dvs_interface_->first_skip(); }
 
 nlohmann::json EdflowIp::status_json() const {
-  const auto& s = sfast_.status();
-  const auto a = abmof_.status();
-  return {{"sfast", {{"events_in", s.events_in}, {"events_out", s.events_out}, {"corners", s.corners},
-                     {"threshold", s.threshold}, {"area_threshold", s.area_threshold}}},
-          {"abmof", {{"delta_ts", a.delta_ts}, {"area_threshold", a.area_threshold},
-                     {"feedback_threshold", a.feedback_threshold}, {"vector_count", a.vector_count},
-                     {"radius_sum", a.radius_sum}, {"average_target", a.average_target}}}};
+  return {{sfast_desc_.name, described_status(sfast_desc_, sfast_.status())},
+          {abmof_desc_.name, described_status(abmof_desc_, abmof_.status())}};
 }
 
 nlohmann::json efast_sae_json(const memory::EfastSaeLayout& layout) {

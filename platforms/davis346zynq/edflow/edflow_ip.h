@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "models/bus/register_spec.h"
 #include "models/pe/edflow_context.h"
 #include "platforms/davis346zynq/camera_config.h"
 #include "models/memory/efast_sae_memory.h"
@@ -91,6 +92,10 @@ class EdflowIp : public sc_core::sc_module {
   ref::FindingLog log_;
   ref::SfastAsBuilt sfast_;
   ref::AbmofAsBuilt abmof_;
+  // The IPs' register descriptions, built from cfg (reset values follow
+  // their parameters); the TimedRegisters and register files are made from them.
+  bus::BlockSpec sfast_desc_;
+  bus::BlockSpec abmof_desc_;
   pe::SfastRegisters sfast_regs_;
   pe::AbmofRegisters abmof_regs_;
   std::unique_ptr<ref::Efast> efast_;  // only with edflow.corner_detector = efast

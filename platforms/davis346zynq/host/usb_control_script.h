@@ -3,7 +3,7 @@
 // vendor request support added to EP0, thesis §5.3.5). Each line is
 //     at <number> <us|ms|s> write <register> <value>
 //     at <number> <us|ms|s> read <register>
-// with <register> a name of register_map.cpp ("sfast.config",
+// with <register> a name of the register map (register_map.h) ("sfast.config",
 // "abmof.area_threshold") or an address (0x43C60020); <value> decimal or
 // 0x hex, 32 bits. '#' starts a comment. An unknown register name or a
 // malformed line is an error naming the file and line; an address that

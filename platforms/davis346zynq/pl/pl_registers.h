@@ -2,7 +2,7 @@
 // see them (the EDFLOW IPs' own are pe::SfastRegisters/AbmofRegisters):
 // written by the firmware and read by the PL, or published by the PL and
 // polled by the firmware, each a sim::TimedRegister (exact across local
-// times). Offsets and meanings: register_map.cpp.
+// times). Offsets and meanings: pl_register_desc.cpp.
 #pragma once
 #include <cstdint>
 #include <utility>

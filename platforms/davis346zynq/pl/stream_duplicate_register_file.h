@@ -1,4 +1,4 @@
-// The AXI4-Lite slave of the stream duplicate (eventStreamDuplicate, 0x43C40000): the display mode, built from its table in register_map.cpp
+// The AXI4-Lite slave of the stream duplicate (eventStreamDuplicate, 0x43C40000): the display mode, built from its table in pl_register_desc.cpp
 // and joined to the TimedRegisters the timed models use.
 #pragma once
 #include "models/bus/register_file.h"

@@ -14,7 +14,7 @@
 // usb.control_stage_microframes later. A read takes the register at the
 // data stage, a write reaches it at the status stage: it takes effect when
 // the transfer completes. A request for an address that holds no register
-// of register_map.cpp, or a write to a read-only one, is answered STALL in
+// of the register map (register_map.h), or a write to a read-only one, is answered STALL in
 // the data stage (no bus access); an AXI error response also ends in STALL.
 //
 // The accesses go through the PS's AXI4-Lite master port at the PS's idle

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "platforms/davis346zynq/davis346zynq.h"
+#include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/timed_register_binding.h"
 
 namespace edflow::davis {
@@ -30,8 +31,11 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
     : pl_clk_(pl_mhz) {
   EdflowIp* ip = top.edflow();
   if (!ip) {
-    own_sfast_ = std::make_unique<pe::SfastRegisters>();
-    own_abmof_ = std::make_unique<pe::AbmofRegisters>();
+    const EdflowConfig& e = top.config().edflow;
+    own_sfast_desc_ = std::make_unique<bus::BlockSpec>(sfast_block(e.sfast_ip()));
+    own_abmof_desc_ = std::make_unique<bus::BlockSpec>(abmof_block(e.abmof));
+    own_sfast_ = std::make_unique<pe::SfastRegisters>(*own_sfast_desc_);
+    own_abmof_ = std::make_unique<pe::AbmofRegisters>(*own_abmof_desc_);
   }
   pe::SfastRegisters& sfast = ip ? ip->sfast_registers() : *own_sfast_;
   pe::AbmofRegisters& abmof = ip ? ip->abmof_registers() : *own_abmof_;

@@ -53,6 +53,8 @@ class PsAttachment {
  private:
   // Register sets for a camera without the EDFLOW IPs (edflow.enabled =
   // false): the firmware still finds its registers, nothing reads them.
+  std::unique_ptr<bus::BlockSpec> own_sfast_desc_;  // from the camera's configuration
+  std::unique_ptr<bus::BlockSpec> own_abmof_desc_;
   std::unique_ptr<pe::SfastRegisters> own_sfast_;
   std::unique_ptr<pe::AbmofRegisters> own_abmof_;
   void end_playback_when_idle(Davis346Zynq& top);

@@ -1,6 +1,6 @@
 // The PS side of the virtual DAVIS346Zynq behind one module: the PS with
 // its console firmware, the console UART, the AXI4-Lite interconnect and
-// the register files of every PL block (register_map.cpp), joined to the
+// the register files of every PL block (register_map.h), joined to the
 // register sets the timed PL models use. The platform top constructs it
 // only when a console or a script is asked for; without it the PL runs on
 // its reset configuration, as before.
