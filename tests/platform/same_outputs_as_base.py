@@ -75,7 +75,15 @@ def first_difference(a, b, path=""):
     return None if a == b else f"{path}: {str(a)[:60]} != {str(b)[:60]}"
 
 
-def scenarios(shared):
+# The PS side: console keys that read and write the IPs' registers, and the
+# host's EP0 vendor requests (the register descriptions, their reset values
+# and the status readers on both paths).
+PS_SCRIPT = "at 0 ms show k\nat 0 ms show sfast_threshold\nat 0 ms show target\nat 20 ms set k 1000\nat 30 ms show k\n"
+USB_SCRIPT = ("at 0 ms read sfast.threshold\nat 0 ms read abmof.average_target\n"
+              "at 10 ms write sfast.config 0x504\nat 40 ms read sfast.corners_lo\n")
+
+
+def scenarios(shared, workdir):
     data = os.path.join(shared, "data")
     golden = os.path.join(shared, "golden")
     for rec in ("davis346-sample.aedat4", "davis346-emlb-demo01.aedat4"):
@@ -83,6 +91,14 @@ def scenarios(shared):
         for extra in ([], ["--variant", "thesis"], ["--power"],
                       ["--set", "match.npc_fine=2", "--set", "usb.fifo_depth=12000", "--set", "edflow.fifo.abmof_input=35"]):
             yield ("run", ["run", "--quiet", "-i", i] + extra, {"--report": "json", "--rows": "bytes", "--host-output": "bytes"})
+    sample = os.path.join(data, "davis346-sample.aedat4")
+    script, usb = os.path.join(workdir, "keys.txt"), os.path.join(workdir, "ep0.txt")
+    with open(script, "w") as f:
+        f.write(PS_SCRIPT)
+    with open(usb, "w") as f:
+        f.write(USB_SCRIPT)
+    yield ("run", ["run", "--quiet", "-i", sample, "--firmware", "host", "--script", script, "--usb-control", usb],
+           {"--report": "json", "--rows": "bytes", "--host-output": "bytes"})
     for g in ("davis346_sample", "synthetic_square"):
         i = os.path.join(golden, g + ".events.csv.gz")
         yield ("golden", ["golden", "--json", "--input", i], {"--out": "bytes", "stdout": "json"})
@@ -119,7 +135,7 @@ def main():
     base, new, shared = sys.argv[1:4]
     n = 0
     with tempfile.TemporaryDirectory() as d:
-        for name, args, outputs in scenarios(shared):
+        for name, args, outputs in scenarios(shared, d):
             a = run(base, args, outputs, d, "base")
             b = run(new, args, outputs, d, "new")
             for opt in outputs:
