@@ -4,7 +4,11 @@ target_include_directories(edflow_common INTERFACE ${CMAKE_SOURCE_DIR})
 add_library(edflow_output STATIC output_file.cpp output_guard.cpp output_path.cpp)
 target_include_directories(edflow_output PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(edflow_output PRIVATE edflow_warnings)
-target_link_libraries(edflow_common INTERFACE edflow_output)
+# The findings registry (finding_registry.h): every finding code, once.
+add_library(edflow_findings STATIC finding_registry.cpp)
+target_include_directories(edflow_findings PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(edflow_findings PRIVATE edflow_warnings)
+target_link_libraries(edflow_common INTERFACE edflow_output edflow_findings)
 
 # The parameter registry (param_tree.h): every command's one parser and
 # TOML reader/writer of the parameter tree. No SystemC.

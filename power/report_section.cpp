@@ -1,5 +1,7 @@
 #include "power/report_section.h"
 
+#include "common/finding_registry.h"
+
 #include <stdexcept>
 #include <tuple>
 
@@ -51,7 +53,7 @@ static nlohmann::json utilisation(const ResourceTable& resources, const TechProf
     if (available <= 0) continue;
     u[key] = {{"used", n}, {"available", available}, {"share", n / available}};
     if (n > available)
-      findings.push_back({{"code", "power.exceeds_device"},
+      findings.push_back({{"code", edflow::finding_info("power.exceeds_device").code},
                           {"place", "top"},
                           {"message", fmt::format("the modelled IPs need {:.0f} {} but the {} has {:.0f} "
                                                   "({:.0f} %): the design does not fit",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/finding.h"
+#include "common/finding_registry.h"
 
 namespace edflow::ref {
 
@@ -33,12 +34,8 @@ enum class Quirk : uint8_t {
   kCount
 };
 
-struct QuirkInfo {
-  const char* code;
-  const char* place;
-  const char* message;
-};
-const QuirkInfo& quirk_info(Quirk q);
+// The quirk's entry in the findings registry (code, place, message).
+const FindingInfo& quirk_info(Quirk q);
 
 class FindingLog {
  public:

@@ -1,5 +1,7 @@
 #include "models/bus/usb_bulk_link.h"
 
+#include "common/finding_registry.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -35,7 +37,7 @@ void UsbBulkLink::end_packet(size_t words) {
   if (n > static_cast<size_t>(kUsb2HighSpeedBulkMaxPacket)) {
     ++oversize_;
     if (findings_)
-      findings_({"usb.packet_exceeds_usb2_bulk_max", name(),
+      findings_({finding_info("usb.packet_exceeds_usb2_bulk_max").code, name(),
                  fmt::format("bulk IN packet of {} bytes: USB 2.0 high speed allows at most {} "
                              "bytes per bulk packet (as built the limit is {})",
                              n, kUsb2HighSpeedBulkMaxPacket, timing_.max_packet_bytes),

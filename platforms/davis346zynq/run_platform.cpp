@@ -1,5 +1,7 @@
 #include "platforms/davis346zynq/run_platform.h"
 
+#include "common/finding_registry.h"
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -51,7 +53,7 @@ static std::optional<Finding> sensor_mismatch(const io::StreamInfo& info, const 
   if (!cfg.edflow_enabled || info.width == 0 || info.height == 0) return std::nullopt;
   if (info.width <= a.sensor_width && info.height <= a.sensor_height) return std::nullopt;
   Finding f;
-  f.code = "platform.sensor_larger_than_ip";
+  f.code = finding_info("platform.sensor_larger_than_ip").code;
   f.place = "top.edflow";
   f.message = "the input is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
               " but the EDFLOW IPs are built for " + std::to_string(a.sensor_width.get()) + "x" +

@@ -1,0 +1,2 @@
+edflow_add_test(common_finding_registry_test SOURCES finding_registry_test.cpp LIBS edflow_reference)
+target_compile_definitions(common_finding_registry_test PRIVATE EDFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,76 @@
+// One findings registry (common/finding_registry.cpp): docs/findings.md is
+// what it generates, every code a producer names is declared there (a scan
+// of the sources: producers name their code through finding_info, or the
+// reference's Quirk table), no producer writes a code of its own, and every
+// declared code has a producer. EDFLOW_UPDATE_GENERATED=1 rewrites the doc.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "common/finding_registry.h"
+#include "reference/finding_log.h"
+
+using namespace edflow;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The tool's sources (not its tests: they may build findings of their own).
+std::vector<fs::path> sources() {
+  std::vector<fs::path> v;
+  for (const char* dir : {"common", "io", "reference", "sim", "models", "power", "platforms", "apps",
+                          "metrics", "synth", "firmware"})
+    for (auto& e : fs::recursive_directory_iterator(fs::path(EDFLOW_SOURCE_DIR) / dir))
+      if (e.path().extension() == ".cpp" || e.path().extension() == ".h") v.push_back(e.path());
+  return v;
+}
+
+}  // namespace
+
+TEST(FindingRegistry, DocIsGenerated) {
+  const std::string path = std::string(EDFLOW_SOURCE_DIR) + "/docs/findings.md";
+  if (std::getenv("EDFLOW_UPDATE_GENERATED")) std::ofstream(path) << findings_markdown();
+  EXPECT_EQ(slurp(path), findings_markdown()) << "docs/findings.md differs from the registry; regenerate "
+                                                 "with EDFLOW_UPDATE_GENERATED=1";
+}
+
+TEST(FindingRegistry, CodesAreUniqueAndEveryQuirkIsDeclared) {
+  std::set<std::string> codes;
+  for (const FindingInfo& f : finding_registry()) EXPECT_TRUE(codes.insert(f.code).second) << f.code;
+  for (size_t q = 0; q < static_cast<size_t>(ref::Quirk::kCount); ++q)
+    EXPECT_NO_THROW(ref::quirk_info(static_cast<ref::Quirk>(q))) << "quirk " << q;
+  EXPECT_THROW(finding_info("no.such_finding"), std::logic_error);
+}
+
+TEST(FindingRegistry, EveryProducedCodeIsDeclaredAndEveryDeclaredCodeProduced) {
+  const std::regex named(R"(finding_info\("([a-z0-9_.]+)"\))");
+  // A code written straight into a finding, not through the registry.
+  const std::regex own(R"((\.code\s*=\s*"|\{"code",\s*"|findings_?\(\{"))");
+  std::set<std::string> produced;
+  const std::string quirks = slurp(fs::path(EDFLOW_SOURCE_DIR) / "reference/finding_log.cpp");
+  for (size_t q = 0; q < static_cast<size_t>(ref::Quirk::kCount); ++q)
+    produced.insert(ref::quirk_info(static_cast<ref::Quirk>(q)).code);
+  for (const fs::path& p : sources()) {
+    if (p.filename() == "finding_registry.cpp") continue;
+    const std::string text = slurp(p);
+    for (std::sregex_iterator m(text.begin(), text.end(), named), end; m != end; ++m) {
+      EXPECT_NO_THROW(finding_info((*m)[1].str())) << p;
+      produced.insert((*m)[1].str());
+    }
+    EXPECT_FALSE(std::regex_search(text, own)) << p << " writes a finding code of its own";
+  }
+  for (const FindingInfo& f : finding_registry())
+    EXPECT_TRUE(produced.count(f.code)) << f.code << " is declared but no producer emits it";
+}
