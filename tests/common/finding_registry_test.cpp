@@ -55,9 +55,9 @@ TEST(FindingRegistry, CodesAreUniqueAndEveryQuirkIsDeclared) {
 }
 
 TEST(FindingRegistry, EveryProducedCodeIsDeclaredAndEveryDeclaredCodeProduced) {
-  const std::regex named(R"(finding_info\("([a-z0-9_.]+)"\))");
+  const std::regex named(R"re(finding_info\("([a-z0-9_.]+)"\))re");
   // A code written straight into a finding, not through the registry.
-  const std::regex own(R"((\.code\s*=\s*"|\{"code",\s*"|findings_?\(\{"))");
+  const std::regex own(R"re((\.code\s*=\s*"|\{"code",\s*"|findings_?\(\{"))re");
   std::set<std::string> produced;
   const std::string quirks = slurp(fs::path(EDFLOW_SOURCE_DIR) / "reference/finding_log.cpp");
   for (size_t q = 0; q < static_cast<size_t>(ref::Quirk::kCount); ++q)
