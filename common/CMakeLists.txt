@@ -4,7 +4,11 @@ target_include_directories(edflow_common INTERFACE ${CMAKE_SOURCE_DIR})
 add_library(edflow_output STATIC output_file.cpp output_guard.cpp output_path.cpp)
 target_include_directories(edflow_output PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(edflow_output PRIVATE edflow_warnings)
-target_link_libraries(edflow_common INTERFACE edflow_output)
+# The findings registry (finding_registry.h): every finding code, once.
+add_library(edflow_findings STATIC finding_registry.cpp)
+target_include_directories(edflow_findings PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(edflow_findings PRIVATE edflow_warnings)
+target_link_libraries(edflow_common INTERFACE edflow_output edflow_findings)
 
 # The one strict TOML reader (strict_toml.h) of every file the tool reads.
 find_package(tomlplusplus REQUIRED)
