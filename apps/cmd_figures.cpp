@@ -81,12 +81,12 @@ std::vector<Row> measure(const std::string& stream) {
   double worst_b = 0, worst_t = 0;
   std::string worst_name;
   for (auto& [name, pe] : db["pes"].items())
-    if (name.rfind("top.edflow.abmof_s", 0) == 0 && matched_cycles(db, name) > worst_b) {
+    if (name.rfind("top.edflow.abmof.s", 0) == 0 && matched_cycles(db, name) > worst_b) {
       worst_b = matched_cycles(db, name);
       worst_name = name;
     }
   for (auto& [name, pe] : dt["pes"].items())
-    if (name.rfind("top.edflow.abmof_s", 0) == 0) worst_t = std::max(worst_t, matched_cycles(dt, name));
+    if (name.rfind("top.edflow.abmof.s", 0) == 0) worst_t = std::max(worst_t, matched_cycles(dt, name));
   rows.push_back({"ABMOF cycles per flow event (slowest PE)", "about 100 (1 us)", worst_b, worst_t, "cycles",
                   "as built: " + worst_name.substr(worst_name.rfind('.') + 1)});
   rows.push_back({"dense ABMOF time per flow event (whole run)", "1 us", us_per_event(db), us_per_event(dt),

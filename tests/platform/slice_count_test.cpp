@@ -73,7 +73,7 @@ TEST(SliceCount, ThreeSlicesWaitForTheClearAtEveryRotation) {
   // cycles at the fine scale as built (§6.4.1: "about 4086", 41 us), a
   // quarter per coarser scale (subsampled by 2 each way).
   for (int s = 0; s < 3; ++s) {
-    const std::string pe = "top.edflow.abmof_s" + std::to_string(s) + "_rw_slices";
+    const std::string pe = "top.edflow.abmof.s" + std::to_string(s) + ".rw_slices";
     EXPECT_EQ(stat(four.report, pe, "rotation_stall_cycles"), 0u) << pe;
     EXPECT_EQ(stat(three.report, pe, "rotation_stall_cycles"), rotations * (4096u >> (2 * s))) << pe;
   }

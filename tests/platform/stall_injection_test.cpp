@@ -20,7 +20,7 @@ namespace {
 
 const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
-const std::string kColSads = "'stall.pes=top.edflow.abmof_s?_col_sad'";
+const std::string kColSads = "'stall.pes=top.edflow.abmof.s?.col_sad'";
 
 fs::path tmp(const std::string& name) {
   return fs::temp_directory_path() / ("edflow_stall_" + std::to_string(::getpid()) + "_" + name);
@@ -80,7 +80,7 @@ TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
   EXPECT_GT(ls["p99"].get<double>(), lb["p99"].get<double>() + 1) << "stalls of 1 us must show in the latency";
   EXPECT_GT(ls["max"].get<double>(), lb["max"].get<double>());
   for (int sc = 0; sc < 3; ++sc) {
-    const std::string pe = "top.edflow.abmof_s" + std::to_string(sc) + "_col_sad";
+    const std::string pe = "top.edflow.abmof.s" + std::to_string(sc) + ".col_sad";
     const uint64_t items = s.report["pes"][pe]["items_in"].get<uint64_t>();
     const uint64_t stalled = stat(s.report, pe, "injected_stalls");
     EXPECT_GT(stalled, items * 4 / 10) << pe;  // about half of them
@@ -89,7 +89,7 @@ TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
     EXPECT_EQ(stat(b.report, pe, "injected_stalls"), 0u) << pe;
   }
   EXPECT_EQ(stat(s.report, "top.edflow.abmof.s0.row_summer", "injected_stalls"), 0u) << "only the matched PEs";
-  EXPECT_EQ(s.report["config"]["stall.pes"]["value"], "top.edflow.abmof_s?_col_sad");
+  EXPECT_EQ(s.report["config"]["stall.pes"]["value"], "top.edflow.abmof.s?.col_sad");
 }
 
 TEST(StallInjection, SeededAndPatterned) {
