@@ -20,18 +20,80 @@ std::string ParamTree::real_text(double v) {
   return s;
 }
 
-void ParamTree::set(const std::string& name, const std::string& value, const std::string& origin) {
-  auto it = entries_.find(name);
-  if (it == entries_.end())
-    throw std::invalid_argument("unknown parameter '" + name + "'" +
-                                (origin.empty() ? "" : " (" + origin + ")") +
-                                "; `edflow-vp params` lists them");
+std::string ParamTree::split_element(const std::string& name, size_t& index) {
+  index = std::string::npos;
+  const auto open = name.find('[');
+  if (open == std::string::npos) return name;
+  const std::string digits = name.substr(open + 1, name.size() - open - 2);
+  if (name.back() != ']' || digits.empty() || digits.size() > 4 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    throw std::invalid_argument("parameter '" + name + "': an element is written name[i], i a number from 0");
+  index = std::stoul(digits);
+  return name.substr(0, open);
+}
+
+bool ParamTree::names_parameter(const nlohmann::json& params, const std::string& name) {
+  size_t i = 0;
+  std::string base;
   try {
-    it->second.set(value);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(origin.empty() ? e.what() : origin + ": " + e.what());
+    base = split_element(name, i);
+  } catch (const std::invalid_argument&) {
+    return false;
   }
-  it->second.origin = origin;
+  if (!params.contains(base)) return false;
+  if (i == std::string::npos) return true;
+  const auto& v = params[base]["value"];
+  return v.is_array() && i < v.size();
+}
+
+std::vector<std::string> ParamTree::split_array_text(const char* name, const std::string& text, size_t n) {
+  std::vector<std::string> items;
+  for (size_t start = 0;;) {
+    const auto comma = text.find(',', start);
+    items.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (!text.empty() && text[0] == '[')
+    throw std::invalid_argument(std::string("parameter ") + name + ": '" + text +
+                                "': on the command line an array is written without brackets, e.g. " +
+                                name + "=3,1,1 (in TOML " + name + " = [3, 1, 1])");
+  if (items.size() != n)
+    throw std::invalid_argument(std::string("parameter ") + name + ": '" + text + "' has " +
+                                std::to_string(items.size()) + " values; it holds " + std::to_string(n) +
+                                " (one per instance, comma-separated), or set one element as " + name +
+                                "[i]=v");
+  return items;
+}
+
+ParamTree::Entry& ParamTree::find(const std::string& name, const std::string& origin) {
+  const std::string at = origin.empty() ? "" : " (" + origin + ")";
+  auto it = entries_.find(name);
+  if (it != entries_.end()) return it->second;
+  auto former = former_.find(name);
+  if (former != former_.end())
+    throw std::invalid_argument("parameter '" + name + "'" + at + " is now " + former->second +
+                                ": per-scale values are one array parameter (`edflow-vp params` lists them)");
+  throw std::invalid_argument("unknown parameter '" + name + "'" + at + "; `edflow-vp params` lists them");
+}
+
+void ParamTree::set(const std::string& name, const std::string& value, const std::string& origin) {
+  size_t index = 0;
+  const std::string base = split_element(name, index);
+  Entry& e = find(base, origin);
+  if (index != std::string::npos && e.length == 0)
+    throw std::invalid_argument("parameter " + base + (origin.empty() ? "" : " (" + origin + ")") +
+                                " has one value, not elements: set it as " + base + "=v");
+  if (index != std::string::npos && index >= e.length)
+    throw std::invalid_argument("parameter " + name + (origin.empty() ? "" : " (" + origin + ")") +
+                                ": the index is outside [0, " + std::to_string(e.length - 1) + "]");
+  try {
+    if (index == std::string::npos) e.set(value);
+    else e.set_element(index, value);
+  } catch (const std::invalid_argument& ex) {
+    throw std::invalid_argument(origin.empty() ? ex.what() : origin + ": " + ex.what());
+  }
+  e.origin = origin;
 }
 
 void ParamTree::set_assignment(const std::string& a, const std::string& origin) {
@@ -52,7 +114,18 @@ static std::string node_text(const toml::node& n) {
     return buf;
   }
   if (auto v = n.as_string()) return v->get();
-  throw std::invalid_argument("unsupported value type (expected a number, boolean or string)");
+  // An array parameter: the same text as after --set, "3,1,1".
+  if (auto a = n.as_array()) {
+    std::string s;
+    bool first = true;
+    for (const auto& x : *a) {
+      if (x.is_array() || x.is_table()) throw std::invalid_argument("an array of arrays or tables");
+      s += (first ? "" : ",") + node_text(x);
+      first = false;
+    }
+    return s;
+  }
+  throw std::invalid_argument("unsupported value type (expected a number, boolean, string or array)");
 }
 
 void ParamTree::load_toml(const std::string& path, const std::string& label) {
@@ -103,14 +176,27 @@ static std::string toml_quoted(const std::string& s) {
   return out + "\"";
 }
 
+static std::string toml_value(const ParamTree::Entry& e) {
+  if (e.length == 0) return e.type == "enum" ? toml_quoted(e.text()) : e.text();
+  std::string out = "[";
+  size_t start = 0;
+  const std::string t = e.text();
+  for (size_t i = 0; i < e.length; ++i) {
+    const auto comma = t.find(',', start);
+    const std::string item = t.substr(start, comma - start);
+    out += (i ? ", " : "") + (e.type == "enum" ? toml_quoted(item) : item);
+    start = comma + 1;
+  }
+  return out + "]";
+}
+
 std::string ParamTree::to_toml() const {
   std::string out = "# edflow-vp parameters (`edflow-vp params --toml`); every key reads back with -c\n";
   for (auto& [name, e] : entries_) {
     const std::string unit = unit_name(e.unit);
     out += "\n# " + e.description + (unit.empty() ? "" : " [" + unit + "]") + "; range " +
-           e.range[0].dump() + " .. " + e.range[1].dump() + "; hardware: " + hw_name(e.hardware) + "\n";
-    const std::string v = e.text();
-    out += name + " = " + (e.type == "enum" ? toml_quoted(v) : v) + "\n";
+           (e.length ? "of each of " + std::to_string(e.length) + " " : "") + e.range[0].dump() + " .. " + e.range[1].dump() + "; hardware: " + hw_name(e.hardware) + "\n";
+    out += name + " = " + toml_value(e) + "\n";
   }
   return out;
 }

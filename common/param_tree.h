@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/param_array.h"
 #include "common/param_text.h"
 
 namespace edflow {
@@ -21,13 +22,15 @@ namespace edflow {
 class ParamTree {
  public:
   struct Entry {
-    std::string type;  // "int", "int64", "real", "bool" or "enum"
+    std::string type;  // "int", "int64", "real", "bool" or "enum" (of each element of an array)
+    size_t length = 0;  // elements of a ParamArray, 0 for a scalar
     std::string description;
     Unit unit = Unit::none;
     Hw hardware = Hw::no;
     std::vector<std::string> choices;  // enum names; for bool "true", "false"
     std::string origin = "default";    // default, --set, --sensor, FILE:LINE, variant NAME (FILE:LINE)
-    std::function<void(const std::string&)> set;
+    std::function<void(const std::string&)> set;  // an array's whole text "3,1,1"
+    std::function<void(size_t, const std::string&)> set_element;  // arrays only
     std::function<nlohmann::json()> value;
     std::function<std::string()> text;  // the value as the parser reads it back
     nlohmann::json default_value;
@@ -59,6 +62,48 @@ class ParamTree {
     if (!entries_.emplace(p.name(), std::move(e)).second)
       throw std::logic_error(std::string("parameter ") + p.name() + " is declared twice");
   }
+
+  // One value per element, the --set text "3,1,1" (exactly size() of them),
+  // or one element as `name[i]=v`. The elements' former names are refused
+  // naming the element that replaced them.
+  template <class T, size_t N>
+  void add(ParamArray<T, N>& p) {
+    Entry e;
+    e.type = type_name<T>();
+    e.length = N;
+    e.description = p.description();
+    e.unit = p.unit();
+    e.hardware = p.hardware();
+    e.set_element = [&p](size_t i, const std::string& t) {
+      p.set(i, parse_param_text<T>(p.element(i).c_str(), t, p.lo(), p.hi()));
+    };
+    e.set = [&p](const std::string& t) {
+      const auto items = split_array_text(p.name(), t, N);
+      typename ParamArray<T, N>::Values v{};
+      for (size_t i = 0; i < N; ++i)
+        v[i] = parse_param_text<T>(p.element(i).c_str(), items[i], p.lo(), p.hi());
+      p = v;
+    };
+    e.value = [&p] { return array_json(p.get()); };
+    e.text = [&p] {
+      std::string s;
+      for (size_t i = 0; i < N; ++i) s += (i ? "," : "") + to_text(p[i]);
+      return s;
+    };
+    e.default_value = array_json(p.default_value());
+    e.range = {to_json_value(p.lo()), to_json_value(p.hi())};
+    for (size_t i = 0; i < N; ++i)
+      if (p.former(i)) former_[p.former(i)] = p.element(i);
+    if (!entries_.emplace(p.name(), std::move(e)).second)
+      throw std::logic_error(std::string("parameter ") + p.name() + " is declared twice");
+  }
+
+  // "abmof.npc[1]" -> "abmof.npc" and 1; any other name as it is and npos.
+  // Throws std::invalid_argument for a malformed index ("abmof.npc[x]").
+  static std::string split_element(const std::string& name, size_t& index);
+  // The `values` of a sweep's `params --json` name a parameter or an
+  // element of one (within its length).
+  static bool names_parameter(const nlohmann::json& params, const std::string& name);
 
   bool has(const std::string& name) const { return entries_.count(name) != 0; }
   const std::map<std::string, Entry>& entries() const { return entries_; }
@@ -96,8 +141,18 @@ class ParamTree {
     else return real_text(static_cast<double>(v));
   }
   static std::string real_text(double v);
+  template <class T, size_t N>
+  static nlohmann::json array_json(const std::array<T, N>& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const T& x : v) a.push_back(to_json_value(x));
+    return a;
+  }
+  // "3,1,1" -> its n items; throws naming the parameter for another count.
+  static std::vector<std::string> split_array_text(const char* name, const std::string& text, size_t n);
+  Entry& find(const std::string& name, const std::string& origin);
 
   std::map<std::string, Entry> entries_;
+  std::map<std::string, std::string> former_;  // a former scalar name -> "array[i]"
 };
 
 }  // namespace edflow

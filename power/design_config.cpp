@@ -20,8 +20,6 @@ DesignConfig design_from(const davis::PlatformConfig& cfg) {
   d.memory.pixels_per_word = ip.memory.pixels_per_word;
   d.memory.sfast_copy = ip.memory.sfast_copy;
   d.memory.ports = ip.memory.ports;
-  d.npc_medium = ip.abmof_timing.npc_medium;
-  d.npc_coarse = ip.abmof_timing.npc_coarse;
   d.search_radius = ip.abmof_timing.radius;
   d.sfast_npc = ip.sfast_timing.npc;
   // The rings StreakRanker/StreakDetector check: outer 12 as built, the
@@ -38,6 +36,15 @@ DesignConfig design_from(const davis::PlatformConfig& cfg) {
   return d;
 }
 
+// The --set text of a report value: an array as "3,1,1".
+static std::string value_text(const nlohmann::json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (!v.is_array()) return v.dump();
+  std::string s;
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? "," : "") + value_text(v[i]);
+  return s;
+}
+
 davis::PlatformConfig platform_from_effective(const nlohmann::json& effective) {
   davis::PlatformConfig cfg;
   ParamTree tree;
@@ -45,7 +52,7 @@ davis::PlatformConfig platform_from_effective(const nlohmann::json& effective) {
   for (auto& [name, entry] : effective.items()) {
     if (!entry.is_object() || !entry.contains("value")) continue;  // e.g. "variant"
     const auto& v = entry["value"];
-    tree.set(name, v.is_string() ? v.get<std::string>() : v.dump(), "run configuration");
+    tree.set(name, value_text(v), "run configuration");
   }
   return cfg;
 }

@@ -9,6 +9,7 @@
 #include "power/resources.h"
 #include "power/stream_fifos.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,11 +21,10 @@ using memory::map_to_bram18k;
 using memory::PortMode;
 
 int DesignConfig::block(int scale) const {
-  return scale == 0 ? match.block_fine.get() : scale == 1 ? match.block_medium.get()
-                                                          : match.block_coarse.get();
+  return match.block[static_cast<size_t>(std::min(scale, 2))];
 }
 int DesignConfig::npc(int scale) const {
-  return scale == 0 ? match.npc_fine.get() : scale == 1 ? npc_medium : npc_coarse;
+  return match.npc[static_cast<size_t>(std::min(scale, 2))];
 }
 
 Resources& Resources::operator+=(const Resources& o) {

@@ -20,9 +20,8 @@ namespace edflow::power {
 // parameter tree by design_from() (design_config.h), so `resources --set X`
 // and `run --power --set X` price the same hardware.
 struct DesignConfig {
-  ref::BlockMatchConfig match;  // match.block_*, match.npc_fine, match.valid_count_9bit
+  ref::BlockMatchConfig match;  // match.block, match.npc, match.valid_count_9bit
   memory::SliceMemoryConfig memory;  // slice RAMs: sensors, abmof.scales, memory.*
-  int npc_medium = 1, npc_coarse = 1;  // abmof.timing.npc_medium / npc_coarse
   int search_radius = 3;               // abmof.timing.radius
   int sfast_npc = 4;                   // sfast.timing.npc
   int sfast_ring = 12;                 // sfast.rings: 12 (outer only) or 20 (inner + outer)

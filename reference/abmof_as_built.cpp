@@ -3,14 +3,15 @@
 namespace edflow::ref {
 
 namespace {
-RowSummerConfig summer_config(const BlockMatchConfig& m, int scale, int block) {
+RowSummerConfig summer_config(const BlockMatchConfig& m, int scale) {
+  const int block = m.block[scale];
   RowSummerConfig c;
   c.block = block;
   // int(0.01f * b^2) as built: 6, 1, 0 at scales 0, 1, 2.
   c.min_valid = static_cast<int>(m.min_valid_fraction * block * block + 1e-9);
   // Scales 0 and 1 share the inner-loop quirk; scale 2 is coded differently.
   c.zero_count_in_inner_loop = m.zero_count_in_inner_loop && scale < 2;
-  c.npc = scale == 0 ? m.npc_fine.get() : 1;
+  c.npc = m.npc[scale];
   c.valid_count_9bit = m.valid_count_9bit;
   return c;
 }
@@ -43,10 +44,9 @@ AbmofConfig AbmofConfig::thesis() {
 AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
     : dense_(cfg.match.dense),
       clear_(cfg.clear),
-      block_{cfg.match.block_fine, cfg.match.block_medium, cfg.match.block_coarse},
-      matchers_{ScaleMatcher(summer_config(cfg.match, 0, cfg.match.block_fine)),
-                ScaleMatcher(summer_config(cfg.match, 1, cfg.match.block_medium)),
-                ScaleMatcher(summer_config(cfg.match, 2, cfg.match.block_coarse))},
+      block_{cfg.match.block.get()},
+      matchers_{ScaleMatcher(summer_config(cfg.match, 0)), ScaleMatcher(summer_config(cfg.match, 1)),
+                ScaleMatcher(summer_config(cfg.match, 2))},
       internal_area_threshold_(cfg.rotation.area_threshold),
       rotator_(cfg.rotation, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height)),
       slices_(cfg.polarity, SliceGeometry::for_sensor(cfg.sensor_width, cfg.sensor_height),
@@ -54,7 +54,7 @@ AbmofAsBuilt::AbmofAsBuilt(const AbmofConfig& cfg, FindingLog* log)
       feedback_(cfg.feedback),
       log_(log) {
   for (int s = 0; s < 3; ++s) {
-    require(block_[s] % 2 == 1, "match.block_*", "block sides must be odd");
+    require(block_[s] % 2 == 1, "match.block", "block sides must be odd");
     check_.block[s] = block_[s];
     // ap_uint<4>(15) * 2 * area * maxAllowedSadDistance(0.5), as built.
     check_.sad_limit[s] =

@@ -12,6 +12,7 @@
 #include <cstdint>
 
 #include "common/event.h"
+#include "common/param_array.h"
 #include "reference/density_check.h"
 #include "reference/feedback_control.h"
 #include "reference/multiscale_slices.h"
@@ -22,9 +23,16 @@
 namespace edflow::ref {
 
 struct BlockMatchConfig {
-  Param<int> block_fine{25, "match.block_fine", "b_f: block side at scale 0 (odd)", 3, 31, Unit::pixels, Hw::estimated};
-  Param<int> block_medium{13, "match.block_medium", "b_m: block side at scale 1 (odd)", 3, 31, Unit::pixels, Hw::estimated};
-  Param<int> block_coarse{7, "match.block_coarse", "b_c: block side at scale 2 (odd)", 3, 31, Unit::pixels, Hw::estimated};
+  ParamArray<int, MultiscaleSlices::kScales> block{
+      {25, 13, 7}, "match.block", "b per scale, fine (0) to coarse (2): block side (odd)", 3, 31,
+      Unit::pixels, Hw::estimated, {"match.block_fine", "match.block_medium", "match.block_coarse"}};
+  // NPC: the columns reOrderStream hands ColSad per step at each scale, so
+  // both the HLS unroll (ColSad/RowSummer cycles and SAD units) and the
+  // column groups of the inner-loop quirk (RowSummerConfig::npc).
+  ParamArray<int, MultiscaleSlices::kScales> npc{
+      {3, 1, 1}, "match.npc", "NPC per scale, fine (0) to coarse (2): ColSad columns per step", 1, 31,
+      Unit::none, Hw::estimated, {"match.npc_fine", "abmof.timing.npc_medium", "abmof.timing.npc_coarse"}};
+
   Param<double> min_valid_fraction{
       0.01, "match.min_valid_fraction",
       "B_sparsity,max / SAD_overlap,min: a block with fewer than floor(f b^2) non-zero RB, TB "
@@ -40,14 +48,13 @@ struct BlockMatchConfig {
                                        false, true};
   Param<bool> valid_count_9bit{true, "match.valid_count_9bit",
                                "TB/overlap pixel counts are 9 bits wide (as built)", false, true, Unit::none, Hw::estimated};
-  Param<int> npc_fine{3, "match.npc_fine", "ColSad columns per step at scale 0 (NPC)", 1, 31, Unit::none, Hw::estimated};
   Param<bool> dense{false, "match.dense", "match at every event, not only at corners", false,
                     true};
 
   template <class F>
   void visit(F&& f) const {
-    f(block_fine), f(block_medium), f(block_coarse), f(min_valid_fraction), f(sad_limit_fraction),
-        f(zero_count_in_inner_loop), f(valid_count_9bit), f(npc_fine), f(dense);
+    f(block), f(npc), f(min_valid_fraction), f(sad_limit_fraction), f(zero_count_in_inner_loop),
+        f(valid_count_9bit), f(dense);
   }
   static BlockMatchConfig thesis();
 };
@@ -81,7 +88,6 @@ struct AbmofConfig {
                     "ABMOF scales, coarse (n-1) to fine (0): 3 as built; 1 and 2 are what-ifs of "
                     "the thesis's multi-scale design (§3.2.4, §6.4.3)",
                     1, MultiscaleSlices::kScales, Unit::none, Hw::estimated};
-
   template <class F>
   void visit(F&& f) const {
     rotation.visit(f);

@@ -26,7 +26,7 @@ struct Axis {
 const std::vector<std::string> kInputAxes = {"input.from_us", "input.to_us", "input.time_scale", "input.rate_cap_eps"};
 
 void check_name(const TomlFile& f, const toml::node& at, const std::string& name, const json& params) {
-  if (params.contains(name) || std::find(kInputAxes.begin(), kInputAxes.end(), name) != kInputAxes.end()) return;
+  if (edflow::ParamTree::names_parameter(params, name) || std::find(kInputAxes.begin(), kInputAxes.end(), name) != kInputAxes.end()) return;
   f.fail(at, "no parameter '" + name + "' (edflow-vp params lists them; input axes: input.from_us, input.to_us, "
              "input.time_scale, input.rate_cap_eps)");
 }
@@ -73,6 +73,8 @@ std::vector<Point> samples(const TomlFile& f, const toml::table& t, const json& 
     f.only(a, {"name", "min", "max", "integer"}, "[[sample.axis]]");
     const std::string name = f.text(a, "name").value_or("");
     check_name(f, a, name, params);
+    if (params.contains(name) && params[name]["value"].is_array())
+      f.fail(a, "sample axis '" + name + "' is an array: a sampled axis varies one element, " + name + "[i]");
     const auto lo = f.number(a, "min"), hi = f.number(a, "max");
     if (!lo || !hi || *hi < *lo) f.fail(a, "sample axis '" + name + "': give min <= max");
     const bool integer = f.flag(a, "integer").value_or(false);

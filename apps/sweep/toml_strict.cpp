@@ -80,6 +80,16 @@ std::string value_text(const toml::node& n) {
   if (n.is_integer()) return std::to_string(n.as_integer()->get());
   if (n.is_floating_point()) return fmt::format("{}", n.as_floating_point()->get());
   if (n.is_boolean()) return n.as_boolean()->get() ? "true" : "false";
+  // An array parameter's value, as --set writes it: [3, 1, 1] -> "3,1,1".
+  if (const toml::array* a = n.as_array(); a && !a->empty()) {
+    std::string s;
+    for (size_t i = 0; i < a->size(); ++i) {
+      const toml::node& x = *a->get(i);
+      if (x.is_array()) throw std::invalid_argument(fmt::format("line {}: an array of arrays is not a value", x.source().begin.line));
+      s += (i ? "," : "") + value_text(x);
+    }
+    return s;
+  }
   throw std::invalid_argument(fmt::format("line {}: a value must be a string, number or boolean, not a {}",
                                           n.source().begin.line, n.is_table() ? "table" : "array"));
 }

@@ -6,7 +6,7 @@
 // latency, and with --power the BRAM18K, DSP48 and watts, each beside its
 // difference from the first configuration (the baseline).
 //   edflow-vp sweep --vary edflow.fifo.abmof_input=70,35
-//       --vary match.npc_fine=3,2 --power --input REC
+//       --vary match.npc[0]=3,2 --power --input REC
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -47,16 +47,19 @@ struct Axis {
   std::vector<std::string> values;
 };
 
+// NAME=V1,V2,... ; a whole array parameter takes whole arrays separated by
+// ';' (NAME=3,1,1;2,1,1), one element of it the plain list (NAME[1]=1,2).
 Axis parse_axis(const std::string& text, const json& params) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw std::invalid_argument("--vary '" + text + "': expected NAME=V1,V2,...");
   Axis a{text.substr(0, eq), {}};
-  if (!params.contains(a.name))
+  if (!edflow::ParamTree::names_parameter(params, a.name))
     throw std::invalid_argument("--vary '" + text + "': no parameter '" + a.name +
                                 "' (edflow-vp params lists them)");
+  const bool array = params.contains(a.name) && params[a.name]["value"].is_array();
   std::stringstream ss(text.substr(eq + 1));
-  for (std::string v; std::getline(ss, v, ',');) {
+  for (std::string v; std::getline(ss, v, array ? ';' : ',');) {
     if (v.empty()) throw std::invalid_argument("--vary '" + text + "': an empty value");
     a.values.push_back(v);
   }

@@ -30,7 +30,7 @@ class ColSad : public Stage<PatchToken, EdflowToken> {
     p.t->match[s] = ctx_.abmof.matcher(scale_).match(*p.patch, &ctx_.log, &work);
     sad_ops_ += work.sad_ops;
     sad_ops_computed_ += work.sad_ops_computed;
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.colsad_overhead(scale_));
+    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.colsad_overhead[scale_]);
     return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
   }
   EdflowContext& ctx_;

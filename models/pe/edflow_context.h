@@ -33,12 +33,10 @@ struct EdflowContext {
   // Quirks found by the next call belong to this event.
   void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }
   int block(int scale) const {
-    return scale == 0 ? abmof_config.match.block_fine
-           : scale == 1 ? abmof_config.match.block_medium : abmof_config.match.block_coarse;
+    return abmof_config.match.block[scale];
   }
   int npc(int scale) const {
-    return scale == 0 ? abmof_config.match.npc_fine
-           : scale == 1 ? abmof_timing.npc_medium : abmof_timing.npc_coarse;
+    return abmof_config.match.npc[scale];
   }
   // (2r+1) ceil(b / NPC): ColSad / RowSummer iterations (§6.4.4).
   uint64_t sad_iterations(int scale) const {

@@ -8,6 +8,7 @@
 #include <array>
 
 #include "common/param.h"
+#include "common/param_array.h"
 #include "models/memory/bram18k.h"
 
 namespace edflow::pe {
@@ -32,6 +33,8 @@ struct SfastTiming {
 };
 
 struct AbmofTiming {
+  // One value per ABMOF scale, fine (0) to coarse (2).
+  using PerScale = ParamArray<int, 3>;
   Param<int> radius{3, "abmof.timing.radius",
                     "search radius r at every scale: 3 as built, and the simulated matcher's 7x7 "
                     "search; other radii are what-ifs of the resource estimate",
@@ -39,8 +42,6 @@ struct AbmofTiming {
   Param<bool> sad_in_dsp{true, "abmof.sad_in_dsp",
                          "ColSad's |RB-TB| subtract bound to DSP48 (as built: AddSub_DSP), else LUTs",
                          false, true, Unit::none, Hw::estimated};
-  Param<int> npc_medium{1, "abmof.timing.npc_medium", "ColSad columns per cycle at scale 1", 1, 31, Unit::none, Hw::estimated};
-  Param<int> npc_coarse{1, "abmof.timing.npc_coarse", "ColSad columns per cycle at scale 2", 1, 31, Unit::none, Hw::estimated};
   Param<int> rotator_ii{5, "abmof.timing.rotator_ii", "rotateSliceAllScales cycles per event", 1, 1000, Unit::cycles};
   Param<int> rotator_rotation_ii{38, "abmof.timing.rotator_rotation_ii",
                                  "rotateSliceAllScales cycles on a rotation (area reset loop)", 1,
@@ -52,20 +53,22 @@ struct AbmofTiming {
                               "rwSlices cycles beyond its slice-RAM accesses for an event without "
                               "matching (as built 0: read, then write, of the event's word = 2)",
                               0, 100, Unit::cycles};
-  Param<int> rw_overhead_fine{6, "abmof.timing.rw_overhead_fine", "rwSlices extra cycles, scale 0", 0, 1000, Unit::cycles};
-  Param<int> rw_overhead_medium{6, "abmof.timing.rw_overhead_medium", "rwSlices extra cycles, scale 1", 0, 1000, Unit::cycles};
-  Param<int> rw_overhead_coarse{5, "abmof.timing.rw_overhead_coarse", "rwSlices extra cycles, scale 2", 0, 1000, Unit::cycles};
+  PerScale rw_overhead{{6, 6, 5}, "abmof.timing.rw_overhead", "rwSlices extra cycles per scale", 0, 1000, Unit::cycles,
+                       Hw::no, {"abmof.timing.rw_overhead_fine", "abmof.timing.rw_overhead_medium",
+                                "abmof.timing.rw_overhead_coarse"}};
   // reOrderStream 88/100 = (2r+1) ceil(b/NPC) + o; absent in the thesis.
   Param<bool> reorder{true, "abmof.timing.reorder", "reOrderStream PEs at scales 1 and 0 (as built)", false, true, Unit::none, Hw::unmodelled};
-  Param<int> reorder_overhead_fine{25, "abmof.timing.reorder_overhead_fine", "reOrderStream extra, scale 0", 0, 1000, Unit::cycles};
-  Param<int> reorder_overhead_medium{9, "abmof.timing.reorder_overhead_medium", "reOrderStream extra, scale 1", 0, 1000, Unit::cycles};
+  // Scale 2 has no reOrderStream, so two elements.
+  ParamArray<int, 2> reorder_overhead{{25, 9}, "abmof.timing.reorder_overhead",
+                                      "reOrderStream extra cycles at scales 0 and 1", 0, 1000, Unit::cycles, Hw::no,
+                                      {"abmof.timing.reorder_overhead_fine", "abmof.timing.reorder_overhead_medium"}};
   // colStreamToColSum 68/95/53 and accumulateStream 67/95/51.
-  Param<int> colsad_overhead_fine{5, "abmof.timing.colsad_overhead_fine", "ColSad extra cycles, scale 0", 0, 1000, Unit::cycles};
-  Param<int> colsad_overhead_medium{4, "abmof.timing.colsad_overhead_medium", "ColSad extra cycles, scale 1", 0, 1000, Unit::cycles};
-  Param<int> colsad_overhead_coarse{4, "abmof.timing.colsad_overhead_coarse", "ColSad extra cycles, scale 2", 0, 1000, Unit::cycles};
-  Param<int> rowsum_overhead_fine{4, "abmof.timing.rowsum_overhead_fine", "RowSummer extra cycles, scale 0", 0, 1000, Unit::cycles};
-  Param<int> rowsum_overhead_medium{4, "abmof.timing.rowsum_overhead_medium", "RowSummer extra cycles, scale 1", 0, 1000, Unit::cycles};
-  Param<int> rowsum_overhead_coarse{2, "abmof.timing.rowsum_overhead_coarse", "RowSummer extra cycles, scale 2", 0, 1000, Unit::cycles};
+  PerScale colsad_overhead{{5, 4, 4}, "abmof.timing.colsad_overhead", "ColSad extra cycles per scale", 0, 1000,
+                           Unit::cycles, Hw::no, {"abmof.timing.colsad_overhead_fine", "abmof.timing.colsad_overhead_medium",
+                                                  "abmof.timing.colsad_overhead_coarse"}};
+  PerScale rowsum_overhead{{4, 4, 2}, "abmof.timing.rowsum_overhead", "RowSummer extra cycles per scale", 0, 1000,
+                           Unit::cycles, Hw::no, {"abmof.timing.rowsum_overhead_fine", "abmof.timing.rowsum_overhead_medium",
+                                                  "abmof.timing.rowsum_overhead_coarse"}};
   Param<int> findmin_overhead{8, "abmof.timing.findmin_overhead",
                               "FindStreamMin cycles beyond its 2r+1 columns (HLS: 15 at scale 2)", 0, 1000, Unit::cycles};
   Param<int> feedback_ii{8, "abmof.timing.feedback_ii",
@@ -81,17 +84,10 @@ struct AbmofTiming {
 
   template <class F>
   void visit(F&& f) const {
-    f(radius), f(sad_in_dsp), f(npc_medium), f(npc_coarse), f(rotator_ii), f(rotator_rotation_ii),
-        f(rw_idle_overhead), f(rw_overhead_fine), f(rw_overhead_medium), f(rw_overhead_coarse),
-        f(reorder), f(reorder_overhead_fine), f(reorder_overhead_medium), f(colsad_overhead_fine),
-        f(colsad_overhead_medium), f(colsad_overhead_coarse), f(rowsum_overhead_fine),
-        f(rowsum_overhead_medium), f(rowsum_overhead_coarse), f(findmin_overhead), f(feedback_ii),
-        f(feedback_rotation_ii), f(stream_lead), f(skip_when_half_full);
+    f(radius), f(sad_in_dsp), f(rotator_ii), f(rotator_rotation_ii), f(rw_idle_overhead), f(rw_overhead),
+        f(reorder), f(reorder_overhead), f(colsad_overhead), f(rowsum_overhead), f(findmin_overhead),
+        f(feedback_ii), f(feedback_rotation_ii), f(stream_lead), f(skip_when_half_full);
   }
-  int rw_overhead(int s) const { return s == 0 ? rw_overhead_fine : s == 1 ? rw_overhead_medium : rw_overhead_coarse; }
-  int reorder_overhead(int s) const { return s == 0 ? reorder_overhead_fine.get() : reorder_overhead_medium.get(); }
-  int colsad_overhead(int s) const { return s == 0 ? colsad_overhead_fine : s == 1 ? colsad_overhead_medium : colsad_overhead_coarse; }
-  int rowsum_overhead(int s) const { return s == 0 ? rowsum_overhead_fine : s == 1 ? rowsum_overhead_medium : rowsum_overhead_coarse; }
 };
 
 // How the spare slice is emptied (§6.4.1): as built rwSlices clears a few

@@ -17,7 +17,7 @@ class ReorderStream : public Stage<PatchToken> {
  private:
   Cost process(PatchToken& p, PatchToken&) override {
     if (!p.t->matched) return {1, 1};
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.reorder_overhead(scale_));
+    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.reorder_overhead[scale_]);
     return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
   }
   EdflowContext& ctx_;

@@ -19,7 +19,7 @@ class RowSummer : public Stage<EdflowToken> {
     if (!t.matched) return {1, 1};
     const int r = ctx_.abmof_timing.radius, b = ctx_.block(scale_);
     adds_ += static_cast<uint64_t>((2 * r + 1) * (2 * r + 1) * b);
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.rowsum_overhead(scale_));
+    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.rowsum_overhead[scale_]);
     return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
   }
   EdflowContext& ctx_;

@@ -267,7 +267,7 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
   }
   out.patch = ctx_.patches.reuse();  // out.t is t's handle (Stage); read_patch refills it
   ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init, *out.patch);
-  const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead(scale_));
+  const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead[scale_]);
   const uint64_t lead =
       sched.first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
   return {c, lead, true, true};

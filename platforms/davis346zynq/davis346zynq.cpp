@@ -14,8 +14,9 @@ void PlatformConfig::validate() const {
   // ABMOF's blocks are centred on the event (reference/abmof_as_built.cpp
   // enforces it too): priced or simulated, an even side is refused alike.
   const auto& m = edflow.abmof.match;
-  for (const auto* b : {&m.block_fine, &m.block_medium, &m.block_coarse})
-    require(b->get() % 2 == 1, b->name(), "must be odd (a block centred on the event)");
+  for (size_t s = 0; s < m.block.size(); ++s)
+    require(m.block[s] % 2 == 1, m.block.element(s).c_str(),
+            "must be odd (a block centred on the event)");
   edflow.efast_sae.validate();
   // rwSAE reads read_npc circle pixels a cycle from one polarity's RAM: one
   // per BRAM port (§4.3.3: "at most two read ports").

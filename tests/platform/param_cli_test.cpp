@@ -6,11 +6,14 @@
 // binary (to show a build from before the tree fails these).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
@@ -80,7 +83,7 @@ TEST(ParamCli, NanIsRefusedFromTheCommandLineAndFromToml) {
 TEST(ParamCli, EveryCommandTakesTheRunNamesWithTheSameParser) {
   // resources had its own names; golden took only SFAST/ABMOF's; accuracy
   // read no hex and no on/off.
-  EXPECT_EQ(shell(tool() + " resources --set abmof.timing.npc_medium=2").code, 0);
+  EXPECT_EQ(shell(tool() + " resources --set 'match.npc[1]=2'").code, 0);
   EXPECT_EQ(shell(tool() + " golden --input " + kSample + " --set usb.fifo_depth=0x4000 --set fuse_stages=off").code, 0);
   const Shell a = shell(tool() + " accuracy --input " + kSample + " --set rotation.area_threshold=0x2BC --set match.dense=on");
   EXPECT_EQ(a.code, 0) << a.out;
@@ -88,23 +91,72 @@ TEST(ParamCli, EveryCommandTakesTheRunNamesWithTheSameParser) {
   EXPECT_NE(old.code, 0) << "the resources-only names are gone";
   // A rule the simulated blocks enforce is the tree's: resources priced an
   // even block side that run refused.
-  const Shell even = shell(tool() + " resources --set match.block_coarse=14");
+  const Shell even = shell(tool() + " resources --set 'match.block[2]=14'");
   EXPECT_NE(even.code, 0) << even.out;
-  EXPECT_NE(even.out.find("match.block_coarse"), std::string::npos) << even.out;
+  EXPECT_NE(even.out.find("match.block[2]"), std::string::npos) << even.out;
+}
+
+// Per-scale values are one array parameter: the whole array as 3,1,1 on
+// the command line and [3, 1, 1] in TOML, or one element as name[i].
+TEST(ParamCli, PerScaleValuesAreArraysWithOneSyntax) {
+  const json whole = json::parse(shell(tool() + " params --json --set match.npc=2,3,1").out);
+  EXPECT_EQ(whole["match.npc"]["value"], json({2, 3, 1}));
+  EXPECT_EQ(whole["match.npc"]["default"], json({3, 1, 1}));
+  const json element = json::parse(shell(tool() + " params --json --set 'match.npc[1]=3' --set 'match.npc[0]=2'").out);
+  EXPECT_EQ(element["match.npc"]["value"], json({2, 3, 1}));
+  const fs::path f = temp("array.toml");
+  std::ofstream(f) << "match.npc = [2, 3, 1]\n[abmof.timing]\nrw_overhead = [1, 2, 3]\n";
+  const json toml = json::parse(shell(tool() + " params --json -c " + f.string()).out);
+  EXPECT_EQ(toml["match.npc"]["value"], json({2, 3, 1}));
+  EXPECT_EQ(toml["abmof.timing.rw_overhead"]["value"], json({1, 2, 3}));
+  EXPECT_EQ(toml["match.npc"]["origin"], f.string() + ":1");
+  fs::remove(f);
+  for (const char* bad : {"match.npc=2,1", "match.npc=2,1,1,1", "'match.npc=[2,1,1]'", "'match.npc[3]=2'",
+                          "'match.npc[1]=0'", "'usb.fifo_depth[0]=2'", "'match.npc[x]=2'"}) {
+    const Shell s = shell(tool() + " resources --set " + bad);
+    EXPECT_NE(s.code, 0) << bad << "\n" << s.out;
+    EXPECT_NE(s.out.find("parameter"), std::string::npos) << bad << "\n" << s.out;
+  }
+}
+
+// The scalar names of the triplets are refused, naming the element that
+// replaced each (no silent alias).
+TEST(ParamCli, TheOldPerScaleNamesAreRefusedNamingTheNewOne) {
+  const std::pair<const char*, const char*> renamed[] = {
+      {"match.npc_fine", "match.npc[0]"}, {"abmof.timing.npc_medium", "match.npc[1]"},
+      {"abmof.timing.npc_coarse", "match.npc[2]"}, {"match.block_medium", "match.block[1]"},
+      {"abmof.timing.rw_overhead_coarse", "abmof.timing.rw_overhead[2]"},
+      {"abmof.timing.reorder_overhead_medium", "abmof.timing.reorder_overhead[1]"},
+      {"abmof.timing.colsad_overhead_fine", "abmof.timing.colsad_overhead[0]"},
+      {"abmof.timing.rowsum_overhead_medium", "abmof.timing.rowsum_overhead[1]"}};
+  for (const auto& [old_name, new_name] : renamed) {
+    const Shell s = shell(tool() + " resources --set " + old_name + "=3");
+    EXPECT_NE(s.code, 0) << old_name;
+    EXPECT_NE(s.out.find(std::string("is now ") + new_name), std::string::npos) << s.out;
+  }
+  const fs::path f = temp("old.toml");
+  std::ofstream(f) << "[match]\nnpc_fine = 2\n";
+  const Shell t = shell(tool() + " run --quiet " + kGen + " -c " + f.string());
+  EXPECT_NE(t.code, 0);
+  EXPECT_NE(t.out.find(f.string() + ":2"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("match.npc[0]"), std::string::npos) << t.out;
+  fs::remove(f);
 }
 
 TEST(ParamCli, NpcAtEveryScaleReachesTheRunsPowerEstimate) {
   const json one = run_report(kGen + " --power");
-  const json three = run_report(kGen + " --power --set abmof.timing.npc_medium=3");
+  const json three = run_report(kGen + " --power --set 'match.npc[1]=3'");
   ASSERT_TRUE(one.contains("power") && three.contains("power"));
   EXPECT_GT(three["power"]["resources"]["abmof"]["dsp"].get<int>(), one["power"]["resources"]["abmof"]["dsp"].get<int>());
-  EXPECT_EQ(three["config"]["abmof.timing.npc_medium"]["origin"], "--set");
+  EXPECT_EQ(three["config"]["match.npc"]["origin"], "--set");
+  EXPECT_EQ(three["config"]["match.npc"]["value"], json({3, 3, 1}));
 }
 
 TEST(ParamCli, TheTomlOfParamsReadsBack) {
   const std::string sets = " --variant thesis --set usb.bandwidth_mbyte_s=12.5 --set memory.ports=single";
   const Shell toml = shell(tool() + " params --toml" + sets);
   ASSERT_EQ(toml.code, 0) << toml.out;
+  EXPECT_NE(toml.out.find("\nmatch.npc = [2, 1, 1]\n"), std::string::npos) << "arrays print as TOML arrays";
   const fs::path f = temp("tree.toml");
   std::ofstream(f) << toml.out;
   const Shell direct = shell(tool() + " params --json" + sets);
@@ -134,10 +186,19 @@ TEST(ParamCli, ResourcesAndRunPowerAgreeForEveryPricedParameter) {
   ASSERT_EQ(list.code, 0) << list.out;
   int checked = 0;
   const json params = json::parse(list.out);
+  std::vector<std::string> sets;  // each scalar, and each element of an array (name[i])
   for (auto& [name, p] : params.items()) {
     if (p["hardware"] != "estimated") continue;  // estimate_only ones: run refuses them
     if (name == "edflow.corner_detector") continue;
-    const std::string set = " --set " + name + "=" + second_value(p);
+    if (!p["default"].is_array()) sets.push_back(" --set " + name + "=" + second_value(p));
+    for (size_t i = 0; p["default"].is_array() && i < p["default"].size(); ++i) {
+      json element = p;
+      element["default"] = p["default"][i];
+      sets.push_back(" --set '" + name + "[" + std::to_string(i) + "]=" + second_value(element) + "'");
+    }
+  }
+  EXPECT_NE(std::find(sets.begin(), sets.end(), " --set 'match.npc[2]=3'"), sets.end());
+  for (const std::string& set : sets) {
     const Shell res = shell(tool() + " resources --json" + set);
     const fs::path r = temp("agree.json");
     const Shell run = shell(tool() + " run --quiet --power --report " + r.string() + " " + kGen + set);

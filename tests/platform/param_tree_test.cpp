@@ -132,7 +132,7 @@ TEST(ParamTree, TheThesisVariantIsItsFile) {
   EXPECT_EQ(e.abmof.rotation.area_size_px.get(), 32);
   EXPECT_EQ(e.sfast_ip().rotation.max_duration_us.get(), 100000);
   EXPECT_TRUE(e.abmof.feedback.closed_loop.get());
-  EXPECT_EQ(e.abmof.match.npc_fine.get(), 2);
+  EXPECT_EQ(e.abmof.match.npc[0], 2);
   EXPECT_EQ(e.sfast_timing.rw_ii.get(), 6);
   EXPECT_FALSE(e.abmof_timing.reorder.get());
   EXPECT_TRUE(e.abmof_timing.skip_when_half_full.get());
@@ -156,7 +156,7 @@ std::vector<std::string> values(const Cfg& c) {
 TEST(ParamTree, TheThesisFileAgreesWithTheReferenceThesisConfigs) {
   Camera c(variant("thesis"));
   ref::AbmofConfig a = ref::AbmofConfig::thesis();
-  a.match.npc_fine = 2;  // the variant's timing part (§6.4.4), not the reference's
+  a.match.npc.set(0, 2);  // the variant's timing part (§6.4.4), not the reference's
   EXPECT_EQ(values(c.cfg.edflow.abmof), values(a));
   ref::SfastConfig s = ref::SfastConfig::thesis();
   EXPECT_EQ(values(c.cfg.edflow.sfast), values(s));

@@ -39,6 +39,22 @@ RENAMES = [
 ]
 
 
+# Arguments the new binary takes that a base from before the per-scale
+# arrays (docs/parameters.md) spells with the former scalar names.
+BASE_NAMES = {"match.npc[0]=": "match.npc_fine="}
+
+
+def base_args(args, base_help):
+    if "match.npc_fine" not in base_help:
+        return args
+    out = []
+    for a in args:
+        for new, old in BASE_NAMES.items():
+            a = a.replace(new, old) if a.startswith(new) else a
+        out.append(a)
+    return out
+
+
 def renamed(s):
     for pattern, new in RENAMES:
         s = pattern.sub(new, s)
@@ -81,7 +97,7 @@ def scenarios(shared):
     for rec in ("davis346-sample.aedat4", "davis346-emlb-demo01.aedat4"):
         i = os.path.join(data, rec)
         for extra in ([], ["--variant", "thesis"], ["--power"],
-                      ["--set", "match.npc_fine=2", "--set", "usb.fifo_depth=12000", "--set", "edflow.fifo.abmof_input=35"]):
+                      ["--set", "match.npc[0]=2", "--set", "usb.fifo_depth=12000", "--set", "edflow.fifo.abmof_input=35"]):
             yield ("run", ["run", "--quiet", "-i", i] + extra, {"--report": "json", "--rows": "bytes", "--host-output": "bytes"})
     for g in ("davis346_sample", "synthetic_square"):
         i = os.path.join(golden, g + ".events.csv.gz")
@@ -90,7 +106,7 @@ def scenarios(shared):
     yield ("accuracy", ["accuracy", "--input", os.path.join(data, "davis346-sample.aedat4"), "--mode", "dense,sfast"],
            {"--json": "json", "--csv": "csv_but_wall_s"})
     yield ("resources", ["resources", "--json"], {"stdout": "json"})
-    yield ("resources", ["resources", "--json", "--set", "match.npc_fine=2"], {"stdout": "json"})
+    yield ("resources", ["resources", "--json", "--set", "match.npc[0]=2"], {"stdout": "json"})
 
 
 def run(tool, args, outputs, workdir, tag):
@@ -117,10 +133,11 @@ def run(tool, args, outputs, workdir, tag):
 
 def main():
     base, new, shared = sys.argv[1:4]
+    base_params = subprocess.run([base, "params"], capture_output=True).stdout.decode(errors="replace")
     n = 0
     with tempfile.TemporaryDirectory() as d:
         for name, args, outputs in scenarios(shared):
-            a = run(base, args, outputs, d, "base")
+            a = run(base, base_args(args, base_params), outputs, d, "base")
             b = run(new, args, outputs, d, "new")
             for opt in outputs:
                 if outputs[opt] != "json" and a[opt] != b[opt]:

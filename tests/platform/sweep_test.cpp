@@ -38,14 +38,14 @@ Out sh(const std::string& args) {
 
 TEST(Sweep, EveryCombinationRunsAndItsFiguresComeFromItsReport) {
   const fs::path j = fs::temp_directory_path() / ("edflow_sweep_" + std::to_string(::getpid()) + ".json");
-  const Out o = sh("-j 2 --power --vary match.npc_fine=3,2 --vary edflow.fifo.abmof_input=70,35 --json " +
+  const Out o = sh("-j 2 --power --vary match.npc[0]=3,2 --vary edflow.fifo.abmof_input=70,35 --json " +
                    j.string() + " --input " + kSample);
   ASSERT_EQ(o.code, 0) << o.text;
   std::ifstream in(j);
   const json all = json::parse(in);
   ASSERT_EQ(all.size(), 4u);  // 2 x 2, the first axis slowest
-  EXPECT_EQ(all[0]["set"], json({"match.npc_fine=3", "edflow.fifo.abmof_input=70"}));
-  EXPECT_EQ(all[3]["set"], json({"match.npc_fine=2", "edflow.fifo.abmof_input=35"}));
+  EXPECT_EQ(all[0]["set"], json({"match.npc[0]=3", "edflow.fifo.abmof_input=70"}));
+  EXPECT_EQ(all[3]["set"], json({"match.npc[0]=2", "edflow.fifo.abmof_input=35"}));
   const json& base = all[0]["figures"];
   EXPECT_EQ(base["status"], "completed");
   EXPECT_EQ(base["events_in"], 6676);
@@ -60,7 +60,7 @@ TEST(Sweep, EveryCombinationRunsAndItsFiguresComeFromItsReport) {
   EXPECT_LT(npc2["dsp48"].get<double>(), base["dsp48"].get<double>());
   EXPECT_EQ(npc2["bram18k"], base["bram18k"]);
   EXPECT_GE(npc2["latency_p99_us"].get<double>(), base["latency_p99_us"].get<double>());
-  EXPECT_NE(o.text.find("match.npc_fine=2 edflow.fifo.abmof_input=35"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("match.npc[0]=2 edflow.fifo.abmof_input=35"), std::string::npos) << o.text;
   fs::remove(j);
 }
 
@@ -68,10 +68,10 @@ TEST(Sweep, BadAxesAndFailingConfigurationsAreNamed) {
   Out o = sh("--vary no.such.param=1 --input " + kSample);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find("no parameter 'no.such.param'"), std::string::npos) << o.text;
-  o = sh("--vary match.npc_fine --input " + kSample);
+  o = sh("--vary match.npc[0] --input " + kSample);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find("expected NAME=V1,V2"), std::string::npos) << o.text;
-  o = sh("--vary match.npc_fine=3");
+  o = sh("--vary match.npc[0]=3");
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find("give --input FILE or --generate"), std::string::npos) << o.text;
   // One configuration out of range: its row says failed with the run's own

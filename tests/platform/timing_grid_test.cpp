@@ -44,7 +44,7 @@ double us_per_event(const json& r) {
 TEST(TimingGrid, ColSadAndRowSummerFollowBlockAndNpc) {
   for (int b : {21, 25})
     for (int npc : {1, 2, 3, 5}) {
-      const json r = run(fmt::format("--set match.block_fine={} --set match.npc_fine={}", b, npc));
+      const json r = run(fmt::format("--set match.block[0]={} --set match.npc[0]={}", b, npc));
       ASSERT_FALSE(r.is_discarded());
       const double want = 7.0 * std::ceil(static_cast<double>(b) / npc);
       EXPECT_DOUBLE_EQ(work_cycles(r, "abmof.s0.col_sad"), want) << "b " << b << " npc " << npc;
@@ -56,17 +56,17 @@ TEST(TimingGrid, ColSadAndRowSummerFollowBlockAndNpc) {
 
 TEST(TimingGrid, TheSlowestPeSetsTheFlowRate) {
   // NPC 1 at the fine scale: 175 cycles per flow event; NPC 2: 91 (§6.4.4).
-  const json slow = run("--set match.npc_fine=1"), fast = run("--set match.npc_fine=2");
+  const json slow = run("--set match.npc[0]=1"), fast = run("--set match.npc[0]=2");
   EXPECT_NEAR(us_per_event(slow), 1.75, 0.05);
   EXPECT_NEAR(us_per_event(fast), 0.91, 0.03);
   // The medium scale (13 x 7 = 91) becomes the bottleneck above NPC 2.
-  const json npc5 = run("--set match.npc_fine=5");
+  const json npc5 = run("--set match.npc[0]=5");
   EXPECT_NEAR(us_per_event(npc5), 0.91, 0.03);
 }
 
 TEST(TimingGrid, TimeScalesWithTheClock) {
-  const json a = run("--set match.npc_fine=2 --set clock_mhz=100");
-  const json b = run("--set match.npc_fine=2 --set clock_mhz=200");
+  const json a = run("--set match.npc[0]=2 --set clock_mhz=100");
+  const json b = run("--set match.npc[0]=2 --set clock_mhz=200");
   EXPECT_DOUBLE_EQ(work_cycles(a, "abmof.s0.col_sad"), work_cycles(b, "abmof.s0.col_sad"));
   EXPECT_NEAR(us_per_event(a) / us_per_event(b), 2.0, 0.05);
 }
@@ -79,7 +79,7 @@ TEST(TimingGrid, TimeScalesWithTheClock) {
 // 7 ceil(25/5) = 35, RWSlices 25 + 2r + 6 = 37), b = 13 at scale 1 (ColSad
 // and RowSummer 7 x 13 = 91), b = 15 at scale 2 (7 x 15 = 105).
 TEST(TimingGrid, TheSlowestPeOfTheScalesPresentSetsTheFlowRate) {
-  const std::string grid = "--set match.npc_fine=5 --set match.block_coarse=15 ";
+  const std::string grid = "--set match.npc[0]=5 --set match.block[2]=15 ";
   const double bottleneck[] = {37, 91, 105};            // cycles per flow event, n = 1, 2, 3
   const double colsad[] = {7.0 * 5, 7.0 * 13, 7.0 * 15};  // per scale
   for (int n = 1; n <= 3; ++n) {

@@ -40,9 +40,9 @@ json estimate(const davis::PlatformConfig& cfg) {
 
 // Other values worth trying, as the parser reads them: for numbers twice,
 // half, a step either way and the range's ends.
-std::vector<std::string> others(const ParamTree::Entry& e) {
+std::vector<std::string> others(const ParamTree::Entry& e, const json& d) {
   std::vector<std::string> out;
-  const json d = e.default_value, lo = e.range[0], hi = e.range[1];
+  const json lo = e.range[0], hi = e.range[1];
   if (e.type == "bool") return {d.get<bool>() ? "false" : "true"};
   if (e.type == "enum") {
     for (auto& c : e.choices)
@@ -73,12 +73,42 @@ void in_context(davis::PlatformConfig& cfg, ParamTree& tree, const std::string& 
     for (const auto& a : it->second) tree.set_assignment(a, "walk context");
 }
 
+// What the walk sets: each scalar by its name, each element of an array
+// (one per scale) as name[i], from that element's default.
+struct Walked {
+  std::string name;
+  const ParamTree::Entry* entry;
+  json default_value;
+};
+std::vector<Walked> walked(const ParamTree& listing) {
+  std::vector<Walked> out;
+  for (const auto& [name, entry] : listing.entries()) {
+    if (entry.length == 0) out.push_back({name, &entry, entry.default_value});
+    for (size_t i = 0; i < entry.length; ++i)
+      out.push_back({name + "[" + std::to_string(i) + "]", &entry, entry.default_value[i]});
+  }
+  return out;
+}
+
+TEST(ParamWalk, ArrayElementsAreWalkedOneByOne) {
+  davis::PlatformConfig names;
+  ParamTree listing;
+  listing.bind(names);
+  std::set<std::string> w;
+  for (const auto& x : walked(listing)) w.insert(x.name);
+  for (const char* n : {"match.npc[0]", "match.npc[1]", "match.npc[2]", "match.block[2]",
+                        "abmof.timing.reorder_overhead[1]"})
+    EXPECT_EQ(w.count(n), 1u) << n;
+  EXPECT_EQ(w.count("abmof.timing.reorder_overhead[2]"), 0u);  // scale 2 has no reOrderStream
+}
+
 TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
   davis::PlatformConfig names;
   ParamTree listing;
   listing.bind(names);
   ASSERT_GT(listing.entries().size(), 100u);
-  for (const auto& [name, entry] : listing.entries()) {
+  for (const auto& [name, entry_ptr, default_value] : walked(listing)) {
+    const ParamTree::Entry& entry = *entry_ptr;
     const bool priced = entry.hardware == Hw::estimated || entry.hardware == Hw::estimate_only;
     int legal = 0;
     std::string moved_by;
@@ -86,7 +116,7 @@ TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
     ParamTree base_tree;
     in_context(base_cfg, base_tree, name);
     const json base = estimate(base_cfg);
-    for (const auto& text : others(entry)) {
+    for (const auto& text : others(entry, default_value)) {
       davis::PlatformConfig cfg;
       ParamTree tree;
       in_context(cfg, tree, name);
@@ -109,13 +139,13 @@ TEST(ParamWalk, TheEstimateMovesExactlyForTheHardwareParameters) {
 
 // The bug of issue 19: NPC at scales 1 and 2 never reached the resources.
 TEST(ParamWalk, NpcAtEveryScaleChangesTheDsps) {
-  for (const char* name : {"match.npc_fine", "abmof.timing.npc_medium", "abmof.timing.npc_coarse"}) {
+  for (const char* name : {"match.npc[0]", "match.npc[1]", "match.npc[2]"}) {
     davis::PlatformConfig cfg;
     ParamTree tree;
     tree.bind(cfg);
     const auto before = estimate_resources(design_from(cfg), Calibration{}).at("abmof").dsp;
     tree.set(name, "3", "test");
-    if (std::string(name) == "match.npc_fine") tree.set(name, "5", "test");
+    if (std::string(name) == "match.npc[0]") tree.set(name, "5", "test");
     const auto after = estimate_resources(design_from(cfg), Calibration{}).at("abmof").dsp;
     EXPECT_GT(after, before) << name;
   }

@@ -93,7 +93,7 @@ TEST(Estimator, PowerMovesWithTheDesignAsTheFormulasSay) {
   const double e_lut = fpga().energy_pj[static_cast<size_t>(Action::SadLut)];
   const double k = fpga().calibration.activity;
   DesignConfig c;
-  c.match.npc_fine = 5;  // 25 / 5: no padding column -> 2 fewer columns of 25 x 49 SADs
+  c.match.npc.set(0, 5);  // 25 / 5: no padding column -> 2 fewer columns of 25 x 49 SADs
   const auto npc5 = power_of(operating_activity(c, op), c);
   const double d_sads = -2.0 * 25 * 49 * op.events_per_s * op.corner_fraction;
   EXPECT_NEAR(npc5.at("abmof.col_sad").action_w - base.at("abmof.col_sad").action_w,
@@ -168,7 +168,7 @@ TEST(ReportSection, UsesTheRunConfigurationAndStats) {
   const nlohmann::json stats = {
       {"top.sensor", {{"items_in", {{"value", 1000}}}}},
       {"top.edflow.abmof.s0.rw_slices", {{"words_read", {{"value", 1000}}}}}};
-  const nlohmann::json config = {{"match.npc_fine", {{"value", 2}}},
+  const nlohmann::json config = {{"match.npc", {{"value", {2, 1, 1}}}},
                                  {"abmof.sensor_width", {{"value", 640}}},
                                  {"abmof.sensor_height", {{"value", 480}}},
                                  {"clock_mhz", {{"value", 100.0}}}};

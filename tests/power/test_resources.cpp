@@ -71,10 +71,10 @@ TEST(Resources, DspFollowsNpcBlockSizeRadiusAndScales) {
   const auto dsp = [](const DesignConfig& c) { return table(c).at("abmof").dsp; };
   DesignConfig c;
   EXPECT_EQ(dsp(c), 3 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
-  c.match.npc_fine = 2;  // the thesis's NPC = 2 at the fine scale (II 91)
+  c.match.npc.set(0, 2);  // the thesis's NPC = 2 at the fine scale (II 91)
   EXPECT_EQ(dsp(c), 2 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
   c = {};
-  c.match.block_fine = 21;
+  c.match.block.set(0, 21);
   EXPECT_EQ(dsp(c), 669 - 3 * 7 * 4);
   c = {};
   c.search_radius = 2;
@@ -92,7 +92,7 @@ TEST(Resources, LutMovesByTheFormulaTerms) {
   const double f = shipped_factors().lut_abmof;
   DesignConfig c;
   const double base = table(c).at("abmof").lut;
-  c.match.block_fine = 21;  // scale 0: b 25 -> 21, c 31 -> 27
+  c.match.block.set(0, 21);  // scale 0: b 25 -> 21, c 31 -> 27
   // ColSad: 11 x P n db + P (2 dc + 2 n db); rwSlices: 2 dc x 4 x 16.
   const double d = 11 * 3 * 7 * -4 + 3 * (2 * -4 + 2 * 7 * -4) + 2 * -4 * 4 * 16;
   EXPECT_NEAR(table(c).at("abmof").lut - base, f * d, 1e-6);

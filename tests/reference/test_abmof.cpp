@@ -154,10 +154,10 @@ namespace {
 
 TEST(AbmofConfig, ImpossibleValuesNameTheParameter) {
   AbmofConfig c;
-  EXPECT_THROW(c.match.block_fine = 33, std::invalid_argument);
+  EXPECT_THROW(c.match.block.set(0, 33), std::invalid_argument);
   EXPECT_THROW(c.match.min_valid_fraction = 1.5, std::invalid_argument);
   EXPECT_THROW(c.feedback.step_den = 0, std::invalid_argument);
-  c.match.block_fine = 24;  // in range, but even
+  c.match.block.set(0, 24);  // in range, but even
   EXPECT_THROW(AbmofAsBuilt{c}, std::invalid_argument);
   AbmofConfig k;
   k.feedback.k_min = 3000;

@@ -26,7 +26,7 @@ results = "$name.results"
 [input]
 recording = "data/davis346-sample.aedat4"
 [[axis]]
-name = "match.npc_fine"
+name = "match.npc[0]"
 values = [3, 2]
 [[axis]]
 name = "edflow.fifo.abmof_input"

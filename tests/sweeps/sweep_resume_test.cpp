@@ -61,7 +61,7 @@ struct Folder {
     const fs::path p = dir / (name + ".toml");
     std::ofstream(p) << "[sweep]\nresults = \"" << name << ".results\"\n"
                      << "[input]\nrecording = \"data/davis346-sample.aedat4\"\n"
-                     << "[[axis]]\nname = \"match.npc_fine\"\nvalues = [3, 2]\n"
+                     << "[[axis]]\nname = \"match.npc[0]\"\nvalues = [3, 2]\n"
                      << "[[axis]]\nname = \"edflow.fifo.abmof_input\"\nstart = 20\nstop = 50\nstep = 10\n"
                      << "[pareto]\n\"latency.p99_us\" = \"min\"\n\"" << second_objective << "\" = \"max\"\n";
     return p;
@@ -74,9 +74,9 @@ TEST(SweepResume, AKilledSweepRunsOnlyWhatIsLeftAndGivesTheSameCsv) {
   Folder f;
   const fs::path whole = f.sweep("whole"), killed = f.sweep("killed");
   // Pareto over a parameter is no figure: found after the first run, naming the closest figures.
-  Out o = sh("sweep -q " + f.sweep("typo", "match.npc_fine").string() + " --shared-dir " + kShared);
+  Out o = sh("sweep -q " + f.sweep("typo", "match.npc[0]").string() + " --shared-dir " + kShared);
   ASSERT_NE(o.code, 0);
-  EXPECT_NE(o.text.find("no figure 'match.npc_fine'"), std::string::npos) << o.text;
+  EXPECT_NE(o.text.find("no figure 'match.npc[0]'"), std::string::npos) << o.text;
   EXPECT_EQ(results_in(f.dir / "typo.results"), 1u);
   o = sh("sweep -q -j 1 " + whole.string() + " --shared-dir " + kShared);
   ASSERT_EQ(o.code, 0) << o.text;
@@ -117,7 +117,7 @@ TEST(SweepResume, AKilledSweepRunsOnlyWhatIsLeftAndGivesTheSameCsv) {
 TEST(SweepFile, MistakesNameFileAndLine) {
   Folder f;
   const fs::path p = f.dir / "bad.toml";
-  std::ofstream(p) << "[sweep]\n[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc_fine\"\nvalue = [1]\n";
+  std::ofstream(p) << "[sweep]\n[input]\nrecording = \"data/davis346-sample.aedat4\"\n[[axis]]\nname = \"match.npc[0]\"\nvalue = [1]\n";
   Out o = sh("sweep " + p.string() + " --shared-dir " + kShared);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find(p.string() + ":6: unknown key 'value' in [[axis]]"), std::string::npos) << o.text;
