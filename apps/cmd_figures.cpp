@@ -13,10 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/command.h"
+#include "platforms/davis346zynq/pe_roles.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+namespace pe_role = edflow::davis::pe_role;
 using nlohmann::json;
 
 // Saturating runs: an ideal sensor interface and USB link and FIFOs deep
@@ -51,14 +53,21 @@ double work_cycles(const json& r, const std::string& pe) {
 double matched_cycles(const json& r, const std::string& pe, const std::string& time = "work_time") {
   const auto& s = r["stats"][pe];
   const double items = s["items_in"]["value"].get<double>();
-  const double matched = r["stats"]["top.edflow.abmof.dvs_interface"]["selected"]["value"].get<double>();
+  const double matched = r["stats"][pe_role::abmof_input()]["selected"]["value"].get<double>();
   return (s[time]["value"].get<double>() / period_ps(r) - (items - matched)) / matched;
 }
 
 // Simulated time per event that went through the whole pipeline.
 double us_per_event(const json& r) {
   return r["run"]["simulated_time_s"].get<double>() * 1e6 /
-         r["stats"]["top.edflow.abmof.density_check_and_feedback"]["items_in"]["value"].get<double>();
+         r["stats"][pe_role::flow_output()]["items_in"]["value"].get<double>();
+}
+
+// A PE of one of ABMOF's scales (the matching PEs).
+bool in_a_scale(const std::string& pe) {
+  for (int s = 0; s < 3; ++s)
+    if (pe.rfind(pe_role::abmof_scale(s) + ".", 0) == 0) return true;
+  return false;
 }
 
 struct Row {
@@ -75,29 +84,29 @@ std::vector<Row> measure(const std::string& stream) {
   const std::string sparse = " --generate random:rate_meps=40,events=200000" + std::string(kIdealIo);
   json db = run_scenario(dense), dt = run_scenario(dense + " --variant thesis");
   json sb = run_scenario(sparse), st = run_scenario(sparse + " --variant thesis");
-  const std::string s0 = "top.edflow.abmof.s0.col_sad";
+  const std::string s0 = pe_role::col_sad(0);
   rows.push_back({"ABMOF fine-scale ColSad cycles per flow event", "91 (NPC 2)", matched_cycles(db, s0),
                   matched_cycles(dt, s0), "cycles", "as built NPC 3: 63 iterations + 5 (HLS 68)"});
   double worst_b = 0, worst_t = 0;
   std::string worst_name;
   for (auto& [name, pe] : db["pes"].items())
-    if (name.rfind("top.edflow.abmof_s", 0) == 0 && matched_cycles(db, name) > worst_b) {
+    if (in_a_scale(name) && matched_cycles(db, name) > worst_b) {
       worst_b = matched_cycles(db, name);
       worst_name = name;
     }
   for (auto& [name, pe] : dt["pes"].items())
-    if (name.rfind("top.edflow.abmof_s", 0) == 0) worst_t = std::max(worst_t, matched_cycles(dt, name));
+    if (in_a_scale(name)) worst_t = std::max(worst_t, matched_cycles(dt, name));
   rows.push_back({"ABMOF cycles per flow event (slowest PE)", "about 100 (1 us)", worst_b, worst_t, "cycles",
                   "as built: " + worst_name.substr(worst_name.rfind('.') + 1)});
   rows.push_back({"dense ABMOF time per flow event (whole run)", "1 us", us_per_event(db), us_per_event(dt),
                   "us", "every event matched, saturated"});
   const double sads_b = db["stats"][s0]["sad_ops"]["value"].get<double>() +
-                        db["stats"]["top.edflow.abmof.s1.col_sad"]["sad_ops"]["value"].get<double>() +
-                        db["stats"]["top.edflow.abmof.s2.col_sad"]["sad_ops"]["value"].get<double>();
-  const double matched_b = db["stats"]["top.edflow.abmof.dvs_interface"]["selected"]["value"].get<double>();
+                        db["stats"][pe_role::col_sad(1)]["sad_ops"]["value"].get<double>() +
+                        db["stats"][pe_role::col_sad(2)]["sad_ops"]["value"].get<double>();
+  const double matched_b = db["stats"][pe_role::abmof_input()]["selected"]["value"].get<double>();
   rows.push_back({"SADs per flow event", "41307", sads_b / matched_b, sads_b / matched_b, "ops", "b = 7/13/25, r = 3"});
   double sf_b = 0, sf_t = 0;
-  for (const char* pe : {"top.edflow.sfast.pre_process_stream", "top.edflow.sfast.rw_sae"}) {
+  for (const std::string& pe : {pe_role::sfast_pe(pe_role::kCornerFirst), pe_role::sfast_pe(pe_role::kRwSae)}) {
     sf_b = std::max(sf_b, work_cycles(sb, pe));
     sf_t = std::max(sf_t, work_cycles(st, pe));
   }
@@ -110,7 +119,7 @@ std::vector<Row> measure(const std::string& stream) {
   // a saturated run.
   const std::string efast_in = stream.empty() ? sparse : " --input " + stream + std::string(kIdealIo);
   json ef = run_scenario(efast_in + " --set edflow.corner_detector=efast");
-  const std::string ef_pe = "top.edflow.efast.rw_sae";
+  const std::string ef_pe = pe_role::efast_pe(pe_role::kRwSae);
   const double ef_cycles = work_cycles(ef, ef_pe);
   const double both = ef["stats"][ef_pe]["outer_passes"]["value"].get<double>() /
                       ef["stats"][ef_pe]["items_in"]["value"].get<double>();
@@ -121,7 +130,7 @@ std::vector<Row> measure(const std::string& stream) {
     const std::string replay = " --input " + stream + " --time-scale 1000" + std::string(kIdealIo);
     json rb = run_scenario(replay), rt = run_scenario(replay + " --variant thesis");
     auto per_event = us_per_event;
-    const double corners = rb["stats"]["top.edflow.sfast.output_combine"]["corners"]["value"].get<double>();
+    const double corners = rb["stats"][pe_role::sfast_output()]["corners"]["value"].get<double>();
     rows.push_back({"ABMOF+SFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(rb), per_event(rt), "us",
                     fmt::format("{:.0f} % corners as built", 100 * corners / rb["run"]["events_in"].get<double>())});
@@ -129,7 +138,7 @@ std::vector<Row> measure(const std::string& stream) {
     // IP's PE with the most work, and its service II on its costliest kind
     // of item (as built: the matched events).
     const auto ip_bound = [](const json& r) {
-      const auto& b = r["bottleneck"]["by_module"]["top.edflow"];
+      const auto& b = r["bottleneck"]["by_module"][pe_role::edflow_ip()];
       const std::string pe = b["pe"].get<std::string>();
       return std::tuple{pe.substr(pe.rfind('.') + 1), b["costliest_kind"]["kind"].get<std::string>(),
                         b["costliest_kind"]["mean_cycles"].get<double>()};
@@ -141,7 +150,7 @@ std::vector<Row> measure(const std::string& stream) {
                     fmt::format("as built: {} per {} event; thesis: {} per {} event", pe_b, kind_b, pe_t, kind_t)});
     const std::string with_efast = replay + " --set edflow.corner_detector=efast";
     json eb = run_scenario(with_efast), et = run_scenario(with_efast + " --variant thesis");
-    const double ef_corners = eb["stats"]["top.edflow.efast.output_combine"]["corners"]["value"].get<double>();
+    const double ef_corners = eb["stats"][pe_role::efast_output()]["corners"]["value"].get<double>();
     rows.push_back({"ABMOF+EFAST time per event, " + fs::path(stream).filename().string(), "0.06-0.1 us",
                     per_event(eb), per_event(et), "us",
                     fmt::format("{:.0f} % corners (replayed 1000x faster)", 100 * ef_corners / eb["run"]["events_in"].get<double>())});

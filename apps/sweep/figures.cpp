@@ -5,6 +5,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "platforms/davis346zynq/pe_roles.h"
+
 namespace edflow::sweep {
 namespace {
 
@@ -87,7 +89,7 @@ void add_output(Figures& f, const json& r) {
   put_numbers(f, "replay.", sub(out, "replay"));
   f["output.corners"] = f.count("registers.sfast.corners") ? f["registers.sfast.corners"] : 0;
   const json& stats = sub(r, "stats");
-  const std::string feedback = "top.edflow.abmof.density_check_and_feedback";
+  const std::string feedback = edflow::davis::pe_role::flow_output();
   double vectors = 0;
   if (stats.contains(feedback) && stats[feedback].contains("valid_vectors"))
     vectors = stats[feedback]["valid_vectors"].value("value", 0.0);

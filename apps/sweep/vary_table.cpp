@@ -31,6 +31,7 @@
 #include "apps/sweep/vary_table.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
+#include "platforms/davis346zynq/pe_roles.h"
 #include "platforms/davis346zynq/run_platform.h"
 
 extern char** environ;
@@ -116,7 +117,7 @@ json summarise(const json& r) {
   json row;
   row["status"] = r["run"]["status"];
   row["events_in"] = r["run"]["events_in"];
-  row["flow_vectors"] = stat_value(r, "top.edflow.abmof.density_check_and_feedback", "valid_vectors");
+  row["flow_vectors"] = stat_value(r, edflow::davis::pe_role::flow_output(), "valid_vectors");
   row["corners"] = r["output"]["registers"].contains("sfast") ? r["output"]["registers"]["sfast"].value("corners", 0) : 0;
   uint64_t drops = 0, skips = 0;
   for (const auto& d : r["drops"]) {

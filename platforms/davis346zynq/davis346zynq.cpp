@@ -1,5 +1,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 
+#include "platforms/davis346zynq/pe_roles.h"
+
 namespace edflow::davis {
 
 void PlatformConfig::validate() const {
@@ -42,7 +44,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       clk_(cfg.kernel.clock_mhz),
       aer_requests_(child(*this, "aer_requests"), static_cast<size_t>(cfg.aer.sensor_backlog.get()),
                     clk_.period(), clk_.period()),
-      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr,
+      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, pe_role::kEdflow, cfg.edflow, clk_, nullptr,
                                                                    cfg.kernel.fuse_stages)
                                  : std::nullopt),
       bypass_(cfg.edflow_enabled ? std::nullopt

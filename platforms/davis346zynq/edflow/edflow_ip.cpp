@@ -20,6 +20,7 @@
 #include "models/pe/stage_chain.h"
 #include "models/pe/streak_detector.h"
 #include "models/pe/streak_ranker.h"
+#include "platforms/davis346zynq/pe_roles.h"
 
 namespace edflow::davis {
 
@@ -87,13 +88,13 @@ pe::TokenFifo& EdflowIp::build_sfast() {
   auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
   pe::StreakDetector* detector = nullptr;
   pe::SfastOutputCombine* combine = nullptr;
-  block("sfast", [&] {
-    first_ = &add<pe::SfastPreProcessStream>("pre_process_stream", *input_, f1);
-    add<pe::SfastRwSae>("rw_sae", f1, f2);
+  block(pe_role::kSfast, [&] {
+    first_ = &add<pe::SfastPreProcessStream>(pe_role::kCornerFirst, *input_, f1);
+    add<pe::SfastRwSae>(pe_role::kRwSae, f1, f2);
     add<pe::StreakRanker>("streak_ranker", f2, f3);
     detector = &add<pe::StreakDetector>("streak_detector", f3, f4);
     add<pe::FinalCornerChecking>("final_corner_checking", f4, f5);
-    combine = &add<pe::SfastOutputCombine>("output_combine", f5, out);
+    combine = &add<pe::SfastOutputCombine>(pe_role::kCornerOutput, f5, out);
   });
   // Each status register has the PE that writes it, so the firmware's
   // reads see the value at their own simulated time.
@@ -122,11 +123,11 @@ pe::TokenFifo& EdflowIp::build_efast() {
   auto& f2 = fifo<pe::TokenRef>("efast.rank_to_check", d);
   auto& f3 = fifo<pe::TokenRef>("efast.check_to_combine", d);
   auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
-  block("efast", [&] {
-    first_ = &add<pe::EfastRwSae>("rw_sae", *input_, f1);
+  block(pe_role::kEfast, [&] {
+    first_ = &add<pe::EfastRwSae>(pe_role::kRwSae, *input_, f1);
     add<pe::EfastSortedIdx>("sorted_idx", f1, f2);
     add<pe::EfastCheckIdx>("check_idx", f2, f3);
-    add<pe::EfastOutputCombine>("output_combine", f3, out);
+    add<pe::EfastOutputCombine>(pe_role::kCornerOutput, f3, out);
   });
   end_chain();  // no EFAST PE reads a register or its input's level
   return out;
@@ -137,11 +138,11 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
   auto& a1 = fifo<pe::TokenRef>("abmof.select", ev);
   auto& a2 = fifo<pe::TokenRef>("abmof.rotated", ev);
   output_ = &fifo<pe::TokenRef>("abmof_output", cfg_.fifo.output);
-  block("abmof", [&] {
+  block(pe_role::kAbmof, [&] {
     // ABMOF is its own chain, headed by DVSInterface: it reads abmof.config
     // and, in the thesis variant, the level of SFAST's output FIFO, which
     // SFAST's chain must be free to fill ahead of it.
-    dvs_interface_ = &add<pe::DvsInterface>("dvs_interface", in, a1);
+    dvs_interface_ = &add<pe::DvsInterface>(pe_role::kAbmofInput, in, a1);
     auto& rotator = add<pe::SliceRotator>("slice_rotator", a1, a2);
     abmof_regs_.delta_ts.bind_writer(rotator.local());
     abmof_regs_.area_threshold.bind_writer(rotator.local());
@@ -150,10 +151,10 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
     // at scale n-1, whose initial offset is 0, and the PEs and FIFOs of the
     // coarser scales are not built.
     for (int s = abmof_.scales() - 1; s >= 0; --s) {
-      const std::string sn = "s" + std::to_string(s);
+      const std::string sn = pe_role::scale_block(s);
       block(sn.c_str(), [&] { next = &build_abmof_scale(s, *next, ev, col); });
     }
-    last_ = &add<pe::DensityCheckAndFeedback>("density_check_and_feedback", *next, *output_);
+    last_ = &add<pe::DensityCheckAndFeedback>(pe_role::kFlowOutput, *next, *output_);
   });
   for (auto* r : {&abmof_regs_.vector_count, &abmof_regs_.radius_sum, &abmof_regs_.feedback_threshold,
                   &abmof_regs_.average_target})
@@ -178,7 +179,7 @@ pe::TokenFifo& EdflowIp::build_abmof_scale(int s, pe::TokenFifo& in, int ev, int
   auto& sums = fifo<pe::TokenRef>(sc + "col_sums", ev);
   auto& blocks = fifo<pe::TokenRef>(sc + "block_sads", ev);
   auto& mins = fifo<pe::TokenRef>(sc + "of_ret", ev);
-  add<pe::ColSad>("col_sad", *to_sad, sums, s);
+  add<pe::ColSad>(pe_role::kColSad, *to_sad, sums, s);
   add<pe::RowSummer>("row_summer", sums, blocks, s);
   add<pe::FindStreamMin>("find_stream_min", blocks, mins, s);
   if (s == 0) return mins;
