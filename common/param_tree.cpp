@@ -195,7 +195,8 @@ std::string ParamTree::to_toml() const {
   for (auto& [name, e] : entries_) {
     const std::string unit = unit_name(e.unit);
     out += "\n# " + e.description + (unit.empty() ? "" : " [" + unit + "]") + "; range " +
-           (e.length ? "of each of " + std::to_string(e.length) + " " : "") + e.range[0].dump() + " .. " + e.range[1].dump() + "; hardware: " + hw_name(e.hardware) + "\n";
+           e.range[0].dump() + " .. " + e.range[1].dump() +
+           (e.length ? " (each of " + std::to_string(e.length) + ")" : "") + "; hardware: " + hw_name(e.hardware) + "\n";
     out += name + " = " + toml_value(e) + "\n";
   }
   return out;

@@ -31,6 +31,8 @@ add_dependencies(platform_delivered_accuracy_test edflow-vp)
 edflow_add_test(platform_param_tree_test SOURCES param_tree_test.cpp LIBS edflow_platform)
 edflow_add_test(platform_param_cli_test SOURCES param_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(platform_param_cli_test edflow-vp)
+edflow_add_test(platform_pe_roles_test SOURCES pe_roles_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(platform_pe_roles_test edflow-vp)
 # Outputs against a binary built from main before a restructuring: every
 # rows and host file byte-identical, every report identical but for the
 # fields that name parameters. Give -DEDFLOW_BASE_VP=path/to/base/edflow-vp.
