@@ -1,5 +1,5 @@
 // A parameter with one value per instance of a repeated block (ABMOF's
-// scales): `abmof.npc = [3, 1, 1]` rather than three names. Each element
+// scales): `match.npc = [3, 1, 1]` rather than three names. Each element
 // has the array's type, unit and range; assigning one outside the range
 // throws std::invalid_argument naming `name[i]`. The length is the number
 // of instances the hardware has, fixed by the declaration. The names the

@@ -98,10 +98,10 @@ class ParamTree {
       throw std::logic_error(std::string("parameter ") + p.name() + " is declared twice");
   }
 
-  // "abmof.npc[1]" -> "abmof.npc" and 1; any other name as it is and npos.
-  // Throws std::invalid_argument for a malformed index ("abmof.npc[x]").
+  // "match.npc[1]" -> "match.npc" and 1; any other name as it is and npos.
+  // Throws std::invalid_argument for a malformed index ("match.npc[x]").
   static std::string split_element(const std::string& name, size_t& index);
-  // The `values` of a sweep's `params --json` name a parameter or an
+  // Whether `name` is, in `params --json` (as sweeps read it), a parameter or an
   // element of one (within its length).
   static bool names_parameter(const nlohmann::json& params, const std::string& name);
 

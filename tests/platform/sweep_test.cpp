@@ -64,10 +64,27 @@ TEST(Sweep, EveryCombinationRunsAndItsFiguresComeFromItsReport) {
   fs::remove(j);
 }
 
+// A whole per-scale array as one axis: its values separated by ';'.
+TEST(Sweep, AnAxisVariesAWholeArray) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_sweep_array_" + std::to_string(::getpid()) + ".json");
+  const Out o = sh("--power --vary 'match.npc=3,1,1;3,3,3' --json " + j.string() + " --input " + kSample);
+  ASSERT_EQ(o.code, 0) << o.text;
+  std::ifstream in(j);
+  const json all = json::parse(in);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[1]["set"], json({"match.npc=3,3,3"}));
+  EXPECT_GT(all[1]["figures"]["dsp48"].get<double>(), all[0]["figures"]["dsp48"].get<double>());
+  fs::remove(j);
+  EXPECT_NE(sh("--vary 'match.npc=3,1' --input " + kSample).code, 0);  // an array holds 3
+}
+
 TEST(Sweep, BadAxesAndFailingConfigurationsAreNamed) {
   Out o = sh("--vary no.such.param=1 --input " + kSample);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find("no parameter 'no.such.param'"), std::string::npos) << o.text;
+  o = sh("--vary 'match.npc[3]=1' --input " + kSample);
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.text.find("no parameter 'match.npc[3]'"), std::string::npos) << o.text;
   o = sh("--vary match.npc[0] --input " + kSample);
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.text.find("expected NAME=V1,V2"), std::string::npos) << o.text;
