@@ -2,6 +2,7 @@
 // §6.6) measured on the model, as built and as the thesis describes it.
 // Every figure comes from a run of the virtual camera (this program runs
 // itself once per scenario) and the statistics its PEs kept.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -97,7 +98,7 @@ std::vector<Row> measure(const std::string& stream) {
   for (auto& [name, pe] : dt["pes"].items())
     if (in_a_scale(name)) worst_t = std::max(worst_t, matched_cycles(dt, name));
   rows.push_back({"ABMOF cycles per flow event (slowest PE)", "about 100 (1 us)", worst_b, worst_t, "cycles",
-                  "as built: " + worst_name.substr(worst_name.rfind('.') + 1)});
+                  "as built: " + worst_name.substr(std::min(worst_name.size(), pe_role::edflow_ip().size() + 1))});
   rows.push_back({"dense ABMOF time per flow event (whole run)", "1 us", us_per_event(db), us_per_event(dt),
                   "us", "every event matched, saturated"});
   const double sads_b = db["stats"][s0]["sad_ops"]["value"].get<double>() +
