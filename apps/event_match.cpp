@@ -32,8 +32,7 @@ ScaleView view_of(const EventMatch& m, const ref::AbmofAsBuilt& abmof, const ref
   ScaleView v;
   const auto si = static_cast<size_t>(s);
   v.present = s < abmof.scales();
-  const std::array<int, 3> blocks{cfg.match.block_fine, cfg.match.block_medium, cfg.match.block_coarse};
-  v.block = blocks[si];
+  v.block = cfg.match.block[si];
   // As AbmofAsBuilt's constructor sets the density check's limits.
   v.sad_limit = static_cast<int>(15.0 * v.block * v.block * cfg.match.sad_limit_fraction + 1e-9);
   v.sensor_w = cfg.sensor_width >> s;

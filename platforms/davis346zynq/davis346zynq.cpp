@@ -1,5 +1,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 
+#include "platforms/davis346zynq/pe_roles.h"
+
 namespace edflow::davis {
 
 void PlatformConfig::validate() const {
@@ -14,8 +16,9 @@ void PlatformConfig::validate() const {
   // ABMOF's blocks are centred on the event (reference/abmof_as_built.cpp
   // enforces it too): priced or simulated, an even side is refused alike.
   const auto& m = edflow.abmof.match;
-  for (const auto* b : {&m.block_fine, &m.block_medium, &m.block_coarse})
-    require(b->get() % 2 == 1, b->name(), "must be odd (a block centred on the event)");
+  for (size_t s = 0; s < m.block.size(); ++s)
+    require(m.block[s] % 2 == 1, m.block.element(s).c_str(),
+            "must be odd (a block centred on the event)");
   edflow.efast_sae.validate();
   // rwSAE reads read_npc circle pixels a cycle from one polarity's RAM: one
   // per BRAM port (§4.3.3: "at most two read ports").
@@ -41,7 +44,7 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       clk_(cfg.kernel.clock_mhz),
       aer_requests_(child(*this, "aer_requests"), static_cast<size_t>(cfg.aer.sensor_backlog.get()),
                     clk_.period(), clk_.period()),
-      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, "edflow", cfg.edflow, clk_, nullptr,
+      edflow_(cfg.edflow_enabled ? std::optional<EdflowIp>(std::in_place, pe_role::kEdflow, cfg.edflow, clk_, nullptr,
                                                                    cfg.kernel.fuse_stages)
                                  : std::nullopt),
       bypass_(cfg.edflow_enabled ? std::nullopt
