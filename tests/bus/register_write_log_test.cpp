@@ -6,6 +6,7 @@
 
 #include "models/bus/register_write_log.h"
 #include "platforms/davis346zynq/edflow/abmof_register_file.h"
+#include "platforms/davis346zynq/register_map.h"
 #include "tests/support/isolated.h"
 
 using namespace edflow;
@@ -15,7 +16,7 @@ namespace {
 
 json scenario() {
   sim::ClockDomain clk(100.0);
-  pe::AbmofRegisters a;
+  pe::AbmofRegisters a{davis::abmof_block()};
   davis::AbmofRegisterFile arf("abmof_regs", a, clk);
   sim::LocalClock pe("pe");
   a.config.bind_reader(pe);
