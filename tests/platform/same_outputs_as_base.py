@@ -21,6 +21,9 @@ import tempfile
 VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",),
             # by design: each level of the hierarchy has its bound (sim/report_service.cpp)
             ("bottleneck", "by_module")}
+# Entries the new binary adds by design: the USB FIFO priced as its own
+# module and resource row (power/stream_fifos.h), outside Table 6.5's total.
+NEW_BY_DESIGN = {"usb.fifo", "register_writes"}  # and the register writes with their three times
 PARAMETER_FIELDS = {"config", "parameters", "registers", "variant"}
 
 
@@ -76,6 +79,8 @@ def scrub(j, path=()):
 def first_difference(a, b, path=""):
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b)):
+            if k not in a and k in NEW_BY_DESIGN:
+                continue
             if k not in a or k not in b:
                 return f"{path}/{k} only in {'new' if k in b else 'base'}"
             d = first_difference(a[k], b[k], f"{path}/{k}")
