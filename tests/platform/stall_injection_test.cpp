@@ -3,60 +3,29 @@
 // (--rows, --host-output) byte for byte and changes only the timing; the
 // stalls are counted per PE, follow the seed, and a pattern stalls exactly
 // the items it names; a pattern that matches no PE is an error naming it.
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
-namespace fs = std::filesystem;
+#include "tests/support/run_tool.h"
+
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 const std::string kColSads = "'stall.pes=top.edflow.abmof.s?.col_sad'";
 
-fs::path tmp(const std::string& name) {
-  return fs::temp_directory_path() / ("edflow_stall_" + std::to_string(::getpid()) + "_" + name);
-}
-
-std::string text_of(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-struct Outcome {
-  int code = -1;
-  json report;
-  std::string rows, host, err;
-};
+using Outcome = edflow::test::RunOutputs;
 
 // demo01's first 60 ms with the given --set options.
-Outcome run(const std::string& name, const std::string& sets) {
-  const auto r = tmp(name + ".json"), rows = tmp(name + ".rows"), host = tmp(name + ".aedat4"),
-             err = tmp(name + ".err");
-  Outcome out;
-  out.code = std::system((kTool + " run --quiet -i " + kDemo + " --to 60000 -r " + r.string() + " --rows " +
-                          rows.string() + " --host-output " + host.string() + " " + sets + " 2> " + err.string())
-                             .c_str());
-  if (fs::exists(r)) out.report = json::parse(text_of(r));
-  out.rows = text_of(rows);
-  out.host = text_of(host);
-  out.err = text_of(err);
-  for (auto& p : {r, rows, host, err}) fs::remove(p);
-  return out;
+Outcome run(const std::string& sets) {
+  return edflow::test::run_outputs("-i " + kDemo + " --to 60000 " + sets);
 }
 
 const Outcome& baseline() {
-  static const Outcome b = run("base", "");
+  static const Outcome b = run("");
   return b;
 }
 
@@ -69,9 +38,9 @@ uint64_t stat(const json& report, const std::string& pe, const char* name) {
 
 TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
   const Outcome& b = baseline();
-  const Outcome s = run("colsad", "--set " + kColSads + " --set stall.cycles=100 --set stall.probability=0.5");
-  ASSERT_EQ(b.code, 0) << b.err;
-  ASSERT_EQ(s.code, 0) << s.err;
+  const Outcome s = run("--set " + kColSads + " --set stall.cycles=100 --set stall.probability=0.5");
+  ASSERT_EQ(b.code, 0) << b.text;
+  ASSERT_EQ(s.code, 0) << s.text;
   ASSERT_GT(b.rows.size(), 1000u);
   EXPECT_TRUE(b.rows == s.rows) << "the per-event rows changed under stalls";
   EXPECT_TRUE(b.host == s.host) << "the host output changed under stalls";
@@ -95,24 +64,24 @@ TEST(StallInjection, ColSadStallsChangeTimingNotOutputs) {
 TEST(StallInjection, SeededAndPatterned) {
   const std::string pe = "top.edflow.abmof.s1.col_sad";
   const std::string sets = "--set 'stall.pes=" + pe + "' --set stall.cycles=30";
-  const Outcome a = run("seed1", sets + " --set stall.seed=7");
-  const Outcome again = run("seed1b", sets + " --set stall.seed=7");
-  const Outcome other = run("seed2", sets + " --set stall.seed=8");
-  ASSERT_EQ(a.code, 0) << a.err;
+  const Outcome a = run(sets + " --set stall.seed=7");
+  const Outcome again = run(sets + " --set stall.seed=7");
+  const Outcome other = run(sets + " --set stall.seed=8");
+  ASSERT_EQ(a.code, 0) << a.text;
   EXPECT_EQ(stat(a.report, pe, "injected_stalls"), stat(again.report, pe, "injected_stalls"));
   EXPECT_EQ(a.report["output"]["host"], again.report["output"]["host"]) << "the same seed, the same timing";
   EXPECT_NE(stat(a.report, pe, "injected_stalls"), stat(other.report, pe, "injected_stalls"));
   // Items n with n mod 10 < 3 stall: 3 of every 10, from item 0.
-  const Outcome p = run("pattern", sets + " --set stall.mode=pattern --set stall.every=10 --set stall.burst=3");
-  ASSERT_EQ(p.code, 0) << p.err;
+  const Outcome p = run(sets + " --set stall.mode=pattern --set stall.every=10 --set stall.burst=3");
+  ASSERT_EQ(p.code, 0) << p.text;
   const uint64_t items = p.report["pes"][pe]["items_in"].get<uint64_t>();
   EXPECT_EQ(stat(p.report, pe, "injected_stalls"), items / 10 * 3 + std::min<uint64_t>(items % 10, 3));
   EXPECT_TRUE(p.rows == baseline().rows);
 }
 
 TEST(StallInjection, APatternMatchingNoPeIsAnError) {
-  const Outcome r = run("nomatch", "--set 'stall.pes=top.edflow.no_such_pe'");
+  const Outcome r = run("--set 'stall.pes=top.edflow.no_such_pe'");
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.err.find("stall.pes"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("matches no PE"), std::string::npos) << r.err;
+  EXPECT_NE(r.text.find("stall.pes"), std::string::npos) << r.text;
+  EXPECT_NE(r.text.find("matches no PE"), std::string::npos) << r.text;
 }
