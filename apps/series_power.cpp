@@ -95,7 +95,7 @@ void add_power_to_series_csv(const std::string& path, const power::PowerTimeSeri
     for (; next < std::min(end, s.windows().size()); ++next)
       for (const auto& [block, name, v] : rows_of(s.windows()[next], modules))
         if (v != 0)
-          out += fmt::format("{:g},{:g},{},{},{:.9g}\n", next * window_us, (next + 1) * window_us, block, name, v);
+          out += fmt::format("{},{},{},{},{:.9g}\n", next * window_us, (next + 1) * window_us, block, name, v);
   };
   while (std::getline(in, line)) {
     const auto w = static_cast<size_t>(std::llround(std::stod(line.substr(0, line.find(','))) / window_us));

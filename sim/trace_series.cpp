@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "common/output_file.h"
 #include "sim/pe.h"
 
 namespace edflow::sim {
@@ -72,12 +73,15 @@ void SeriesTrace::finish(Tick end) {
     for (auto& [path, f] : fifos_) hold(f, end);
   }
   done_ = true;
-  const std::string tmp = csv_ + ".tmp";
-  std::ofstream o(tmp);
+  // Written atomically (a temporary renamed when complete, every write
+  // checked); numbers in their shortest exact form, so 1234567 us stays
+  // 1234567 rather than 6 significant digits.
+  output::OutputFile file(csv_);
+  std::ostream& o = file.ostream();
   o << "t_start_us,t_end_us,block,series,value\n";
   const double wus = static_cast<double>(window_) / static_cast<double>(kPsPerUs);
   const auto row = [&](uint64_t w, const std::string& block, const char* series, double v) {
-    if (v != 0) o << fmt::format("{:g},{:g},{},{},{:g}\n", w * wus, (w + 1) * wus, block, series, v);
+    if (v != 0) o << fmt::format("{},{},{},{},{}\n", w * wus, (w + 1) * wus, block, series, v);
   };
   for (uint64_t w = 0; w < windows_; ++w) {
     for (auto& [name, v] : items_)
@@ -91,9 +95,7 @@ void SeriesTrace::finish(Tick end) {
       if (w < v.size()) row(w, key.substr(0, sp), key.substr(sp + 1).c_str(), static_cast<double>(v[w]));
     }
   }
-  if (!o.flush()) throw std::runtime_error("--series: cannot write " + tmp);
-  o.close();
-  std::filesystem::rename(tmp, csv_);
+  file.commit();
 }
 
 json SeriesTrace::to_json() const {

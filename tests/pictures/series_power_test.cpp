@@ -77,3 +77,14 @@ TEST(SeriesPower, PerSeriesWindowFromItsOwnActions) {
 }
 
 }  // namespace
+
+// The series CSV's times are exact: a window end of 1234567 us is written
+// so, not rounded to six significant digits (1.23457e+06).
+TEST(SeriesCsv, WindowTimesAreExact) {
+  TempDir dir("series_exact");
+  ASSERT_EQ(run_command(kTool + " run --quiet --input " + kSample + " --series-window-us 1234567 --series " +
+                            (dir / "s.csv"), dir), 0);
+  const std::string csv = text_of(dir / "s.csv");
+  EXPECT_NE(csv.find("\n0,1234567,"), std::string::npos) << csv.substr(0, 300);
+  EXPECT_EQ(csv.find("e+"), std::string::npos) << csv.substr(0, 300);
+}
