@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,6 +46,18 @@ int32_t le32(const uint8_t* p) {
   uint32_t v;
   std::memcpy(&v, p, 4);
   return static_cast<int32_t>(v);
+}
+
+// A size-prefixed flatbuffer's length: the prefix is unsigned (a prefix of
+// 0xfffffffc read as int32 wraps the bounds check to 0 and asks the verifier
+// for a 16 EiB buffer); nullopt when data is under 12 bytes (prefix, root
+// offset, identifier) or the prefix runs past its end.
+std::optional<size_t> flatbuffer_len(std::span<const uint8_t> data) {
+  if (data.size() < 12) return std::nullopt;
+  uint32_t v;
+  std::memcpy(&v, data.data(), 4);
+  if (uint64_t{v} + 4 > data.size()) return std::nullopt;
+  return size_t{v};
 }
 
 // The value of <attr key="KEY" ...>VALUE</attr> inside xml, or "".
@@ -201,12 +214,13 @@ class Aedat4Reader final : public ReaderBase {
   // True when the packet is an event packet of the event stream.
   bool decode(int32_t stream, std::span<const uint8_t> data) {
     // Size prefix, root offset, 4-byte identifier.
-    if (data.size() < 12 || static_cast<uint64_t>(le32(data.data())) + 4 > data.size())
+    const std::optional<size_t> prefixed = flatbuffer_len(data);
+    if (!prefixed)
       src_.fail(packet_off_, fmt::format("packet of stream {} is too short for its flatbuffer ({} bytes)",
                                          stream, data.size()));
     std::string id(reinterpret_cast<const char*>(data.data()) + 8, 4);
     const uint8_t* buf = data.data() + 4;
-    size_t len = static_cast<size_t>(le32(data.data()));
+    const size_t len = *prefixed;
     flatbuffers::Verifier verifier = verifier_for(buf, len);
     if (!known_stream(stream)) return unknown_stream_packet(stream, id, buf, len);
     if (id == "EVTS" && (event_stream_ < 0 || stream == event_stream_)) {
@@ -309,10 +323,9 @@ class Aedat4Reader final : public ReaderBase {
     } catch (const std::runtime_error&) {
       return false;
     }
-    if (data.size() < 12 || static_cast<uint64_t>(le32(data.data())) + 4 > data.size() ||
-        std::memcmp(data.data() + 8, "FTAB", 4) != 0)
-      return false;
-    flatbuffers::Verifier verifier = verifier_for(data.data() + 4, static_cast<size_t>(le32(data.data())));
+    const std::optional<size_t> len = flatbuffer_len(data);
+    if (!len || std::memcmp(data.data() + 8, "FTAB", 4) != 0) return false;
+    flatbuffers::Verifier verifier = verifier_for(data.data() + 4, *len);
     if (!verifier.VerifyBuffer<fb::FileDataTable>(nullptr)) return false;
     declare_events(flatbuffers::GetRoot<fb::FileDataTable>(data.data() + 4));
     return true;

@@ -331,6 +331,22 @@ TEST(Aedat4, LyingPacketSize) {
   EXPECT_NE(err.find("packet header says 1073741824 bytes"), std::string::npos) << err;
 }
 
+// The flatbuffer's own size prefix is unsigned: 0xfffffffc read as int32
+// wrapped the bounds check to 0 and aborted inside flatbuffers' Verifier
+// (found by fuzz_reader_aedat4; its input is in fuzz/crashes/).
+TEST(Aedat4, FlatbufferSizePrefixThatWrapsIsAnError) {
+  test::TempDir dir;
+  Crafted f;
+  f.compression = fb::CompressionType::NONE;
+  f.add(ramp(10));
+  f.add(ramp(10, 9000));
+  const uint32_t wraps = 0xfffffffcu;
+  f.packets[1].replace(8, 4, std::string(reinterpret_cast<const char*>(&wraps), 4));
+  test::write_bytes(dir.file("w.aedat4"), f.bytes());
+  std::string err = error_of(dir.file("w.aedat4"));
+  EXPECT_NE(err.find("packet of stream 0 is too short for its flatbuffer"), std::string::npos) << err;
+}
+
 TEST(Aedat4, OutOfSensorAndBackwardsEventsStopOrAreCounted) {
   test::TempDir dir;
   Crafted f;
