@@ -7,6 +7,23 @@
 // DECERR) by the interconnect itself. Every transfer, decoded or not, pays
 // decode_cycles of the interconnect clock, added to the annotated delay
 // (loosely timed: the initiator keeps its own local time).
+//
+// The interconnect belongs to the PL (the platform top maps every IP's
+// register file into it), so the register path exists with or without a
+// PS: its target socket may stay unbound (has_master()).
+//
+// One master port. The thesis has one master on this bus, the ARM of the
+// PS: "With this bus, the ARM on the SoC can easily access the IP at any
+// time. The PS runs a bare-metal firmware that lets us program registers
+// over the USB port" (thesis A.5; §5.3.5 says so of the UART), and the
+// Zynq's PS reaches PL slaves through its general-purpose master port
+// M_AXI_GP0. The model's other register
+// masters therefore go through that port, at the PS's idle points, paying
+// the PS-to-PL latency: the host's EP0 vendor requests
+// (pl/usb_control_endpoint.h) and the socket bridge (ps/ps_bridge.h). This
+// also keeps the PS clock the single writer and reader of the PL's
+// TimedRegisters, so timing and every output stay as they were; a second
+// initiator port with arbitration is not needed and not modelled.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -25,7 +42,8 @@ namespace edflow::bus {
 
 class AxiLiteInterconnect : public sc_core::sc_module {
  public:
-  tlm_utils::simple_target_socket<AxiLiteInterconnect> in;  // from the masters
+  // From the master; optional: a camera without a PS has none.
+  tlm_utils::simple_target_socket_optional<AxiLiteInterconnect> in;
   tlm_utils::multi_passthrough_initiator_socket<AxiLiteInterconnect> out;  // to the slaves
 
   struct Window {
@@ -46,6 +64,9 @@ class AxiLiteInterconnect : public sc_core::sc_module {
   // The window holding addr, or -1.
   int decode(uint64_t addr) const;
   const sim::StatGroup& stats() const { return stats_; }
+  sim::StatGroup& stats() { return stats_; }
+  // Whether an initiator is bound to `in` (after elaboration).
+  bool has_master() const { return in.get_base_port().size() > 0; }
 
  private:
   void b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay);

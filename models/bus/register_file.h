@@ -75,6 +75,7 @@ class RegisterFile : public sc_core::sc_module {
   const BlockSpec& spec() const { return spec_; }
   Register& reg(const std::string& name);  // throws std::logic_error if unknown
   const sim::StatGroup& stats() const { return stats_; }
+  sim::StatGroup& stats() { return stats_; }
   // The slave's handshake cost, cycles of its clock, per access.
   void set_access_cycles(uint32_t c) { access_cycles_ = c; }
   uint32_t access_cycles() const { return access_cycles_; }

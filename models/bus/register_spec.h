@@ -41,7 +41,7 @@ struct StatusValue {
 };
 
 struct BlockSpec {
-  const char* name;         // instance name in the platform (also the SystemC name)
+  const char* name;         // the block in the register map, traces and reports ("sfast")
   const char* ip;           // the IP core it models (as in the Vivado block design)
   uint64_t base;            // AXI4-Lite base address
   uint64_t size;            // address window

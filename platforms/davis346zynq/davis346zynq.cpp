@@ -1,6 +1,7 @@
 #include "platforms/davis346zynq/davis346zynq.h"
 
 #include "platforms/davis346zynq/pe_roles.h"
+#include "platforms/davis346zynq/register_map.h"
 
 namespace edflow::davis {
 
@@ -57,10 +58,16 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       host_(child(*this, "host"), std::move(host_output)),
       sensor_("sensor", clk_, input, aer_requests_, progress),
       controller_("davis_controller", clk_, cfg.aer, static_cast<size_t>(cfg.edflow.fifo.ip_throttle.get()),
-                  aer_requests_, edflow_ ? edflow_->input() : *bypass_, tokens_, dvs_full_check),
+                  aer_requests_, edflow_ ? edflow_->input() : *bypass_, tokens_, pl_regs_,
+                  dvs_full_check),
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
-           [this](const Finding& f) { on_finding(f); }) {
+           [this](const Finding& f) { on_finding(f); }),
+      axi_interconnect_("axi_interconnect", clk_, static_cast<uint32_t>(cfg.ps.interconnect_cycles.get())),
+      stream_duplicate_regs_("stream_duplicate_regs", pl_regs_, clk_),
+      events_generator_regs_("events_generator_regs", pl_regs_, clk_) {
+  if (!edflow_) absent_edflow_regs_.emplace(cfg.edflow, clk_);
+  map_register_files();
   sim::Pe& mux = controller_.multiplexer();
   aer_requests_.bind(sensor_.local(), controller_.dvs_state_machine().local());
   if (edflow_) {

@@ -1,7 +1,9 @@
 // The virtual DAVIS346Zynq camera (thesis chapter 5, Fig. 5.1/5.3, and the
 // EDFLOW IPs of Fig. 6.2): sensor replay -> AER -> DVS state machine -> DVS
 // FIFO -> multiplexer -> [SFAST -> ABMOF] -> output packer -> USB FIFO ->
-// USB bulk link -> host.
+// USB bulk link -> host. The PL's AXI4-Lite bus is the top's too: the
+// interconnect (top.axi_interconnect) maps every IP's register file, each a
+// child of its block, so the register path exists with or without a PS.
 #pragma once
 #include <memory>
 #include <optional>
@@ -12,10 +14,14 @@
 
 #include "common/finding.h"
 #include "io/event_stream.h"
+#include "models/bus/axi_lite_interconnect.h"
 #include "models/bus/usb_bulk_link.h"
+#include "platforms/davis346zynq/edflow/absent_edflow_registers.h"
 #include "platforms/davis346zynq/pl/davis_controller.h"
 #include "platforms/davis346zynq/edflow/edflow_ip.h"
 #include "platforms/davis346zynq/pl/events_generator.h"
+#include "platforms/davis346zynq/pl/events_generator_register_file.h"
+#include "platforms/davis346zynq/pl/stream_duplicate_register_file.h"
 #include "platforms/davis346zynq/host/host_sink.h"
 #include "platforms/davis346zynq/pl/output_packer.h"
 #include "platforms/davis346zynq/pl/pl_registers.h"
@@ -48,6 +54,18 @@ class Davis346Zynq : public sc_core::sc_module {
   // The registers of the PL blocks around the IPs (play and display mode...).
   PlControlRegisters& pl_registers() { return pl_regs_; }
 
+  // The AXI4-Lite bus: a master (the PS, a test) binds its initiator
+  // socket to the interconnect's `in` before elaboration ends.
+  bus::AxiLiteInterconnect& interconnect() { return axi_interconnect_; }
+  // The EDFLOW IPs' register sets and slaves: the IP's, or without the IPs
+  // stand-ins nothing in the PL uses (absent_edflow_registers.h).
+  pe::SfastRegisters& sfast_registers();
+  pe::AbmofRegisters& abmof_registers();
+  SfastRegisterFile& sfast_register_file();
+  AbmofRegisterFile& abmof_register_file();
+  StreamSwitchRegisterFile& stream_switch_register_file() { return controller_.stream_switch_regs(); }
+  EventsGeneratorRegisterFile& events_generator_register_file() { return events_generator_regs_; }
+
   // SD-card playback (thesis A.5): adds eventsGeneratorViaFile, fed by the
   // PS whose clock is `ps`, as input 1 of the stream switch. Before the run.
   void enable_playback(sim::LocalClock& ps);
@@ -59,6 +77,12 @@ class Davis346Zynq : public sc_core::sc_module {
  private:
   void on_finding(const Finding& f);
   pe::TokenFifo& packer_input();
+  // Every block of the register map in the interconnect, at its address.
+  void map_register_files();
+  // A bus with a master: SFAST's status is read over it. Without one its
+  // counters (all 0) stay out of the report, which is then as before the
+  // bus belonged to the PL.
+  void end_of_elaboration() override;
 
   const PlatformConfig& cfg_;
   sim::ClockDomain clk_;
@@ -70,13 +94,21 @@ class Davis346Zynq : public sc_core::sc_module {
   sim::TimedFifo<DvsEvent> aer_requests_;
   std::optional<EdflowIp> edflow_;
   std::optional<pe::TokenFifo> bypass_;  // without EDFLOW
+  // Before the controller, whose register files write and read it.
+  PlControlRegisters pl_regs_;
   sim::TimedFifo<bus::UsbWord> usb_fifo_;
   HostSink host_;
   SensorReplay sensor_;
   DavisController controller_;
   OutputPacker packer_;
   bus::UsbBulkLink usb_;
-  PlControlRegisters pl_regs_;
+  bus::AxiLiteInterconnect axi_interconnect_;
+  // eventStreamDuplicate (a tap on the packer's output here, vga_output.h)
+  // and eventsGeneratorViaFile (built only with playback) have no module of
+  // their own that is always there: their slaves are the top's children.
+  StreamDuplicateRegisterFile stream_duplicate_regs_;
+  EventsGeneratorRegisterFile events_generator_regs_;
+  std::optional<AbsentEdflowRegisters> absent_edflow_regs_;
   // Playback path, built by enable_playback only (a live run has none).
   std::unique_ptr<sim::TimedFifo<GeneratorInput>> generator_input_;
   std::unique_ptr<sim::TimedFifo<PlaybackItem>> playback_fifo_;

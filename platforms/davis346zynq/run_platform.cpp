@@ -132,7 +132,7 @@ RunResult run_platform(const RunRequest& req) {
   ps_opt.replay = req.replay;
   ps_opt.usb_control = req.usb_control;
   ps_opt.firmware_elf = resolve_firmware(req.firmware);
-  auto ps = attach_ps(top, cfg.ps, cfg.kernel.clock_mhz, ps_opt);
+  auto ps = attach_ps(top, cfg.ps, ps_opt);
   std::unique_ptr<VgaOutput> vga;
   if (!req.vga_frames.empty()) {
     // The frame covers the sensor: the file's, else the one the IPs are built for.

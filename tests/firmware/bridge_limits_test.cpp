@@ -18,6 +18,7 @@
 #include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/ps/ps_bridge.h"
 #include "platforms/davis346zynq/ps/ps_subsystem.h"
+#include "tests/firmware/pl_bus.h"
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"
@@ -103,7 +104,8 @@ json with_bridge(const std::function<json(uint16_t)>& client) {
   pe::AbmofRegisters abmof{davis::abmof_block()};
   davis::PlControlRegisters pl;
   davis::PsConfig cfg;
-  davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);
+  test::PlBus pl_bus(cfg, clk, sfast, abmof, pl);
+  davis::PsSubsystem sub("ps_subsystem", cfg, pl_bus.interconnect, sfast, abmof, pl, nullptr);
   davis::PsBridge bridge(sub.ps(), 0, false);
   Ticker ticker("ticker", clk);
   json out;

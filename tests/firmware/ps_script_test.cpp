@@ -10,6 +10,7 @@
 #include "platforms/davis346zynq/register_map.h"
 #include "platforms/davis346zynq/ps/ps_console_script.h"
 #include "platforms/davis346zynq/ps/ps_subsystem.h"
+#include "tests/firmware/pl_bus.h"
 #include "sim/pe.h"
 #include "sim/run.h"
 #include "tests/support/isolated.h"
@@ -73,7 +74,8 @@ json scenario(Tick quantum) {
   pe::AbmofRegisters abmof{davis::abmof_block()};
   davis::PlControlRegisters pl;
   davis::PsConfig cfg;
-  davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);
+  test::PlBus pl_bus(cfg, clk, sfast, abmof, pl);
+  davis::PsSubsystem sub("ps_subsystem", cfg, pl_bus.interconnect, sfast, abmof, pl, nullptr);
   sub.add_script(davis::parse_console_script(kScript));
   FakeIp ip("ip", clk, sfast, abmof, 50000);  // 500 ms
   auto out = sim::run_to_completion(quantum);
@@ -164,7 +166,8 @@ TEST(PsScript, BusLatencyComesFromTheParameters) {
     cfg.axi_latency_ns = 930.0;  // + 2 + 5 cycles of 10 ns = 1 us
     cfg.interconnect_cycles = 2;
     cfg.slave_cycles = 5;
-    davis::PsSubsystem sub("ps_subsystem", cfg, clk, sfast, abmof, pl, nullptr);
+    test::PlBus pl_bus(cfg, clk, sfast, abmof, pl);
+    davis::PsSubsystem sub("ps_subsystem", cfg, pl_bus.interconnect, sfast, abmof, pl, nullptr);
     FakeIp ip("ip", clk, sfast, abmof, 1000);
     sim::run_to_completion(0);
     const auto* reads = static_cast<const sim::Counter*>(sub.ps().stats().find("reads"));

@@ -39,6 +39,12 @@ RENAMES = [
     (re.compile(_PE + r"abmof_(dvs_interface|slice_rotator|density_check_and_feedback)" + _END), r"abmof.\1"),
     (re.compile(_PE + r"abmof_s([0-9])_(rw_slices|reorder_stream|col_sad|row_summer|find_stream_min|"
                 r"get_init_offset)" + _END), r"abmof.s\1.\2"),
+    # The AXI4-Lite bus belongs to the PL top, each register file to its block
+    # (platforms/davis346zynq/davis346zynq.h); a base has them in the PS subsystem.
+    (re.compile(r"\bps_subsystem\.axi_interconnect\b"), r"top.axi_interconnect"),
+    (re.compile(r"\bps_subsystem\.(sfast|abmof)_regs\b"), r"top.edflow.\1.regs"),
+    (re.compile(r"\bps_subsystem\.(event_mux|stream_switch)_regs\b"), r"top.davis_controller.\1_regs"),
+    (re.compile(r"\bps_subsystem\.(stream_duplicate|events_generator)_regs\b"), r"top.\1_regs"),
 ]
 
 

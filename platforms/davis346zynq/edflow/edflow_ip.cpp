@@ -103,6 +103,7 @@ pe::TokenFifo& EdflowIp::build_sfast() {
     detector = &add<pe::StreakDetector>("streak_detector", f3, f4);
     add<pe::FinalCornerChecking>("final_corner_checking", f4, f5);
     combine = &add<pe::SfastOutputCombine>(pe_role::kCornerOutput, f5, out);
+    sfast_rf_ = std::make_unique<SfastRegisterFile>("regs", sfast_regs_, clk_);
   });
   // Each status register has the PE that writes it, so the firmware's
   // reads see the value at their own simulated time.
@@ -136,6 +137,9 @@ pe::TokenFifo& EdflowIp::build_efast() {
     add<pe::EfastSortedIdx>("sorted_idx", f1, f2);
     add<pe::EfastCheckIdx>("check_idx", f2, f3);
     add<pe::EfastOutputCombine>(pe_role::kCornerOutput, f3, out);
+    // SFAST's slave stays at its address (the firmware finds it); nothing
+    // reads its configuration.
+    sfast_rf_ = std::make_unique<SfastRegisterFile>("regs", sfast_regs_, clk_);
   });
   end_chain();  // no EFAST PE reads a register or its input's level
   return out;
@@ -163,6 +167,7 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
       block(sn.c_str(), [&] { next = &build_abmof_scale(s, *next, ev, col); });
     }
     last_ = &add<pe::DensityCheckAndFeedback>(pe_role::kFlowOutput, *next, *output_);
+    abmof_rf_ = std::make_unique<AbmofRegisterFile>("regs", abmof_regs_, clk_);
   });
   for (auto* r : {&abmof_regs_.vector_count, &abmof_regs_.radius_sum, &abmof_regs_.feedback_threshold,
                   &abmof_regs_.average_target})

@@ -21,6 +21,8 @@
 #include "platforms/davis346zynq/camera_config.h"
 #include "models/memory/efast_sae_memory.h"
 #include "models/pe/edflow_token.h"
+#include "platforms/davis346zynq/edflow/abmof_register_file.h"
+#include "platforms/davis346zynq/edflow/sfast_register_file.h"
 #include "reference/efast.h"
 #include "reference/finding_log.h"
 #include "sim/block.h"
@@ -52,6 +54,12 @@ class EdflowIp : public sc_core::sc_module {
   sim::Pe& last() { return *last_; }
   pe::SfastRegisters& sfast_registers() { return sfast_regs_; }
   pe::AbmofRegisters& abmof_registers() { return abmof_regs_; }
+  // The IPs' AXI4-Lite slaves (s_axi_config), children of their blocks:
+  // top.edflow.sfast.regs (top.edflow.efast.regs with EFAST in SFAST's
+  // place, at SFAST's address) and top.edflow.abmof.regs. The platform top
+  // maps them into its interconnect.
+  SfastRegisterFile& sfast_register_file() { return *sfast_rf_; }
+  AbmofRegisterFile& abmof_register_file() { return *abmof_rf_; }
   const ref::FindingLog& finding_log() const { return log_; }
   // A process on the AXI4-Lite bus (the PS firmware, the host's EP0
   // requests through it) reads SFAST's status registers: SFAST then keeps
@@ -106,6 +114,10 @@ class EdflowIp : public sc_core::sc_module {
   // their parent when destroyed). Children first within blocks_ too.
   std::vector<std::unique_ptr<sim::Block>> blocks_;
   std::vector<std::unique_ptr<sim::Pe>> pes_;
+  // After blocks_ too (children of the blocks), and after the register
+  // sets their hooks use.
+  std::unique_ptr<SfastRegisterFile> sfast_rf_;
+  std::unique_ptr<AbmofRegisterFile> abmof_rf_;
   bool fuse_stages_;
   std::vector<pe::StageBase*> chain_stages_;  // of the chain being built
   struct PlannedChain {

@@ -26,36 +26,26 @@ void bind_config_reader(sim::TimedRegister<uint32_t>& r, const std::string& pe_p
 
 }  // namespace
 
-PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz,
-                           const PsRunOptions& opt)
-    : pl_clk_(pl_mhz) {
+PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, const PsRunOptions& opt) {
   EdflowIp* ip = top.edflow();
-  if (!ip) {
-    const EdflowConfig& e = top.config().edflow;
-    own_sfast_desc_ = std::make_unique<bus::BlockSpec>(sfast_block(e.sfast_ip()));
-    own_abmof_desc_ = std::make_unique<bus::BlockSpec>(abmof_block(e.abmof));
-    own_sfast_ = std::make_unique<pe::SfastRegisters>(*own_sfast_desc_);
-    own_abmof_ = std::make_unique<pe::AbmofRegisters>(*own_abmof_desc_);
-  }
-  pe::SfastRegisters& sfast = ip ? ip->sfast_registers() : *own_sfast_;
-  pe::AbmofRegisters& abmof = ip ? ip->abmof_registers() : *own_abmof_;
+  pe::SfastRegisters& sfast = top.sfast_registers();
+  pe::AbmofRegisters& abmof = top.abmof_registers();
   PlControlRegisters& pl = top.pl_registers();
   pl_ = &pl;
   top_ = &top;
-  sub_ = std::make_unique<PsSubsystem>("ps_subsystem", cfg, pl_clk_, sfast, abmof, pl,
+  sub_ = std::make_unique<PsSubsystem>("ps_subsystem", cfg, top.interconnect(), sfast, abmof, pl,
                                        opt.console ? &std::cout : nullptr);
   if (!opt.firmware_elf.empty()) {
     iss_ = std::make_unique<PsIss>(sub_->ps(), cfg, opt.firmware_elf);
     sub_->ps().set_iss(iss_.get());
   }
-  if (ip) {
-    ip->status_read_by_bus();
+  if (ip) {  // the top makes the IP's status exact for a bus with a master
     const std::string base = ip->name();
     bind_config_reader(sfast.config, base + ".sfast.pre_process_stream");
     bind_config_reader(abmof.config, base + ".abmof.dvs_interface");
     // EFAST in SFAST's place reads no sfast.config: its writes are never used.
-    writes_.watch(sub_->sfast_regs(), sfast.config, base + ".sfast.pre_process_stream");
-    writes_.watch(sub_->abmof_regs(), abmof.config, base + ".abmof.dvs_interface");
+    writes_.watch(top.sfast_register_file(), sfast.config, base + ".sfast.pre_process_stream");
+    writes_.watch(top.abmof_register_file(), abmof.config, base + ".abmof.dvs_interface");
   }
   if (!opt.sd_files.empty() || opt.boot_playback) {
     sd_ = std::make_unique<SdCard>(opt.sd_files, opt.reader, opt.replay, cfg);
@@ -63,7 +53,7 @@ PsAttachment::PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz
     top.enable_playback(sub_->ps().local());
     if (opt.boot_playback) {  // the boot configuration, before the firmware runs
       uint32_t v = kSwitchPlayback;
-      sub_->stream_switch().access(true, stream_switch_block().find("config")->offset, &v, 0);
+      top.stream_switch_register_file().access(true, stream_switch_block().find("config")->offset, &v, 0);
     }
     end_playback_when_idle(top);
   }
@@ -108,7 +98,7 @@ nlohmann::json PsAttachment::report() const {
                                 "(EventStreamToConstantCntFrameStream); events go to USB in every "
                                 "display mode"}};
   if (sd_) {
-    const auto& gen = sub_->events_generator();
+    const auto& gen = top_->events_generator_register_file();
     j["playback"] = {{"sd_files", sd_->files()},
                      {"error", sd_->error().empty() ? nlohmann::json(nullptr) : nlohmann::json(sd_->error())},
                      {"packets", sd_->packets()},
@@ -125,10 +115,10 @@ nlohmann::json PsAttachment::report() const {
   return j;
 }
 
-std::unique_ptr<PsAttachment> attach_ps(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz,
+std::unique_ptr<PsAttachment> attach_ps(Davis346Zynq& top, const PsConfig& cfg,
                                         const PsRunOptions& opt) {
   if (!opt.wanted()) return nullptr;
-  return std::make_unique<PsAttachment>(top, cfg, pl_mhz, opt);
+  return std::make_unique<PsAttachment>(top, cfg, opt);
 }
 
 }  // namespace edflow::davis

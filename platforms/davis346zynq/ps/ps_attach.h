@@ -1,7 +1,8 @@
-// Puts the PS subsystem beside an elaborated virtual camera: its register
-// files onto the EDFLOW IPs' register sets, the console to a terminal or a
-// script. Without a console or a script nothing is built and the camera
-// runs on its reset configuration, exactly as without a PS.
+// Puts the PS subsystem beside an elaborated virtual camera: its master
+// port onto the camera's AXI4-Lite interconnect, its clock onto the PL's
+// register sets, the console to a terminal or a script. Without a console
+// or a script nothing is built and the camera runs on its reset
+// configuration, exactly as without a PS.
 #pragma once
 #include <memory>
 #include <string>
@@ -41,8 +42,7 @@ struct PsRunOptions {
 
 class PsAttachment {
  public:
-  // pl_mhz: the PL clock (interconnect and slaves), the camera's clock_mhz.
-  PsAttachment(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz, const PsRunOptions& opt);
+  PsAttachment(Davis346Zynq& top, const PsConfig& cfg, const PsRunOptions& opt);
   PsSubsystem& subsystem() { return *sub_; }
   nlohmann::json report() const;
   // The EDFLOW configuration writes: issued, accepted, first used.
@@ -54,17 +54,9 @@ class PsAttachment {
   bool firmware_interrupted() const { return iss_ && iss_->interrupted(); }
 
  private:
-  // Register sets for a camera without the EDFLOW IPs (edflow.enabled =
-  // false): the firmware still finds its registers, nothing reads them.
-  std::unique_ptr<bus::BlockSpec> own_sfast_desc_;  // from the camera's configuration
-  std::unique_ptr<bus::BlockSpec> own_abmof_desc_;
-  std::unique_ptr<pe::SfastRegisters> own_sfast_;
-  std::unique_ptr<pe::AbmofRegisters> own_abmof_;
   void end_playback_when_idle(Davis346Zynq& top);
-  // After the register sets it watches (own_sfast_, own_abmof_ or the IP's).
-  bus::RegisterWriteLog writes_;
+  bus::RegisterWriteLog writes_;  // of the IP's register sets, which outlive it
 
-  sim::ClockDomain pl_clk_;
   PlControlRegisters* pl_ = nullptr;  // the camera's (play and display mode)
   Davis346Zynq* top_ = nullptr;
   std::unique_ptr<SdCard> sd_;
@@ -75,7 +67,7 @@ class PsAttachment {
 };
 
 // nullptr when opt asks for neither a console nor a script.
-std::unique_ptr<PsAttachment> attach_ps(Davis346Zynq& top, const PsConfig& cfg, double pl_mhz,
+std::unique_ptr<PsAttachment> attach_ps(Davis346Zynq& top, const PsConfig& cfg,
                                         const PsRunOptions& opt);
 
 }  // namespace edflow::davis

@@ -19,27 +19,11 @@ void bind_reader_all(sim::LocalClock& ps, R&... r) {
 }  // namespace
 
 PsSubsystem::PsSubsystem(const sc_core::sc_module_name& name, const PsConfig& cfg,
-                         const sim::ClockDomain& pl_clk, pe::SfastRegisters& sfast,
+                         bus::AxiLiteInterconnect& pl_bus, pe::SfastRegisters& sfast,
                          pe::AbmofRegisters& abmof, PlControlRegisters& pl,
                          std::ostream* console_echo)
-    : sc_module(name),
-      uart_(cfg.uart_baud, cfg.uart_fifo, console_echo),
-      xbar_("axi_interconnect", pl_clk, static_cast<uint32_t>(cfg.interconnect_cycles.get())),
-      sfast_rf_("sfast_regs", sfast, pl_clk),
-      abmof_rf_("abmof_regs", abmof, pl_clk),
-      event_mux_rf_("event_mux_regs", pl, pl_clk),
-      stream_switch_rf_("stream_switch_regs", pl, pl_clk),
-      stream_duplicate_rf_("stream_duplicate_regs", pl, pl_clk),
-      events_generator_rf_("events_generator_regs", pl, pl_clk),
-      ps_("ps", cfg, uart_) {
-  for (bus::RegisterFile* rf :
-       std::initializer_list<bus::RegisterFile*>{&sfast_rf_, &abmof_rf_, &event_mux_rf_,
-                                                 &stream_switch_rf_, &stream_duplicate_rf_,
-                                                 &events_generator_rf_}) {
-    rf->set_access_cycles(static_cast<uint32_t>(cfg.slave_cycles.get()));
-    xbar_.map(*rf);
-  }
-  ps_.out.bind(xbar_.in);
+    : sc_module(name), uart_(cfg.uart_baud, cfg.uart_fifo, console_echo), ps_("ps", cfg, uart_) {
+  ps_.out.bind(pl_bus.in);
   sim::LocalClock& c = ps_.local();
   bind_writer_all(c, sfast.config, abmof.config, pl.play_source, pl.display);
   bind_reader_all(c, sfast.events_in, sfast.events_out, sfast.corners, sfast.threshold,

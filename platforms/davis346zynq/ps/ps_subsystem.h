@@ -1,9 +1,11 @@
 // The PS side of the virtual DAVIS346Zynq behind one module: the PS with
-// its console firmware, the console UART, the AXI4-Lite interconnect and
-// the register files of every PL block (register_map.h), joined to the
-// register sets the timed PL models use. The platform top constructs it
-// only when a console or a script is asked for; without it the PL runs on
-// its reset configuration, as before.
+// its console firmware and the console UART. Its M_AXI_GP0 initiator
+// socket binds to the PL's AXI4-Lite interconnect (the platform top's,
+// which maps every PL block's register file: davis346zynq.h), and its
+// clock becomes the writer of the PL's configuration registers and the
+// reader of their status registers. It is constructed only when a console
+// or a script is asked for (ps_attach.h); without it the PL runs on its
+// reset configuration and its bus has no master.
 #pragma once
 #include <memory>
 #include <ostream>
@@ -14,12 +16,7 @@
 
 #include "models/bus/axi_lite_interconnect.h"
 #include "models/pe/edflow_registers.h"
-#include "platforms/davis346zynq/edflow/abmof_register_file.h"
-#include "platforms/davis346zynq/pl/event_mux_register_file.h"
-#include "platforms/davis346zynq/pl/events_generator_register_file.h"
-#include "platforms/davis346zynq/edflow/sfast_register_file.h"
-#include "platforms/davis346zynq/pl/stream_duplicate_register_file.h"
-#include "platforms/davis346zynq/pl/stream_switch_register_file.h"
+#include "platforms/davis346zynq/pl/pl_registers.h"
 #include "platforms/davis346zynq/ps/ps_config.h"
 #include "platforms/davis346zynq/ps/ps_console_script.h"
 #include "platforms/davis346zynq/ps/ps_processor.h"
@@ -29,11 +26,12 @@ namespace edflow::davis {
 
 class PsSubsystem : public sc_core::sc_module {
  public:
-  // pl_clk: the clock of the interconnect and the slaves (the PL clock).
-  // console_echo: where the console's output goes live (nullptr: kept only).
+  // pl_bus: the PL's interconnect; sfast, abmof, pl: the register sets
+  // behind its slaves. console_echo: where the console's output goes live
+  // (nullptr: kept only).
   PsSubsystem(const sc_core::sc_module_name& name, const PsConfig& cfg,
-              const sim::ClockDomain& pl_clk, pe::SfastRegisters& sfast, pe::AbmofRegisters& abmof,
-              PlControlRegisters& pl, std::ostream* console_echo);
+              bus::AxiLiteInterconnect& pl_bus, pe::SfastRegisters& sfast,
+              pe::AbmofRegisters& abmof, PlControlRegisters& pl, std::ostream* console_echo);
 
   // Keystrokes at simulated times (deterministic).
   void add_script(const std::vector<ScriptEntry>& entries);
@@ -42,23 +40,11 @@ class PsSubsystem : public sc_core::sc_module {
 
   PsProcessor& ps() { return ps_; }
   PsUart& uart() { return uart_; }
-  bus::AxiLiteInterconnect& interconnect() { return xbar_; }
-  StreamSwitchRegisterFile& stream_switch() { return stream_switch_rf_; }
-  const SfastRegisterFile& sfast_regs() const { return sfast_rf_; }
-  const AbmofRegisterFile& abmof_regs() const { return abmof_rf_; }
-  const EventsGeneratorRegisterFile& events_generator() const { return events_generator_rf_; }
   // Console transcript, script progress, bus statistics, for the report.
   nlohmann::json report() const;
 
  private:
   PsUart uart_;
-  bus::AxiLiteInterconnect xbar_;
-  SfastRegisterFile sfast_rf_;
-  AbmofRegisterFile abmof_rf_;
-  EventMuxRegisterFile event_mux_rf_;
-  StreamSwitchRegisterFile stream_switch_rf_;
-  StreamDuplicateRegisterFile stream_duplicate_rf_;
-  EventsGeneratorRegisterFile events_generator_rf_;
   PsProcessor ps_;
   std::vector<ScriptEntry> script_;
 };
