@@ -10,6 +10,7 @@
 #include <memory>
 #include <string>
 
+#include <fmt/format.h>
 #include <systemc>
 #include <tlm_utils/simple_initiator_socket.h>
 
@@ -80,6 +81,8 @@ json camera_run(bool master, bool write) {
   j["events"] = top.sfast_registers().events_in.last();
   j["bus_stats_reported"] = reg.find("top.axi_interconnect") != nullptr &&
                             reg.find("top.edflow.sfast.regs") != nullptr;
+  for (const auto& w : top.interconnect().windows())
+    j["windows"][fmt::format("{:#x}", w.base)] = w.target;
   if (const auto* s = reg.find("top.axi_interconnect"))
     j["transfers"] = static_cast<const sim::Counter*>(s->find("transfers"))->value();
   return j;
@@ -122,4 +125,13 @@ TEST(PlBusWithoutPs, TheBusIsReportedOnlyWithAMaster) {
   EXPECT_FALSE(plain["bus_stats_reported"].get<bool>()) << "no master: no bus counters in the report";
   EXPECT_TRUE(read["bus_stats_reported"].get<bool>());
   EXPECT_EQ(read["transfers"], 1);
+  // Each slave is a child of the block it configures (docs/register_map.md),
+  // at the address of its description.
+  const json want = {{"0x43c10000", "top.events_generator_regs"},
+                     {"0x43c20000", "top.davis_controller.stream_switch_regs"},
+                     {"0x43c30000", "top.davis_controller.event_mux_regs"},
+                     {"0x43c40000", "top.stream_duplicate_regs"},
+                     {"0x43c50000", "top.edflow.sfast.regs"},
+                     {"0x43c60000", "top.edflow.abmof.regs"}};
+  EXPECT_EQ(plain["windows"], want);
 }
