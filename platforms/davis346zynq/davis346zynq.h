@@ -77,6 +77,8 @@ class Davis346Zynq : public sc_core::sc_module {
  private:
   void on_finding(const Finding& f);
   pe::TokenFifo& packer_input();
+  // The slaves of the bus, in the order they are mapped.
+  std::vector<bus::RegisterFile*> register_files();
   // Every block of the register map in the interconnect, at its address.
   void map_register_files();
   // A bus with a master: SFAST's status is read over it. Without one its

@@ -3,6 +3,7 @@
 // its description (register_map.h, the one source of the address map).
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "platforms/davis346zynq/davis346zynq.h"
 #include "platforms/davis346zynq/register_map.h"
@@ -25,10 +26,13 @@ AbmofRegisterFile& Davis346Zynq::abmof_register_file() {
   return edflow_ ? edflow_->abmof_register_file() : absent_edflow_regs_->abmof_file;
 }
 
+std::vector<bus::RegisterFile*> Davis346Zynq::register_files() {
+  return {&sfast_register_file(),           &abmof_register_file(),  &controller_.event_mux_regs(),
+          &controller_.stream_switch_regs(), &stream_duplicate_regs_, &events_generator_regs_};
+}
+
 void Davis346Zynq::map_register_files() {
-  for (bus::RegisterFile* rf : std::initializer_list<bus::RegisterFile*>{
-           &sfast_register_file(), &abmof_register_file(), &controller_.event_mux_regs(),
-           &controller_.stream_switch_regs(), &stream_duplicate_regs_, &events_generator_regs_}) {
+  for (bus::RegisterFile* rf : register_files()) {
     rf->set_access_cycles(static_cast<uint32_t>(cfg_.ps.slave_cycles.get()));
     axi_interconnect_.map(*rf);
   }
@@ -50,10 +54,7 @@ void Davis346Zynq::end_of_elaboration() {
   }
   auto& registry = sim::StatRegistry::instance();
   registry.remove(&axi_interconnect_.stats());
-  for (const auto& w : axi_interconnect_.windows()) {
-    auto* rf = dynamic_cast<bus::RegisterFile*>(sc_core::sc_find_object(w.target.c_str()));
-    if (rf) registry.remove(&rf->stats());
-  }
+  for (bus::RegisterFile* rf : register_files()) registry.remove(&rf->stats());
 }
 
 }  // namespace edflow::davis
