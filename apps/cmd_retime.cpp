@@ -1,6 +1,6 @@
-// edflow-vp retime: the back end's figures for other timing parameters
-// from a work trace (run --record-work), without SystemC (issue 22;
-// retime/back_end_retimer.h). The run's input, window and parameters are
+// edflow-vp retime: the EDFLOW IP's and the back end's figures for other
+// timing parameters from a work trace (run --record-work), without
+// SystemC (issue 22; retime/chain_retimer.h). The run's input, window and parameters are
 // given as to `run`, so that a trace of another input or function is
 // refused; --set may change only the re-timed parameters.
 //   edflow-vp retime --trace T --input REC [--time-scale S] --set usb.fifo_depth=64 ...
@@ -21,6 +21,7 @@
 #include "platforms/davis346zynq/run_platform.h"
 #include "platforms/davis346zynq/work_recording.h"
 #include "retime/back_end_retimer.h"
+#include "retime/chain_retimer.h"
 
 namespace {
 
@@ -35,18 +36,14 @@ struct Options {
   bool quiet = false;
 };
 
-bool is_covered(const std::string& set) {
-  const std::string name = set.substr(0, set.find('='));
-  return std::find(rt::kCovered.begin(), rt::kCovered.end(), name) != rt::kCovered.end();
-}
+bool is_covered(const std::string& set) { return rt::is_covered(set.substr(0, set.find('='))); }
 
 // The trace, once its key matches this run's (input, window, parameters
-// other than the re-timed ones).
-rt::WorkTrace checked_trace(const Options& o) {
+// other than the re-timed ones); cfg: this run's configuration.
+rt::WorkTrace checked_trace(const Options& o, edflow::davis::PlatformConfig& cfg) {
   if (o.input.empty() && o.generate.empty())
     throw std::invalid_argument("give the run's --input (or --generate): a trace is re-timed only for its own input");
   rt::WorkTrace t = rt::WorkTrace::load(o.trace);
-  edflow::davis::PlatformConfig cfg;
   edflow::ParamTree tree;
   edflow::davis::configure(cfg, tree, {o.variant, o.config_file, "", o.sets});
   const json key = edflow::davis::work_trace_key(
@@ -60,13 +57,20 @@ int retime(const Options& o) {
   edflow::output::PathCheck paths;
   paths.input(o.trace, "--trace").input(o.input, "--input").input(o.config_file, "--config");
   paths.output(o.json_out, "--json").check();
-  const rt::WorkTrace t = checked_trace(o);
+  edflow::davis::PlatformConfig cfg;
+  const rt::WorkTrace t = checked_trace(o, cfg);
   std::vector<std::string> covered;
   for (const auto& s : o.sets)
     if (is_covered(s)) covered.push_back(s);
+  const rt::ChainParams chain = edflow::davis::chain_params(cfg);
+  // The recorded configuration's pass, once per trace (fifo-size keeps it
+  // for all its probes); then this configuration's.
+  const auto t_base = std::chrono::steady_clock::now();
+  const rt::ChainBaseline base = rt::chain_baseline(t, rt::recorded_chain_params(t, chain), rt::back_end_params(t, {}));
   const auto t0 = std::chrono::steady_clock::now();
-  const rt::Retimed r = rt::retime_back_end(t, rt::back_end_params(t, covered));
+  const rt::Retimed r = rt::retime_chain(t, chain, rt::back_end_params(t, covered), base);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double base_wall = std::chrono::duration<double>(t0 - t_base).count();
   json out = r.report;
   if (r.changed) {
     out = {{"retime", {{"trace", o.trace}, {"events", r.events}}},
@@ -74,6 +78,7 @@ int retime(const Options& o) {
                         {"reason", r.changed->reason}}}};
   }
   out["retime"]["wall_s"] = wall;
+  out["retime"]["baseline_wall_s"] = base_wall;
   if (!o.json_out.empty()) edflow::output::write_file(o.json_out, out.dump(2) + "\n");
   if (r.changed) {
     std::cerr << fmt::format("edflow-vp retime: event {} (the {}th to leave the IP) at {}: {}; this "
@@ -99,9 +104,9 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option("--variant", o->variant, "the run's variant")->check(CLI::IsMember({"as-built", "thesis"}));
   sub.add_option("--config,-c", o->config_file, "the run's TOML file of parameters");
   sub.add_option("--set", o->sets,
-                 "parameter name=value: the run's, and the re-timed ones changed (usb.fifo_depth, "
-                 "usb.throttle_level, usb.bandwidth_mbyte_s, usb.max_packet_bytes, "
-                 "usb.packet_overhead_bytes, edflow.fifo.output)");
+                 "parameter name=value: the run's, and the re-timed ones changed (the back end's "
+                 "usb.* and edflow.fifo.output; the EDFLOW IP's FIFO depths, sfast.timing.*, "
+                 "abmof.timing.* cycles, match.npc: retime/back_end_retimer.h kCovered)");
   sub.add_option("--time-scale", o->replay.time_scale, "the run's --time-scale");
   sub.add_option("--from", o->replay.from_us, "the run's --from");
   sub.add_option_function<int64_t>("--to", [o](int64_t v) { o->replay.to_us = v; }, "the run's --to");
@@ -115,6 +120,6 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   };
 };
 
-const edflow::app::RegisterCommand reg{"retime", "re-time a run's back end (USB FIFO, link, output FIFO) from its work trace", setup};
+const edflow::app::RegisterCommand reg{"retime", "re-time a run's EDFLOW IP and back end from its work trace", setup};
 
 }  // namespace

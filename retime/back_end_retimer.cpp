@@ -5,11 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "models/bus/usb_link_timing.h"
-#include "models/bus/usb_types.h"
-#include "platforms/davis346zynq/pl/output_packer_timing.h"
-#include "retime/retimed_fifo.h"
-#include "retime/retimed_pe.h"
+#include "retime/back_end.h"
 
 namespace edflow::retime {
 
@@ -18,215 +14,21 @@ using sim::Tick;
 
 namespace {
 
-struct OutSlot {
-  Tick written = 0, read = 0;
-  Tick born = 0;
-  uint64_t wraps = 0;
-  uint8_t words = 0, column = 0;
-};
-
-enum class WordKind : uint8_t { other, event, result };
-struct UsbSlot {
-  Tick written = 0, read = 0;
-  Tick stamp = 0;  // the column word's sensor time (UsbWord::born)
-  WordKind kind = WordKind::other;
-};
-
-// The back end as the platform builds it (davis346zynq.cpp): the IP's
-// output FIFO, the packer, the USB FIFO (both in the PL clock's latency),
-// the link on the ULPI clock, the host.
-class BackEnd {
- public:
-  BackEnd(const WorkTrace& t, const BackEndParams& p)
-      : p_(p),
-        pl_(t.key().at("clock_period_ps").get<Tick>()),
-        with_result_(t.key().at("with_result").get<bool>()),
-        out_(static_cast<size_t>(p.output_fifo_depth), pl_, pl_),
-        usb_(static_cast<size_t>(p.usb_fifo_depth), pl_, pl_),
-        packer_(static_cast<double>(pl_)),
-        link_(static_cast<double>(t.key().at("usb_period_ps").get<Tick>())),
-        flow_latency_(static_cast<double>(pl_)),
-        timing_{p.usb_max_packet_bytes, p.usb_bandwidth_mbyte_s, p.usb_packet_overhead_bytes},
-        ps_per_byte_(bus::usb_ps_per_byte(timing_)),
-        word_time_(bus::usb_word_time(ps_per_byte_)),
-        max_words_(bus::usb_packet_words(timing_)),
-        throttle_(static_cast<size_t>(p.usb_throttle_level)) {}
-
-  // False at the first event whose IP write time would change.
-  bool event(uint64_t i, const WorkItem& it) {
-    if (!feed(i, it)) return false;
-    pause();
-    const Tick r = out_.read(packer_.ready());
-    packer_.begin(r);
-    const OutSlot& s = out_.q.slot(out_.q.popped() - 1);
-    flow_latency_.sample(r - s.born);
-    const uint64_t n = s.wraps + s.words;
-    for (uint64_t k = 0; k < n; ++k) put_word(s, k);
-    words_ += n;
-    packer_.retire(pl_ * davis::packer_ii_cycles(n));
-    // The link as far as the words so far take it: any order gives the same
-    // times, and close behind the packer its slots are still in the cache
-    // (lagging by the throttle's 10001 words, each read was a miss).
-    advance_link([] { return true; });
-    return true;
-  }
-
-  // The IP's output is over: the packer's last pause, its close, the link drains.
-  void finish() {
-    pause();
-    usb_closed_ = true;
-    advance_link([] { return true; });
-  }
-
-  json report(const WorkTrace& t);
-  const std::optional<Change>& changed() const { return changed_; }
-
- private:
-  // Event i enters the IP output FIFO when it did in the recorded run, or
-  // the function may change (see back_end_retimer.h).
-  bool feed(uint64_t i, const WorkItem& it) {
-    const size_t d = out_.q.depth();
-    const Tick w = out_.q.write_time(it.written);
-    if (it.slot_bound ? !(i >= d && out_.q.slot(i - d).read + out_.q.free_latency() == it.written)
-                      : w != it.written) {
-      changed_ = Change{it.index, i, kOutputFifo,
-                        it.slot_bound ? "the IP waited for room here in the recorded run and would not now wait "
-                                        "as long: its timing changes"
-                                      : "full: the IP would wait for room, which it did not in the recorded run"};
-      return false;
-    }
-    OutSlot& s = out_.write(w);
-    s.born = it.born;
-    s.wraps = it.wraps;
-    s.words = it.words;
-    s.column = it.column;
-    return true;
-  }
-
-  // The programmable full flag (TimedFifo::when_level_at_most): the packer
-  // waits until at most throttle words are in the USB FIFO.
-  void pause() {
-    const Tick start = packer_.ready();
-    const Tick from = std::max(start, usb_.q.last_push());
-    Tick t = from;
-    if (throttle_ < usb_.q.depth()) {
-      advance_link([this] { return usb_.q.unread() > throttle_; });
-      t = usb_.q.level_at_most_from(throttle_, from);
-    }
-    throttled_ += t - start;
-    packer_.advance_to(t);
-  }
-
-  // Word k of the event in slot s (OutputPacker::run's send).
-  void put_word(const OutSlot& s, uint64_t k) {
-    const Tick want = packer_.want(pl_ * davis::packer_word_cycles(k));
-    advance_link([this] { return usb_.q.full(); });
-    const Tick w = usb_.write_blocking(want);
-    UsbSlot& u = usb_.q.slot(usb_.q.pushed() - 1);
-    const bool column = k >= s.wraps && k - s.wraps == s.column;
-    const bool result = with_result_ && k >= s.wraps && k - s.wraps == s.words - 1u;
-    u.stamp = column ? s.born : 0;
-    u.kind = column ? WordKind::event : result ? WordKind::result : WordKind::other;
-    packer_.emitted(want, w);
-  }
-
-  // The link (UsbBulkLink::run) goes on while more() or while a packet end
-  // can be decided; it stops where the next word's write time decides.
-  template <class More>
-  void advance_link(More more) {
-    for (;;) {
-      if (check_pending_) {
-        if (!bus::usb_packet_full(n_, max_words_)) {
-          if (usb_.q.unread()) {
-            if (usb_.q.slot(usb_.q.popped()).written <= link_.ready()) {
-              check_pending_ = false;
-              continue;
-            }
-          } else if (!usb_closed_) {
-            return;
-          }
-        }
-        end_packet();
-        check_pending_ = false;
-        continue;
-      }
-      if (link_done_ || !more()) return;
-      if (!usb_.q.unread()) {
-        if (usb_closed_) {
-          if (n_) end_packet();
-          link_done_ = true;
-        }
-        return;
-      }
-      const Tick r = usb_.read(link_.ready());
-      link_.begin(r);
-      link_.retire(word_time_);
-      const UsbSlot& u = usb_.q.slot(usb_.q.popped() - 1);
-      if (u.kind == WordKind::event) packet_events_.push_back(u.stamp);
-      packet_results_ += u.kind == WordKind::result;
-      ++n_;
-      check_pending_ = true;
-    }
-  }
-
-  // UsbBulkLink::end_packet and HostSink::on_packet.
-  void end_packet() {
-    const size_t bytes = n_ * 2;
-    ++packets_;
-    bytes_ += bytes;
-    packet_bytes_.sample(bytes);
-    const Tick arrival = bus::usb_packet_arrival(timing_, ps_per_byte_, link_.ready());
-    if (bytes > static_cast<size_t>(bus::kUsb2HighSpeedBulkMaxPacket)) ++oversize_;
-    ++host_packets_;
-    host_results_ += packet_results_;
-    host_events_ += packet_events_.size();
-    for (const Tick stamp : packet_events_)
-      if (stamp && arrival >= stamp) host_latency_.sample(arrival - stamp);
-    link_.advance_to(arrival);
-    packet_events_.clear();
-    packet_results_ = 0;
-    n_ = 0;
-  }
-
-  BackEndParams p_;
-  Tick pl_;
-  bool with_result_;
-  RetimedFifo<OutSlot> out_;
-  RetimedFifo<UsbSlot> usb_;
-  RetimedPe packer_, link_;
-  sim::Distribution flow_latency_;
-  bus::UsbLinkTiming timing_;
-  Tick ps_per_byte_, word_time_;
-  size_t max_words_, throttle_;
-  uint64_t words_ = 0;
-  Tick throttled_ = 0;
-  // The link's packet in progress.
-  size_t n_ = 0;
-  bool check_pending_ = false, usb_closed_ = false, link_done_ = false;
-  std::vector<Tick> packet_events_;  // the packet's event words' sensor times
-  uint64_t packet_results_ = 0;
-  uint64_t packets_ = 0, bytes_ = 0, oversize_ = 0;
-  sim::Distribution packet_bytes_{1.0};
-  uint64_t host_packets_ = 0, host_events_ = 0, host_results_ = 0;
-  sim::Distribution host_latency_{static_cast<double>(sim::kPsPerUs)};
-  std::optional<Change> changed_;
-  friend Retimed retime_back_end(const WorkTrace&, const BackEndParams&);
-};
-
 json stat_json(const sim::Stat& s) {
   json out;
   s.to_json({"", "", ""}, out);
   return out;
 }
 
-json BackEnd::report(const WorkTrace& t) {
+}  // namespace
+
+json BackEnd::report(const WorkTrace& t, bool chain, Tick end_other) {
   const json& foot = t.footer();
-  Tick end = foot.at("end_time_other_ps").get<Tick>();
-  for (Tick x : {out_.q.last_push(), out_.q.last_pop(), usb_.q.last_push(), usb_.q.last_pop()}) end = std::max(end, x);
+  const Tick end = std::max(end_other, last_time());
   json r;
   r["run"] = {{"status", "completed"}, {"simulated_time_s", end / 1e12}, {"events_in", foot.at("events_in")}};
   r["fifos"] = foot.at("fifos");
-  r["fifos"][kOutputFifo] = out_.report(end, foot.at("output_fifo_writer_blocked_ps").get<Tick>(),
+  r["fifos"][kOutputFifo] = out_.report(end, chain ? out_.writer_blocked : foot.at("output_fifo_writer_blocked_ps").get<Tick>(),
                                          foot.at("output_fifo_writer").get<std::string>(), kPacker);
   r["fifos"][kUsbFifo] = usb_.report(end, usb_.writer_blocked, kPacker, kUsbLink);
   r["pes"][kPacker] = packer_.report(end);
@@ -247,6 +49,8 @@ json BackEnd::report(const WorkTrace& t) {
   return r;
 }
 
+namespace {
+
 int covered_int(const std::string& name, const std::string& v) {
   size_t used = 0;
   const long x = std::stol(v, &used);
@@ -259,17 +63,18 @@ int covered_int(const std::string& name, const std::string& v) {
 BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>& sets) {
   const json& rec = t.key().at("recorded");
   json values = json::object();
-  for (const auto& n : kCovered) values[n] = rec.at(n).at("value");
+  for (const auto& n : kBackEndCovered) values[n] = rec.at(n).at("value");
   for (const auto& s : sets) {
     const auto eq = s.find('=');
     const std::string name = s.substr(0, eq);
     if (eq == std::string::npos) throw std::invalid_argument("--set " + s + ": give name=value");
-    if (std::find(kCovered.begin(), kCovered.end(), name) == kCovered.end()) {
+    if (!is_covered(name)) {
       std::string list;
       for (const auto& n : kCovered) list += (list.empty() ? "" : ", ") + n;
-      throw std::invalid_argument(name + " is not re-timed (the re-timer covers the back end from the IP's "
-                                  "output FIFO on: " + list + "); run the platform for it");
+      throw std::invalid_argument(name + " is not re-timed (the re-timer covers the EDFLOW IP from its input "
+                                  "FIFO on and the back end: " + list + "); run the platform for it");
     }
+    if (std::find(kBackEndCovered.begin(), kBackEndCovered.end(), name) == kBackEndCovered.end()) continue;
     const std::string v = s.substr(eq + 1);
     try {
       values[name] = name == "usb.bandwidth_mbyte_s" ? json(std::stod(v)) : json(covered_int(name, v));
@@ -310,7 +115,7 @@ Retimed retime_back_end(const WorkTrace& t, const BackEndParams& p) {
     return out;
   }
   b.finish();
-  out.report = b.report(t);
+  out.report = b.report(t, false, t.footer().at("end_time_other_ps").get<Tick>());
   out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", i}};
   return out;
 }

@@ -26,10 +26,33 @@
 
 namespace edflow::retime {
 
-// The parameters a re-timing may change; every other must stay as recorded.
-inline const std::vector<std::string> kCovered = {
+// The back end's parameters a re-timing may change.
+inline const std::vector<std::string> kBackEndCovered = {
     "usb.fifo_depth",       "usb.throttle_level",        "usb.bandwidth_mbyte_s",
     "usb.max_packet_bytes", "usb.packet_overhead_bytes", "edflow.fifo.output"};
+// The EDFLOW IP's (chain_retimer.h): its FIFOs' depths, the IP input's
+// full level, SFAST's and ABMOF's cycle parameters, ColSad's NPC.
+inline const std::vector<std::string> kChainCovered = {
+    "edflow.fifo.ip_input", "edflow.fifo.ip_throttle", "edflow.fifo.sfast_stream", "edflow.fifo.abmof_input",
+    "edflow.fifo.abmof_event", "edflow.fifo.abmof_column", "sfast.timing.pre_ii", "sfast.timing.pre_rotation_ii",
+    "sfast.timing.rw_ii", "sfast.timing.npc", "sfast.timing.condition2_cycles", "sfast.timing.combine_cycles",
+    "abmof.timing.rotator_ii", "abmof.timing.rotator_rotation_ii", "abmof.timing.rw_idle_overhead",
+    "abmof.timing.rw_overhead", "abmof.timing.reorder_overhead", "abmof.timing.colsad_overhead",
+    "abmof.timing.rowsum_overhead", "abmof.timing.findmin_overhead", "abmof.timing.feedback_ii",
+    "abmof.timing.feedback_rotation_ii", "abmof.timing.stream_lead", "match.npc"};
+// Every parameter a re-timing may change; every other must stay as recorded.
+inline const std::vector<std::string> kCovered = [] {
+  std::vector<std::string> all = kBackEndCovered;
+  all.insert(all.end(), kChainCovered.begin(), kChainCovered.end());
+  return all;
+}();
+// A parameter name of kCovered (an element "name[i]" counts as its array).
+inline bool is_covered(const std::string& name) {
+  const std::string base = name.substr(0, name.find('['));
+  for (const auto& n : kCovered)
+    if (n == base) return true;
+  return false;
+}
 
 // The report FIFOs and PEs a re-timing computes (the rest is recorded).
 inline constexpr const char* kOutputFifo = "top.edflow.abmof_output";
@@ -47,7 +70,8 @@ struct BackEndParams {
   int output_fifo_depth = 20;
 };
 
-// The recorded values, then `sets` ("name=value") over them. Throws
+// The recorded values, then `sets` ("name=value") over them; sets of the
+// chain's parameters (kChainCovered) are left to chain_params. Throws
 // std::invalid_argument for a parameter not in kCovered (naming what is
 // covered) or a value out of its range.
 BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>& sets);

@@ -40,7 +40,7 @@ WorkTraceWriter::WorkTraceWriter(const std::string& path, const json& key, size_
 WorkTraceWriter::~WorkTraceWriter() = default;
 
 void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps,
-                          unsigned words, unsigned column) {
+                          unsigned words, unsigned column, const IpWork& ip) {
   if (words == 0 || words > 7 || column > 3 || column >= words)
     throw std::logic_error("work trace: event " + std::to_string(n_) + " has " + std::to_string(words) +
                            " words, column word " + std::to_string(column) + ": outside the record's fields");
@@ -67,8 +67,30 @@ void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t ind
   put_varint(buf_, zigzag(raw ? db : db / static_cast<int64_t>(sim::kPsPerUs)));
   last_w_ = w;
   last_born_ = born;
+  add_ip(ip);
   ++n_;
   if (buf_.size() >= kFlushAt) flush();
+}
+
+void WorkTraceWriter::add_ip(const IpWork& ip) {
+  if (ip.written < last_ip_)
+    throw std::logic_error("work trace: IP input times went back at event " + std::to_string(n_));
+  const sim::Tick dw = ip.written - last_ip_;
+  const bool new_ring = ip.ring && ip.ring != last_ring_;
+  const bool new_clears = ip.clears != last_clears_;
+  const bool raw = dw % quantum_ != 0;
+  const uint64_t extras = (new_ring ? 1 : 0) | (new_clears ? 2 : 0) | (raw ? 4 : 0);
+  buf_.push_back(static_cast<uint8_t>(ip.pre_rotated | ip.rotated << 1 | ip.corner_checked << 2 | ip.corner << 3 |
+                                      ip.matched << 4 | ip.skipped << 5 | (ip.ring ? 0x40 : 0) |
+                                      (extras ? 0x80 : 0)));
+  if (extras) put_varint(buf_, extras);
+  if (new_ring) put_varint(buf_, ip.ring);
+  if (new_clears)
+    for (const uint16_t c : ip.clears) put_varint(buf_, c);
+  put_varint(buf_, raw ? dw : dw / quantum_);
+  last_ip_ = ip.written;
+  if (ip.ring) last_ring_ = ip.ring;
+  last_clears_ = ip.clears;
 }
 
 void WorkTraceWriter::flush() {
@@ -98,6 +120,9 @@ WorkTrace WorkTrace::load(const std::string& path) {
   if (!in) throw bad("cannot open it");
   const std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string magic = std::string(kTraceMagic) + "\n";
+  if (all.compare(0, 22, "edflow-vp work trace 1") == 0 && all.size() > 22 && all[22] == '\n')
+    throw bad("a version 1 trace (without the EDFLOW IP's work, recorded before the chain re-timer): record it "
+              "again with run --record-work");
   if (all.compare(0, magic.size(), magic) != 0) throw bad("not a work trace (no \"" + std::string(kTraceMagic) + "\" line)");
   const size_t key_end = all.find('\n', magic.size());
   if (key_end == std::string::npos || all.size() < key_end + 1 + 8) throw bad("cut short (no key or footer)");

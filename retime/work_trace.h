@@ -1,12 +1,14 @@
-// The work trace of a run, from the EDFLOW IP's output FIFO on (issue 22):
-// per event leaving the IP, what the back end's timing needs that the rest
-// of the platform decided: when the IP wrote it into
-// top.edflow.abmof_output, when it left the sensor, and the words the
-// output packer makes of it (their number, the column word's place, full
-// wrap words). A re-timer (back_end_retimer.h) replays it for other
-// back-end timing parameters without SystemC.
+// The work trace of a run, from the EDFLOW IP's input FIFO on (issue 22):
+// per event leaving the IP, what the timing of the IP and of the back end
+// needs that the rest of the platform decided: when the DAVIS controller
+// wrote it into top.edflow.ip_input, what each IP PE's cost formula reads
+// of it (IpWork), when the IP wrote it into top.edflow.abmof_output, when
+// it left the sensor, and the words the output packer makes of it (their
+// number, the column word's place, full wrap words). The re-timers
+// (back_end_retimer.h, chain_retimer.h) replay it for other timing
+// parameters without SystemC.
 //
-// File: one line "edflow-vp work trace 1", one line of JSON (the key: the
+// File: one line "edflow-vp work trace 2", one line of JSON (the key: the
 // input, the replay window and scale, the recorded effective parameters
 // and their hash), the records, the footer JSON (what the recorded run
 // measured elsewhere) and its length as 8 bytes little endian. Written to
@@ -19,8 +21,14 @@
 // rare: a long silence, events lost before the IP), the write time's delta
 // from the previous record's (varint, in quanta of the key's
 // time_quantum_ps unless raw) and the sensor time's delta (zigzag varint,
-// in us unless raw).
+// in us unless raw). Then the IP's part: a flag byte (IpWork's bits 0-5,
+// 6 the ring is not empty: its size is the last non-empty one's, 7 extras
+// follow), the extras (a varint mask: 1 a new ring size, 2 the words
+// cleared per scale (three varints; else the previous event's), 4 the
+// IP input time is raw), and the IP input write time's delta (varint, in
+// quanta unless raw). Version 1 (no IP part) is refused by name.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -36,7 +44,22 @@ class OutputFile;
 
 namespace edflow::retime {
 
-inline constexpr const char* kTraceMagic = "edflow-vp work trace 1";
+inline constexpr const char* kTraceMagic = "edflow-vp work trace 2";
+
+// What the EDFLOW IP's PEs' cost formulas read of an event (sfast_cost.h,
+// abmof_cost.h) and the decisions the IP took on it, as the packer finds
+// them in its token.
+struct IpWork {
+  sim::Tick written = 0;        // into top.edflow.ip_input by the DAVIS controller
+  bool pre_rotated = false;     // SFAST's rotation (preProcessStream)
+  bool rotated = false;         // ABMOF's rotation (SliceRotator)
+  bool corner_checked = false;  // finalCornerChecking's corner flag
+  bool corner = false;          // the final one (combineOutputStream)
+  bool matched = false;         // ABMOF's matching PEs ran for it
+  bool skipped = false;         // DVSInterface skipped its flow (half full)
+  uint8_t ring = 0;             // SFAST's outer ring size (0: a border event)
+  std::array<uint16_t, 3> clears{};  // RWSlices' words cleared, per scale
+};
 
 struct WorkItem {
   sim::Tick written = 0;  // into the IP's output FIFO
@@ -46,6 +69,7 @@ struct WorkItem {
   uint8_t words = 0;      // the event's words (1-7)
   uint8_t column = 0;     // index of its column word among them (0-3)
   bool slot_bound = false;
+  IpWork ip;
 };
 
 class WorkTraceWriter {
@@ -57,7 +81,7 @@ class WorkTraceWriter {
   ~WorkTraceWriter();
   // Item n of the IP output FIFO: written at w, read at r by the packer.
   void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps, unsigned words,
-           unsigned column);
+           unsigned column, const IpWork& ip);
   // Writes the footer and puts the file in place.
   void finish(const nlohmann::json& footer);
   uint64_t events() const { return n_; }
@@ -65,11 +89,14 @@ class WorkTraceWriter {
 
  private:
   void flush();
+  void add_ip(const IpWork& ip);
   std::unique_ptr<output::OutputFile> file_;
   std::vector<uint8_t> buf_;
   std::vector<sim::Tick> reads_;  // the last out_depth read times, ring
   sim::Tick free_latency_, quantum_;
-  sim::Tick last_w_ = 0, last_born_ = 0;
+  sim::Tick last_w_ = 0, last_born_ = 0, last_ip_ = 0;
+  uint8_t last_ring_ = 0;
+  std::array<uint16_t, 3> last_clears_{};
   uint64_t next_index_ = 0;  // the index that needs no gap
   uint64_t n_ = 0, bytes_ = 0;
 };
@@ -93,6 +120,7 @@ class WorkTrace {
     WorkItem it;
     const sim::Tick q = quantum_;
     uint64_t next_index = 0;
+    uint8_t last_ring = 0;  // the last non-empty ring's size
     while (p < end) {
       const uint8_t flags = *p++;
       it.words = flags & 7;
@@ -107,6 +135,7 @@ class WorkTrace {
       const uint64_t z = varint(p, end);
       const int64_t d = static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
       it.born += static_cast<sim::Tick>(d) * (raw ? 1 : sim::kPsPerUs);
+      decode_ip(p, end, it.ip, q, last_ring);
       f(static_cast<const WorkItem&>(it));
     }
   }
@@ -120,6 +149,21 @@ class WorkTrace {
       if (!(b & 0x80)) return v;
     }
     return v;  // a cut record: load() checked the count, for_each stays in bounds
+  }
+  static void decode_ip(const uint8_t*& p, const uint8_t* end, IpWork& ip, sim::Tick q, uint8_t& last_ring) {
+    const uint8_t b = p < end ? *p++ : 0;
+    ip.pre_rotated = b & 1;
+    ip.rotated = b & 2;
+    ip.corner_checked = b & 4;
+    ip.corner = b & 8;
+    ip.matched = b & 16;
+    ip.skipped = b & 32;
+    const uint64_t extras = (b & 0x80) ? varint(p, end) : 0;
+    if (extras & 1) last_ring = static_cast<uint8_t>(varint(p, end));
+    if (extras & 2)
+      for (auto& c : ip.clears) c = static_cast<uint16_t>(varint(p, end));
+    ip.written += varint(p, end) * ((extras & 4) ? 1 : q);
+    ip.ring = (b & 0x40) ? last_ring : 0;
   }
   std::string path_;
   nlohmann::json key_, footer_;

@@ -7,6 +7,7 @@
 // their timing. Carrying the (2r+1) b (2r+1) column SADs through two more
 // FIFOs per event would cost more than it shows: the result is the same.
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -24,14 +25,14 @@ class ColSad : public Stage<PatchToken, EdflowToken> {
  private:
   Cost process(PatchToken& p, EdflowToken&) override {
     const auto s = static_cast<size_t>(scale_);
-    if (!p.t->matched) return {1, 1};  // Stage hands the token on, the patch back to its pool
+    // Not matched: Stage hands the token on, the patch back to its pool.
+    if (!p.t->matched) return cost::col_sad(ctx_.abmof_timing, scale_, false, 0);
     auto& work = p.t->result.work.scale[s];
     ctx_.at(p.t->e);
     p.t->match[s] = ctx_.abmof.matcher(scale_).match(*p.patch, &ctx_.log, &work);
     sad_ops_ += work.sad_ops;
     sad_ops_computed_ += work.sad_ops_computed;
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.colsad_overhead[scale_]);
-    return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
+    return cost::col_sad(ctx_.abmof_timing, scale_, true, ctx_.sad_iterations(scale_));
   }
   EdflowContext& ctx_;
   int scale_;

@@ -39,9 +39,7 @@ Cost DensityCheckAndFeedback::process(EdflowToken& t, EdflowToken&) {
   }
   if (t.step.rotated) ++rotations_;
   if (t.matched || t.step.rotated) write_status(accepted_at(), t.step.rotated);
-  const auto c = static_cast<uint64_t>(t.step.rotated ? ctx_.abmof_timing.feedback_rotation_ii
-                                                       : ctx_.abmof_timing.feedback_ii);
-  return {c, c};
+  return cost::density_check_and_feedback(ctx_.abmof_timing, t.step.rotated);
 }
 
 }  // namespace edflow::pe

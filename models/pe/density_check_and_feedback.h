@@ -5,6 +5,7 @@
 // thesis variant, the area-count threshold step), and the 11-bit result
 // word (a rotation word wins over a corner's flow).
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 

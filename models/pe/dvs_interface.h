@@ -4,6 +4,7 @@
 // and, in the thesis variant, skips flow when the input FIFO is at least
 // half full (§3.2.5: the event is still accumulated).
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 #include "sim/first_occurrence.h"
@@ -38,7 +39,7 @@ class DvsInterface : public Stage<EdflowToken> {
       }
     }
     if (t.matched) ++selected_;
-    return {1, 1};
+    return cost::dvs_interface();
   }
   EdflowContext& ctx_;
   sim::Counter& selected_;

@@ -4,6 +4,7 @@
 // and the registers.
 #pragma once
 #include "models/bus/dvs_event.h"
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_registers.h"
 #include "models/pe/edflow_token.h"
 #include "models/pe/edflow_timing.h"
@@ -40,8 +41,7 @@ struct EdflowContext {
   }
   // (2r+1) ceil(b / NPC): ColSad / RowSummer iterations (§6.4.4).
   uint64_t sad_iterations(int scale) const {
-    const int r = abmof_timing.radius, b = block(scale), n = npc(scale);
-    return static_cast<uint64_t>((2 * r + 1) * ((b + n - 1) / n));
+    return cost::sad_iterations(abmof_timing.radius, block(scale), npc(scale));
   }
 };
 

@@ -25,6 +25,9 @@ struct EdflowToken {
   // item was handed over whole). A column-streaming PE cannot finish an
   // event before its last column has arrived.
   sim::Tick stream_end = 0;
+  // When the DAVIS controller wrote it into the IP input FIFO (the work
+  // trace's, retime/work_trace.h).
+  sim::Tick ip_written = 0;
   // SFAST
   uint32_t sfast_config = 0;
   ref::SfastPreProcessed pre;

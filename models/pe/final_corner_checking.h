@@ -3,6 +3,7 @@
 // too close in x or y; with both rings (thesis variant) also the inner test.
 #pragma once
 #include "models/pe/edflow_context.h"
+#include "models/pe/sfast_cost.h"
 #include "models/pe/stage.h"
 
 namespace edflow::pe {
@@ -16,8 +17,7 @@ class FinalCornerChecking : public Stage<EdflowToken> {
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
     t.corner = ctx_.sfast.final_corner_checking(t.sfast.outer, t.inner, &t.sfast);
-    const auto c = static_cast<uint64_t>(ctx_.sfast_timing.condition2_cycles.get());
-    return {c, c};
+    return cost::final_corner_checking(ctx_.sfast_timing);
   }
   EdflowContext& ctx_;
 };

@@ -3,6 +3,7 @@
 // columns, plus the HLS loop overhead); its result leaves only when the
 // last column is in. The minimum itself was computed in ColSad.
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -17,12 +18,11 @@ class FindStreamMin : public Stage<EdflowToken> {
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
-    if (!t.matched) return {1, 1};
+    if (!t.matched) return cost::find_stream_min(ctx_.abmof_timing, false);
     const int r = ctx_.abmof_timing.radius;
     compares_ += static_cast<uint64_t>((2 * r + 1) * (2 * r + 1));
-    const auto c = static_cast<uint64_t>(2 * r + 1 + ctx_.abmof_timing.findmin_overhead);
     (void)scale_;
-    return {c, c};
+    return cost::find_stream_min(ctx_.abmof_timing, true);
   }
   EdflowContext& ctx_;
   int scale_;

@@ -2,6 +2,7 @@
 // (§6.4.3, "Block search"): the next scale's search area is centred on
 // twice this scale's best offset plus its own initial offset.
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 #include "reference/scale_matcher.h"
@@ -21,7 +22,7 @@ class GetInitOffset : public Stage<EdflowToken> {
       ctx_.at(t.e);
       t.init[s - 1] = ref::get_init_offset_for_next_scale(t.match[s], t.init[s], &ctx_.log);
     }
-    return {1, 1};
+    return cost::get_init_offset();
   }
   EdflowContext& ctx_;
   int scale_;

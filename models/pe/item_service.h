@@ -13,27 +13,15 @@
 #include <cstdint>
 
 #include "models/pe/edflow_token.h"
+#include "models/pe/stage_cost.h"
 #include "sim/kind_histogram.h"
 #include "sim/stats.h"
 
 namespace edflow::pe {
 
-// The kind of an item as the PE knows it when it is done with it (an SFAST
-// PE before finalCornerChecking cannot know a corner yet).
-enum class ItemKind : uint8_t {
-  Other,     // not a corner (or not known to be one yet), no rotation
-  Corner,    // SFAST's corner, not matched (not at ABMOF yet, or its flow skipped)
-  Matched,   // ABMOF's matching PEs run for it (a corner, or every event when dense)
-  Rotation,  // the event rotates the slices (SFAST's copy or ABMOF's: the same events as built)
-};
-inline constexpr std::array<const char*, 4> kItemKindNames{"other", "corner", "matched", "rotation"};
-
-// Branch-free: a per-item cost on every stage (mispredicted branches on
-// the corner flag cost more than the arithmetic).
+// The kind of an item (stage_cost.h, kind_from) as the PE knows it from its token.
 inline ItemKind kind_of(const EdflowToken& t) {
-  const unsigned rotated = unsigned{t.step.rotated} | unsigned{t.sfast.pre.rotated};
-  const unsigned rest = t.matched ? 2u : unsigned{t.corner};
-  return static_cast<ItemKind>(rotated ? 3u : rest);
+  return kind_from(t.step.rotated | t.sfast.pre.rotated, t.matched, t.corner);
 }
 inline ItemKind kind_of(const PatchToken& p) { return kind_of(*p.t); }
 

@@ -3,6 +3,7 @@
 // it is the slowest PE for a corner (100 cycles at scale 1, 88 at scale 0).
 // Timing only: the pixels pass unchanged.
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -16,9 +17,8 @@ class ReorderStream : public Stage<PatchToken> {
 
  private:
   Cost process(PatchToken& p, PatchToken&) override {
-    if (!p.t->matched) return {1, 1};
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.reorder_overhead[scale_]);
-    return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
+    const bool m = p.t->matched;
+    return cost::reorder_stream(ctx_.abmof_timing, scale_, m, m ? ctx_.sad_iterations(scale_) : 0);
   }
   EdflowContext& ctx_;
   int scale_;

@@ -2,6 +2,7 @@
 // sums b column SADs into each block SAD and counts the valid pixels, one
 // column of (2r+1) sums per step. Its function runs in ColSad (see there).
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -16,11 +17,10 @@ class RowSummer : public Stage<EdflowToken> {
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
-    if (!t.matched) return {1, 1};
+    if (!t.matched) return cost::row_summer(ctx_.abmof_timing, scale_, false, 0);
     const int r = ctx_.abmof_timing.radius, b = ctx_.block(scale_);
     adds_ += static_cast<uint64_t>((2 * r + 1) * (2 * r + 1) * b);
-    const uint64_t c = ctx_.sad_iterations(scale_) + static_cast<uint64_t>(ctx_.abmof_timing.rowsum_overhead[scale_]);
-    return {c, static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get()), true, true};
+    return cost::row_summer(ctx_.abmof_timing, scale_, true, ctx_.sad_iterations(scale_));
   }
   EdflowContext& ctx_;
   int scale_;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "models/memory/multiscale_slice_memory.h"
+#include "models/pe/abmof_cost.h"
 #include "reference/multiscale_slices.h"
 
 namespace edflow::pe {
@@ -68,7 +69,7 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
   }
   // Both ports write zeros at true dual port, the one write port otherwise.
   clear_words_per_cycle_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
-  ports_per_kind_ = ctx.memory.ports == memory::PortMode::TrueDual ? 2 : 1;
+  ports_per_kind_ = cost::slice_ports_per_kind(ctx.memory.ports);
   closed_form_ = !ctx.memory.per_access_ports;
   if (ctx.memory.slice_clear == SliceClearMode::Background)
     clear_.emplace(ram.words_per_slice(), clear_words_per_cycle_, ctx.memory.stall_early_rotation,
@@ -225,10 +226,9 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
   const uint64_t clears = static_cast<uint64_t>(p.clears);
   if (clears > 2 * steps) return std::nullopt;
   const uint64_t ports = ports_per_kind_;
-  const uint64_t d = p.matched ? (2 + ports - 1) / ports
-                               : std::max<uint64_t>(1, (clears + ports - 1) / ports);
-  const uint64_t last_end = p.t0 + steps * d - 1;
-  const uint64_t end = std::max(p.t0 + 1, last_end);  // the write of step 0, or the last step
+  // The write of step 0, or the last step (abmof_cost.h, shared with the re-timer).
+  const cost::SliceSchedule rel = cost::rw_slices_schedule(steps, clears, p.matched, ports);
+  const uint64_t end = p.t0 + rel.end;
   // Only the background clear holds a bank (rotate).
   const auto held = [&](int slot) {
     return banks_[static_cast<size_t>(slot & 3)].held_during(p.t0, end);
@@ -250,7 +250,7 @@ std::optional<RwSlices::Schedule> RwSlices::closed_form(const Plan& p) {
     add(p.slot + 1, memory::Access::Read, 2 * steps, steps);  // two words a column
     add(p.slot + 2, memory::Access::Read, 2 * steps, steps);
   }
-  return Schedule{end, p.t0 + d - 1};  // step 0 got its ports
+  return Schedule{end, p.t0 + rel.first};  // step 0 got its ports
 }
 
 Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
@@ -277,17 +277,12 @@ Cost RwSlices::process(EdflowToken& t, PatchToken& out) {
   last_end_ = sched.end;
   ++events_;
 
-  if (!p.matched) {
-    const uint64_t c =
-        sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_idle_overhead.get());
-    return {c, c};
+  const cost::SliceSchedule rel{sched.end - start, sched.first - start};
+  if (p.matched) {
+    out.patch = ctx_.patches.reuse();  // out.t is t's handle (Stage); read_patch refills it
+    ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init, *out.patch);
   }
-  out.patch = ctx_.patches.reuse();  // out.t is t's handle (Stage); read_patch refills it
-  ctx_.abmof.read_patch(scale_, t.e.ev, t.step.slot, p.init, *out.patch);
-  const uint64_t c = sched.end - start + 1 + static_cast<uint64_t>(ctx_.abmof_timing.rw_overhead[scale_]);
-  const uint64_t lead =
-      sched.first - start + static_cast<uint64_t>(ctx_.abmof_timing.stream_lead.get());
-  return {c, lead, true, true};
+  return cost::rw_slices(ctx_.abmof_timing, scale_, p.matched, rel);
 }
 
 }  // namespace edflow::pe

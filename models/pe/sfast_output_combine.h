@@ -4,6 +4,7 @@
 // events-out count.
 #pragma once
 #include "models/pe/edflow_context.h"
+#include "models/pe/sfast_cost.h"
 #include "models/pe/stage.h"
 
 namespace edflow::pe {
@@ -25,12 +26,8 @@ class SfastOutputCombine : public Stage<EdflowToken> {
     ctx_.sfast_regs.events_out.write(st.events_out, accepted_at());
     ctx_.sfast_regs.corners.write(st.corners, accepted_at());
     if (t.corner) ++corners_;
-    const auto c = static_cast<uint64_t>(ctx_.sfast_timing.combine_cycles.get());
-    if (!t.sfast.forwarded) {
-      ++filtered_;
-      return {c, c, false};
-    }
-    return {c, c};
+    if (!t.sfast.forwarded) ++filtered_;
+    return cost::sfast_output_combine(ctx_.sfast_timing, t.sfast.forwarded);
   }
   EdflowContext& ctx_;
   sim::Counter& corners_;

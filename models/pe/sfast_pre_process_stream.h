@@ -4,6 +4,7 @@
 // event, 38 on a rotation (the 32-step area reset loop).
 #pragma once
 #include "models/pe/edflow_context.h"
+#include "models/pe/sfast_cost.h"
 #include "models/pe/stage.h"
 
 namespace edflow::pe {
@@ -31,9 +32,7 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
       ++rotations_;
       sim::trace_instant(name(), "rotation", accepted_at(), t.e.index);
     }
-    const uint64_t c = static_cast<uint64_t>(t.sfast.pre.rotated ? ctx_.sfast_timing.pre_rotation_ii
-                                                                 : ctx_.sfast_timing.pre_ii);
-    return {c, c};
+    return cost::sfast_pre_process(ctx_.sfast_timing, t.sfast.pre.rotated);
   }
   EdflowContext& ctx_;
   sim::Counter& rotations_;

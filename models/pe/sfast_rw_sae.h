@@ -4,6 +4,7 @@
 // pipelined step). As built 7 steps per event; the thesis's 6.
 #pragma once
 #include "models/pe/edflow_context.h"
+#include "models/pe/sfast_cost.h"
 #include "models/pe/stage.h"
 
 namespace edflow::pe {
@@ -25,8 +26,7 @@ class SfastRwSae : public Stage<EdflowToken> {
     ring_reads_ += t.sfast.work.ring_pixels_read;
     writes_ += t.sfast.work.words_written;
     clears_ += t.sfast.work.words_cleared;
-    const auto c = static_cast<uint64_t>(ctx_.sfast_timing.rw_ii.get());
-    return {c, c};
+    return cost::sfast_rw_sae(ctx_.sfast_timing);
   }
   EdflowContext& ctx_;
   sim::Counter& ring_reads_;

@@ -4,6 +4,7 @@
 // slot on with the event (so every later PE uses the slot of its own
 // event, however far ahead this PE runs).
 #pragma once
+#include "models/pe/abmof_cost.h"
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
 
@@ -30,9 +31,7 @@ class SliceRotator : public Stage<EdflowToken> {
       ctx_.abmof_regs.delta_ts.write(st.delta_ts, accepted_at());
       ctx_.abmof_regs.area_threshold.write(st.area_threshold, accepted_at());
     }
-    const auto c = static_cast<uint64_t>(t.step.rotated ? ctx_.abmof_timing.rotator_rotation_ii
-                                                         : ctx_.abmof_timing.rotator_ii);
-    return {c, c};
+    return cost::slice_rotator(ctx_.abmof_timing, t.step.rotated);
   }
   EdflowContext& ctx_;
   sim::Counter& rotations_;

@@ -7,20 +7,13 @@
 
 #include "models/pe/edflow_token.h"
 #include "models/pe/item_service.h"
+#include "models/pe/stage_cost.h"
 #include "sim/pe.h"
 #include "sim/trace_hub.h"
 
 namespace edflow::pe {
 
 class StageChain;
-
-struct Cost {
-  uint64_t ii = 1;          // cycles the PE is busy with the item
-  uint64_t latency = 1;     // cycles from accepting to writing the result
-  bool emit = true;         // false: the item leaves the stream here
-  bool streaming = false;   // the result streams out column by column from
-                            // `latency` on, until the PE is done with it
-};
 
 // What a stream of In carries (edflow_token.h): an event token by handle,
 // a column-stream item as itself (it holds handles).

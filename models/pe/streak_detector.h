@@ -4,7 +4,7 @@
 #pragma once
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
-#include "models/pe/streak_ranker.h"
+#include "models/pe/sfast_cost.h"
 
 namespace edflow::pe {
 
@@ -20,8 +20,7 @@ class StreakDetector : public Stage<EdflowToken> {
     ctx_.sfast.apply_threshold_config();
     t.sfast.outer = ctx_.sfast.check_idx(t.ranks);
     ctx_.sfast_regs.threshold.write(static_cast<uint32_t>(ctx_.sfast.threshold()), accepted_at());
-    const uint64_t c = ring_cycles(t.outer.size, ctx_.sfast_timing.npc);
-    return {c, c};
+    return cost::streak_detector(ctx_.sfast_timing, t.outer.size);
   }
   EdflowContext& ctx_;
 };

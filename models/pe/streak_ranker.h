@@ -4,14 +4,11 @@
 // pass in one cycle.
 #pragma once
 #include "models/pe/edflow_context.h"
+#include "models/pe/sfast_cost.h"
 #include "models/pe/stage.h"
 #include "reference/sfast_ranker.h"
 
 namespace edflow::pe {
-
-inline uint64_t ring_cycles(uint8_t ring_size, int npc) {
-  return ring_size ? static_cast<uint64_t>((ring_size + npc - 1) / npc) : 1;
-}
 
 class StreakRanker : public Stage<EdflowToken> {
  public:
@@ -24,8 +21,7 @@ class StreakRanker : public Stage<EdflowToken> {
   Cost process(EdflowToken& t, EdflowToken&) override {
     t.ranks = ref::rank_ring(t.outer);
     compares_ += static_cast<uint64_t>(t.outer.size) * t.outer.size;
-    const uint64_t c = ring_cycles(t.outer.size, ctx_.sfast_timing.npc);
-    return {c, c};
+    return cost::streak_ranker(ctx_.sfast_timing, t.outer.size);
   }
   EdflowContext& ctx_;
   sim::Counter& compares_;

@@ -18,9 +18,7 @@ using nlohmann::json;
 
 namespace {
 
-bool covered(const std::string& name) {
-  return std::find(retime::kCovered.begin(), retime::kCovered.end(), name) != retime::kCovered.end();
-}
+bool covered(const std::string& name) { return retime::is_covered(name); }
 
 // FNV-1a, 64 bits: a name for the function-relevant parameters, not a
 // protection (the key holds the values themselves).
@@ -66,7 +64,7 @@ json work_trace_key(const json& source, const json& effective, const std::string
   const sim::Tick pl_period = sim::ClockDomain(cfg.kernel.clock_mhz.get()).period();
   const sim::Tick usb_period = sim::ClockDomain(kUlpiMhz).period();
   const bool with_result = cfg.edflow_enabled;
-  json key = {{"cut", "the back end from the EDFLOW IP's output FIFO on (retime/back_end_retimer.h)"},
+  json key = {{"cut", "the EDFLOW IP from its input FIFO on and the back end (retime/chain_retimer.h)"},
               {"source", source},
               {"variant", variant},
               {"config", config},
@@ -88,6 +86,15 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
   if (with_ps) throw refuse("the PS runs (firmware, console, bridge, SD playback or USB control)");
   if (!top.edflow()) throw refuse("EDFLOW is off (edflow_enabled false)");
   if (cfg.usb.drop_when_full) throw refuse("usb.drop_when_full drops words (the function would follow the timing)");
+  // What the chain re-timer does not cover (retime/chain_retimer.h).
+  const auto& e = cfg.edflow;
+  if (e.efast()) throw refuse("edflow.corner_detector is efast (the chain re-timer knows SFAST's PEs)");
+  if (e.abmof_timing.skip_when_half_full)
+    throw refuse("abmof.skip_when_half_full is on (its decision, which follows the timing, is not re-timed)");
+  if (e.memory.slice_clear == pe::SliceClearMode::Background)
+    throw refuse("abmof.slice_clear is background (RWSlices' timing then follows its rotation times)");
+  if (top.edflow()->sfast_registers().config.last() & 3u)
+    throw refuse("SFAST's config sets fake-corner or filter mode (bits 0, 1; not in the trace)");
   const pe::TokenFifo& out = top.edflow()->output();
   auto w = std::make_unique<retime::WorkTraceWriter>(path, key, out.depth(), out.free_latency(),
                                                      key.at("time_quantum_ps").get<sim::Tick>());
@@ -96,10 +103,11 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
 }
 
 void finish_work_recording(retime::WorkTraceWriter& w, const json& report) {
-  sim::Tick end_other = 0, out_blocked = 0;
+  sim::Tick end_other = 0, end_outside_ip = 0, out_blocked = 0;
   std::string out_writer;
   for (const sim::FifoBase* f : sim::FifoBase::all()) {
     if (f->path() == retime::kUsbFifo) continue;
+    if (f->path().rfind("top.edflow.", 0) != 0) end_outside_ip = std::max(end_outside_ip, f->last_activity());
     if (f->path() == retime::kOutputFifo) {
       if (auto* c = dynamic_cast<const sim::Counter*>(f->stats().find("writer_blocked_time"))) out_blocked = c->value();
       out_writer = f->writer_name();
@@ -109,12 +117,33 @@ void finish_work_recording(retime::WorkTraceWriter& w, const json& report) {
   }
   json fifos = json::object();
   for (const auto& [name, f] : report.at("fifos").items()) fifos[name] = f;
+  // Every event the IP took must have left it: the trace has no record of
+  // one that stayed inside (a filter would have been refused at the start).
+  const auto& in = report.at("fifos").at("top.edflow.ip_input");
+  if (in.at("pushes").get<uint64_t>() != w.events())
+    throw std::runtime_error(fmt::format("--record-work: {} events entered the EDFLOW IP but {} left it; the trace "
+                                         "cannot be re-timed", in.at("pushes").get<uint64_t>(), w.events()));
   w.finish({{"end_time_other_ps", end_other},
+            {"end_time_outside_ip_ps", end_outside_ip},
             {"events_in", report.at("run").at("events_in")},
             {"fifos", fifos},
             {"drops", report.at("drops")},
             {"output_fifo_writer_blocked_ps", out_blocked},
             {"output_fifo_writer", out_writer}});
+}
+
+retime::ChainParams chain_params(const PlatformConfig& cfg) {
+  const auto& e = cfg.edflow;
+  retime::ChainParams p;
+  p.sfast = e.sfast_timing;
+  p.abmof = e.abmof_timing;
+  p.fifo = e.fifo;
+  p.npc = e.abmof.match.npc;
+  p.block = e.abmof.match.block.get();
+  p.scales = e.abmof.scales;
+  p.ports = pe::cost::slice_ports_per_kind(e.memory.ports);
+  p.reorder = e.abmof_timing.reorder;
+  return p;
 }
 
 std::string work_key_difference(const json& trace, const json& run) {

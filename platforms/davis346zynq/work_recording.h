@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "retime/chain_retimer.h"
 #include "retime/work_trace.h"
 #include "sim/tick.h"
 
@@ -42,6 +43,10 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
 
 // The footer from the finished run's report, and the file put in place.
 void finish_work_recording(retime::WorkTraceWriter& w, const nlohmann::json& report);
+
+// The EDFLOW IP's timing parameters and structure of a configuration, for
+// the chain re-timer.
+retime::ChainParams chain_params(const PlatformConfig& cfg);
 
 // "" if the trace's key is the one of this run, else the first difference.
 std::string work_key_difference(const nlohmann::json& trace_key, const nlohmann::json& run_key);

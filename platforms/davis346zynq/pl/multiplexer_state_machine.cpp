@@ -36,7 +36,8 @@ void MultiplexerStateMachine::run() {
     if (!e) break;
     pe::TokenRef tok = tokens_.make();
     tok->e = *e;
-    emit(out_, std::move(tok), 1);
+    pe::EdflowToken& rec = *tok;  // pooled: the record stays while the IP has it
+    rec.ip_written = emit(out_, std::move(tok), 1);
     ++live_;
     retire(1);
   }

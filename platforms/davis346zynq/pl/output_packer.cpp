@@ -6,6 +6,7 @@
 
 #include "platforms/davis346zynq/pl/output_packer_timing.h"
 #include "reference/golden_row.h"
+#include "retime/token_work.h"
 #include "sim/trace_hub.h"
 
 namespace edflow::davis {
@@ -49,7 +50,7 @@ void OutputPacker::run() {
     const auto words = packer_.pack(tok->e.ev, with_result_, tok->result.word);
     if (work_) [[unlikely]]
       work_->add(in_.written_at(in_.popped() - 1), accepted_at(), born, tok->e.index, words.full_wraps, words.n,
-                 words.column);
+                 words.column, retime::ip_work(*tok));
     // Word k leaves k + 1 cycles after the event was accepted (emit): the
     // full wrap words of a long silence first (none in a busy stream).
     const uint64_t wraps = words.full_wraps, n = wraps + words.n;

@@ -1,0 +1,338 @@
+#include "retime/chain_retimer.h"
+
+#include <fmt/format.h>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "models/pe/abmof_cost.h"
+#include "models/pe/sfast_cost.h"
+#include "retime/back_end.h"
+#include "sim/kind_histogram.h"
+
+namespace edflow::retime {
+
+using nlohmann::json;
+using pe::Cost;
+using sim::Tick;
+
+namespace {
+
+// The EDFLOW PEs in the order of the platform's chain (edflow_ip.cpp).
+enum class Kind : uint8_t {
+  pre, rw_sae, ranker, detector, check, combine, dvs, rotator,
+  rw_slices, reorder, col_sad, row_sum, find_min, init_offset, density
+};
+
+struct Link {
+  Kind kind;
+  int scale;
+  std::string in;  // its input FIFO, below top.edflow
+};
+
+// EdflowIp's build_sfast, build_abmof and build_abmof_scale, as links.
+std::vector<Link> layout(const ChainParams& p) {
+  std::vector<Link> l = {{Kind::pre, 0, "ip_input"},
+                         {Kind::rw_sae, 0, "sfast.pre_to_rw"},
+                         {Kind::ranker, 0, "sfast.rw_to_rank"},
+                         {Kind::detector, 0, "sfast.rank_to_detect"},
+                         {Kind::check, 0, "sfast.detect_to_check"},
+                         {Kind::combine, 0, "sfast.check_to_combine"},
+                         {Kind::dvs, 0, "abmof_input"},
+                         {Kind::rotator, 0, "abmof.select"}};
+  std::string next = "abmof.rotated";
+  for (int s = p.scales - 1; s >= 0; --s) {
+    const std::string sc = "abmof.s" + std::to_string(s) + ".";
+    l.push_back({Kind::rw_slices, s, next});
+    std::string to_sad = sc + "columns";
+    if (s < 2 && p.reorder) {
+      l.push_back({Kind::reorder, s, to_sad});
+      to_sad = sc + "reordered";
+    }
+    l.push_back({Kind::col_sad, s, to_sad});
+    l.push_back({Kind::row_sum, s, sc + "col_sums"});
+    l.push_back({Kind::find_min, s, sc + "block_sads"});
+    next = sc + "of_ret";
+    if (s > 0) {
+      l.push_back({Kind::init_offset, s, next});
+      next = sc + "offset";
+    }
+  }
+  l.push_back({Kind::density, 0, next});
+  return l;
+}
+
+int depth_of(const ChainParams& p, const std::string& fifo) {
+  if (fifo == "ip_input") return p.fifo.ip_input;
+  if (fifo.rfind("sfast.", 0) == 0) return p.fifo.sfast_stream;
+  if (fifo == "abmof_input") return p.fifo.abmof_input;
+  const bool column = fifo.find(".columns") != std::string::npos || fifo.find(".reordered") != std::string::npos;
+  return column ? p.fifo.abmof_column : p.fifo.abmof_event;
+}
+
+// The kind the PE's statistics count the item as (kind_from on the token
+// as the PE leaves it: SFAST knows no corner before finalCornerChecking,
+// ABMOF's rotation is known from SliceRotator on).
+pe::ItemKind kind_at(Kind k, const IpWork& ip) {
+  switch (k) {
+    case Kind::pre: case Kind::rw_sae: case Kind::ranker: case Kind::detector:
+      return pe::kind_from(ip.pre_rotated, false, false);
+    case Kind::check: return pe::kind_from(ip.pre_rotated, false, ip.corner_checked);
+    case Kind::combine: return pe::kind_from(ip.pre_rotated, false, ip.corner);
+    case Kind::dvs: return pe::kind_from(ip.pre_rotated, ip.matched, ip.corner);
+    default: return pe::kind_from(ip.pre_rotated || ip.rotated, ip.matched, ip.corner);
+  }
+}
+
+struct Stage {
+  Stage(Kind k, int s, double period, const std::string& n)
+      : kind(k), scale(s), name(n), pe(period),
+        service(std::vector<std::string>(pe::kItemKindNames.begin(), pe::kItemKindNames.end())),
+        stream_end(period) {}
+  Kind kind;
+  int scale;
+  std::string name;
+  RetimedPe pe;
+  sim::KindHistogram service;  // ItemService's service_cycles
+  sim::Distribution stream_end;  // and latency_stream_end
+  Tick work = 0;                 // Stage's work_time
+};
+
+using Fifo = RetimedFifo<sim::TimesOnly>;
+
+class Chain {
+ public:
+  // base: the recorded configuration's pauses (null: this is that
+  // configuration's pass, which notes them in `paused`).
+  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline* base)
+      : t_(t), p_(p), base_(base), period_(t.key().at("clock_period_ps").get<Tick>()), back_(t, back) {
+    const json& fifos = t.footer().at("fifos");
+    for (const Link& l : layout(p)) {
+      const std::string in = std::string(kIp) + l.in;
+      if (!fifos.contains(in)) throw std::runtime_error("work trace " + t.path() + ": no FIFO " + in + " in its run");
+      fifos_.push_back(std::make_unique<Fifo>(static_cast<size_t>(depth_of(p, l.in)), period_, period_));
+      fifo_names_.push_back(in);
+      stages_.push_back(std::make_unique<Stage>(l.kind, l.scale, static_cast<double>(period_),
+                                                fifos.at(in).at("reader").get<std::string>()));
+    }
+    throttle_ = static_cast<size_t>(p.fifo.ip_throttle.get());
+  }
+
+  bool event(uint64_t i, const WorkItem& it);
+  void finish() { back_.finish(); }
+  json report();
+  const std::optional<Change>& changed() const { return changed_ ? changed_ : back_.changed(); }
+  std::vector<bool> paused;
+
+ private:
+  static constexpr const char* kIp = "top.edflow.";
+  bool feed(uint64_t i, const WorkItem& it);
+  std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
+  bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
+    changed_ = Change{it.index, i, place, why};
+    return false;
+  }
+
+  const WorkTrace& t_;
+  const ChainParams& p_;
+  const ChainBaseline* base_;
+  Tick period_;
+  BackEnd back_;
+  std::vector<std::unique_ptr<Fifo>> fifos_;  // fifos_[k] is stage k's input
+  std::vector<std::string> fifo_names_;
+  std::vector<std::unique_ptr<Stage>> stages_;
+  size_t throttle_ = 0;
+  std::optional<Change> changed_;
+};
+
+// The DAVIS controller (MultiplexerStateMachine::run) accepted event i at
+// a = w - 1 cycle, after its pause until at most ip_throttle items were in
+// the FIFO; the pause finds the first time from its ready time on. The
+// accept stays at a if the level at a is within the full level and, where
+// the pause ended at a in the recorded run, not already just before a.
+bool Chain::feed(uint64_t i, const WorkItem& it) {
+  Fifo& in = *fifos_[0];
+  const Tick w = it.ip.written, a = w - period_;
+  if (in.q.write_time(w) != w)
+    return change(it, i, fifo_names_[0], "full: the DAVIS controller would wait for room");
+  const bool later = a > in.q.last_push() || in.q.pushed() == 0;
+  const bool held_before = later && in.q.level_at(a - 1) > throttle_;
+  if (!base_) {
+    paused.push_back(held_before);
+  } else if (in.q.level_at(a) > throttle_) {
+    return change(it, i, fifo_names_[0],
+                  "above its full level (edflow.fifo.ip_throttle): the DAVIS controller would pause longer than "
+                  "in the recorded run, and the DVS FIFO see other times");
+  } else if (base_->paused.at(i) && !held_before) {
+    return change(it, i, fifo_names_[0],
+                  "the DAVIS controller paused for a read here in the recorded run and would pause less now: "
+                  "the DVS FIFO would see other times");
+  }
+  in.write(w);
+  return true;
+}
+
+std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
+  namespace c = pe::cost;
+  const int r = p_.abmof.radius;
+  const auto iterations = [&] {
+    return ip.matched ? c::sad_iterations(r, p_.block[static_cast<size_t>(s.scale)], p_.npc[static_cast<size_t>(s.scale)]) : 0;
+  };
+  switch (s.kind) {
+    case Kind::pre: return c::sfast_pre_process(p_.sfast, ip.pre_rotated);
+    case Kind::rw_sae: return c::sfast_rw_sae(p_.sfast);
+    case Kind::ranker: return c::streak_ranker(p_.sfast, ip.ring);
+    case Kind::detector: return c::streak_detector(p_.sfast, ip.ring);
+    case Kind::check: return c::final_corner_checking(p_.sfast);
+    case Kind::combine: return c::sfast_output_combine(p_.sfast, true);
+    case Kind::dvs: return c::dvs_interface();
+    case Kind::rotator: return c::slice_rotator(p_.abmof, ip.rotated);
+    case Kind::rw_slices: {
+      const uint64_t steps = ip.matched ? static_cast<uint64_t>(p_.block[static_cast<size_t>(s.scale)] + 2 * r) : 1;
+      const uint64_t clears = ip.clears[static_cast<size_t>(s.scale)];
+      if (clears > 2 * steps) return std::nullopt;  // RwSlices::per_access's queueing
+      return c::rw_slices(p_.abmof, s.scale, ip.matched, c::rw_slices_schedule(steps, clears, ip.matched, p_.ports));
+    }
+    case Kind::reorder: return c::reorder_stream(p_.abmof, s.scale, ip.matched, iterations());
+    case Kind::col_sad: return c::col_sad(p_.abmof, s.scale, ip.matched, iterations());
+    case Kind::row_sum: return c::row_summer(p_.abmof, s.scale, ip.matched, iterations());
+    case Kind::find_min: return c::find_stream_min(p_.abmof, ip.matched);
+    case Kind::init_offset: return c::get_init_offset();
+    case Kind::density: return c::density_check_and_feedback(p_.abmof, ip.rotated);
+  }
+  return std::nullopt;
+}
+
+// Event i through every stage (Stage::step), then into the back end.
+bool Chain::event(uint64_t i, const WorkItem& it) {
+  if (!feed(i, it)) return false;
+  const Tick P = period_;
+  Tick upstream_end = 0;  // the token's stream_end
+  const size_t n = stages_.size();
+  for (size_t k = 0; k < n; ++k) {
+    Stage& s = *stages_[k];
+    const Tick r = fifos_[k]->read(s.pe.ready());
+    s.pe.begin(r);
+    const std::optional<Cost> c = cost(s, it.ip);
+    if (!c)
+      return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
+                                   "per-access schedule, not re-timed)");
+    s.work += P * c->ii;
+    s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
+    Tick end = r + P * c->ii;
+    uint64_t busy = c->ii;
+    if (upstream_end && upstream_end + P > end) {
+      end = upstream_end + P;
+      busy = (end - r) / P;
+    }
+    upstream_end = c->streaming ? end : 0;
+    const uint64_t latency = c->streaming ? c->latency : std::max(c->latency, busy);
+    const Tick want = s.pe.want(P * latency);
+    const Tick w = k + 1 < n ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
+    s.pe.emitted(want, w);
+    if (c->streaming) s.stream_end.sample(end - r + (w - want));
+    s.pe.retire(P * busy);
+  }
+  return true;
+}
+
+json stat_json(const sim::Stat& s) {
+  json out;
+  s.to_json({"", "", ""}, out);
+  return out;
+}
+
+json Chain::report() {
+  const json& foot = t_.footer();
+  // The run ends with the last FIFO activity (sim/run.cpp): outside the
+  // IP as recorded, inside it and after it as re-timed.
+  Tick end = std::max(foot.at("end_time_outside_ip_ps").get<Tick>(), back_.last_time());
+  for (const auto& f : fifos_) end = std::max({end, f->q.last_push(), f->q.last_pop()});
+  json r = back_.report(t_, true, end);
+  for (size_t k = 0; k < fifos_.size(); ++k) {
+    const json& rec = foot.at("fifos").at(fifo_names_[k]);
+    const Tick blocked = k == 0 ? rec.at("writer_blocked_time").get<Tick>() : fifos_[k]->writer_blocked;
+    r["fifos"][fifo_names_[k]] =
+        fifos_[k]->report(end, blocked, rec.at("writer").get<std::string>(), rec.at("reader").get<std::string>());
+  }
+  const double P = static_cast<double>(period_);
+  for (const auto& sp : stages_) {
+    Stage& s = *sp;
+    json& pe = r["pes"][s.name];
+    pe = s.pe.report(end);
+    json sv = sim::KindHistogram::summary(s.service.histogram(sim::KindHistogram::kAll));
+    sv["source"] = "cost_formula";
+    json kinds;
+    s.service.to_json({"", "", ""}, kinds);
+    sv["by_kind"] = kinds["by_kind"];
+    sv["utilisation"] = end ? sv["work"].get<double>() * P / static_cast<double>(end) : 0.0;
+    pe["service_cycles"] = sv;
+    if (s.stream_end.count()) pe["latency_stream_end_cycles"] = stat_json(s.stream_end);
+    r["stats"][s.name] = {{"work_time", s.work}};
+  }
+  return r;
+}
+
+}  // namespace
+
+ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p) {
+  const json& rec = t.key().at("recorded");
+  const auto set = [&rec, &t](auto& param) {
+    if (!rec.contains(param.name()))
+      throw std::runtime_error("work trace " + t.path() + ": no recorded value of " + param.name());
+    using V = std::decay_t<decltype(param.get())>;
+    param = rec.at(param.name()).at("value").template get<V>();
+  };
+  pe::SfastTiming& s = p.sfast;
+  pe::AbmofTiming& a = p.abmof;
+  pe::EdflowFifoDepths& f = p.fifo;
+  set(s.pre_ii), set(s.pre_rotation_ii), set(s.rw_ii), set(s.npc), set(s.condition2_cycles), set(s.combine_cycles);
+  set(a.rotator_ii), set(a.rotator_rotation_ii), set(a.rw_idle_overhead), set(a.rw_overhead), set(a.reorder_overhead);
+  set(a.colsad_overhead), set(a.rowsum_overhead), set(a.findmin_overhead), set(a.feedback_ii);
+  set(a.feedback_rotation_ii), set(a.stream_lead);
+  set(f.ip_input), set(f.ip_throttle), set(f.sfast_stream), set(f.abmof_input), set(f.abmof_event);
+  set(f.abmof_column), set(f.output), set(p.npc);
+  return p;
+}
+
+ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
+  Chain c(t, recorded, back, nullptr);
+  uint64_t i = 0;
+  bool ok = true;
+  t.for_each([&](const WorkItem& it) {
+    if (ok) ok = c.event(i++, it);
+  });
+  if (!ok)
+    throw std::runtime_error("work trace " + t.path() + ": its own configuration does not re-time (event " +
+                             std::to_string(c.changed()->event_index) + " at " + c.changed()->place + ": " +
+                             c.changed()->reason + ")");
+  return {std::move(c.paused)};
+}
+
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline& base) {
+  if (t.key().value("with_ps", false))
+    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
+  if (base.paused.size() != t.events())
+    throw std::invalid_argument("work trace " + t.path() + ": its baseline has " + std::to_string(base.paused.size()) +
+                                " events, the trace " + std::to_string(t.events()));
+  Chain c(t, p, back, &base);
+  Retimed out;
+  uint64_t i = 0;
+  bool ok = true;
+  t.for_each([&](const WorkItem& it) {
+    if (ok) ok = c.event(i++, it);
+  });
+  out.events = i;
+  if (!ok) {
+    out.changed = c.changed();
+    return out;
+  }
+  c.finish();
+  out.report = c.report();
+  out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", i}};
+  return out;
+}
+
+}  // namespace edflow::retime

@@ -1,0 +1,71 @@
+// The re-timer of the EDFLOW IP's chain (issue 22): replays a work trace
+// (work_trace.h) from the IP's input FIFO through SFAST's and ABMOF's PEs
+// and inner FIFOs into the back end (back_end.h), for other values of the
+// IP's timing parameters (kChainCovered) and the back end's
+// (kBackEndCovered), without SystemC and without re-running the function.
+//
+// Each PE is a max-plus recurrence over its items: Stage::step
+// (models/pe/stage.h) with the PE rules of sim/pe_rules.h, its cost from
+// the PE's own formula (models/pe/sfast_cost.h, abmof_cost.h) applied to
+// what the trace recorded of the event, the column-streaming end times
+// handed on as Stage does; each FIFO the rules of sim/fifo_timing.h.
+// Events go through the whole chain one after another: every time a
+// stage's FIFO rule needs (the read of item n - D) is an earlier event's.
+//
+// Where timing would change the function, the re-timer stops at the first
+// such event and says so (the caller then needs a full run):
+// - the DAVIS controller writes top.edflow.ip_input when the recorded run
+//   did only if its programmable full flag (edflow.fifo.ip_throttle) lets
+//   it then and, where it paused for a read in the recorded run
+//   (ChainBaseline), not earlier: else the DVS FIFO, and its drops, would
+//   see other times;
+// - RWSlices is timed by its closed-form schedule (rw_slices.cpp): an
+//   event whose clears exceed it is flagged.
+// Not covered (a recording refuses them, work_recording.cpp): ABMOF's
+// half-full skip (abmof.skip_when_half_full: its decision reads SFAST's
+// output FIFO ahead of ABMOF), the background slice clear, EFAST, SFAST's
+// fake-corner and filter modes, and the PL clock.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/pe/edflow_timing.h"
+#include "retime/back_end_retimer.h"
+#include "retime/work_trace.h"
+
+namespace edflow::retime {
+
+// The IP's timing parameters the re-timer covers, and the structure they
+// are applied to (from the platform's configuration, which the trace's key
+// fixes).
+struct ChainParams {
+  pe::SfastTiming sfast;
+  pe::AbmofTiming abmof;
+  pe::EdflowFifoDepths fifo;
+  ParamArray<int, 3> npc{{3, 1, 1}, "match.npc", "ColSad columns per step per scale", 1, 31};
+  std::array<int, 3> block{};  // match.block
+  int scales = 3;              // abmof.scales
+  uint64_t ports = 2;          // slice-RAM ports per access kind (memory.ports)
+  bool reorder = true;         // abmof.timing.reorder: reOrderStream at scales 1 and 0
+};
+
+// The recorded values of kChainCovered from the trace's key over `p`
+// (its structure kept): the configuration the trace was recorded with.
+ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p);
+
+// What the recorded configuration's re-timing tells about each event, once
+// per trace: whether the DAVIS controller's write into the IP input FIFO
+// waited for a read there (its programmable full flag).
+struct ChainBaseline {
+  std::vector<bool> paused;
+};
+ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back);
+
+// The whole IP and the back end re-timed (Retimed::report with the IP's
+// FIFOs and PEs as well), or the first change.
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline& base);
+
+}  // namespace edflow::retime
