@@ -5,8 +5,9 @@
 // at their advised depths together, confirmed by full runs, and what that
 // saves in BRAM18K by the resource model. The as-built run of each
 // recording records its work trace; a probe that changes only what the
-// re-timer covers (the back end: USB FIFO, link, the IP's output FIFO;
-// retime/back_end_retimer.h) is re-timed from it in-process, any other
+// re-timer covers (the EDFLOW IP's FIFOs and the back end's: USB FIFO,
+// link, the IP's output FIFO; retime/chain_retimer.h) is re-timed from it
+// in-process, any other
 // probe, and one the re-timer flags, is a full run (a child `edflow-vp
 // run`); the joint confirmation is always full runs. fifo_search.h has
 // the method.
@@ -33,7 +34,11 @@
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
+#include "platforms/davis346zynq/camera_params.h"
+#include "platforms/davis346zynq/platform_config.h"
+#include "platforms/davis346zynq/work_recording.h"
 #include "retime/back_end_retimer.h"
+#include "retime/chain_retimer.h"
 
 namespace {
 
@@ -136,10 +141,17 @@ class Sizer {
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
     try {
-      for (size_t s = 0; s < sources_.size(); ++s)
+      for (size_t s = 0; s < sources_.size(); ++s) {
         traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
+        const auto& t = *traces_.back();
+        // The as-built run's pass over its own trace, once: what every
+        // probe's re-timing checks the DAVIS controller's pauses against.
+        baselines_.push_back(edflow::retime::chain_baseline(
+            t, edflow::retime::recorded_chain_params(t, chain_params({})), edflow::retime::back_end_params(t, {})));
+      }
     } catch (const std::exception& e) {
       traces_.clear();
+      baselines_.clear();
       retimer_off_ = e.what();
     }
     return base_;
@@ -202,20 +214,27 @@ class Sizer {
  private:
   fs::path trace_path(size_t s) const { return dir_ / fmt::format("trace{}.work", s); }
 
+  // The IP's timing parameters of the as-built runs with `sets` over them
+  // (the runs take no other parameter).
+  static edflow::retime::ChainParams chain_params(const std::vector<std::string>& sets) {
+    edflow::davis::PlatformConfig cfg;
+    edflow::ParamTree tree;
+    edflow::davis::configure(cfg, tree, {"as-built", "", "", sets});
+    return edflow::davis::chain_params(cfg);
+  }
+
   // The probe's figures by the re-timer on every recording: false (and
   // nothing set) if a set is not one it covers or it flags a change.
   bool retime(Probe& p) {
     if (traces_.empty()) return false;
-    for (const auto& set : p.sets) {
-      const std::string name = set.substr(0, set.find('='));
-      if (std::find(edflow::retime::kCovered.begin(), edflow::retime::kCovered.end(), name) ==
-          edflow::retime::kCovered.end())
-        return false;
-    }
+    for (const auto& set : p.sets)
+      if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return false;
+    const edflow::retime::ChainParams chain = chain_params(p.sets);
     std::vector<Figures> f;
     for (size_t s = 0; s < traces_.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto r = edflow::retime::retime_back_end(*traces_[s], edflow::retime::back_end_params(*traces_[s], p.sets));
+      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets),
+                                                  baselines_[s]);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       retime_wall_ += wall;
       if (r.changed) {
@@ -242,6 +261,7 @@ class Sizer {
   json base_config_;
   bool record_ = false;  // the runs record their work traces (the as-built one)
   std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
+  std::vector<edflow::retime::ChainBaseline> baselines_;             // per trace
   std::string retimer_off_;
   size_t retimed_ = 0, full_runs_ = 0;
   double retime_wall_ = 0;
@@ -507,8 +527,8 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
   sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
   sub.add_option("--fifo", o->only,
-                 "size only this FIFO depth parameter (repeatable; default all); usb.fifo_depth and "
-                 "edflow.fifo.output are re-timed, not run");
+                 "size only this FIFO depth parameter (repeatable; default all); those the re-timer "
+                 "covers (the EDFLOW IP's and the back end's) are re-timed, not run");
   sub.add_option("-j,--jobs", o->jobs, "runs at a time (default: the cores)");
   sub.add_option("--tolerance-latency", o->tol.latency_pct, "p99 latency may grow by this % (default 0)")
       ->check(CLI::NonNegativeNumber);

@@ -81,7 +81,7 @@ class WorkTraceWriter {
   ~WorkTraceWriter();
   // Item n of the IP output FIFO: written at w, read at r by the packer.
   void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps, unsigned words,
-           unsigned column, const IpWork& ip);
+           unsigned column, const IpWork& ip = {});
   // Writes the footer and puts the file in place.
   void finish(const nlohmann::json& footer);
   uint64_t events() const { return n_; }

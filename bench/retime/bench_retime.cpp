@@ -1,6 +1,7 @@
-// Re-timing speed (issue 22): events per second of retime_back_end over a
-// work trace, per configuration, on one core, and the trace's bytes per
-// event. The trace is EDFLOW_WORK_TRACE's, else demo01's, recorded first
+// Re-timing speed (issue 22): events per second of retime_back_end (the
+// back end alone) and of retime_chain (the EDFLOW IP's chain and the back
+// end) over a work trace, per configuration, on one core, and the trace's
+// bytes per event. The trace is EDFLOW_WORK_TRACE's, else demo01's, recorded first
 // with the built edflow-vp:
 //   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
 //   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
@@ -13,7 +14,10 @@
 #include <memory>
 #include <string>
 
+#include "platforms/davis346zynq/camera_config.h"
+#include "platforms/davis346zynq/work_recording.h"
 #include "retime/back_end_retimer.h"
+#include "retime/chain_retimer.h"
 
 namespace {
 
@@ -54,6 +58,43 @@ void run(benchmark::State& state, const std::vector<std::string>& sets) {
       static_cast<double>(t->record_bytes()) / static_cast<double>(std::max<uint64_t>(1, t->events()));
 }
 
+// The chain: ChainParams of the as-built configuration with `change`
+// applied; the baseline pass (once per trace) is not timed.
+template <class Change>
+void run_chain(benchmark::State& state, const std::vector<std::string>& back_sets, Change change) {
+  const WorkTrace* t = trace();
+  if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
+  const ChainParams as_built = edflow::davis::chain_params(edflow::davis::PlatformConfig{});
+  const ChainBaseline base = chain_baseline(*t, recorded_chain_params(*t, as_built), back_end_params(*t, {}));
+  ChainParams p = as_built;
+  change(p);
+  const BackEndParams back = back_end_params(*t, back_sets);
+  uint64_t events = 0;
+  for (auto _ : state) {
+    const Retimed r = retime_chain(*t, p, back, base);
+    if (r.changed) return state.SkipWithError("the configuration is flagged: pick one the chain re-times");
+    benchmark::DoNotOptimize(r.events);
+    events += r.events;
+  }
+  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
+  state.counters["trace_bytes_per_event"] =
+      static_cast<double>(t->record_bytes()) / static_cast<double>(std::max<uint64_t>(1, t->events()));
+}
+
+void BM_ChainAsBuilt(benchmark::State& s) {
+  run_chain(s, {}, [](ChainParams&) {});
+}
+void BM_ChainSmallFifos(benchmark::State& s) {
+  run_chain(s, {"edflow.fifo.output=1"}, [](ChainParams& p) {
+    p.fifo.sfast_stream = 1, p.fifo.abmof_event = 1, p.fifo.abmof_column = 1, p.fifo.abmof_input = 1;
+  });
+}
+void BM_ChainSlowerPes(benchmark::State& s) {
+  run_chain(s, {}, [](ChainParams& p) {
+    p.sfast.npc = 2, p.abmof.stream_lead = 6, p.npc = {2, 1, 1};
+  });
+}
+
 void BM_RetimeAsBuilt(benchmark::State& s) { run(s, {}); }
 void BM_RetimeSmallUsb(benchmark::State& s) { run(s, {"usb.fifo_depth=40", "usb.throttle_level=24"}); }
 void BM_RetimeSlowLink(benchmark::State& s) {
@@ -76,6 +117,9 @@ BENCHMARK(BM_RetimeAsBuilt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RetimeSmallUsb)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RetimeSlowLink)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DecodeOnly)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainAsBuilt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainSmallFifos)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChainSlowerPes)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -1,19 +1,23 @@
 #!/usr/bin/env python3
-"""Full runs against re-timed ones (issue 22, retime/back_end_retimer.h).
+"""Full runs against re-timed ones (issue 22, retime/chain_retimer.h).
 
 retime_equivalence.py EDFLOW_VP DATA_DIR [CONFIGS_PER_RECORDING]
 
 On short windows of both shared recordings: one run records its work
-trace; then, for seeded random back-end timing configurations (USB FIFO
-depth and throttle, link bandwidth, packet size and overhead, the IP's
-output FIFO), a full run and `edflow-vp retime` must give the same
-figures for every re-timed FIFO and PE, the host, the drops and the end
-time. A configuration the re-timer flags (the IP's timing would change)
-is checked by a full run to really change it. Also: a configuration that
-makes the platform lose events must be flagged, not re-timed; a trace is
-refused for another input or another function parameter; fifo-size re-times
-the probes it covers and confirms the joint result by a full run. Exits 1 naming
-the first difference.
+trace; then, for seeded random timing configurations of the EDFLOW IP
+(its FIFO depths and input full level, SFAST's and ABMOF's cycle
+parameters, ColSad's NPC) and of the back end (USB FIFO depth and
+throttle, link bandwidth, packet size and overhead, the IP's output
+FIFO), a full run and `edflow-vp retime` must give the same figures for
+every re-timed FIFO and PE (all of the IP's and the back end's), the
+host, the drops and the end time. A configuration the re-timer flags
+(the DAVIS controller's timing would change) is checked by a full run to
+really change it. Also: a configuration that makes the platform lose
+events must be flagged, not re-timed; so must one that makes the
+controller pause less than in a recorded run that paused; a trace is
+refused for another input or another function parameter; fifo-size
+re-times the probes it covers and confirms the joint result by a full
+run. Exits 1 naming the first difference.
 """
 import json
 import os
@@ -33,6 +37,7 @@ REFUSED = 1  # exit code of an error
 CHANGED = 3  # exit code of a configuration the re-timer cannot time
 OUT, USB, PACKER, LINK, HOST = ("top.edflow.abmof_output", "top.usb_fifo", "top.output_packer",
                                 "top.usb", "top.host")
+IP, IP_INPUT, MUX = "top.edflow.", "top.edflow.ip_input", "top.davis_controller.multiplexer"
 
 
 def run(args, ok=(0,)):
@@ -64,7 +69,16 @@ def figures(r):
         "packet_bytes": scrub(st[LINK]["packet_bytes"]),
         "host_stats": {k: value(HOST, k) for k in ("events", "results", "packets")},
         "host_latency": scrub(st[HOST]["latency"]),
+        "ip_fifos": {k: scrub(f) for k, f in r["fifos"].items() if k.startswith(IP)},
+        "ip_pes": {k: scrub(p) for k, p in r["pes"].items() if k.startswith(IP)},
+        "ip_work": {k: value(k, "work_time") for k in r["pes"] if k.startswith(IP)},
     }
+
+
+def throttled(r):
+    """The DAVIS controller's pauses for the IP input's full level."""
+    t = r["stats"][MUX]["throttled_time"]
+    return t["value"] if isinstance(t, dict) else t
 
 
 def first_difference(a, b, path=""):
@@ -87,11 +101,30 @@ def first_difference(a, b, path=""):
     return None if a == b else f"{path}: full {a!r}, re-timed {b!r}"
 
 
+def chain_sets(rng):
+    """Some of the IP's timing parameters, each with even odds."""
+    pick = {
+        "edflow.fifo.sfast_stream": [1, 2, 3, 10, 40], "edflow.fifo.abmof_input": [1, 2, 5, 70, 300],
+        "edflow.fifo.abmof_event": [1, 2, 4, 30], "edflow.fifo.abmof_column": [1, 2, 3, 8],
+        "sfast.timing.pre_ii": [1, 5, 9, 30], "sfast.timing.pre_rotation_ii": [1, 38, 200],
+        "sfast.timing.rw_ii": [1, 7, 12], "sfast.timing.npc": [1, 2, 4, 16],
+        "sfast.timing.condition2_cycles": [1, 3], "sfast.timing.combine_cycles": [1, 4],
+        "abmof.timing.rotator_ii": [1, 5, 11], "abmof.timing.rotator_rotation_ii": [1, 38, 400],
+        "abmof.timing.rw_idle_overhead": [0, 3], "abmof.timing.rw_overhead[1]": [0, 6, 60],
+        "abmof.timing.reorder_overhead[0]": [0, 25, 90], "abmof.timing.colsad_overhead[2]": [0, 4, 70],
+        "abmof.timing.rowsum_overhead[0]": [0, 4, 40], "abmof.timing.findmin_overhead": [0, 8, 30],
+        "abmof.timing.feedback_ii": [1, 8, 12], "abmof.timing.feedback_rotation_ii": [1, 11, 100],
+        "abmof.timing.stream_lead": [1, 3, 20], "match.npc[0]": [1, 3, 5], "match.npc[2]": [1, 2],
+        "edflow.fifo.ip_input": [1003, 1024, 4096], "edflow.fifo.ip_throttle": [100, 1001],
+    }
+    return [f"{k}={rng.choice(v)}" for k, v in pick.items() if rng.random() < 0.5]
+
+
 def random_sets(rng):
     # Small USB FIFOs hold the IP back at 4x (flagged); larger ones, and
     # throttles in the FIFO's upper half, mostly not (re-timed).
     depth = rng.choice([2, 5, 13, 40, 64, 120, 200, 500, 1000, 4096, 16384])
-    return [f"usb.fifo_depth={depth}",
+    return chain_sets(rng) + [f"usb.fifo_depth={depth}",
             f"usb.throttle_level={rng.randint(max(1, depth // 2), depth - 1)}",
             # A slow link or small packets saturate the link at 4x (flagged).
             f"usb.bandwidth_mbyte_s={rng.choice([12.25, 20, 30, 40, 40, 55])}",
@@ -125,12 +158,12 @@ def main():
                 f = json.load(open(full))
                 if p.returncode == CHANGED:
                     flagged += 1
-                    # Flagged: the IP's timing must really change (its
-                    # output FIFO's writer waits differently).
-                    b = json.load(open(base))["fifos"][OUT]["writer_blocked_time"]
-                    if f["fifos"][OUT]["writer_blocked_time"] == b and i > 0:
-                        sys.exit(f"FAIL: {rec} {sets}: flagged ({p.stderr.strip()}) but the full run's IP "
-                                 f"output writer waited as recorded ({b} ps)")
+                    # Flagged: the DAVIS controller's timing must really
+                    # change (it pauses for the IP input otherwise).
+                    b = throttled(json.load(open(base)))
+                    if throttled(f) == b:
+                        sys.exit(f"FAIL: {rec} {sets}: flagged ({p.stderr.strip()}) but the full run's DAVIS "
+                                 f"controller paused as recorded ({b} ps)")
                     continue
                 d = first_difference(figures(f), figures(json.load(open(mine))))
                 if d:
@@ -141,6 +174,7 @@ def main():
             # (on the 4x window: at the sample's real rate nothing overflows).
             if rec == LOSSY:
                 check_lossy(src, trace, tmp, base_drops)
+                check_paused_less(src, tmp)
             refusals(rec, window, src, trace)
             per_rec[rec] = (timed - sum(t for t, _ in per_rec.values()), flagged - sum(f for _, f in per_rec.values()))
         check_fifo_size(tmp)
@@ -155,10 +189,11 @@ def check_fifo_size(tmp):
     confirms the joint result by a full run."""
     out = os.path.join(tmp, "sizes.json")
     run([VP, "fifo-size", "-q", "-j", "2", "--input", os.path.join(DATA, "davis346-sample.aedat4"), "--to", "60000",
-         "--fifo", "usb.fifo_depth", "--fifo", "edflow.fifo.output", "--json", out])
+         "--fifo", "usb.fifo_depth", "--fifo", "edflow.fifo.output", "--fifo", "edflow.fifo.sfast_stream",
+         "--fifo", "edflow.fifo.abmof_event", "--json", out])
     r = json.load(open(out))
     m = r["method"]
-    if m["retimed_probes"] < 10 or m["full_run_probes"] != 2 or not r["joint"]["confirmed"]:
+    if m["retimed_probes"] < 20 or m["full_run_probes"] != 2 or not r["joint"]["confirmed"]:
         sys.exit(f"FAIL: fifo-size did not re-time its probes (method {m}, joint {r['joint']['history']})")
 
 
@@ -171,8 +206,27 @@ def check_lossy(src, trace, tmp, base_drops):
     if lost <= base_drops:
         sys.exit(f"FAIL: the lossy configuration lost {lost} (recorded {base_drops}): pick another")
     p = run([VP, "retime", "-q", "--trace", trace] + src + lossy, ok=(CHANGED,))
-    if "event" not in p.stderr or OUT not in p.stderr:
+    if "event" not in p.stderr or IP_INPUT not in p.stderr:
         sys.exit(f"FAIL: the flag does not name the event and place: {p.stderr}")
+
+
+def check_paused_less(src, tmp):
+    """A run whose DAVIS controller paused for the IP (a slow ABMOF at 4x):
+    its own configuration re-times identically, a faster one is flagged
+    (the controller would pause less, the DVS FIFO see other times)."""
+    slow = ["--set", "abmof.timing.feedback_ii=40"]
+    trace, full = os.path.join(tmp, "slow.trace"), os.path.join(tmp, "slow.json")
+    run([VP, "run", "-q"] + src + slow + ["--record-work", trace, "-r", full])
+    if throttled(json.load(open(full))) == 0:
+        sys.exit("FAIL: the slow configuration did not make the controller pause: pick another")
+    mine = os.path.join(tmp, "slow.retimed.json")
+    run([VP, "retime", "-q", "--trace", trace] + src + slow + ["--json", mine])
+    d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
+    if d:
+        sys.exit(f"FAIL: a paused run re-timed in its own configuration: {d}")
+    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "abmof.timing.feedback_ii=8"], ok=(CHANGED,))
+    if "pause less" not in p.stderr or IP_INPUT not in p.stderr:
+        sys.exit(f"FAIL: pausing less was not flagged at {IP_INPUT}: {p.stderr}")
 
 
 def refusals(rec, window, src, trace):

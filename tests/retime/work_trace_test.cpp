@@ -66,6 +66,67 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
   fs::remove(p);
 }
 
+// The IP's part of a record (version 2): every IpWork field, the ring size
+// and the clears kept as "the last one" where they repeat.
+TEST(WorkTrace, RoundTripsTheIpsWork) {
+  const fs::path p = temp("ip");
+  const Tick q = 10'000;
+  std::vector<retime::IpWork> ips;
+  {
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}}, 4, q, q);
+    Tick ip_t = 0;
+    for (int i = 0; i < 500; ++i) {
+      retime::IpWork ip;
+      ip_t += i % 13 == 7 ? 777 : q * static_cast<Tick>(1 + i % 40);  // some off the quantum
+      ip.written = ip_t;
+      ip.pre_rotated = i % 50 == 3;
+      ip.rotated = i % 50 == 4;
+      ip.corner_checked = i % 3 == 0;
+      ip.corner = i % 3 == 0 || i % 7 == 0;
+      ip.matched = i % 5 == 0;
+      ip.skipped = i % 17 == 0;
+      ip.ring = i % 9 == 0 ? 0 : i < 300 ? 12 : 16;  // border events, then another ring
+      ip.clears = i % 100 == 99 ? std::array<uint16_t, 3>{512, 0, 3} : std::array<uint16_t, 3>{2, 2, 2};
+      ips.push_back(ip);
+      w.add(ip_t + 5 * q, ip_t + 6 * q, 0, static_cast<uint64_t>(i), 0, 2, 0, ip);
+    }
+    w.finish({});
+    EXPECT_LT(w.record_bytes(), 8 * 500u);
+  }
+  size_t i = 0;
+  retime::WorkTrace::load(p.string()).for_each([&](const retime::WorkItem& it) {
+    ASSERT_LT(i, ips.size());
+    const retime::IpWork& a = it.ip;
+    const retime::IpWork& b = ips[i];
+    EXPECT_EQ(a.written, b.written) << i;
+    EXPECT_EQ(a.pre_rotated, b.pre_rotated) << i;
+    EXPECT_EQ(a.rotated, b.rotated) << i;
+    EXPECT_EQ(a.corner_checked, b.corner_checked) << i;
+    EXPECT_EQ(a.corner, b.corner) << i;
+    EXPECT_EQ(a.matched, b.matched) << i;
+    EXPECT_EQ(a.skipped, b.skipped) << i;
+    EXPECT_EQ(a.ring, b.ring) << i;
+    EXPECT_EQ(a.clears, b.clears) << i;
+    ++i;
+  });
+  EXPECT_EQ(i, ips.size());
+  fs::remove(p);
+}
+
+// A trace of the first format has no IP part: refused by its version.
+TEST(WorkTrace, RefusesAVersion1TraceByName) {
+  const fs::path p = temp("v1");
+  { std::ofstream(p) << "edflow-vp work trace 1\n{}\n"; }
+  try {
+    retime::WorkTrace::load(p.string());
+    ADD_FAILURE() << "a version 1 trace loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("version 1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--record-work"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
+}
+
 TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
   const fs::path p = temp("bound");
   {
