@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <deque>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -118,10 +119,15 @@ class Chain {
                                                 fifos.at(in).at("reader").get<std::string>()));
     }
     throttle_ = static_cast<size_t>(p.fifo.ip_throttle.get());
+    while (stages_[split_]->kind != Kind::dvs) ++split_;
+    skip_ = p.abmof.skip_when_half_full;
   }
 
-  bool event(uint64_t i, const WorkItem& it);
-  void finish() { back_.finish(); }
+  // The trace's next event (in order); false at a change.
+  bool event(const WorkItem& it);
+  // The trace is over: the events still ahead of ABMOF; false at a change.
+  bool finish();
+  uint64_t events() const { return pushed_; }
   json report();
   const std::optional<Change>& changed() const { return changed_ ? changed_ : back_.changed(); }
   std::vector<bool> paused;
@@ -129,6 +135,12 @@ class Chain {
  private:
   static constexpr const char* kIp = "top.edflow.";
   bool feed(uint64_t i, const WorkItem& it);
+  // Stages [from, to) on event i; the last writes into the back end.
+  bool steps(uint64_t i, const WorkItem& it, size_t from, size_t to);
+  // Runs SFAST on the events ahead as far as ABMOF's input has room, and
+  // ABMOF on those whose half-full decision is known.
+  bool advance(bool trace_over);
+  bool skip_known(bool trace_over) const;
   std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
   bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
     changed_ = Change{it.index, i, place, why};
@@ -145,6 +157,13 @@ class Chain {
   std::vector<std::unique_ptr<Stage>> stages_;
   size_t throttle_ = 0;
   std::optional<Change> changed_;
+  // DVSInterface's place in the chain, whether it skips when half full,
+  // and the events SFAST ran ahead of it: ahead_[k] is event
+  // back_done_ + k, the first front_done_ - back_done_ of them through SFAST.
+  size_t split_ = 0;
+  bool skip_ = false;
+  std::deque<WorkItem> ahead_;
+  uint64_t pushed_ = 0, front_done_ = 0, back_done_ = 0;
 };
 
 // The DAVIS controller (MultiplexerStateMachine::run) accepted event i at
@@ -205,16 +224,65 @@ std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
   return std::nullopt;
 }
 
-// Event i through every stage (Stage::step), then into the back end.
-bool Chain::event(uint64_t i, const WorkItem& it) {
-  if (!feed(i, it)) return false;
+// Without the half-full skip, event by event through every stage. With
+// it, DVSInterface's decision for event n reads how many later events
+// SFAST wrote into ABMOF's input by n's accept (TimedFifo::level_at_reader):
+// SFAST runs ahead (its writes need only the reads of D events back).
+bool Chain::event(const WorkItem& it) {
+  const uint64_t i = pushed_++;
+  if (!skip_) return feed(i, it) && steps(i, it, 0, stages_.size());
+  ahead_.push_back(it);
+  return advance(false);
+}
+
+bool Chain::finish() {
+  if (skip_ && !advance(true)) return false;
+  back_.finish();
+  return true;
+}
+
+// Known once SFAST wrote an event after n's accept, or as many as fit
+// in the FIFO (the next needs n's own read), or there are no more.
+bool Chain::skip_known(bool trace_over) const {
+  const Fifo& in = *fifos_[split_];
+  if (front_done_ == back_done_) return false;
+  if (trace_over && front_done_ == pushed_) return true;
+  if (front_done_ - back_done_ >= in.q.depth()) return true;
+  const Tick a = in.q.read_time(stages_[split_]->pe.ready());
+  return in.q.slot(front_done_ - 1).written > a;
+}
+
+bool Chain::advance(bool trace_over) {
+  const uint64_t depth = fifos_[split_]->q.depth();
+  for (;;) {
+    while (front_done_ < pushed_ && front_done_ < back_done_ + depth) {
+      const WorkItem& it = ahead_[front_done_ - back_done_];
+      if (!feed(front_done_, it) || !steps(front_done_, it, 0, split_)) return false;
+      ++front_done_;
+    }
+    if (!skip_known(trace_over)) return true;
+    if (!steps(back_done_, ahead_.front(), split_, stages_.size())) return false;
+    ahead_.pop_front();
+    ++back_done_;
+  }
+}
+
+// Stages [from, to) on event i (Stage::step), the last into the back end.
+bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
   const Tick P = period_;
-  Tick upstream_end = 0;  // the token's stream_end
+  Tick upstream_end = 0;  // the token's stream_end (none enters SFAST or ABMOF)
   const size_t n = stages_.size();
-  for (size_t k = 0; k < n; ++k) {
+  for (size_t k = from; k < to; ++k) {
     Stage& s = *stages_[k];
     const Tick r = fifos_[k]->read(s.pe.ready());
     s.pe.begin(r);
+    if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
+      // This event plus those still waiting behind it (DvsInterface::process).
+      const size_t level = fifos_[k]->q.count_written_by(r) + 1;
+      if ((2 * level >= fifos_[k]->q.depth()) != it.ip.skipped)
+        return change(it, i, s.name, it.ip.skipped ? "the half-full skip of the recorded run would not happen"
+                                                   : "a half-full skip the recorded run did not have");
+    }
     const std::optional<Cost> c = cost(s, it.ip);
     if (!c)
       return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
@@ -297,14 +365,22 @@ ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p) {
   return p;
 }
 
-ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
-  Chain c(t, recorded, back, nullptr);
-  uint64_t i = 0;
+namespace {
+
+// Every event of the trace through the chain; false at the first change.
+bool run_all(const WorkTrace& t, Chain& c) {
   bool ok = true;
   t.for_each([&](const WorkItem& it) {
-    if (ok) ok = c.event(i++, it);
+    if (ok) ok = c.event(it);
   });
-  if (!ok)
+  return ok && c.finish();
+}
+
+}  // namespace
+
+ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
+  Chain c(t, recorded, back, nullptr);
+  if (!run_all(t, c))
     throw std::runtime_error("work trace " + t.path() + ": its own configuration does not re-time (event " +
                              std::to_string(c.changed()->event_index) + " at " + c.changed()->place + ": " +
                              c.changed()->reason + ")");
@@ -319,19 +395,14 @@ Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndPara
                                 " events, the trace " + std::to_string(t.events()));
   Chain c(t, p, back, &base);
   Retimed out;
-  uint64_t i = 0;
-  bool ok = true;
-  t.for_each([&](const WorkItem& it) {
-    if (ok) ok = c.event(i++, it);
-  });
-  out.events = i;
+  const bool ok = run_all(t, c);
+  out.events = c.events();
   if (!ok) {
     out.changed = c.changed();
     return out;
   }
-  c.finish();
   out.report = c.report();
-  out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", i}};
+  out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", out.events}};
   return out;
 }
 

@@ -11,6 +11,9 @@
 // handed on as Stage does; each FIFO the rules of sim/fifo_timing.h.
 // Events go through the whole chain one after another: every time a
 // stage's FIFO rule needs (the read of item n - D) is an earlier event's.
+// With ABMOF's half-full skip SFAST runs up to ABMOF's input depth ahead
+// (chain_retimer.cpp, Chain::advance): the decision reads the later
+// events written by the accept.
 //
 // Where timing would change the function, the re-timer stops at the first
 // such event and says so (the caller then needs a full run):
@@ -19,12 +22,14 @@
 //   it then and, where it paused for a read in the recorded run
 //   (ChainBaseline), not earlier: else the DVS FIFO, and its drops, would
 //   see other times;
+// - DVSInterface's half-full skip (abmof.skip_when_half_full) is
+//   evaluated at the new timing: a skip the recorded run did not have, or
+//   one it had and would not, is a change;
 // - RWSlices is timed by its closed-form schedule (rw_slices.cpp): an
 //   event whose clears exceed it is flagged.
-// Not covered (a recording refuses them, work_recording.cpp): ABMOF's
-// half-full skip (abmof.skip_when_half_full: its decision reads SFAST's
-// output FIFO ahead of ABMOF), the background slice clear, EFAST, SFAST's
-// fake-corner and filter modes, and the PL clock.
+// Not covered (a recording refuses them, work_recording.cpp): the
+// background slice clear, EFAST, SFAST's fake-corner and filter modes;
+// nor the PL clock, the AER side and the DVS FIFO (kept as recorded).
 #pragma once
 #include <array>
 #include <cstdint>

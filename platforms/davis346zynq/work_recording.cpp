@@ -89,8 +89,6 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
   // What the chain re-timer does not cover (retime/chain_retimer.h).
   const auto& e = cfg.edflow;
   if (e.efast()) throw refuse("edflow.corner_detector is efast (the chain re-timer knows SFAST's PEs)");
-  if (e.abmof_timing.skip_when_half_full)
-    throw refuse("abmof.skip_when_half_full is on (its decision, which follows the timing, is not re-timed)");
   if (e.memory.slice_clear == pe::SliceClearMode::Background)
     throw refuse("abmof.slice_clear is background (RWSlices' timing then follows its rotation times)");
   if (top.edflow()->sfast_registers().config.last() & 3u)

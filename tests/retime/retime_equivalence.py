@@ -14,7 +14,8 @@ host, the drops and the end time. A configuration the re-timer flags
 (the DAVIS controller's timing would change) is checked by a full run to
 really change it. Also: a configuration that makes the platform lose
 events must be flagged, not re-timed; so must one that makes the
-controller pause less than in a recorded run that paused; a trace is
+controller pause less than in a recorded run that paused, and one that
+makes ABMOF's half-full skip (thesis variant) skip other events; a trace is
 refused for another input or another function parameter; fifo-size
 re-times the probes it covers and confirms the joint result by a full
 run. Exits 1 naming the first difference.
@@ -175,6 +176,7 @@ def main():
             if rec == LOSSY:
                 check_lossy(src, trace, tmp, base_drops)
                 check_paused_less(src, tmp)
+                check_half_full_skip(src, tmp)
             refusals(rec, window, src, trace)
             per_rec[rec] = (timed - sum(t for t, _ in per_rec.values()), flagged - sum(f for _, f in per_rec.values()))
         check_fifo_size(tmp)
@@ -227,6 +229,37 @@ def check_paused_less(src, tmp):
     p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "abmof.timing.feedback_ii=8"], ok=(CHANGED,))
     if "pause less" not in p.stderr or IP_INPUT not in p.stderr:
         sys.exit(f"FAIL: pausing less was not flagged at {IP_INPUT}: {p.stderr}")
+
+
+def skips(r):
+    return sum(d["count"] for d in r["drops"] if d["place"].endswith("dvs_interface"))
+
+
+def check_half_full_skip(src, tmp):
+    """ABMOF's half-full skip (thesis variant) re-timed: a slow fine-scale
+    ColSad at 4x makes it skip. Re-timed in the configuration it was
+    recorded in, or in one that skips the same events, the figures are the
+    full run's; a configuration that skips where the recording did not, or
+    not where it did, is flagged at DVSInterface."""
+    skip = src + ["--set", "abmof.skip_when_half_full=true"]
+    slow = ["--set", "abmof.timing.colsad_overhead[0]=60"]
+    quick_t, slow_t = os.path.join(tmp, "quick.trace"), os.path.join(tmp, "skips.trace")
+    quick_r, slow_r = os.path.join(tmp, "quick.json"), os.path.join(tmp, "skips.json")
+    run([VP, "run", "-q"] + skip + ["--record-work", quick_t, "-r", quick_r])
+    run([VP, "run", "-q"] + skip + slow + ["--record-work", slow_t, "-r", slow_r])
+    if skips(json.load(open(quick_r))) != 0 or skips(json.load(open(slow_r))) == 0:
+        sys.exit("FAIL: the half-full configurations do not skip as expected (none, then some): pick others")
+    for sets in ([], ["--set", "usb.fifo_depth=20000", "--set", "usb.throttle_level=15000"]):
+        mine, full = os.path.join(tmp, "skips.retimed.json"), os.path.join(tmp, "skips.full.json")
+        run([VP, "run", "-q"] + skip + slow + sets + ["-r", full])
+        run([VP, "retime", "-q", "--trace", slow_t] + skip + slow + sets + ["--json", mine])
+        d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
+        if d:
+            sys.exit(f"FAIL: a skipping run re-timed with {sets}: {d}")
+    for trace, sets, why in ((quick_t, slow, "did not have"), (slow_t, [], "would not happen")):
+        p = run([VP, "retime", "-q", "--trace", trace] + skip + sets, ok=(CHANGED,))
+        if why not in p.stderr or "dvs_interface" not in p.stderr or "event" not in p.stderr:
+            sys.exit(f"FAIL: a changed half-full skip was not flagged at DVSInterface: {p.stderr}")
 
 
 def refusals(rec, window, src, trace):
