@@ -92,6 +92,9 @@ struct Retimed {
   uint64_t events = 0;
 };
 
+// The back end alone, fed the IP's recorded output times: valid only with
+// the chain's parameters (kChainCovered) as recorded (retime_chain covers
+// both; the bench compares the two).
 Retimed retime_back_end(const WorkTrace& t, const BackEndParams& p);
 
 }  // namespace edflow::retime

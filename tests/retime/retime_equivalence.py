@@ -271,6 +271,11 @@ def refusals(rec, window, src, trace):
     p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_depth=100"], ok=(REFUSED,))
     if "aer.dvs_fifo_depth" not in p.stderr:
         sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
+    # A run the chain re-timer cannot replay is refused when recording.
+    p = run([VP, "run", "-q"] + src + ["--set", "edflow.corner_detector=efast", "--record-work",
+                                       trace + ".efast", "-r", os.devnull], ok=(REFUSED,))
+    if "efast" not in p.stderr or os.path.exists(trace + ".efast"):
+        sys.exit(f"FAIL: an EFAST run was not refused for recording: {p.stderr}")
 
 
 main()
