@@ -361,7 +361,8 @@ ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p) {
   set(a.colsad_overhead), set(a.rowsum_overhead), set(a.findmin_overhead), set(a.feedback_ii);
   set(a.feedback_rotation_ii), set(a.stream_lead);
   set(f.ip_input), set(f.ip_throttle), set(f.sfast_stream), set(f.abmof_input), set(f.abmof_event);
-  set(f.abmof_column), set(f.output), set(p.npc);
+  set(f.abmof_column), set(f.output);
+  p.npc = rec.at("match.npc").at("value").get<std::array<int, 3>>();
   return p;
 }
 

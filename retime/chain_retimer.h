@@ -44,14 +44,14 @@
 namespace edflow::retime {
 
 // The IP's timing parameters the re-timer covers, and the structure they
-// are applied to (from the platform's configuration, which the trace's key
-// fixes).
+// are applied to: filled from the platform's configuration (the trace's
+// key fixes what is not covered; davis::chain_params).
 struct ChainParams {
   pe::SfastTiming sfast;
   pe::AbmofTiming abmof;
   pe::EdflowFifoDepths fifo;
-  ParamArray<int, 3> npc{{3, 1, 1}, "match.npc", "ColSad columns per step per scale", 1, 31};
-  std::array<int, 3> block{};  // match.block
+  std::array<int, 3> npc{1, 1, 1};    // match.npc
+  std::array<int, 3> block{1, 1, 1};  // match.block
   int scales = 3;              // abmof.scales
   uint64_t ports = 2;          // slice-RAM ports per access kind (memory.ports)
   bool reorder = true;         // abmof.timing.reorder: reOrderStream at scales 1 and 0

@@ -136,7 +136,7 @@ retime::ChainParams chain_params(const PlatformConfig& cfg) {
   p.sfast = e.sfast_timing;
   p.abmof = e.abmof_timing;
   p.fifo = e.fifo;
-  p.npc = e.abmof.match.npc;
+  p.npc = e.abmof.match.npc.get();
   p.block = e.abmof.match.block.get();
   p.scales = e.abmof.scales;
   p.ports = pe::cost::slice_ports_per_kind(e.memory.ports);
