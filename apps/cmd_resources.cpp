@@ -78,6 +78,12 @@ void print_resources(const ResourceTable& t, bool md) {
   line("total", t.total(), &thesis::kTable65Total);
 }
 
+// The parts no public figure prices (resources.h), said rather than left at 0.
+void print_unmodelled(bool md) {
+  for (const auto& p : edflow::power::unmodelled_parts())
+    std::cout << fmt::format("{}not modelled, {}: {}{}\n", md ? "\n" : "", p.part, p.note, md ? "." : "");
+}
+
 void print_power(const PowerEstimate& busy, const PowerEstimate& quiet, bool md) {
   std::cout << (md ? "\n| figure | busy (10 Meps, 10 % corners) | quiet (no events) | thesis (Fig. 6.20) |\n|---|---|---|---|\n"
                    : "\npower (W)                      busy    quiet   thesis\n");
@@ -144,6 +150,7 @@ int run(Options o) {
     std::cout << nlohmann::json{{"resources", res.to_json()}, {"busy", busy.to_json()},
                                 {"quiet", quiet.to_json()}, {"profile", profile.to_json()},
                                 {"efast_sae", edflow::davis::efast_sae_json(efast_layout)},
+                                {"unmodelled", edflow::power::unmodelled_json(true)},
                                 {"config", tree.effective()}}
                      .dump(2)
               << "\n";
@@ -152,6 +159,7 @@ int run(Options o) {
   if (!o.markdown) std::cout << "profile " << profile.name << ", clock " << o.clock_mhz << " MHz\n";
   print_resources(res, o.markdown);
   print_efast_sae(efast_sae, o.markdown);
+  print_unmodelled(o.markdown);
   print_power(busy, quiet, o.markdown);
   return 0;
 }

@@ -198,7 +198,7 @@ std::function<int()> setup(CLI::App& sub) {
     auto result = edflow::davis::run_platform(o->req);
     if (o->power) {
       auto& power = result.report["power"] = edflow::power::power_section(
-          result.report["stats"], result.report["run"]["simulated_time_s"].get<double>(),
+          result.report["stats"], result.power, result.report["run"]["simulated_time_s"].get<double>(),
           result.report["config"], o->power_profile);
       // A design too large for the part is a finding of the run.
       for (const auto& f : power["utilisation"].value("findings", nlohmann::json::array()))

@@ -52,7 +52,7 @@ sim::WindowedStats coarser_windows(const sim::WindowedStats& w, sim::Tick length
   const uint64_t k = length / w.length;
   sim::WindowedStats out{length, w.max_windows, w.overflow, {}};
   for (const auto& g : w.groups) {
-    auto& og = out.groups.emplace_back(sim::WindowedStats::Group{g.path, {}});
+    auto& og = out.groups.emplace_back(sim::WindowedStats::Group{g.path, {}, g.power});
     for (const auto& c : g.counters) {
       auto& oc = og.counters.emplace_back(sim::WindowedStats::Counter{c.name, {}});
       for (const auto& [win, n] : c.buckets) {  // ascending: merged runs stay ascending

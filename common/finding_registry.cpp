@@ -65,15 +65,21 @@ constexpr std::array kFindings{
     FindingInfo{"usb.packet_exceeds_usb2_bulk_max", "the USB bulk link (top.usb)",
                 "a bulk IN packet is larger than the 512 bytes USB 2.0 high speed allows (the message gives "
                 "its size and the as-built limit)",
-                Severity::Limit},
+                Severity::Limit,
+                "bulk IN packet of {bytes} bytes: USB 2.0 high speed allows at most {usb2_max} bytes per bulk "
+                "packet (as built the limit is {as_built_max})"},
     FindingInfo{"power.exceeds_device", "top",
                 "the modelled IPs need more of a resource (LUT, FF, BRAM18K, DSP) than the device has: the "
                 "design does not fit",
-                Severity::Limit},
+                Severity::Limit,
+                "the modelled IPs need {needed:.0f} {resource} but the {device} has {available:.0f} "
+                "({percent:.0f} %): the design does not fit"},
     FindingInfo{"platform.sensor_larger_than_ip", "top.edflow",
                 "the input's sensor is larger than the EDFLOW IPs are built for: events beyond it get no "
                 "corner or flow (--sensor rebuilds the IPs)",
-                Severity::Warning},
+                Severity::Warning,
+                "the input is {width}x{height} but the EDFLOW IPs are built for {ip_width}x{ip_height}: events "
+                "beyond that get no corner or flow; --sensor {width}x{height} rebuilds the IPs for it"},
 };
 
 }  // namespace
@@ -95,6 +101,17 @@ const FindingInfo& finding_info(std::string_view code) {
   throw std::logic_error("finding " + std::string(code) + " is not declared in common/finding_registry.cpp");
 }
 
+std::string finding_message_of(std::string_view code, fmt::format_args values) {
+  const FindingInfo& f = finding_info(code);
+  if (!f.message) return f.summary;
+  try {
+    return fmt::vformat(f.message, values);
+  } catch (const fmt::format_error& e) {
+    throw std::logic_error("finding " + std::string(code) + ": the values given do not fill its message (" +
+                           e.what() + ")");
+  }
+}
+
 std::string findings_markdown() {
   std::string s =
       "# Findings\n\n"
@@ -103,10 +120,11 @@ std::string findings_markdown() {
       "(`EDFLOW_UPDATE_GENERATED=1` rewrites it). `edflow-vp findings` prints the same table.\n"
       "Severity: quirk (the as-built hardware misbehaves), limit (a standard or the device\n"
       "is exceeded), warning (the configuration or input loses information).\n\n"
+      "The report's message is the meaning, or the template given, filled with the run's values.\n\n"
       "| code | place | severity | meaning |\n|---|---|---|---|\n";
   for (const FindingInfo& f : kFindings)
     s += std::string("| `") + f.code + "` | " + f.place + " | " + severity_name(f.severity) + " | " +
-         f.summary + " |\n";
+         f.summary + (f.message ? std::string(". Message: `") + f.message + "`" : std::string()) + " |\n";
   return s;
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include <fmt/format.h>
+
 namespace edflow {
 
 enum class Severity {
@@ -22,13 +24,26 @@ const char* severity_name(Severity s);  // "quirk", "limit", "warning"
 struct FindingInfo {
   const char* code;     // stable identifier, "abmof.valid_count_9bit_wrap"
   const char* place;    // the block that reports it (where the report's place is dynamic: its kind)
-  const char* summary;  // one sentence; a report's message may add the figures of the run
+  const char* summary;  // one sentence
   Severity severity;
+  // The report's message, a fmt template of named values the producer
+  // passes ("{bytes}"); nullptr: the summary is the message.
+  const char* message = nullptr;
 };
 
 std::span<const FindingInfo> finding_registry();
 // The entry of code; std::logic_error naming it if none (a producer bug).
 const FindingInfo& finding_info(std::string_view code);
+
+// The report's message of a finding of `code`: its entry's message with the
+// values the producer passes as fmt::arg("name", value) (the summary if the
+// entry has none). std::logic_error naming the code if the values do not
+// fill the template (a producer bug).
+std::string finding_message_of(std::string_view code, fmt::format_args values);
+template <class... Values>
+std::string finding_message(std::string_view code, const Values&... values) {
+  return finding_message_of(code, fmt::make_format_args(values...));
+}
 
 // The registry as docs/findings.md holds it.
 std::string findings_markdown();

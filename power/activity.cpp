@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <cctype>
 #include <stdexcept>
 #include <vector>
 
@@ -46,102 +45,100 @@ Activity Activity::minus(const Activity& earlier) const {
 
 namespace {
 
-bool has(const std::string& s, const char* part) { return s.find(part) != std::string::npos; }
+// Where a declared use's counts go: one of the profile's actions, or one of
+// the run's totals.
+enum class Total { None, EventsIn, FlowVectors };
+struct Target {
+  Action action = Action::kCount;
+  Total total = Total::None;
+  double per_count = 1;  // primitives one counted access enables
+};
 
-// Tokens of a path split at '.' and '_'.
-std::vector<std::string> tokens(const std::string& s) {
-  std::vector<std::string> out(1);
-  for (char ch : s) {
-    if (ch == '.' || ch == '_') {
-      if (!out.back().empty()) out.emplace_back();
-    } else {
-      out.back() += ch;
-    }
+[[noreturn]] void bad_declaration(const std::string& path, const std::string& what) {
+  throw std::logic_error(path + ": its power declaration " + what + " (sim/power_decl.h, docs/power.md)");
+}
+
+double ram_width(const std::string& path, const sim::PowerDecl& d, const std::string& ram,
+                 const SliceAccessWidth& width) {
+  if (ram.empty()) return 1;
+  if (ram == "sfast_slice") return width.sfast;
+  if (ram == "abmof_slice") {
+    if (d.scale < 0) bad_declaration(path, "reads ABMOF slice RAM but names no scale");
+    return width.abmof_scale.at(std::min<size_t>(static_cast<size_t>(d.scale), width.abmof_scale.size() - 1));
   }
-  if (out.back().empty()) out.pop_back();
+  bad_declaration(path, "names RAM '" + ram + "' the power model does not know");
+}
+
+Target target(const std::string& path, const sim::PowerDecl& d, const sim::PowerUse& u,
+              const SliceAccessWidth& width) {
+  if (!counters_read().count(u.counter))
+    bad_declaration(path, "uses counter '" + u.counter + "', which power over time does not bucket (counters_read)");
+  Target t;
+  t.per_count = ram_width(path, d, u.ram, width);
+  if (u.action == "events_in") t.total = Total::EventsIn;
+  else if (u.action == "flow_vectors") t.total = Total::FlowVectors;
+  else {
+    for (size_t i = 0; i < kActions; ++i)
+      if (u.action == action_name(static_cast<Action>(i))) t.action = static_cast<Action>(i);
+    if (t.action == Action::kCount) bad_declaration(path, "names action '" + u.action + "' the profile does not have");
+  }
+  return t;
+}
+
+// Every counter of the group that could count a power action (every PE
+// counts items_in: only a declaration makes it one) must be priced by the
+// group's declaration, or the declaration says why it is not.
+template <class Names>
+void unattributed_in(const std::string& path, const sim::PowerDecl& d, const Names& counters,
+                     std::vector<std::string>& out) {
+  if (!d.not_priced.empty()) return;
+  for (const std::string& c : counters) {
+    if (c == "items_in" || !counters_read().count(c)) continue;
+    bool used = false;
+    for (const auto& u : d.uses) used = used || u.counter == c;
+    if (!used) out.push_back(path + " (" + c + ")");
+  }
+}
+
+// One group's counters into the activity, by its declaration.
+template <class Value>
+void add_group(Activity& a, const std::string& path, const sim::PowerDecl& d, const Value& value,
+               const SliceAccessWidth& width) {
+  if (!d.not_priced.empty()) return;
+  for (const auto& u : d.uses) {
+    const Target t = target(path, d, u, width);
+    const double n = value(u.counter.c_str());
+    if (t.total == Total::EventsIn) a.events_in += static_cast<uint64_t>(n);
+    else if (t.total == Total::FlowVectors) a.flow_vectors += static_cast<uint64_t>(n);
+    else a.add(d.module, t.action, t.per_count * n);
+  }
+}
+
+const sim::PowerDecl& declaration(const PowerDeclarations& power, const std::string& path) {
+  static const sim::PowerDecl none;
+  auto it = power.find(path);
+  return it == power.end() ? none : it->second;
+}
+
+std::vector<std::string> counter_names(const nlohmann::json& group) {
+  std::vector<std::string> out;
+  for (auto& [name, stat] : group.items())
+    if (stat.is_object() && stat.contains("value")) out.push_back(name);
   return out;
 }
 
-// A scale token: "s0", "scale1", "2".
-bool is_scale(const std::string& t) {
-  size_t i = t.rfind("scale", 0) == 0 ? 5 : (t.size() > 1 && t[0] == 's') ? 1 : 0;
-  if (i >= t.size()) return false;
-  for (; i < t.size(); ++i)
-    if (!std::isdigit(static_cast<unsigned char>(t[i]))) return false;
-  return true;
-}
-
-// The platform's names (platforms/davis346zynq): PEs "top.edflow.abmof.s0.rw_slices",
-// "top.edflow.sfast.rw_sae"; FIFOs "top.edflow.abmof.s0.columns",
-// "top.edflow.sfast.pre_to_rw". A PE maps to "<ip>.<pe>" without its scale
-// (abmof.rw_slices), every FIFO of an IP to "<ip>.streams".
-std::string module_of(const std::string& path, bool fifo) {
-  const auto t = tokens(path);
-  for (size_t i = 0; i < t.size(); ++i) {
-    if (t[i] != "abmof" && t[i] != "sfast") continue;
-    if (fifo) return t[i] + ".streams";
-    std::string pe;
-    for (size_t j = i + 1; j < t.size(); ++j)
-      if (!is_scale(t[j])) pe += (pe.empty() ? "" : "_") + t[j];
-    return pe.empty() ? t[i] : t[i] + "." + pe;
-  }
-  if (has(path, "usb")) return "usb";
-  // The x/y/ts/pol FIFOs into the IPs (top.edflow.ip_input) are the AER
-  // block's, as their BRAMs are (resources.cpp, aer_memories).
-  if (has(path, "dvs") || has(path, "aer") || has(path, "multiplexer") || has(path, "sensor") ||
-      has(path, "ip_input"))
-    return "aer";
-  return "platform";
-}
-
-// The scale a slice PE works on: its scale token (s0, scale1), else 0.
-size_t scale_of(const std::string& path) {
-  for (auto& t : tokens(path))
-    if (is_scale(t)) return static_cast<size_t>(std::stoi(t.substr(t.find_first_of("0123456789"))));
-  return 0;
+void require_attributed(const std::vector<std::string>& missing) {
+  if (missing.empty()) return;
+  std::string list;
+  for (auto& m : missing) list += (list.empty() ? "" : ", ") + m;
+  throw std::logic_error("power: counters no power declaration prices: " + list +
+                         " (the block must declare its power where it is built, sim/power_decl.h)");
 }
 
 double value(const nlohmann::json& group, const char* name) {
   auto it = group.find(name);
   if (it == group.end() || !it->is_object() || !it->contains("value")) return 0.0;
   return (*it)["value"].get<double>();
-}
-
-// One group's counters into the activity, by the names the models use; a
-// FIFO is known by its "pushes" counter.
-template <class Value>
-void add_group(Activity& a, const std::string& path, bool fifo, const Value& value,
-               const SliceAccessWidth& width) {
-  if (has(path, "host")) return;  // the host PC is off chip
-  if (path == "top.sensor") a.events_in += static_cast<uint64_t>(value("items_in"));
-  const std::string m = module_of(path, fifo);
-  a.add(m, Action::FifoPush, value("pushes"));
-  a.add(m, Action::FifoPop, value("pops"));
-  a.add(m, Action::RegisterAccess, value("reads") + value("writes"));
-  a.add(m, Action::AxiBeat, value("beats"));
-  a.add(m, Action::Compare, value("compares"));
-  a.add(m, Action::Add16, value("adds"));
-  const double computed = value("sad_ops_computed");
-  const double sads = computed != 0 ? computed : value("sad_ops");
-  a.add(m, Action::SadDsp, sads);
-  a.add(m, Action::SadLut, sads);
-  a.add(m, Action::AerHandshake, value("row_words") + value("col_words"));
-  if (m == "usb") {
-    a.add(m, Action::UsbByte, value("bytes"));
-    a.add(m, Action::UsbPacket, value("packets"));
-  }
-  if (has(path, "rw_slices")) {  // ABMOF slice RAMs, per scale
-    const double w = width.abmof_scale.at(std::min<size_t>(scale_of(path), 7));
-    a.add(m, Action::BramRead, w * value("words_read"));
-    a.add(m, Action::BramWrite, w * value("words_written"));
-    a.add(m, Action::BramClear, w * value("words_cleared"));
-  } else if (m.rfind("sfast", 0) == 0) {  // rwSAE: ring reads, read-modify-write, clear
-    const double w = width.sfast;
-    a.add(m, Action::BramRead, w * (value("ring_pixels_read") + value("words_written")));
-    a.add(m, Action::BramWrite, w * value("words_written"));
-    a.add(m, Action::BramClear, w * value("words_cleared"));
-  }
-  a.flow_vectors += static_cast<uint64_t>(value("valid_vectors"));
 }
 
 void drop_empty_rows(Activity& a) {
@@ -156,31 +153,39 @@ void drop_empty_rows(Activity& a) {
 
 const std::set<std::string>& counters_read() {
   static const std::set<std::string> names{
-      "items_in",   "pushes",          "pops",          "reads",         "writes",
-      "beats",      "compares",        "adds",          "sad_ops",       "sad_ops_computed",
-      "row_words",  "col_words",       "bytes",         "packets",       "words_read",
-      "words_written", "words_cleared", "ring_pixels_read", "valid_vectors"};
+      "items_in",  "pushes",     "pops",          "reads",         "writes",           "beats",
+      "compares",  "adds",       "sad_ops_computed", "row_words",  "col_words",        "bytes",
+      "packets",   "words_read", "words_written", "words_cleared", "ring_pixels_read", "valid_vectors"};
   return names;
 }
 
-Activity activity_from_stats(const nlohmann::json& stats, double seconds,
+std::vector<std::string> unattributed(const nlohmann::json& stats, const PowerDeclarations& power) {
+  std::vector<std::string> out;
+  for (auto& [path, g] : stats.items()) unattributed_in(path, declaration(power, path), counter_names(g), out);
+  return out;
+}
+
+Activity activity_from_stats(const nlohmann::json& stats, const PowerDeclarations& power, double seconds,
                              const SliceAccessWidth& width) {
+  require_attributed(unattributed(stats, power));
   Activity a;
   a.seconds = seconds;
   for (auto& [path, g] : stats.items())
-    add_group(a, path, g.contains("pushes"), [&group = g](const char* n) { return value(group, n); }, width);
+    add_group(a, path, declaration(power, path), [&group = g](const char* n) { return value(group, n); }, width);
   drop_empty_rows(a);
   return a;
 }
 
 WindowedActivity::WindowedActivity(const sim::WindowedStats& stats, const SliceAccessWidth& width)
     : stats_(stats), width_(width) {
+  std::vector<std::string> missing;
   for (auto& g : stats_.groups) {
     cursor_.emplace_back(g.counters.size(), 0);
-    bool fifo = false;
-    for (auto& c : g.counters) fifo = fifo || c.name == "pushes";
-    fifo_.push_back(fifo);
+    std::vector<std::string> names;
+    for (auto& c : g.counters) names.push_back(c.name);
+    unattributed_in(g.path, g.power, names, missing);
   }
+  require_attributed(missing);
 }
 
 Activity WindowedActivity::next(double seconds, bool last) {
@@ -204,7 +209,7 @@ Activity WindowedActivity::next(double seconds, bool last) {
         if (g.counters[ci].name == name) return counts[ci];
       return 0.0;
     };
-    add_group(a, g.path, fifo_[gi], value, width_);
+    add_group(a, g.path, g.power, value, width_);
   }
   ++window_;
   drop_empty_rows(a);

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "sim/power_decl.h"
 #include "sim/stat_windows.h"
 
 namespace edflow::power {
@@ -62,17 +63,27 @@ struct SliceAccessWidth {
   double sfast = 8;
 };
 
-// Reads the `stats` section of a report (sim::StatRegistry::to_json) by the
-// counter names the models use; see power.md "Counter conventions".
-// Unknown groups are ignored: a missing counter means no activity of that
-// kind, never an error.
-// The platform's sensor ("top.sensor") gives events_in, valid_vectors the
-// flow vectors.
-Activity activity_from_stats(const nlohmann::json& stats, double seconds,
-                             const SliceAccessWidth& width);
+// What each statistics group's counters cost, by group path: the
+// declarations the blocks made where they were built (sim/power_decl.h,
+// sim::StatRegistry::power_declarations()).
+using PowerDeclarations = std::map<std::string, sim::PowerDecl>;
 
-// The counter names the mapping reads: what a timed run must bucket per
-// window (sim::WindowSpec::names) for power over time.
+// Reads the `stats` section of a report (sim::StatRegistry::to_json) by the
+// groups' power declarations: each declared use adds its counter (times the
+// primitives its RAM access enables) to the declared module's action. A
+// group that counts power actions but declares no power, or a declaration
+// naming an action or RAM the model does not know, is a std::logic_error
+// naming the group (a model bug, never a silent zero).
+Activity activity_from_stats(const nlohmann::json& stats, const PowerDeclarations& power,
+                             double seconds, const SliceAccessWidth& width);
+
+// The groups whose power-relevant counters (counters_read()) no declaration
+// prices, with the counter: "top.x (pushes)". Empty when all are attributed.
+std::vector<std::string> unattributed(const nlohmann::json& stats, const PowerDeclarations& power);
+
+// The counter names a power declaration may use: what a timed run must
+// bucket per window (sim::WindowSpec::names) for power over time, as it is
+// set before the blocks (and their declarations) are built.
 const std::set<std::string>& counters_read();
 
 // The same mapping, window after window, over a timed run's counters
@@ -90,7 +101,6 @@ class WindowedActivity {
   SliceAccessWidth width_;
   uint64_t window_ = 0;
   std::vector<std::vector<size_t>> cursor_;  // per group, per counter: its next bucket
-  std::vector<bool> fifo_;                   // per group: a FIFO (it has "pushes")
 };
 
 }  // namespace edflow::power

@@ -55,9 +55,10 @@ static nlohmann::json utilisation(const ResourceTable& resources, const TechProf
     if (n > available)
       findings.push_back({{"code", edflow::finding_info("power.exceeds_device").code},
                           {"place", "top"},
-                          {"message", fmt::format("the modelled IPs need {:.0f} {} but the {} has {:.0f} "
-                                                  "({:.0f} %): the design does not fit",
-                                                  n, key, p.name, available, 100 * n / available)},
+                          {"message", edflow::finding_message("power.exceeds_device", fmt::arg("needed", n),
+                                                              fmt::arg("resource", key), fmt::arg("device", p.name),
+                                                              fmt::arg("available", available),
+                                                              fmt::arg("percent", 100 * n / available))},
                           {"t_us", -1},
                           {"event_index", -1},
                           {"occurrences", 1}});
@@ -66,16 +67,17 @@ static nlohmann::json utilisation(const ResourceTable& resources, const TechProf
   return u;
 }
 
-nlohmann::json power_section(const nlohmann::json& stats, double seconds,
+nlohmann::json power_section(const nlohmann::json& stats, const PowerDeclarations& power, double seconds,
                              const nlohmann::json& effective, const std::string& profile_name) {
   const RunPowerModel m = run_power_model(effective, profile_name);
-  const Activity a = activity_from_stats(stats, seconds, m.width);
+  const Activity a = activity_from_stats(stats, power, seconds, m.width);
   const auto estimate = estimate_power(m.profile, m.resources, a, m.clock_mhz);
   nlohmann::json j;
   j["profile"] = m.profile.to_json();
   j["resources"] = m.resources.to_json();
   const Resources total = m.resources.total();  // the IP rows, once for every reader
   j["resources_total"] = {{"lut", total.lut}, {"ff", total.ff}, {"bram18k", total.bram18k}, {"dsp", total.dsp}};
+  j["resources_unmodelled"] = unmodelled_json(false);
   j["power"] = estimate.to_json();
   j["utilisation"] = utilisation(m.resources, m.profile);
   j["activity"] = nlohmann::json::object();

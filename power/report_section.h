@@ -23,8 +23,10 @@ struct RunPowerModel {
 };
 RunPowerModel run_power_model(const nlohmann::json& effective_config, const std::string& profile);
 
-// stats: sim::StatRegistry::instance().to_json() (the report's "stats").
-nlohmann::json power_section(const nlohmann::json& stats, double simulated_seconds,
+// stats: sim::StatRegistry::instance().to_json() (the report's "stats");
+// power: its groups' declarations (StatRegistry::power_declarations()).
+nlohmann::json power_section(const nlohmann::json& stats, const PowerDeclarations& power,
+                             double simulated_seconds,
                              const nlohmann::json& effective_config,
                              const std::string& profile = "xc7z100-1");
 

@@ -172,6 +172,33 @@ AerMemory usb_fifo(const DesignConfig& cfg) {
   return m;
 }
 
+// Looked for in the thesis (Tables 4.3, 6.5, §6.4, A.5) and the public
+// EDFLOW HLS sources (abmofAccel.cpp and its siblings: C++ only, no
+// synthesis report is published).
+const std::vector<UnmodelledPart>& unmodelled_parts() {
+  static const std::vector<UnmodelledPart> parts{
+      {"abmof.reorder_stream",
+       "LUT/FF of reOrderStreamScale0/1 (abmof.timing.reorder) are not modelled: the thesis gives ABMOF's "
+       "total only (Table 6.5) and the HLS sources no synthesis report. As built they are inside that total, "
+       "so the factor fitted to Table 6.5 absorbs them; with abmof.timing.reorder=false the estimate does "
+       "not drop them",
+       false},
+      {"efast",
+       "LUT/FF of EFAST in SFAST's place (edflow.corner_detector=efast) are not modelled: the thesis's only "
+       "EFAST figure is Table 4.3, another build (MiniZed XC7Z007S, DAVIS240, one polarity, 32-bit "
+       "timestamps: 6046 LUT, 3038 FF, 57 BRAM18K), and §6.4.2 says SFAST needs fewer resources than EFAST "
+       "without a figure for the DAVIS346Zynq build; only its timestamp surface's BRAM18K is estimated",
+       true}};
+  return parts;
+}
+
+nlohmann::json unmodelled_json(bool with_alternatives) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& p : unmodelled_parts())
+    if (with_alternatives || !p.alternative) j.push_back({{"part", p.part}, {"note", p.note}});
+  return j;
+}
+
 ResourceTable estimate_resources(const DesignConfig& cfg, const Calibration& cal) {
   ResourceTable t;
   // AER: the DAVIS controller is fixed VHDL logic: LUT/FF as Table 6.5

@@ -71,6 +71,18 @@ std::vector<AerMemory> aer_memories(const DesignConfig& cfg);
 // count it (resources.cpp).
 AerMemory usb_fifo(const DesignConfig& cfg);
 
+// Parts of the hardware whose LUT/FF no public figure gives, so the
+// estimate has no term of their own (resources.cpp says where we looked):
+// reports list them rather than price them as a silent 0.
+struct UnmodelledPart {
+  const char* part;   // "abmof.reorder_stream", "efast"
+  const char* note;   // what is missing and what the sources do say
+  bool alternative;   // not in the as-built design (only with a --set that builds it)
+};
+const std::vector<UnmodelledPart>& unmodelled_parts();
+// The parts as a report's JSON: [{"part", "note"}], the alternatives only if asked.
+nlohmann::json unmodelled_json(bool with_alternatives);
+
 // The raw (uncalibrated) LUT/FF formula totals, for fitting the factors.
 Resources abmof_raw(const DesignConfig& cfg);
 Resources sfast_raw(const DesignConfig& cfg);

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/power_decl.h"
 #include "sim/time.h"
 
 namespace edflow::sim {
@@ -61,6 +62,7 @@ struct WindowedStats {
   struct Group {
     std::string path;
     std::vector<Counter> counters;
+    PowerDecl power;  // what its counters cost (StatGroup::declare_power)
   };
   Tick length = 0;
   uint64_t max_windows = 0;

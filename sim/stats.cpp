@@ -165,6 +165,12 @@ const Stat* StatGroup::find(const std::string& name) const {
   return nullptr;
 }
 
+void StatGroup::declare_power(PowerDecl d) {
+  if (power_.declared()) throw std::logic_error(path_ + ": its power is declared twice");
+  if (!d.declared()) throw std::logic_error(path_ + ": a power declaration needs a module or why it is not priced");
+  power_ = std::move(d);
+}
+
 void StatGroup::to_json(json& out) const {
   out = json::object();
   for (auto& e : stats_) e.stat->to_json(e.info, out[e.info.name]);
@@ -201,7 +207,7 @@ WindowedStats StatRegistry::windowed() const {
   out.length = windows_.length;
   out.max_windows = windows_.max_windows;
   for (auto& [path, g] : groups_) {
-    WindowedStats::Group wg{path, {}};
+    WindowedStats::Group wg{path, {}, g->power()};
     for (auto& e : g->stats()) {
       const auto* c = dynamic_cast<const Counter*>(e.stat);
       if (!c || !c->windows()) continue;
@@ -210,6 +216,13 @@ WindowedStats StatRegistry::windowed() const {
     }
     if (!wg.counters.empty()) out.groups.push_back(std::move(wg));
   }
+  return out;
+}
+
+std::map<std::string, PowerDecl> StatRegistry::power_declarations() const {
+  std::map<std::string, PowerDecl> out;
+  for (auto& [path, g] : groups_)
+    if (g->power().declared()) out.emplace(path, g->power());
   return out;
 }
 

@@ -184,6 +184,10 @@ class StatGroup {
   // In creation order: the order of the report.
   const std::vector<Entry>& stats() const { return stats_; }
   const Stat* find(const std::string& name) const;
+  // What its counters cost in power, declared by the block that owns it
+  // where it is built (sim/power_decl.h); once.
+  void declare_power(PowerDecl d);
+  const PowerDecl& power() const { return power_; }
   void to_json(nlohmann::json& out) const;
   // One of its statistics (s must be in this group), as in to_json.
   void to_json(const Stat& s, nlohmann::json& out) const;
@@ -201,6 +205,7 @@ class StatGroup {
   const Tick* when_;
   std::vector<Entry> stats_;
   StatArena arena_;
+  PowerDecl power_;
 };
 
 // Every live group, by path. One per process, like the SystemC hierarchy.
@@ -212,6 +217,9 @@ class StatRegistry {
   const StatGroup* find(const std::string& path) const;
   const std::map<std::string, StatGroup*>& groups() const { return groups_; }
   nlohmann::json to_json() const;
+  // Every live group's power declaration, by path (kept past the groups'
+  // end, as windowed() keeps the counters).
+  std::map<std::string, PowerDecl> power_declarations() const;
 
   // Bucketing per window of simulated time, for counters created from now on.
   void enable_windows(WindowSpec spec) { windows_ = std::move(spec); }

@@ -108,6 +108,9 @@ class TimedFifo : public FifoBase {
   const std::string& path() const override { return path_; }
   size_t depth() const override { return q_.depth(); }
   const StatGroup& stats() const override { return stats_; }
+  // The power module whose streams it is (sim/power_decl.h), said by the
+  // block that builds it.
+  void declare_power(std::string module) { stats_.declare_power(fifo_power(std::move(module))); }
   const LevelHistogram& occupancy() const override { return occupancy_; }
   std::string writer_name() const override { return writer_ ? writer_->owner() : "?"; }
   std::string reader_name() const override { return reader_ ? reader_->owner() : "?"; }

@@ -18,8 +18,10 @@ const json& sub(const json& j, const char* key) {
   return j.is_object() && j.contains(key) ? j[key] : none;
 }
 
+// The SystemC root's prefix, by the platform's name for it.
 std::string strip_top(const std::string& name) {
-  return name.rfind("top.", 0) == 0 ? name.substr(4) : name;
+  static const std::string root = std::string(davis::pe_role::kTop) + ".";
+  return name.rfind(root, 0) == 0 ? name.substr(root.size()) : name;
 }
 
 // A reason like "usb_fifo_full (words)" as one name part: "usb_fifo_full_words".

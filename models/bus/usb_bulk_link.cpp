@@ -22,6 +22,7 @@ UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDo
       oversize_(stat_group().counter("oversize_packets", "packets",
                                      "packets above the USB 2.0 high-speed bulk limit (512 B)")),
       packet_bytes_(stat_group().distribution("packet_bytes", "bytes", "payload per packet")) {
+  stat_group().declare_power({"usb", -1, {{"bytes", "usb_byte", ""}, {"packets", "usb_packet", ""}}, ""});
   packet_.resize(usb_packet_words(timing));
   SC_THREAD(run);
 }
@@ -37,9 +38,9 @@ void UsbBulkLink::end_packet(size_t words) {
     ++oversize_;
     if (findings_)
       findings_({finding_info("usb.packet_exceeds_usb2_bulk_max").code, name(),
-                 fmt::format("bulk IN packet of {} bytes: USB 2.0 high speed allows at most {} "
-                             "bytes per bulk packet (as built the limit is {})",
-                             n, kUsb2HighSpeedBulkMaxPacket, timing_.max_packet_bytes),
+                 finding_message("usb.packet_exceeds_usb2_bulk_max", fmt::arg("bytes", n),
+                                 fmt::arg("usb2_max", kUsb2HighSpeedBulkMaxPacket),
+                                 fmt::arg("as_built_max", timing_.max_packet_bytes)),
                  static_cast<int64_t>(arrival / sim::kPsPerUs), -1, 1});
   }
   host_.on_packet(std::span<const UsbWord>(packet_.data(), words), arrival);

@@ -19,7 +19,12 @@ class ColSad : public Stage<PatchToken, EdflowToken> {
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
         sad_ops_(stat_group().counter("sad_ops", "ops", "4-bit absolute differences entering a block SAD")),
         sad_ops_computed_(stat_group().counter("sad_ops_computed", "ops",
-                                               "absolute differences computed, with the NPC padding lanes")) {}
+                                               "absolute differences computed, with the NPC padding lanes")) {
+    // Every lane computed costs its subtract (a DSP48) and its abs and
+    // accumulate (LUTs), padding lanes too.
+    stat_group().declare_power({"abmof.col_sad", scale,
+                                {{"sad_ops_computed", "sad_dsp", ""}, {"sad_ops_computed", "sad_lut", ""}}, ""});
+  }
 
  private:
   Cost process(PatchToken& p, EdflowToken&) override {

@@ -9,7 +9,9 @@ DensityCheckAndFeedback::DensityCheckAndFeedback(const sc_core::sc_module_name& 
       ctx_(ctx),
       valid_(stat_group().counter("valid_vectors", "events", "matched events with a valid flow vector output (not on a rotation)")),
       invalid_(stat_group().counter("rejected", "events", "matched events rejected by the density/SAD checks")),
-      rotations_(stat_group().counter("rotation_words", "events", "rotation words output")) {}
+      rotations_(stat_group().counter("rotation_words", "events", "rotation words output")) {
+  stat_group().declare_power({"abmof.density_check_and_feedback", -1, {{"valid_vectors", "flow_vectors", ""}}, ""});
+}
 
 void DensityCheckAndFeedback::write_status(sim::Tick t, bool rotation) {
   const auto st = ctx_.abmof.status();

@@ -18,7 +18,11 @@ class EfastSortedIdx : public Stage<EdflowToken> {
                  InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
         compares_(stat_group().counter("compares", "ops",
-                                       "32-bit timestamp comparisons (circle size squared)")) {}
+                                       "32-bit timestamp comparisons (circle size squared)")) {
+    // EFAST has no energy model yet (power/report_section.cpp refuses it);
+    // its activity is declared all the same.
+    stat_group().declare_power({"efast.sorted_idx", -1, {{"compares", "compare", ""}}, ""});
+  }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {

@@ -13,7 +13,9 @@ class FindStreamMin : public Stage<EdflowToken> {
   FindStreamMin(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
                 InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
-        compares_(stat_group().counter("compares", "ops", "block SADs compared")) {}
+        compares_(stat_group().counter("compares", "ops", "block SADs compared")) {
+    stat_group().declare_power({"abmof.find_stream_min", scale, {{"compares", "compare", ""}}, ""});
+  }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {

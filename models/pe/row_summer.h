@@ -12,7 +12,9 @@ class RowSummer : public Stage<EdflowToken> {
   RowSummer(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
             InFifo& in, OutFifo& out, EdflowContext& ctx, int scale)
       : Stage(n, clk, in, out), ctx_(ctx), scale_(scale),
-        adds_(stat_group().counter("adds", "ops", "column SADs added into block SADs")) {}
+        adds_(stat_group().counter("adds", "ops", "column SADs added into block SADs")) {
+    stat_group().declare_power({"abmof.row_summer", scale, {{"adds", "add16", ""}}, ""});
+  }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {

@@ -47,6 +47,12 @@ RwSlices::RwSlices(const sc_core::sc_module_name& n, const sim::ClockDomain& clk
   require(scale >= 0 && scale < ctx.abmof.scales(), "abmof.scales",
           "RWSlices of scale " + std::to_string(scale) + " but the ABMOF has " +
               std::to_string(ctx.abmof.scales()) + " scale(s)");
+  // Each word access enables every primitive of the scale's slice RAM word.
+  stat_group().declare_power({"abmof.rw_slices", scale,
+                              {{"words_read", "bram18k_read", "abmof_slice"},
+                               {"words_written", "bram18k_write", "abmof_slice"},
+                               {"words_cleared", "bram18k_clear", "abmof_slice"}},
+                              ""});
   const ref::SliceGeometry& geo = ctx.abmof.slices().geometry();
   const memory::SliceRam ram = slice_ram(ctx.memory, geo, scale);
   // [slice][x][word], partitioned on the slice: a bank is [1][x][word].

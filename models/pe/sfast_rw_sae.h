@@ -15,7 +15,15 @@ class SfastRwSae : public Stage<EdflowToken> {
       : Stage(n, clk, in, out), ctx_(ctx),
         ring_reads_(stat_group().counter("ring_pixels_read", "words", "BRAM reads of ring pixels")),
         writes_(stat_group().counter("words_written", "words", "event pixel read-modify-writes")),
-        clears_(stat_group().counter("words_cleared", "words", "spare-slice words cleared")) {}
+        clears_(stat_group().counter("words_cleared", "words", "spare-slice words cleared")) {
+    // A read-modify-write reads and writes the word.
+    stat_group().declare_power({"sfast.rw_sae", -1,
+                                {{"ring_pixels_read", "bram18k_read", "sfast_slice"},
+                                 {"words_written", "bram18k_read", "sfast_slice"},
+                                 {"words_written", "bram18k_write", "sfast_slice"},
+                                 {"words_cleared", "bram18k_clear", "sfast_slice"}},
+                                ""});
+  }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {

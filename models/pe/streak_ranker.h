@@ -18,7 +18,9 @@ class StreakRanker : public Stage<EdflowToken> {
   StreakRanker(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
                InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
-        compares_(stat_group().counter("compares", "ops", "4-bit comparisons (ring size squared)")) {}
+        compares_(stat_group().counter("compares", "ops", "4-bit comparisons (ring size squared)")) {
+    stat_group().declare_power({"sfast.streak_ranker", -1, {{"compares", "compare", ""}}, ""});
+  }
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {

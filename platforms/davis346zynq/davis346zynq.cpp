@@ -61,6 +61,11 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
       packer_("output_packer", clk_, cfg.usb, cfg.edflow_enabled, packer_input(), usb_fifo_),
       usb_("usb", ulpi_clk_, usb_timing(cfg.usb), usb_fifo_, host_,
            [this](const Finding& f) { on_finding(f); }) {
+  // The sensor's requests and the IP input are the AER block's streams
+  // (power/resources.cpp, aer_memories), the USB FIFO the USB link's.
+  aer_requests_.declare_power("aer");
+  if (bypass_) bypass_->declare_power("aer");
+  usb_fifo_.declare_power("usb");
   sim::Pe& mux = controller_.multiplexer();
   aer_requests_.bind(sensor_.local(), controller_.dvs_state_machine().local());
   if (edflow_) {
@@ -85,6 +90,8 @@ void Davis346Zynq::enable_playback(sim::LocalClock& ps) {
       "events_generator.out", static_cast<size_t>(cfg_.edflow.fifo.ip_input.get()), p, p);
   generator_ = std::make_unique<EventsGeneratorViaFile>("events_generator", clk_, *generator_input_,
                                                         *playback_fifo_);
+  generator_input_->declare_power("platform");
+  playback_fifo_->declare_power("platform");
   generator_input_->bind(ps, generator_->local());
   playback_fifo_->bind(generator_->local(), multiplexer().local());
   pl_regs_.generator_input = generator_input_.get();

@@ -56,12 +56,9 @@ static std::optional<Finding> sensor_mismatch(const io::StreamInfo& info, const 
   Finding f;
   f.code = finding_info("platform.sensor_larger_than_ip").code;
   f.place = "top.edflow";
-  f.message = "the input is " + std::to_string(info.width) + "x" + std::to_string(info.height) +
-              " but the EDFLOW IPs are built for " + std::to_string(a.sensor_width.get()) + "x" +
-              std::to_string(a.sensor_height.get()) +
-              ": events beyond that get no corner or flow; --sensor " +
-              std::to_string(info.width) + "x" + std::to_string(info.height) +
-              " rebuilds the IPs for it";
+  f.message = finding_message("platform.sensor_larger_than_ip", fmt::arg("width", info.width),
+                              fmt::arg("height", info.height), fmt::arg("ip_width", a.sensor_width.get()),
+                              fmt::arg("ip_height", a.sensor_height.get()));
   return f;
 }
 namespace {
@@ -225,6 +222,7 @@ RunResult run_platform(const RunRequest& req) {
   result.report = sim::build_report(in);
   if (auto series = traces.series_json(); !series.is_null()) result.report["series"] = series;
   if (req.stat_windows.length) result.windows = sim::StatRegistry::instance().windowed();
+  result.power = sim::StatRegistry::instance().power_declarations();
   const auto input_error = [&result](const std::string& what) {
     result.ok = false;
     result.error = what;

@@ -1,6 +1,7 @@
 // One replay of a recording through the virtual camera, from the command
 // line's request to the report.
 #pragma once
+#include <map>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ struct RunResult {
   std::string error;       // one line, when !ok
   std::string short_input;  // the recording gave no event or fewer than it declares (io::short_input)
   sim::WindowedStats windows;  // the bucketed counters, when stat_windows was given
+  // What each statistics group's counters cost (sim/power_decl.h), for --power.
+  std::map<std::string, sim::PowerDecl> power;
 };
 
 RunResult run_platform(const RunRequest& req);

@@ -74,3 +74,38 @@ TEST(FindingRegistry, EveryProducedCodeIsDeclaredAndEveryDeclaredCodeProduced) {
   for (const FindingInfo& f : finding_registry())
     EXPECT_TRUE(produced.count(f.code)) << f.code << " is declared but no producer emits it";
 }
+
+// A finding's message text is its registry entry's: a producer passes only
+// the values (finding_message), it builds no sentence of its own.
+TEST(FindingRegistry, ProducersPassValuesNotText) {
+  // A statement that names a finding and formats or concatenates text.
+  const std::regex statement(R"re(finding_info\("[a-z0-9_.]+"\)[^;]*;)re");
+  const std::regex text(R"re(fmt::format\(|std::to_string\(|"\s*\+)re");
+  const std::regex message_literal(R"re(\.message\s*=\s*")re");
+  for (const fs::path& p : sources()) {
+    if (p.filename() == "finding_registry.cpp") continue;
+    const std::string src = slurp(p);
+    for (std::sregex_iterator m(src.begin(), src.end(), statement), end; m != end; ++m)
+      EXPECT_FALSE(std::regex_search(m->str(), text)) << p << " builds a finding's text: " << m->str();
+    EXPECT_FALSE(std::regex_search(src, message_literal)) << p << " writes a finding's message";
+  }
+}
+
+// The messages the reports held when the producers built them.
+TEST(FindingRegistry, MessagesFillTheirTemplates) {
+  EXPECT_EQ(finding_message("usb.packet_exceeds_usb2_bulk_max", fmt::arg("bytes", 1024), fmt::arg("usb2_max", 512),
+                            fmt::arg("as_built_max", 1024)),
+            "bulk IN packet of 1024 bytes: USB 2.0 high speed allows at most 512 bytes per bulk packet (as built "
+            "the limit is 1024)");
+  EXPECT_EQ(finding_message("power.exceeds_device", fmt::arg("needed", 120000.4), fmt::arg("resource", "lut"),
+                            fmt::arg("device", "xc7z100-1"), fmt::arg("available", 277400.0),
+                            fmt::arg("percent", 43.26)),
+            "the modelled IPs need 120000 lut but the xc7z100-1 has 277400 (43 %): the design does not fit");
+  EXPECT_EQ(finding_message("platform.sensor_larger_than_ip", fmt::arg("width", 640), fmt::arg("height", 480),
+                            fmt::arg("ip_width", 346), fmt::arg("ip_height", 260)),
+            "the input is 640x480 but the EDFLOW IPs are built for 346x260: events beyond that get no corner or "
+            "flow; --sensor 640x480 rebuilds the IPs for it");
+  // An entry without a template says its summary; missing values are a producer bug.
+  EXPECT_EQ(finding_message("abmof.valid_count_9bit_wrap"), finding_info("abmof.valid_count_9bit_wrap").summary);
+  EXPECT_THROW(finding_message("power.exceeds_device", fmt::arg("needed", 1.0)), std::logic_error);
+}

@@ -23,7 +23,8 @@ VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",),
             ("bottleneck", "by_module")}
 # Entries the new binary adds by design: the USB FIFO priced as its own
 # module and resource row (power/stream_fifos.h), outside Table 6.5's total.
-NEW_BY_DESIGN = {"usb.fifo", "register_writes"}  # and the register writes with their three times
+NEW_BY_DESIGN = {"usb.fifo", "register_writes",  # and the register writes with their three times
+                 "resources_unmodelled", "unmodelled"}  # the parts no public figure prices (power/resources.h)
 PARAMETER_FIELDS = {"config", "parameters", "registers", "variant"}
 
 

@@ -119,30 +119,79 @@ TEST(Estimator, PowerMovesWithTheDesignAsTheFormulasSay) {
   EXPECT_LT(a.edflow_dynamic_w * 10, base.edflow_dynamic_w);
 }
 
-TEST(Estimator, ReadsTheStatsSectionOfAReport) {
-  // Names as the platform registers them (platforms/davis346zynq).
+// The declarations the platform's blocks make where they are built
+// (models/pe, platforms/davis346zynq), here under paths of another
+// hierarchy: the power follows the declaration, not the instance name.
+static PowerDeclarations moved_blocks() {
+  using edflow::sim::fifo_power;
+  return {{"top.x.slices_a", {"abmof.rw_slices", 0, {{"words_read", "bram18k_read", "abmof_slice"},
+                                                     {"words_cleared", "bram18k_clear", "abmof_slice"}}, ""}},
+          {"top.x.slices_b", {"abmof.rw_slices", 2, {{"words_read", "bram18k_read", "abmof_slice"}}, ""}},
+          {"top.x.sads", {"abmof.col_sad", 1, {{"sad_ops_computed", "sad_dsp", ""}}, ""}},
+          {"top.y.corner_ram", {"sfast.rw_sae", -1, {{"ring_pixels_read", "bram18k_read", "sfast_slice"},
+                                                    {"words_written", "bram18k_read", "sfast_slice"},
+                                                    {"words_written", "bram18k_write", "sfast_slice"}}, ""}},
+          {"top.x.q", fifo_power("abmof.streams")},
+          {"top.link", {"usb", -1, {{"bytes", "usb_byte", ""}, {"packets", "usb_packet", ""}}, ""}},
+          {"top.front.q", fifo_power("aer")},
+          {"top.into_ip", fifo_power("aer")},
+          {"top.front.sm", {"aer", -1, {{"row_words", "aer_handshake", ""}, {"col_words", "aer_handshake", ""}}, ""}},
+          {"top.eye", {"aer", -1, {{"items_in", "events_in", ""}}, ""}},
+          {"top.pc", edflow::sim::unpriced_power("off chip")}};
+}
+
+TEST(Estimator, ReadsTheStatsSectionByTheDeclarations) {
   nlohmann::json stats = {
-      {"top.edflow.abmof.s0.rw_slices", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
-      {"top.edflow.abmof.s2.rw_slices", {{"words_read", {{"value", 10}}}}},
-      {"top.edflow.abmof.s1.col_sad", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
-      {"top.edflow.sfast.rw_sae", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
-      {"top.edflow.abmof.s0.columns", {{"pushes", {{"value", 31}}}, {"pops", {{"value", 31}}}}},
-      {"top.usb", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
-      {"top.davis_controller.dvs_fifo", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
-      {"top.edflow.ip_input", {{"pushes", {{"value", 7}}}, {"pops", {{"value", 7}}}}},
-      {"top.davis_controller.dvs_state_machine", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
-      {"top.host", {{"packets", {{"value", 4}}}}}};
-  const auto a = activity_from_stats(stats, 1e-3, SliceAccessWidth{});
-  EXPECT_EQ(a.count("abmof.rw_slices", Action::BramRead), 10 * 64 + 10 * 8);
+      {"top.x.slices_a", {{"words_read", {{"value", 10}}}, {"words_cleared", {{"value", 2}}}}},
+      {"top.x.slices_b", {{"words_read", {{"value", 10}}}}},
+      {"top.x.sads", {{"sad_ops_computed", {{"value", 1000}}}, {"sad_ops", {{"value", 900}}}}},
+      {"top.y.corner_ram", {{"ring_pixels_read", {{"value", 14}}}, {"words_written", {{"value", 1}}}}},
+      {"top.x.q", {{"pushes", {{"value", 31}}}, {"pops", {{"value", 31}}}}},
+      {"top.link", {{"bytes", {{"value", 4096}}}, {"packets", {{"value", 4}}}}},
+      {"top.front.q", {{"pushes", {{"value", 5}}}, {"pops", {{"value", 5}}}}},
+      {"top.into_ip", {{"pushes", {{"value", 7}}}, {"pops", {{"value", 7}}}}},
+      {"top.front.sm", {{"row_words", {{"value", 3}}}, {"col_words", {{"value", 5}}}}},
+      {"top.eye", {{"items_in", {{"value", 9}}}}},
+      {"top.pc", {{"packets", {{"value", 4}}}}}};
+  const auto a = activity_from_stats(stats, moved_blocks(), 1e-3, SliceAccessWidth{});
+  EXPECT_EQ(a.count("abmof.rw_slices", Action::BramRead), 10 * 64 + 10 * 8);  // scale 0 and scale 2 words
   EXPECT_EQ(a.count("abmof.rw_slices", Action::BramClear), 2 * 64);
-  EXPECT_EQ(a.count("abmof.col_sad", Action::SadDsp), 1000);
+  EXPECT_EQ(a.count("abmof.col_sad", Action::SadDsp), 1000);  // the lanes computed, padding too
   EXPECT_EQ(a.count("sfast.rw_sae", Action::BramRead), 15 * 8);
   EXPECT_EQ(a.count("sfast.rw_sae", Action::BramWrite), 8);
   EXPECT_EQ(a.count("usb", Action::UsbByte), 4096);
   EXPECT_EQ(a.total(Action::UsbPacket), 4);  // the host's packets are not counted twice
-  EXPECT_EQ(a.count("aer", Action::FifoPush), 5 + 7);  // the FIFOs into the IPs are AER's
+  EXPECT_EQ(a.count("aer", Action::FifoPush), 5 + 7);
   EXPECT_EQ(a.count("aer", Action::AerHandshake), 8);
   EXPECT_EQ(a.count("abmof.streams", Action::FifoPop), 31);
+  EXPECT_EQ(a.events_in, 9u);
+  EXPECT_EQ(a.modules.count("platform"), 0u);  // nothing falls through to a catch-all
+}
+
+// A group that counts power actions but declares no power, or declares an
+// action the profile lacks, is a model bug named by its group.
+TEST(Estimator, AnUndeclaredOrWronglyDeclaredGroupIsNamed) {
+  const nlohmann::json stats = {{"top.somewhere.new_fifo", {{"pushes", {{"value", 3}}}, {"pops", {{"value", 3}}}}},
+                                {"top.x.sads", {{"sad_ops_computed", {{"value", 1}}}, {"compares", {{"value", 1}}}}}};
+  PowerDeclarations d = moved_blocks();
+  EXPECT_EQ(unattributed(stats, d),
+            (std::vector<std::string>{"top.somewhere.new_fifo (pops)", "top.somewhere.new_fifo (pushes)",
+                                      "top.x.sads (compares)"}));
+  try {
+    activity_from_stats(stats, d, 1e-3, SliceAccessWidth{});
+    ADD_FAILURE() << "an undeclared FIFO was priced";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("top.somewhere.new_fifo (pops)"), std::string::npos) << e.what();
+  }
+  const nlohmann::json one = {{"top.x.sads", {{"sad_ops_computed", {{"value", 1}}}}}};
+  d["top.x.sads"].uses[0].action = "sad_fpu";
+  try {
+    activity_from_stats(one, d, 1e-3, SliceAccessWidth{});
+    ADD_FAILURE() << "an unknown action was priced";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("top.x.sads: its power declaration names action 'sad_fpu'"),
+              std::string::npos) << e.what();
+  }
 }
 
 TEST(Estimator, TimeSeriesUsesWindowDeltas) {
@@ -166,13 +215,13 @@ TEST(Estimator, TimeSeriesUsesWindowDeltas) {
 
 TEST(ReportSection, UsesTheRunConfigurationAndStats) {
   const nlohmann::json stats = {
-      {"top.sensor", {{"items_in", {{"value", 1000}}}}},
-      {"top.edflow.abmof.s0.rw_slices", {{"words_read", {{"value", 1000}}}}}};
+      {"top.eye", {{"items_in", {{"value", 1000}}}}},
+      {"top.x.slices_a", {{"words_read", {{"value", 1000}}}}}};
   const nlohmann::json config = {{"match.npc", {{"value", {2, 1, 1}}}},
                                  {"abmof.sensor_width", {{"value", 640}}},
                                  {"abmof.sensor_height", {{"value", 480}}},
                                  {"clock_mhz", {{"value", 100.0}}}};
-  const auto s = power_section(stats, 1e-3, config);
+  const auto s = power_section(stats, moved_blocks(), 1e-3, config);
   EXPECT_EQ(s["resources"]["abmof"]["dsp"].get<int>(), 2 * 7 * 25 + 7 * 13 + 7 * 7 + 4);
   EXPECT_EQ(s["resources"]["abmof"]["bram18k"].get<int>(), 4 * (128 + 32 + 8));
   // 1000 scale-0 words of 128 primitives each at 12 pJ x activity factor, in 1 ms.
@@ -180,6 +229,11 @@ TEST(ReportSection, UsesTheRunConfigurationAndStats) {
   EXPECT_NEAR(s["power"]["modules"]["abmof.rw_slices"]["activity_w"].get<double>(), expect, 1e-12);
   EXPECT_GT(s["power"]["energy_per_event_nj"].get<double>(), 0);
   EXPECT_NE(power_summary(s).find("abmof.rw_slices"), std::string::npos);
+  // The reorder stage's LUT/FF have no public figure: the section says so
+  // (EFAST, not built here, is left to `resources`).
+  ASSERT_EQ(s["resources_unmodelled"].size(), 1u);
+  EXPECT_EQ(s["resources_unmodelled"][0]["part"], "abmof.reorder_stream");
+  EXPECT_NE(s["resources_unmodelled"][0]["note"].get<std::string>().find("Table 6.5"), std::string::npos);
 }
 
 TEST(ReferenceTimeline, WindowsSumToTheWholeRun) {
@@ -209,9 +263,10 @@ TEST(Estimator, TimedRunWindowsHoldTheirOwnActions) {
   edflow::sim::WindowedStats w;
   w.length = 1'000'000'000;  // 1 ms
   w.max_windows = 100;
-  w.groups = {{"top.edflow.abmof.s0.rw_slices", {{"words_read", {{0, 10}, {2, 5}, {3, 1}}}}},
-              {"top.davis_controller.dvs_fifo", {{"pushes", {{1, 4}}}, {"pops", {{1, 3}, {2, 1}}}}},
-              {"top.sensor", {{"items_in", {{0, 2}, {1, 2}}}}}};
+  const auto d = moved_blocks();
+  w.groups = {{"top.x.slices_a", {{"words_read", {{0, 10}, {2, 5}, {3, 1}}}}, d.at("top.x.slices_a")},
+              {"top.front.q", {{"pushes", {{1, 4}}}, {"pops", {{1, 3}, {2, 1}}}}, d.at("top.front.q")},
+              {"top.eye", {{"items_in", {{0, 2}, {1, 2}}}}, d.at("top.eye")}};
   const auto series = run_power_timeline(w, 3e-3, nlohmann::json::object(), "xc7z100-1");
   ASSERT_EQ(series.windows().size(), 3u);
   EXPECT_DOUBLE_EQ(series.starts()[2], 2e-3);

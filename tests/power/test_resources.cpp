@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "power/profile.h"
 #include "power/resources.h"
@@ -137,4 +138,16 @@ TEST(Resources, ScalesRemoveTheirSliceRamsAndSadDsps) {
   }
   EXPECT_EQ(want_bram, 348);  // Table 6.5
   EXPECT_EQ(want_dsp, 669);
+}
+
+// The parts without a public LUT/FF figure are listed with where we looked,
+// not priced as 0 silently: the reorder stage (in ABMOF's Table 6.5 total)
+// and EFAST (Table 4.3 is another build).
+TEST(Resources, UnmodelledPartsAreListedWithTheirSources) {
+  const auto all = edflow::power::unmodelled_json(true);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0]["part"], "abmof.reorder_stream");
+  EXPECT_EQ(all[1]["part"], "efast");
+  EXPECT_NE(all[1]["note"].get<std::string>().find("Table 4.3"), std::string::npos);
+  EXPECT_EQ(edflow::power::unmodelled_json(false).size(), 1u);  // EFAST is not in the as-built design
 }

@@ -271,3 +271,27 @@ TEST(RunPower, ScalesChangeBramAndDspByTheirShare) {
     EXPECT_EQ(est["resources"]["abmof"]["dsp"].get<int64_t>(), dsp[n - 1]);
   }
 }
+
+// Every block of every platform configuration declares its power where it
+// is built (sim/power_decl.h): a run whose statistics hold a counter no
+// declaration prices stops naming its group, so each configuration below
+// running --power (and its windows) is the check. The firmware's register
+// files and the PS, the playback-free USB control path, fewer scales and
+// the thesis variant each build blocks the default run does not.
+TEST(RunPower, EveryBlockOfEveryConfigurationDeclaresItsPower) {
+  const fs::path keys = temp("keys.txt"), ep0 = temp("ep0.txt"), tl = temp("tl.csv");
+  std::ofstream(keys) << "at 0 ms show k\nat 1 ms set k 1000\n";
+  std::ofstream(ep0) << "at 0 ms read sfast.threshold\nat 1 ms write sfast.config 0x504\n";
+  const std::string gen = "--generate random:rate_meps=1,events=2000 ";
+  for (const std::string& extra :
+       {std::string("--firmware host --script ") + keys.string() + " --usb-control " + ep0.string(),
+        std::string("--variant thesis"), std::string("--set abmof.scales=2"),
+        std::string("--set abmof.timing.reorder=false --power-timeline ") + tl.string()}) {
+    const json r = run(gen + extra);
+    ASSERT_TRUE(r.contains("power")) << extra;
+    // Nothing falls to a catch-all module by its name.
+    EXPECT_GT(r["power"]["activity"]["aer"]["aer_handshake"].get<double>(), 0) << extra;
+    EXPECT_GT(r["power"]["activity"]["abmof.rw_slices"]["bram18k_read"].get<double>(), 0) << extra;
+  }
+  for (const auto& p : {keys, ep0, tl}) fs::remove(p);
+}

@@ -28,6 +28,18 @@
 
 namespace edflow::davis {
 
+namespace {
+
+// The power modules of the IP's streams (sim/power_decl.h). The x/y/ts/pol
+// FIFOs into the IPs are the AER block's, as their BRAMs are (power/resources.cpp,
+// aer_memories); SFAST's output is ABMOF's packet stream.
+constexpr const char* kAerPower = "aer";
+constexpr const char* kSfastStreams = "sfast.streams";
+constexpr const char* kEfastStreams = "efast.streams";
+constexpr const char* kAbmofStreams = "abmof.streams";
+
+}  // namespace
+
 EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
                    const sim::ClockDomain& clk, FindingSink findings, bool fuse_stages)
     : sc_module(name),
@@ -48,16 +60,17 @@ EdflowIp::EdflowIp(const sc_core::sc_module_name& name, const EdflowConfig& cfg,
   // The thesis's clear state machine, modelled in RwSlices, empties the
   // spare slices instead of the reference's own clearing.
   if (cfg.memory.slice_clear == pe::SliceClearMode::Background) abmof_.set_external_clear();
-  input_ = &fifo<pe::TokenRef>("ip_input", cfg_.fifo.ip_input);
+  input_ = &fifo<pe::TokenRef>("ip_input", cfg_.fifo.ip_input, kAerPower);
   build_abmof(cfg.efast() ? build_efast() : build_sfast());
 }
 
 EdflowIp::~EdflowIp() = default;
 
 template <class T>
-sim::TimedFifo<T>& EdflowIp::fifo(const std::string& n, int depth) {
+sim::TimedFifo<T>& EdflowIp::fifo(const std::string& n, int depth, const char* power) {
   auto f = std::make_unique<sim::TimedFifo<T>>(std::string(name()) + "." + n,
                                                static_cast<size_t>(depth), clk_.period(), clk_.period());
+  f->declare_power(power);
   auto& ref = *f;
   fifos_.push_back(std::move(f));
   return ref;
@@ -88,12 +101,12 @@ void EdflowIp::end_of_elaboration() {
 
 pe::TokenFifo& EdflowIp::build_sfast() {
   const int d = cfg_.fifo.sfast_stream;
-  auto& f1 = fifo<pe::TokenRef>("sfast.pre_to_rw", d);
-  auto& f2 = fifo<pe::TokenRef>("sfast.rw_to_rank", d);
-  auto& f3 = fifo<pe::TokenRef>("sfast.rank_to_detect", d);
-  auto& f4 = fifo<pe::TokenRef>("sfast.detect_to_check", d);
-  auto& f5 = fifo<pe::TokenRef>("sfast.check_to_combine", d);
-  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
+  auto& f1 = fifo<pe::TokenRef>("sfast.pre_to_rw", d, kSfastStreams);
+  auto& f2 = fifo<pe::TokenRef>("sfast.rw_to_rank", d, kSfastStreams);
+  auto& f3 = fifo<pe::TokenRef>("sfast.rank_to_detect", d, kSfastStreams);
+  auto& f4 = fifo<pe::TokenRef>("sfast.detect_to_check", d, kSfastStreams);
+  auto& f5 = fifo<pe::TokenRef>("sfast.check_to_combine", d, kSfastStreams);
+  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input, kAbmofStreams);
   pe::StreakDetector* detector = nullptr;
   pe::SfastOutputCombine* combine = nullptr;
   block(pe_role::kSfast, [&] {
@@ -127,10 +140,10 @@ pe::TokenFifo& EdflowIp::build_sfast() {
 // FIFO in, ABMOF's packet stream out (depths as SFAST's internal streams).
 pe::TokenFifo& EdflowIp::build_efast() {
   const int d = cfg_.fifo.sfast_stream;
-  auto& f1 = fifo<pe::TokenRef>("efast.rw_to_rank", d);
-  auto& f2 = fifo<pe::TokenRef>("efast.rank_to_check", d);
-  auto& f3 = fifo<pe::TokenRef>("efast.check_to_combine", d);
-  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input);
+  auto& f1 = fifo<pe::TokenRef>("efast.rw_to_rank", d, kEfastStreams);
+  auto& f2 = fifo<pe::TokenRef>("efast.rank_to_check", d, kEfastStreams);
+  auto& f3 = fifo<pe::TokenRef>("efast.check_to_combine", d, kEfastStreams);
+  auto& out = fifo<pe::TokenRef>("abmof_input", cfg_.fifo.abmof_input, kAbmofStreams);
   block(pe_role::kEfast, [&] {
     first_ = &add<pe::EfastRwSae>(pe_role::kRwSae, *input_, f1);
     add<pe::EfastSortedIdx>("sorted_idx", f1, f2);
@@ -143,9 +156,9 @@ pe::TokenFifo& EdflowIp::build_efast() {
 
 void EdflowIp::build_abmof(pe::TokenFifo& in) {
   const int ev = cfg_.fifo.abmof_event, col = cfg_.fifo.abmof_column;
-  auto& a1 = fifo<pe::TokenRef>("abmof.select", ev);
-  auto& a2 = fifo<pe::TokenRef>("abmof.rotated", ev);
-  output_ = &fifo<pe::TokenRef>("abmof_output", cfg_.fifo.output);
+  auto& a1 = fifo<pe::TokenRef>("abmof.select", ev, kAbmofStreams);
+  auto& a2 = fifo<pe::TokenRef>("abmof.rotated", ev, kAbmofStreams);
+  output_ = &fifo<pe::TokenRef>("abmof_output", cfg_.fifo.output, kAbmofStreams);
   block(pe_role::kAbmof, [&] {
     // ABMOF is its own chain, headed by DVSInterface: it reads abmof.config
     // and, in the thesis variant, the level of SFAST's output FIFO, which
@@ -176,22 +189,22 @@ void EdflowIp::build_abmof(pe::TokenFifo& in) {
 // (scales 1 and 0; scales above 0). Returns the scale's output stream.
 pe::TokenFifo& EdflowIp::build_abmof_scale(int s, pe::TokenFifo& in, int ev, int col) {
   const std::string sc = "abmof.s" + std::to_string(s) + ".";
-  auto& cols = fifo<pe::PatchToken>(sc + "columns", col);
+  auto& cols = fifo<pe::PatchToken>(sc + "columns", col, kAbmofStreams);
   add<pe::RwSlices>("rw_slices", in, cols, s);
   pe::PatchFifo* to_sad = &cols;
   if (s < 2 && cfg_.abmof_timing.reorder) {
-    auto& re = fifo<pe::PatchToken>(sc + "reordered", col);
+    auto& re = fifo<pe::PatchToken>(sc + "reordered", col, kAbmofStreams);
     add<pe::ReorderStream>("reorder_stream", cols, re, s);
     to_sad = &re;
   }
-  auto& sums = fifo<pe::TokenRef>(sc + "col_sums", ev);
-  auto& blocks = fifo<pe::TokenRef>(sc + "block_sads", ev);
-  auto& mins = fifo<pe::TokenRef>(sc + "of_ret", ev);
+  auto& sums = fifo<pe::TokenRef>(sc + "col_sums", ev, kAbmofStreams);
+  auto& blocks = fifo<pe::TokenRef>(sc + "block_sads", ev, kAbmofStreams);
+  auto& mins = fifo<pe::TokenRef>(sc + "of_ret", ev, kAbmofStreams);
   add<pe::ColSad>(pe_role::kColSad, *to_sad, sums, s);
   add<pe::RowSummer>("row_summer", sums, blocks, s);
   add<pe::FindStreamMin>("find_stream_min", blocks, mins, s);
   if (s == 0) return mins;
-  auto& off = fifo<pe::TokenRef>(sc + "offset", ev);
+  auto& off = fifo<pe::TokenRef>(sc + "offset", ev, kAbmofStreams);
   add<pe::GetInitOffset>("get_init_offset", mins, off, s);
   return off;
 }

@@ -67,7 +67,8 @@ class EdflowIp : public sc_core::sc_module {
 
  private:
   template <class T>
-  sim::TimedFifo<T>& fifo(const std::string& name, int depth);
+  // A stream of the IP, with the power module its writes and reads are.
+  sim::TimedFifo<T>& fifo(const std::string& name, int depth, const char* power);
   template <class P, class In, class Out, class... Args>
   P& add(const char* name, sim::TimedFifo<In>& in, sim::TimedFifo<Out>& out, Args&&... args);
   // The corner detector from the IP input FIFO; returns its output stream,

@@ -10,6 +10,7 @@ HostSink::HostSink(const std::string& path, std::unique_ptr<io::EventWriter> wri
       latency_(stats_.distribution("latency", "us", "sensor to host latency per event",
                                    static_cast<double>(sim::kPsPerUs))),
       writer_(std::move(writer)) {
+  stats_.declare_power(sim::unpriced_power("the host PC is off chip"));
   pending_.reserve(4096);
 }
 

@@ -15,6 +15,7 @@ DavisController::DavisController(const sc_core::sc_module_name& name, const sim:
       dvs_sm_("dvs_state_machine", clk, aer, aer_requests, dvs_fifo_, full_check),
       mux_("multiplexer", clk, ip_throttle, dvs_fifo_, to_ip, tokens) {
   dvs_fifo_.bind(dvs_sm_.local(), mux_.local());
+  dvs_fifo_.declare_power("aer");
 }
 
 }  // namespace edflow::davis

@@ -17,6 +17,7 @@ DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
                                     "events skipped: DVS FIFO full at the request")),
       row_words_(stat_group().counter("row_words", "words", "AER row address handshakes")),
       col_words_(stat_group().counter("col_words", "words", "AER column address handshakes")) {
+  stat_group().declare_power({"aer", -1, {{"row_words", "aer_handshake", ""}, {"col_words", "aer_handshake", ""}}, ""});
   SC_THREAD(run);
 }
 

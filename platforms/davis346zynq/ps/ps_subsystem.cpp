@@ -39,6 +39,12 @@ PsSubsystem::PsSubsystem(const sc_core::sc_module_name& name, const PsConfig& cf
     rf->set_access_cycles(static_cast<uint32_t>(cfg.slave_cycles.get()));
     xbar_.map(*rf);
   }
+  // Each IP's registers are its power; the PL's own blocks are the rest of the platform.
+  sfast_rf_.declare_power("sfast.regs");
+  abmof_rf_.declare_power("abmof.regs");
+  for (bus::RegisterFile* rf : std::initializer_list<bus::RegisterFile*>{
+           &event_mux_rf_, &stream_switch_rf_, &stream_duplicate_rf_, &events_generator_rf_})
+    rf->declare_power("platform");
   ps_.out.bind(xbar_.in);
   sim::LocalClock& c = ps_.local();
   bind_writer_all(c, sfast.config, abmof.config, pl.play_source, pl.display);

@@ -17,6 +17,7 @@ SdCard::SdCard(std::vector<std::string> files, io::ReaderOptions reader, io::Rep
       packets_(stats_.counter("packets", "reads", "packet reads by the playback firmware")),
       events_(stats_.counter("events", "events", "events read from the card")),
       busy_(stats_.counter("busy_time", "ps", "time the PS spent reading the card")) {
+  stats_.declare_power(sim::unpriced_power("the SD card is read by the PS, outside the PL's activity"));
   // A missing or unreadable file is the user's error, said before the run.
   for (auto& p : paths_) io::open_reader(p, reader_opts_);
 }

@@ -19,6 +19,8 @@ SensorReplay::SensorReplay(const sc_core::sc_module_name& name, const sim::Clock
       progress_(progress),
       dropped_(stat_group().counter("dropped_backlog_full", "events",
                                     "events lost at the sensor: AER backlog full")) {
+  // The sensor chip is off the PL; its events are the run's events in.
+  stat_group().declare_power({"aer", -1, {{"items_in", "events_in", ""}}, ""});
   SC_THREAD(run);
 }
 
