@@ -1,5 +1,6 @@
 // edflow-vp findings: every finding a report can hold (code, place,
-// severity, meaning), from the one registry (common/finding_registry.cpp).
+// severity, meaning; --json also the message templates), from the one
+// registry (common/finding_registry.cpp).
 #include <iostream>
 #include <memory>
 
@@ -14,9 +15,11 @@ namespace {
 int print(bool json) {
   if (json) {
     nlohmann::json j = nlohmann::json::array();
-    for (const edflow::FindingInfo& f : edflow::finding_registry())
+    for (const edflow::FindingInfo& f : edflow::finding_registry()) {
       j.push_back({{"code", f.code}, {"place", f.place}, {"severity", edflow::severity_name(f.severity)},
                    {"summary", f.summary}});
+      if (f.message) j.back()["message"] = f.message;  // the report's template, filled with the run's values
+    }
     std::cout << j.dump(2) << "\n";
     return 0;
   }
