@@ -27,16 +27,15 @@ cv::Mat slice_image(const ref::MultiscaleSlices& m, int scale, uint8_t slot) {
 // A scale's boxes as read_patch reads them (reference/multiscale_slices.cpp):
 // RB b x b around the event, SA (b + 2r) square around the event moved by
 // the initial offset, the best TB at SA's centre plus the best offset.
-ScaleView view_of(const EventMatch& m, const ref::AbmofAsBuilt& abmof, const ref::AbmofConfig& cfg, int s,
-                  const ref::FlowDecision& d) {
+ScaleView view_of(const EventMatch& m, const ref::AbmofAsBuilt& abmof, int s, const ref::FlowDecision& d) {
   ScaleView v;
   const auto si = static_cast<size_t>(s);
   v.present = s < abmof.scales();
-  v.block = cfg.match.block[si];
-  // As AbmofAsBuilt's constructor sets the density check's limits.
-  v.sad_limit = static_cast<int>(15.0 * v.block * v.block * cfg.match.sad_limit_fraction + 1e-9);
-  v.sensor_w = cfg.sensor_width >> s;
-  v.sensor_h = cfg.sensor_height >> s;
+  const ref::DensityCheckConfig& check = abmof.density_check();  // the limits decide() applied
+  v.block = check.block[si];
+  v.sad_limit = check.sad_limit[si];
+  v.sensor_w = check.sensor_width >> s;
+  v.sensor_h = check.sensor_height >> s;
   v.x = m.event.x >> s;
   v.y = m.event.y >> s;
   v.init = m.result.init[si];
@@ -82,7 +81,7 @@ EventMatch match_event(const std::string& input, int64_t index, const ref::Edflo
   // the matcher read them.
   m.slot = reference->abmof().rotator().write_slot();
   const ref::FlowDecision d = reference->abmof().decide(m.event, m.result.scale, m.result.init);
-  for (int s = 0; s < 3; ++s) m.scales[static_cast<size_t>(s)] = view_of(m, reference->abmof(), cfg.abmof, s, d);
+  for (int s = 0; s < 3; ++s) m.scales[static_cast<size_t>(s)] = view_of(m, reference->abmof(), s, d);
   return m;
 }
 

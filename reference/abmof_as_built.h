@@ -193,6 +193,9 @@ class AbmofAsBuilt {
   int scales() const { return slices_.scales(); }
   FlowDecision decide(const Event& e, const std::array<ScaleMatch, 3>& m,
                       const std::array<InitOffset, 3>& init) const;
+  // What decide() checks against: blocks, SAD limits (from
+  // match.sad_limit_fraction), scales and the sensor's border.
+  const DensityCheckConfig& density_check() const { return check_; }
   uint16_t feedback_and_output(const FlowDecision& d, bool rotation, AbmofResult* res);
 
   AbmofStatus status() const;
