@@ -41,31 +41,65 @@ inline const char* hw_name(Hw h) {
   return names[static_cast<size_t>(h)];
 }
 
+// What a scalar parameter and an array of them (common/param_array.h)
+// share: the declaration (name, description, range, unit, hardware effect)
+// and the range check, written once.
 template <class T>
-class Param {
+class ParamDecl {
+ public:
+  constexpr ParamDecl(const char* name, const char* description, T lo, T hi, Unit unit, Hw hw)
+      : name_(name), description_(description), lo_(lo), hi_(hi), unit_(unit), hw_(hw) {}
+
+  const char* name() const { return name_; }
+  const char* description() const { return description_; }
+  T lo() const { return lo_; }
+  T hi() const { return hi_; }
+  Unit unit() const { return unit_; }
+  Hw hardware() const { return hw_; }
+
+ protected:
+  // Throws std::invalid_argument unless lo <= v <= hi, naming the parameter
+  // followed by `element` ("[i]" for an array's element, else empty).
+  void check_range(const T& v, const std::string& element = {}) const {
+    // Written so that NaN, which compares false with everything, fails.
+    if (!(lo_ <= v && v <= hi_)) {
+      std::ostringstream msg;
+      msg << "parameter " << name_ << element << " = " << show(v) << " is outside [" << show(lo_)
+          << ", " << show(hi_) << "] (" << description_ << ")";
+      throw std::invalid_argument(msg.str());
+    }
+  }
+
+ private:
+  static auto show(const T& v) {
+    if constexpr (std::is_enum_v<T>) return static_cast<long long>(v);
+    else return v;
+  }
+  const char* name_;
+  const char* description_;
+  T lo_;
+  T hi_;
+  Unit unit_;
+  Hw hw_;
+};
+
+template <class T>
+class Param : public ParamDecl<T> {
  public:
   constexpr Param(T def, const char* name, const char* description, T lo, T hi,
                   Unit unit = Unit::none, Hw hw = Hw::no)
-      : value_(def), default_(def), name_(name), description_(description), lo_(lo), hi_(hi),
-        unit_(unit), hw_(hw) {}
+      : ParamDecl<T>(name, description, lo, hi, unit, hw), value_(def), default_(def) {}
 
   Param& operator=(T v) {
     if constexpr (std::is_same_v<T, std::string>) {  // text: printable ASCII, no range
       for (char c : v)
         if (c < 0x20 || c > 0x7e)
-          throw std::invalid_argument(std::string("parameter ") + name_ + ": only printable ASCII (" +
-                                      description_ + ")");
-      value_ = std::move(v);
-      return *this;
+          throw std::invalid_argument(std::string("parameter ") + this->name() +
+                                      ": only printable ASCII (" + this->description() + ")");
+    } else {
+      this->check_range(v);
     }
-    // Written so that NaN, which compares false with everything, fails.
-    if (!(lo_ <= v && v <= hi_)) {
-      std::ostringstream msg;
-      msg << "parameter " << name_ << " = " << show(v) << " is outside [" << show(lo_) << ", "
-          << show(hi_) << "] (" << description_ << ")";
-      throw std::invalid_argument(msg.str());
-    }
-    value_ = v;
+    value_ = std::move(v);
     return *this;
   }
   Param& operator=(const Param& other) { return *this = other.value_; }
@@ -74,26 +108,10 @@ class Param {
   operator T() const { return value_; }  // NOLINT: a parameter reads like its value
   T get() const { return value_; }
   T default_value() const { return default_; }
-  const char* name() const { return name_; }
-  const char* description() const { return description_; }
-  T lo() const { return lo_; }
-  T hi() const { return hi_; }
-  Unit unit() const { return unit_; }
-  Hw hardware() const { return hw_; }
 
  private:
-  static auto show(T v) {
-    if constexpr (std::is_enum_v<T>) return static_cast<long long>(v);
-    else return v;
-  }
   T value_;
   T default_;
-  const char* name_;
-  const char* description_;
-  T lo_;
-  T hi_;
-  Unit unit_;
-  Hw hw_;
 };
 
 // Throws std::invalid_argument naming the parameter when a cross-parameter

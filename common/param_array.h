@@ -15,14 +15,13 @@
 namespace edflow {
 
 template <class T, size_t N>
-class ParamArray {
+class ParamArray : public ParamDecl<T> {
  public:
   using Values = std::array<T, N>;
 
   ParamArray(Values def, const char* name, const char* description, T lo, T hi, Unit unit = Unit::none,
              Hw hw = Hw::no, std::array<const char*, N> former = {})
-      : values_(def), default_(def), name_(name), description_(description), lo_(lo), hi_(hi),
-        unit_(unit), hw_(hw), former_(former) {
+      : ParamDecl<T>(name, description, lo, hi, unit, hw), values_(def), default_(def), former_(former) {
     for (size_t i = 0; i < N; ++i) check(i, def[i]);
   }
   ParamArray(const ParamArray&) = default;
@@ -41,37 +40,27 @@ class ParamArray {
   const Values& get() const { return values_; }
   const Values& default_value() const { return default_; }
   static constexpr size_t size() { return N; }
-  const char* name() const { return name_; }
-  const char* description() const { return description_; }
-  T lo() const { return lo_; }
-  T hi() const { return hi_; }
-  Unit unit() const { return unit_; }
-  Hw hardware() const { return hw_; }
-  std::string element(size_t i) const { return std::string(name_) + "[" + std::to_string(i) + "]"; }
+  std::string element(size_t i) const { return std::string(this->name()) + index(i); }
   // The scalar name element i had before, or null.
   const char* former(size_t i) const { return former_.at(i); }
 
  private:
+  // Appended piece by piece: "[" + std::to_string(i) trips GCC 12's
+  // -Wrestrict false positive (inlined insert at 0) in every includer.
+  static std::string index(size_t i) {
+    std::string s = "[";
+    s += std::to_string(i);
+    s += ']';
+    return s;
+  }
   void check(size_t i, T v) const {
     if (i >= N)
-      throw std::invalid_argument(std::string("parameter ") + name_ + "[" + std::to_string(i) +
-                                  "]: the index is outside [0, " + std::to_string(N - 1) + "]");
-    // Written so that NaN, which compares false with everything, fails.
-    if (!(lo_ <= v && v <= hi_)) {
-      std::ostringstream msg;
-      msg << "parameter " << name_ << "[" << i << "] = " << v << " is outside [" << lo_ << ", " << hi_
-          << "] (" << description_ << ")";
-      throw std::invalid_argument(msg.str());
-    }
+      throw std::invalid_argument("parameter " + element(i) + ": the index is outside [0, " +
+                                  std::to_string(N - 1) + "]");
+    this->check_range(v, index(i));
   }
   Values values_;
   Values default_;
-  const char* name_;
-  const char* description_;
-  T lo_;
-  T hi_;
-  Unit unit_;
-  Hw hw_;
   std::array<const char*, N> former_;
 };
 
