@@ -16,10 +16,3 @@ struct DvsEvent {
 };
 
 }  // namespace edflow::bus
-
-namespace edflow::davis {
-using bus::DvsEvent;
-}  // namespace edflow::davis
-namespace edflow::pe {
-using bus::DvsEvent;
-}  // namespace edflow::pe

@@ -31,7 +31,7 @@ struct EdflowContext {
   PatchPool& patches;
 
   // Quirks found by the next call belong to this event.
-  void at(const DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }
+  void at(const bus::DvsEvent& e) { log.set_event(static_cast<int64_t>(e.index), e.ev.t_us); }
   int block(int scale) const {
     return abmof_config.match.block[scale];
   }

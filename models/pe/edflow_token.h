@@ -20,7 +20,7 @@
 namespace edflow::pe {
 
 struct EdflowToken {
-  DvsEvent e;
+  bus::DvsEvent e;
   // When the PE before finished streaming this event's columns (0: the
   // item was handed over whole). A column-streaming PE cannot finish an
   // event before its last column has arrived.
@@ -65,7 +65,7 @@ using PatchFifo = sim::TimedFifo<PatchToken>;
 
 inline sim::Tick& stream_end(EdflowToken& t) { return t.stream_end; }
 inline sim::Tick& stream_end(PatchToken& t) { return t.t->stream_end; }
-inline const DvsEvent& event_of(const EdflowToken& t) { return t.e; }
-inline const DvsEvent& event_of(const PatchToken& t) { return t.t->e; }
+inline const bus::DvsEvent& event_of(const EdflowToken& t) { return t.e; }
+inline const bus::DvsEvent& event_of(const PatchToken& t) { return t.t->e; }
 
 }  // namespace edflow::pe

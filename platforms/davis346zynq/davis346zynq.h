@@ -67,7 +67,7 @@ class Davis346Zynq : public sc_core::sc_module {
   // Every event's record from the multiplexer to the output packer; the
   // streams in between carry its handle (models/pe/token_pool.h).
   pe::TokenPool tokens_;
-  sim::TimedFifo<DvsEvent> aer_requests_;
+  sim::TimedFifo<bus::DvsEvent> aer_requests_;
   std::optional<EdflowIp> edflow_;
   std::optional<pe::TokenFifo> bypass_;  // without EDFLOW
   sim::TimedFifo<bus::UsbWord> usb_fifo_;

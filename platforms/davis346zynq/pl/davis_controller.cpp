@@ -6,7 +6,7 @@ namespace edflow::davis {
 
 DavisController::DavisController(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                                  const AerConfig& aer, size_t ip_throttle,
-                                 sim::TimedFifo<DvsEvent>& aer_requests,
+                                 sim::TimedFifo<bus::DvsEvent>& aer_requests,
                                  pe::TokenFifo& to_ip, pe::TokenPool& tokens,
                                  DvsStateMachine::FullCheck full_check)
     : sc_module(name),

@@ -14,17 +14,17 @@ namespace edflow::davis {
 class DavisController : public sc_core::sc_module {
  public:
   DavisController(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-                  const AerConfig& aer, size_t ip_throttle, sim::TimedFifo<DvsEvent>& aer_requests,
+                  const AerConfig& aer, size_t ip_throttle, sim::TimedFifo<bus::DvsEvent>& aer_requests,
                   pe::TokenFifo& to_ip, pe::TokenPool& tokens,
                   DvsStateMachine::FullCheck full_check = DvsStateMachine::FullCheck::Fast);
 
   DvsStateMachine& dvs_state_machine() { return dvs_sm_; }
   const DvsStateMachine& dvs_state_machine() const { return dvs_sm_; }
   MultiplexerStateMachine& multiplexer() { return mux_; }
-  sim::TimedFifo<DvsEvent>& dvs_fifo() { return dvs_fifo_; }
+  sim::TimedFifo<bus::DvsEvent>& dvs_fifo() { return dvs_fifo_; }
 
  private:
-  sim::TimedFifo<DvsEvent> dvs_fifo_;
+  sim::TimedFifo<bus::DvsEvent> dvs_fifo_;
   DvsStateMachine dvs_sm_;
   MultiplexerStateMachine mux_;
 };

@@ -6,7 +6,7 @@ namespace edflow::davis {
 
 DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
                                  const sim::ClockDomain& clk, const AerConfig& cfg,
-                                 sim::TimedFifo<DvsEvent>& aer, sim::TimedFifo<DvsEvent>& dvs_fifo,
+                                 sim::TimedFifo<bus::DvsEvent>& aer, sim::TimedFifo<bus::DvsEvent>& dvs_fifo,
                                  FullCheck full_check)
     : Pe(name, clk),
       cfg_(cfg),
@@ -21,7 +21,7 @@ DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
 }
 
 // inline: called once per event from run(), where GCC left it a call.
-inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e, const Cycles& cyc) {
+inline uint64_t DvsStateMachine::cycles_for(const bus::DvsEvent& e, const Cycles& cyc) {
   const bool same_row = have_row_ && e.ev.y == row_ && e.ev.t_us == row_t_us_;
   count(col_words_, 1);
   if (!same_row) {

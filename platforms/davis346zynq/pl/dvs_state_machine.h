@@ -26,8 +26,8 @@ class DvsStateMachine : public sim::Pe {
 
   SC_HAS_PROCESS(DvsStateMachine);
   DvsStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-                  const AerConfig& cfg, sim::TimedFifo<DvsEvent>& aer,
-                  sim::TimedFifo<DvsEvent>& dvs_fifo, FullCheck full_check = FullCheck::Fast);
+                  const AerConfig& cfg, sim::TimedFifo<bus::DvsEvent>& aer,
+                  sim::TimedFifo<bus::DvsEvent>& dvs_fifo, FullCheck full_check = FullCheck::Fast);
 
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }
@@ -40,12 +40,12 @@ class DvsStateMachine : public sim::Pe {
   struct Cycles {
     uint64_t new_row = 0, second_col = 0, col = 0;
   };
-  uint64_t cycles_for(const DvsEvent& e, const Cycles& cyc);
+  uint64_t cycles_for(const bus::DvsEvent& e, const Cycles& cyc);
 
   const AerConfig& cfg_;
   const FullCheck full_check_;
-  sim::TimedFifo<DvsEvent>& aer_;
-  sim::TimedFifo<DvsEvent>& fifo_;
+  sim::TimedFifo<bus::DvsEvent>& aer_;
+  sim::TimedFifo<bus::DvsEvent>& fifo_;
   sim::Counter& dropped_;
   sim::Counter& row_words_;
   sim::Counter& col_words_;

@@ -22,7 +22,7 @@ void EventsGeneratorViaFile::emit_item(const GeneratorInput& w) {
   if (!w.mode_change) {
     // Indices count the played events: in a playback-only run they are the
     // events' positions in the file, as the sensor's are in a live run.
-    item.e = DvsEvent{decode_generator_word(w.word), events_.value(), accepted_at()};
+    item.e = bus::DvsEvent{decode_generator_word(w.word), events_.value(), accepted_at()};
     ++events_;
   }
   emit(out_, std::move(item), 1);

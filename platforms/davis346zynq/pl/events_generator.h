@@ -21,7 +21,7 @@ namespace edflow::davis {
 
 // An event of the playback path, or the stream switch's mode-change news.
 struct PlaybackItem {
-  DvsEvent e;
+  bus::DvsEvent e;
   bool mode_change = false;
 };
 

@@ -5,7 +5,7 @@ namespace edflow::davis {
 
 MultiplexerStateMachine::MultiplexerStateMachine(const sc_core::sc_module_name& name,
                                                  const sim::ClockDomain& clk, size_t throttle_level,
-                                                 sim::TimedFifo<DvsEvent>& dvs_fifo,
+                                                 sim::TimedFifo<bus::DvsEvent>& dvs_fifo,
                                                  pe::TokenFifo& ip_fifo, pe::TokenPool& tokens)
     : Pe(name, clk),
       throttle_level_(throttle_level),

@@ -40,7 +40,7 @@ class MultiplexerStateMachine : public sim::Pe {
  public:
   SC_HAS_PROCESS(MultiplexerStateMachine);
   MultiplexerStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-                          size_t throttle_level, sim::TimedFifo<DvsEvent>& dvs_fifo,
+                          size_t throttle_level, sim::TimedFifo<bus::DvsEvent>& dvs_fifo,
                           pe::TokenFifo& ip_fifo, pe::TokenPool& tokens);
 
   // Before the run: adds input 1 (playback) and the play mode register.
@@ -55,16 +55,16 @@ class MultiplexerStateMachine : public sim::Pe {
   void run();
   void run_switch();
   bool playback_selected(sim::Tick t);
-  bool next_live(DvsEvent* e, sim::Tick* at);
-  void forward(const DvsEvent& e, sim::Tick at);
+  bool next_live(bus::DvsEvent* e, sim::Tick* at);
+  void forward(const bus::DvsEvent& e, sim::Tick at);
 
   size_t throttle_level_;
-  sim::TimedFifo<DvsEvent>& in_;
+  sim::TimedFifo<bus::DvsEvent>& in_;
   pe::TokenFifo& out_;
   pe::TokenPool& tokens_;  // each event passed gets its record from here
   sim::TimedFifo<PlaybackItem>* playback_in_ = nullptr;
   sim::TimedRegister<uint32_t>* mode_ = nullptr;
-  std::optional<DvsEvent> held_;  // a live event that came after a switch to playback
+  std::optional<bus::DvsEvent> held_;  // a live event that came after a switch to playback
   sim::Tick held_at_ = 0;
   sim::Tick first_playback_at_ = sim::kNever;
   sim::Counter& throttled_;

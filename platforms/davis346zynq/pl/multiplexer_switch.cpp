@@ -12,7 +12,7 @@ bool MultiplexerStateMachine::playback_selected(sim::Tick t) {
   return (mode_->read(t) & 1u) == kSwitchPlayback;
 }
 
-void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
+void MultiplexerStateMachine::forward(const bus::DvsEvent& e, sim::Tick at) {
   start_item_at(at);
   pe::TokenRef tok = tokens_.make();
   tok->e = e;
@@ -26,7 +26,7 @@ void MultiplexerStateMachine::forward(const DvsEvent& e, sim::Tick at) {
 }
 
 // The next event of input 0 (the held one first); false when it is over.
-bool MultiplexerStateMachine::next_live(DvsEvent* e, sim::Tick* at) {
+bool MultiplexerStateMachine::next_live(bus::DvsEvent* e, sim::Tick* at) {
   if (held_) {
     *e = *held_;
     *at = std::max(held_at_, ready());
@@ -61,7 +61,7 @@ void MultiplexerStateMachine::run_switch() {
       ++playback_;
       continue;
     }
-    DvsEvent e;
+    bus::DvsEvent e;
     sim::Tick at = 0;
     if (!next_live(&e, &at)) {
       live_open = false;

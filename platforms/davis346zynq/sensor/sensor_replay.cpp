@@ -11,7 +11,7 @@
 namespace edflow::davis {
 
 SensorReplay::SensorReplay(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-                           io::EventReader& reader, sim::TimedFifo<DvsEvent>& out,
+                           io::EventReader& reader, sim::TimedFifo<bus::DvsEvent>& out,
                            sim::Progress* progress)
     : Pe(name, clk),
       reader_(reader),
@@ -33,7 +33,7 @@ void SensorReplay::run() {
           throw std::runtime_error("event " + std::to_string(read_) + ": " + why);
         const sim::Tick t = static_cast<sim::Tick>(e.t_us) * sim::kPsPerUs;
         start_item_at(t);
-        if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) {
+        if (!out_.try_push(bus::DvsEvent{e, read_, t}, accepted_at())) {
           ++dropped_;
           first_drop_.note(accepted_at(), read_);
           sim::trace_instant(name(), "aer_backlog_full", accepted_at(), read_);

@@ -19,7 +19,7 @@ class SensorReplay : public sim::Pe {
  public:
   SC_HAS_PROCESS(SensorReplay);
   SensorReplay(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
-               io::EventReader& reader, sim::TimedFifo<DvsEvent>& out, sim::Progress* progress);
+               io::EventReader& reader, sim::TimedFifo<bus::DvsEvent>& out, sim::Progress* progress);
 
   uint64_t events_read() const { return read_; }
   uint64_t dropped_backlog_full() const { return dropped_.value(); }
@@ -31,7 +31,7 @@ class SensorReplay : public sim::Pe {
  private:
   void run();
   io::EventReader& reader_;
-  sim::TimedFifo<DvsEvent>& out_;
+  sim::TimedFifo<bus::DvsEvent>& out_;
   sim::Progress* progress_;
   sim::Counter& dropped_;
   sim::FirstOccurrence first_drop_;
