@@ -33,8 +33,7 @@ class Davis346Zynq : public sc_core::sc_module {
  public:
   Davis346Zynq(const sc_core::sc_module_name& name, const PlatformConfig& cfg,
                io::EventReader& input, std::unique_ptr<io::EventWriter> host_output,
-               sim::Progress* progress,
-               DvsStateMachine::FullCheck dvs_full_check = DvsStateMachine::FullCheck::Fast);
+               sim::Progress* progress, DvsStateMachine::FullCheck dvs_full_check);
 
   std::vector<sim::Drop> drops() const;
   std::vector<Finding> findings() const;
@@ -43,7 +42,6 @@ class Davis346Zynq : public sc_core::sc_module {
   OutputPacker& packer() { return packer_; }
   EdflowIp* edflow() { return edflow_ ? &*edflow_ : nullptr; }
   MultiplexerStateMachine& multiplexer() { return controller_.multiplexer(); }
-  DavisController& davis_controller() { return controller_; }
   const PlatformConfig& config() const { return cfg_; }
   // The registers of the PL blocks around the IPs (play and display mode...).
   PlControlRegisters& pl_registers() { return pl_regs_; }

@@ -15,8 +15,7 @@ class DavisController : public sc_core::sc_module {
  public:
   DavisController(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                   const AerConfig& aer, size_t ip_throttle, sim::TimedFifo<bus::DvsEvent>& aer_requests,
-                  pe::TokenFifo& to_ip, pe::TokenPool& tokens,
-                  DvsStateMachine::FullCheck full_check = DvsStateMachine::FullCheck::Fast);
+                  pe::TokenFifo& to_ip, pe::TokenPool& tokens, DvsStateMachine::FullCheck full_check);
 
   DvsStateMachine& dvs_state_machine() { return dvs_sm_; }
   const DvsStateMachine& dvs_state_machine() const { return dvs_sm_; }

@@ -27,7 +27,7 @@ class DvsStateMachine : public sim::Pe {
   SC_HAS_PROCESS(DvsStateMachine);
   DvsStateMachine(const sc_core::sc_module_name& name, const sim::ClockDomain& clk,
                   const AerConfig& cfg, sim::TimedFifo<bus::DvsEvent>& aer,
-                  sim::TimedFifo<bus::DvsEvent>& dvs_fifo, FullCheck full_check = FullCheck::Fast);
+                  sim::TimedFifo<bus::DvsEvent>& dvs_fifo, FullCheck full_check);
 
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }

@@ -63,13 +63,11 @@ class UsbWordDecoder {
     uint16_t result = kNoResult;
   };
   Decoded feed(uint16_t word);
-  uint64_t unknown_words() const { return unknown_; }
 
  private:
   int64_t wraps_ = 0;
   uint16_t ts_ = 0;
   uint16_t row_ = 0;
-  uint64_t unknown_ = 0;
   Event last_;
 };
 
@@ -119,7 +117,7 @@ inline UsbWordDecoder::Decoded UsbWordDecoder::feed(uint16_t w) {
       d.ev = last_;
       d.result = w & 0x7FF;
       break;
-    default: ++unknown_;
+    default: break;  // a code the packer never writes: nothing for the host
   }
   return d;
 }

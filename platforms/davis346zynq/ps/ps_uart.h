@@ -29,8 +29,6 @@ class PsUart {
   PsUart(const PsUart&) = delete;
   PsUart& operator=(const PsUart&) = delete;
 
-  sim::Tick char_time() const { return char_time_; }
-
   // Bytes arriving back to back from t on (the last queued byte first).
   void queue_rx(sim::Tick t, const std::string& bytes);
   // Reads live input from fd (non-blocking) whenever the PS polls. A
