@@ -445,8 +445,13 @@ std::string csv_of(const json& r) {
   std::ostringstream out;
   out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,limit_below_advised\n";
   for (const auto& f : r["fifos"]) {
-    std::string limit = cell(f["limit_below_advised"]);
-    for (size_t p = 0; (p = limit.find('"', p)) != std::string::npos; p += 2) limit.insert(p, "\"");
+    // CSV quoting doubles each '"'. Copied char by char rather than by
+    // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
+    std::string limit;
+    for (char c : cell(f["limit_below_advised"])) {
+      limit += c;
+      if (c == '"') limit += '"';
+    }
     out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
                        f["max_occupancy_as_built"].is_null() ? "" : cell(f["max_occupancy_as_built"]),
                        f["bram18k_saved"].is_null() ? "" : cell(f["bram18k_saved"]), limit);

@@ -50,7 +50,13 @@ std::string make_temp(const std::string& path, const std::string& ext) {
   if (!place.error.empty()) throw output::OutputError(path, place.error);
   const fs::path target(place.target);
   const fs::path folder = place.direct ? fs::temp_directory_path() : target.parent_path();
-  std::string name = (folder / ("." + target.filename().string() + ".tmp-XXXXXX" + ext)).string();
+  // Appended, not "." + ...: GCC 12's -Wrestrict false positive on the
+  // inlined insert at 0 of const char* + std::string&&.
+  std::string leaf = ".";
+  leaf += target.filename().string();
+  leaf += ".tmp-XXXXXX";
+  leaf += ext;
+  std::string name = (folder / leaf).string();
   std::vector<char> buf(name.begin(), name.end());
   buf.push_back('\0');
   const int fd = mkstemps(buf.data(), static_cast<int>(ext.size()));

@@ -240,7 +240,10 @@ std::string value_text(const toml::node& n) {
       if (x.is_array() || x.is_table())
         throw std::invalid_argument(fmt::format("line {}: an array of arrays or tables is not a value",
                                                 x.source().begin.line));
-      s += (i ? "," : "") + value_text(x);
+      // Two appends, not (i ? "," : "") + ...: GCC 12's -Wrestrict false
+      // positive on the inlined insert at 0 of const char* + std::string&&.
+      if (i) s += ',';
+      s += value_text(x);
     }
     return s;
   }

@@ -22,7 +22,13 @@ inline constexpr const char* kCornerFirst = "pre_process_stream";  // SFAST's fi
 inline constexpr const char* kRwSae = "rw_sae";
 inline constexpr const char* kCornerOutput = "output_combine";
 
-inline std::string scale_block(int s) { return "s" + std::to_string(s); }
+// Appended, not "s" + std::to_string(s): that trips GCC 12's -Wrestrict
+// false positive (the inlined insert at 0) in every includer.
+inline std::string scale_block(int s) {
+  std::string name = "s";
+  name += std::to_string(s);
+  return name;
+}
 
 // The EDFLOW IP (the bottleneck's by_module key).
 inline std::string edflow_ip() { return std::string(kTop) + "." + kEdflow; }
