@@ -97,7 +97,7 @@ struct SfastStatus {
   uint64_t events_out = 0;
   uint64_t corners = 0;
   uint32_t threshold = 0;       // set from the configuration at construction
-  uint32_t area_threshold = 0;  // idem
+  uint32_t area_threshold = 0;  // idem; then the k in use, at every event (preProcessStream)
 
   // Each value by its name in the register description.
   template <class F>

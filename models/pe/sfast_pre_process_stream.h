@@ -1,7 +1,9 @@
 // SFAST PE preProcessStream (HLS SFAST_process_data/preProcessStream):
 // samples the config register for the event, runs SFAST's own copy of the
 // area-count slice rotation and marks border events (§6.4.1). 5 cycles per
-// event, 38 on a rotation (the 32-step area reset loop).
+// event, 38 on a rotation (the 32-step area reset loop). Like the HLS, it
+// updates the status of events in and of the area threshold k in use
+// (glStatus.currentAreaCntThr, the console's 't').
 #pragma once
 #include "models/pe/edflow_context.h"
 #include "models/pe/stage.h"
@@ -13,7 +15,8 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
   SfastPreProcessStream(const sc_core::sc_module_name& n, const sim::ClockDomain& clk,
                         InFifo& in, OutFifo& out, EdflowContext& ctx)
       : Stage(n, clk, in, out), ctx_(ctx),
-        rotations_(stat_group().counter("rotations", "events", "slice rotations")) {}
+        rotations_(stat_group().counter("rotations", "events", "slice rotations")),
+        k_shown_(ctx.sfast.status().area_threshold) {}
 
  private:
   Cost process(EdflowToken& t, EdflowToken&) override {
@@ -26,7 +29,13 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
     if (feedback.closed_loop()) ctx_.sfast.set_area_threshold(feedback.threshold());
     t.sfast.pre = ctx_.sfast.pre_process(t.e.ev);
     t.sfast.work.rotated = t.sfast.pre.rotated;
-    ctx_.sfast_regs.events_in.write(ctx_.sfast.status().events_in, accepted_at());
+    const auto& st = ctx_.sfast.status();
+    ctx_.sfast_regs.events_in.write(st.events_in, accepted_at());
+    // The HLS stores k on every event; only a change is visible on the bus.
+    if (st.area_threshold != k_shown_) {
+      k_shown_ = st.area_threshold;
+      ctx_.sfast_regs.area_threshold.write(k_shown_, accepted_at());
+    }
     if (t.sfast.pre.rotated) {
       ++rotations_;
       sim::trace_instant(name(), "rotation", accepted_at(), t.e.index);
@@ -37,6 +46,7 @@ class SfastPreProcessStream : public Stage<EdflowToken> {
   }
   EdflowContext& ctx_;
   sim::Counter& rotations_;
+  uint32_t k_shown_;  // the last k written to sfast.area_threshold (its reset value at first)
 };
 
 }  // namespace edflow::pe

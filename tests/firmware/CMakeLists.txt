@@ -21,3 +21,6 @@ edflow_add_test(firmware_iss_console_test SOURCES iss_console_test.cpp camera_ru
 # Reset values follow their parameters, over the PS path and over EP0.
 edflow_add_test(firmware_register_reset_test SOURCES register_reset_test.cpp camera_run.cpp
                 LIBS edflow_platform edflow_io edflow_test_support)
+# SFAST's area threshold status follows the k in use (preProcessStream).
+edflow_add_test(firmware_sfast_area_threshold_test SOURCES sfast_area_threshold_test.cpp camera_run.cpp
+                LIBS edflow_platform edflow_io edflow_test_support)

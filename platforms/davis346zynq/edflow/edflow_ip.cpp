@@ -107,6 +107,7 @@ pe::TokenFifo& EdflowIp::build_sfast() {
   // Each status register has the PE that writes it, so the firmware's
   // reads see the value at their own simulated time.
   sfast_regs_.events_in.bind_writer(first_->local());
+  sfast_regs_.area_threshold.bind_writer(first_->local());
   sfast_regs_.threshold.bind_writer(detector->local());
   sfast_regs_.events_out.bind_writer(combine->local());
   sfast_regs_.corners.bind_writer(combine->local());
