@@ -27,8 +27,9 @@ namespace edflow::davis {
 
 // 0x00-0x0C of every HLS s_axilite slave are reserved (no ap_ctrl: the IPs
 // run free with ap_start tied high in the block design).
+// The HLS places a value's ap_vld right after the value's last word.
 inline constexpr const char* kValidFlag =
-    "valid flag of the value below: 1 after the IP updated it, cleared on read";
+    "valid flag of the value just before it: 1 after the IP updated it, cleared on read";
 
 // Every block as built, in address order.
 std::vector<const bus::BlockSpec*> register_map();
