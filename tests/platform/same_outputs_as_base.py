@@ -17,6 +17,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import report_diff  # noqa: E402
+
 # Report fields that differ by design or by the machine's load.
 VOLATILE = {("run", "wall_time_s"), ("run", "events_per_wall_s"), ("created",),
             # by design: each level of the hierarchy has its bound (sim/report_service.cpp)
@@ -64,36 +67,14 @@ def renamed(s):
     return s
 
 
-def scrub(j, path=()):
-    if isinstance(j, str):
-        return renamed(j)
-    if isinstance(j, dict):
-        return {renamed(k): scrub(v, path + (k,)) for k, v in j.items()
-                if not (len(path) == 0 and k in PARAMETER_FIELDS) and (path[-1:] + (k,)) not in VOLATILE
-                and k != "wall_s"}
-    if isinstance(j, list):
-        return [scrub(v, path) for v in j]
-    return j
+def scrub(j):
+    def drop(path, k):
+        return (len(path) == 0 and k in PARAMETER_FIELDS) or (path[-1:] + (k,)) in VOLATILE or k == "wall_s"
+    return report_diff.scrub(j, drop, renamed)
 
 
-def first_difference(a, b, path=""):
-    if isinstance(a, dict) and isinstance(b, dict):
-        for k in sorted(set(a) | set(b)):
-            if k not in a and k in NEW_BY_DESIGN:
-                continue
-            if k not in a or k not in b:
-                return f"{path}/{k} only in {'new' if k in b else 'base'}"
-            d = first_difference(a[k], b[k], f"{path}/{k}")
-            if d:
-                return d
-        return None
-    if isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
-        for i, (x, y) in enumerate(zip(a, b)):
-            d = first_difference(x, y, f"{path}[{i}]")
-            if d:
-                return d
-        return None
-    return None if a == b else f"{path}: {str(a)[:60]} != {str(b)[:60]}"
+def first_difference(a, b):
+    return report_diff.first_difference(a, b, ("base", "new"), NEW_BY_DESIGN)
 
 
 # The PS side: console keys that read and write the IPs' registers, and the

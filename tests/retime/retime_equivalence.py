@@ -22,6 +22,9 @@ import subprocess
 import sys
 import tempfile
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import report_diff  # noqa: E402
+
 VP, DATA = sys.argv[1], sys.argv[2]
 PER = int(sys.argv[3]) if len(sys.argv) > 3 else 24
 RECORDINGS = {
@@ -43,9 +46,7 @@ def run(args, ok=(0,)):
 
 
 def scrub(x):
-    if isinstance(x, dict):
-        return {k: scrub(v) for k, v in x.items() if k not in ("desc", "unit")}
-    return x
+    return report_diff.scrub(x, lambda path, k: k in ("desc", "unit"))
 
 
 def figures(r):
@@ -67,24 +68,8 @@ def figures(r):
     }
 
 
-def first_difference(a, b, path=""):
-    if isinstance(a, dict) and isinstance(b, dict):
-        for k in sorted(set(a) | set(b)):
-            if k not in a or k not in b:
-                return f"{path}/{k} only in {'re-timed' if k in b else 'full'}"
-            d = first_difference(a[k], b[k], f"{path}/{k}")
-            if d:
-                return d
-        return None
-    if isinstance(a, list) and isinstance(b, list):
-        if len(a) != len(b):
-            return f"{path}: {len(a)} entries in the full run, {len(b)} re-timed"
-        for i, (x, y) in enumerate(zip(a, b)):
-            d = first_difference(x, y, f"{path}[{i}]")
-            if d:
-                return d
-        return None
-    return None if a == b else f"{path}: full {a!r}, re-timed {b!r}"
+def first_difference(a, b):
+    return report_diff.first_difference(a, b, ("full", "re-timed"))
 
 
 def random_sets(rng):
