@@ -1,10 +1,8 @@
 #include "tests/outputs/command_runner.h"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -12,23 +10,13 @@ namespace fs = std::filesystem;
 
 namespace edflow::test {
 
-
-// EDFLOW_VP overrides the binary (e.g. to show a test fails on another build).
-std::string vp_binary() {
-  const char* v = std::getenv("EDFLOW_VP");
-  return v && *v ? v : std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
-}
-
 CommandResult run_vp(const std::string& args, const std::string& prefix, int timeout_s) {
-  const fs::path err = fs::temp_directory_path() / ("edflow_vp_err_" + std::to_string(::getpid()));
-  const std::string cmd = prefix + " timeout -s KILL " + std::to_string(timeout_s) + " " +
-                          vp_binary() + " " + args + " 2> " + err.string();
-  const int status = std::system(("sh -c '" + cmd + "'").c_str());
-  CommandResult r;
-  r.err = slurp(err.string());
-  fs::remove(err);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return r;
+  ToolOptions o;
+  o.shell_prefix = prefix;
+  o.timeout_s = timeout_s;
+  o.stderr_only = true;
+  const ToolOutput out = run_tool(args, o);
+  return {out.code, out.text};
 }
 
 ScratchDir::ScratchDir() {

@@ -1,8 +1,12 @@
 // Runs edflow-vp through the shell as a user would (so `ulimit`, traps and
-// kill work as they do for a user) and returns the exit code and stderr.
+// kill work as they do for a user) and returns the exit code and stderr:
+// tests/support/run_tool.h's run_tool with a shell prefix, a time limit and
+// stderr only.
 #pragma once
 #include <filesystem>
 #include <string>
+
+#include "tests/support/run_tool.h"
 
 namespace edflow::test {
 
@@ -11,9 +15,7 @@ struct CommandResult {
   std::string err;  // what it printed on stderr
 };
 
-std::string vp_binary();  // $EDFLOW_VP, else the build's edflow-vp
-
-// `sh -c PREFIX edflow-vp ARGS`: prefix is shell text run first (e.g.
+// `PREFIX edflow-vp ARGS`: prefix is shell text run first (e.g.
 // "ulimit -f 64;"); the command is killed after timeout_s.
 CommandResult run_vp(const std::string& args, const std::string& prefix = "", int timeout_s = 120);
 

@@ -122,10 +122,11 @@ TEST(Outputs, ConvertStoppedByABadEventLeavesNoFile) {
 TEST(Outputs, KillNineMidRunLeavesThePreviousRows) {
   ScratchDir d;
   put(d.file("rows.csv"), "previous\n");
-  const std::string vp = vp_binary();
-  const std::string cmd = vp + " run -q --generate random:rate_meps=1,events=20000000 --rows " +
-                          d.file("rows.csv") + " & pid=$!; sleep 2; kill -9 $pid; wait $pid";
-  std::system(("sh -c '" + cmd + "' 2>/dev/null").c_str());
+  ToolOptions quiet;
+  quiet.stderr_only = true;
+  run_tool("run -q --generate random:rate_meps=1,events=20000000 --rows " + d.file("rows.csv") +
+               " & pid=$!; sleep 2; kill -9 $pid; wait $pid",
+           quiet);
   EXPECT_TRUE(slurp(d.file("rows.csv")) == "previous\n") << "kill -9 left a rows file cut mid-line";
 }
 

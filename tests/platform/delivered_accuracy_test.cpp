@@ -2,7 +2,6 @@
 // an unchanged --host-output, `accuracy` scoring the timed run's rows and
 // the host's file (n/a without ground truth), and the sensor size or chip
 // reaching the reader of `run` and `golden`.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -11,27 +10,16 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 
-struct Result {
-  int code;
-  std::string out;
-};
-
-Result tool(const std::string& args) {
-  const fs::path out = fs::temp_directory_path() / ("edflow_deliv_out_" + std::to_string(::getpid()));
-  const int status = std::system((kTool + " " + args + " > " + out.string() + " 2>&1").c_str());
-  std::ifstream f(out);
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  fs::remove(out);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text};
-}
+edflow::test::ToolOutput tool(const std::string& args) { return edflow::test::run_tool(args); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream f(p, std::ios::binary);
@@ -50,7 +38,7 @@ TEST(DeliveredAccuracy, HostFlowFileAndRowsAreScoredLikeTheReference) {
   ASSERT_EQ(tool("run -q --input " + kSample + " --host-output " + (d / "plain.aedat")).code, 0);
   auto r = tool("run -q --input " + kSample + " --rows " + (d / "rows.csv") + " --host-output " +
                 (d / "host.aedat") + " --host-flow " + (d / "host.csv"));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.text;
   // The sidecar leaves the host's event file byte for byte as it was.
   EXPECT_EQ(slurp(d / "plain.aedat"), slurp(d / "host.aedat"));
   const std::string host = slurp(d / "host.csv");
@@ -58,10 +46,10 @@ TEST(DeliveredAccuracy, HostFlowFileAndRowsAreScoredLikeTheReference) {
   EXPECT_EQ(std::count(host.begin(), host.end(), '\n'), 6676 + 1);  // every event reached the host
 
   r = tool("accuracy --input " + kSample + " --time first-event --mode sfast --json " + (d / "ref.json"));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.text;
   r = tool("accuracy --input " + kSample + " --rows " + (d / "rows.csv") + " --host " + (d / "host.csv") +
            " --json " + (d / "delivered.json") + " --markdown " + (d / "delivered.md"));
-  ASSERT_EQ(r.code, 0) << r.out;
+  ASSERT_EQ(r.code, 0) << r.text;
   const json ref = json::parse(slurp(d / "ref.json"))["runs"][0]["accuracy"];
   const json j = json::parse(slurp(d / "delivered.json"));
   ASSERT_EQ(j["runs"].size(), 2u);
@@ -92,15 +80,15 @@ TEST(DeliveredAccuracy, SensorSizeAndChipReachTheReader) {
   std::ofstream(d / "n.aedat", std::ios::binary) << f;
   auto r = tool("run -q --input " + (d / "n.aedat"));
   EXPECT_NE(r.code, 0);
-  EXPECT_NE(r.out.find("give the chip or the sensor size"), std::string::npos) << r.out;
+  EXPECT_NE(r.text.find("give the chip or the sensor size"), std::string::npos) << r.text;
   r = tool("run -q --input " + (d / "n.aedat") + " --width 346 --height 260");
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, 0) << r.text;
   r = tool("run -q --input " + (d / "n.aedat") + " --chip DAVIS346");
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, 0) << r.text;
   r = tool("golden --input " + (d / "n.aedat") + " --chip DAVIS240");
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, 0) << r.text;
   r = tool("accuracy --input " + (d / "n.aedat") + " --width 346 --height 260");
-  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(r.code, 0) << r.text;
 }
 
 }  // namespace

@@ -27,7 +27,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 // An ideal sensor interface and USB link: nothing is dropped before the IPs,
 // so the timed EFAST sees every event the untimed one sees.
@@ -92,19 +91,15 @@ double ns_per_event(const json& r, const std::string& pe) {
   return s["work_time"]["value"].get<double>() / 1e3 / s["items_in"]["value"].get<double>();
 }
 
+// `edflow-vp ARGS`: its exit code and what it printed (both streams).
 struct Shell {
   int code;
   std::string out;
 };
 
-Shell shell(const std::string& cmd) {
-  Shell r{0, ""};
-  std::unique_ptr<FILE, int (*)(FILE*)> p(::popen((cmd + " 2>&1").c_str(), "r"), &::pclose);
-  char buf[4096];
-  while (size_t n = std::fread(buf, 1, sizeof buf, p.get())) r.out.append(buf, n);
-  const int status = ::pclose(p.release());
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
-  return r;
+Shell shell(const std::string& args) {
+  const edflow::test::ToolOutput o = edflow::test::run_tool(args);
+  return {o.code, o.text};
 }
 
 }  // namespace
@@ -154,7 +149,7 @@ TEST(EfastPlatform, CostsOneHundredOrTwoHundredNanosecondsPerEvent) {
 }
 
 TEST(EfastPlatform, SfastStaysTheDefaultAndEfastIsAListedChoice) {
-  const Shell p = shell(kTool + " params");
+  const Shell p = shell("params");
   ASSERT_EQ(p.code, 0) << p.out;
   EXPECT_NE(p.out.find("edflow.corner_detector"), std::string::npos);
   EXPECT_NE(p.out.find("efast.timing.read_npc"), std::string::npos);
@@ -168,20 +163,20 @@ TEST(EfastPlatform, SfastStaysTheDefaultAndEfastIsAListedChoice) {
 }
 
 TEST(EfastPlatform, AnUnknownCornerDetectorIsAClearError) {
-  const Shell s = shell(kTool + " run --quiet --generate random:events=10 --set edflow.corner_detector=harris");
+  const Shell s = shell("run --quiet --generate random:events=10 --set edflow.corner_detector=harris");
   EXPECT_NE(s.code, 0);
   EXPECT_NE(s.out.find("edflow.corner_detector"), std::string::npos) << s.out;
   EXPECT_NE(s.out.find("sfast, efast"), std::string::npos) << s.out;
 }
 
 TEST(EfastPlatform, PowerIsNotModelledForEfastAndSaysSo) {
-  const Shell s = shell(kTool + " run --quiet --power --generate random:events=1000" + kIdealIo);
+  const Shell s = shell("run --quiet --power --generate random:events=1000" + kIdealIo);
   EXPECT_NE(s.code, 0);
   EXPECT_NE(s.out.find("no resource or power model"), std::string::npos) << s.out;
 }
 
 TEST(EfastPlatform, ReadingMorePixelsACycleThanTheSaePortsIsAClearError) {
-  const Shell s = shell(kTool + " run --quiet --generate random:events=10 --set edflow.corner_detector=efast"
+  const Shell s = shell("run --quiet --generate random:events=10 --set edflow.corner_detector=efast"
                                 " --set efast.sae.ports=single --set efast.timing.read_npc=2");
   EXPECT_NE(s.code, 0);
   EXPECT_NE(s.out.find("efast.timing.read_npc"), std::string::npos) << s.out;

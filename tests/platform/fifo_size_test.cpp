@@ -2,7 +2,6 @@
 // something or breaks the tolerance) and the joint configuration loses
 // nothing, each checked here by full runs of `edflow-vp run` judged by this
 // test itself from the reports (not by the tool's own verdict).
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -12,12 +11,13 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 // A short window of a shared recording; a stream every event of which is on
 // another row (the AER worst case) played 4x faster (16 Meps), which fills
@@ -25,20 +25,17 @@ const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sam
 const std::string kSources = "--input " + kSample + " --to 40000";
 const std::string kStress = "--generate rows:rate_meps=4,events=1500 --time-scale 4";
 
-std::string sh(const std::string& cmd, int* code) {
-  std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  std::string text;
-  char buf[1024];
-  while (p && std::fgets(buf, sizeof buf, p)) text += buf;
-  const int st = p ? ::pclose(p) : -1;
-  *code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return text;
+// `edflow-vp ARGS`: what it printed; its exit code in *code.
+std::string sh(const std::string& args, int* code) {
+  const edflow::test::ToolOutput o = edflow::test::run_tool(args);
+  *code = o.code;
+  return o.text;
 }
 
 json run(const std::string& source, const std::string& sets) {
   const fs::path r = fs::temp_directory_path() / ("edflow_fs_test_" + std::to_string(::getpid()) + ".json");
   int code = 0;
-  const std::string out = sh(kTool + " run --quiet --report " + r.string() + " " + source + sets, &code);
+  const std::string out = sh("run --quiet --report " + r.string() + " " + source + sets, &code);
   std::ifstream in(r);
   json j = in ? json::parse(in, nullptr, false) : json();
   fs::remove(r);
@@ -65,7 +62,7 @@ bool as_good(const json& probe, const json& base) {
 TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
   const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_" + std::to_string(::getpid()) + ".json");
   int code = 0;
-  const std::string out = sh(kTool + " fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " --input " + kSample +
+  const std::string out = sh("fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " --input " + kSample +
                                  " --to 40000", &code);
   ASSERT_EQ(code, 0) << out;
   std::ifstream in(j);
@@ -94,7 +91,7 @@ TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
 TEST(FifoSize, AStressStreamGetsMinimalDepthsToo) {
   const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_s_" + std::to_string(::getpid()) + ".json");
   int code = 0;
-  const std::string out = sh(kTool + " fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " " + kStress, &code);
+  const std::string out = sh("fifo-size -q -j 2 --run-timeout 10 --json " + j.string() + " " + kStress, &code);
   ASSERT_EQ(code, 0) << out;
   std::ifstream in(j);
   const json r = json::parse(in);
@@ -111,8 +108,8 @@ TEST(FifoSize, AStressStreamGetsMinimalDepthsToo) {
 
 TEST(FifoSize, BadInputIsNamed) {
   int code = 0;
-  const std::string out = sh(kTool + " fifo-size -q --input /nonexistent.aedat4", &code);
+  const std::string out = sh("fifo-size -q --input /nonexistent.aedat4", &code);
   EXPECT_NE(code, 0);
   EXPECT_NE(out.find("/nonexistent.aedat4"), std::string::npos) << out;
-  EXPECT_NE(sh(kTool + " fifo-size -q", &code).find("--input"), std::string::npos);
+  EXPECT_NE(sh("fifo-size -q", &code).find("--input"), std::string::npos);
 }

@@ -5,7 +5,6 @@
 // vector, and is not counted. On every shared recording and the golden
 // synthetic stream.
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -16,12 +15,13 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const fs::path kShared = EDFLOW_SHARED_DIR;
 
 std::vector<fs::path> inputs() {
@@ -55,13 +55,10 @@ TEST(FlowCount, ReportedVectorsAreTheRowsValidVectors) {
   const auto all = inputs();
   ASSERT_GE(all.size(), 3u) << "expected the shared recordings in " << kShared / "data";
   for (const auto& in : all) {
-    const std::string tag = fs::temp_directory_path() / ("edflow_flow_count_" + std::to_string(::getpid()));
-    const std::string rows = tag + ".rows.csv", report = tag + ".json";
-    const std::string cmd =
-        kTool + " run --quiet --input " + in.string() + " --rows " + rows + " --report " + report;
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    std::ifstream f(report);
-    const json r = json::parse(f);
+    const std::string rows =
+        fs::temp_directory_path() / ("edflow_flow_count_" + std::to_string(::getpid()) + ".rows.csv");
+    const json r = edflow::test::run_edflow("--input " + in.string() + " --rows " + rows);
+    ASSERT_FALSE(r.is_discarded()) << in << ": no report";
     const uint64_t reported =
         r["stats"]["top.edflow.abmof.density_check_and_feedback"]["valid_vectors"]["value"].get<uint64_t>();
     const uint64_t rotations =
@@ -69,6 +66,5 @@ TEST(FlowCount, ReportedVectorsAreTheRowsValidVectors) {
     EXPECT_GT(rotations, 0u) << in;  // the case in question occurs only with rotations
     EXPECT_EQ(reported, valid_rows(rows)) << in;
     fs::remove(rows);
-    fs::remove(report);
   }
 }

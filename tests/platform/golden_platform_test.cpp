@@ -3,7 +3,6 @@
 // come out of the timed pipeline (AER, DVS FIFO, SFAST and ABMOF PEs, output
 // packer) equal the HLS C models' on every event, and the final status
 // registers equal theirs. Temporal decoupling changes none of it.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,12 +14,13 @@
 #include <nlohmann/json.hpp>
 #include <zlib.h>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kGolden = std::string(EDFLOW_SHARED_DIR) + "/golden/";
 
 std::vector<std::string> gz_lines(const std::string& path) {
@@ -45,15 +45,8 @@ std::vector<std::string> lines_of(const fs::path& p) {
 }
 
 json run_platform(const std::string& name, const std::string& extra, const fs::path& rows) {
-  // Named after the rows file: ctest runs these tests in parallel.
-  const fs::path report = rows.string() + ".report.json";
-  const std::string cmd = kTool + " run --quiet --input " + kGolden + name + ".events.csv.gz --rows " +
-                          rows.string() + " --report " + report.string() + " " + extra;
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream f(report);
-  json j = json::parse(f, nullptr, false);
-  fs::remove(report);
-  return j;
+  return edflow::test::run_edflow("--input " + kGolden + name + ".events.csv.gz --rows " + rows.string() + " " +
+                                  extra);
 }
 
 void expect_golden(const std::string& name, const json& sfast_status, const json& abmof_status,

@@ -3,14 +3,13 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "io/event_stream.h"
+#include "tests/support/spawn_tool.h"
 
 namespace fs = std::filesystem;
 
@@ -35,20 +34,13 @@ TEST(Interrupt, CtrlCWritesAnInterruptedReport) {
     }
     w->close();
   }
-  const std::string tool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    execl(tool.c_str(), tool.c_str(), "run", "--input", input.c_str(), "--report", report.c_str(),
-          "--quiet", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);
+  edflow::test::SpawnOptions ctrl_c;
+  ctrl_c.send_signal = SIGINT;
+  ctrl_c.signal_after_s = 0.7;
+  const auto s = edflow::test::spawn_edflow({"run", "--input", input.string(), "--report", report.string(), "--quiet"},
+                                            ctrl_c);
+  ASSERT_TRUE(s.exited);
+  EXPECT_EQ(s.exit_code, 130);
   std::ifstream f(report);
   ASSERT_TRUE(f.good()) << "no report written";
   const auto j = nlohmann::json::parse(f);

@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -16,18 +14,15 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "tests/support/run_tool.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-std::string tool() {
-  const char* e = std::getenv("EDFLOW_VP");
-  return e ? e : std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
-}
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 const std::string kGen = "--generate random:rate_meps=1,events=400";
 
@@ -36,15 +31,10 @@ struct Shell {
   std::string out;  // stdout and stderr
 };
 
-Shell shell(const std::string& cmd) {
-  Shell s{-1, ""};
-  std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return s;
-  char buf[4096];
-  while (size_t n = std::fread(buf, 1, sizeof buf, p)) s.out.append(buf, n);
-  const int st = ::pclose(p);
-  s.code = WIFEXITED(st) ? WEXITSTATUS(st) : 128;
-  return s;
+// `edflow-vp ARGS` ($EDFLOW_VP if set): its exit code and what it printed.
+Shell shell(const std::string& args) {
+  const edflow::test::ToolOutput o = edflow::test::run_tool(args);
+  return {o.code, o.text};
 }
 
 fs::path temp(const std::string& name) {
@@ -53,7 +43,7 @@ fs::path temp(const std::string& name) {
 
 json run_report(const std::string& args) {
   const fs::path r = temp("report.json");
-  const Shell s = shell(tool() + " run --quiet --report " + r.string() + " " + args);
+  const Shell s = shell("run --quiet --report " + r.string() + " " + args);
   EXPECT_EQ(s.code, 0) << args << "\n" << s.out;
   std::ifstream f(r);
   json j = json::parse(f, nullptr, false);
@@ -63,18 +53,18 @@ json run_report(const std::string& args) {
 
 TEST(ParamCli, AValueBeyondTheTypeIsRefusedNotWrapped) {
   // 2^32 + 1024 ran as 1024 when it was cast before its range check.
-  const Shell s = shell(tool() + " run --quiet " + kGen + " --set edflow.fifo.ip_input=4294968320");
+  const Shell s = shell("run --quiet " + kGen + " --set edflow.fifo.ip_input=4294968320");
   EXPECT_NE(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("edflow.fifo.ip_input"), std::string::npos) << s.out;
 }
 
 TEST(ParamCli, NanIsRefusedFromTheCommandLineAndFromToml) {
-  const Shell s = shell(tool() + " run --quiet " + kGen + " --set usb.bandwidth_mbyte_s=nan");
+  const Shell s = shell("run --quiet " + kGen + " --set usb.bandwidth_mbyte_s=nan");
   EXPECT_NE(s.code, 0) << s.out;
   EXPECT_NE(s.out.find("usb.bandwidth_mbyte_s"), std::string::npos) << s.out;
   const fs::path f = temp("nan.toml");
   std::ofstream(f) << "[usb]\nbandwidth_mbyte_s = nan\n";
-  const Shell t = shell(tool() + " run --quiet " + kGen + " -c " + f.string());
+  const Shell t = shell("run --quiet " + kGen + " -c " + f.string());
   EXPECT_NE(t.code, 0) << t.out;
   EXPECT_NE(t.out.find(f.string() + ":2"), std::string::npos) << t.out;
   fs::remove(f);
@@ -83,15 +73,15 @@ TEST(ParamCli, NanIsRefusedFromTheCommandLineAndFromToml) {
 TEST(ParamCli, EveryCommandTakesTheRunNamesWithTheSameParser) {
   // resources had its own names; golden took only SFAST/ABMOF's; accuracy
   // read no hex and no on/off.
-  EXPECT_EQ(shell(tool() + " resources --set 'match.npc[1]=2'").code, 0);
-  EXPECT_EQ(shell(tool() + " golden --input " + kSample + " --set usb.fifo_depth=0x4000 --set fuse_stages=off").code, 0);
-  const Shell a = shell(tool() + " accuracy --input " + kSample + " --set rotation.area_threshold=0x2BC --set match.dense=on");
+  EXPECT_EQ(shell("resources --set 'match.npc[1]=2'").code, 0);
+  EXPECT_EQ(shell("golden --input " + kSample + " --set usb.fifo_depth=0x4000 --set fuse_stages=off").code, 0);
+  const Shell a = shell("accuracy --input " + kSample + " --set rotation.area_threshold=0x2BC --set match.dense=on");
   EXPECT_EQ(a.code, 0) << a.out;
-  const Shell old = shell(tool() + " resources --set resources.npc_medium=2");
+  const Shell old = shell("resources --set resources.npc_medium=2");
   EXPECT_NE(old.code, 0) << "the resources-only names are gone";
   // A rule the simulated blocks enforce is the tree's: resources priced an
   // even block side that run refused.
-  const Shell even = shell(tool() + " resources --set 'match.block[2]=14'");
+  const Shell even = shell("resources --set 'match.block[2]=14'");
   EXPECT_NE(even.code, 0) << even.out;
   EXPECT_NE(even.out.find("match.block[2]"), std::string::npos) << even.out;
 }
@@ -99,21 +89,21 @@ TEST(ParamCli, EveryCommandTakesTheRunNamesWithTheSameParser) {
 // Per-scale values are one array parameter: the whole array as 3,1,1 on
 // the command line and [3, 1, 1] in TOML, or one element as name[i].
 TEST(ParamCli, PerScaleValuesAreArraysWithOneSyntax) {
-  const json whole = json::parse(shell(tool() + " params --json --set match.npc=2,3,1").out);
+  const json whole = json::parse(shell("params --json --set match.npc=2,3,1").out);
   EXPECT_EQ(whole["match.npc"]["value"], json({2, 3, 1}));
   EXPECT_EQ(whole["match.npc"]["default"], json({3, 1, 1}));
-  const json element = json::parse(shell(tool() + " params --json --set 'match.npc[1]=3' --set 'match.npc[0]=2'").out);
+  const json element = json::parse(shell("params --json --set 'match.npc[1]=3' --set 'match.npc[0]=2'").out);
   EXPECT_EQ(element["match.npc"]["value"], json({2, 3, 1}));
   const fs::path f = temp("array.toml");
   std::ofstream(f) << "match.npc = [2, 3, 1]\n[abmof.timing]\nrw_overhead = [1, 2, 3]\n";
-  const json toml = json::parse(shell(tool() + " params --json -c " + f.string()).out);
+  const json toml = json::parse(shell("params --json -c " + f.string()).out);
   EXPECT_EQ(toml["match.npc"]["value"], json({2, 3, 1}));
   EXPECT_EQ(toml["abmof.timing.rw_overhead"]["value"], json({1, 2, 3}));
   EXPECT_EQ(toml["match.npc"]["origin"], f.string() + ":1");
   fs::remove(f);
   for (const char* bad : {"match.npc=2,1", "match.npc=2,1,1,1", "'match.npc=[2,1,1]'", "'match.npc[3]=2'",
                           "'match.npc[1]=0'", "'usb.fifo_depth[0]=2'", "'match.npc[x]=2'"}) {
-    const Shell s = shell(tool() + " resources --set " + bad);
+    const Shell s = shell(std::string("resources --set ") + bad);
     EXPECT_NE(s.code, 0) << bad << "\n" << s.out;
     EXPECT_NE(s.out.find("parameter"), std::string::npos) << bad << "\n" << s.out;
   }
@@ -130,13 +120,13 @@ TEST(ParamCli, TheOldPerScaleNamesAreRefusedNamingTheNewOne) {
       {"abmof.timing.colsad_overhead_fine", "abmof.timing.colsad_overhead[0]"},
       {"abmof.timing.rowsum_overhead_medium", "abmof.timing.rowsum_overhead[1]"}};
   for (const auto& [old_name, new_name] : renamed) {
-    const Shell s = shell(tool() + " resources --set " + old_name + "=3");
+    const Shell s = shell(std::string("resources --set ") + old_name + "=3");
     EXPECT_NE(s.code, 0) << old_name;
     EXPECT_NE(s.out.find(std::string("is now ") + new_name), std::string::npos) << s.out;
   }
   const fs::path f = temp("old.toml");
   std::ofstream(f) << "[match]\nnpc_fine = 2\n";
-  const Shell t = shell(tool() + " run --quiet " + kGen + " -c " + f.string());
+  const Shell t = shell("run --quiet " + kGen + " -c " + f.string());
   EXPECT_NE(t.code, 0);
   EXPECT_NE(t.out.find(f.string() + ":2"), std::string::npos) << t.out;
   EXPECT_NE(t.out.find("match.npc[0]"), std::string::npos) << t.out;
@@ -154,13 +144,13 @@ TEST(ParamCli, NpcAtEveryScaleReachesTheRunsPowerEstimate) {
 
 TEST(ParamCli, TheTomlOfParamsReadsBack) {
   const std::string sets = " --variant thesis --set usb.bandwidth_mbyte_s=12.5 --set memory.ports=single";
-  const Shell toml = shell(tool() + " params --toml" + sets);
+  const Shell toml = shell("params --toml" + sets);
   ASSERT_EQ(toml.code, 0) << toml.out;
   EXPECT_NE(toml.out.find("\nmatch.npc = [2, 1, 1]\n"), std::string::npos) << "arrays print as TOML arrays";
   const fs::path f = temp("tree.toml");
   std::ofstream(f) << toml.out;
-  const Shell direct = shell(tool() + " params --json" + sets);
-  const Shell back = shell(tool() + " params --json -c " + f.string());
+  const Shell direct = shell("params --json" + sets);
+  const Shell back = shell("params --json -c " + f.string());
   ASSERT_EQ(back.code, 0) << back.out;
   const json a = json::parse(direct.out), b = json::parse(back.out);
   ASSERT_EQ(a.size(), b.size());
@@ -182,7 +172,7 @@ std::string second_value(const json& p) {
 }
 
 TEST(ParamCli, ResourcesAndRunPowerAgreeForEveryPricedParameter) {
-  const Shell list = shell(tool() + " params --json");
+  const Shell list = shell("params --json");
   ASSERT_EQ(list.code, 0) << list.out;
   int checked = 0;
   const json params = json::parse(list.out);
@@ -202,9 +192,9 @@ TEST(ParamCli, ResourcesAndRunPowerAgreeForEveryPricedParameter) {
   }
   EXPECT_NE(std::find(sets.begin(), sets.end(), " --set 'match.npc[2]=3'"), sets.end());
   for (const std::string& set : sets) {
-    const Shell res = shell(tool() + " resources --json" + set);
+    const Shell res = shell("resources --json" + set);
     const fs::path r = temp("agree.json");
-    const Shell run = shell(tool() + " run --quiet --power --report " + r.string() + " " + kGen + set);
+    const Shell run = shell("run --quiet --power --report " + r.string() + " " + kGen + set);
     // A value a rule across parameters refuses is refused by both alike.
     EXPECT_EQ(res.code == 0, run.code == 0) << set << "\n" << res.out << "\n" << run.out;
     if (res.code == 0 && run.code == 0) {

@@ -4,32 +4,20 @@
 // row did under a stale prefix).
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>
 
 #include "platforms/davis346zynq/pe_roles.h"
+#include "tests/support/run_tool.h"
 
 namespace {
 
-namespace fs = std::filesystem;
 using nlohmann::json;
 namespace role = edflow::davis::pe_role;
 
 json report(const std::string& args) {
-  const fs::path r = fs::temp_directory_path() / ("edflow_pe_roles_" + std::to_string(::getpid()) + ".json");
-  const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp run --quiet --report " + r.string() +
-                          " --generate random:rate_meps=1,events=300 " + args + " > /dev/null 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::ifstream f(r);
-  json j = json::parse(f, nullptr, false);
-  fs::remove(r);
-  return j;
+  return edflow::test::run_edflow("--generate random:rate_meps=1,events=300 " + args);
 }
 
 TEST(PeRoles, EveryRoleNamesABuiltPe) {

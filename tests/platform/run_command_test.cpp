@@ -1,6 +1,5 @@
 // `edflow-vp run` end to end: real recordings give a report from the
 // model's own activity; bad input gives one clear line and a non-zero exit.
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -9,27 +8,20 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/run_tool.h"
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kData = std::string(EDFLOW_SHARED_DIR) + "/data";
 
-struct Result {
-  int code;
-  std::string err;
-};
-
-Result run(const std::string& args) {
-  const fs::path err = fs::temp_directory_path() / ("edflow_run_err_" + std::to_string(::getpid()));
-  const std::string cmd = kTool + " run " + args + " --quiet 2> " + err.string();
-  const int status = std::system(cmd.c_str());
-  std::ifstream f(err);
-  std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  fs::remove(err);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), text};
+// `edflow-vp run ARGS --quiet`, its exit code and what it printed on stderr.
+edflow::test::ToolOutput run(const std::string& args) {
+  edflow::test::ToolOptions stderr_only;
+  stderr_only.stderr_only = true;
+  return edflow::test::run_tool("run " + args + " --quiet", stderr_only);
 }
 
 fs::path temp_file(const std::string& name, const std::string& content) {
@@ -50,7 +42,7 @@ size_t lines(const std::string& s) { return static_cast<size_t>(std::count(s.beg
 TEST(RunCommand, SampleRecordingGivesReportFromModelActivity) {
   const fs::path report = fs::temp_directory_path() / ("edflow_run_sample_" + std::to_string(::getpid()) + ".json");
   auto r = run("--input " + kData + "/davis346-sample.aedat4 --report " + report.string());
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.code, 0) << r.text;
   const json j = read_json(report);
   EXPECT_EQ(j["schema_version"], 1);
   EXPECT_EQ(j["run"]["status"], "completed");
@@ -67,32 +59,32 @@ TEST(RunCommand, SampleRecordingGivesReportFromModelActivity) {
   EXPECT_TRUE(j["config"].contains("aer.dvs_fifo_depth"));
   // --quiet: a completed run writes nothing on the terminal (no debug
   // output left in the models, no progress line).
-  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.text, "");
   fs::remove(report);
 }
 
 TEST(RunCommand, MissingFileIsOneClearLine) {
   auto r = run("--input /nonexistent/file.aedat4");
   EXPECT_NE(r.code, 0);
-  EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("/nonexistent/file.aedat4"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.text), 1u) << r.text;
+  EXPECT_NE(r.text.find("/nonexistent/file.aedat4"), std::string::npos) << r.text;
 }
 
 TEST(RunCommand, EmptyFileIsOneClearLine) {
   const auto p = temp_file("empty.aedat4", "");
   auto r = run("--input " + p.string());
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find(p.string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_EQ(lines(r.text), 1u) << r.text;
+  EXPECT_NE(r.text.find(p.string()), std::string::npos) << r.text;
   fs::remove(p);
 }
 
 TEST(RunCommand, UnknownFormatIsOneClearLine) {
   const auto p = temp_file("unknown.bin", std::string("\x01\x02\x03\x04 not an event file\xff", 24));
   auto r = run("--input " + p.string());
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find(p.string()), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_EQ(lines(r.text), 1u) << r.text;
+  EXPECT_NE(r.text.find(p.string()), std::string::npos) << r.text;
   fs::remove(p);
 }
 
@@ -101,20 +93,20 @@ TEST(RunCommand, TruncatedFileIsOneClearLine) {
   std::string data((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   const auto p = temp_file("truncated.aedat4", data.substr(0, data.size() / 3));
   auto r = run("--input " + p.string());
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_EQ(lines(r.err), 1u) << r.err;
-  EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_EQ(lines(r.text), 1u) << r.text;
+  EXPECT_NE(r.text.find("truncated"), std::string::npos) << r.text;
   fs::remove(p);
 }
 
 TEST(RunCommand, UnknownParameterIsNamed) {
   auto r = run("--input " + kData + "/davis346-sample.aedat4 --set aer.no_such=3");
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("aer.no_such"), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_NE(r.text.find("aer.no_such"), std::string::npos) << r.text;
 }
 
 TEST(RunCommand, ImpossibleParameterIsNamed) {
   auto r = run("--input " + kData + "/davis346-sample.aedat4 --set aer.dvs_fifo_depth=0");
-  EXPECT_EQ(r.code, 1) << r.err;
-  EXPECT_NE(r.err.find("aer.dvs_fifo_depth"), std::string::npos) << r.err;
+  EXPECT_EQ(r.code, 1) << r.text;
+  EXPECT_NE(r.text.find("aer.dvs_fifo_depth"), std::string::npos) << r.text;
 }

@@ -22,7 +22,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 // Nothing dropped before the IPs, however slow dense matching makes them.
 const std::string kIdealIo =
@@ -37,14 +36,10 @@ std::vector<std::string> lines_of(const fs::path& p) {
   return v;
 }
 
-// Runs a command, returns its exit status and what it printed (both streams).
-std::pair<int, std::string> shell(const std::string& cmd) {
-  std::FILE* p = ::popen((cmd + " 2>&1").c_str(), "r");
-  std::string out;
-  if (!p) return {-1, out};
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  return {::pclose(p), out};
+// `edflow-vp ARGS`: its exit code and what it printed (both streams).
+std::pair<int, std::string> shell(const std::string& args) {
+  const edflow::test::ToolOutput o = edflow::test::run_tool(args);
+  return {o.code, o.text};
 }
 
 size_t valid_rows(const std::vector<std::string>& rows) {
@@ -69,7 +64,7 @@ Rows both(int scales, const std::string& sets) {
   const std::string set = fmt::format(" --set abmof.scales={}{}", scales, sets);
   Rows r;
   r.report = edflow::test::run_edflow("--input " + kSample + " --rows " + timed.string() + set + kIdealIo);
-  const auto [rc, out] = shell(kTool + " golden --input " + kSample + " --out " + untimed.string() + set);
+  const auto [rc, out] = shell("golden --input " + kSample + " --out " + untimed.string() + set);
   EXPECT_EQ(rc, 0) << out;
   r.timed = lines_of(timed);
   r.untimed = lines_of(untimed);
@@ -114,16 +109,16 @@ TEST(AbmofScales, TimedEqualsUntimedMatchingEveryEvent) {
 
 TEST(AbmofScales, OutOfRangeIsAClearError) {
   for (const char* bad : {"0", "4"}) {
-    const auto [rc, out] = shell(kTool + " run --quiet --generate random --set abmof.scales=" + bad);
+    const auto [rc, out] = shell(std::string("run --quiet --generate random --set abmof.scales=") + bad);
     EXPECT_NE(rc, 0);
     EXPECT_NE(out.find("abmof.scales"), std::string::npos) << out;
-    const auto [grc, gout] = shell(kTool + " golden --input " + kSample + " --set abmof.scales=" + bad);
+    const auto [grc, gout] = shell("golden --input " + kSample + " --set abmof.scales=" + bad);
     EXPECT_NE(grc, 0);
     EXPECT_NE(gout.find("abmof.scales"), std::string::npos) << gout;
   }
   // golden takes the whole tree's names (docs/parameters.md) and refuses,
   // as run does, a radius the simulated matcher does not search.
-  const auto [rc, out] = shell(kTool + " golden --input " + kSample + " --set abmof.timing.radius=2");
+  const auto [rc, out] = shell("golden --input " + kSample + " --set abmof.timing.radius=2");
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("abmof.timing.radius"), std::string::npos) << out;
 }

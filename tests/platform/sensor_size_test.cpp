@@ -23,7 +23,6 @@ using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 
 // Two boxes on a 1280x720 sensor: one beyond the as-built 512x512 slice.
 const char* kScene = R"(name = "hd_boxes"
@@ -58,9 +57,8 @@ struct Scene {
     fs::create_directories(dir);
     std::ofstream(dir / "scene.toml") << kScene;
     events = dir / "hd.csv";
-    const std::string cmd = kTool + " synth " + (dir / "scene.toml").string() + " -o " +
-                            events.string() + " > /dev/null";
-    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const auto synth = edflow::test::run_tool("synth " + (dir / "scene.toml").string() + " -o " + events.string());
+    EXPECT_EQ(synth.code, 0) << synth.text;
   }
   ~Scene() { fs::remove_all(dir); }
 };
@@ -102,9 +100,9 @@ TEST(SensorSize, RebuiltIpsMatchTheReferenceAndSeeTheWholeArray) {
   const json report = edflow::test::run_edflow("--sensor 1280x720 --input " + s.events.string() +
                                                " --rows " + timed.string());
   ASSERT_FALSE(report.is_discarded());
-  const std::string golden = kTool + " golden --sensor 1280x720 --input " + s.events.string() +
-                             " --out " + untimed.string() + " > /dev/null";
-  ASSERT_EQ(std::system(golden.c_str()), 0) << golden;
+  const auto golden =
+      edflow::test::run_tool("golden --sensor 1280x720 --input " + s.events.string() + " --out " + untimed.string());
+  ASSERT_EQ(golden.code, 0) << golden.text;
   const auto rows = lines_of(timed);
   ASSERT_EQ(rows, lines_of(untimed)) << "timed and untimed differ at 1280x720";
   EXPECT_FALSE(has_finding(report, "platform.sensor_larger_than_ip"));
@@ -139,12 +137,7 @@ TEST(SensorSize, WithoutSensorTheRunSaysTheInputIsLargerThanTheIps) {
 }
 
 TEST(SensorSize, BadSensorOptionIsAClearError) {
-  const std::string cmd = kTool + " run --quiet --sensor 1280by720 --generate random 2>&1";
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::string out;
-  char buf[512];
-  while (std::fgets(buf, sizeof buf, p)) out += buf;
-  EXPECT_NE(::pclose(p), 0);
-  EXPECT_NE(out.find("--sensor: '1280by720' is not WIDTHxHEIGHT"), std::string::npos) << out;
+  const auto r = edflow::test::run_tool("run --quiet --sensor 1280by720 --generate random");
+  EXPECT_NE(r.code, 0);
+  EXPECT_NE(r.text.find("--sensor: '1280by720' is not WIDTHxHEIGHT"), std::string::npos) << r.text;
 }

@@ -5,8 +5,6 @@
 // cycles per matched event, 1 per other) with its utilisation, the latency
 // of streaming PEs to their last column, and when things first happened:
 // a FIFO full, a drop at its place with its event.
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -20,16 +18,6 @@ namespace {
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 const std::string kReorder1 = "top.edflow.abmof.s1.reorder_stream";
-
-std::string output_of(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = popen((cmd + " 2>&1").c_str(), "r")) {
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    pclose(p);
-  }
-  return out;
-}
 
 }  // namespace
 
@@ -72,8 +60,7 @@ TEST(Service, Demo01NamesReorderStreamScale1AsTheIpsBound) {
 }
 
 TEST(Service, TheSummaryNamesTheBoundAndBothStalls) {
-  const std::string out =
-      output_of(std::string(EDFLOW_BINARY_DIR) + "/edflow-vp run --input " + kSample);
+  const std::string out = edflow::test::run_tool("run --input " + kSample).text;
   EXPECT_NE(out.find("bounding PE of top.edflow (most work): " + kReorder1 + ": service II"), std::string::npos)
       << out;
   EXPECT_NE(out.find("per matched item"), std::string::npos) << out;

@@ -19,7 +19,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kPan = std::string(EDFLOW_SOURCE_DIR) + "/scenarios/synth/camera_pan.toml";
 
 std::vector<std::string> lines_of(const fs::path& p) {
@@ -29,14 +28,14 @@ std::vector<std::string> lines_of(const fs::path& p) {
   return v;
 }
 
-int shell(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()); }
+int shell(const std::string& args) { return edflow::test::run_tool(args).code; }
 
 TEST(ThesisFeedback, TimedSfastFollowsTheFeedbackKLikeTheReference) {
   const fs::path dir = fs::temp_directory_path() / ("edflow_thesis_fb_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path pan = dir / "pan.aedat", timed = dir / "timed.csv", untimed = dir / "untimed.csv";
-  ASSERT_EQ(shell(kTool + " synth " + kPan + " -o " + pan.string()), 0);
-  ASSERT_EQ(shell(kTool + " golden --input " + pan.string() + " --variant thesis --out " +
+  ASSERT_EQ(shell("synth " + kPan + " -o " + pan.string()), 0);
+  ASSERT_EQ(shell("golden --input " + pan.string() + " --variant thesis --out " +
                   untimed.string()),
             0);
   const auto report = edflow::test::run_edflow("--input " + pan.string() +

@@ -14,15 +14,16 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "tests/support/run_tool.h"
+#include "tests/support/spawn_tool.h"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
 
-const std::string kTool = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
 const std::string kSample = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-sample.aedat4";
 const std::string kDemo = std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4";
 
@@ -37,7 +38,7 @@ std::string text_of(const fs::path& p) {
   return ss.str();
 }
 
-int run(const std::string& args) { return std::system((kTool + " run --quiet " + args).c_str()); }
+int run(const std::string& args) { return edflow::test::run_tool("run --quiet " + args).code; }
 
 // The trace-event format's rules for the phases written; returns the events.
 json check_timeline(const fs::path& p, double from_us, double to_us) {
@@ -231,21 +232,16 @@ TEST(Traces, BoundedBySizeAndSaysSo) {
 
 TEST(Traces, CompleteAfterCtrlCAndAfterAnInputError) {
   const auto tl = tmp("c.json"), vcd = tmp("c.vcd");
-  const pid_t pid = fork();
-  ASSERT_GE(pid, 0);
-  if (pid == 0) {
-    const std::string tls = tl.string(), vcds = vcd.string();
-    // A long generated stream: the interrupt comes well before its end.
-    execl(kTool.c_str(), kTool.c_str(), "run", "--quiet", "--generate", "random:rate_meps=1,events=30000000",
-          "--timeline", tls.c_str(), "--vcd", vcds.c_str(), "--trace-to-us", "3000", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  usleep(1500 * 1000);
-  kill(pid, SIGINT);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 130);  // interrupted, its traces written
+  edflow::test::SpawnOptions ctrl_c;
+  ctrl_c.send_signal = SIGINT;
+  ctrl_c.signal_after_s = 1.5;
+  // A long generated stream: the interrupt comes well before its end.
+  const auto s = edflow::test::spawn_edflow({"run", "--quiet", "--generate", "random:rate_meps=1,events=30000000",
+                                             "--timeline", tl.string(), "--vcd", vcd.string(), "--trace-to-us",
+                                             "3000"},
+                                            ctrl_c);
+  ASSERT_TRUE(s.exited);
+  EXPECT_EQ(s.exit_code, 130);  // interrupted, its traces written
   check_timeline(tl, 0, 3000);
   check_vcd(vcd);
   // A recording cut in the middle: the reader fails, the run reports an input error.
@@ -262,8 +258,9 @@ TEST(Traces, CompleteAfterCtrlCAndAfterAnInputError) {
 TEST(Render, APngPerSliceAndClearErrors) {
   const auto rows = tmp("rows.csv"), out = tmp("frames"), bad = tmp("bad.csv");
   ASSERT_EQ(run("--input " + kSample + " --rows " + rows.string()), 0);
-  const std::string render = kTool + " render --input " + kSample + " --out " + out.string() + " --rows ";
-  ASSERT_EQ(std::system((render + rows.string() + " > /dev/null").c_str()), 0);
+  const std::string render = "render --input " + kSample + " --out " + out.string() + " --rows ";
+  const auto frames = edflow::test::run_tool(render + rows.string());
+  ASSERT_EQ(frames.code, 0) << frames.text;
   size_t pngs = 0;
   for (auto& e : fs::directory_iterator(out)) {
     const std::string head = text_of(e.path()).substr(0, 8);
@@ -271,9 +268,9 @@ TEST(Render, APngPerSliceAndClearErrors) {
   }
   EXPECT_EQ(pngs, 3u);  // the sample's 2 rotations: 3 slices
   std::ofstream(bad) << "t,x,y,p\n1,2,3,4\n";
-  EXPECT_NE(std::system((render + bad.string() + " 2> " + bad.string() + ".err").c_str()), 0);
-  EXPECT_NE(text_of(bad.string() + ".err").find("not a --rows file"), std::string::npos);
+  const auto refused = edflow::test::run_tool(render + bad.string());
+  EXPECT_NE(refused.code, 0);
+  EXPECT_NE(refused.text.find("not a --rows file"), std::string::npos) << refused.text;
   fs::remove_all(out);
   for (auto& p : {rows, bad}) fs::remove(p);
-  fs::remove(bad.string() + ".err");
 }

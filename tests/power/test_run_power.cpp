@@ -196,13 +196,12 @@ TEST(RunPowerTimeline, SameWithAndWithoutTemporalDecoupling) {
 }
 
 TEST(RunPowerTimeline, BadWindowLengthIsAClearError) {
-  const fs::path err = temp("stderr.txt");
   const auto fails = [&](const std::string& args, const std::string& says) {
-    const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp run --quiet " + args +
-                            " 2> " + err.string();
-    EXPECT_NE(std::system(cmd.c_str()), 0) << cmd;
-    const std::string msg = slurp(err);
-    EXPECT_NE(msg.find(says), std::string::npos) << cmd << ": " << msg;
+    edflow::test::ToolOptions stderr_only;
+    stderr_only.stderr_only = true;
+    const auto r = edflow::test::run_tool("run --quiet " + args, stderr_only);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_NE(r.text.find(says), std::string::npos) << args << ": " << r.text;
   };
   const fs::path never = temp("never.csv");
   const std::string out = "--generate row:events=100 --power-timeline " + never.string();
@@ -217,7 +216,6 @@ TEST(RunPowerTimeline, BadWindowLengthIsAClearError) {
             " --power-window-us 1",
         "longer --power-window-us");
   EXPECT_FALSE(fs::exists(never));
-  fs::remove(err);
 }
 
 // "On a 1280x720 sensor, what breaks first?": the slice memories no longer
@@ -260,10 +258,11 @@ TEST(RunPower, ScalesChangeBramAndDspByTheirShare) {
     for (int s = 0; s < 3; ++s)
       EXPECT_EQ(r["stats"].contains("top.edflow.abmof.s" + std::to_string(s) + ".rw_slices"), s < n);
 
+    edflow::test::ToolOptions stdout_json;  // stderr kept out of the JSON
+    stdout_json.stderr_only = true;
     const fs::path out = temp("resources.json");
-    const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp resources --json" + set +
-                            " > " + out.string();
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const auto res_run = edflow::test::run_tool("resources --json" + set + " > " + out.string(), stdout_json);
+    ASSERT_EQ(res_run.code, 0) << set << ": " << res_run.text;
     const json est = json::parse(slurp(out), nullptr, false);
     fs::remove(out);
     ASSERT_FALSE(est.is_discarded());

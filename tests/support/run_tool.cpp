@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -11,21 +12,6 @@
 #include <gtest/gtest.h>
 
 namespace edflow::test {
-
-ToolOutput run_tool(const std::string& args) {
-  const std::string cmd = std::string(EDFLOW_BINARY_DIR) + "/edflow-vp " + args + " 2>&1";
-  ToolOutput out;
-  std::FILE* p = ::popen(cmd.c_str(), "r");
-  if (!p) {
-    out.text = "popen failed: " + cmd;
-    return out;
-  }
-  char buf[4096];
-  while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.text.append(buf, n);
-  const int status = ::pclose(p);
-  if (status != -1 && WIFEXITED(status)) out.code = WEXITSTATUS(status);
-  return out;
-}
 
 namespace {
 
@@ -45,17 +31,48 @@ std::string take(const fs::path& p) {
   return s;
 }
 
+// A wait status as the shell reports it: the exit code, or 128 + signal.
+int exit_code(int status) {
+  if (status == -1) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
 }  // namespace
+
+std::string vp_binary() {
+  const char* v = std::getenv("EDFLOW_VP");
+  return v && *v ? v : std::string(EDFLOW_BINARY_DIR) + "/edflow-vp";
+}
+
+ToolOutput run_tool(const std::string& args, const ToolOptions& o) {
+  std::string cmd = o.shell_prefix + " ";
+  if (o.timeout_s > 0) cmd += "timeout -s KILL " + std::to_string(o.timeout_s) + " ";
+  cmd += vp_binary() + " " + args;
+  ToolOutput out;
+  if (o.stderr_only) {
+    const fs::path err = temp_path(".err");
+    out.code = exit_code(std::system((cmd + " 2> " + err.string()).c_str()));
+    out.text = take(err);
+    return out;
+  }
+  cmd += " 2>&1";
+  std::FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) {
+    out.text = "popen failed: " + cmd;
+    return out;
+  }
+  char buf[4096];
+  while (size_t n = std::fread(buf, 1, sizeof buf, p)) out.text.append(buf, n);
+  out.code = exit_code(::pclose(p));
+  return out;
+}
 
 nlohmann::json run_edflow(const std::string& args) {
   const fs::path report = temp_path(".json");
   const std::string run_args = "run --quiet --report " + report.string() + " " + args;
   const ToolOutput o = run_tool(run_args);
   EXPECT_EQ(o.code, 0) << "edflow-vp " << run_args << "\n" << o.text;
-  std::ifstream f(report);
-  nlohmann::json j = nlohmann::json::parse(f, nullptr, false);
-  fs::remove(report);
-  return j;
+  return nlohmann::json::parse(take(report), nullptr, false);
 }
 
 RunOutputs run_outputs(const std::string& args) {
