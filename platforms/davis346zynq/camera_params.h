@@ -13,9 +13,11 @@ namespace edflow::davis {
 
 struct ParamSources {
   std::string variant = "as-built";      // a file of scenarios/variants/ by name, or a path
-  std::string config_file;               // TOML, optional
-  std::string sensor;                    // "WxH": the sensor the IPs are built for
-  std::vector<std::string> assignments;  // --set name=value
+  // The {}: a designated initializer that leaves them out ({.variant = ...})
+  // is then free of GCC's -Wmissing-field-initializers.
+  std::string config_file{};               // TOML, optional
+  std::string sensor{};                    // "WxH": the sensor the IPs are built for
+  std::vector<std::string> assignments{};  // --set name=value
   // A command that simulates the camera (run, golden, accuracy) refuses a
   // what-if of the estimate alone (Hw::estimate_only) away from its default;
   // `resources` prices it.

@@ -25,7 +25,8 @@ struct SpawnOptions {
   double signal_after_s = 0;
   // If set, send_signal waits (past signal_after_s) until this says so
   // (asked every 5 ms), e.g. "3 results written".
-  std::function<bool()> signal_when;
+  // {}: options written {.limit_s = 30} stay free of -Wmissing-field-initializers.
+  std::function<bool()> signal_when{};
   bool quiet = false;    // the child's stdout and stderr to /dev/null
 };
 
