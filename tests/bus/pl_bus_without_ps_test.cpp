@@ -66,7 +66,7 @@ json camera_run(bool master, bool write) {
   io::ReplayOptions replay;
   replay.to_us = 300'000;
   io::ReplayFilter input(io::open_reader(kInput), replay);
-  davis::Davis346Zynq top("top", cfg, input, nullptr, nullptr);
+  davis::Davis346Zynq top("top", cfg, input, nullptr, nullptr, davis::DvsStateMachine::FullCheck::Fast);
   std::unique_ptr<TestMaster> m;
   if (master) {
     m = std::make_unique<TestMaster>("master", write);
