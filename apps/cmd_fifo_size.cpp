@@ -15,11 +15,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -81,8 +84,9 @@ class Sizer {
   // the re-timer can answer are re-timed instead.
   void run(std::vector<Probe>& probes, size_t runs_left_after, bool full_only = false) {
     std::vector<Probe*> full;
-    for (auto& p : probes)
-      if (full_only || !retime(p)) full.push_back(&p);
+    std::vector<Retiming> rt = full_only ? std::vector<Retiming>(probes.size()) : retime_all(probes);
+    for (size_t i = 0; i < probes.size(); ++i)
+      if (full_only || !take(probes[i], rt[i])) full.push_back(&probes[i]);
     std::vector<ChildRun*> all;
     for (auto* pp : full) {
       Probe& p = *pp;
@@ -223,31 +227,72 @@ class Sizer {
     return edflow::davis::chain_params(cfg);
   }
 
-  // The probe's figures by the re-timer on every recording: false (and
-  // nothing set) if a set is not one it covers or it flags a change.
-  bool retime(Probe& p) {
-    if (traces_.empty()) return false;
+  // What re-timing one probe on every recording gave: its figures, or
+  // why a full run must answer it (not covered: nothing to say; flagged).
+  struct Retiming {
+    bool covered = false;
+    std::vector<Figures> figures;  // one per recording, all re-timed
+    std::string fell_back;         // the change the re-timer flagged
+    std::exception_ptr error;
+  };
+  Retiming retime_one(const Probe& p) const {
+    Retiming out;
     for (const auto& set : p.sets)
-      if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return false;
+      if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return out;
+    out.covered = true;
     const edflow::retime::ChainParams chain = chain_params(p.sets);
-    std::vector<Figures> f;
     for (size_t s = 0; s < traces_.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets),
                                                   baselines_[s]);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      retime_wall_ += wall;
       if (r.changed) {
         std::string sets;
         for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
-        fell_back_.push_back(fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets,
-                                         r.changed->event_index, r.changed->place, r.changed->reason));
-        return false;
+        out.fell_back = fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets, r.changed->event_index,
+                                    r.changed->place, r.changed->reason);
+        out.figures.clear();
+        return out;
       }
-      f.push_back(figures_of(r.report, 0, ""));
-      f.back().wall_s = wall;
+      out.figures.push_back(figures_of(r.report, 0, ""));
+      out.figures.back().wall_s = wall;
     }
-    p.figures = std::move(f);
+    return out;
+  }
+  // Every probe re-timed, jobs_ at a time on threads (the traces and
+  // baselines are only read; each re-timing has its own state): the
+  // re-timings are independent, and taken in the probes' order after.
+  std::vector<Retiming> retime_all(const std::vector<Probe>& probes) {
+    std::vector<Retiming> out(probes.size());
+    if (traces_.empty()) return out;
+    const auto t0 = std::chrono::steady_clock::now();
+    std::atomic<size_t> next{0};
+    const auto work = [&] {
+      for (size_t i; (i = next++) < probes.size();) {
+        try {
+          out[i] = retime_one(probes[i]);
+        } catch (...) {
+          out[i].error = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> threads;
+    for (size_t k = 1; k < std::min(jobs_, probes.size()); ++k) threads.emplace_back(work);
+    work();
+    for (auto& t : threads) t.join();
+    retime_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+  }
+  // The probe's figures from its re-timing: false (and nothing set) if a
+  // set is not one the re-timer covers or it flagged a change.
+  bool take(Probe& p, Retiming& r) {
+    if (r.error) std::rethrow_exception(r.error);
+    if (!r.covered) return false;
+    if (!r.fell_back.empty()) {
+      fell_back_.push_back(std::move(r.fell_back));
+      return false;
+    }
+    p.figures = std::move(r.figures);
     ++retimed_;
     return true;
   }
