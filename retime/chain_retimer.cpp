@@ -98,7 +98,13 @@ struct Stage {
   RetimedPe pe;
   sim::KindHistogram service;  // ItemService's service_cycles
   sim::Distribution stream_end;  // and latency_stream_end
-  Tick work = 0;                 // Stage's work_time
+  // Stage's work_time: the period times the service cycles' sum (read
+  // from the histogram at the end, not added per item).
+  Tick work(Tick period) const {
+    Tick w = 0;
+    for (const auto& [ii, n] : service.histogram(sim::KindHistogram::kAll)) w += period * ii * n;
+    return w;
+  }
 };
 
 using Fifo = RetimedFifo<sim::TimesOnly>;
@@ -287,7 +293,6 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
     if (!c)
       return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
                                    "per-access schedule, not re-timed)");
-    s.work += P * c->ii;
     s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
     Tick end = r + P * c->ii;
     uint64_t busy = c->ii;
@@ -338,7 +343,7 @@ json Chain::report() {
     sv["utilisation"] = end ? sv["work"].get<double>() * P / static_cast<double>(end) : 0.0;
     pe["service_cycles"] = sv;
     if (s.stream_end.count()) pe["latency_stream_end_cycles"] = stat_json(s.stream_end);
-    r["stats"][s.name] = {{"work_time", s.work}};
+    r["stats"][s.name] = {{"work_time", s.work(period_)}};
   }
   return r;
 }

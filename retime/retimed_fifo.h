@@ -28,7 +28,6 @@ class RetimedFifo {
   // Writes the next item at w (the caller applied the write rule).
   Slot& write(sim::Tick w) {
     Slot& s = q.write(w);
-    ++pushes_;
     tick();
     return s;
   }
@@ -59,7 +58,7 @@ class RetimedFifo {
             {"reader", reader},
             {"occupancy", occ},
             {"first_full", first_full_.to_json("write_index")},
-            {"pushes", pushes_},
+            {"pushes", q.pushed()},
             {"rejected", 0},
             {"writer_blocked_time", writer_blocked_time},
             {"reader_starved_time", reader_starved_}};
@@ -68,15 +67,18 @@ class RetimedFifo {
  private:
   // The accounting every kBatch writes and reads (TimedFifo's batches; any
   // batching gives the same histogram): a side's pending times go in once
-  // the other side's last time is past them.
+  // the other side's last time is past them. Due when the writes and reads
+  // so far reach account_at_: a compare of counters the write or read just
+  // loaded, where a countdown was one more store per item (a step's ~30
+  // stores are what bounds the re-timer, docs/performance.md).
   void tick() {
-    if (--until_ != 0) return;
+    if (q.pushed() + q.popped() != account_at_) [[likely]] return;
     occ_.merge(q);
     uint64_t& r = occ_.next_read();
     for (; r < q.popped() && q.slot(r).read <= q.last_push(); ++r) occ_.apply(q, q.slot(r).read, false);
     uint64_t& w = occ_.next_write();
     for (; w < q.pushed() && q.slot(w).written < q.last_pop(); ++w) occ_.apply(q, q.slot(w).written, true);
-    until_ = occ_.batch(q, kBatch);
+    account_at_ = q.pushed() + q.popped() + occ_.batch(q, kBatch);
   }
   static constexpr size_t kBatch = 64;
   static constexpr size_t kMinRing = 2 * kBatch;
@@ -84,9 +86,8 @@ class RetimedFifo {
   sim::LevelHistogram hist_;
   sim::FirstOccurrence first_full_;
   sim::FifoOccupancy<Slot> occ_;
-  uint64_t pushes_ = 0;
   sim::Tick reader_starved_ = 0;
-  size_t until_ = kBatch;
+  uint64_t account_at_ = kBatch;
 };
 
 }  // namespace edflow::retime

@@ -15,9 +15,13 @@ class RetimedPe {
 
   sim::Tick ready() const { return ready_; }
   void advance_to(sim::Tick t) { ready_ = std::max(ready_, t); }
-  // An item readable at t enters (Pe::begin_item).
+  // An item readable at t enters (Pe::begin_item). Its II, the time since the last accept, is sampled here, before the
+  // accept is overwritten (the counts do not depend on when): keeping the
+  // last accept for retire() was one more store per item, and a PE step's
+  // stores are what bounds the re-timer (docs/performance.md).
   void begin(sim::Tick t) {
     starved_ += sim::pe_rules::starved(t, ready_);
+    if (items_in_) ii_.sample(t - accept_);
     accept_ = t;
     stall_ = 0;
     ++items_in_;
@@ -26,14 +30,10 @@ class RetimedPe {
   // An output wanted at `want` was written at w (Pe::emit).
   void emitted(sim::Tick want, sim::Tick w) {
     stall_ += w - want;
-    ++items_out_;
-    latency_.sample(w - accept_);
+    latency_.sample(w - accept_);  // one per output: its count is items_out
   }
   // Pe::retire_after.
   void retire(sim::Tick ii) {
-    if (has_accepted_) ii_.sample(accept_ - prev_accept_);
-    has_accepted_ = true;
-    prev_accept_ = accept_;
     busy_ += ii;
     backpressure_ += stall_;
     ready_ = std::max(ready_, sim::pe_rules::next_ready(accept_, ii, stall_));
@@ -49,7 +49,7 @@ class RetimedPe {
         {"source", "ii"}, {"utilisation", end ? work * period_ / static_cast<double>(end) : 0.0}};
     return {{"items_in", items_in_},
             {"service_cycles", service},
-            {"items_out", items_out_},
+            {"items_out", latency_.count()},
             {"ii_cycles", dist(ii_)},
             {"latency_cycles", dist(latency_)},
             {"busy_share", busy_ / s},
@@ -63,9 +63,8 @@ class RetimedPe {
             {"p50", d.percentile(0.5)}, {"p95", d.percentile(0.95)}, {"p99", d.percentile(0.99)}};
   }
   double period_;
-  sim::Tick ready_ = 0, accept_ = 0, stall_ = 0, prev_accept_ = 0;
-  bool has_accepted_ = false;
-  uint64_t items_in_ = 0, items_out_ = 0;
+  sim::Tick ready_ = 0, accept_ = 0, stall_ = 0;
+  uint64_t items_in_ = 0;
   sim::Tick busy_ = 0, starved_ = 0, backpressure_ = 0;
   sim::Distribution ii_, latency_;
 };
