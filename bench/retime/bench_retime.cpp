@@ -5,6 +5,10 @@
 // with the built edflow-vp:
 //   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
 //   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
+// What does not depend on the configuration is done once per trace and not
+// timed: loading the trace and the chain's baseline pass (as fifo-size
+// does). Each configuration decodes the trace again (BM_DecodeOnly: ~1.5 %
+// of a chain re-timing, so not kept decoded).
 #include <benchmark/benchmark.h>
 
 #include <unistd.h>
