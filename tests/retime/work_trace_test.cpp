@@ -41,7 +41,7 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
       const unsigned words = 2 + i % 4, column = i % 2;
       const uint64_t wraps = i == 700 ? 40000 : 0;
       w.add(t, r, born, index, wraps, words, column);
-      items.push_back({t, born, index, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false});
+      items.push_back({t, born, index, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false, {}});
     }
     w.finish({{"end_time_other_ps", 7}});
     EXPECT_EQ(w.events(), 1000u);
