@@ -40,10 +40,17 @@ inline const std::vector<std::string> kChainCovered = {
     "abmof.timing.rw_overhead", "abmof.timing.reorder_overhead", "abmof.timing.colsad_overhead",
     "abmof.timing.rowsum_overhead", "abmof.timing.findmin_overhead", "abmof.timing.feedback_ii",
     "abmof.timing.feedback_rotation_ii", "abmof.timing.stream_lead", "match.npc"};
+// The front end's (front_end_retimer.h): the AER handshake cycles, the
+// sensor's backlog, the DVS FIFO's depth and almost-full margin (not the
+// PL clock: it times every PE, and the trace's quantum is its period).
+inline const std::vector<std::string> kFrontCovered = {
+    "aer.sensor_backlog", "aer.row_cycles", "aer.col_cycles", "aer.second_col_cycles",
+    "aer.dvs_fifo_depth", "aer.dvs_fifo_almost_full"};
 // Every parameter a re-timing may change; every other must stay as recorded.
 inline const std::vector<std::string> kCovered = [] {
   std::vector<std::string> all = kBackEndCovered;
   all.insert(all.end(), kChainCovered.begin(), kChainCovered.end());
+  all.insert(all.end(), kFrontCovered.begin(), kFrontCovered.end());
   return all;
 }();
 // A parameter name of kCovered (an element "name[i]" counts as its array).

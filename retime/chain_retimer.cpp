@@ -107,8 +107,9 @@ class Chain {
  public:
   // base: the recorded configuration's pauses (null: this is that
   // configuration's pass, which notes them in `paused`).
-  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline* base)
-      : t_(t), p_(p), base_(base), period_(t.key().at("clock_period_ps").get<Tick>()), back_(t, back) {
+  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline* base,
+        FrontEnd* front)
+      : t_(t), p_(p), base_(base), front_(front), period_(t.key().at("clock_period_ps").get<Tick>()), back_(t, back) {
     const json& fifos = t.footer().at("fifos");
     for (const Link& l : layout(p)) {
       const std::string in = std::string(kIp) + l.in;
@@ -150,6 +151,7 @@ class Chain {
   const WorkTrace& t_;
   const ChainParams& p_;
   const ChainBaseline* base_;
+  FrontEnd* front_;  // times the IP input's writes (null: as recorded)
   Tick period_;
   BackEnd back_;
   std::vector<std::unique_ptr<Fifo>> fifos_;  // fifos_[k] is stage k's input
@@ -173,6 +175,13 @@ class Chain {
 // the pause ended at a in the recorded run, not already just before a.
 bool Chain::feed(uint64_t i, const WorkItem& it) {
   Fifo& in = *fifos_[0];
+  if (front_) {
+    if (!base_) paused.push_back(false);
+    if (front_->event(it, in)) return true;
+    changed_ = front_->changed();
+    changed_->ip_output = i;
+    return false;
+  }
   const Tick w = it.ip.written, a = w - period_;
   if (in.q.write_time(w) != w)
     return change(it, i, fifo_names_[0], "full: the DAVIS controller would wait for room");
@@ -237,6 +246,14 @@ bool Chain::event(const WorkItem& it) {
 
 bool Chain::finish() {
   if (skip_ && !advance(true)) return false;
+  if (front_) {
+    front_->last_pause(*fifos_[0]);
+    if (!front_->finish()) {
+      changed_ = front_->changed();
+      changed_->ip_output = pushed_;
+      return false;
+    }
+  }
   back_.finish();
   return true;
 }
@@ -316,12 +333,12 @@ json Chain::report() {
   const json& foot = t_.footer();
   // The run ends with the last FIFO activity (sim/run.cpp): outside the
   // IP as recorded, inside it and after it as re-timed.
-  Tick end = std::max(foot.at("end_time_outside_ip_ps").get<Tick>(), back_.last_time());
+  Tick end = std::max(front_ ? front_->last_time() : foot.at("end_time_outside_ip_ps").get<Tick>(), back_.last_time());
   for (const auto& f : fifos_) end = std::max({end, f->q.last_push(), f->q.last_pop()});
   json r = back_.report(t_, true, end);
   for (size_t k = 0; k < fifos_.size(); ++k) {
     const json& rec = foot.at("fifos").at(fifo_names_[k]);
-    const Tick blocked = k == 0 ? rec.at("writer_blocked_time").get<Tick>() : fifos_[k]->writer_blocked;
+    const Tick blocked = k == 0 && !front_ ? rec.at("writer_blocked_time").get<Tick>() : fifos_[k]->writer_blocked;
     r["fifos"][fifo_names_[k]] =
         fifos_[k]->report(end, blocked, rec.at("writer").get<std::string>(), rec.at("reader").get<std::string>());
   }
@@ -340,6 +357,7 @@ json Chain::report() {
     if (s.stream_end.count()) pe["latency_stream_end_cycles"] = stat_json(s.stream_end);
     r["stats"][s.name] = {{"work_time", s.work}};
   }
+  if (front_) front_->report(r, end);
   return r;
 }
 
@@ -363,6 +381,7 @@ ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p) {
   set(f.ip_input), set(f.ip_throttle), set(f.sfast_stream), set(f.abmof_input), set(f.abmof_event);
   set(f.abmof_column), set(f.output);
   p.npc = rec.at("match.npc").at("value").get<std::array<int, 3>>();
+  p.aer = recorded_front_params(t, p.aer);
   return p;
 }
 
@@ -380,7 +399,8 @@ bool run_all(const WorkTrace& t, Chain& c) {
 }  // namespace
 
 ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
-  Chain c(t, recorded, back, nullptr);
+  FrontEnd front(t, recorded.aer, static_cast<size_t>(recorded.fifo.ip_throttle.get()));
+  Chain c(t, recorded, back, nullptr, &front);
   if (!run_all(t, c))
     throw std::runtime_error("work trace " + t.path() + ": its own configuration does not re-time (event " +
                              std::to_string(c.changed()->event_index) + " at " + c.changed()->place + ": " +
@@ -394,7 +414,8 @@ Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndPara
   if (base.paused.size() != t.events())
     throw std::invalid_argument("work trace " + t.path() + ": its baseline has " + std::to_string(base.paused.size()) +
                                 " events, the trace " + std::to_string(t.events()));
-  Chain c(t, p, back, &base);
+  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()));
+  Chain c(t, p, back, &base, &front);
   Retimed out;
   const bool ok = run_all(t, c);
   out.events = c.events();

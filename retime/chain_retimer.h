@@ -27,9 +27,11 @@
 //   one it had and would not, is a change;
 // - RWSlices is timed by its closed-form schedule (rw_slices.cpp): an
 //   event whose clears exceed it is flagged.
+// The IP input's write times come from the front-end re-timer
+// (front_end_retimer.h), which flags a drop or loss that would change.
 // Not covered (a recording refuses them, work_recording.cpp): the
 // background slice clear, EFAST, SFAST's fake-corner and filter modes;
-// nor the PL clock, the AER side and the DVS FIFO (kept as recorded).
+// nor the PL clock.
 #pragma once
 #include <array>
 #include <cstdint>
@@ -39,6 +41,7 @@
 
 #include "models/pe/edflow_timing.h"
 #include "retime/back_end_retimer.h"
+#include "retime/front_end_retimer.h"
 #include "retime/work_trace.h"
 
 namespace edflow::retime {
@@ -55,6 +58,7 @@ struct ChainParams {
   int scales = 3;              // abmof.scales
   uint64_t ports = 2;          // slice-RAM ports per access kind (memory.ports)
   bool reorder = true;         // abmof.timing.reorder: reOrderStream at scales 1 and 0
+  davis::AerConfig aer;        // the front end's (front_end_retimer.h), which writes ip_input
 };
 
 // The recorded values of kChainCovered from the trace's key over `p`

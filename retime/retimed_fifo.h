@@ -24,6 +24,7 @@ class RetimedFifo {
 
   sim::FifoTiming<Slot> q;
   sim::Tick writer_blocked = 0;  // the writer's waits for room (when this side re-times it)
+  uint64_t rejected = 0;         // non-blocking writes refused (the writer counts them)
 
   // Writes the next item at w (the caller applied the write rule).
   Slot& write(sim::Tick w) {
@@ -60,7 +61,7 @@ class RetimedFifo {
             {"occupancy", occ},
             {"first_full", first_full_.to_json("write_index")},
             {"pushes", pushes_},
-            {"rejected", 0},
+            {"rejected", rejected},
             {"writer_blocked_time", writer_blocked_time},
             {"reader_starved_time", reader_starved_}};
   }

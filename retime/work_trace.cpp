@@ -68,6 +68,8 @@ void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t ind
   last_w_ = w;
   last_born_ = born;
   add_ip(ip);
+  buf_.push_back(add_lost(index, gap));
+  last_any_born_ = born;
   ++n_;
   if (buf_.size() >= kFlushAt) flush();
 }
@@ -93,6 +95,45 @@ void WorkTraceWriter::add_ip(const IpWork& ip) {
   last_clears_ = ip.clears;
 }
 
+void WorkTraceWriter::note_handshake(uint64_t index, sim::Tick born, uint8_t handshake, bool dropped) {
+  handshakes_.push_back({index, born, handshake, dropped});
+}
+
+void WorkTraceWriter::note_sensor_loss(uint64_t index, sim::Tick born) {
+  sensor_lost_.push_back({index, born, 0, true});
+}
+
+// The next lost event in index order: a sensor loss or a DVS FIFO drop.
+LostEvent WorkTraceWriter::next_lost() {
+  if (!sensor_lost_.empty() && (handshakes_.empty() || sensor_lost_.front().index < handshakes_.front().index)) {
+    const LostEvent l = sensor_lost_.front();
+    sensor_lost_.pop_front();
+    return l;
+  }
+  if (handshakes_.empty() || !handshakes_.front().dropped)
+    throw std::logic_error("work trace: an input event is missing before the IP and neither the sensor nor the DVS "
+                           "state machine lost it");
+  const Handshake h = handshakes_.front();
+  handshakes_.pop_front();
+  return {h.index, h.born, h.handshake, false};
+}
+
+uint8_t WorkTraceWriter::add_lost(uint64_t index, uint64_t gap) {
+  for (uint64_t i = index - gap; i < index; ++i) {
+    const LostEvent l = next_lost();
+    if (l.index != i) throw std::logic_error("work trace: the front end's notes skip input event " + std::to_string(i));
+    put_varint(buf_, (l.at_sensor ? 1u : 0u) | static_cast<unsigned>(l.handshake) << 1);
+    put_varint(buf_, zigzag(static_cast<int64_t>(l.born) - static_cast<int64_t>(last_any_born_)));
+    last_any_born_ = l.born;
+  }
+  if (handshakes_.empty() || handshakes_.front().index != index || handshakes_.front().dropped)
+    throw std::logic_error("work trace: event " + std::to_string(index) + " reached the IP without the DVS state "
+                           "machine's handshake note");
+  const uint8_t h = handshakes_.front().handshake;
+  handshakes_.pop_front();
+  return h;
+}
+
 void WorkTraceWriter::flush() {
   file_->write(buf_.data(), buf_.size());
   bytes_ += buf_.size();
@@ -102,6 +143,12 @@ void WorkTraceWriter::flush() {
 void WorkTraceWriter::finish(const json& footer) {
   flush();
   json f = footer;
+  json after = json::array();
+  while (!sensor_lost_.empty() || !handshakes_.empty()) {
+    const LostEvent l = next_lost();
+    after.push_back({l.index, l.born, l.handshake, l.at_sensor});
+  }
+  f["lost_after"] = after;
   f["events"] = n_;
   f["record_bytes"] = bytes_;
   const std::string s = f.dump();
@@ -123,6 +170,9 @@ WorkTrace WorkTrace::load(const std::string& path) {
   if (all.compare(0, 22, "edflow-vp work trace 1") == 0 && all.size() > 22 && all[22] == '\n')
     throw bad("a version 1 trace (without the EDFLOW IP's work, recorded before the chain re-timer): record it "
               "again with run --record-work");
+  if (all.compare(0, 22, "edflow-vp work trace 2") == 0 && all.size() > 22 && all[22] == '\n')
+    throw bad("a version 2 trace (without the front end's AER handshakes and lost events, recorded before the front-end "
+              "re-timer): record it again with run --record-work");
   if (all.compare(0, magic.size(), magic) != 0) throw bad("not a work trace (no \"" + std::string(kTraceMagic) + "\" line)");
   const size_t key_end = all.find('\n', magic.size());
   if (key_end == std::string::npos || all.size() < key_end + 1 + 8) throw bad("cut short (no key or footer)");
@@ -138,6 +188,14 @@ WorkTrace WorkTrace::load(const std::string& path) {
   const auto* b = reinterpret_cast<const uint8_t*>(all.data());
   t.records_.assign(b + key_end + 1, b + all.size() - 8 - flen);
   t.quantum_ = t.key_.value("time_quantum_ps", sim::Tick{1});
+  const json after = t.footer_.value("lost_after", json::array());
+  if (!after.is_array()) throw bad("its footer's lost_after is not a list");
+  for (const json& l : after) {
+    if (!l.is_array() || l.size() != 4 || !l[0].is_number_unsigned() || !l[1].is_number_unsigned() ||
+        !l[2].is_number_unsigned() || l[2].get<uint64_t>() > 2 || !l[3].is_boolean())
+      throw bad("its footer's lost_after holds a malformed entry: " + l.dump());
+    t.lost_after_.push_back({l[0].get<uint64_t>(), l[1].get<sim::Tick>(), l[2].get<uint8_t>(), l[3].get<bool>()});
+  }
   if (t.quantum_ == 0) throw bad("time_quantum_ps is 0");
   if (t.records_.size() != t.footer_.value("record_bytes", uint64_t{0})) throw bad("record bytes differ from its footer's count");
   uint64_t n = 0;

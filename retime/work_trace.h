@@ -8,7 +8,7 @@
 // (back_end_retimer.h, chain_retimer.h) replay it for other timing
 // parameters without SystemC.
 //
-// File: one line "edflow-vp work trace 2", one line of JSON (the key: the
+// File: one line "edflow-vp work trace 3", one line of JSON (the key: the
 // input, the replay window and scale, the recorded effective parameters
 // and their hash), the records, the footer JSON (what the recorded run
 // measured elsewhere) and its length as 8 bytes little endian. Written to
@@ -26,9 +26,18 @@
 // follow), the extras (a varint mask: 1 a new ring size, 2 the words
 // cleared per scale (three varints; else the previous event's), 4 the
 // IP input time is raw), and the IP input write time's delta (varint, in
-// quanta unless raw). Version 1 (no IP part) is refused by name.
+// quanta unless raw). Then the front end's part (version 3): after a gap
+// in input indices, per event lost in it (in index order) a varint (bit 0
+// lost at the sensor, bits 1-2 its handshake) and its sensor time's delta
+// from the previous event's, lost or not (zigzag varint, ps); then a byte,
+// bits 0-1 the event's AER handshake (platforms/davis346zynq/pl/
+// aer_handshake.h). Events lost after the last record are in the footer
+// ("lost_after": [index, sensor time ps, handshake, at sensor]).
+// Versions 1 and 2 are refused by name.
 #pragma once
+#include <algorithm>
 #include <array>
+#include <deque>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -44,7 +53,7 @@ class OutputFile;
 
 namespace edflow::retime {
 
-inline constexpr const char* kTraceMagic = "edflow-vp work trace 2";
+inline constexpr const char* kTraceMagic = "edflow-vp work trace 3";
 
 // What the EDFLOW IP's PEs' cost formulas read of an event (sfast_cost.h,
 // abmof_cost.h) and the decisions the IP took on it, as the packer finds
@@ -61,6 +70,15 @@ struct IpWork {
   std::array<uint16_t, 3> clears{};  // RWSlices' words cleared, per scale
 };
 
+// An input event that did not reach the IP: lost at the sensor (the AER
+// backlog full) or skipped by the DVS state machine (the DVS FIFO full).
+struct LostEvent {
+  uint64_t index = 0;
+  sim::Tick born = 0;
+  uint8_t handshake = 0;  // the DVS state machine's (none at the sensor: 0)
+  bool at_sensor = false;
+};
+
 struct WorkItem {
   sim::Tick written = 0;  // into the IP's output FIFO
   sim::Tick born = 0;     // left the sensor (the packer's latency and the host's)
@@ -69,7 +87,11 @@ struct WorkItem {
   uint8_t words = 0;      // the event's words (1-7)
   uint8_t column = 0;     // index of its column word among them (0-3)
   bool slot_bound = false;
+  uint8_t handshake = 0;  // AerHandshake of the DVS state machine
   IpWork ip;
+  // The input events lost just before this one (index - lost .. index - 1).
+  const LostEvent* lost = nullptr;
+  uint32_t lost_n = 0;
 };
 
 class WorkTraceWriter {
@@ -82,6 +104,11 @@ class WorkTraceWriter {
   // Item n of the IP output FIFO: written at w, read at r by the packer.
   void add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t index, uint64_t wraps, unsigned words,
            unsigned column, const IpWork& ip = {});
+  // The front end, before the event reaches add(): the DVS state machine
+  // accepted event `index` with this handshake (dropped: the DVS FIFO was
+  // full); the sensor lost event `index` (its AER backlog full).
+  void note_handshake(uint64_t index, sim::Tick born, uint8_t handshake, bool dropped);
+  void note_sensor_loss(uint64_t index, sim::Tick born);
   // Writes the footer and puts the file in place.
   void finish(const nlohmann::json& footer);
   uint64_t events() const { return n_; }
@@ -90,6 +117,17 @@ class WorkTraceWriter {
  private:
   void flush();
   void add_ip(const IpWork& ip);
+  uint8_t add_lost(uint64_t index, uint64_t gap);  // the lost events before index; index's handshake
+  LostEvent next_lost();
+  struct Handshake {
+    uint64_t index;
+    sim::Tick born;
+    uint8_t handshake;
+    bool dropped;
+  };
+  std::deque<Handshake> handshakes_;
+  std::deque<LostEvent> sensor_lost_;
+  sim::Tick last_any_born_ = 0;
   std::unique_ptr<output::OutputFile> file_;
   std::vector<uint8_t> buf_;
   std::vector<sim::Tick> reads_;  // the last out_depth read times, ring
@@ -110,6 +148,8 @@ class WorkTrace {
   const nlohmann::json& footer() const { return footer_; }
   uint64_t events() const { return footer_.value("events", uint64_t{0}); }
   size_t record_bytes() const { return records_.size(); }
+  // The events lost after the last record (the footer's lost_after).
+  const std::vector<LostEvent>& lost_after() const { return lost_after_; }
   const std::string& path() const { return path_; }
 
   // f(const WorkItem&) for every record in order.
@@ -121,13 +161,16 @@ class WorkTrace {
     const sim::Tick q = quantum_;
     uint64_t next_index = 0;
     uint8_t last_ring = 0;  // the last non-empty ring's size
+    std::vector<LostEvent> lost;
+    sim::Tick any_born = 0;  // the last sensor time, lost or not
     while (p < end) {
       const uint8_t flags = *p++;
       it.words = flags & 7;
       it.column = (flags >> 3) & 3;
       const uint64_t extras = (flags & 0x20) ? varint(p, end) : 0;
       it.wraps = (extras & 1) ? varint(p, end) : 0;
-      it.index = next_index + ((extras & 2) ? varint(p, end) : 0);
+      const uint64_t gap = (extras & 2) ? varint(p, end) : 0;
+      it.index = next_index + gap;
       next_index = it.index + 1;
       it.slot_bound = flags & 0x40;
       const bool raw = flags & 0x80;
@@ -136,6 +179,21 @@ class WorkTrace {
       const int64_t d = static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
       it.born += static_cast<sim::Tick>(d) * (raw ? 1 : sim::kPsPerUs);
       decode_ip(p, end, it.ip, q, last_ring);
+      it.lost_n = 0;
+      if (gap) {
+        // Each lost event takes 2 bytes or more: a corrupt gap stays in bounds.
+        const uint64_t n = std::min<uint64_t>(gap, static_cast<uint64_t>(end - p) / 2);
+        lost.resize(n);
+        it.lost_n = static_cast<uint32_t>(n);
+        for (uint64_t k = 0; k < n; ++k) {
+          const uint64_t code = varint(p, end), zb = varint(p, end);
+          any_born += static_cast<sim::Tick>(static_cast<int64_t>(zb >> 1) ^ -static_cast<int64_t>(zb & 1));
+          lost[k] = {it.index - gap + k, any_born, static_cast<uint8_t>((code >> 1) & 3), static_cast<bool>(code & 1)};
+        }
+        it.lost = lost.data();
+      }
+      it.handshake = p < end ? (*p++ & 3) : 0;
+      any_born = it.born;
       f(static_cast<const WorkItem&>(it));
     }
   }
@@ -168,6 +226,7 @@ class WorkTrace {
   std::string path_;
   nlohmann::json key_, footer_;
   std::vector<uint8_t> records_;
+  std::vector<LostEvent> lost_after_;
   sim::Tick quantum_ = 1;
 };
 

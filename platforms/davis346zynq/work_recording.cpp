@@ -97,6 +97,8 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
   auto w = std::make_unique<retime::WorkTraceWriter>(path, key, out.depth(), out.free_latency(),
                                                      key.at("time_quantum_ps").get<sim::Tick>());
   top.packer().record_work(w.get());
+  top.sensor().record_work(w.get());
+  top.davis_controller().dvs_state_machine().record_work(w.get());
   return w;
 }
 
@@ -141,6 +143,7 @@ retime::ChainParams chain_params(const PlatformConfig& cfg) {
   p.scales = e.abmof.scales;
   p.ports = pe::cost::slice_ports_per_kind(e.memory.ports);
   p.reorder = e.abmof_timing.reorder;
+  p.aer = cfg.aer;
   return p;
 }
 

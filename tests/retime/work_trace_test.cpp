@@ -22,6 +22,20 @@ fs::path temp(const std::string& name) {
   return fs::temp_directory_path() / ("edflow_retime_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
+// The front end's notes the platform makes before an event reaches the
+// packer (version 3): the events before `index` not noted yet were lost,
+// at the sensor when sensor_loss says so, else skipped by the DVS state
+// machine; every event's handshake is index % 3.
+void note_front(retime::WorkTraceWriter& w, uint64_t& next, uint64_t index, Tick born,
+                bool (*sensor_loss)(uint64_t) = nullptr) {
+  for (; next < index; ++next) {
+    if (sensor_loss && sensor_loss(next)) w.note_sensor_loss(next, born - next);
+    else w.note_handshake(next, born - next, static_cast<uint8_t>(next % 3), true);
+  }
+  w.note_handshake(index, born, static_cast<uint8_t>(index % 3), false);
+  next = index + 1;
+}
+
 TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
   const fs::path p = temp("roundtrip");
   const Tick q = 10'000;
@@ -30,6 +44,7 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}, {"what", "test"}}, 2, q, q);
     Tick t = 0, born = 5 * sim::kPsPerUs, r = 0;
     uint64_t index = 3;  // events 0-2 lost before the IP
+    uint64_t noted = 0;
     for (int i = 0; i < 1000; ++i) {
       index += i % 97 == 50 ? 1 + i : 1;  // and some later
       t += (i % 7 == 3) ? 1234 : q * static_cast<Tick>(1 + i % 300);  // some not on the quantum
@@ -40,20 +55,34 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
       r = t + q;
       const unsigned words = 2 + i % 4, column = i % 2;
       const uint64_t wraps = i == 700 ? 40000 : 0;
+      note_front(w, noted, index, born, [](uint64_t n) { return n % 2 == 0; });
       w.add(t, r, born, index, wraps, words, column);
       items.push_back({t, born, index, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false});
     }
+    w.note_sensor_loss(index + 1, born + 1);  // after the last record: in the footer
+    w.note_handshake(index + 2, born + 2, 2, true);
     w.finish({{"end_time_other_ps", 7}});
     EXPECT_EQ(w.events(), 1000u);
-    EXPECT_LT(w.record_bytes(), 8 * 1000u);
+    EXPECT_LT(w.record_bytes(), 8 * (index + 3));  // per input event, lost or not
   }
   const auto t = retime::WorkTrace::load(p.string());
   EXPECT_EQ(t.events(), 1000u);
   EXPECT_EQ(t.key().at("what"), "test");
   EXPECT_EQ(t.footer().at("end_time_other_ps"), 7);
   size_t i = 0;
+  uint64_t next = 0;
   t.for_each([&](const retime::WorkItem& it) {
     ASSERT_LT(i, items.size());
+    EXPECT_EQ(it.handshake, it.index % 3) << i;
+    ASSERT_EQ(it.lost_n, it.index - next) << i;
+    for (uint32_t k = 0; k < it.lost_n; ++k) {
+      const retime::LostEvent& l = it.lost[k];
+      EXPECT_EQ(l.index, next + k) << i;
+      EXPECT_EQ(l.born, it.born - l.index) << i;
+      EXPECT_EQ(l.at_sensor, l.index % 2 == 0) << i;
+      EXPECT_EQ(l.handshake, l.at_sensor ? 0u : l.index % 3) << i;
+    }
+    next = it.index + 1;
     EXPECT_EQ(it.written, items[i].written) << i;
     EXPECT_EQ(it.born, items[i].born) << i;
     EXPECT_EQ(it.wraps, items[i].wraps) << i;
@@ -63,7 +92,24 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
     ++i;
   });
   EXPECT_EQ(i, items.size());
+  ASSERT_EQ(t.lost_after().size(), 2u);
+  EXPECT_EQ(t.lost_after()[0].index, next);
+  EXPECT_TRUE(t.lost_after()[0].at_sensor);
+  EXPECT_EQ(t.lost_after()[1].index, next + 1);
+  EXPECT_FALSE(t.lost_after()[1].at_sensor);
+  EXPECT_EQ(t.lost_after()[1].handshake, 2u);
   fs::remove(p);
+}
+
+// Events reaching the packer without the DVS state machine's note, or with
+// a gap nobody lost, are the recorder's bug: refused, not written.
+TEST(WorkTrace, RefusesEventsTheFrontEndDidNotNote) {
+  const fs::path p = temp("unnoted");
+  retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
+  EXPECT_THROW(w.add(1, 2, 0, 0, 0, 3, 1), std::logic_error);
+  retime::WorkTraceWriter v((p.string() + "2"), {{"time_quantum_ps", 1}}, 4, 1, 1);
+  v.note_handshake(1, 0, 0, false);
+  EXPECT_THROW(v.add(1, 2, 0, 1, 0, 3, 1), std::logic_error);  // event 0 lost by nobody
 }
 
 // The IP's part of a record (version 2): every IpWork field, the ring size
@@ -75,6 +121,7 @@ TEST(WorkTrace, RoundTripsTheIpsWork) {
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}}, 4, q, q);
     Tick ip_t = 0;
+    uint64_t noted = 0;
     for (int i = 0; i < 500; ++i) {
       retime::IpWork ip;
       ip_t += i % 13 == 7 ? 777 : q * static_cast<Tick>(1 + i % 40);  // some off the quantum
@@ -88,6 +135,7 @@ TEST(WorkTrace, RoundTripsTheIpsWork) {
       ip.ring = i % 9 == 0 ? 0 : i < 300 ? 12 : 16;  // border events, then another ring
       ip.clears = i % 100 == 99 ? std::array<uint16_t, 3>{512, 0, 3} : std::array<uint16_t, 3>{2, 2, 2};
       ips.push_back(ip);
+      note_front(w, noted, static_cast<uint64_t>(i), 0);
       w.add(ip_t + 5 * q, ip_t + 6 * q, 0, static_cast<uint64_t>(i), 0, 2, 0, ip);
     }
     w.finish({});
@@ -114,6 +162,19 @@ TEST(WorkTrace, RoundTripsTheIpsWork) {
 }
 
 // A trace of the first format has no IP part: refused by its version.
+// A version 2 trace has no front-end part: refused by its version.
+TEST(WorkTrace, RefusesAVersion2TraceByName) {
+  const fs::path p = temp("v2");
+  { std::ofstream(p) << "edflow-vp work trace 2\n{}\n"; }
+  try {
+    retime::WorkTrace::load(p.string());
+    ADD_FAILURE() << "a version 2 trace loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
+  }
+  fs::remove(p);
+}
+
 TEST(WorkTrace, RefusesAVersion1TraceByName) {
   const fs::path p = temp("v1");
   { std::ofstream(p) << "edflow-vp work trace 1\n{}\n"; }
@@ -132,6 +193,7 @@ TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
   {
     // Depth 1, free latency 5: item 1 written when item 0's read + 5 is bound.
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 1, 5, 1);
+    for (uint64_t i = 0; i < 3; ++i) w.note_handshake(i, 0, 0, false);
     w.add(10, 20, 0, 0, 0, 2, 0);
     w.add(25, 30, 0, 1, 0, 2, 0);  // 20 + 5: bound
     w.add(40, 50, 0, 2, 0, 2, 0);  // 30 + 5 = 35 < 40: not
@@ -149,7 +211,11 @@ TEST(WorkTrace, RefusesWhatIsNotACompleteTrace) {
   EXPECT_THROW(retime::WorkTrace::load(p.string()), std::runtime_error);
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
-    for (Tick t = 1; t < 100; ++t) w.add(t * 3, t * 3 + 1, 0, t, 0, 3, 1);
+    uint64_t noted = 0;
+    for (Tick t = 1; t < 100; ++t) {
+      note_front(w, noted, t, 0);
+      w.add(t * 3, t * 3 + 1, 0, t, 0, 3, 1);
+    }
     w.finish({});
   }
   EXPECT_NO_THROW(retime::WorkTrace::load(p.string()));
@@ -168,6 +234,7 @@ TEST(WorkTrace, AnUnfinishedTraceLeavesNoFile) {
   const fs::path p = temp("unfinished");
   {
     retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", 1}}, 4, 1, 1);
+    w.note_handshake(0, 0, 0, false);
     w.add(1, 2, 0, 0, 0, 3, 1);
   }  // an interrupted run: no finish()
   EXPECT_FALSE(fs::exists(p));

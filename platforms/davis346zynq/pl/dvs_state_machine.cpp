@@ -21,33 +21,26 @@ DvsStateMachine::DvsStateMachine(const sc_core::sc_module_name& name,
 }
 
 // inline: called once per event from run(), where GCC left it a call.
-inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e, const Cycles& cyc) {
-  const bool same_row = have_row_ && e.ev.y == row_ && e.ev.t_us == row_t_us_;
+inline uint64_t DvsStateMachine::cycles_for(const DvsEvent& e, const AerCycles& cyc, AerHandshake& h) {
+  h = groups_.next(e.ev.y, e.ev.t_us);
   count(col_words_, 1);
-  if (!same_row) {
-    have_row_ = true;
-    row_ = e.ev.y;
-    row_t_us_ = e.ev.t_us;
-    in_row_ = 1;
-    count(row_words_, 1);
-    return cyc.new_row;
-  }
-  return ++in_row_ == 2 ? cyc.second_col : cyc.col;
+  if (h == AerHandshake::new_row) count(row_words_, 1);
+  return cyc.cycles(h);
 }
 
 void DvsStateMachine::run() {
-  const Cycles cyc{static_cast<uint64_t>(cfg_.row_cycles + cfg_.col_cycles),
-                   static_cast<uint64_t>(cfg_.second_col_cycles.get()),
-                   static_cast<uint64_t>(cfg_.col_cycles.get())};
-  const size_t full_at = fifo_.depth() > static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
-                             ? fifo_.depth() - static_cast<size_t>(cfg_.dvs_fifo_almost_full.get())
-                             : 1;
+  const AerCycles cyc = AerCycles::of(cfg_);
+  const size_t full_at = dvs_fifo_full_level(fifo_.depth(), cfg_);
   const bool search = full_check_ == FullCheck::Search;
   while (auto e = accept(aer_)) {
-    const uint64_t c = cycles_for(*e, cyc);
+    AerHandshake h{};
+    const uint64_t c = cycles_for(*e, cyc, h);
     // The FIFO-full check happens when the request is seen (Fig. 5.4, Idle).
-    if (search ? fifo_.at_least_at_writer_search(full_at, accepted_at())
-               : fifo_.at_least_at_writer(full_at, accepted_at())) {
+    const bool full = search ? fifo_.at_least_at_writer_search(full_at, accepted_at())
+                             : fifo_.at_least_at_writer(full_at, accepted_at());
+    if (work_) [[unlikely]]
+      work_->note_handshake(e->index, e->sensor_time, static_cast<uint8_t>(h), full);
+    if (full) {
       count(dropped_, 1);
       first_drop_.note(accepted_at(), e->index);
       sim::trace_instant(name(), "dvs_fifo_full", accepted_at(), e->index);

@@ -6,11 +6,12 @@
 //
 // Timing per event (aer.* parameters): an event on a new row costs the row
 // word plus a column word (20 cycles: 5 Meps); the second event of the same
-// row 5 cycles, further ones 8 cycles each. A row group is a run of events
-// with the same y and the same timestamp, as the sensor's row readout
-// groups them.
+// row 5 cycles, further ones 8 cycles each (aer_handshake.h, the formula
+// a re-timer shares).
 #pragma once
 #include "models/bus/dvs_event.h"
+#include "retime/work_trace.h"
+#include "platforms/davis346zynq/pl/aer_handshake.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "sim/first_occurrence.h"
 #include "sim/pe.h"
@@ -32,15 +33,12 @@ class DvsStateMachine : public sim::Pe {
   uint64_t dropped_fifo_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   uint64_t handshakes() const { return row_words_.value() + col_words_.value(); }
+  // Before the run: notes each event's handshake (and skip) in the work trace.
+  void record_work(retime::WorkTraceWriter* w) { work_ = w; }
 
  private:
   void run();
-  // The aer.* cycle counts, fixed for a run: read once when the run starts,
-  // not through cfg_ per event (reloaded after every counter store).
-  struct Cycles {
-    uint64_t new_row = 0, second_col = 0, col = 0;
-  };
-  uint64_t cycles_for(const DvsEvent& e, const Cycles& cyc);
+  uint64_t cycles_for(const DvsEvent& e, const AerCycles& cyc, AerHandshake& h);
 
   const AerConfig& cfg_;
   const FullCheck full_check_;
@@ -50,10 +48,8 @@ class DvsStateMachine : public sim::Pe {
   sim::Counter& row_words_;
   sim::Counter& col_words_;
   sim::FirstOccurrence first_drop_;
-  bool have_row_ = false;
-  uint16_t row_ = 0;
-  int64_t row_t_us_ = 0;
-  int in_row_ = 0;  // events so far in the current row group
+  AerRowGroups groups_;
+  retime::WorkTraceWriter* work_ = nullptr;
 };
 
 }  // namespace edflow::davis

@@ -36,6 +36,7 @@ void SensorReplay::run() {
         if (!out_.try_push(DvsEvent{e, read_, t}, accepted_at())) {
           ++dropped_;
           first_drop_.note(accepted_at(), read_);
+          if (work_) [[unlikely]] work_->note_sensor_loss(read_, t);
           sim::trace_instant(name(), "aer_backlog_full", accepted_at(), read_);
         }
         ++read_;

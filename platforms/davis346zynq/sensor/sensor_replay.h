@@ -9,6 +9,7 @@
 
 #include "io/event_stream.h"
 #include "models/bus/dvs_event.h"
+#include "retime/work_trace.h"
 #include "sim/first_occurrence.h"
 #include "sim/pe.h"
 #include "sim/progress.h"
@@ -25,6 +26,8 @@ class SensorReplay : public sim::Pe {
   uint64_t dropped_backlog_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   bool stopped_by_interrupt() const { return interrupted_; }
+  // Before the run: notes each event lost here in the work trace.
+  void record_work(retime::WorkTraceWriter* w) { work_ = w; }
   // A reader error (corrupt file) stops the replay; the run rethrows it.
   std::exception_ptr error() const { return error_; }
 
@@ -37,6 +40,7 @@ class SensorReplay : public sim::Pe {
   sim::FirstOccurrence first_drop_;
   uint64_t read_ = 0;
   bool interrupted_ = false;
+  retime::WorkTraceWriter* work_ = nullptr;
   std::exception_ptr error_;
 };
 
