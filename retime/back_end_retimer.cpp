@@ -71,8 +71,8 @@ BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>
     if (!is_covered(name)) {
       std::string list;
       for (const auto& n : kCovered) list += (list.empty() ? "" : ", ") + n;
-      throw std::invalid_argument(name + " is not re-timed (the re-timer covers the EDFLOW IP from its input "
-                                  "FIFO on and the back end: " + list + "); run the platform for it");
+      throw std::invalid_argument(name + " is not re-timed (the re-timer covers the front end, the EDFLOW IP "
+                                  "and the back end: " + list + "); run the platform for it");
     }
     if (std::find(kBackEndCovered.begin(), kBackEndCovered.end(), name) == kBackEndCovered.end()) continue;
     const std::string v = s.substr(eq + 1);

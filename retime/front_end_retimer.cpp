@@ -164,8 +164,8 @@ void FrontEnd::report(json& r, Tick end) {
   r["stats"][kMux]["throttled_time"] = throttled_;
   r["stats"][kMux]["live_events"] = live_;
   for (json& d : r["drops"]) {
-    if (d.at("place") == kSensor) d["first"] = first_sensor_loss_.to_json();
-    if (d.at("place") == kDvsSm) d["first"] = first_dvs_drop_.to_json();
+    if (d.at("place") == kSensor) d["count"] = sensor_lost_, d["first"] = first_sensor_loss_.to_json();
+    if (d.at("place") == kDvsSm) d["count"] = dvs_dropped_, d["first"] = first_dvs_drop_.to_json();
   }
 }
 

@@ -6,16 +6,19 @@ retime_equivalence.py EDFLOW_VP DATA_DIR [CONFIGS_PER_RECORDING]
 On short windows of both shared recordings: one run records its work
 trace; then, for seeded random timing configurations of the EDFLOW IP
 (its FIFO depths and input full level, SFAST's and ABMOF's cycle
-parameters, ColSad's NPC) and of the back end (USB FIFO depth and
+parameters, ColSad's NPC), of the front end (the AER handshake cycles,
+the sensor's backlog, the DVS FIFO's depth and almost-full margin) and of the back end (USB FIFO depth and
 throttle, link bandwidth, packet size and overhead, the IP's output
 FIFO), a full run and `edflow-vp retime` must give the same figures for
-every re-timed FIFO and PE (all of the IP's and the back end's), the
-host, the drops and the end time. A configuration the re-timer flags
-(the DAVIS controller's timing would change) is checked by a full run to
-really change it. Also: a configuration that makes the platform lose
-events must be flagged, not re-timed; so must one that makes the
-controller pause less than in a recorded run that paused, and one that
-makes ABMOF's half-full skip (thesis variant) skip other events; a trace is
+every re-timed FIFO and PE (the front end's, the IP's and the back
+end's), the host, the drops and the end time. A configuration the
+re-timer flags (an event lost or skipped that the recording did not, or
+the other way) is checked by a full run to really change them. Also: a configuration that makes the platform lose
+events must be flagged at the first such event, not re-timed (a recording whose
+DVS FIFO overflowed re-times where the same events are skipped); a
+recorded run whose controller paused re-times for a faster ABMOF; one
+that makes ABMOF's half-full skip (thesis variant) skip other events is
+flagged; a trace is
 refused for another input or another function parameter; fifo-size
 re-times the probes it covers and confirms the joint result by a full
 run. Exits 1 naming the first difference.
@@ -39,6 +42,10 @@ CHANGED = 3  # exit code of a configuration the re-timer cannot time
 OUT, USB, PACKER, LINK, HOST = ("top.edflow.abmof_output", "top.usb_fifo", "top.output_packer",
                                 "top.usb", "top.host")
 IP, IP_INPUT, MUX = "top.edflow.", "top.edflow.ip_input", "top.davis_controller.multiplexer"
+AER, DVS_FIFO, DVS_SM, SENSOR = ("top.aer_requests", "top.davis_controller.dvs_fifo",
+                                 "top.davis_controller.dvs_state_machine", "top.sensor")
+FRONT_STATS = {SENSOR: ("dropped_backlog_full",), DVS_SM: ("dropped_fifo_full", "row_words", "col_words"),
+               MUX: ("throttled_time", "live_events")}
 
 
 def run(args, ok=(0,)):
@@ -73,6 +80,9 @@ def figures(r):
         "ip_fifos": {k: scrub(f) for k, f in r["fifos"].items() if k.startswith(IP)},
         "ip_pes": {k: scrub(p) for k, p in r["pes"].items() if k.startswith(IP)},
         "ip_work": {k: value(k, "work_time") for k in r["pes"] if k.startswith(IP)},
+        "front_fifos": {k: scrub(r["fifos"][k]) for k in (AER, DVS_FIFO)},
+        "front_pes": {k: scrub(r["pes"][k]) for k in FRONT_STATS},
+        "front_stats": {g: {k: value(g, k) for k in ks} for g, ks in FRONT_STATS.items()},
     }
 
 
@@ -80,6 +90,16 @@ def throttled(r):
     """The DAVIS controller's pauses for the IP input's full level."""
     t = r["stats"][MUX]["throttled_time"]
     return t["value"] if isinstance(t, dict) else t
+
+
+def lost(r):
+    """What the run lost or skipped, where: counts and first events."""
+    return [(d["place"], d["count"], d["first"] and d["first"]["event_index"]) for d in r["drops"]]
+
+
+def flag_index(stderr):
+    """The input event index a flag names ("event N (...")."""
+    return int(stderr.split("event ", 1)[1].split(" ", 1)[0])
 
 
 def first_difference(a, b, path=""):
@@ -117,6 +137,11 @@ def chain_sets(rng):
         "abmof.timing.feedback_ii": [1, 8, 12], "abmof.timing.feedback_rotation_ii": [1, 11, 100],
         "abmof.timing.stream_lead": [1, 3, 20], "match.npc[0]": [1, 3, 5], "match.npc[2]": [1, 2],
         "edflow.fifo.ip_input": [1003, 1024, 4096], "edflow.fifo.ip_throttle": [100, 1001],
+        # The front end's (front_end_retimer.h): slower handshakes or a
+        # small backlog lose events at 4x (flagged), the rest re-times.
+        "aer.row_cycles": [8, 12, 14], "aer.col_cycles": [5, 8, 9], "aer.second_col_cycles": [3, 5, 7],
+        "aer.sensor_backlog": [16, 256, 4096], "aer.dvs_fifo_depth": [64, 300, 2048, 8192],
+        "aer.dvs_fifo_almost_full": [0, 2, 18],
     }
     return [f"{k}={rng.choice(v)}" for k, v in pick.items() if rng.random() < 0.5]
 
@@ -159,12 +184,12 @@ def main():
                 f = json.load(open(full))
                 if p.returncode == CHANGED:
                     flagged += 1
-                    # Flagged: the DAVIS controller's timing must really
-                    # change (it pauses for the IP input otherwise).
-                    b = throttled(json.load(open(base)))
-                    if throttled(f) == b:
-                        sys.exit(f"FAIL: {rec} {sets}: flagged ({p.stderr.strip()}) but the full run's DAVIS "
-                                 f"controller paused as recorded ({b} ps)")
+                    # Flagged: what the run loses or skips must really
+                    # change (or RWSlices' schedule is beyond the closed form).
+                    b = lost(json.load(open(base)))
+                    if lost(f) == b and "closed-form" not in p.stderr:
+                        sys.exit(f"FAIL: {rec} {sets}: flagged ({p.stderr.strip()}) but the full run lost and "
+                                 f"skipped as recorded ({b})")
                     continue
                 d = first_difference(figures(f), figures(json.load(open(mine))))
                 if d:
@@ -208,14 +233,48 @@ def check_lossy(src, trace, tmp, base_drops):
     if lost <= base_drops:
         sys.exit(f"FAIL: the lossy configuration lost {lost} (recorded {base_drops}): pick another")
     p = run([VP, "retime", "-q", "--trace", trace] + src + lossy, ok=(CHANGED,))
-    if "event" not in p.stderr or IP_INPUT not in p.stderr:
-        sys.exit(f"FAIL: the flag does not name the event and place: {p.stderr}")
+    if "event" not in p.stderr or not (AER in p.stderr or DVS_FIFO in p.stderr):
+        sys.exit(f"FAIL: the flag does not name the event and the front end's place: {p.stderr}")
+    check_front_drops(src, trace, tmp)
+
+
+def check_front_drops(src, trace, tmp):
+    """The front end's losses: a small AER backlog on a recording that lost
+    nothing is flagged at the first event the full run loses, at the
+    backlog. A recording whose DVS FIFO overflowed (the controller held by a
+    slow SFAST) re-times in its own configuration and in one that skips the
+    same events, drops and their first times included; a larger DVS FIFO is
+    flagged at the first event it would pass."""
+    small = ["--set", "aer.sensor_backlog=3"]
+    full = os.path.join(tmp, "backlog.json")
+    run([VP, "run", "-q"] + src + small + ["-r", full])
+    firsts = [d["first"]["event_index"] for d in json.load(open(full))["drops"] if d["count"]]
+    p = run([VP, "retime", "-q", "--trace", trace] + src + small, ok=(CHANGED,))
+    if not firsts or AER not in p.stderr or flag_index(p.stderr) != min(firsts):
+        sys.exit(f"FAIL: a lossy AER backlog was not flagged at the full run's first loss {firsts}: {p.stderr}")
+    held = ["--set", "aer.dvs_fifo_depth=40", "--set", "edflow.fifo.ip_throttle=2", "--set", "sfast.timing.pre_ii=40"]
+    held_t, held_r = os.path.join(tmp, "held.trace"), os.path.join(tmp, "held.json")
+    run([VP, "run", "-q"] + src + held + ["--record-work", held_t, "-r", held_r])
+    drops = [d for d in json.load(open(held_r))["drops"] if d["count"]]
+    if [d["place"] for d in drops] != [DVS_SM]:
+        sys.exit(f"FAIL: the held configuration does not skip at the DVS state machine only ({drops}): pick another")
+    for sets in ([], ["--set", "usb.fifo_depth=20000", "--set", "usb.throttle_level=15000"]):
+        mine, full = os.path.join(tmp, "held.retimed.json"), os.path.join(tmp, "held.full.json")
+        run([VP, "run", "-q"] + src + held + sets + ["-r", full])
+        run([VP, "retime", "-q", "--trace", held_t] + src + held + sets + ["--json", mine])
+        d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
+        if d:
+            sys.exit(f"FAIL: a run skipping at the DVS FIFO re-timed with {sets}: {d}")
+    p = run([VP, "retime", "-q", "--trace", held_t] + src + held + ["--set", "aer.dvs_fifo_depth=2048"], ok=(CHANGED,))
+    if DVS_FIFO not in p.stderr or "now pass" not in p.stderr or flag_index(p.stderr) != drops[0]["first"]["event_index"]:
+        sys.exit(f"FAIL: a larger DVS FIFO was not flagged at the first skipped event {drops[0]['first']}: {p.stderr}")
 
 
 def check_paused_less(src, tmp):
     """A run whose DAVIS controller paused for the IP (a slow ABMOF at 4x):
-    its own configuration re-times identically, a faster one is flagged
-    (the controller would pause less, the DVS FIFO see other times)."""
+    its own configuration re-times identically, and so does a faster one
+    (the front end re-times the controller's pauses: the DVS FIFO loses
+    nothing either way)."""
     slow = ["--set", "abmof.timing.feedback_ii=40"]
     trace, full = os.path.join(tmp, "slow.trace"), os.path.join(tmp, "slow.json")
     run([VP, "run", "-q"] + src + slow + ["--record-work", trace, "-r", full])
@@ -226,9 +285,12 @@ def check_paused_less(src, tmp):
     d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
     if d:
         sys.exit(f"FAIL: a paused run re-timed in its own configuration: {d}")
-    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "abmof.timing.feedback_ii=8"], ok=(CHANGED,))
-    if "pause less" not in p.stderr or IP_INPUT not in p.stderr:
-        sys.exit(f"FAIL: pausing less was not flagged at {IP_INPUT}: {p.stderr}")
+    fast = ["--set", "abmof.timing.feedback_ii=8"]
+    run([VP, "run", "-q"] + src + fast + ["-r", full])
+    run([VP, "retime", "-q", "--trace", trace] + src + fast + ["--json", mine])
+    d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
+    if d:
+        sys.exit(f"FAIL: a paused run re-timed for a faster ABMOF: {d}")
 
 
 def skips(r):
@@ -268,8 +330,8 @@ def refusals(rec, window, src, trace):
     p = run([VP, "retime", "-q", "--trace", trace, "--input", os.path.join(DATA, other)] + window, ok=(REFUSED,))
     if "does not fit" not in p.stderr:
         sys.exit(f"FAIL: another input was not refused clearly: {p.stderr}")
-    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_depth=100"], ok=(REFUSED,))
-    if "aer.dvs_fifo_depth" not in p.stderr:
+    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "clock_mhz=90"], ok=(REFUSED,))
+    if "clock_mhz" not in p.stderr:
         sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
     # A run the chain re-timer cannot replay is refused when recording.
     p = run([VP, "run", "-q"] + src + ["--set", "edflow.corner_detector=efast", "--record-work",
