@@ -16,7 +16,8 @@ re-timer flags (an event lost or skipped that the recording did not, or
 the other way) is checked by a full run to really change them. Also: a configuration that makes the platform lose
 events must be flagged at the first such event, not re-timed (a recording whose
 DVS FIFO overflowed re-times where the same events are skipped); a
-recorded run whose controller paused re-times for a faster ABMOF; one
+recorded run whose controller paused re-times in its configuration and
+flags a faster ABMOF at the DVS FIFO if it skips other events; one
 that makes ABMOF's half-full skip (thesis variant) skip other events is
 flagged; a trace is
 refused for another input or another function parameter; fifo-size
@@ -272,9 +273,9 @@ def check_front_drops(src, trace, tmp):
 
 def check_paused_less(src, tmp):
     """A run whose DAVIS controller paused for the IP (a slow ABMOF at 4x):
-    its own configuration re-times identically, and so does a faster one
-    (the front end re-times the controller's pauses: the DVS FIFO loses
-    nothing either way)."""
+    its own configuration re-times identically; a faster one skips other
+    events at the DVS FIFO (flagged there; its full run loses otherwise)
+    or the same (re-timed identically)."""
     slow = ["--set", "abmof.timing.feedback_ii=40"]
     trace, full = os.path.join(tmp, "slow.trace"), os.path.join(tmp, "slow.json")
     run([VP, "run", "-q"] + src + slow + ["--record-work", trace, "-r", full])
@@ -285,12 +286,20 @@ def check_paused_less(src, tmp):
     d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
     if d:
         sys.exit(f"FAIL: a paused run re-timed in its own configuration: {d}")
+    # A faster ABMOF: the controller pauses less, the DVS FIFO skips other
+    # events (flagged at the first) or the same (re-timed identically).
     fast = ["--set", "abmof.timing.feedback_ii=8"]
-    run([VP, "run", "-q"] + src + fast + ["-r", full])
-    run([VP, "retime", "-q", "--trace", trace] + src + fast + ["--json", mine])
-    d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
-    if d:
-        sys.exit(f"FAIL: a paused run re-timed for a faster ABMOF: {d}")
+    fast_full = os.path.join(tmp, "fast.json")
+    run([VP, "run", "-q"] + src + fast + ["-r", fast_full])
+    p = run([VP, "retime", "-q", "--trace", trace] + src + fast + ["--json", mine], ok=(0, CHANGED))
+    same = lost(json.load(open(fast_full))) == lost(json.load(open(full)))
+    if p.returncode == CHANGED:
+        if same or not (DVS_FIFO in p.stderr or AER in p.stderr):
+            sys.exit(f"FAIL: a faster ABMOF flagged ({p.stderr.strip()}) but its full run lost as recorded: {same}")
+    else:
+        d = first_difference(figures(json.load(open(fast_full))), figures(json.load(open(mine))))
+        if d:
+            sys.exit(f"FAIL: a paused run re-timed for a faster ABMOF: {d}")
 
 
 def skips(r):
