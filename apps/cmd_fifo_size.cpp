@@ -229,7 +229,12 @@ class Sizer {
     if (traces_.empty()) return false;
     for (const auto& set : p.sets)
       if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return false;
-    const edflow::retime::ChainParams chain = chain_params(p.sets);
+    edflow::retime::ChainParams chain;
+    try {
+      chain = chain_params(p.sets);
+    } catch (const std::invalid_argument&) {
+      return false;  // a configuration the platform refuses (a DVS FIFO within its almost-full margin): its run says why
+    }
     std::vector<Figures> f;
     for (size_t s = 0; s < traces_.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
