@@ -42,7 +42,7 @@ class BackEnd {
  public:
   BackEnd(const WorkTrace& t, const BackEndParams& p)
       : p_(p),
-        pl_(t.key().at("clock_period_ps").get<Tick>()),
+        pl_(p.pl_period()),
         with_result_(t.key().at("with_result").get<bool>()),
         out_(static_cast<size_t>(p.output_fifo_depth), pl_, pl_),
         usb_(static_cast<size_t>(p.usb_fifo_depth), pl_, pl_),

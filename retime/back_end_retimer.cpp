@@ -77,7 +77,7 @@ BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>
     if (std::find(kBackEndCovered.begin(), kBackEndCovered.end(), name) == kBackEndCovered.end()) continue;
     const std::string v = s.substr(eq + 1);
     try {
-      values[name] = name == "usb.bandwidth_mbyte_s" ? json(std::stod(v)) : json(covered_int(name, v));
+      values[name] = name == "usb.bandwidth_mbyte_s" || name == "clock_mhz" ? json(std::stod(v)) : json(covered_int(name, v));
     } catch (const std::logic_error&) {
       throw std::invalid_argument("--set " + s + ": not a number");
     }
@@ -92,6 +92,7 @@ BackEndParams back_end_params(const WorkTrace& t, const std::vector<std::string>
   p.usb_max_packet_bytes = values["usb.max_packet_bytes"].get<int>();
   p.usb_packet_overhead_bytes = values["usb.packet_overhead_bytes"].get<int>();
   p.output_fifo_depth = values["edflow.fifo.output"].get<int>();
+  p.clock_mhz = values["clock_mhz"].get<double>();
   // The platform's own rules (PlatformConfig::validate).
   if (p.usb_throttle_level >= p.usb_fifo_depth)
     throw std::invalid_argument("usb.throttle_level must be below usb.fifo_depth, or the controller never pauses");

@@ -23,13 +23,16 @@
 #include <nlohmann/json.hpp>
 
 #include "retime/work_trace.h"
+#include "sim/time.h"
 
 namespace edflow::retime {
 
 // The back end's parameters a re-timing may change.
+// With them the PL clock (clock_mhz), which times every PE of the front
+// end, the IP and the back end (the USB link keeps the ULPI clock).
 inline const std::vector<std::string> kBackEndCovered = {
     "usb.fifo_depth",       "usb.throttle_level",        "usb.bandwidth_mbyte_s",
-    "usb.max_packet_bytes", "usb.packet_overhead_bytes", "edflow.fifo.output"};
+    "usb.max_packet_bytes", "usb.packet_overhead_bytes", "edflow.fifo.output", "clock_mhz"};
 // The EDFLOW IP's (chain_retimer.h): its FIFOs' depths, the IP input's
 // full level, SFAST's and ABMOF's cycle parameters, ColSad's NPC.
 inline const std::vector<std::string> kChainCovered = {
@@ -41,8 +44,7 @@ inline const std::vector<std::string> kChainCovered = {
     "abmof.timing.rowsum_overhead", "abmof.timing.findmin_overhead", "abmof.timing.feedback_ii",
     "abmof.timing.feedback_rotation_ii", "abmof.timing.stream_lead", "match.npc"};
 // The front end's (front_end_retimer.h): the AER handshake cycles, the
-// sensor's backlog, the DVS FIFO's depth and almost-full margin (not the
-// PL clock: it times every PE, and the trace's quantum is its period).
+// sensor's backlog, the DVS FIFO's depth and almost-full margin.
 inline const std::vector<std::string> kFrontCovered = {
     "aer.sensor_backlog", "aer.row_cycles", "aer.col_cycles", "aer.second_col_cycles",
     "aer.dvs_fifo_depth", "aer.dvs_fifo_almost_full"};
@@ -75,6 +77,9 @@ struct BackEndParams {
   int usb_max_packet_bytes = 1024;
   int usb_packet_overhead_bytes = 20;
   int output_fifo_depth = 20;
+  double clock_mhz = 100.0;  // the PL clock
+  // Its period as the platform rounds it (sim::ClockDomain).
+  sim::Tick pl_period() const { return sim::ClockDomain(clock_mhz).period(); }
 };
 
 // The recorded values, then `sets` ("name=value") over them; sets of the

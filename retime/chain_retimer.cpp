@@ -109,7 +109,7 @@ class Chain {
   // configuration's pass, which notes them in `paused`).
   Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline* base,
         FrontEnd* front)
-      : t_(t), p_(p), base_(base), front_(front), period_(t.key().at("clock_period_ps").get<Tick>()), back_(t, back) {
+      : t_(t), p_(p), base_(base), front_(front), period_(back.pl_period()), back_(t, back) {
     const json& fifos = t.footer().at("fifos");
     for (const Link& l : layout(p)) {
       const std::string in = std::string(kIp) + l.in;
@@ -399,7 +399,7 @@ bool run_all(const WorkTrace& t, Chain& c) {
 }  // namespace
 
 ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
-  FrontEnd front(t, recorded.aer, static_cast<size_t>(recorded.fifo.ip_throttle.get()));
+  FrontEnd front(t, recorded.aer, static_cast<size_t>(recorded.fifo.ip_throttle.get()), back.pl_period());
   Chain c(t, recorded, back, nullptr, &front);
   if (!run_all(t, c))
     throw std::runtime_error("work trace " + t.path() + ": its own configuration does not re-time (event " +
@@ -414,7 +414,7 @@ Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndPara
   if (base.paused.size() != t.events())
     throw std::invalid_argument("work trace " + t.path() + ": its baseline has " + std::to_string(base.paused.size()) +
                                 " events, the trace " + std::to_string(t.events()));
-  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()));
+  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
   Chain c(t, p, back, &base, &front);
   Retimed out;
   const bool ok = run_all(t, c);

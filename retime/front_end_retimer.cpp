@@ -31,9 +31,9 @@ davis::AerConfig recorded_front_params(const WorkTrace& t, davis::AerConfig a) {
 
 // The platform's FIFOs (davis346zynq.cpp, davis_controller.cpp): latency
 // and free latency of one PL cycle.
-FrontEnd::FrontEnd(const WorkTrace& t, const davis::AerConfig& aer, size_t throttle)
+FrontEnd::FrontEnd(const WorkTrace& t, const davis::AerConfig& aer, size_t throttle, Tick period)
     : t_(t),
-      period_(t.key().at("clock_period_ps").get<Tick>()),
+      period_(period),
       cycles_(davis::AerCycles::of(aer)),
       full_level_(davis::dvs_fifo_full_level(static_cast<size_t>(aer.dvs_fifo_depth.get()), aer)),
       throttle_(throttle),

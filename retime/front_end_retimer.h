@@ -43,8 +43,9 @@ davis::AerConfig recorded_front_params(const WorkTrace& t, davis::AerConfig a);
 class FrontEnd {
  public:
   using Fifo = RetimedFifo<sim::TimesOnly>;
-  // throttle: the multiplexer's full level on the IP input (edflow.fifo.ip_throttle).
-  FrontEnd(const WorkTrace& t, const davis::AerConfig& aer, size_t throttle);
+  // throttle: the multiplexer's full level on the IP input
+  // (edflow.fifo.ip_throttle); period: the PL clock's.
+  FrontEnd(const WorkTrace& t, const davis::AerConfig& aer, size_t throttle, sim::Tick period);
 
   // Event `it` (and those lost before it) through the front end: the time
   // the multiplexer wrote it into ip_input (written there), or nullopt at

@@ -143,6 +143,7 @@ def chain_sets(rng):
         "aer.row_cycles": [8, 12, 14], "aer.col_cycles": [5, 8, 9], "aer.second_col_cycles": [3, 5, 7],
         "aer.sensor_backlog": [16, 256, 4096], "aer.dvs_fifo_depth": [64, 300, 2048, 8192],
         "aer.dvs_fifo_almost_full": [0, 2, 18],
+        "clock_mhz": [80, 100, 125, 150],  # the PL clock: every PE's period
     }
     return [f"{k}={rng.choice(v)}" for k, v in pick.items() if rng.random() < 0.5]
 
@@ -339,8 +340,8 @@ def refusals(rec, window, src, trace):
     p = run([VP, "retime", "-q", "--trace", trace, "--input", os.path.join(DATA, other)] + window, ok=(REFUSED,))
     if "does not fit" not in p.stderr:
         sys.exit(f"FAIL: another input was not refused clearly: {p.stderr}")
-    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "clock_mhz=90"], ok=(REFUSED,))
-    if "clock_mhz" not in p.stderr:
+    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_width=16"], ok=(REFUSED,))
+    if "aer.dvs_fifo_width" not in p.stderr:
         sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
     # A run the chain re-timer cannot replay is refused when recording.
     p = run([VP, "run", "-q"] + src + ["--set", "edflow.corner_detector=efast", "--record-work",
