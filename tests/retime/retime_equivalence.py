@@ -7,7 +7,8 @@ On short windows of both shared recordings: one run records its work
 trace; then, for seeded random timing configurations of the EDFLOW IP
 (its FIFO depths and input full level, SFAST's and ABMOF's cycle
 parameters, ColSad's NPC), of the front end (the AER handshake cycles,
-the sensor's backlog, the DVS FIFO's depth and almost-full margin) and of the back end (USB FIFO depth and
+the sensor's backlog, the DVS FIFO's depth and almost-full margin)
+and of the back end (the PL clock, USB FIFO depth and
 throttle, link bandwidth, packet size and overhead, the IP's output
 FIFO), a full run and `edflow-vp retime` must give the same figures for
 every re-timed FIFO and PE (the front end's, the IP's and the back
