@@ -1,5 +1,6 @@
 #include "platforms/davis346zynq/pl/dvs_state_machine.h"
 
+#include "retime/work_trace.h"
 #include "sim/trace_hub.h"
 
 namespace edflow::davis {

@@ -10,11 +10,14 @@
 // a re-timer shares).
 #pragma once
 #include "models/bus/dvs_event.h"
-#include "retime/work_trace.h"
 #include "platforms/davis346zynq/pl/aer_handshake.h"
 #include "platforms/davis346zynq/platform_config.h"
 #include "sim/first_occurrence.h"
 #include "sim/pe.h"
+
+namespace edflow::retime {
+class WorkTraceWriter;
+}
 
 namespace edflow::davis {
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/replay_filter.h"
+#include "retime/work_trace.h"
 #include "sim/interrupt.h"
 #include "sim/trace_hub.h"
 

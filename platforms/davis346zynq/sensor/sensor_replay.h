@@ -9,10 +9,13 @@
 
 #include "io/event_stream.h"
 #include "models/bus/dvs_event.h"
-#include "retime/work_trace.h"
 #include "sim/first_occurrence.h"
 #include "sim/pe.h"
 #include "sim/progress.h"
+
+namespace edflow::retime {
+class WorkTraceWriter;
+}
 
 namespace edflow::davis {
 
