@@ -58,17 +58,19 @@ void WorkTraceWriter::add(sim::Tick w, sim::Tick r, sim::Tick born, uint64_t ind
   const int64_t db = static_cast<int64_t>(born) - static_cast<int64_t>(last_born_);
   const bool raw = dw % quantum_ != 0 || db % static_cast<int64_t>(sim::kPsPerUs) != 0;
   const uint64_t extras = (wraps ? 1 : 0) | (gap ? 2 : 0);
+  const uint8_t handshake = add_lost(index, gap);  // the lost events into lost_buf_
   buf_.push_back(static_cast<uint8_t>(words | column << 3 | (extras ? 0x20 : 0) | (slot_bound ? 0x40 : 0) |
                                       (raw ? 0x80 : 0)));
   if (extras) put_varint(buf_, extras);
   if (wraps) put_varint(buf_, wraps);
   if (gap) put_varint(buf_, gap);
   put_varint(buf_, raw ? dw : dw / quantum_);
-  put_varint(buf_, zigzag(raw ? db : db / static_cast<int64_t>(sim::kPsPerUs)));
+  put_varint(buf_, zigzag(raw ? db : db / static_cast<int64_t>(sim::kPsPerUs)) << 2 | handshake);
   last_w_ = w;
   last_born_ = born;
   add_ip(ip);
-  buf_.push_back(add_lost(index, gap));
+  buf_.insert(buf_.end(), lost_buf_.begin(), lost_buf_.end());
+  lost_buf_.clear();
   last_any_born_ = born;
   ++n_;
   if (buf_.size() >= kFlushAt) flush();
@@ -122,8 +124,8 @@ uint8_t WorkTraceWriter::add_lost(uint64_t index, uint64_t gap) {
   for (uint64_t i = index - gap; i < index; ++i) {
     const LostEvent l = next_lost();
     if (l.index != i) throw std::logic_error("work trace: the front end's notes skip input event " + std::to_string(i));
-    put_varint(buf_, (l.at_sensor ? 1u : 0u) | static_cast<unsigned>(l.handshake) << 1);
-    put_varint(buf_, zigzag(static_cast<int64_t>(l.born) - static_cast<int64_t>(last_any_born_)));
+    put_varint(lost_buf_, (l.at_sensor ? 1u : 0u) | static_cast<unsigned>(l.handshake) << 1);
+    put_varint(lost_buf_, zigzag(static_cast<int64_t>(l.born) - static_cast<int64_t>(last_any_born_)));
     last_any_born_ = l.born;
   }
   if (handshakes_.empty() || handshakes_.front().index != index || handshakes_.front().dropped)

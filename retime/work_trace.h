@@ -20,19 +20,19 @@
 // wrap count follows, 2 the gap in input event indices, both varints;
 // rare: a long silence, events lost before the IP), the write time's delta
 // from the previous record's (varint, in quanta of the key's
-// time_quantum_ps unless raw) and the sensor time's delta (zigzag varint,
-// in us unless raw). Then the IP's part: a flag byte (IpWork's bits 0-5,
-// 6 the ring is not empty: its size is the last non-empty one's, 7 extras
-// follow), the extras (a varint mask: 1 a new ring size, 2 the words
-// cleared per scale (three varints; else the previous event's), 4 the
-// IP input time is raw), and the IP input write time's delta (varint, in
-// quanta unless raw). Then the front end's part (version 3): after a gap
-// in input indices, per event lost in it (in index order) a varint (bit 0
-// lost at the sensor, bits 1-2 its handshake) and its sensor time's delta
-// from the previous event's, lost or not (zigzag varint, ps); then a byte,
-// bits 0-1 the event's AER handshake (platforms/davis346zynq/pl/
-// aer_handshake.h). Events lost after the last record are in the footer
-// ("lost_after": [index, sensor time ps, handshake, at sensor]).
+// time_quantum_ps unless raw) and a varint holding the sensor time's
+// delta (zigzag, in us unless raw) shifted left by 2 over the event's AER
+// handshake (platforms/davis346zynq/pl/aer_handshake.h; version 3). Then
+// the IP's part: a flag byte (IpWork's bits 0-5, 6 the ring is not empty:
+// its size is the last non-empty one's, 7 extras follow), the extras (a
+// varint mask: 1 a new ring size, 2 the words cleared per scale (three
+// varints; else the previous event's), 4 the IP input time is raw), and
+// the IP input write time's delta (varint, in quanta unless raw). Then,
+// after a gap in input indices (version 3), per event lost in it (in
+// index order) a varint (bit 0 lost at the sensor, bits 1-2 its
+// handshake) and its sensor time's delta from the previous event's, lost
+// or not (zigzag varint, ps). Events lost after the last record are in the
+// footer ("lost_after": [index, sensor time ps, handshake, at sensor]).
 // Versions 1 and 2 are refused by name.
 #pragma once
 #include <algorithm>
@@ -127,6 +127,7 @@ class WorkTraceWriter {
   };
   std::deque<Handshake> handshakes_;
   std::deque<LostEvent> sensor_lost_;
+  std::vector<uint8_t> lost_buf_;  // the record's lost events, written after its IP part
   sim::Tick last_any_born_ = 0;
   std::unique_ptr<output::OutputFile> file_;
   std::vector<uint8_t> buf_;
@@ -175,7 +176,9 @@ class WorkTrace {
       it.slot_bound = flags & 0x40;
       const bool raw = flags & 0x80;
       it.written += varint(p, end) * (raw ? 1 : q);
-      const uint64_t z = varint(p, end);
+      const uint64_t zh = varint(p, end);
+      it.handshake = static_cast<uint8_t>(zh & 3);
+      const uint64_t z = zh >> 2;
       const int64_t d = static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
       it.born += static_cast<sim::Tick>(d) * (raw ? 1 : sim::kPsPerUs);
       decode_ip(p, end, it.ip, q, last_ring);
@@ -192,7 +195,6 @@ class WorkTrace {
         }
         it.lost = lost.data();
       }
-      it.handshake = p < end ? (*p++ & 3) : 0;
       any_born = it.born;
       f(static_cast<const WorkItem&>(it));
     }
