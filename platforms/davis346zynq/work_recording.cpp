@@ -86,6 +86,9 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
   if (with_ps) throw refuse("the PS runs (firmware, console, bridge, SD playback or USB control)");
   if (!top.edflow()) throw refuse("EDFLOW is off (edflow_enabled false)");
   if (cfg.usb.drop_when_full) throw refuse("usb.drop_when_full drops words (the function would follow the timing)");
+  // Injected stalls are timing the trace does not hold: a re-timing would
+  // leave them out and report other figures as if they were the run's.
+  if (!cfg.stall.pes.get().empty()) throw refuse("stall.pes injects stalls (the re-timers do not replay them)");
   // What the chain re-timer does not cover (retime/chain_retimer.h).
   const auto& e = cfg.edflow;
   if (e.efast()) throw refuse("edflow.corner_detector is efast (the chain re-timer knows SFAST's PEs)");

@@ -349,6 +349,11 @@ def refusals(rec, window, src, trace):
                                        trace + ".efast", "-r", os.devnull], ok=(REFUSED,))
     if "efast" not in p.stderr or os.path.exists(trace + ".efast"):
         sys.exit(f"FAIL: an EFAST run was not refused for recording: {p.stderr}")
+    # Injected stalls are not in the trace: re-timed, the figures would differ.
+    p = run([VP, "run", "-q"] + src + ["--set", f"stall.pes={MUX}", "--record-work", trace + ".stalls",
+                                       "-r", os.devnull], ok=(REFUSED,))
+    if "stall.pes" not in p.stderr or os.path.exists(trace + ".stalls"):
+        sys.exit(f"FAIL: a run with injected stalls was not refused for recording: {p.stderr}")
 
 
 main()
