@@ -239,8 +239,13 @@ class Sizer {
     Retiming out;
     for (const auto& set : p.sets)
       if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return out;
+    edflow::retime::ChainParams chain;
+    try {
+      chain = chain_params(p.sets);
+    } catch (const std::invalid_argument&) {
+      return out;  // a configuration the platform refuses (a DVS FIFO within its almost-full margin): its run says why
+    }
     out.covered = true;
-    const edflow::retime::ChainParams chain = chain_params(p.sets);
     for (size_t s = 0; s < traces_.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets),

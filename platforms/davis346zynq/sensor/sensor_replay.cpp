@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "io/replay_filter.h"
+#include "retime/work_trace.h"
 #include "sim/interrupt.h"
 #include "sim/trace_hub.h"
 
@@ -38,6 +39,7 @@ void SensorReplay::run() {
         if (!out_.try_push(bus::DvsEvent{e, read_, t}, accepted_at())) {
           ++dropped_;
           first_drop_.note(accepted_at(), read_);
+          if (work_) [[unlikely]] work_->note_sensor_loss(read_, t);
           sim::trace_instant(name(), "aer_backlog_full", accepted_at(), read_);
         }
         ++read_;

@@ -13,6 +13,10 @@
 #include "sim/pe.h"
 #include "sim/progress.h"
 
+namespace edflow::retime {
+class WorkTraceWriter;
+}
+
 namespace edflow::davis {
 
 class SensorReplay : public sim::Pe {
@@ -25,6 +29,8 @@ class SensorReplay : public sim::Pe {
   uint64_t dropped_backlog_full() const { return dropped_.value(); }
   const sim::FirstOccurrence& first_drop() const { return first_drop_; }
   bool stopped_by_interrupt() const { return interrupted_; }
+  // Before the run: notes each event lost here in the work trace.
+  void record_work(retime::WorkTraceWriter* w) { work_ = w; }
   // A reader error (corrupt file) stops the replay; the run rethrows it.
   std::exception_ptr error() const { return error_; }
 
@@ -37,6 +43,7 @@ class SensorReplay : public sim::Pe {
   sim::FirstOccurrence first_drop_;
   uint64_t read_ = 0;
   bool interrupted_ = false;
+  retime::WorkTraceWriter* work_ = nullptr;
   std::exception_ptr error_;
 };
 
