@@ -48,6 +48,7 @@ class Davis346Zynq : public sc_core::sc_module {
   OutputPacker& packer() { return packer_; }
   EdflowIp* edflow() { return edflow_ ? &*edflow_ : nullptr; }
   MultiplexerStateMachine& multiplexer() { return controller_.multiplexer(); }
+  DavisController& davis_controller() { return controller_; }  // the work trace's front end
   const PlatformConfig& config() const { return cfg_; }
   // The registers of the PL blocks around the IPs (play and display mode...).
   PlControlRegisters& pl_registers() { return pl_regs_; }

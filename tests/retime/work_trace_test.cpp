@@ -57,7 +57,14 @@ TEST(WorkTrace, RoundTripsEveryFieldAndStaysSmall) {
       const uint64_t wraps = i == 700 ? 40000 : 0;
       note_front(w, noted, index, born, [](uint64_t n) { return n % 2 == 0; });
       w.add(t, r, born, index, wraps, words, column);
-      items.push_back({t, born, index, wraps, static_cast<uint8_t>(words), static_cast<uint8_t>(column), false, {}});
+      retime::WorkItem item;  // the fields this test checks; the rest at their defaults
+      item.written = t;
+      item.born = born;
+      item.index = index;
+      item.wraps = wraps;
+      item.words = static_cast<uint8_t>(words);
+      item.column = static_cast<uint8_t>(column);
+      items.push_back(item);
     }
     w.note_sensor_loss(index + 1, born + 1);  // after the last record: in the footer
     w.note_handshake(index + 2, born + 2, 2, true);
