@@ -147,15 +147,9 @@ class Sizer {
     try {
       for (size_t s = 0; s < sources_.size(); ++s) {
         traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
-        const auto& t = *traces_.back();
-        // The as-built run's pass over its own trace, once: what every
-        // probe's re-timing checks the DAVIS controller's pauses against.
-        baselines_.push_back(edflow::retime::chain_baseline(
-            t, edflow::retime::recorded_chain_params(t, chain_params({})), edflow::retime::back_end_params(t, {})));
       }
     } catch (const std::exception& e) {
       traces_.clear();
-      baselines_.clear();
       retimer_off_ = e.what();
     }
     return base_;
@@ -248,8 +242,7 @@ class Sizer {
     out.covered = true;
     for (size_t s = 0; s < traces_.size(); ++s) {
       const auto t0 = std::chrono::steady_clock::now();
-      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets),
-                                                  baselines_[s]);
+      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets));
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (r.changed) {
         std::string sets;
@@ -264,8 +257,8 @@ class Sizer {
     }
     return out;
   }
-  // Every probe re-timed, jobs_ at a time on threads (the traces and
-  // baselines are only read; each re-timing has its own state): the
+  // Every probe re-timed, jobs_ at a time on threads (the traces are only
+  // read; each re-timing has its own state): the
   // re-timings are independent, and taken in the probes' order after.
   std::vector<Retiming> retime_all(const std::vector<Probe>& probes) {
     std::vector<Retiming> out(probes.size());
@@ -311,7 +304,6 @@ class Sizer {
   json base_config_;
   bool record_ = false;  // the runs record their work traces (the as-built one)
   std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
-  std::vector<edflow::retime::ChainBaseline> baselines_;             // per trace
   std::string retimer_off_;
   size_t retimed_ = 0, full_runs_ = 0;
   double retime_wall_ = 0;

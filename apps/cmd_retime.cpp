@@ -63,14 +63,9 @@ int retime(const Options& o) {
   for (const auto& s : o.sets)
     if (is_covered(s)) covered.push_back(s);
   const rt::ChainParams chain = edflow::davis::chain_params(cfg);
-  // The recorded configuration's pass, once per trace (fifo-size keeps it
-  // for all its probes); then this configuration's.
-  const auto t_base = std::chrono::steady_clock::now();
-  const rt::ChainBaseline base = rt::chain_baseline(t, rt::recorded_chain_params(t, chain), rt::back_end_params(t, {}));
   const auto t0 = std::chrono::steady_clock::now();
-  const rt::Retimed r = rt::retime_chain(t, chain, rt::back_end_params(t, covered), base);
+  const rt::Retimed r = rt::retime_chain(t, chain, rt::back_end_params(t, covered));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double base_wall = std::chrono::duration<double>(t0 - t_base).count();
   json out = r.report;
   if (r.changed) {
     out = {{"retime", {{"trace", o.trace}, {"events", r.events}}},
@@ -78,7 +73,6 @@ int retime(const Options& o) {
                         {"reason", r.changed->reason}}}};
   }
   out["retime"]["wall_s"] = wall;
-  out["retime"]["baseline_wall_s"] = base_wall;
   if (!o.json_out.empty()) edflow::output::write_file(o.json_out, out.dump(2) + "\n");
   if (r.changed) {
     std::cerr << fmt::format("edflow-vp retime: event {} (the {}th to leave the IP) at {}: {}; this "

@@ -111,11 +111,8 @@ using Fifo = RetimedFifo<sim::TimesOnly>;
 
 class Chain {
  public:
-  // base: the recorded configuration's pauses (null: this is that
-  // configuration's pass, which notes them in `paused`).
-  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline* base,
-        FrontEnd* front)
-      : t_(t), p_(p), base_(base), front_(front), period_(back.pl_period()), back_(t, back) {
+  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, FrontEnd& front)
+      : t_(t), p_(p), front_(front), period_(back.pl_period()), back_(t, back) {
     const json& fifos = t.footer().at("fifos");
     for (const Link& l : layout(p)) {
       const std::string in = std::string(kIp) + l.in;
@@ -125,7 +122,6 @@ class Chain {
       stages_.push_back(std::make_unique<Stage>(l.kind, l.scale, static_cast<double>(period_),
                                                 fifos.at(in).at("reader").get<std::string>()));
     }
-    throttle_ = static_cast<size_t>(p.fifo.ip_throttle.get());
     while (stages_[split_]->kind != Kind::dvs) ++split_;
     skip_ = p.abmof.skip_when_half_full;
   }
@@ -137,7 +133,6 @@ class Chain {
   uint64_t events() const { return pushed_; }
   json report();
   const std::optional<Change>& changed() const { return changed_ ? changed_ : back_.changed(); }
-  std::vector<bool> paused;
 
  private:
   static constexpr const char* kIp = "top.edflow.";
@@ -156,14 +151,12 @@ class Chain {
 
   const WorkTrace& t_;
   const ChainParams& p_;
-  const ChainBaseline* base_;
-  FrontEnd* front_;  // times the IP input's writes (null: as recorded)
+  FrontEnd& front_;  // times the IP input's writes
   Tick period_;
   BackEnd back_;
   std::vector<std::unique_ptr<Fifo>> fifos_;  // fifos_[k] is stage k's input
   std::vector<std::string> fifo_names_;
   std::vector<std::unique_ptr<Stage>> stages_;
-  size_t throttle_ = 0;
   std::optional<Change> changed_;
   // DVSInterface's place in the chain, whether it skips when half full,
   // and the events SFAST ran ahead of it: ahead_[k] is event
@@ -174,38 +167,13 @@ class Chain {
   uint64_t pushed_ = 0, front_done_ = 0, back_done_ = 0;
 };
 
-// The DAVIS controller (MultiplexerStateMachine::run) accepted event i at
-// a = w - 1 cycle, after its pause until at most ip_throttle items were in
-// the FIFO; the pause finds the first time from its ready time on. The
-// accept stays at a if the level at a is within the full level and, where
-// the pause ended at a in the recorded run, not already just before a.
+// The front end (front_end_retimer.h) times event i's write into the IP
+// input FIFO, the DAVIS controller's pauses for its full flag included.
 bool Chain::feed(uint64_t i, const WorkItem& it) {
-  Fifo& in = *fifos_[0];
-  if (front_) {
-    if (!base_) paused.push_back(false);
-    if (front_->event(it, in)) return true;
-    changed_ = front_->changed();
-    changed_->ip_output = i;
-    return false;
-  }
-  const Tick w = it.ip.written, a = w - period_;
-  if (in.q.write_time(w) != w)
-    return change(it, i, fifo_names_[0], "full: the DAVIS controller would wait for room");
-  const bool later = a > in.q.last_push() || in.q.pushed() == 0;
-  const bool held_before = later && in.q.level_at(a - 1) > throttle_;
-  if (!base_) {
-    paused.push_back(held_before);
-  } else if (in.q.level_at(a) > throttle_) {
-    return change(it, i, fifo_names_[0],
-                  "above its full level (edflow.fifo.ip_throttle): the DAVIS controller would pause longer than "
-                  "in the recorded run, and the DVS FIFO see other times");
-  } else if (base_->paused.at(i) && !held_before) {
-    return change(it, i, fifo_names_[0],
-                  "the DAVIS controller paused for a read here in the recorded run and would pause less now: "
-                  "the DVS FIFO would see other times");
-  }
-  in.write(w);
-  return true;
+  if (front_.event(it, *fifos_[0])) return true;
+  changed_ = front_.changed();
+  changed_->ip_output = i;
+  return false;
 }
 
 std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
@@ -252,13 +220,11 @@ bool Chain::event(const WorkItem& it) {
 
 bool Chain::finish() {
   if (skip_ && !advance(true)) return false;
-  if (front_) {
-    front_->last_pause(*fifos_[0]);
-    if (!front_->finish()) {
-      changed_ = front_->changed();
-      changed_->ip_output = pushed_;
-      return false;
-    }
+  front_.last_pause(*fifos_[0]);
+  if (!front_.finish()) {
+    changed_ = front_.changed();
+    changed_->ip_output = pushed_;
+    return false;
   }
   back_.finish();
   return true;
@@ -336,16 +302,14 @@ json stat_json(const sim::Stat& s) {
 
 json Chain::report() {
   const json& foot = t_.footer();
-  // The run ends with the last FIFO activity (sim/run.cpp): outside the
-  // IP as recorded, inside it and after it as re-timed.
-  Tick end = std::max(front_ ? front_->last_time() : foot.at("end_time_outside_ip_ps").get<Tick>(), back_.last_time());
+  // The run ends with the last FIFO activity (sim/run.cpp), all of it re-timed.
+  Tick end = std::max(front_.last_time(), back_.last_time());
   for (const auto& f : fifos_) end = std::max({end, f->q.last_push(), f->q.last_pop()});
   json r = back_.report(t_, true, end);
   for (size_t k = 0; k < fifos_.size(); ++k) {
     const json& rec = foot.at("fifos").at(fifo_names_[k]);
-    const Tick blocked = k == 0 && !front_ ? rec.at("writer_blocked_time").get<Tick>() : fifos_[k]->writer_blocked;
-    r["fifos"][fifo_names_[k]] =
-        fifos_[k]->report(end, blocked, rec.at("writer").get<std::string>(), rec.at("reader").get<std::string>());
+    r["fifos"][fifo_names_[k]] = fifos_[k]->report(end, fifos_[k]->writer_blocked, rec.at("writer").get<std::string>(),
+                                                   rec.at("reader").get<std::string>());
   }
   const double P = static_cast<double>(period_);
   for (const auto& sp : stages_) {
@@ -362,35 +326,9 @@ json Chain::report() {
     if (s.stream_end.count()) pe["latency_stream_end_cycles"] = stat_json(s.stream_end);
     r["stats"][s.name] = {{"work_time", s.work(period_)}};
   }
-  if (front_) front_->report(r, end);
+  front_.report(r, end);
   return r;
 }
-
-}  // namespace
-
-ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p) {
-  const json& rec = t.key().at("recorded");
-  const auto set = [&rec, &t](auto& param) {
-    if (!rec.contains(param.name()))
-      throw std::runtime_error("work trace " + t.path() + ": no recorded value of " + param.name());
-    using V = std::decay_t<decltype(param.get())>;
-    param = rec.at(param.name()).at("value").template get<V>();
-  };
-  pe::SfastTiming& s = p.sfast;
-  pe::AbmofTiming& a = p.abmof;
-  pe::EdflowFifoDepths& f = p.fifo;
-  set(s.pre_ii), set(s.pre_rotation_ii), set(s.rw_ii), set(s.npc), set(s.condition2_cycles), set(s.combine_cycles);
-  set(a.rotator_ii), set(a.rotator_rotation_ii), set(a.rw_idle_overhead), set(a.rw_overhead), set(a.reorder_overhead);
-  set(a.colsad_overhead), set(a.rowsum_overhead), set(a.findmin_overhead), set(a.feedback_ii);
-  set(a.feedback_rotation_ii), set(a.stream_lead);
-  set(f.ip_input), set(f.ip_throttle), set(f.sfast_stream), set(f.abmof_input), set(f.abmof_event);
-  set(f.abmof_column), set(f.output);
-  p.npc = rec.at("match.npc").at("value").get<std::array<int, 3>>();
-  p.aer = recorded_front_params(t, p.aer);
-  return p;
-}
-
-namespace {
 
 // Every event of the trace through the chain; false at the first change.
 bool run_all(const WorkTrace& t, Chain& c) {
@@ -403,24 +341,11 @@ bool run_all(const WorkTrace& t, Chain& c) {
 
 }  // namespace
 
-ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back) {
-  FrontEnd front(t, recorded.aer, static_cast<size_t>(recorded.fifo.ip_throttle.get()), back.pl_period());
-  Chain c(t, recorded, back, nullptr, &front);
-  if (!run_all(t, c))
-    throw std::runtime_error("work trace " + t.path() + ": its own configuration does not re-time (event " +
-                             std::to_string(c.changed()->event_index) + " at " + c.changed()->place + ": " +
-                             c.changed()->reason + ")");
-  return {std::move(c.paused)};
-}
-
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline& base) {
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
   if (t.key().value("with_ps", false))
     throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
-  if (base.paused.size() != t.events())
-    throw std::invalid_argument("work trace " + t.path() + ": its baseline has " + std::to_string(base.paused.size()) +
-                                " events, the trace " + std::to_string(t.events()));
   FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
-  Chain c(t, p, back, &base, &front);
+  Chain c(t, p, back, front);
   Retimed out;
   const bool ok = run_all(t, c);
   out.events = c.events();

@@ -17,11 +17,6 @@
 //
 // Where timing would change the function, the re-timer stops at the first
 // such event and says so (the caller then needs a full run):
-// - the DAVIS controller writes top.edflow.ip_input when the recorded run
-//   did only if its programmable full flag (edflow.fifo.ip_throttle) lets
-//   it then and, where it paused for a read in the recorded run
-//   (ChainBaseline), not earlier: else the DVS FIFO, and its drops, would
-//   see other times;
 // - DVSInterface's half-full skip (abmof.skip_when_half_full) is
 //   evaluated at the new timing: a skip the recorded run did not have, or
 //   one it had and would not, is a change;
@@ -61,20 +56,8 @@ struct ChainParams {
   davis::AerConfig aer;        // the front end's (front_end_retimer.h), which writes ip_input
 };
 
-// The recorded values of kChainCovered from the trace's key over `p`
-// (its structure kept): the configuration the trace was recorded with.
-ChainParams recorded_chain_params(const WorkTrace& t, ChainParams p);
-
-// What the recorded configuration's re-timing tells about each event, once
-// per trace: whether the DAVIS controller's write into the IP input FIFO
-// waited for a read there (its programmable full flag).
-struct ChainBaseline {
-  std::vector<bool> paused;
-};
-ChainBaseline chain_baseline(const WorkTrace& t, const ChainParams& recorded, const BackEndParams& back);
-
 // The whole IP and the back end re-timed (Retimed::report with the IP's
 // FIFOs and PEs as well), or the first change.
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, const ChainBaseline& base);
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back);
 
 }  // namespace edflow::retime

@@ -17,18 +17,6 @@ constexpr const char* kMux = "top.davis_controller.multiplexer";
 
 }  // namespace
 
-davis::AerConfig recorded_front_params(const WorkTrace& t, davis::AerConfig a) {
-  const json& rec = t.key().at("recorded");
-  const auto set = [&rec, &t](Param<int>& param) {
-    if (!rec.contains(param.name()))
-      throw std::runtime_error("work trace " + t.path() + ": no recorded value of " + param.name());
-    param = rec.at(param.name()).at("value").get<int>();
-  };
-  set(a.sensor_backlog), set(a.row_cycles), set(a.col_cycles), set(a.second_col_cycles);
-  set(a.dvs_fifo_depth), set(a.dvs_fifo_almost_full);
-  return a;
-}
-
 // The platform's FIFOs (davis346zynq.cpp, davis_controller.cpp): latency
 // and free latency of one PL cycle.
 FrontEnd::FrontEnd(const WorkTrace& t, const davis::AerConfig& aer, size_t throttle, Tick period)

@@ -37,8 +37,6 @@
 
 namespace edflow::retime {
 
-// The recorded values of kFrontCovered from the trace's key over `a`.
-davis::AerConfig recorded_front_params(const WorkTrace& t, davis::AerConfig a);
 
 class FrontEnd {
  public:

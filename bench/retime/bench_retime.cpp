@@ -5,9 +5,7 @@
 // with the built edflow-vp:
 //   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
 //   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
-// What does not depend on the configuration is done once per trace and not
-// timed: loading the trace and the chain's baseline pass (as fifo-size
-// does). Each configuration decodes the trace again (BM_DecodeOnly: ~1.5 %
+// Loading the trace is done once and not timed (as fifo-size does). Each configuration decodes the trace again (BM_DecodeOnly: ~1.5 %
 // of a chain re-timing, so not kept decoded).
 #include <benchmark/benchmark.h>
 
@@ -63,19 +61,18 @@ void run(benchmark::State& state, const std::vector<std::string>& sets) {
 }
 
 // The chain: ChainParams of the as-built configuration with `change`
-// applied; the baseline pass (once per trace) is not timed.
+// applied.
 template <class Change>
 void run_chain(benchmark::State& state, const std::vector<std::string>& back_sets, Change change) {
   const WorkTrace* t = trace();
   if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
   const ChainParams as_built = edflow::davis::chain_params(edflow::davis::PlatformConfig{});
-  const ChainBaseline base = chain_baseline(*t, recorded_chain_params(*t, as_built), back_end_params(*t, {}));
   ChainParams p = as_built;
   change(p);
   const BackEndParams back = back_end_params(*t, back_sets);
   uint64_t events = 0;
   for (auto _ : state) {
-    const Retimed r = retime_chain(*t, p, back, base);
+    const Retimed r = retime_chain(*t, p, back);
     if (r.changed) return state.SkipWithError("the configuration is flagged: pick one the chain re-times");
     benchmark::DoNotOptimize(r.events);
     events += r.events;

@@ -106,11 +106,10 @@ std::unique_ptr<retime::WorkTraceWriter> start_work_recording(const std::string&
 }
 
 void finish_work_recording(retime::WorkTraceWriter& w, const json& report) {
-  sim::Tick end_other = 0, end_outside_ip = 0, out_blocked = 0;
+  sim::Tick end_other = 0, out_blocked = 0;
   std::string out_writer;
   for (const sim::FifoBase* f : sim::FifoBase::all()) {
     if (f->path() == retime::kUsbFifo) continue;
-    if (f->path().rfind("top.edflow.", 0) != 0) end_outside_ip = std::max(end_outside_ip, f->last_activity());
     if (f->path() == retime::kOutputFifo) {
       if (auto* c = dynamic_cast<const sim::Counter*>(f->stats().find("writer_blocked_time"))) out_blocked = c->value();
       out_writer = f->writer_name();
@@ -127,7 +126,6 @@ void finish_work_recording(retime::WorkTraceWriter& w, const json& report) {
     throw std::runtime_error(fmt::format("--record-work: {} events entered the EDFLOW IP but {} left it; the trace "
                                          "cannot be re-timed", in.at("pushes").get<uint64_t>(), w.events()));
   w.finish({{"end_time_other_ps", end_other},
-            {"end_time_outside_ip_ps", end_outside_ip},
             {"events_in", report.at("run").at("events_in")},
             {"fifos", fifos},
             {"drops", report.at("drops")},
