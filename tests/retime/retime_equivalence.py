@@ -108,6 +108,18 @@ def flag_index(stderr):
 def first_difference(a, b):
     return report_diff.first_difference(a, b, ("full", "re-timed"))
 
+def check_retimes_as_full(trace, args, tmp, what):
+    """The recorded configuration, and it with a large USB FIFO, re-timed
+    from `trace`: every figure as its full run's."""
+    for sets in ([], ["--set", "usb.fifo_depth=20000", "--set", "usb.throttle_level=15000"]):
+        mine, full = os.path.join(tmp, "same.retimed.json"), os.path.join(tmp, "same.full.json")
+        run([VP, "run", "-q"] + args + sets + ["-r", full])
+        run([VP, "retime", "-q", "--trace", trace] + args + sets + ["--json", mine])
+        d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
+        if d:
+            sys.exit(f"FAIL: {what} re-timed with {sets}: {d}")
+
+
 
 def chain_sets(rng):
     """Some of the IP's timing parameters, each with even odds."""
@@ -246,13 +258,7 @@ def check_front_drops(src, trace, tmp):
     drops = [d for d in json.load(open(held_r))["drops"] if d["count"]]
     if [d["place"] for d in drops] != [DVS_SM]:
         sys.exit(f"FAIL: the held configuration does not skip at the DVS state machine only ({drops}): pick another")
-    for sets in ([], ["--set", "usb.fifo_depth=20000", "--set", "usb.throttle_level=15000"]):
-        mine, full = os.path.join(tmp, "held.retimed.json"), os.path.join(tmp, "held.full.json")
-        run([VP, "run", "-q"] + src + held + sets + ["-r", full])
-        run([VP, "retime", "-q", "--trace", held_t] + src + held + sets + ["--json", mine])
-        d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
-        if d:
-            sys.exit(f"FAIL: a run skipping at the DVS FIFO re-timed with {sets}: {d}")
+    check_retimes_as_full(held_t, src + held, tmp, "a run skipping at the DVS FIFO")
     p = run([VP, "retime", "-q", "--trace", held_t] + src + held + ["--set", "aer.dvs_fifo_depth=2048"], ok=(CHANGED,))
     if DVS_FIFO not in p.stderr or "now pass" not in p.stderr or flag_index(p.stderr) != drops[0]["first"]["event_index"]:
         sys.exit(f"FAIL: a larger DVS FIFO was not flagged at the first skipped event {drops[0]['first']}: {p.stderr}")
@@ -307,13 +313,7 @@ def check_half_full_skip(src, tmp):
     run([VP, "run", "-q"] + skip + slow + ["--record-work", slow_t, "-r", slow_r])
     if skips(json.load(open(quick_r))) != 0 or skips(json.load(open(slow_r))) == 0:
         sys.exit("FAIL: the half-full configurations do not skip as expected (none, then some): pick others")
-    for sets in ([], ["--set", "usb.fifo_depth=20000", "--set", "usb.throttle_level=15000"]):
-        mine, full = os.path.join(tmp, "skips.retimed.json"), os.path.join(tmp, "skips.full.json")
-        run([VP, "run", "-q"] + skip + slow + sets + ["-r", full])
-        run([VP, "retime", "-q", "--trace", slow_t] + skip + slow + sets + ["--json", mine])
-        d = first_difference(figures(json.load(open(full))), figures(json.load(open(mine))))
-        if d:
-            sys.exit(f"FAIL: a skipping run re-timed with {sets}: {d}")
+    check_retimes_as_full(slow_t, skip + slow, tmp, "a skipping run")
     for trace, sets, why in ((quick_t, slow, "did not have"), (slow_t, [], "would not happen")):
         p = run([VP, "retime", "-q", "--trace", trace] + skip + sets, ok=(CHANGED,))
         if why not in p.stderr or "dvs_interface" not in p.stderr or "event" not in p.stderr:
