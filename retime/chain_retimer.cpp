@@ -354,11 +354,12 @@ Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndPara
     return out;
   }
   out.report = c.report();
-  // The FIFOs outside the re-timed part keep the recorded run's entries:
-  // their maximum holds, their time shares are of the recorded run's length.
+  // A FIFO no part re-times (none in a plain run) keeps the recorded run's
+  // entry: its maximum holds, its time shares are of the recorded run's length.
   json kept = json::array();
   for (const auto& [name, f] : out.report["fifos"].items())
-    if (name.rfind("top.edflow.", 0) != 0 && name != kUsbFifo) kept.push_back(name);
+    if (name.rfind("top.edflow.", 0) != 0 && name != kUsbFifo && name != kAerFifo && name != kDvsFifo)
+      kept.push_back(name);
   out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", out.events}, {"fifos_as_recorded", kept}};
   return out;
 }

@@ -9,8 +9,7 @@ using sim::Tick;
 
 namespace {
 
-constexpr const char* kAer = "top.aer_requests";
-constexpr const char* kDvsFifo = "top.davis_controller.dvs_fifo";
+constexpr const char* kAer = kAerFifo;
 constexpr const char* kSensor = "top.sensor";
 constexpr const char* kDvsSm = "top.davis_controller.dvs_state_machine";
 constexpr const char* kMux = "top.davis_controller.multiplexer";

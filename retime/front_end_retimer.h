@@ -37,6 +37,10 @@
 
 namespace edflow::retime {
 
+// The report FIFOs the front end re-times.
+inline constexpr const char* kAerFifo = "top.aer_requests";
+inline constexpr const char* kDvsFifo = "top.davis_controller.dvs_fifo";
+
 
 class FrontEnd {
  public:

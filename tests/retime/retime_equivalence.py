@@ -191,9 +191,13 @@ def main():
                         sys.exit(f"FAIL: {rec} {sets}: flagged ({p.stderr.strip()}) but the full run lost and "
                                  f"skipped as recorded ({b})")
                     continue
-                d = first_difference(figures(f), figures(json.load(open(mine))))
+                retimed = json.load(open(mine))
+                d = first_difference(figures(f), figures(retimed))
                 if d:
                     sys.exit(f"FAIL: {rec} {sets}: {d}")
+                # Every FIFO of a plain run is re-timed: none kept as recorded.
+                if retimed["retime"]["fifos_as_recorded"]:
+                    sys.exit(f"FAIL: {rec} {sets}: FIFOs said kept as recorded: {retimed['retime']['fifos_as_recorded']}")
                 timed += 1
             # A configuration that makes the platform lose events (the IP
             # held back by a slow link, the DVS FIFO overflowing) is flagged
