@@ -168,31 +168,33 @@ TEST(WorkTrace, RoundTripsTheIpsWork) {
   fs::remove(p);
 }
 
-// A trace of the first format has no IP part: refused by its version.
-// A version 2 trace has no front-end part: refused by its version.
-TEST(WorkTrace, RefusesAVersion2TraceByName) {
-  const fs::path p = temp("v2");
-  { std::ofstream(p) << "edflow-vp work trace 2\n{}\n"; }
+// What loading a trace that starts with `head` throws ("" if it loads).
+std::string load_error(const std::string& name, const std::string& head) {
+  const fs::path p = temp(name);
+  { std::ofstream(p) << head; }
+  std::string what;
   try {
     retime::WorkTrace::load(p.string());
-    ADD_FAILURE() << "a version 2 trace loaded";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("version 2"), std::string::npos) << e.what();
+    what = e.what();
   }
   fs::remove(p);
+  return what;
 }
 
+// A version 2 trace has no front-end part: refused by its version.
+TEST(WorkTrace, RefusesAVersion2TraceByName) {
+  const std::string e = load_error("v2", "edflow-vp work trace 2\n{}\n");
+  ASSERT_FALSE(e.empty()) << "a version 2 trace loaded";
+  EXPECT_NE(e.find("version 2"), std::string::npos) << e;
+}
+
+// A trace of the first format has no IP part: refused by its version.
 TEST(WorkTrace, RefusesAVersion1TraceByName) {
-  const fs::path p = temp("v1");
-  { std::ofstream(p) << "edflow-vp work trace 1\n{}\n"; }
-  try {
-    retime::WorkTrace::load(p.string());
-    ADD_FAILURE() << "a version 1 trace loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("version 1"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("--record-work"), std::string::npos) << e.what();
-  }
-  fs::remove(p);
+  const std::string e = load_error("v1", "edflow-vp work trace 1\n{}\n");
+  ASSERT_FALSE(e.empty()) << "a version 1 trace loaded";
+  EXPECT_NE(e.find("version 1"), std::string::npos) << e;
+  EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
 }
 
 TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
