@@ -5,3 +5,4 @@ edflow_add_test(bus_status_register_test SOURCES status_register_test.cpp LIBS e
 edflow_add_test(bus_register_write_log_test SOURCES register_write_log_test.cpp LIBS edflow_platform edflow_test_support)
 edflow_add_test(bus_usb_bulk_link_test SOURCES usb_bulk_link_test.cpp LIBS edflow_models edflow_test_support)
 edflow_add_test(bus_pl_bus_without_ps_test SOURCES pl_bus_without_ps_test.cpp LIBS edflow_platform edflow_test_support)
+edflow_add_test(bus_event_mux_status_test SOURCES event_mux_status_test.cpp LIBS edflow_platform edflow_test_support)

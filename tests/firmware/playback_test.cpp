@@ -208,3 +208,13 @@ TEST(Playback, SameRowsAndStatisticsWithoutDecoupling) {
   EXPECT_EQ(a["report"]["stats"], b["report"]["stats"]);
   EXPECT_EQ(a["report"]["drops"], b["report"]["drops"]);
 }
+
+// The generator and its two FIFOs are the PL's, under the top as the block
+// diagram has them (sim/block.h), not at the root of the hierarchy.
+TEST(Playback, GeneratorIsNamedUnderTheTop) {
+  const json& stats = sd_sample()["report"]["stats"];
+  for (const char* name : {"top.events_generator", "top.events_generator.input", "top.events_generator.out"})
+    EXPECT_TRUE(stats.contains(name)) << name;
+  for (auto& [path, group] : stats.items())
+    EXPECT_NE(path.rfind("events_generator", 0), 0u) << path << " is at the root of the hierarchy";
+}

@@ -6,3 +6,6 @@ edflow_add_test(test_run_power SOURCES test_run_power.cpp LIBS edflow_test_suppo
 add_dependencies(test_run_power edflow-vp)
 # Every parameter of the camera's tree against its hardware flag.
 edflow_add_test(power_param_walk_test SOURCES param_walk_test.cpp LIBS edflow_power edflow_platform)
+# One AXI4-Lite transaction, one priced access; every profile action counted.
+edflow_add_test(power_register_access_test SOURCES register_access_test.cpp LIBS edflow_test_support)
+add_dependencies(power_register_access_test edflow-vp)
