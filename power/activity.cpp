@@ -13,7 +13,7 @@ const char* action_name(Action a) {
   static constexpr std::array<const char*, kActions> names{
       "bram18k_read", "bram18k_write", "bram18k_clear", "sad_dsp",    "sad_lut",
       "add16",        "compare",       "fifo_push",     "fifo_pop",   "register_access",
-      "axi_beat",     "usb_byte",      "usb_packet",    "aer_handshake"};
+      "usb_byte",     "usb_packet",    "aer_handshake"};
   return names.at(static_cast<size_t>(a));
 }
 
@@ -155,7 +155,8 @@ const std::set<std::string>& counters_read() {
   static const std::set<std::string> names{
       "items_in",  "pushes",     "pops",          "reads",         "writes",           "beats",
       "compares",  "adds",       "sad_ops_computed", "row_words",  "col_words",        "bytes",
-      "packets",   "words_read", "words_written", "words_cleared", "ring_pixels_read", "valid_vectors"};
+      "packets",   "words_read", "words_written", "words_cleared", "ring_pixels_read", "valid_vectors",
+      "transfers", "decode_errors"};
   return names;
 }
 

@@ -30,8 +30,7 @@ enum class Action : size_t {
   Compare,        // one comparison (StreakRanker 4-bit, FindStreamMin 16-bit)
   FifoPush,
   FifoPop,
-  RegisterAccess, // AXI4-Lite read or write
-  AxiBeat,        // AXI4-Stream beat between IPs
+  RegisterAccess, // one AXI4-Lite transaction through the interconnect
   UsbByte,        // payload byte out through the ULPI pins
   UsbPacket,      // per bulk packet overhead
   AerHandshake,   // one word on the sensor's AER bus (req/ack cycle)

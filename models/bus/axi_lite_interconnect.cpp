@@ -15,7 +15,7 @@ AxiLiteInterconnect::AxiLiteInterconnect(const sc_core::sc_module_name& name,
       out("out"),
       clk_(clk),
       decode_cycles_(decode_cycles),
-      stats_(this->name()),
+      stats_(this->name(), &access_time_),
       transfers_(stats_.counter("transfers", "accesses", "transfers that reached a slave")),
       decode_errors_(stats_.counter("decode_errors", "accesses",
                                     "transfers to unmapped addresses (DECERR)")) {
@@ -40,6 +40,7 @@ int AxiLiteInterconnect::decode(uint64_t addr) const {
 }
 
 void AxiLiteInterconnect::b_transport(tlm::tlm_generic_payload& p, sc_core::sc_time& delay) {
+  access_time_ = access_start(p, delay);
   add_access_cost(p, delay, clk_.cycles(decode_cycles_));
   const uint64_t addr = p.get_address();
   const int i = decode(addr);

@@ -74,6 +74,7 @@ class AxiLiteInterconnect : public sc_core::sc_module {
   const sim::ClockDomain& clk_;
   uint32_t decode_cycles_;
   std::vector<Window> windows_;
+  sim::Tick access_time_ = 0;  // of the transfer being decoded: its counters' time
   sim::StatGroup stats_;
   sim::Counter& transfers_;
   sim::Counter& decode_errors_;

@@ -76,11 +76,6 @@ class RegisterFile : public sc_core::sc_module {
   Register& reg(const std::string& name);  // throws std::logic_error if unknown
   const sim::StatGroup& stats() const { return stats_; }
   sim::StatGroup& stats() { return stats_; }
-  // The power module of the IP it belongs to (sim/power_decl.h): its
-  // AXI4-Lite reads and writes are that IP's register accesses.
-  void declare_power(std::string module) {
-    stats_.declare_power({std::move(module), -1, {{"reads", "register_access", ""}, {"writes", "register_access", ""}}, ""});
-  }
   // The slave's handshake cost, cycles of its clock, per access.
   void set_access_cycles(uint32_t c) { access_cycles_ = c; }
   uint32_t access_cycles() const { return access_cycles_; }

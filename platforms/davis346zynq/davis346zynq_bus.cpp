@@ -36,14 +36,16 @@ void Davis346Zynq::map_register_files() {
     rf->set_access_cycles(static_cast<uint32_t>(cfg_.ps.slave_cycles.get()));
     axi_interconnect_.map(*rf);
   }
-  // Each IP's registers are its power; the PL's own blocks are the rest of
-  // the platform (sim/power_decl.h).
-  sfast_register_file().declare_power("sfast.regs");
-  abmof_register_file().declare_power("abmof.regs");
-  for (bus::RegisterFile* rf : std::initializer_list<bus::RegisterFile*>{
-           &controller_.event_mux_regs(), &controller_.stream_switch_regs(), &stream_duplicate_regs_,
-           &events_generator_regs_})
-    rf->declare_power("platform");
+  // One AXI4-Lite transaction is one priced access (the profile's
+  // register_access), counted where every transaction passes, decoded or
+  // not: the interconnect, a PL block of the platform. The master that
+  // issued it and the slave that answered it count the same transaction
+  // again, so theirs cost nothing more (sim/power_decl.h).
+  axi_interconnect_.stats().declare_power(
+      {"platform", -1, {{"transfers", "register_access", ""}, {"decode_errors", "register_access", ""}}, ""});
+  for (bus::RegisterFile* rf : register_files())
+    rf->stats().declare_power(sim::unpriced_power(
+        "its reads and writes are the interconnect's transactions, priced there (top.axi_interconnect)"));
   // A block of the register map without its slave would answer DECERR to
   // the firmware: a platform bug.
   for (const bus::BlockSpec* b : register_map()) {

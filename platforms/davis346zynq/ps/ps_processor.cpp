@@ -55,9 +55,10 @@ PsProcessor::PsProcessor(const sc_core::sc_module_name& name, const PsConfig& cf
       bus_time_(stats_.counter("bus_time", "ps", "simulated time the firmware spent in bus accesses")),
       push_time_(stats_.counter("playback_push_time", "ps",
                                 "of which writes to eventsGeneratorViaFile (SD-card playback)")) {
-  // The PS7's own power is a fixed share of the profile; its bus accesses
-  // are counted as the platform's register accesses.
-  stats_.declare_power({"platform", -1, {{"reads", "register_access", ""}, {"writes", "register_access", ""}}, ""});
+  // The PS7's own power is a fixed share of the profile; each of its bus
+  // accesses is an AXI4-Lite transaction the PL's interconnect prices.
+  stats_.declare_power(sim::unpriced_power(
+      "the PS7 is the profile's fixed figure; its accesses are priced as the interconnect's transactions"));
   SC_THREAD(run);
   // The instruction-set simulator runs on this thread's stack, and a bus
   // access inside it may yield to the kernel there (QEMU's TCG frames).
