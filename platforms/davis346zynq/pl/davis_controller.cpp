@@ -17,6 +17,7 @@ DavisController::DavisController(const sc_core::sc_module_name& name, const sim:
       event_mux_regs_("event_mux_regs", regs, clk),
       stream_switch_regs_("stream_switch_regs", regs, clk) {
   dvs_fifo_.bind(dvs_sm_.local(), mux_.local());
+  mux_.publish_address_words(regs.mux_rows, regs.mux_columns);
   dvs_fifo_.declare_power("aer");
 }
 

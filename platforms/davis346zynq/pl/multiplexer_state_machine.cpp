@@ -28,12 +28,27 @@ void MultiplexerStateMachine::attach_playback(sim::TimedFifo<PlaybackItem>& play
   mode_ = &mode;
 }
 
+void MultiplexerStateMachine::publish_address_words(sim::TimedRegister<uint64_t>& rows,
+                                                    sim::TimedRegister<uint64_t>& columns) {
+  rows_status_ = &rows;
+  columns_status_ = &columns;
+  rows.bind_writer(local());
+  columns.bind_writer(local());
+}
+
+void MultiplexerStateMachine::count_address_words(const bus::DvsEvent& e, sim::Tick at) {
+  if (!columns_status_) return;
+  if (row_groups_.next(e.ev.y, e.ev.t_us) == AerHandshake::new_row) rows_status_->write(++row_words_, at);
+  columns_status_->write(++column_words_, at);
+}
+
 void MultiplexerStateMachine::run() {
   if (playback_in_) return run_switch();
   for (;;) {
     throttled_ += pause_until_level_at_most(out_, throttle_level_);
     auto e = accept(in_);
     if (!e) break;
+    count_address_words(*e, accepted_at());
     pe::TokenRef tok = tokens_.make();
     tok->e = *e;
     pe::EdflowToken& rec = *tok;  // pooled: the record stays while the IP has it

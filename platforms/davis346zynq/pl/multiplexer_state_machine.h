@@ -25,11 +25,19 @@
 // passed (the DVS FIFO's backlog after a playback, live events while a
 // playback's timestamps ran ahead of real time) takes the last timestamp,
 // and is counted (timestamps_clamped).
+//
+// It is also EVMUXDataToXYTSStream, which turns the FIFO's words into the
+// x/y/ts/pol streams and publishes, as its AXI4-Lite status, how many row
+// and column address words it took (hls_abmof eventFIFOtoStream main.cpp:
+// status->rowNum, colNum): a column word per live event, a row word per
+// event that opens a row group (the DVS state machine wrote one before it,
+// aer_handshake.h). Only live events: playback joins after it, at the switch.
 #pragma once
 #include <optional>
 
 #include "models/bus/dvs_event.h"
 #include "models/pe/edflow_token.h"
+#include "platforms/davis346zynq/pl/aer_handshake.h"
 #include "platforms/davis346zynq/pl/events_generator.h"
 #include "sim/pe.h"
 #include "sim/timed_register.h"
@@ -45,6 +53,9 @@ class MultiplexerStateMachine : public sim::Pe {
 
   // Before the run: adds input 1 (playback) and the play mode register.
   void attach_playback(sim::TimedFifo<PlaybackItem>& playback, sim::TimedRegister<uint32_t>& mode);
+  // Before the run: the event mux's status registers, written at the time
+  // each word is taken (event_mux.rows, event_mux.columns).
+  void publish_address_words(sim::TimedRegister<uint64_t>& rows, sim::TimedRegister<uint64_t>& columns);
 
   uint64_t live_events() const { return live_.value(); }
   uint64_t playback_events() const { return playback_.value(); }
@@ -57,6 +68,7 @@ class MultiplexerStateMachine : public sim::Pe {
   bool playback_selected(sim::Tick t);
   bool next_live(bus::DvsEvent* e, sim::Tick* at);
   void forward(const bus::DvsEvent& e, sim::Tick at);
+  void count_address_words(const bus::DvsEvent& e, sim::Tick at);
 
   size_t throttle_level_;
   sim::TimedFifo<bus::DvsEvent>& in_;
@@ -64,6 +76,10 @@ class MultiplexerStateMachine : public sim::Pe {
   pe::TokenPool& tokens_;  // each event passed gets its record from here
   sim::TimedFifo<PlaybackItem>* playback_in_ = nullptr;
   sim::TimedRegister<uint32_t>* mode_ = nullptr;
+  sim::TimedRegister<uint64_t>* rows_status_ = nullptr;
+  sim::TimedRegister<uint64_t>* columns_status_ = nullptr;
+  AerRowGroups row_groups_;  // of the live events taken: where a row word came first
+  uint64_t row_words_ = 0, column_words_ = 0;
   std::optional<bus::DvsEvent> held_;  // a live event that came after a switch to playback
   sim::Tick held_at_ = 0;
   sim::Tick first_playback_at_ = sim::kNever;

@@ -73,6 +73,7 @@ void MultiplexerStateMachine::run_switch() {
       local().advance_to(at);
       continue;
     }
+    count_address_words(e, at);
     forward(e, at);
     ++live_;
   }

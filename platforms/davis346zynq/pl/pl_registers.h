@@ -22,7 +22,8 @@ struct PlControlRegisters {
   sim::TimedRegister<uint32_t> display{"stream_duplicate.config", kDisplayJaer};
   // Its writes with their times, in order, for the VGA tap (vga_output.h).
   std::vector<std::pair<sim::Tick, uint32_t>> display_history;
-  // EVMUXDataToXYTSStream status: row and column address words seen.
+  // EVMUXDataToXYTSStream status: row and column address words taken from
+  // the DVS FIFO, written by the multiplexer (multiplexer_state_machine.h).
   sim::TimedRegister<uint64_t> mux_rows{"event_mux.rows", 0};
   sim::TimedRegister<uint64_t> mux_columns{"event_mux.columns", 0};
   // eventsGeneratorViaFile's input register (a one-deep FIFO written by the
