@@ -85,18 +85,36 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
   stalls_ = sim::inject_stalls(cfg.stall);
 }
 
+namespace {
+
+// While it lives, modules made become children of `parent`: for a PL block
+// built after the top's constructor (the PS attaches playback). SystemC
+// parents a new module to the one on top of its hierarchy stack.
+class ChildOf {
+ public:
+  explicit ChildOf(sc_core::sc_module& parent) { sc_core::sc_get_curr_simcontext()->hierarchy_push(&parent); }
+  ~ChildOf() { sc_core::sc_get_curr_simcontext()->hierarchy_pop(); }
+  ChildOf(const ChildOf&) = delete;
+  ChildOf& operator=(const ChildOf&) = delete;
+};
+
+}  // namespace
+
 void Davis346Zynq::enable_playback(sim::LocalClock& ps) {
   if (generator_) return;
   // The generator's input register, as the queue of the PS's writes it
   // takes the latest of (events_generator.h). Its output streams into the
   // switch: assumption, as deep as the x/y/ts/pol FIFOs.
   const sim::Tick p = clk_.period();
-  generator_input_ = std::make_unique<sim::TimedFifo<GeneratorInput>>("events_generator.input",
-                                                                      size_t{1} << 18, p, p);
+  const std::string generator = std::string(name()) + ".events_generator";
+  generator_input_ = std::make_unique<sim::TimedFifo<GeneratorInput>>(generator + ".input", size_t{1} << 18, p, p);
   playback_fifo_ = std::make_unique<sim::TimedFifo<PlaybackItem>>(
-      "events_generator.out", static_cast<size_t>(cfg_.edflow.fifo.ip_input.get()), p, p);
-  generator_ = std::make_unique<EventsGeneratorViaFile>("events_generator", clk_, *generator_input_,
-                                                        *playback_fifo_);
+      generator + ".out", static_cast<size_t>(cfg_.edflow.fifo.ip_input.get()), p, p);
+  {
+    const ChildOf parent(*this);
+    generator_ = std::make_unique<EventsGeneratorViaFile>("events_generator", clk_, *generator_input_,
+                                                          *playback_fifo_);
+  }
   generator_input_->declare_power("platform");
   playback_fifo_->declare_power("platform");
   generator_input_->bind(ps, generator_->local());
