@@ -39,15 +39,18 @@ double counter(const json& stats, const std::string& group, const std::string& n
 // requests: reads and writes to SFAST, ABMOF and the PL's own blocks.
 const json& firmware_run() {
   static const json r = [] {
-    const fs::path keys = temp("keys.txt"), ep0 = temp("ep0.txt");
+    const fs::path keys = temp("keys.txt"), ep0 = temp("ep0.txt"), tl = temp("timeline.csv");
     std::ofstream(keys) << "at 0 ms show k\nat 1 ms set k 1000\nat 2 ms show k\n";
     std::ofstream(ep0) << "at 0 ms read sfast.threshold\nat 1 ms write sfast.config 0x504\n"
                           "at 2 ms read event_mux.columns_lo\n";
-    const json j = edflow::test::run_edflow("--power --firmware host --script " + keys.string() +
+    // With a timeline: the windows bucket the interconnect's counters by the
+    // time of each transaction.
+    const json j = edflow::test::run_edflow("--power --power-timeline " + tl.string() + " --firmware host --script " + keys.string() +
                                             " --usb-control " + ep0.string() +
                                             " --input " + kSample);
     fs::remove(keys);
     fs::remove(ep0);
+    fs::remove(tl);
     return j;
   }();
   return r;
