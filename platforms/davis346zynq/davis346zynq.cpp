@@ -69,10 +69,11 @@ Davis346Zynq::Davis346Zynq(const sc_core::sc_module_name& name, const PlatformCo
   if (!edflow_) absent_edflow_regs_.emplace(cfg.edflow, clk_);
   map_register_files();
   // The sensor's requests and the IP input are the AER block's streams
-  // (power/resources.cpp, aer_memories), the USB FIFO the USB link's.
+  // (power/resources.cpp, aer_memories); the USB FIFO is its own row of
+  // the USB side (usb.fifo, where its block RAM is), inside usb's.
   aer_requests_.declare_power("aer");
   if (bypass_) bypass_->declare_power("aer");
-  usb_fifo_.declare_power("usb");
+  usb_fifo_.declare_power("usb.fifo");
   sim::Pe& mux = controller_.multiplexer();
   aer_requests_.bind(sensor_.local(), controller_.dvs_state_machine().local());
   if (edflow_) {

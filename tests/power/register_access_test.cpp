@@ -1,11 +1,12 @@
-// One AXI4-Lite transaction is one priced register access (the profile's
-// register_access: "one AXI4-Lite transaction through the interconnect"),
-// whichever blocks see it on its way (the PS issues it, the interconnect
-// decodes it, a register file answers it); and every action the profile
-// prices is counted by some block of the model: no energy entry that
-// nothing can ever use. A firmware run with console keys and the host's
-// EP0 vendor requests is the check (tests/power/test_run_power.cpp runs
-// the same configuration for the declarations).
+// Power figures from the model's activity. One AXI4-Lite transaction is
+// one priced register access (the profile's register_access: "one
+// AXI4-Lite transaction through the interconnect"), whichever blocks see it
+// on its way (the PS issues it, the interconnect decodes it, a register
+// file answers it); every action the profile prices is counted by some
+// block of the model (no energy entry that nothing can ever use); a
+// module's row holds its own actions. A firmware run with console keys and
+// the host's EP0 vendor requests is the check (tests/power/test_run_power.cpp
+// runs the same configuration for the declarations).
 #include <unistd.h>
 
 #include <filesystem>
@@ -82,4 +83,22 @@ TEST(RegisterAccess, EveryActionOfTheProfileIsCountedByTheModel) {
       if (n.get<double>() > 0) counted.insert(action);
   for (auto& [action, pj] : r["power"]["profile"]["energy_pj"].items())
     EXPECT_TRUE(counted.count(action)) << "the profile prices '" << action << "', which no block counts";
+}
+
+// The USB FIFO's row (power/resources.h: usb.fifo, its block RAM) carries
+// the FIFO's own pushes and pops, not an activity of 0 beside the USB
+// link's row; they still add up into the usb row.
+TEST(RegisterAccess, UsbFifoRowCarriesItsPushesAndPops) {
+  const json& r = firmware_run();
+  ASSERT_TRUE(r.contains("power"));
+  const double pushes = counter(r["stats"], "top.usb_fifo", "pushes");
+  ASSERT_GT(pushes, 0);
+  const json& a = r["power"]["activity"];
+  ASSERT_TRUE(a.contains("usb.fifo")) << a.dump();
+  EXPECT_EQ(a["usb.fifo"].value("fifo_push", 0.0), pushes);
+  EXPECT_EQ(a["usb.fifo"].value("fifo_pop", 0.0), counter(r["stats"], "top.usb_fifo", "pops"));
+  EXPECT_FALSE(a["usb"].contains("fifo_push")) << "the link's row holds the link's bytes and packets";
+  const json& m = r["power"]["power"]["modules"];
+  EXPECT_GT(m["usb.fifo"]["activity_w"].get<double>(), 0);
+  EXPECT_GT(m["usb"]["actions_w"].value("fifo_push", 0.0), 0) << "the FIFO is inside the usb row";
 }
