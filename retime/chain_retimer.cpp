@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -132,6 +133,30 @@ class Chain {
   bool finish();
   uint64_t events() const { return pushed_; }
   json report();
+
+  // The multi-lane pass (retime_chain_many): event by event as event()
+  // without the half-full skip, but stage by stage across lanes, each
+  // lane's cost given by the first of its group (equal cost parameters).
+  bool skips_when_half_full() const { return skip_; }
+  size_t stage_count() const { return stages_.size(); }
+  // The next event into the IP input; false at a change.
+  bool begin_event(const WorkItem& it) {
+    current_ = pushed_++;
+    upstream_end_ = 0;
+    return feed(current_, it);
+  }
+  std::optional<Cost> cost_at(size_t k, const IpWork& ip) const { return cost(*stages_[k], ip); }
+  // Stage k on the current event at cost c (the lane's service histogram is its group's).
+  void step_at(size_t k, const WorkItem& it, const Cost& c) {
+    time(k, it, accept(k), c, upstream_end_);
+  }
+  bool no_schedule(size_t k, const WorkItem& it) { return unscheduled(it, current_, *stages_[k]); }
+  // The service histograms counted once for the lane's group.
+  void take_service(const std::vector<sim::KindHistogram>& h) {
+    for (size_t k = 0; k < stages_.size(); ++k) stages_[k]->service = h[k];
+  }
+  const sim::KindHistogram& service(size_t k) const { return stages_[k]->service; }
+  pe::ItemKind kind(size_t k, const IpWork& ip) const { return kind_at(stages_[k]->kind, ip); }
   const std::optional<Change>& changed() const { return changed_ ? changed_ : back_.changed(); }
 
  private:
@@ -143,6 +168,18 @@ class Chain {
   // ABMOF on those whose half-full decision is known.
   bool advance(bool trace_over);
   bool skip_known(bool trace_over) const;
+  // Stage k takes its next item (Pe::begin_item): its read time.
+  Tick accept(size_t k) {
+    const Tick r = fifos_[k]->read(stages_[k]->pe.ready());
+    stages_[k]->pe.begin(r);
+    return r;
+  }
+  // Stage k's item read at r, costing c: its end, its output's write, its retire.
+  void time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
+  bool unscheduled(const WorkItem& it, uint64_t i, const Stage& s) {
+    return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
+                                 "per-access schedule, not re-timed)");
+  }
   std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
   bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
     changed_ = Change{it.index, i, place, why};
@@ -165,6 +202,9 @@ class Chain {
   bool skip_ = false;
   std::deque<WorkItem> ahead_;
   uint64_t pushed_ = 0, front_done_ = 0, back_done_ = 0;
+  // The multi-lane pass's event and its column-streaming end so far.
+  uint64_t current_ = 0;
+  Tick upstream_end_ = 0;
 };
 
 // The front end (front_end_retimer.h) times event i's write into the IP
@@ -258,13 +298,10 @@ bool Chain::advance(bool trace_over) {
 
 // Stages [from, to) on event i (Stage::step), the last into the back end.
 bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
-  const Tick P = period_;
   Tick upstream_end = 0;  // the token's stream_end (none enters SFAST or ABMOF)
-  const size_t n = stages_.size();
   for (size_t k = from; k < to; ++k) {
     Stage& s = *stages_[k];
-    const Tick r = fifos_[k]->read(s.pe.ready());
-    s.pe.begin(r);
+    const Tick r = accept(k);
     if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
       // This event plus those still waiting behind it (DvsInterface::process).
       const size_t level = fifos_[k]->q.count_written_by(r) + 1;
@@ -273,25 +310,29 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
                                                    : "a half-full skip the recorded run did not have");
     }
     const std::optional<Cost> c = cost(s, it.ip);
-    if (!c)
-      return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
-                                   "per-access schedule, not re-timed)");
+    if (!c) return unscheduled(it, i, s);
     s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
-    Tick end = r + P * c->ii;
-    uint64_t busy = c->ii;
-    if (upstream_end && upstream_end + P > end) {
-      end = upstream_end + P;
-      busy = (end - r) / P;
-    }
-    upstream_end = c->streaming ? end : 0;
-    const uint64_t latency = c->streaming ? c->latency : std::max(c->latency, busy);
-    const Tick want = s.pe.want(P * latency);
-    const Tick w = k + 1 < n ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
-    s.pe.emitted(want, w);
-    if (c->streaming) s.stream_end.sample(end - r + (w - want));
-    s.pe.retire(P * busy);
+    time(k, it, r, *c, upstream_end);
   }
   return true;
+}
+
+void Chain::time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
+  const Tick P = period_;
+  Stage& s = *stages_[k];
+  Tick end = r + P * c.ii;
+  uint64_t busy = c.ii;
+  if (upstream_end && upstream_end + P > end) {
+    end = upstream_end + P;
+    busy = (end - r) / P;
+  }
+  upstream_end = c.streaming ? end : 0;
+  const uint64_t latency = c.streaming ? c.latency : std::max(c.latency, busy);
+  const Tick want = s.pe.want(P * latency);
+  const Tick w = k + 1 < stages_.size() ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
+  s.pe.emitted(want, w);
+  if (c.streaming) s.stream_end.sample(end - r + (w - want));
+  s.pe.retire(P * busy);
 }
 
 json stat_json(const sim::Stat& s) {
@@ -339,15 +380,9 @@ bool run_all(const WorkTrace& t, Chain& c) {
   return ok && c.finish();
 }
 
-}  // namespace
-
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
-  if (t.key().value("with_ps", false))
-    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
-  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
-  Chain c(t, p, back, front);
+// What a finished (ok) or flagged pass of chain c gives.
+Retimed result(const WorkTrace& t, Chain& c, bool ok) {
   Retimed out;
-  const bool ok = run_all(t, c);
   out.events = c.events();
   if (!ok) {
     out.changed = c.changed();
@@ -362,6 +397,116 @@ Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndPara
       kept.push_back(name);
   out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", out.events}, {"fifos_as_recorded", kept}};
   return out;
+}
+
+void plain_runs_only(const WorkTrace& t) {
+  if (t.key().value("with_ps", false))
+    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
+}
+
+// One configuration of the multi-lane pass: its front end and chain.
+struct Lane {
+  Lane(const WorkTrace& t, const ChainParams& p, const BackEndParams& b)
+      : front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), b.pl_period()), chain(t, p, b, front) {}
+  FrontEnd front;
+  Chain chain;
+  bool ok = true;
+};
+
+// What the PEs' cost formulas read (Chain::cost) and the layout: lanes
+// equal in it have every item's cost and service cycles in common (the
+// FIFO depths, the clock and the front end's and back end's parameters
+// change when an item is served, not for how many cycles).
+json cost_key(const ChainParams& p) {
+  json k = json::array();
+  const auto put = [&](const auto& v) { k.push_back(v.get()); };
+  p.sfast.visit(put);
+  p.abmof.visit(put);
+  k.push_back(p.npc);
+  k.push_back(p.block);
+  k.push_back(p.scales);
+  k.push_back(p.ports);
+  k.push_back(p.reorder);
+  return k;
+}
+
+// Lanes of one cost key, in step: each event's cost and service sample
+// computed once, then each stage's recurrence lane after lane (the lanes'
+// dependency chains are independent: the core overlaps them).
+struct Group {
+  std::vector<Lane*> live;
+  std::vector<sim::KindHistogram> service;  // per stage, the lanes' common one
+
+  void event(const WorkItem& it) {
+    size_t n = 0;
+    for (Lane* l : live)
+      if ((l->ok = l->chain.begin_event(it))) live[n++] = l;
+    live.resize(n);
+    if (!n) return;
+    const Chain& first = live[0]->chain;
+    for (size_t k = 0; k < service.size(); ++k) {
+      const std::optional<Cost> c = first.cost_at(k, it.ip);
+      if (!c) {  // the same for every lane of the group
+        for (Lane* l : live) l->ok = l->chain.no_schedule(k, it);
+        live.clear();
+        return;
+      }
+      service[k].add(static_cast<size_t>(first.kind(k, it.ip)), c->ii);
+      for (Lane* l : live) l->chain.step_at(k, it, *c);
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<ChainParams>& p,
+                                       const std::vector<BackEndParams>& back) {
+  if (p.size() != back.size())
+    throw std::invalid_argument(fmt::format("retime_chain_many: {} chain configurations but {} back-end ones",
+                                            p.size(), back.size()));
+  plain_runs_only(t);
+  std::vector<Retimed> out(p.size());
+  std::vector<std::unique_ptr<Lane>> lanes(p.size());
+  std::vector<json> keys;
+  std::vector<Group> groups;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p[i].abmof.skip_when_half_full) {  // its SFAST runs ahead of ABMOF: a pass of its own
+      out[i] = retime_chain(t, p[i], back[i]);
+      continue;
+    }
+    lanes[i] = std::make_unique<Lane>(t, p[i], back[i]);
+    const json key = cost_key(p[i]);
+    size_t g = 0;
+    while (g < keys.size() && keys[g] != key) ++g;
+    if (g == keys.size()) {
+      keys.push_back(key);
+      groups.emplace_back();
+      for (size_t k = 0; k < lanes[i]->chain.stage_count(); ++k) groups[g].service.push_back(lanes[i]->chain.service(k));
+    }
+    groups[g].live.push_back(lanes[i].get());
+  }
+  if (groups.empty()) return out;
+  t.for_each([&](const WorkItem& it) {
+    for (Group& g : groups) g.event(it);
+  });
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!lanes[i]) continue;
+    Lane& l = *lanes[i];
+    if (l.ok) {
+      const size_t g = static_cast<size_t>(std::find(keys.begin(), keys.end(), cost_key(p[i])) - keys.begin());
+      l.chain.take_service(groups[g].service);
+      l.ok = l.chain.finish();
+    }
+    out[i] = result(t, l.chain, l.ok);
+  }
+  return out;
+}
+
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
+  plain_runs_only(t);
+  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
+  Chain c(t, p, back, front);
+  return result(t, c, run_all(t, c));
 }
 
 }  // namespace edflow::retime

@@ -60,4 +60,15 @@ struct ChainParams {
 // FIFOs and PEs as well), or the first change.
 Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back);
 
+// K configurations (p[k] with back[k]) re-timed in one pass over the
+// trace: element k is exactly what retime_chain(t, p[k], back[k]) gives
+// (its report, or its first change: a lane that flags stops, the others go
+// on). Lanes equal in what the PEs' cost formulas read (typically FIFO-depth
+// probes) share each item's cost and the service histograms, and take each
+// stage one after another, so their recurrences overlap in the core. A
+// lane with ABMOF's half-full skip (its SFAST runs ahead of ABMOF) gets a
+// pass of its own. Throws std::invalid_argument if the sizes differ.
+std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<ChainParams>& p,
+                                       const std::vector<BackEndParams>& back);
+
 }  // namespace edflow::retime
