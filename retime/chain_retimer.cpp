@@ -175,12 +175,14 @@ class Chain {
     return r;
   }
   // Stage k's item read at r, costing c: its end, its output's write, its retire.
-  void time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
+  // Inlined into both drivers (steps and the multi-lane pass): out of line it cost the single pass ~8 %.
+  [[gnu::always_inline]] void time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
   bool unscheduled(const WorkItem& it, uint64_t i, const Stage& s) {
     return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
                                  "per-access schedule, not re-timed)");
   }
-  std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
+  // Inlined into each caller, as before it had two (the step loop is the hot path).
+  [[gnu::always_inline]] std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
   bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
     changed_ = Change{it.index, i, place, why};
     return false;
@@ -216,7 +218,7 @@ bool Chain::feed(uint64_t i, const WorkItem& it) {
   return false;
 }
 
-std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
+inline std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
   namespace c = pe::cost;
   const int r = p_.abmof.radius;
   const auto iterations = [&] {
@@ -317,7 +319,7 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
   return true;
 }
 
-void Chain::time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
+inline void Chain::time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
   const Tick P = period_;
   Stage& s = *stages_[k];
   Tick end = r + P * c.ii;
@@ -430,30 +432,79 @@ json cost_key(const ChainParams& p) {
   return k;
 }
 
-// Lanes of one cost key, in step: each event's cost and service sample
-// computed once, then each stage's recurrence lane after lane (the lanes'
-// dependency chains are independent: the core overlaps them).
+// A block of the trace's events, decoded once for every lane (for_each
+// reuses its lost events' buffer: they are copied).
+class Block {
+ public:
+  static constexpr size_t kEvents = 2048;
+  void add(const WorkItem& it) {
+    items_.push_back(it);
+    lost_at_.push_back(lost_.size());
+    lost_.insert(lost_.end(), it.lost, it.lost + it.lost_n);
+  }
+  bool full() const { return items_.size() == kEvents; }
+  // The items, their lost events in place.
+  const std::vector<WorkItem>& items() {
+    for (size_t e = 0; e < items_.size(); ++e) items_[e].lost = items_[e].lost_n ? lost_.data() + lost_at_[e] : nullptr;
+    return items_;
+  }
+  void clear() {
+    items_.clear();
+    lost_.clear();
+    lost_at_.clear();
+  }
+
+ private:
+  std::vector<WorkItem> items_;
+  std::vector<LostEvent> lost_;
+  std::vector<size_t> lost_at_;
+};
+
+// Lanes of one cost key: a block's costs and service samples computed
+// once, then each lane takes the block through its stages (one lane's
+// FIFO rings and histograms in the cache at a time).
 struct Group {
   std::vector<Lane*> live;
   std::vector<sim::KindHistogram> service;  // per stage, the lanes' common one
+  std::vector<Cost> cost;                   // event e's at stage k: e * stages + k
+  bool solo = false;                        // one lane from the start
 
-  void event(const WorkItem& it) {
-    size_t n = 0;
-    for (Lane* l : live)
-      if ((l->ok = l->chain.begin_event(it))) live[n++] = l;
-    live.resize(n);
-    if (!n) return;
-    const Chain& first = live[0]->chain;
-    for (size_t k = 0; k < service.size(); ++k) {
-      const std::optional<Cost> c = first.cost_at(k, it.ip);
-      if (!c) {  // the same for every lane of the group
-        for (Lane* l : live) l->ok = l->chain.no_schedule(k, it);
-        live.clear();
-        return;
-      }
-      service[k].add(static_cast<size_t>(first.kind(k, it.ip)), c->ii);
-      for (Lane* l : live) l->chain.step_at(k, it, *c);
+  void block(const std::vector<WorkItem>& items) {
+    if (live.empty()) return;
+    if (solo) {  // nothing to share: the single pass's own loop, its own service histograms
+      Lane& l = *live[0];
+      for (size_t e = 0; l.ok && e < items.size(); ++e) l.ok = l.chain.event(items[e]);
+      if (!l.ok) live.clear();
+      return;
     }
+    const Chain& first = live[0]->chain;
+    const size_t S = service.size();
+    cost.resize(items.size() * S);
+    // Up to the first unscheduled clear (event bad_e, stage bad_k): the same for every lane.
+    size_t bad_e = items.size(), bad_k = S;
+    for (size_t e = 0; e < items.size() && bad_k == S; ++e)
+      for (size_t k = 0; k < S; ++k) {
+        const std::optional<Cost> c = first.cost_at(k, items[e].ip);
+        if (!c) {
+          bad_e = e, bad_k = k;
+          break;
+        }
+        cost[e * S + k] = *c;
+        service[k].add(static_cast<size_t>(first.kind(k, items[e].ip)), c->ii);
+      }
+    size_t n = 0;
+    for (Lane* l : live) {
+      Chain& c = l->chain;
+      for (size_t e = 0; l->ok && e < bad_e; ++e)
+        if ((l->ok = c.begin_event(items[e])))
+          for (size_t k = 0; k < S; ++k) c.step_at(k, items[e], cost[e * S + k]);
+      if (l->ok && bad_e < items.size() && (l->ok = c.begin_event(items[bad_e]))) {
+        for (size_t k = 0; k < bad_k; ++k) c.step_at(k, items[bad_e], cost[bad_e * S + k]);
+        l->ok = c.no_schedule(bad_k, items[bad_e]);
+      }
+      if (l->ok) live[n++] = l;
+    }
+    live.resize(n);
   }
 };
 
@@ -486,15 +537,24 @@ std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<Cha
     groups[g].live.push_back(lanes[i].get());
   }
   if (groups.empty()) return out;
+  for (Group& g : groups) g.solo = g.live.size() == 1;
+  Block b;
+  const auto run = [&] {
+    const std::vector<WorkItem>& items = b.items();
+    for (Group& g : groups) g.block(items);
+    b.clear();
+  };
   t.for_each([&](const WorkItem& it) {
-    for (Group& g : groups) g.event(it);
+    b.add(it);
+    if (b.full()) run();
   });
+  run();
   for (size_t i = 0; i < p.size(); ++i) {
     if (!lanes[i]) continue;
     Lane& l = *lanes[i];
     if (l.ok) {
       const size_t g = static_cast<size_t>(std::find(keys.begin(), keys.end(), cost_key(p[i])) - keys.begin());
-      l.chain.take_service(groups[g].service);
+      if (!groups[g].solo) l.chain.take_service(groups[g].service);
       l.ok = l.chain.finish();
     }
     out[i] = result(t, l.chain, l.ok);

@@ -100,8 +100,10 @@ void BM_ChainSlowerPes(benchmark::State& s) {
 // K = state.range(0) configurations in one retime_chain_many pass:
 // lane j from `lane(p, j)` over the as-built ChainParams. events_per_s is
 // per configuration (K x the trace's events / time), as fifo-size sees it.
+// one_by_one: the same K configurations as K retime_chain calls (the
+// comparison).
 template <class LaneOf>
-void run_lanes(benchmark::State& state, LaneOf lane) {
+void run_lanes(benchmark::State& state, LaneOf lane, bool one_by_one = false) {
   const WorkTrace* t = trace();
   if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
   const size_t k = static_cast<size_t>(state.range(0));
@@ -110,7 +112,11 @@ void run_lanes(benchmark::State& state, LaneOf lane) {
   for (size_t j = 0; j < k; ++j) lane(p[j], static_cast<int>(j));
   uint64_t events = 0;
   for (auto _ : state) {
-    const std::vector<Retimed> r = retime_chain_many(*t, p, back);
+    std::vector<Retimed> r;
+    if (one_by_one)
+      for (size_t j = 0; j < k; ++j) r.push_back(retime_chain(*t, p[j], back[j]));
+    else
+      r = retime_chain_many(*t, p, back);
     for (const Retimed& x : r) {
       if (x.changed) return state.SkipWithError("a lane is flagged: pick configurations the chain re-times");
       events += x.events;
@@ -120,11 +126,11 @@ void run_lanes(benchmark::State& state, LaneOf lane) {
   state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
 }
 // fifo-size's probes: the IP's inner FIFOs at other depths (one cost group).
-void BM_LanesDepths(benchmark::State& s) {
-  run_lanes(s, [](ChainParams& p, int j) {
-    p.fifo.sfast_stream = 1 + j % 4, p.fifo.abmof_event = 1 + j / 4 % 4, p.fifo.abmof_column = 1 + j % 3;
-  });
+void depths(ChainParams& p, int j) {
+  p.fifo.sfast_stream = 1 + j % 4, p.fifo.abmof_event = 1 + j / 4 % 4, p.fifo.abmof_column = 1 + j % 3;
 }
+void BM_LanesDepths(benchmark::State& s) { run_lanes(s, depths); }
+void BM_OneByOneDepths(benchmark::State& s) { run_lanes(s, depths, true); }
 // Lanes that differ in their costs too (every lane its own group: only the
 // decoded trace is shared).
 void BM_LanesCosts(benchmark::State& s) {
@@ -158,6 +164,7 @@ BENCHMARK(BM_DecodeOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainAsBuilt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSmallFifos)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSlowerPes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_OneByOneDepths)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LanesDepths)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LanesCosts)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
