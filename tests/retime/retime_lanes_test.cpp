@@ -164,6 +164,17 @@ TEST_P(Lanes, DifferentCostsAndMixedGroups) {
   EXPECT_GT(timed, 1u);
 }
 
+// Lanes one cost parameter apart (each its own group: sharing a cost
+// across them would be wrong), and the PL clock, which changes no cost
+// in cycles (shared with the as-built lane).
+TEST_P(Lanes, OneCostApartAreNotShared) {
+  const auto [timed, flagged] = same_as_single(
+      GetParam(), {{}, {"sfast.timing.rw_ii=12"}, {"sfast.timing.npc=1"}, {"sfast.timing.pre_rotation_ii=200"},
+                   {"abmof.timing.rotator_ii=11"}, {"abmof.timing.rowsum_overhead[0]=40"}, {"abmof.timing.stream_lead=20"},
+                   {"match.npc[0]=3"}, {"clock_mhz=125"}, {"clock_mhz=80", "edflow.fifo.abmof_event=1"}});
+  EXPECT_GT(timed, 5u);
+}
+
 // Lanes that flag (front-end losses, a USB FIFO holding the IP back) stop;
 // the others go on to the same reports.
 TEST(Lanes, FlaggedLanesStopAndTheOthersGoOn) {
