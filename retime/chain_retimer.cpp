@@ -148,7 +148,8 @@ class Chain {
   std::optional<Cost> cost_at(size_t k, const IpWork& ip) const { return cost(*stages_[k], ip); }
   // Stage k on the current event at cost c (the lane's service histogram is its group's).
   void step_at(size_t k, const WorkItem& it, const Cost& c) {
-    time(k, it, accept(k), c, upstream_end_);
+    Stage& s = *stages_[k];
+    time(k, s, it, accept(k, s), c, upstream_end_);
   }
   bool no_schedule(size_t k, const WorkItem& it) { return unscheduled(it, current_, *stages_[k]); }
   // The service histograms counted once for the lane's group.
@@ -169,14 +170,14 @@ class Chain {
   bool advance(bool trace_over);
   bool skip_known(bool trace_over) const;
   // Stage k takes its next item (Pe::begin_item): its read time.
-  Tick accept(size_t k) {
-    const Tick r = fifos_[k]->read(stages_[k]->pe.ready());
-    stages_[k]->pe.begin(r);
+  Tick accept(size_t k, Stage& s) {
+    const Tick r = fifos_[k]->read(s.pe.ready());
+    s.pe.begin(r);
     return r;
   }
   // Stage k's item read at r, costing c: its end, its output's write, its retire.
   // Inlined into both drivers (steps and the multi-lane pass): out of line it cost the single pass ~8 %.
-  [[gnu::always_inline]] void time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
+  [[gnu::always_inline]] void time(size_t k, Stage& s, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
   bool unscheduled(const WorkItem& it, uint64_t i, const Stage& s) {
     return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
                                  "per-access schedule, not re-timed)");
@@ -303,7 +304,7 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
   Tick upstream_end = 0;  // the token's stream_end (none enters SFAST or ABMOF)
   for (size_t k = from; k < to; ++k) {
     Stage& s = *stages_[k];
-    const Tick r = accept(k);
+    const Tick r = accept(k, s);
     if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
       // This event plus those still waiting behind it (DvsInterface::process).
       const size_t level = fifos_[k]->q.count_written_by(r) + 1;
@@ -314,14 +315,13 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
     const std::optional<Cost> c = cost(s, it.ip);
     if (!c) return unscheduled(it, i, s);
     s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
-    time(k, it, r, *c, upstream_end);
+    time(k, s, it, r, *c, upstream_end);
   }
   return true;
 }
 
-inline void Chain::time(size_t k, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
+inline void Chain::time(size_t k, Stage& s, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
   const Tick P = period_;
-  Stage& s = *stages_[k];
   Tick end = r + P * c.ii;
   uint64_t busy = c.ii;
   if (upstream_end && upstream_end + P > end) {
