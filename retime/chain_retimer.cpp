@@ -12,6 +12,7 @@
 #include "models/pe/abmof_cost.h"
 #include "models/pe/sfast_cost.h"
 #include "retime/back_end.h"
+#include "retime/work_block.h"
 #include "sim/kind_histogram.h"
 
 namespace edflow::retime {
@@ -135,9 +136,8 @@ class Chain {
   json report();
 
   // The multi-lane pass (retime_chain_many): event by event as event()
-  // without the half-full skip, but stage by stage across lanes, each
-  // lane's cost given by the first of its group (equal cost parameters).
-  bool skips_when_half_full() const { return skip_; }
+  // without the half-full skip, each stage's cost given by the lane's
+  // group (equal cost parameters, cost_at of its first lane).
   size_t stage_count() const { return stages_.size(); }
   // The next event into the IP input; false at a change.
   bool begin_event(const WorkItem& it) {
@@ -176,13 +176,13 @@ class Chain {
     return r;
   }
   // Stage k's item read at r, costing c: its end, its output's write, its retire.
-  // Inlined into both drivers (steps and the multi-lane pass): out of line it cost the single pass ~8 %.
+  // Inlined into both drivers (steps and step_at), as the loop's body was before there were two.
   [[gnu::always_inline]] void time(size_t k, Stage& s, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
   bool unscheduled(const WorkItem& it, uint64_t i, const Stage& s) {
     return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
                                  "per-access schedule, not re-timed)");
   }
-  // Inlined into each caller, as before it had two (the step loop is the hot path).
+  // Inlined into both callers (steps and cost_at): out of line it was ~8 % of the single pass.
   [[gnu::always_inline]] std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
   bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
     changed_ = Change{it.index, i, place, why};
@@ -432,44 +432,16 @@ json cost_key(const ChainParams& p) {
   return k;
 }
 
-// A block of the trace's events, decoded once for every lane (for_each
-// reuses its lost events' buffer: they are copied).
-class Block {
- public:
-  static constexpr size_t kEvents = 2048;
-  void add(const WorkItem& it) {
-    items_.push_back(it);
-    lost_at_.push_back(lost_.size());
-    lost_.insert(lost_.end(), it.lost, it.lost + it.lost_n);
-  }
-  bool full() const { return items_.size() == kEvents; }
-  // The items, their lost events in place.
-  const std::vector<WorkItem>& items() {
-    for (size_t e = 0; e < items_.size(); ++e) items_[e].lost = items_[e].lost_n ? lost_.data() + lost_at_[e] : nullptr;
-    return items_;
-  }
-  void clear() {
-    items_.clear();
-    lost_.clear();
-    lost_at_.clear();
-  }
-
- private:
-  std::vector<WorkItem> items_;
-  std::vector<LostEvent> lost_;
-  std::vector<size_t> lost_at_;
-};
-
 // Lanes of one cost key: a block's costs and service samples computed
 // once, then each lane takes the block through its stages (one lane's
 // FIFO rings and histograms in the cache at a time).
 struct Group {
   std::vector<Lane*> live;
   std::vector<sim::KindHistogram> service;  // per stage, the lanes' common one
-  std::vector<Cost> cost;                   // event e's at stage k: e * stages + k
   bool solo = false;                        // one lane from the start
 
-  void block(const std::vector<WorkItem>& items) {
+  // cost: scratch for event e's cost at stage k (e * stages + k), shared by the groups.
+  void block(const std::vector<WorkItem>& items, std::vector<Cost>& cost) {
     if (live.empty()) return;
     if (solo) {  // nothing to share: the single pass's own loop, its own service histograms
       Lane& l = *live[0];
@@ -538,10 +510,11 @@ std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<Cha
   }
   if (groups.empty()) return out;
   for (Group& g : groups) g.solo = g.live.size() == 1;
-  Block b;
+  WorkBlock b;
+  std::vector<Cost> cost;
   const auto run = [&] {
     const std::vector<WorkItem>& items = b.items();
-    for (Group& g : groups) g.block(items);
+    for (Group& g : groups) g.block(items, cost);
     b.clear();
   };
   t.for_each([&](const WorkItem& it) {
