@@ -228,87 +228,56 @@ class Sizer {
     std::vector<Figures> figures;  // one per recording, all re-timed
     std::string fell_back;         // the change the re-timer flagged
     std::exception_ptr error;
-    edflow::retime::ChainParams chain;  // its IP's parameters (when covered)
   };
-  // Whether the re-timer covers the probe, and its IP's parameters.
-  static Retiming prepare(const Probe& p) {
+  Retiming retime_one(const Probe& p) const {
     Retiming out;
     for (const auto& set : p.sets)
       if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return out;
+    edflow::retime::ChainParams chain;
     try {
-      out.chain = chain_params(p.sets);
+      chain = chain_params(p.sets);
     } catch (const std::invalid_argument&) {
       return out;  // a configuration the platform refuses (a DVS FIFO within its almost-full margin): its run says why
     }
     out.covered = true;
+    for (size_t s = 0; s < traces_.size(); ++s) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets));
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (r.changed) {
+        std::string sets;
+        for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
+        out.fell_back = fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets, r.changed->event_index,
+                                    r.changed->place, r.changed->reason);
+        out.figures.clear();
+        return out;
+      }
+      out.figures.push_back(figures_of(r.report, 0, ""));
+      out.figures.back().wall_s = wall;
+    }
     return out;
   }
-  // The probes `which` (covered) re-timed on every recording in order, all
-  // of them in one multi-lane pass per recording (retime_chain_many); a
-  // probe flagged on one recording is not re-timed on the next.
-  void retime_lanes(const std::vector<Probe>& probes, const std::vector<size_t>& which, std::vector<Retiming>& out) const {
-    std::vector<size_t> lanes = which;
-    for (size_t s = 0; s < traces_.size() && !lanes.empty(); ++s) {
-      std::vector<edflow::retime::ChainParams> chain;
-      std::vector<edflow::retime::BackEndParams> back;
-      std::vector<size_t> ok;
-      for (size_t i : lanes) {
-        try {
-          back.push_back(edflow::retime::back_end_params(*traces_[s], probes[i].sets));
-          chain.push_back(out[i].chain);
-          ok.push_back(i);
-        } catch (...) {
-          out[i].error = std::current_exception();
-        }
-      }
-      const auto t0 = std::chrono::steady_clock::now();
-      const std::vector<edflow::retime::Retimed> r = edflow::retime::retime_chain_many(*traces_[s], chain, back);
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      lanes.clear();
-      for (size_t k = 0; k < ok.size(); ++k) {
-        Retiming& o = out[ok[k]];
-        if (r[k].changed) {
-          std::string sets;
-          for (const auto& set : probes[ok[k]].sets) sets += (sets.empty() ? "" : " ") + set;
-          o.fell_back = fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets, r[k].changed->event_index,
-                                    r[k].changed->place, r[k].changed->reason);
-          o.figures.clear();
-          continue;
-        }
-        o.figures.push_back(figures_of(r[k].report, 0, ""));
-        o.figures.back().wall_s = wall / static_cast<double>(ok.size());  // the pass's share
-        lanes.push_back(ok[k]);
-      }
-    }
-  }
-  // Every probe re-timed: the covered ones split over jobs_ threads (the
-  // traces are only read; each pass has its own state), each thread's share
-  // in multi-lane passes; taken in the probes' order after.
+  // Every probe re-timed, jobs_ at a time on threads (the traces are only
+  // read; each re-timing has its own state): the
+  // re-timings are independent, and taken in the probes' order after.
   std::vector<Retiming> retime_all(const std::vector<Probe>& probes) {
     std::vector<Retiming> out(probes.size());
     if (traces_.empty()) return out;
     const auto t0 = std::chrono::steady_clock::now();
-    std::vector<size_t> covered;
-    for (size_t i = 0; i < probes.size(); ++i)
-      if ((out[i] = prepare(probes[i])).covered) covered.push_back(i);
-    const size_t threads_n = std::max<size_t>(1, std::min(jobs_, covered.size()));
-    std::vector<std::vector<size_t>> share(threads_n);
-    for (size_t k = 0; k < covered.size(); ++k) share[k % threads_n].push_back(covered[k]);
-    std::vector<std::exception_ptr> failed(threads_n);
-    const auto work = [&](size_t j) {
-      try {
-        retime_lanes(probes, share[j], out);
-      } catch (...) {
-        failed[j] = std::current_exception();
+    std::atomic<size_t> next{0};
+    const auto work = [&] {
+      for (size_t i; (i = next++) < probes.size();) {
+        try {
+          out[i] = retime_one(probes[i]);
+        } catch (...) {
+          out[i].error = std::current_exception();
+        }
       }
     };
     std::vector<std::thread> threads;
-    for (size_t j = 1; j < threads_n; ++j) threads.emplace_back(work, j);
-    work(0);
+    for (size_t k = 1; k < std::min(jobs_, probes.size()); ++k) threads.emplace_back(work);
+    work();
     for (auto& t : threads) t.join();
-    for (size_t j = 0; j < threads_n; ++j)
-      if (failed[j])
-        for (size_t i : share[j]) out[i].error = failed[j];
     retime_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
   }

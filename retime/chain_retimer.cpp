@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -12,7 +11,6 @@
 #include "models/pe/abmof_cost.h"
 #include "models/pe/sfast_cost.h"
 #include "retime/back_end.h"
-#include "retime/work_block.h"
 #include "sim/kind_histogram.h"
 
 namespace edflow::retime {
@@ -134,30 +132,6 @@ class Chain {
   bool finish();
   uint64_t events() const { return pushed_; }
   json report();
-
-  // The multi-lane pass (retime_chain_many): event by event as event()
-  // without the half-full skip, each stage's cost given by the lane's
-  // group (equal cost parameters, cost_at of its first lane).
-  size_t stage_count() const { return stages_.size(); }
-  // The next event into the IP input; false at a change.
-  bool begin_event(const WorkItem& it) {
-    current_ = pushed_++;
-    upstream_end_ = 0;
-    return feed(current_, it);
-  }
-  std::optional<Cost> cost_at(size_t k, const IpWork& ip) const { return cost(*stages_[k], ip); }
-  // Stage k on the current event at cost c (the lane's service histogram is its group's).
-  void step_at(size_t k, const WorkItem& it, const Cost& c) {
-    Stage& s = *stages_[k];
-    time(k, s, it, accept(k, s), c, upstream_end_);
-  }
-  bool no_schedule(size_t k, const WorkItem& it) { return unscheduled(it, current_, *stages_[k]); }
-  // The service histograms counted once for the lane's group.
-  void take_service(const std::vector<sim::KindHistogram>& h) {
-    for (size_t k = 0; k < stages_.size(); ++k) stages_[k]->service = h[k];
-  }
-  const sim::KindHistogram& service(size_t k) const { return stages_[k]->service; }
-  pe::ItemKind kind(size_t k, const IpWork& ip) const { return kind_at(stages_[k]->kind, ip); }
   const std::optional<Change>& changed() const { return changed_ ? changed_ : back_.changed(); }
 
  private:
@@ -169,21 +143,7 @@ class Chain {
   // ABMOF on those whose half-full decision is known.
   bool advance(bool trace_over);
   bool skip_known(bool trace_over) const;
-  // Stage k takes its next item (Pe::begin_item): its read time.
-  Tick accept(size_t k, Stage& s) {
-    const Tick r = fifos_[k]->read(s.pe.ready());
-    s.pe.begin(r);
-    return r;
-  }
-  // Stage k's item read at r, costing c: its end, its output's write, its retire.
-  // Inlined into both drivers (steps and step_at), as the loop's body was before there were two.
-  [[gnu::always_inline]] void time(size_t k, Stage& s, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end);
-  bool unscheduled(const WorkItem& it, uint64_t i, const Stage& s) {
-    return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
-                                 "per-access schedule, not re-timed)");
-  }
-  // Inlined into both callers (steps and cost_at): out of line it was ~8 % of the single pass.
-  [[gnu::always_inline]] std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
+  std::optional<Cost> cost(const Stage& s, const IpWork& ip) const;
   bool change(const WorkItem& it, uint64_t i, const std::string& place, const std::string& why) {
     changed_ = Change{it.index, i, place, why};
     return false;
@@ -205,9 +165,6 @@ class Chain {
   bool skip_ = false;
   std::deque<WorkItem> ahead_;
   uint64_t pushed_ = 0, front_done_ = 0, back_done_ = 0;
-  // The multi-lane pass's event and its column-streaming end so far.
-  uint64_t current_ = 0;
-  Tick upstream_end_ = 0;
 };
 
 // The front end (front_end_retimer.h) times event i's write into the IP
@@ -219,7 +176,7 @@ bool Chain::feed(uint64_t i, const WorkItem& it) {
   return false;
 }
 
-inline std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
+std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
   namespace c = pe::cost;
   const int r = p_.abmof.radius;
   const auto iterations = [&] {
@@ -301,10 +258,13 @@ bool Chain::advance(bool trace_over) {
 
 // Stages [from, to) on event i (Stage::step), the last into the back end.
 bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
+  const Tick P = period_;
   Tick upstream_end = 0;  // the token's stream_end (none enters SFAST or ABMOF)
+  const size_t n = stages_.size();
   for (size_t k = from; k < to; ++k) {
     Stage& s = *stages_[k];
-    const Tick r = accept(k, s);
+    const Tick r = fifos_[k]->read(s.pe.ready());
+    s.pe.begin(r);
     if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
       // This event plus those still waiting behind it (DvsInterface::process).
       const size_t level = fifos_[k]->q.count_written_by(r) + 1;
@@ -313,28 +273,25 @@ bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
                                                    : "a half-full skip the recorded run did not have");
     }
     const std::optional<Cost> c = cost(s, it.ip);
-    if (!c) return unscheduled(it, i, s);
+    if (!c)
+      return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
+                                   "per-access schedule, not re-timed)");
     s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
-    time(k, s, it, r, *c, upstream_end);
+    Tick end = r + P * c->ii;
+    uint64_t busy = c->ii;
+    if (upstream_end && upstream_end + P > end) {
+      end = upstream_end + P;
+      busy = (end - r) / P;
+    }
+    upstream_end = c->streaming ? end : 0;
+    const uint64_t latency = c->streaming ? c->latency : std::max(c->latency, busy);
+    const Tick want = s.pe.want(P * latency);
+    const Tick w = k + 1 < n ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
+    s.pe.emitted(want, w);
+    if (c->streaming) s.stream_end.sample(end - r + (w - want));
+    s.pe.retire(P * busy);
   }
   return true;
-}
-
-inline void Chain::time(size_t k, Stage& s, const WorkItem& it, Tick r, const Cost& c, Tick& upstream_end) {
-  const Tick P = period_;
-  Tick end = r + P * c.ii;
-  uint64_t busy = c.ii;
-  if (upstream_end && upstream_end + P > end) {
-    end = upstream_end + P;
-    busy = (end - r) / P;
-  }
-  upstream_end = c.streaming ? end : 0;
-  const uint64_t latency = c.streaming ? c.latency : std::max(c.latency, busy);
-  const Tick want = s.pe.want(P * latency);
-  const Tick w = k + 1 < stages_.size() ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
-  s.pe.emitted(want, w);
-  if (c.streaming) s.stream_end.sample(end - r + (w - want));
-  s.pe.retire(P * busy);
 }
 
 json stat_json(const sim::Stat& s) {
@@ -382,9 +339,15 @@ bool run_all(const WorkTrace& t, Chain& c) {
   return ok && c.finish();
 }
 
-// What a finished (ok) or flagged pass of chain c gives.
-Retimed result(const WorkTrace& t, Chain& c, bool ok) {
+}  // namespace
+
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
+  if (t.key().value("with_ps", false))
+    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
+  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
+  Chain c(t, p, back, front);
   Retimed out;
+  const bool ok = run_all(t, c);
   out.events = c.events();
   if (!ok) {
     out.changed = c.changed();
@@ -399,147 +362,6 @@ Retimed result(const WorkTrace& t, Chain& c, bool ok) {
       kept.push_back(name);
   out.report["retime"] = {{"trace", t.path()}, {"covered", kCovered}, {"events", out.events}, {"fifos_as_recorded", kept}};
   return out;
-}
-
-void plain_runs_only(const WorkTrace& t) {
-  if (t.key().value("with_ps", false))
-    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
-}
-
-// One configuration of the multi-lane pass: its front end and chain.
-struct Lane {
-  Lane(const WorkTrace& t, const ChainParams& p, const BackEndParams& b)
-      : front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), b.pl_period()), chain(t, p, b, front) {}
-  FrontEnd front;
-  Chain chain;
-  bool ok = true;
-};
-
-// What the PEs' cost formulas read (Chain::cost) and the layout: lanes
-// equal in it have every item's cost and service cycles in common (the
-// FIFO depths, the clock and the front end's and back end's parameters
-// change when an item is served, not for how many cycles).
-json cost_key(const ChainParams& p) {
-  json k = json::array();
-  const auto put = [&](const auto& v) { k.push_back(v.get()); };
-  p.sfast.visit(put);
-  p.abmof.visit(put);
-  k.push_back(p.npc);
-  k.push_back(p.block);
-  k.push_back(p.scales);
-  k.push_back(p.ports);
-  k.push_back(p.reorder);
-  return k;
-}
-
-// Lanes of one cost key: a block's costs and service samples computed
-// once, then each lane takes the block through its stages (one lane's
-// FIFO rings and histograms in the cache at a time).
-struct Group {
-  std::vector<Lane*> live;
-  std::vector<sim::KindHistogram> service;  // per stage, the lanes' common one
-  bool solo = false;                        // one lane from the start
-
-  // cost: scratch for event e's cost at stage k (e * stages + k), shared by the groups.
-  void block(const std::vector<WorkItem>& items, std::vector<Cost>& cost) {
-    if (live.empty()) return;
-    if (solo) {  // nothing to share: the single pass's own loop, its own service histograms
-      Lane& l = *live[0];
-      for (size_t e = 0; l.ok && e < items.size(); ++e) l.ok = l.chain.event(items[e]);
-      if (!l.ok) live.clear();
-      return;
-    }
-    const Chain& first = live[0]->chain;
-    const size_t S = service.size();
-    cost.resize(items.size() * S);
-    // Up to the first unscheduled clear (event bad_e, stage bad_k): the same for every lane.
-    size_t bad_e = items.size(), bad_k = S;
-    for (size_t e = 0; e < items.size() && bad_k == S; ++e)
-      for (size_t k = 0; k < S; ++k) {
-        const std::optional<Cost> c = first.cost_at(k, items[e].ip);
-        if (!c) {
-          bad_e = e, bad_k = k;
-          break;
-        }
-        cost[e * S + k] = *c;
-        service[k].add(static_cast<size_t>(first.kind(k, items[e].ip)), c->ii);
-      }
-    size_t n = 0;
-    for (Lane* l : live) {
-      Chain& c = l->chain;
-      for (size_t e = 0; l->ok && e < bad_e; ++e)
-        if ((l->ok = c.begin_event(items[e])))
-          for (size_t k = 0; k < S; ++k) c.step_at(k, items[e], cost[e * S + k]);
-      if (l->ok && bad_e < items.size() && (l->ok = c.begin_event(items[bad_e]))) {
-        for (size_t k = 0; k < bad_k; ++k) c.step_at(k, items[bad_e], cost[bad_e * S + k]);
-        l->ok = c.no_schedule(bad_k, items[bad_e]);
-      }
-      if (l->ok) live[n++] = l;
-    }
-    live.resize(n);
-  }
-};
-
-}  // namespace
-
-std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<ChainParams>& p,
-                                       const std::vector<BackEndParams>& back) {
-  if (p.size() != back.size())
-    throw std::invalid_argument(fmt::format("retime_chain_many: {} chain configurations but {} back-end ones",
-                                            p.size(), back.size()));
-  plain_runs_only(t);
-  std::vector<Retimed> out(p.size());
-  std::vector<std::unique_ptr<Lane>> lanes(p.size());
-  std::vector<json> keys;
-  std::vector<Group> groups;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p[i].abmof.skip_when_half_full) {  // its SFAST runs ahead of ABMOF: a pass of its own
-      out[i] = retime_chain(t, p[i], back[i]);
-      continue;
-    }
-    lanes[i] = std::make_unique<Lane>(t, p[i], back[i]);
-    const json key = cost_key(p[i]);
-    size_t g = 0;
-    while (g < keys.size() && keys[g] != key) ++g;
-    if (g == keys.size()) {
-      keys.push_back(key);
-      groups.emplace_back();
-      for (size_t k = 0; k < lanes[i]->chain.stage_count(); ++k) groups[g].service.push_back(lanes[i]->chain.service(k));
-    }
-    groups[g].live.push_back(lanes[i].get());
-  }
-  if (groups.empty()) return out;
-  for (Group& g : groups) g.solo = g.live.size() == 1;
-  WorkBlock b;
-  std::vector<Cost> cost;
-  const auto run = [&] {
-    const std::vector<WorkItem>& items = b.items();
-    for (Group& g : groups) g.block(items, cost);
-    b.clear();
-  };
-  t.for_each([&](const WorkItem& it) {
-    b.add(it);
-    if (b.full()) run();
-  });
-  run();
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (!lanes[i]) continue;
-    Lane& l = *lanes[i];
-    if (l.ok) {
-      const size_t g = static_cast<size_t>(std::find(keys.begin(), keys.end(), cost_key(p[i])) - keys.begin());
-      if (!groups[g].solo) l.chain.take_service(groups[g].service);
-      l.ok = l.chain.finish();
-    }
-    out[i] = result(t, l.chain, l.ok);
-  }
-  return out;
-}
-
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
-  plain_runs_only(t);
-  FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
-  Chain c(t, p, back, front);
-  return result(t, c, run_all(t, c));
 }
 
 }  // namespace edflow::retime

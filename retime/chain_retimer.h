@@ -60,17 +60,4 @@ struct ChainParams {
 // FIFOs and PEs as well), or the first change.
 Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back);
 
-// K configurations (p[k] with back[k]) re-timed in one pass over the
-// trace: element k is exactly what retime_chain(t, p[k], back[k]) gives
-// (its report, or its first change: a lane that flags stops, the others go
-// on). The trace is decoded once, a block of events at a time; lanes
-// equal in what the PEs' cost formulas read (FIFO-depth probes, another
-// clock) share each item's cost and the service histograms; each lane then
-// takes the block through its own FIFOs and PEs (one lane's state in the
-// cache at a time). A lane with ABMOF's half-full skip (its SFAST runs
-// ahead of ABMOF) gets a pass of its own. Throws std::invalid_argument if
-// the sizes differ.
-std::vector<Retimed> retime_chain_many(const WorkTrace& t, const std::vector<ChainParams>& p,
-                                       const std::vector<BackEndParams>& back);
-
 }  // namespace edflow::retime

@@ -5,7 +5,6 @@
 // with the built edflow-vp:
 //   build/edflow-vp run -i DATA/davis346-emlb-demo01.aedat4 --record-work /tmp/demo01.work
 //   EDFLOW_WORK_TRACE=/tmp/demo01.work build/bench/bench_retime
-// BM_Lanes*: K configurations per pass (retime_chain_many), events/s per configuration.
 // Loading the trace is done once and not timed (as fifo-size does). Each configuration decodes the trace again (BM_DecodeOnly: ~1.5 %
 // of a chain re-timing, so not kept decoded).
 #include <benchmark/benchmark.h>
@@ -97,48 +96,6 @@ void BM_ChainSlowerPes(benchmark::State& s) {
   });
 }
 
-// K = state.range(0) configurations in one retime_chain_many pass:
-// lane j from `lane(p, j)` over the as-built ChainParams. events_per_s is
-// per configuration (K x the trace's events / time), as fifo-size sees it.
-// one_by_one: the same K configurations as K retime_chain calls (the
-// comparison).
-template <class LaneOf>
-void run_lanes(benchmark::State& state, LaneOf lane, bool one_by_one = false) {
-  const WorkTrace* t = trace();
-  if (!t) return state.SkipWithError("no trace: recording demo01 failed (set EDFLOW_WORK_TRACE to one)");
-  const size_t k = static_cast<size_t>(state.range(0));
-  std::vector<ChainParams> p(k, edflow::davis::chain_params(edflow::davis::PlatformConfig{}));
-  std::vector<BackEndParams> back(k, back_end_params(*t, {}));
-  for (size_t j = 0; j < k; ++j) lane(p[j], static_cast<int>(j));
-  uint64_t events = 0;
-  for (auto _ : state) {
-    std::vector<Retimed> r;
-    if (one_by_one)
-      for (size_t j = 0; j < k; ++j) r.push_back(retime_chain(*t, p[j], back[j]));
-    else
-      r = retime_chain_many(*t, p, back);
-    for (const Retimed& x : r) {
-      if (x.changed) return state.SkipWithError("a lane is flagged: pick configurations the chain re-times");
-      events += x.events;
-    }
-    benchmark::DoNotOptimize(r.data());
-  }
-  state.counters["events_per_s"] = benchmark::Counter(static_cast<double>(events), benchmark::Counter::kIsRate);
-}
-// fifo-size's probes: the IP's inner FIFOs at other depths (one cost group).
-void depths(ChainParams& p, int j) {
-  p.fifo.sfast_stream = 1 + j % 4, p.fifo.abmof_event = 1 + j / 4 % 4, p.fifo.abmof_column = 1 + j % 3;
-}
-void BM_LanesDepths(benchmark::State& s) { run_lanes(s, depths); }
-void BM_OneByOneDepths(benchmark::State& s) { run_lanes(s, depths, true); }
-// Lanes that differ in their costs too (every lane its own group: only the
-// decoded trace is shared).
-void BM_LanesCosts(benchmark::State& s) {
-  run_lanes(s, [](ChainParams& p, int j) {
-    p.sfast.rw_ii = 7 + j, p.fifo.abmof_event = 1 + j % 4;
-  });
-}
-
 void BM_RetimeAsBuilt(benchmark::State& s) { run(s, {}); }
 void BM_RetimeSmallUsb(benchmark::State& s) { run(s, {"usb.fifo_depth=40", "usb.throttle_level=24"}); }
 void BM_RetimeSlowLink(benchmark::State& s) {
@@ -164,9 +121,6 @@ BENCHMARK(BM_DecodeOnly)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainAsBuilt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSmallFifos)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChainSlowerPes)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_OneByOneDepths)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LanesDepths)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_LanesCosts)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -5,8 +5,3 @@ if(EXISTS ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4)
                    ${EDFLOW_SHARED_DIR}/data)
   set_tests_properties(retime_equivalence PROPERTIES TIMEOUT 300 LABELS "retime")
 endif()
-if(EXISTS ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4)
-  # Records its traces with the built edflow-vp.
-  edflow_add_test(retime_lanes_test SOURCES retime_lanes_test.cpp LIBS edflow_retime edflow_platform edflow_test_support)
-  add_dependencies(retime_lanes_test edflow-vp)
-endif()
