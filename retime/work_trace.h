@@ -8,43 +8,57 @@
 // (back_end_retimer.h, chain_retimer.h) replay it for other timing
 // parameters without SystemC.
 //
-// File: one line "edflow-vp work trace 3", one line of JSON (the key: the
+// File: one line "edflow-vp work trace 4", one line of JSON (the key: the
 // input, the replay window and scale, the recorded effective parameters
-// and their hash), the records, the footer JSON (what the recorded run
-// measured elsewhere) and its length as 8 bytes little endian. Written to
-// a temporary file and renamed when complete (common/output_file.h).
+// and their hash), the blocks of records, the footer JSON (what the
+// recorded run measured elsewhere, the events and the blocks' bytes) and
+// its length as 8 bytes little endian. Written to a temporary file and
+// renamed when complete (common/output_file.h). A block: its payload's
+// bytes, its records and the payload's CRC-32 (zlib's), 4 bytes little
+// endian each, then the payload, whole records of about 64 KB; the
+// predictions below carry on from block to block.
 //
-// A record: a flag byte (bits 0-2 words, 3-4 column word, 5 extras
-// follow, 6 slot-bound: the recorded write time equalled the time its slot
-// was freed, 7 raw: times in ps), then the extras (a varint mask: 1 the
-// wrap count follows, 2 the gap in input event indices, both varints;
-// rare: a long silence, events lost before the IP), the write time's delta
-// from the previous record's (varint, in quanta of the key's
-// time_quantum_ps unless raw) and a varint holding the sensor time's
-// delta (zigzag, in us unless raw) shifted left by 2 over the event's AER
-// handshake (platforms/davis346zynq/pl/aer_handshake.h; version 3). Then
-// the IP's part: a flag byte (IpWork's bits 0-5, 6 the ring is not empty:
-// its size is the last non-empty one's, 7 extras follow), the extras (a
-// varint mask: 1 a new ring size, 2 the words cleared per scale (three
-// varints; else the previous event's), 4 the IP input time is raw), and
-// the IP input write time's delta (varint, in quanta unless raw). Then,
-// after a gap in input indices (version 3), per event lost in it (in
-// index order) a varint (bit 0 lost at the sensor, bits 1-2 its
-// handshake) and its sensor time's delta from the previous event's, lost
-// or not (zigzag varint, ps). Events lost after the last record are in the
-// footer ("lost_after": [index, sensor time ps, handshake, at sensor]).
-// Versions 1 and 2 are refused by name.
+// A record (version 4) codes what the previous records predict: a shape
+// byte, an index into the shapes the trace named so far (0xff: a new
+// shape, a varint of work_trace_decoder.h's shape bits, named by the next
+// index while there are fewer than 255). A shape holds the words (bits
+// 0-2), the column word's place (3-4), slot-bound (5: the recorded write
+// time equalled the time its slot was freed), the AER handshake (6-7,
+// platforms/davis346zynq/pl/aer_handshake.h), IpWork's six flags (8-13),
+// the ring is not empty (14: its size is the last non-empty one's),
+// extras follow (15), and three "as predicted" bits whose delta is left
+// out (16 the sensor time, 17 the IP input latency, 18 the output
+// latency). Then the extras, a varint mask: 1 the wrap count, 2 the gap
+// in input event indices (events lost before the IP), 8 a new ring size,
+// 16 the words cleared per scale (three varints; else the last ones of an
+// event with the same matched flag), each a varint in that order; 4 raw:
+// every time below in ps; 32 the sensor time went back. Then the sensor
+// time's delta from the previous record's (varint, us unless raw); the IP
+// input latency's (the write into top.edflow.ip_input less the sensor
+// time) delta from the previous record's, and the output latency's (the
+// write into top.edflow.abmof_output less the IP input write) delta from
+// the last one of an event with the same IpWork flags (zigzag varints, in
+// quanta of the key's time_quantum_ps unless raw). Then, after a gap, per
+// event lost in it (in index order) a varint (bit 0 lost at the sensor,
+// bits 1-2 its handshake, 3 raw) and its sensor time's delta from the
+// previous event's, lost or not (zigzag varint, us unless raw). Events
+// lost after the last record are in the footer ("lost_after": [index,
+// sensor time ps, handshake, at sensor]). Versions 1, 2 and 3 are refused
+// by name.
 #pragma once
-#include <algorithm>
 #include <array>
-#include <deque>
 #include <cstdint>
+#include <deque>
+#include <iosfwd>
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "retime/work_item.h"
+#include "retime/work_trace_decoder.h"
 #include "sim/tick.h"
 
 namespace edflow::output {
@@ -53,46 +67,7 @@ class OutputFile;
 
 namespace edflow::retime {
 
-inline constexpr const char* kTraceMagic = "edflow-vp work trace 3";
-
-// What the EDFLOW IP's PEs' cost formulas read of an event (sfast_cost.h,
-// abmof_cost.h) and the decisions the IP took on it, as the packer finds
-// them in its token.
-struct IpWork {
-  sim::Tick written = 0;        // into top.edflow.ip_input by the DAVIS controller
-  bool pre_rotated = false;     // SFAST's rotation (preProcessStream)
-  bool rotated = false;         // ABMOF's rotation (SliceRotator)
-  bool corner_checked = false;  // finalCornerChecking's corner flag
-  bool corner = false;          // the final one (combineOutputStream)
-  bool matched = false;         // ABMOF's matching PEs ran for it
-  bool skipped = false;         // DVSInterface skipped its flow (half full)
-  uint8_t ring = 0;             // SFAST's outer ring size (0: a border event)
-  std::array<uint16_t, 3> clears{};  // RWSlices' words cleared, per scale
-};
-
-// An input event that did not reach the IP: lost at the sensor (the AER
-// backlog full) or skipped by the DVS state machine (the DVS FIFO full).
-struct LostEvent {
-  uint64_t index = 0;
-  sim::Tick born = 0;
-  uint8_t handshake = 0;  // the DVS state machine's (none at the sensor: 0)
-  bool at_sensor = false;
-};
-
-struct WorkItem {
-  sim::Tick written = 0;  // into the IP's output FIFO
-  sim::Tick born = 0;     // left the sensor (the packer's latency and the host's)
-  uint64_t index = 0;     // the input event's index (as the report counts drops)
-  uint64_t wraps = 0;     // full wrap words before the event's words
-  uint8_t words = 0;      // the event's words (1-7)
-  uint8_t column = 0;     // index of its column word among them (0-3)
-  bool slot_bound = false;
-  uint8_t handshake = 0;  // AerHandshake of the DVS state machine
-  IpWork ip;
-  // The input events lost just before this one (index - lost .. index - 1).
-  const LostEvent* lost = nullptr;
-  uint32_t lost_n = 0;
-};
+inline constexpr const char* kTraceMagic = "edflow-vp work trace 4";
 
 class WorkTraceWriter {
  public:
@@ -112,11 +87,16 @@ class WorkTraceWriter {
   // Writes the footer and puts the file in place.
   void finish(const nlohmann::json& footer);
   uint64_t events() const { return n_; }
+  // The blocks' bytes so far (headers included; a block is written when
+  // its records reach 64 KB, and by finish()).
   uint64_t record_bytes() const { return bytes_; }
 
  private:
+  struct Record;  // one event's fields as add() codes them (work_trace.cpp)
   void flush();
-  void add_ip(const IpWork& ip);
+  void put_record(const Record& r);
+  uint32_t shape_of(const Record& r, uint64_t& extras) const;
+  void put_shape(uint32_t shape);
   uint8_t add_lost(uint64_t index, uint64_t gap);  // the lost events before index; index's handshake
   LostEvent next_lost();
   struct Handshake {
@@ -127,28 +107,35 @@ class WorkTraceWriter {
   };
   std::deque<Handshake> handshakes_;
   std::deque<LostEvent> sensor_lost_;
-  std::vector<uint8_t> lost_buf_;  // the record's lost events, written after its IP part
-  sim::Tick last_any_born_ = 0;
+  std::vector<uint8_t> lost_buf_;  // the record's lost events, written after it
   std::unique_ptr<output::OutputFile> file_;
-  std::vector<uint8_t> buf_;
+  std::vector<uint8_t> buf_;      // the block's records
+  uint32_t block_records_ = 0;
   std::vector<sim::Tick> reads_;  // the last out_depth read times, ring
   sim::Tick free_latency_, quantum_;
-  sim::Tick last_w_ = 0, last_born_ = 0, last_ip_ = 0;
+  sim::Tick last_w_ = 0, last_ip_ = 0;  // for the checks: times only go forward
+  // What the decoder predicts from (work_trace_decoder.h), kept alike.
+  std::unordered_map<uint32_t, uint8_t> shapes_;  // shape -> its index
+  int64_t last_born_ = 0, last_any_born_ = 0, ip_latency_ = 0;
+  std::array<int64_t, 64> out_latency_{};
   uint8_t last_ring_ = 0;
-  std::array<uint16_t, 3> last_clears_{};
+  std::array<std::array<uint16_t, 3>, 2> last_clears_{};
   uint64_t next_index_ = 0;  // the index that needs no gap
   uint64_t n_ = 0, bytes_ = 0;
 };
 
-// A trace read whole (records stay encoded; for_each decodes them).
+// A trace read whole: the blocks' payloads, checked and kept encoded
+// (for_each decodes them).
 class WorkTrace {
  public:
-  // Throws std::runtime_error naming the file and what is wrong with it.
+  // Throws std::runtime_error naming the file and what is wrong with it
+  // (for a record or block, which one and where).
   static WorkTrace load(const std::string& path);
   const nlohmann::json& key() const { return key_; }
   const nlohmann::json& footer() const { return footer_; }
   uint64_t events() const { return footer_.value("events", uint64_t{0}); }
-  size_t record_bytes() const { return records_.size(); }
+  // The blocks' bytes in the file (what the trace costs per event).
+  uint64_t record_bytes() const { return footer_.value("record_bytes", uint64_t{0}); }
   // The events lost after the last record (the footer's lost_after).
   const std::vector<LostEvent>& lost_after() const { return lost_after_; }
   const std::string& path() const { return path_; }
@@ -156,78 +143,17 @@ class WorkTrace {
   // f(const WorkItem&) for every record in order.
   template <class F>
   void for_each(F&& f) const {
-    const uint8_t* p = records_.data();
-    const uint8_t* const end = p + records_.size();
+    WorkTraceDecoder d(quantum_);
+    d.input(records_.data(), records_.data() + records_.size());
     WorkItem it;
-    const sim::Tick q = quantum_;
-    uint64_t next_index = 0;
-    uint8_t last_ring = 0;  // the last non-empty ring's size
-    std::vector<LostEvent> lost;
-    sim::Tick any_born = 0;  // the last sensor time, lost or not
-    while (p < end) {
-      const uint8_t flags = *p++;
-      it.words = flags & 7;
-      it.column = (flags >> 3) & 3;
-      const uint64_t extras = (flags & 0x20) ? varint(p, end) : 0;
-      it.wraps = (extras & 1) ? varint(p, end) : 0;
-      const uint64_t gap = (extras & 2) ? varint(p, end) : 0;
-      it.index = next_index + gap;
-      next_index = it.index + 1;
-      it.slot_bound = flags & 0x40;
-      const bool raw = flags & 0x80;
-      it.written += varint(p, end) * (raw ? 1 : q);
-      const uint64_t zh = varint(p, end);
-      it.handshake = static_cast<uint8_t>(zh & 3);
-      const uint64_t z = zh >> 2;
-      const int64_t d = static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
-      it.born += static_cast<sim::Tick>(d) * (raw ? 1 : sim::kPsPerUs);
-      decode_ip(p, end, it.ip, q, last_ring);
-      it.lost_n = 0;
-      if (gap) {
-        // Each lost event takes 2 bytes or more: a corrupt gap stays in bounds.
-        const uint64_t n = std::min<uint64_t>(gap, static_cast<uint64_t>(end - p) / 2);
-        lost.resize(n);
-        it.lost_n = static_cast<uint32_t>(n);
-        for (uint64_t k = 0; k < n; ++k) {
-          const uint64_t code = varint(p, end), zb = varint(p, end);
-          any_born += static_cast<sim::Tick>(static_cast<int64_t>(zb >> 1) ^ -static_cast<int64_t>(zb & 1));
-          lost[k] = {it.index - gap + k, any_born, static_cast<uint8_t>((code >> 1) & 3), static_cast<bool>(code & 1)};
-        }
-        it.lost = lost.data();
-      }
-      any_born = it.born;
-      f(static_cast<const WorkItem&>(it));
-    }
+    while (d.more() && d.next(it)) f(static_cast<const WorkItem&>(it));  // load() checked every record
   }
 
  private:
-  static uint64_t varint(const uint8_t*& p, const uint8_t* end) {
-    uint64_t v = 0;
-    for (int shift = 0; p < end && shift < 64; shift += 7) {
-      const uint8_t b = *p++;
-      v |= static_cast<uint64_t>(b & 0x7f) << shift;
-      if (!(b & 0x80)) return v;
-    }
-    return v;  // a cut record: load() checked the count, for_each stays in bounds
-  }
-  static void decode_ip(const uint8_t*& p, const uint8_t* end, IpWork& ip, sim::Tick q, uint8_t& last_ring) {
-    const uint8_t b = p < end ? *p++ : 0;
-    ip.pre_rotated = b & 1;
-    ip.rotated = b & 2;
-    ip.corner_checked = b & 4;
-    ip.corner = b & 8;
-    ip.matched = b & 16;
-    ip.skipped = b & 32;
-    const uint64_t extras = (b & 0x80) ? varint(p, end) : 0;
-    if (extras & 1) last_ring = static_cast<uint8_t>(varint(p, end));
-    if (extras & 2)
-      for (auto& c : ip.clears) c = static_cast<uint16_t>(varint(p, end));
-    ip.written += varint(p, end) * ((extras & 4) ? 1 : q);
-    ip.ring = (b & 0x40) ? last_ring : 0;
-  }
+  void read_blocks(std::istream& in, uint64_t from, uint64_t to);
   std::string path_;
   nlohmann::json key_, footer_;
-  std::vector<uint8_t> records_;
+  std::vector<uint8_t> records_;  // the payloads, one after the other
   std::vector<LostEvent> lost_after_;
   sim::Tick quantum_ = 1;
 };

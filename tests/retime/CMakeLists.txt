@@ -5,3 +5,8 @@ if(EXISTS ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4)
                    ${EDFLOW_SHARED_DIR}/data)
   set_tests_properties(retime_equivalence PROPERTIES TIMEOUT 300 LABELS "retime")
 endif()
+if(EXISTS ${EDFLOW_SHARED_DIR}/data/davis346-sample.aedat4)
+  add_test(NAME retime_trace_size
+           COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/trace_size.py ${CMAKE_BINARY_DIR}/edflow-vp ${EDFLOW_SHARED_DIR}/data)
+  set_tests_properties(retime_trace_size PROPERTIES TIMEOUT 120 LABELS "retime")
+endif()

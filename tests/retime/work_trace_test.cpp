@@ -6,8 +6,10 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "retime/retimed_fifo.h"
 #include "retime/work_trace.h"
@@ -182,6 +184,14 @@ std::string load_error(const std::string& name, const std::string& head) {
   return what;
 }
 
+// A version 3 trace codes its records the old way: refused by its version.
+TEST(WorkTrace, RefusesAVersion3TraceByName) {
+  const std::string e = load_error("v3", "edflow-vp work trace 3\n{}\n");
+  ASSERT_FALSE(e.empty()) << "a version 3 trace loaded";
+  EXPECT_NE(e.find("version 3"), std::string::npos) << e;
+  EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
+}
+
 // A version 2 trace has no front-end part: refused by its version.
 TEST(WorkTrace, RefusesAVersion2TraceByName) {
   const std::string e = load_error("v2", "edflow-vp work trace 2\n{}\n");
@@ -236,6 +246,62 @@ TEST(WorkTrace, RefusesWhatIsNotACompleteTrace) {
     EXPECT_NE(std::string(e.what()).find(p.string()), std::string::npos) << e.what();
   }
   EXPECT_THROW(retime::WorkTrace::load((p.string() + ".none")), std::runtime_error);
+  fs::remove(p);
+}
+
+// A trace of several blocks with every kind of record (lost events, raw
+// times, new shapes, wraps), then each byte of its blocks changed in turn
+// (a sample of them) and the file cut at many lengths: every one is
+// refused naming the file, a changed byte naming its block; none crashes.
+TEST(WorkTrace, RefusesACorruptOrCutTraceNamingThePlace) {
+  const fs::path p = temp("corrupt");
+  const Tick q = 10'000;
+  {
+    retime::WorkTraceWriter w(p.string(), {{"time_quantum_ps", q}}, 3, q, q);
+    Tick t = 0, ip_t = 0, born = 0;
+    uint64_t index = 0, noted = 0;
+    for (int i = 0; i < 60000; ++i) {
+      index += i % 101 == 7 ? 3 : 1;
+      born += sim::kPsPerUs * static_cast<Tick>(i % 13) + (i % 997 == 5 ? 17 : 0);
+      ip_t = std::max(ip_t + q, born + q * static_cast<Tick>(23 + 20 * (i % 3)));
+      t = std::max(t + q, ip_t + q * static_cast<Tick>(i % 5 == 0 ? 313 : 78));
+      retime::IpWork ip;
+      ip.written = ip_t;
+      ip.matched = i % 5 == 0;
+      ip.corner = ip.corner_checked = i % 5 == 0;
+      ip.ring = i % 50 == 0 ? 0 : 12;
+      ip.clears = ip.matched ? std::array<uint16_t, 3>{62, 38, 26} : std::array<uint16_t, 3>{2, 2, 2};
+      note_front(w, noted, index, born, [](uint64_t n) { return n % 3 == 0; });
+      w.add(t, t + q, born, index, i % 4000 == 9 ? 70000 : 0, 3 + i % 2, 1 + i % 2, ip);
+    }
+    w.finish({});
+    EXPECT_LT(w.record_bytes(), 6 * 60000u);
+  }
+  const auto good = retime::WorkTrace::load(p.string());
+  ASSERT_EQ(good.events(), 60000u);
+  const std::string bytes = [&] {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }();
+  const size_t from = bytes.find('\n', bytes.find('\n') + 1) + 1;
+  const size_t to = from + good.record_bytes();
+  ASSERT_GT(good.record_bytes(), 2u * 65536) << "fewer than three blocks";
+  const auto refused = [&](const std::string& file, const char* place) {
+    { std::ofstream(p, std::ios::binary | std::ios::trunc) << file; }
+    try {
+      retime::WorkTrace::load(p.string());
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      return what.find(p.string()) != std::string::npos && (!place || what.find(place) != std::string::npos);
+    }
+    return false;
+  };
+  for (size_t at = from; at < to; at += 997) {
+    std::string bad = bytes;
+    bad[at] = static_cast<char>(bad[at] ^ (1 << (at % 8)));
+    EXPECT_TRUE(refused(bad, "block ")) << "byte " << at << " changed";
+  }
+  for (size_t n = 0; n < bytes.size(); n += 1009) EXPECT_TRUE(refused(bytes.substr(0, n), nullptr)) << "cut at " << n;
   fs::remove(p);
 }
 
