@@ -49,6 +49,10 @@ class WorkTraceDecoder {
     bool slot_bound, ring, extras, same_born, same_ip, same_out;
   };
   uint64_t varint() {
+    if (p_ < end_ && *p_ < 0x80) return *p_++;  // most are one byte
+    return long_varint();
+  }
+  uint64_t long_varint() {
     uint64_t v = 0;
     for (int shift = 0; shift < 64; shift += 7) {
       if (p_ >= end_) return fail("cut inside a record");
@@ -58,10 +62,8 @@ class WorkTraceDecoder {
     }
     return fail("a number longer than 64 bits");
   }
-  int64_t zigzag() {
-    const uint64_t z = varint();
-    return static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1);
-  }
+  static int64_t unzigzag(uint64_t z) { return static_cast<int64_t>(z >> 1) ^ -static_cast<int64_t>(z & 1); }
+  int64_t zigzag() { return unzigzag(varint()); }
   uint64_t fail(const char* why) {
     if (!error_) error_ = why;
     p_ = end_;
@@ -131,43 +133,49 @@ void WorkTraceDecoder::read_lost(uint64_t index, uint64_t gap, WorkItem& it) {
 }
 
 bool WorkTraceDecoder::next(WorkItem& it) {
-  const Shape* s = read_shape();
-  if (!s) return false;
-  const uint64_t x = s->extras ? varint() : 0;
-  if (x & ~extra::kAll) fail("extras outside the record's fields");
-  it.words = s->words;
-  it.column = s->column;
-  it.slot_bound = s->slot_bound;
-  it.handshake = s->handshake;
-  IpWork& ip = it.ip;
-  ip.pre_rotated = s->ip & 1, ip.rotated = s->ip & 2, ip.corner_checked = s->ip & 4;
-  ip.corner = s->ip & 8, ip.matched = s->ip & 16, ip.skipped = s->ip & 32;
-  it.wraps = (x & extra::kWraps) ? varint() : 0;
-  const uint64_t gap = (x & extra::kGap) ? varint() : 0;
-  if (x & extra::kRing) ring_ = static_cast<uint8_t>(varint());
-  auto& clears = clears_[ip.matched];
-  if (x & extra::kClears)
-    for (auto& c : clears) c = static_cast<uint16_t>(varint());
-  ip.clears = clears;
-  ip.ring = s->ring ? ring_ : 0;
+  const Shape* const sp = read_shape();
+  if (!sp) return false;
+  const Shape s = *sp;
+  // Into locals first: the stores into `it` (bytes among them) could
+  // alias the decoder's state, which would then be read again after each.
+  uint64_t x = 0, wraps = 0, gap = 0;
+  if (s.extras) {
+    x = varint();
+    if (x & ~extra::kAll) fail("extras outside the record's fields");
+    if (x & extra::kWraps) wraps = varint();
+    if (x & extra::kGap) gap = varint();
+    if (x & extra::kRing) ring_ = static_cast<uint8_t>(varint());
+    if (x & extra::kClears)
+      for (auto& c : clears_[(s.ip >> 4) & 1]) c = static_cast<uint16_t>(varint());
+  }
   // The sensor time from the previous record's; the IP input's latency
-  // from it, the output's from the last of an event of the same IpWork.
+  // from the previous record's, the output's from the last of an event
+  // with the same IpWork flags.
   const bool raw = x & extra::kRaw;
   const int64_t unit = raw ? 1 : static_cast<int64_t>(q_);
-  if (!s->same_born) {
+  int64_t born = born_, ip_latency = ip_latency_, out = out_latency_[s.ip];
+  if (!s.same_born) {
     const int64_t d = static_cast<int64_t>(varint()) * (raw ? 1 : static_cast<int64_t>(sim::kPsPerUs));
-    born_ += (x & extra::kBornBack) ? -d : d;
+    born += (x & extra::kBornBack) ? -d : d;
   }
-  if (!s->same_ip) ip_latency_ += zigzag() * unit;
-  int64_t& out = out_latency_[s->ip];
-  if (!s->same_out) out += zigzag() * unit;
-  it.born = static_cast<sim::Tick>(born_);
-  ip.written = static_cast<sim::Tick>(born_ + ip_latency_);
-  it.written = static_cast<sim::Tick>(born_ + ip_latency_ + out);
-  it.index = next_index_ + gap;
-  next_index_ = it.index + 1;
+  if (!s.same_ip) ip_latency += zigzag() * unit;
+  if (!s.same_out) out += zigzag() * unit;
+  born_ = born, ip_latency_ = ip_latency, out_latency_[s.ip] = out;
+  const uint64_t index = next_index_ + gap;
+  next_index_ = index + 1;
+  it.born = static_cast<sim::Tick>(born);
+  it.written = static_cast<sim::Tick>(born + ip_latency + out);
+  it.index = index;
+  it.wraps = wraps;
+  it.words = s.words, it.column = s.column, it.slot_bound = s.slot_bound, it.handshake = s.handshake;
+  IpWork& ip = it.ip;
+  ip.written = static_cast<sim::Tick>(born + ip_latency);
+  ip.pre_rotated = s.ip & 1, ip.rotated = s.ip & 2, ip.corner_checked = s.ip & 4;
+  ip.corner = s.ip & 8, ip.matched = s.ip & 16, ip.skipped = s.ip & 32;
+  ip.ring = s.ring ? ring_ : 0;
+  ip.clears = clears_[(s.ip >> 4) & 1];
   it.lost_n = 0;
-  if (gap) read_lost(it.index, gap, it);
+  if (gap) read_lost(index, gap, it);
   any_born_ = born_;
   return !error_;
 }
