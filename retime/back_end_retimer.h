@@ -34,7 +34,13 @@ inline const std::vector<std::string> kBackEndCovered = {
     "usb.fifo_depth",       "usb.throttle_level",        "usb.bandwidth_mbyte_s",
     "usb.max_packet_bytes", "usb.packet_overhead_bytes", "edflow.fifo.output", "clock_mhz"};
 // The EDFLOW IP's (chain_retimer.h): its FIFOs' depths, the IP input's
-// full level, SFAST's and ABMOF's cycle parameters, ColSad's NPC.
+// full level, SFAST's and ABMOF's cycle parameters, ColSad's NPC, and the
+// slice RAMs' ports (RWSlices' closed-form schedule takes them; with the
+// incremental clear a recording requires, they time the same clears and
+// column reads and change no value). Not abmof.timing.radius: the search
+// radius is the matcher's (its offsets, the b + 2r columns read and the
+// words cleared per matched event), fixed at 3 in the simulated camera,
+// which refuses any other (a what-if of the resource estimate only).
 inline const std::vector<std::string> kChainCovered = {
     "edflow.fifo.ip_input", "edflow.fifo.ip_throttle", "edflow.fifo.sfast_stream", "edflow.fifo.abmof_input",
     "edflow.fifo.abmof_event", "edflow.fifo.abmof_column", "sfast.timing.pre_ii", "sfast.timing.pre_rotation_ii",
@@ -42,7 +48,7 @@ inline const std::vector<std::string> kChainCovered = {
     "abmof.timing.rotator_ii", "abmof.timing.rotator_rotation_ii", "abmof.timing.rw_idle_overhead",
     "abmof.timing.rw_overhead", "abmof.timing.reorder_overhead", "abmof.timing.colsad_overhead",
     "abmof.timing.rowsum_overhead", "abmof.timing.findmin_overhead", "abmof.timing.feedback_ii",
-    "abmof.timing.feedback_rotation_ii", "abmof.timing.stream_lead", "match.npc"};
+    "abmof.timing.feedback_rotation_ii", "abmof.timing.stream_lead", "match.npc", "memory.ports"};
 // The front end's (front_end_retimer.h): the AER handshake cycles, the
 // sensor's backlog, the DVS FIFO's depth and almost-full margin.
 inline const std::vector<std::string> kFrontCovered = {

@@ -6,7 +6,7 @@ retime_equivalence.py EDFLOW_VP DATA_DIR [CONFIGS_PER_RECORDING]
 On short windows of both shared recordings: one run records its work
 trace; then, for seeded random timing configurations of the EDFLOW IP
 (its FIFO depths and input full level, SFAST's and ABMOF's cycle
-parameters, ColSad's NPC, the slice RAM's ports, the search radius), of the front end (the AER handshake cycles,
+parameters, ColSad's NPC, the slice RAMs' ports), of the front end (the AER handshake cycles,
 the sensor's backlog, the DVS FIFO's depth and almost-full margin)
 and of the back end (the PL clock, USB FIFO depth and
 throttle, link bandwidth, packet size and overhead, the IP's output
@@ -142,11 +142,9 @@ def chain_sets(rng):
         "aer.sensor_backlog": [16, 256, 4096], "aer.dvs_fifo_depth": [64, 300, 2048, 8192],
         "aer.dvs_fifo_almost_full": [0, 2, 18],
         "clock_mhz": [80, 100, 125, 150],  # the PL clock: every PE's period
-        # RWSlices' slice-RAM ports (one port per kind doubles a matched
-        # event's column steps) and the search radius (b + 2r steps, (2r+1)
-        # SAD rows; below 3 the last step queues the clears the as-built
-        # matcher's b + 6 columns make): timing only.
-        "memory.ports": ["true_dual", "simple_dual", "single"], "abmof.timing.radius": [1, 2, 3, 5, 7],
+        # RWSlices' slice-RAM ports: one port per access kind doubles a
+        # matched event's column steps (and its clears' cycles).
+        "memory.ports": ["true_dual", "simple_dual", "single"],
     }
     return [f"{k}={rng.choice(v)}" for k, v in pick.items() if rng.random() < 0.5]
 
@@ -338,6 +336,11 @@ def refusals(rec, window, src, trace):
     p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "aer.dvs_fifo_width=16"], ok=(REFUSED,))
     if "aer.dvs_fifo_width" not in p.stderr:
         sys.exit(f"FAIL: an uncovered parameter was not named: {p.stderr}")
+    # The search radius is the matcher's (the simulated camera has 3 only):
+    # refused, saying so, not re-timed.
+    p = run([VP, "retime", "-q", "--trace", trace] + src + ["--set", "abmof.timing.radius=5"], ok=(REFUSED,))
+    if "abmof.timing.radius" not in p.stderr or "resource estimate only" not in p.stderr:
+        sys.exit(f"FAIL: another search radius was not refused clearly: {p.stderr}")
     # A run the chain re-timer cannot replay is refused when recording.
     p = run([VP, "run", "-q"] + src + ["--set", "edflow.corner_detector=efast", "--record-work",
                                        trace + ".efast", "-r", os.devnull], ok=(REFUSED,))
