@@ -176,9 +176,10 @@ def main():
             for i in range(PER):
                 # The first as recorded; the second the small USB FIFO of
                 # docs/fifo_sizing.md that was reported to never finish
-                # (every full run has a watchdog: a hang fails, exit 124).
+                # (every full run has a watchdog: a hang fails, exit 124);
+                # the third single-port slice RAMs alone.
                 sets = ([] if i == 0 else ["usb.fifo_depth=9", "usb.throttle_level=5"] if i == 1
-                        else random_sets(rng))
+                        else ["memory.ports=single"] if i == 2 else random_sets(rng))
                 set_args = [a for s in sets for a in ("--set", s)]
                 full = os.path.join(tmp, f"full{i}.json")
                 mine = os.path.join(tmp, f"retimed{i}.json")
