@@ -100,7 +100,7 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option("--set", o->sets,
                  "parameter name=value: the run's, and the re-timed ones changed (the back end's "
                  "usb.* and edflow.fifo.output; the EDFLOW IP's FIFO depths, sfast.timing.*, "
-                 "abmof.timing.* cycles, match.npc; the front end's aer.* cycles, backlog and DVS FIFO: "
+                 "abmof.timing.* cycles, match.npc, memory.ports; the front end's aer.* cycles, backlog and DVS FIFO: "
                  "retime/back_end_retimer.h kCovered)");
   sub.add_option("--time-scale", o->replay.time_scale, "the run's --time-scale");
   sub.add_option("--from", o->replay.from_us, "the run's --from");
