@@ -30,3 +30,7 @@ edflow_add_fuzzer(fuzz_toml_config SOURCES toml_config_fuzzer.cpp
 edflow_add_fuzzer(fuzz_console_script SOURCES console_script_fuzzer.cpp LIBS edflow_platform)
 edflow_add_fuzzer(fuzz_usb_control SOURCES usb_control_fuzzer.cpp LIBS edflow_platform)
 edflow_add_fuzzer(fuzz_bridge_line SOURCES bridge_line_fuzzer.cpp LIBS edflow_platform)
+# The work trace's reader (retime/work_trace.h): whole files, and block
+# payloads the target frames with their checksum (work_trace_fuzzer.cpp).
+find_package(ZLIB REQUIRED)
+edflow_add_fuzzer(fuzz_work_trace SOURCES work_trace_fuzzer.cpp LIBS edflow_retime ZLIB::ZLIB)

@@ -224,13 +224,13 @@ namespace {
 
 // The versions before this one, each refused with what it lacks.
 const char* old_version(const std::string& head) {
-  static const char* const kWhy[] = {
-      "a version 1 trace (without the EDFLOW IP's work, recorded before the chain re-timer)",
-      "a version 2 trace (without the front end's AER handshakes and lost events, recorded before the front-end "
-      "re-timer)",
-      "a version 3 trace (its records coded without predictions and block checksums, before version 4's)"};
-  for (int v = 1; v <= 3; ++v)
-    if (head == "edflow-vp work trace " + std::to_string(v) + "\n") return kWhy[v - 1];
+  if (head == "edflow-vp work trace 1\n")
+    return "a version 1 trace (without the EDFLOW IP's work, recorded before the chain re-timer)";
+  if (head == "edflow-vp work trace 2\n")
+    return "a version 2 trace (without the front end's AER handshakes and lost events, recorded before the "
+           "front-end re-timer)";
+  if (head == "edflow-vp work trace 3\n")
+    return "a version 3 trace (its records coded without predictions and block checksums, before version 4's)";
   return nullptr;
 }
 
@@ -269,6 +269,13 @@ WorkTrace WorkTrace::load(const std::string& path) {
   t.footer_ = json::parse(foot, nullptr, false);
   if (t.key_.is_discarded() || !t.key_.is_object()) throw bad("its key is not JSON");
   if (t.footer_.is_discarded() || !t.footer_.is_object()) throw bad("its footer is not JSON (cut short?)");
+  // The numbers load and the decoder read (value() would throw json's
+  // own error for another type).
+  if (t.key_.contains("time_quantum_ps") && !t.key_["time_quantum_ps"].is_number_unsigned())
+    throw bad("its key's time_quantum_ps is not a count of ps");
+  for (const char* n : {"events", "record_bytes"})
+    if (t.footer_.contains(n) && !t.footer_[n].is_number_unsigned())
+      throw bad(std::string("its footer's ") + n + " is not a count");
   t.quantum_ = t.key_.value("time_quantum_ps", sim::Tick{1});
   if (t.quantum_ == 0) throw bad("time_quantum_ps is 0");
   const json after = t.footer_.value("lost_after", json::array());

@@ -80,8 +80,8 @@ class WorkTraceDecoder {
   Shape new_shape_{};
   std::vector<LostEvent> lost_;
   uint64_t next_index_ = 0;
-  int64_t born_ = 0, any_born_ = 0, ip_latency_ = 0;
-  std::array<int64_t, 64> out_latency_{};  // the last one per IpWork flags
+  uint64_t born_ = 0, any_born_ = 0, ip_latency_ = 0;  // ps; the latency a difference, mod 2^64
+  std::array<uint64_t, 64> out_latency_{};  // the last one per IpWork flags
   uint8_t ring_ = 0;                       // the last non-empty ring's size
   std::array<std::array<uint16_t, 3>, 2> clears_{};  // the last ones without and with matching
 };
@@ -122,10 +122,9 @@ void WorkTraceDecoder::read_lost(uint64_t index, uint64_t gap, WorkItem& it) {
   lost_.resize(gap);
   for (uint64_t k = 0; k < gap; ++k) {
     const uint64_t code = varint();
-    const int64_t d = zigzag();
-    any_born_ += d * static_cast<int64_t>((code & 8) ? 1 : sim::kPsPerUs);
+    any_born_ += static_cast<uint64_t>(zigzag()) * ((code & 8) ? 1 : sim::kPsPerUs);
     if (code >> 4 || ((code >> 1) & 3) > 2) fail("a lost event outside its fields");
-    lost_[k] = {index - gap + k, static_cast<sim::Tick>(any_born_), static_cast<uint8_t>((code >> 1) & 3),
+    lost_[k] = {index - gap + k, any_born_, static_cast<uint8_t>((code >> 1) & 3),
                 (code & 1) != 0};
   }
   it.lost = lost_.data();
@@ -152,24 +151,26 @@ bool WorkTraceDecoder::next(WorkItem& it) {
   // from the previous record's, the output's from the last of an event
   // with the same IpWork flags.
   const bool raw = x & extra::kRaw;
-  const int64_t unit = raw ? 1 : static_cast<int64_t>(q_);
-  int64_t born = born_, ip_latency = ip_latency_, out = out_latency_[s.ip];
+  const uint64_t unit = raw ? 1 : q_;
+  // (In unsigned arithmetic, which wraps as two's complement: the same
+  // sums for a well-formed trace, and defined ones for any other.)
+  uint64_t born = born_, ip_latency = ip_latency_, out = out_latency_[s.ip];
   if (!s.same_born) {
-    const int64_t d = static_cast<int64_t>(varint()) * (raw ? 1 : static_cast<int64_t>(sim::kPsPerUs));
-    born += (x & extra::kBornBack) ? -d : d;
+    const uint64_t d = varint() * (raw ? 1 : sim::kPsPerUs);
+    born = (x & extra::kBornBack) ? born - d : born + d;
   }
-  if (!s.same_ip) ip_latency += zigzag() * unit;
-  if (!s.same_out) out += zigzag() * unit;
+  if (!s.same_ip) ip_latency += static_cast<uint64_t>(zigzag()) * unit;
+  if (!s.same_out) out += static_cast<uint64_t>(zigzag()) * unit;
   born_ = born, ip_latency_ = ip_latency, out_latency_[s.ip] = out;
   const uint64_t index = next_index_ + gap;
   next_index_ = index + 1;
-  it.born = static_cast<sim::Tick>(born);
-  it.written = static_cast<sim::Tick>(born + ip_latency + out);
+  it.born = born;
+  it.written = born + ip_latency + out;
   it.index = index;
   it.wraps = wraps;
   it.words = s.words, it.column = s.column, it.slot_bound = s.slot_bound, it.handshake = s.handshake;
   IpWork& ip = it.ip;
-  ip.written = static_cast<sim::Tick>(born + ip_latency);
+  ip.written = born + ip_latency;
   ip.pre_rotated = s.ip & 1, ip.rotated = s.ip & 2, ip.corner_checked = s.ip & 4;
   ip.corner = s.ip & 8, ip.matched = s.ip & 16, ip.skipped = s.ip & 32;
   ip.ring = s.ring ? ring_ : 0;
