@@ -138,6 +138,7 @@ class Sizer {
       if (!b[0].figures[s].ran)
         throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
     base_ = b[0].figures;
+    for (const auto& r : b[0].runs) base_reports_.push_back(r.result);
     // A probe that runs far longer than the as-built run is stuck (a small
     // FIFO can starve a packetiser): killed, it counts as failing.
     double slowest = 0;
@@ -177,6 +178,7 @@ class Sizer {
             {"fell_back", fell_back_}};
   }
   const json& base_config() const { return base_config_; }
+  const std::vector<json>& base_reports() const { return base_reports_; }  // the as-built runs'
 
   // Bisection of every search at once; `fixed` are the other FIFOs' sets
   // (empty: as built).
@@ -301,6 +303,7 @@ class Sizer {
   size_t jobs_ = 1, serial_ = 0, runs_done_ = 0;
   double wall_sum_ = 0, timeout_s_ = 0;
   std::vector<Figures> base_;
+  std::vector<json> base_reports_;
   json base_config_;
   bool record_ = false;  // the runs record their work traces (the as-built one)
   std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
@@ -343,7 +346,7 @@ struct Joint {
 std::vector<std::string> sets_of(const std::vector<Search>& s, const std::vector<int>& depths, size_t skip) {
   std::vector<std::string> out;
   for (size_t i = 0; i < s.size(); ++i)
-    if (i != skip)
+    if (i != skip && s[i].not_exercised.empty())  // one the runs do not exercise stays as built
       for (auto& set : s[i].param.sets(depths[i])) out.push_back(set);
   return out;
 }
@@ -370,7 +373,7 @@ bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string
   for (size_t k = 0; k < raise.size(); ++k) {
     if (!sizer.verdict_of(raise[k]).empty()) continue;
     const size_t fix = which[k];
-    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
+    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}, {}};
     sizer.search({&again}, sets_of(s, j.depths, fix));
     j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
     j.depths[fix] = again.hi();
@@ -399,7 +402,7 @@ bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string
 // where they are, and the joint run repeated.
 Joint joint(Sizer& sizer, std::vector<Search>& s) {
   Joint j;
-  for (auto& x : s) j.depths.push_back(x.hi());
+  for (auto& x : s) j.depths.push_back(x.not_exercised.empty() ? x.hi() : x.param.as_built);
   std::vector<size_t> held;
   for (size_t round = 0; round <= 3 * s.size(); ++round) {
     std::vector<Probe> p(1);
@@ -412,7 +415,7 @@ Joint joint(Sizer& sizer, std::vector<Search>& s) {
     if (v.empty()) {
       const size_t h = held.back();
       held.pop_back();
-      Search again{s[h].param, {}, {}, false, {}};
+      Search again{s[h].param, {}, {}, false, {}, {}};
       sizer.search({&again}, sets_of(s, j.depths, h));
       j.history.push_back(fmt::format("{} sized again with the others at their joint depths: {}", s[h].param.name,
                                       again.hi()));
@@ -431,6 +434,13 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
   const json b0 = bram18k(cfg, {});
   for (size_t i = 0; i < s.size(); ++i) {
     const auto& p = s[i].param;
+    if (!s[i].not_exercised.empty()) {
+      out["fifos"].push_back({{"name", p.name}, {"report_fifos", json::array()}, {"as_built", p.as_built},
+                              {"advised", nullptr}, {"joint", nullptr}, {"max_occupancy_as_built", nullptr},
+                              {"limit_below_advised", nullptr}, {"probes", 0}, {"bram18k_saved", nullptr},
+                              {"not_exercised", s[i].not_exercised}});
+      continue;
+    }
     const int adv = s[i].hi();
     double occ = -1;
     for (const auto& f : s[i].report_fifos) occ = std::max(occ, base[0].fifos.at(f).second);
@@ -469,6 +479,12 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
 std::string cell(const json& v) {
   return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
 }
+std::string csv_cell(const json& v) { return v.is_null() ? "" : cell(v); }
+
+// Why depth advised - 1 fails, or why the FIFO was not searched.
+std::string limit_cell(const json& f) {
+  return f.contains("not_exercised") ? cell(f["not_exercised"]) : cell(f["limit_below_advised"]);
+}
 
 // A saving the resource model could not price, short for the table (the
 // JSON has the model's message).
@@ -481,7 +497,7 @@ void print_table(const json& r) {
       {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
   for (const auto& f : r["fifos"])
     rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), cell(f["limit_below_advised"])});
+                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), limit_cell(f)});
   std::vector<size_t> w(rows[0].size(), 0);
   for (const auto& row : rows)
     for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
@@ -510,13 +526,12 @@ std::string csv_of(const json& r) {
     // CSV quoting doubles each '"'. Copied char by char rather than by
     // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
     std::string limit;
-    for (char c : cell(f["limit_below_advised"])) {
+    for (char c : limit_cell(f)) {
       limit += c;
       if (c == '"') limit += '"';
     }
-    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                       f["max_occupancy_as_built"].is_null() ? "" : cell(f["max_occupancy_as_built"]),
-                       f["bram18k_saved"].is_null() ? "" : cell(f["bram18k_saved"]), limit);
+    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), csv_cell(f["advised"]),
+                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_cell(f["bram18k_saved"]), limit);
   }
   return out.str();
 }
@@ -528,7 +543,7 @@ int fifo_size(const Options& o) {
   paths.output(o.csv, "--csv").output(o.json_out, "--json").check();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Search> s;
-  for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}});
+  for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}, {}});
   if (s.empty()) throw std::runtime_error("edflow-vp params lists no FIFO depth");
   if (!o.only.empty()) {
     std::vector<Search> kept;
@@ -546,7 +561,8 @@ int fifo_size(const Options& o) {
   Sizer sizer(o);
   const auto base = sizer.baseline();
   std::vector<Search*> all;
-  for (auto& x : s) all.push_back(&x);
+  for (auto& x : s)
+    if ((x.not_exercised = not_exercised(x.param, sizer.base_reports())).empty()) all.push_back(&x);
   sizer.search(all, {});
   const Joint j = joint(sizer, s);
   json r = result_json(s, j, sizer, base);

@@ -40,6 +40,11 @@ struct Figures {
 };
 Figures figures_of(const nlohmann::json& report, int exit_code, const std::string& error);
 
+// Why the as-built runs (their reports) do not exercise the FIFO of `p`,
+// "" when they do. A FIFO that is not in the run has nothing to lose at any
+// depth, so probing it would advise its range minimum for nothing.
+std::string not_exercised(const FifoParam& p, const std::vector<nlohmann::json>& reports);
+
 struct Tolerance {
   double latency_pct = 0, throughput_pct = 0;
 };
@@ -54,6 +59,7 @@ struct Search {
   std::set<std::string> report_fifos;  // the report's FIFOs whose depth it set
   bool non_monotone = false;
   std::string non_monotone_note;
+  std::string not_exercised;  // why the runs do not exercise it (not_exercised()): not searched
 
   int lo() const;  // the highest failing depth (min - 1 if none)
   int hi() const;  // the least passing depth above lo() (as built passes)

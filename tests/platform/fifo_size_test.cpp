@@ -4,6 +4,7 @@
 // test itself from the reports (not by the tool's own verdict).
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <string>
 
@@ -73,6 +74,7 @@ TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
   std::string joint_sets;
   bool some_smaller = false;
   for (const auto& f : r["fifos"]) {
+    if (f.contains("not_exercised")) continue;  // not in the run: no depth advised, as built in the joint run
     const std::string name = f["name"];
     const int adv = f["advised"], joint = f["joint"];
     ASSERT_LE(adv, f["as_built"].get<int>()) << name;
@@ -99,6 +101,7 @@ TEST(FifoSize, AStressStreamGetsMinimalDepthsToo) {
   EXPECT_TRUE(r["joint"]["confirmed"].get<bool>()) << r.dump(2);
   const json base = run(kStress, "");
   for (const auto& f : r["fifos"]) {
+    if (f.contains("not_exercised")) continue;
     const int adv = f["advised"];
     if (adv <= 1 || f.contains("level")) continue;
     EXPECT_FALSE(as_good(run(kStress, " --set " + f["name"].get<std::string>() + "=" + std::to_string(adv - 1)), base))
@@ -112,4 +115,44 @@ TEST(FifoSize, BadInputIsNamed) {
   EXPECT_NE(code, 0);
   EXPECT_NE(out.find("/nonexistent.aedat4"), std::string::npos) << out;
   EXPECT_NE(sh("fifo-size -q", &code).find("--input"), std::string::npos);
+}
+
+// A plain run (no firmware) has no PS, so the UART FIFO is not in its
+// report: depth 1 would "lose nothing" vacuously. fifo-size must not probe
+// it, must say why, and must leave it at its as-built depth in the joint run.
+TEST(FifoSize, AFifoNotInThePlainRunIsNotExercised) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_u_" + std::to_string(::getpid()) + ".json");
+  const fs::path c = fs::temp_directory_path() / ("edflow_fifo_size_u_" + std::to_string(::getpid()) + ".csv");
+  int code = 0;
+  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --csv " + c.string() + " --input " +
+                                 std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4 --to 20000" +
+                                 " --fifo ps.uart_fifo --fifo edflow.fifo.output", &code);
+  ASSERT_EQ(code, 0) << out;
+  std::ifstream in(j);
+  const json r = json::parse(in);
+  std::ifstream cin(c);
+  const std::string csv((std::istreambuf_iterator<char>(cin)), std::istreambuf_iterator<char>());
+  fs::remove(j);
+  fs::remove(c);
+  ASSERT_EQ(r["fifos"].size(), 2u) << r.dump(2);
+  const json& u = r["fifos"][0]["name"] == "ps.uart_fifo" ? r["fifos"][0] : r["fifos"][1];
+  ASSERT_EQ(u["name"], "ps.uart_fifo");
+  EXPECT_TRUE(u["advised"].is_null()) << u.dump(2);
+  EXPECT_TRUE(u["joint"].is_null()) << u.dump(2);
+  EXPECT_EQ(u["probes"], 0) << u.dump(2);
+  ASSERT_TRUE(u.contains("not_exercised")) << u.dump(2);
+  const std::string why = u["not_exercised"];
+  EXPECT_NE(why.find("ps.uart_fifo"), std::string::npos) << why;
+  EXPECT_NE(why.find("firmware"), std::string::npos) << why;
+  EXPECT_NE(out.find("not exercised"), std::string::npos) << out;
+  EXPECT_NE(csv.find("ps.uart_fifo,64,,,"), std::string::npos) << csv;
+  // The other FIFO is sized as before, and the joint run leaves the UART
+  // FIFO out (its as-built depth).
+  const json& o = r["fifos"][0]["name"] == "ps.uart_fifo" ? r["fifos"][1] : r["fifos"][0];
+  EXPECT_TRUE(o["advised"].is_number()) << o.dump(2);
+  EXPECT_GT(o["probes"].get<int>(), 0) << o.dump(2);
+  EXPECT_TRUE(r["joint"]["confirmed"].get<bool>()) << r.dump(2);
+  // Probes: the re-timed output FIFO's; the full runs are the as-built run
+  // and the joint confirmation only.
+  EXPECT_EQ(r["method"]["full_run_probes"], 2) << r["method"].dump(2);
 }
