@@ -50,7 +50,8 @@ using nlohmann::json;
 using namespace edflow::app;
 
 struct Options {
-  std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
+  std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to, the PS's
+  bool with_ps = false;  // --script or --usb-control: the PS runs its firmware in every run
   std::vector<std::string> only;  // --fifo: size these depth parameters alone
   int jobs = 0;
   double run_timeout = 0;  // s; 0: max(60 s, 20 x the as-built run)
@@ -131,7 +132,7 @@ class Sizer {
 
   const std::vector<Figures>& baseline() {
     std::vector<Probe> b(1);
-    record_ = true;
+    record_ = !o_.with_ps;  // the re-timer replays plain runs only (work_recording.h)
     run(b, 0, true);
     record_ = false;
     for (size_t s = 0; s < sources_.size(); ++s)
@@ -145,6 +146,10 @@ class Sizer {
     for (const auto& f : base_) slowest = std::max(slowest, f.wall_s);
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
+    if (o_.with_ps) {
+      retimer_off_ = "the PS runs (--script, --usb-control): every probe is a full run";
+      return base_;
+    }
     try {
       for (size_t s = 0; s < sources_.size(); ++s) {
         traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
@@ -540,6 +545,9 @@ int fifo_size(const Options& o) {
   if (o.inputs.empty() && o.generate.empty()) throw std::invalid_argument("give --input FILE (repeatable) or --generate PATTERN");
   edflow::output::PathCheck paths;
   for (const auto& i : o.inputs) paths.input(i, "--input");
+  for (size_t i = 0; i + 1 < o.run_args.size(); i += 2)  // the PS's files, before any run
+    if (const auto& f = o.run_args[i]; f == "--script" || f == "--usb-control" || (f == "--firmware" && o.run_args[i + 1] != "host"))
+      paths.input(o.run_args[i + 1], f);
   paths.output(o.csv, "--csv").output(o.json_out, "--json").check();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Search> s;
@@ -589,6 +597,17 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
                                        "replay N times faster, as run --time-scale (4: a 4x stress)");
   sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
   sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
+  // The PS runs only with these (as in run); its UART FIFO is then sized,
+  // by full runs (the re-timer replays plain runs).
+  auto pass_ps = [o, pass](const std::string& flag) {
+    return [o, flag, pass](const std::string& v) { o->with_ps = true, pass(flag)(v); };
+  };
+  sub.add_option_function<std::string>("--script", pass_ps("--script"),
+                                       "run the PS firmware in every run with this console script, as run --script");
+  sub.add_option_function<std::string>("--usb-control", pass_ps("--usb-control"),
+                                       "run the PS firmware in every run with these host EP0 requests, as run --usb-control");
+  sub.add_option_function<std::string>("--firmware", pass("--firmware"),
+                                       "the PS firmware of those runs, as run --firmware (with --script or --usb-control)");
   sub.add_option("--fifo", o->only,
                  "size only this FIFO depth parameter (repeatable; default all); those the re-timer "
                  "covers (the EDFLOW IP's and the back end's) are re-timed, not run");

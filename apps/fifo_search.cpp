@@ -85,20 +85,20 @@ Figures figures_of(const json& r, int exit_code, const std::string& error) {
     f.fifos[name] = {q.value("depth", 0), q["occupancy"].value("max", 0.0)};
   // The PS's UART (only in a run with firmware) loses a received character
   // when its RX FIFO is full: an overrun, not one of the PL's drops.
-  if (r.contains("ps") && r["ps"].contains("uart"))
-    if (const auto n = r["ps"]["uart"].value("overruns", uint64_t{0}); n > 0) f.losses["ps_subsystem.uart: rx_fifo_full"] = n;
+  if (const auto& out = r["output"]; out.contains("ps") && out["ps"].contains("uart"))
+    if (const auto n = out["ps"]["uart"].value("overruns", uint64_t{0}); n > 0) f.losses["ps_subsystem.uart: rx_fifo_full"] = n;
   return f;
 }
 
 std::string not_exercised(const FifoParam& p, const std::vector<json>& reports) {
   // The PS (its parameters are PsConfig's) is built only when the run has
-  // firmware to run; its report section "ps" says that it ran.
+  // firmware to run; its report's output.ps says that it ran.
   bool of_ps = false;
   davis::PsConfig{}.visit([&](const auto& param) { of_ps |= p.name == param.name(); });
   for (const auto& r : reports)
-    if (!of_ps || r.contains("ps")) return "";
+    if (!of_ps || (r.contains("output") && r["output"].contains("ps"))) return "";
   return fmt::format("not exercised: {} is a FIFO of the PS, which runs only with firmware (fifo-size "
-                     "--script, --usb-control or --firmware); the as-built run has no PS, so no depth "
+                     "--script or --usb-control); the as-built run has no PS, so no depth "
                      "of it can lose anything",
                      p.name);
 }

@@ -156,3 +156,34 @@ TEST(FifoSize, AFifoNotInThePlainRunIsNotExercised) {
   // and the joint confirmation only.
   EXPECT_EQ(r["method"]["full_run_probes"], 2) << r["method"].dump(2);
 }
+
+// With a console script the PS runs its firmware in every probe, so the
+// UART FIFO is exercised: a burst of 30 keystrokes at once needs 30 places
+// (the test checks both sides itself, from the runs' UART overruns), sized
+// by full runs (the re-timer replays plain runs only).
+TEST(FifoSize, WithAScriptTheUartFifoIsSizedByFullRuns) {
+  const std::string id = std::to_string(::getpid());
+  const fs::path keys = fs::temp_directory_path() / ("edflow_fifo_size_keys_" + id + ".txt");
+  std::ofstream(keys) << "at 1 ms keys \"" << std::string(30, 'h') << "\"\n";
+  const std::string src = "--input " + kSample + " --to 40000 --firmware host --script " + keys.string();
+  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_ps_" + id + ".json");
+  int code = 0;
+  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --fifo ps.uart_fifo " + src, &code);
+  ASSERT_EQ(code, 0) << out;
+  std::ifstream in(j);
+  const json r = json::parse(in);
+  fs::remove(j);
+  const json& u = r["fifos"][0];
+  ASSERT_FALSE(u.contains("not_exercised")) << u.dump(2);
+  EXPECT_EQ(r["method"]["retimed_probes"], 0) << r["method"].dump(2);
+  EXPECT_EQ(r["method"]["full_run_probes"], u["probes"].get<int>() + 2) << r.dump(2);  // + as built and joint
+  const int adv = u["advised"];
+  auto overruns = [&](int depth) {
+    const json run_r = run(src, " --set ps.uart_fifo=" + std::to_string(depth));
+    return run_r["output"]["ps"]["uart"]["overruns"].get<int>();
+  };
+  EXPECT_EQ(adv, 30) << u.dump(2);
+  EXPECT_EQ(overruns(adv), 0);
+  EXPECT_GT(overruns(adv - 1), 0);
+  fs::remove(keys);
+}
