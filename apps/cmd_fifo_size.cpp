@@ -15,20 +15,18 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/child_runs.h"
 #include "apps/command.h"
+#include "apps/fifo_retimed_probes.h"
 #include "apps/fifo_search.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
@@ -37,10 +35,6 @@
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
-#include "platforms/davis346zynq/camera_params.h"
-#include "platforms/davis346zynq/platform_config.h"
-#include "platforms/davis346zynq/work_recording.h"
-#include "retime/back_end_retimer.h"
 #include "retime/chain_retimer.h"
 
 namespace {
@@ -60,6 +54,13 @@ struct Options {
   bool quiet = false;
 };
 
+// How the recordings are named in messages, in the order of the runs.
+std::vector<std::string> labels(const Options& o) {
+  std::vector<std::string> out = o.inputs;
+  out.insert(out.end(), o.generate.begin(), o.generate.end());
+  return out;
+}
+
 // One configuration run on every recording.
 struct Probe {
   std::vector<std::string> sets;
@@ -69,7 +70,7 @@ struct Probe {
 
 class Sizer {
  public:
-  explicit Sizer(const Options& o) : o_(o) {
+  explicit Sizer(const Options& o) : o_(o), retimed_(labels(o)) {
     for (const auto& i : o.inputs) sources_.push_back({"--input", i});
     for (const auto& g : o.generate) sources_.push_back({"--generate", g});
     dir_ = fs::temp_directory_path() / ("edflow_fifo_size_" + std::to_string(::getpid()));
@@ -85,7 +86,9 @@ class Sizer {
   // the re-timer can answer are re-timed instead.
   void run(std::vector<Probe>& probes, size_t runs_left_after, bool full_only = false) {
     std::vector<Probe*> full;
-    std::vector<Retiming> rt = full_only ? std::vector<Retiming>(probes.size()) : retime_all(probes);
+    std::vector<std::vector<std::string>> sets;
+    for (const auto& p : probes) sets.push_back(p.sets);
+    std::vector<Retiming> rt = full_only ? std::vector<Retiming>(probes.size()) : retimed_.retime(sets, jobs_);
     for (size_t i = 0; i < probes.size(); ++i)
       if (full_only || !take(probes[i], rt[i])) full.push_back(&probes[i]);
     std::vector<ChildRun*> all;
@@ -147,17 +150,12 @@ class Sizer {
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
     if (o_.with_ps) {
-      retimer_off_ = "the PS runs (--script, --usb-control): every probe is a full run";
+      retimed_.turn_off("the PS runs (--script, --usb-control): every probe is a full run");
       return base_;
     }
-    try {
-      for (size_t s = 0; s < sources_.size(); ++s) {
-        traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
-      }
-    } catch (const std::exception& e) {
-      traces_.clear();
-      retimer_off_ = e.what();
-    }
+    std::vector<fs::path> traces;
+    for (size_t s = 0; s < sources_.size(); ++s) traces.push_back(trace_path(s));
+    retimed_.load(traces);
     return base_;
   }
 
@@ -178,8 +176,8 @@ class Sizer {
 
   // How the probes were answered, for the JSON.
   json method_json() const {
-    return {{"retimed_probes", retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retime_wall_},
-            {"retimer", retimer_off_.empty() ? json(edflow::retime::kCovered) : json("off: " + retimer_off_)},
+    return {{"retimed_probes", n_retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retimed_.wall_s()},
+            {"retimer", retimed_.off().empty() ? json(edflow::retime::kCovered) : json("off: " + retimed_.off())},
             {"fell_back", fell_back_}};
   }
   const json& base_config() const { return base_config_; }
@@ -219,75 +217,6 @@ class Sizer {
  private:
   fs::path trace_path(size_t s) const { return dir_ / fmt::format("trace{}.work", s); }
 
-  // The IP's timing parameters of the as-built runs with `sets` over them
-  // (the runs take no other parameter).
-  static edflow::retime::ChainParams chain_params(const std::vector<std::string>& sets) {
-    edflow::davis::PlatformConfig cfg;
-    edflow::ParamTree tree;
-    edflow::davis::configure(cfg, tree, {"as-built", "", "", sets});
-    return edflow::davis::chain_params(cfg);
-  }
-
-  // What re-timing one probe on every recording gave: its figures, or
-  // why a full run must answer it (not covered: nothing to say; flagged).
-  struct Retiming {
-    bool covered = false;
-    std::vector<Figures> figures;  // one per recording, all re-timed
-    std::string fell_back;         // the change the re-timer flagged
-    std::exception_ptr error;
-  };
-  Retiming retime_one(const Probe& p) const {
-    Retiming out;
-    for (const auto& set : p.sets)
-      if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return out;
-    edflow::retime::ChainParams chain;
-    try {
-      chain = chain_params(p.sets);
-    } catch (const std::invalid_argument&) {
-      return out;  // a configuration the platform refuses (a DVS FIFO within its almost-full margin): its run says why
-    }
-    out.covered = true;
-    for (size_t s = 0; s < traces_.size(); ++s) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets));
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (r.changed) {
-        std::string sets;
-        for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
-        out.fell_back = fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets, r.changed->event_index,
-                                    r.changed->place, r.changed->reason);
-        out.figures.clear();
-        return out;
-      }
-      out.figures.push_back(figures_of(r.report, 0, ""));
-      out.figures.back().wall_s = wall;
-    }
-    return out;
-  }
-  // Every probe re-timed, jobs_ at a time on threads (the traces are only
-  // read; each re-timing has its own state): the
-  // re-timings are independent, and taken in the probes' order after.
-  std::vector<Retiming> retime_all(const std::vector<Probe>& probes) {
-    std::vector<Retiming> out(probes.size());
-    if (traces_.empty()) return out;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::atomic<size_t> next{0};
-    const auto work = [&] {
-      for (size_t i; (i = next++) < probes.size();) {
-        try {
-          out[i] = retime_one(probes[i]);
-        } catch (...) {
-          out[i].error = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> threads;
-    for (size_t k = 1; k < std::min(jobs_, probes.size()); ++k) threads.emplace_back(work);
-    work();
-    for (auto& t : threads) t.join();
-    retime_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return out;
-  }
   // The probe's figures from its re-timing: false (and nothing set) if a
   // set is not one the re-timer covers or it flagged a change.
   bool take(Probe& p, Retiming& r) {
@@ -298,7 +227,7 @@ class Sizer {
       return false;
     }
     p.figures = std::move(r.figures);
-    ++retimed_;
+    ++n_retimed_;
     return true;
   }
 
@@ -311,10 +240,8 @@ class Sizer {
   std::vector<json> base_reports_;
   json base_config_;
   bool record_ = false;  // the runs record their work traces (the as-built one)
-  std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
-  std::string retimer_off_;
-  size_t retimed_ = 0, full_runs_ = 0;
-  double retime_wall_ = 0;
+  RetimedProbes retimed_;  // off: every probe is a full run
+  size_t n_retimed_ = 0, full_runs_ = 0;
   std::vector<std::string> fell_back_;
 };
 
