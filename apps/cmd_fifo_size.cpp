@@ -3,14 +3,13 @@
 // place and reason) and keep their throughput and p99 latency (within the
 // tolerances), one FIFO at a time at the others' as-built depths; then all
 // at their advised depths together, confirmed by full runs, and what that
-// saves in BRAM18K by the resource model. The as-built run of each
-// recording records its work trace; a probe that changes only what the
-// re-timer covers (the EDFLOW IP's FIFOs and the back end's: USB FIFO,
-// link, the IP's output FIFO; retime/chain_retimer.h) is re-timed from it
-// in-process, any other
-// probe, and one the re-timer flags, is a full run (a child `edflow-vp
-// run`); the joint confirmation is always full runs. fifo_search.h has
-// the method.
+// saves in BRAM18K by the resource model. A FIFO the as-built runs do not
+// exercise (not_exercised(): the PS's without firmware) is not probed. The
+// as-built run of each recording records its work trace; a probe that
+// changes only what the re-timer covers (retime/chain_retimer.h) is
+// re-timed from it in-process (fifo_retimed_probes.h), any other probe, and
+// one the re-timer flags, is a full run (a child `edflow-vp run`); the
+// joint confirmation is always full runs. fifo_search.h has the method.
 //   edflow-vp fifo-size --input REC [--input REC2] [--time-scale 4] --json F
 #include <unistd.h>
 
@@ -19,7 +18,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -28,6 +26,7 @@
 #include "apps/command.h"
 #include "apps/fifo_retimed_probes.h"
 #include "apps/fifo_search.h"
+#include "apps/fifo_size_table.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
@@ -406,66 +405,6 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
                            {"throughput_joint", j.figures.empty() ? 0.0 : j.figures[r].throughput},
                            {"p99_us_joint", j.figures.empty() ? 0.0 : j.figures[r].p99_us}});
   return out;
-}
-
-std::string cell(const json& v) {
-  return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
-}
-std::string csv_cell(const json& v) { return v.is_null() ? "" : cell(v); }
-
-// Why depth advised - 1 fails, or why the FIFO was not searched.
-std::string limit_cell(const json& f) {
-  return f.contains("not_exercised") ? cell(f["not_exercised"]) : cell(f["limit_below_advised"]);
-}
-
-// A saving the resource model could not price, short for the table (the
-// JSON has the model's message).
-std::string saving_cell(const json& v) {
-  return v.is_string() ? "outside the model's range" : cell(v);
-}
-
-void print_table(const json& r) {
-  std::vector<std::vector<std::string>> rows = {
-      {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
-  for (const auto& f : r["fifos"])
-    rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), limit_cell(f)});
-  std::vector<size_t> w(rows[0].size(), 0);
-  for (const auto& row : rows)
-    for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
-  for (const auto& row : rows) {
-    for (size_t i = 0; i < row.size(); ++i) std::cout << (i ? "  " : "") << row[i] << std::string(w[i] - row[i].size(), ' ');
-    std::cout << "\n";
-  }
-  for (const auto& f : r["fifos"])
-    if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
-  const auto& m = r["method"];
-  std::cout << fmt::format("probes: {} re-timed ({:.2f} s), {} full runs; {} fell back to full runs\n",
-                           m["retimed_probes"].get<size_t>(), m["retime_wall_s"].get<double>(),
-                           m["full_run_probes"].get<size_t>(), m["fell_back"].size());
-  const auto& j = r["joint"];
-  for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
-  std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths ({}); {}\n", cell(j["bram18k_as_built"]),
-                           saving_cell(j["bram18k_joint"]),
-                           j["bram18k_saved"].is_number() ? "saves " + cell(j["bram18k_saved"]) : cell(j["bram18k_saved"]),
-                           cell(j["note"]));
-}
-
-std::string csv_of(const json& r) {
-  std::ostringstream out;
-  out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,limit_below_advised\n";
-  for (const auto& f : r["fifos"]) {
-    // CSV quoting doubles each '"'. Copied char by char rather than by
-    // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
-    std::string limit;
-    for (char c : limit_cell(f)) {
-      limit += c;
-      if (c == '"') limit += '"';
-    }
-    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), csv_cell(f["advised"]),
-                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_cell(f["bram18k_saved"]), limit);
-  }
-  return out.str();
 }
 
 int fifo_size(const Options& o) {

@@ -1,8 +1,8 @@
 // The search behind `edflow-vp fifo-size`: for each FIFO whose depth is a
 // parameter, the least depth at which a recording loses nothing more and
 // keeps its throughput and p99 latency, found by full runs (child
-// `edflow-vp run`s) in a bisection over [min, as built]. The re-timer of
-// issue 22 (re-timing a recorded work trace) is meant to replace the runs.
+// `edflow-vp run`s, or re-timed: fifo_retimed_probes.h) in a bisection
+// over [min, as built].
 #pragma once
 #include <map>
 #include <set>
