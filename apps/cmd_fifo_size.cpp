@@ -3,33 +3,30 @@
 // place and reason) and keep their throughput and p99 latency (within the
 // tolerances), one FIFO at a time at the others' as-built depths; then all
 // at their advised depths together, confirmed by full runs, and what that
-// saves in BRAM18K by the resource model. The as-built run of each
-// recording records its work trace; a probe that changes only what the
-// re-timer covers (the EDFLOW IP's FIFOs and the back end's: USB FIFO,
-// link, the IP's output FIFO; retime/chain_retimer.h) is re-timed from it
-// in-process, any other
-// probe, and one the re-timer flags, is a full run (a child `edflow-vp
-// run`); the joint confirmation is always full runs. fifo_search.h has
-// the method.
+// saves in BRAM18K by the resource model. A FIFO the as-built runs do not
+// exercise (not_exercised(): the PS's without firmware) is not probed. The
+// as-built run of each recording records its work trace; a probe that
+// changes only what the re-timer covers (retime/chain_retimer.h) is
+// re-timed from it in-process (fifo_retimed_probes.h), any other probe, and
+// one the re-timer flags, is a full run (a child `edflow-vp run`); the
+// joint confirmation is always full runs. fifo_search.h has the method.
 //   edflow-vp fifo-size --input REC [--input REC2] [--time-scale 4] --json F
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "apps/child_runs.h"
 #include "apps/command.h"
+#include "apps/fifo_retimed_probes.h"
 #include "apps/fifo_search.h"
+#include "apps/fifo_size_table.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
@@ -37,10 +34,6 @@
 #include "power/profile.h"
 #include "power/report_section.h"
 #include "power/resources.h"
-#include "platforms/davis346zynq/camera_params.h"
-#include "platforms/davis346zynq/platform_config.h"
-#include "platforms/davis346zynq/work_recording.h"
-#include "retime/back_end_retimer.h"
 #include "retime/chain_retimer.h"
 
 namespace {
@@ -50,7 +43,8 @@ using nlohmann::json;
 using namespace edflow::app;
 
 struct Options {
-  std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to
+  std::vector<std::string> inputs, generate, run_args;  // run_args: --time-scale, --from, --to, the PS's
+  bool with_ps = false;  // --script or --usb-control: the PS runs its firmware in every run
   std::vector<std::string> only;  // --fifo: size these depth parameters alone
   int jobs = 0;
   double run_timeout = 0;  // s; 0: max(60 s, 20 x the as-built run)
@@ -58,6 +52,13 @@ struct Options {
   std::string csv, json_out;
   bool quiet = false;
 };
+
+// How the recordings are named in messages, in the order of the runs.
+std::vector<std::string> labels(const Options& o) {
+  std::vector<std::string> out = o.inputs;
+  out.insert(out.end(), o.generate.begin(), o.generate.end());
+  return out;
+}
 
 // One configuration run on every recording.
 struct Probe {
@@ -68,7 +69,7 @@ struct Probe {
 
 class Sizer {
  public:
-  explicit Sizer(const Options& o) : o_(o) {
+  explicit Sizer(const Options& o) : o_(o), retimed_(labels(o)) {
     for (const auto& i : o.inputs) sources_.push_back({"--input", i});
     for (const auto& g : o.generate) sources_.push_back({"--generate", g});
     dir_ = fs::temp_directory_path() / ("edflow_fifo_size_" + std::to_string(::getpid()));
@@ -84,7 +85,9 @@ class Sizer {
   // the re-timer can answer are re-timed instead.
   void run(std::vector<Probe>& probes, size_t runs_left_after, bool full_only = false) {
     std::vector<Probe*> full;
-    std::vector<Retiming> rt = full_only ? std::vector<Retiming>(probes.size()) : retime_all(probes);
+    std::vector<std::vector<std::string>> sets;
+    for (const auto& p : probes) sets.push_back(p.sets);
+    std::vector<Retiming> rt = full_only ? std::vector<Retiming>(probes.size()) : retimed_.retime(sets, jobs_);
     for (size_t i = 0; i < probes.size(); ++i)
       if (full_only || !take(probes[i], rt[i])) full.push_back(&probes[i]);
     std::vector<ChildRun*> all;
@@ -131,27 +134,27 @@ class Sizer {
 
   const std::vector<Figures>& baseline() {
     std::vector<Probe> b(1);
-    record_ = true;
+    record_ = !o_.with_ps;  // the re-timer replays plain runs only (work_recording.h)
     run(b, 0, true);
     record_ = false;
     for (size_t s = 0; s < sources_.size(); ++s)
       if (!b[0].figures[s].ran)
         throw std::runtime_error("the as-built run of " + sources_[s].second + " failed: " + b[0].figures[s].error);
     base_ = b[0].figures;
+    for (const auto& r : b[0].runs) base_reports_.push_back(r.result);
     // A probe that runs far longer than the as-built run is stuck (a small
     // FIFO can starve a packetiser): killed, it counts as failing.
     double slowest = 0;
     for (const auto& f : base_) slowest = std::max(slowest, f.wall_s);
     timeout_s_ = o_.run_timeout > 0 ? o_.run_timeout : std::max(60.0, 20 * slowest);
     base_config_ = b[0].runs[0].result["config"];
-    try {
-      for (size_t s = 0; s < sources_.size(); ++s) {
-        traces_.push_back(std::make_unique<edflow::retime::WorkTrace>(edflow::retime::WorkTrace::load(trace_path(s))));
-      }
-    } catch (const std::exception& e) {
-      traces_.clear();
-      retimer_off_ = e.what();
+    if (o_.with_ps) {
+      retimed_.turn_off("the PS runs (--script, --usb-control): every probe is a full run");
+      return base_;
     }
+    std::vector<fs::path> traces;
+    for (size_t s = 0; s < sources_.size(); ++s) traces.push_back(trace_path(s));
+    retimed_.load(traces);
     return base_;
   }
 
@@ -172,11 +175,12 @@ class Sizer {
 
   // How the probes were answered, for the JSON.
   json method_json() const {
-    return {{"retimed_probes", retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retime_wall_},
-            {"retimer", retimer_off_.empty() ? json(edflow::retime::kCovered) : json("off: " + retimer_off_)},
+    return {{"retimed_probes", n_retimed_}, {"full_run_probes", full_runs_}, {"retime_wall_s", retimed_.wall_s()},
+            {"retimer", retimed_.off().empty() ? json(edflow::retime::kCovered) : json("off: " + retimed_.off())},
             {"fell_back", fell_back_}};
   }
   const json& base_config() const { return base_config_; }
+  const std::vector<json>& base_reports() const { return base_reports_; }  // the as-built runs'
 
   // Bisection of every search at once; `fixed` are the other FIFOs' sets
   // (empty: as built).
@@ -212,75 +216,6 @@ class Sizer {
  private:
   fs::path trace_path(size_t s) const { return dir_ / fmt::format("trace{}.work", s); }
 
-  // The IP's timing parameters of the as-built runs with `sets` over them
-  // (the runs take no other parameter).
-  static edflow::retime::ChainParams chain_params(const std::vector<std::string>& sets) {
-    edflow::davis::PlatformConfig cfg;
-    edflow::ParamTree tree;
-    edflow::davis::configure(cfg, tree, {"as-built", "", "", sets});
-    return edflow::davis::chain_params(cfg);
-  }
-
-  // What re-timing one probe on every recording gave: its figures, or
-  // why a full run must answer it (not covered: nothing to say; flagged).
-  struct Retiming {
-    bool covered = false;
-    std::vector<Figures> figures;  // one per recording, all re-timed
-    std::string fell_back;         // the change the re-timer flagged
-    std::exception_ptr error;
-  };
-  Retiming retime_one(const Probe& p) const {
-    Retiming out;
-    for (const auto& set : p.sets)
-      if (!edflow::retime::is_covered(set.substr(0, set.find('=')))) return out;
-    edflow::retime::ChainParams chain;
-    try {
-      chain = chain_params(p.sets);
-    } catch (const std::invalid_argument&) {
-      return out;  // a configuration the platform refuses (a DVS FIFO within its almost-full margin): its run says why
-    }
-    out.covered = true;
-    for (size_t s = 0; s < traces_.size(); ++s) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const auto r = edflow::retime::retime_chain(*traces_[s], chain, edflow::retime::back_end_params(*traces_[s], p.sets));
-      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      if (r.changed) {
-        std::string sets;
-        for (const auto& set : p.sets) sets += (sets.empty() ? "" : " ") + set;
-        out.fell_back = fmt::format("{}: {}: event {} at {}: {}", sources_[s].second, sets, r.changed->event_index,
-                                    r.changed->place, r.changed->reason);
-        out.figures.clear();
-        return out;
-      }
-      out.figures.push_back(figures_of(r.report, 0, ""));
-      out.figures.back().wall_s = wall;
-    }
-    return out;
-  }
-  // Every probe re-timed, jobs_ at a time on threads (the traces are only
-  // read; each re-timing has its own state): the
-  // re-timings are independent, and taken in the probes' order after.
-  std::vector<Retiming> retime_all(const std::vector<Probe>& probes) {
-    std::vector<Retiming> out(probes.size());
-    if (traces_.empty()) return out;
-    const auto t0 = std::chrono::steady_clock::now();
-    std::atomic<size_t> next{0};
-    const auto work = [&] {
-      for (size_t i; (i = next++) < probes.size();) {
-        try {
-          out[i] = retime_one(probes[i]);
-        } catch (...) {
-          out[i].error = std::current_exception();
-        }
-      }
-    };
-    std::vector<std::thread> threads;
-    for (size_t k = 1; k < std::min(jobs_, probes.size()); ++k) threads.emplace_back(work);
-    work();
-    for (auto& t : threads) t.join();
-    retime_wall_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return out;
-  }
   // The probe's figures from its re-timing: false (and nothing set) if a
   // set is not one the re-timer covers or it flagged a change.
   bool take(Probe& p, Retiming& r) {
@@ -291,7 +226,7 @@ class Sizer {
       return false;
     }
     p.figures = std::move(r.figures);
-    ++retimed_;
+    ++n_retimed_;
     return true;
   }
 
@@ -301,12 +236,11 @@ class Sizer {
   size_t jobs_ = 1, serial_ = 0, runs_done_ = 0;
   double wall_sum_ = 0, timeout_s_ = 0;
   std::vector<Figures> base_;
+  std::vector<json> base_reports_;
   json base_config_;
   bool record_ = false;  // the runs record their work traces (the as-built one)
-  std::vector<std::unique_ptr<edflow::retime::WorkTrace>> traces_;  // per source; empty: no re-timing
-  std::string retimer_off_;
-  size_t retimed_ = 0, full_runs_ = 0;
-  double retime_wall_ = 0;
+  RetimedProbes retimed_;  // off: every probe is a full run
+  size_t n_retimed_ = 0, full_runs_ = 0;
   std::vector<std::string> fell_back_;
 };
 
@@ -343,7 +277,7 @@ struct Joint {
 std::vector<std::string> sets_of(const std::vector<Search>& s, const std::vector<int>& depths, size_t skip) {
   std::vector<std::string> out;
   for (size_t i = 0; i < s.size(); ++i)
-    if (i != skip)
+    if (i != skip && s[i].not_exercised.empty())  // one the runs do not exercise stays as built
       for (auto& set : s[i].param.sets(depths[i])) out.push_back(set);
   return out;
 }
@@ -370,7 +304,7 @@ bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string
   for (size_t k = 0; k < raise.size(); ++k) {
     if (!sizer.verdict_of(raise[k]).empty()) continue;
     const size_t fix = which[k];
-    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}};
+    Search again{s[fix].param, {{j.depths[fix], v}}, {}, false, {}, {}};
     sizer.search({&again}, sets_of(s, j.depths, fix));
     j.history.push_back(fmt::format("{} raised from {} to {}", s[fix].param.name, j.depths[fix], again.hi()));
     j.depths[fix] = again.hi();
@@ -399,7 +333,7 @@ bool raise_one(Sizer& sizer, std::vector<Search>& s, Joint& j, const std::string
 // where they are, and the joint run repeated.
 Joint joint(Sizer& sizer, std::vector<Search>& s) {
   Joint j;
-  for (auto& x : s) j.depths.push_back(x.hi());
+  for (auto& x : s) j.depths.push_back(x.not_exercised.empty() ? x.hi() : x.param.as_built);
   std::vector<size_t> held;
   for (size_t round = 0; round <= 3 * s.size(); ++round) {
     std::vector<Probe> p(1);
@@ -412,7 +346,7 @@ Joint joint(Sizer& sizer, std::vector<Search>& s) {
     if (v.empty()) {
       const size_t h = held.back();
       held.pop_back();
-      Search again{s[h].param, {}, {}, false, {}};
+      Search again{s[h].param, {}, {}, false, {}, {}};
       sizer.search({&again}, sets_of(s, j.depths, h));
       j.history.push_back(fmt::format("{} sized again with the others at their joint depths: {}", s[h].param.name,
                                       again.hi()));
@@ -431,6 +365,13 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
   const json b0 = bram18k(cfg, {});
   for (size_t i = 0; i < s.size(); ++i) {
     const auto& p = s[i].param;
+    if (!s[i].not_exercised.empty()) {
+      out["fifos"].push_back({{"name", p.name}, {"report_fifos", json::array()}, {"as_built", p.as_built},
+                              {"advised", nullptr}, {"joint", nullptr}, {"max_occupancy_as_built", nullptr},
+                              {"limit_below_advised", nullptr}, {"probes", 0}, {"bram18k_saved", nullptr},
+                              {"not_exercised", s[i].not_exercised}});
+      continue;
+    }
     const int adv = s[i].hi();
     double occ = -1;
     for (const auto& f : s[i].report_fifos) occ = std::max(occ, base[0].fifos.at(f).second);
@@ -466,69 +407,17 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
   return out;
 }
 
-std::string cell(const json& v) {
-  return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
-}
-
-// A saving the resource model could not price, short for the table (the
-// JSON has the model's message).
-std::string saving_cell(const json& v) {
-  return v.is_string() ? "outside the model's range" : cell(v);
-}
-
-void print_table(const json& r) {
-  std::vector<std::vector<std::string>> rows = {
-      {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
-  for (const auto& f : r["fifos"])
-    rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), cell(f["limit_below_advised"])});
-  std::vector<size_t> w(rows[0].size(), 0);
-  for (const auto& row : rows)
-    for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
-  for (const auto& row : rows) {
-    for (size_t i = 0; i < row.size(); ++i) std::cout << (i ? "  " : "") << row[i] << std::string(w[i] - row[i].size(), ' ');
-    std::cout << "\n";
-  }
-  for (const auto& f : r["fifos"])
-    if (f.contains("non_monotone")) std::cout << "non-monotone " << cell(f["name"]) << ": " << cell(f["non_monotone"]) << "\n";
-  const auto& m = r["method"];
-  std::cout << fmt::format("probes: {} re-timed ({:.2f} s), {} full runs; {} fell back to full runs\n",
-                           m["retimed_probes"].get<size_t>(), m["retime_wall_s"].get<double>(),
-                           m["full_run_probes"].get<size_t>(), m["fell_back"].size());
-  const auto& j = r["joint"];
-  for (const auto& h : j["history"]) std::cout << "joint: " << h.get<std::string>() << "\n";
-  std::cout << fmt::format("joint BRAM18K: {} as built, {} at the joint depths ({}); {}\n", cell(j["bram18k_as_built"]),
-                           saving_cell(j["bram18k_joint"]),
-                           j["bram18k_saved"].is_number() ? "saves " + cell(j["bram18k_saved"]) : cell(j["bram18k_saved"]),
-                           cell(j["note"]));
-}
-
-std::string csv_of(const json& r) {
-  std::ostringstream out;
-  out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,limit_below_advised\n";
-  for (const auto& f : r["fifos"]) {
-    // CSV quoting doubles each '"'. Copied char by char rather than by
-    // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
-    std::string limit;
-    for (char c : cell(f["limit_below_advised"])) {
-      limit += c;
-      if (c == '"') limit += '"';
-    }
-    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                       f["max_occupancy_as_built"].is_null() ? "" : cell(f["max_occupancy_as_built"]),
-                       f["bram18k_saved"].is_null() ? "" : cell(f["bram18k_saved"]), limit);
-  }
-  return out.str();
-}
-
 int fifo_size(const Options& o) {
   if (o.inputs.empty() && o.generate.empty()) throw std::invalid_argument("give --input FILE (repeatable) or --generate PATTERN");
   edflow::output::PathCheck paths;
   for (const auto& i : o.inputs) paths.input(i, "--input");
+  for (size_t i = 0; i + 1 < o.run_args.size(); i += 2)  // the PS's files, before any run
+    if (const auto& f = o.run_args[i]; f == "--script" || f == "--usb-control" || (f == "--firmware" && o.run_args[i + 1] != "host"))
+      paths.input(o.run_args[i + 1], f);
   paths.output(o.csv, "--csv").output(o.json_out, "--json").check();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Search> s;
-  for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}});
+  for (auto& p : fifo_params(edflow::davis::platform_parameters())) s.push_back({p, {}, {}, false, {}, {}});
   if (s.empty()) throw std::runtime_error("edflow-vp params lists no FIFO depth");
   if (!o.only.empty()) {
     std::vector<Search> kept;
@@ -546,7 +435,8 @@ int fifo_size(const Options& o) {
   Sizer sizer(o);
   const auto base = sizer.baseline();
   std::vector<Search*> all;
-  for (auto& x : s) all.push_back(&x);
+  for (auto& x : s)
+    if ((x.not_exercised = not_exercised(x.param, sizer.base_reports())).empty()) all.push_back(&x);
   sizer.search(all, {});
   const Joint j = joint(sizer, s);
   json r = result_json(s, j, sizer, base);
@@ -573,6 +463,17 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
                                        "replay N times faster, as run --time-scale (4: a 4x stress)");
   sub.add_option_function<std::string>("--from", pass("--from"), "start, us after the first event");
   sub.add_option_function<std::string>("--to", pass("--to"), "end, us after the first event");
+  // The PS runs only with these (as in run); its UART FIFO is then sized,
+  // by full runs (the re-timer replays plain runs).
+  auto pass_ps = [o, pass](const std::string& flag) {
+    return [o, flag, pass](const std::string& v) { o->with_ps = true, pass(flag)(v); };
+  };
+  sub.add_option_function<std::string>("--script", pass_ps("--script"),
+                                       "run the PS firmware in every run with this console script, as run --script");
+  sub.add_option_function<std::string>("--usb-control", pass_ps("--usb-control"),
+                                       "run the PS firmware in every run with these host EP0 requests, as run --usb-control");
+  sub.add_option_function<std::string>("--firmware", pass("--firmware"),
+                                       "the PS firmware of those runs, as run --firmware (with --script or --usb-control)");
   sub.add_option("--fifo", o->only,
                  "size only this FIFO depth parameter (repeatable; default all); those the re-timer "
                  "covers (the EDFLOW IP's and the back end's) are re-timed, not run");
