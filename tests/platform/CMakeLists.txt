@@ -70,3 +70,7 @@ edflow_add_test(platform_stall_injection_test SOURCES stall_injection_test.cpp L
 add_dependencies(platform_stall_injection_test edflow-vp)
 edflow_add_test(platform_slice_count_test SOURCES slice_count_test.cpp LIBS edflow_test_support)
 add_dependencies(platform_slice_count_test edflow-vp)
+# Every PE's items_out and latency count its writes (FIFO pushes, the host's words).
+add_test(NAME platform_pe_outputs
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/pe_outputs_test.py $<TARGET_FILE:edflow-vp> ${EDFLOW_SHARED_DIR}/data)
+set_tests_properties(platform_pe_outputs PROPERTIES TIMEOUT 120)
