@@ -112,6 +112,17 @@ class Pe : public sc_core::sc_module {
     return w;
   }
 
+  // An output written without emit() at `out`: a non-blocking write that
+  // succeeded (a rejected one is no output: a PE that drops counts as
+  // items_out what its FIFO took, its latency from the accept as emit's),
+  // or what a link delivers. `accepted`: the accept of the item it comes
+  // from, if not the one in hand.
+  void output_at(Tick out) { output_at(out, accept_); }
+  void output_at(Tick out, Tick accepted) {
+    count(items_out_, 1);
+    latency_.sample(out - accepted);
+  }
+
   // Ends the item: the next may enter ii_cycles after this one did, plus
   // the stalls it suffered. Yields to the kernel if a quantum ahead.
   void retire(uint64_t ii_cycles) { retire_after(cycles(ii_cycles)); }

@@ -24,6 +24,7 @@ UsbBulkLink::UsbBulkLink(const sc_core::sc_module_name& name, const sim::ClockDo
       packet_bytes_(stat_group().distribution("packet_bytes", "bytes", "payload per packet")) {
   stat_group().declare_power({"usb", -1, {{"bytes", "usb_byte", ""}, {"packets", "usb_packet", ""}}, ""});
   packet_.resize(usb_packet_words(timing));
+  accepted_.resize(packet_.size());
   SC_THREAD(run);
 }
 
@@ -44,6 +45,7 @@ void UsbBulkLink::end_packet(size_t words) {
                  static_cast<int64_t>(arrival / sim::kPsPerUs), -1, 1});
   }
   host_.on_packet(std::span<const UsbWord>(packet_.data(), words), arrival);
+  for (size_t k = 0; k < words; ++k) output_at(arrival, accepted_[k]);
   local().advance_to(arrival);
 }
 
@@ -64,10 +66,12 @@ void UsbBulkLink::run() {
     // wait, a sync, the FIFO's accounting) and ends the stream.
     const size_t k = accept_run(fifo_, buf + n, max_words - n, word_time, n == 0);
     if (k) {
-      n += k;
+      // Their reads, the FIFO's record of the run (no other process ran since).
+      for (uint64_t i = fifo_.popped() - k; i < fifo_.popped(); ++i) accepted_[n++] = fifo_.read_at(i);
     } else {
       auto w = accept(fifo_);
       if (!w) break;
+      accepted_[n] = accepted_at();
       buf[n++] = *w;
       retire_after(word_time);
     }

@@ -26,7 +26,9 @@ class UsbBulkLink : public sim::Pe {
 
  private:
   void run();
-  void end_packet(size_t words);  // the first `words` of packet_
+  // The first `words` of packet_ to the host: the link's outputs, each
+  // word's latency from its accept to the packet's arrival.
+  void end_packet(size_t words);
 
   UsbLinkTiming timing_;
   sim::TimedFifo<UsbWord>& fifo_;
@@ -34,6 +36,7 @@ class UsbBulkLink : public sim::Pe {
   FindingSink findings_;
   sim::Tick ps_per_byte_;
   std::vector<UsbWord> packet_;  // max_packet_bytes / 2 words, filled from the start
+  std::vector<sim::Tick> accepted_;  // when each of packet_'s words was accepted
   sim::Counter& packets_;
   sim::Counter& bytes_;
   sim::Counter& oversize_;

@@ -59,8 +59,9 @@ void OutputPacker::run() {
       const sim::Tick at = accepted_at() + cycles(packer_word_cycles(k));
       if (!drop) {
         emit(usb_, w, packer_word_cycles(k));
-      } else if (usb_.try_push(w, at)) {
+      } else if (usb_.try_push(w, at)) {  // an output, as emit's; a dropped word is none
         ++words_;
+        output_at(usb_.written_at(usb_.pushed() - 1));
       } else {
         ++dropped_words_;
         first_drop_.note(at, tok->e.index);

@@ -36,7 +36,11 @@ void SensorReplay::run() {
           throw std::runtime_error("event " + std::to_string(read_) + ": " + why);
         const sim::Tick t = static_cast<sim::Tick>(e.t_us) * sim::kPsPerUs;
         start_item_at(t);
-        if (!out_.try_push(bus::DvsEvent{e, read_, t}, accepted_at())) {
+        // An event the backlog takes is the sensor's output (written when
+        // the one before it was, if later); a rejected one is lost, no output.
+        if (out_.try_push(bus::DvsEvent{e, read_, t}, accepted_at())) [[likely]] {
+          output_at(out_.written_at(out_.pushed() - 1));
+        } else {
           ++dropped_;
           first_drop_.note(accepted_at(), read_);
           if (work_) [[unlikely]] work_->note_sensor_loss(read_, t);
