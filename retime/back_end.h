@@ -187,6 +187,7 @@ class BackEnd {
       const Tick r = usb_.read(link_.ready());
       link_.begin(r);
       link_.retire(word_time_);
+      packet_reads_.push_back(r);
       const UsbSlot& u = usb_.q.slot(usb_.q.popped() - 1);
       if (u.kind == WordKind::event) packet_events_.push_back(u.stamp);
       packet_results_ += u.kind == WordKind::result;
@@ -208,8 +209,10 @@ class BackEnd {
     host_events_ += packet_events_.size();
     for (const Tick stamp : packet_events_)
       if (stamp && arrival >= stamp) host_latency_.sample(arrival - stamp);
+    for (const Tick r : packet_reads_) link_.output_at(arrival, r);  // the link's outputs
     link_.advance_to(arrival);
     packet_events_.clear();
+    packet_reads_.clear();
     packet_results_ = 0;
     n_ = 0;
   }
@@ -230,6 +233,7 @@ class BackEnd {
   size_t n_ = 0;
   bool check_pending_ = false, usb_closed_ = false, link_done_ = false;
   std::vector<Tick> packet_events_;  // the packet's event words' sensor times
+  std::vector<Tick> packet_reads_;   // when the link read each of the packet's words
   uint64_t packet_results_ = 0;
   uint64_t packets_ = 0, bytes_ = 0, oversize_ = 0;
   sim::Distribution packet_bytes_{1.0};

@@ -37,13 +37,18 @@ bool FrontEnd::change(uint64_t index, const std::string& place, const std::strin
 
 // SensorReplay::run: the event starts at its sensor time (or when the
 // replay is ready) and is offered to the backlog at once (try_push): lost
-// if the slot it needs is not free by then.
+// if the slot it needs is not free by then, else an output.
 bool FrontEnd::sensor(Tick born) {
   sensor_.begin(std::max(born, sensor_.ready()));
   const Tick a = sensor_.want(0);
   const bool room = aer_.q.slot_free_from(a) <= a;
-  if (room) aer_.write(std::max(a, aer_.q.last_push()));
-  else ++aer_.rejected;
+  if (room) {
+    const Tick w = std::max(a, aer_.q.last_push());
+    aer_.write(w);
+    sensor_.output_at(w, a);
+  } else {
+    ++aer_.rejected;
+  }
   sensor_.retire(0);
   return room;
 }

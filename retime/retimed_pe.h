@@ -32,6 +32,9 @@ class RetimedPe {
     stall_ += w - want;
     latency_.sample(w - accept_);  // one per output: its count is items_out
   }
+  // An output at `out` of the item accepted at `accepted`, with no stall
+  // (Pe::output_at: a non-blocking write, a link's delivered word).
+  void output_at(sim::Tick out, sim::Tick accepted) { latency_.sample(out - accepted); }
   // Pe::retire_after.
   void retire(sim::Tick ii) {
     busy_ += ii;
