@@ -66,7 +66,8 @@ void UsbBulkLink::run() {
     // wait, a sync, the FIFO's accounting) and ends the stream.
     const size_t k = accept_run(fifo_, buf + n, max_words - n, word_time, n == 0);
     if (k) {
-      // Their reads, the FIFO's record of the run (no other process ran since).
+      // Their accepts: the FIFO's read times of the run (their slots are not
+      // reused yet: no other process ran since).
       for (uint64_t i = fifo_.popped() - k; i < fifo_.popped(); ++i) accepted_[n++] = fifo_.read_at(i);
     } else {
       auto w = accept(fifo_);
