@@ -187,3 +187,68 @@ TEST(FifoSize, WithAScriptTheUartFifoIsSizedByFullRuns) {
   EXPECT_GT(overruns(adv - 1), 0);
   fs::remove(keys);
 }
+
+// The savings are the resource model's (`edflow-vp resources --json`, as
+// built less at the joint depths): LUT and FF of Table 6.5's total too,
+// where the HLS streams are (edflow.fifo.abmof_event: shift registers),
+// and, apart, the USB FIFO's row usb.fifo, whose block RAM 2 words instead
+// of 16384 frees although the total does not count it.
+TEST(FifoSize, SavingsAreTheResourceModelsInLutsAndForTheUsbFifo) {
+  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_r_" + std::to_string(::getpid()) + ".json");
+  const fs::path c = fs::temp_directory_path() / ("edflow_fifo_size_r_" + std::to_string(::getpid()) + ".csv");
+  int code = 0;
+  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --csv " + c.string() + " --input " +
+                                 std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4 --to 20000" +
+                                 " --fifo edflow.fifo.abmof_event --fifo usb.fifo_depth", &code);
+  ASSERT_EQ(code, 0) << out;
+  std::ifstream in(j);
+  const json r = json::parse(in);
+  std::ifstream cin(c);
+  const std::string csv((std::istreambuf_iterator<char>(cin)), std::istreambuf_iterator<char>());
+  fs::remove(j);
+  fs::remove(c);
+  // `resources --json --set ...`: Table 6.5's total (the rows without a dot)
+  // and the usb.fifo row.
+  auto model = [](const std::string& sets) {
+    int rc = 0;
+    const json m = json::parse(sh("resources --json" + sets, &rc))["resources"];
+    json total = {{"lut", 0.0}, {"ff", 0.0}, {"bram18k", 0}};
+    for (const auto& [row, v] : m.items())
+      if (row.find('.') == std::string::npos)
+        for (const char* f : {"lut", "ff", "bram18k"}) total[f] = total[f].get<double>() + v[f].get<double>();
+    return json{{"total", total}, {"usb_fifo", m["usb.fifo"]}};
+  };
+  const json as_built = model("");
+  std::string joint_sets;
+  ASSERT_EQ(r["fifos"].size(), 2u) << r.dump(2);
+  for (const auto& f : r["fifos"]) {
+    const std::string set = " --set " + f["name"].get<std::string>() + "=" + std::to_string(f["joint"].get<int>());
+    joint_sets += set;
+    const json with = model(set);
+    ASSERT_TRUE(f["lut_saved"].is_number()) << f.dump(2);
+    for (const char* fig : {"lut", "ff", "bram18k"}) {
+      const std::string key = std::string(fig) + "_saved";
+      EXPECT_NEAR(f[key].get<double>(), as_built["total"][fig].get<double>() - with["total"][fig].get<double>(), 1e-6)
+          << f.dump(2);
+      EXPECT_NEAR(f["usb_fifo"][key].get<double>(),
+                  as_built["usb_fifo"][fig].get<double>() - with["usb_fifo"][fig].get<double>(), 1e-6)
+          << f.dump(2);
+    }
+  }
+  const json& e = r["fifos"][0]["name"] == "usb.fifo_depth" ? r["fifos"][1] : r["fifos"][0];
+  const json& u = r["fifos"][0]["name"] == "usb.fifo_depth" ? r["fifos"][0] : r["fifos"][1];
+  ASSERT_LT(e["joint"].get<int>(), 30) << e.dump(2);  // so its shift registers shrink
+  EXPECT_GT(e["lut_saved"].get<double>(), 0) << e.dump(2);
+  EXPECT_GT(u["usb_fifo"]["bram18k_saved"].get<int>(), 0) << u.dump(2);
+  EXPECT_EQ(u["bram18k_saved"], 0) << u.dump(2);  // outside the total
+  const json& jt = r["joint"];
+  const json with = model(joint_sets);
+  EXPECT_NEAR(jt["lut_saved"].get<double>(), as_built["total"]["lut"].get<double>() - with["total"]["lut"].get<double>(),
+              1e-6) << jt.dump(2);
+  EXPECT_EQ(jt["bram18k_saved"].get<int>(),
+            as_built["total"]["bram18k"].get<int>() - with["total"]["bram18k"].get<int>()) << jt.dump(2);
+  EXPECT_EQ(jt["usb_fifo"]["bram18k_saved"].get<int>(), as_built["usb_fifo"]["bram18k"].get<int>() -
+                                                            with["usb_fifo"]["bram18k"].get<int>()) << jt.dump(2);
+  EXPECT_NE(csv.find("lut_saved"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("usb_fifo_bram18k_saved"), std::string::npos) << csv;
+}
