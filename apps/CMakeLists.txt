@@ -2,7 +2,7 @@
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 # sweep/: scenarios, sweeps, their figures, results folder and Slurm arrays.
 file(GLOB sweep_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sweep/*.cpp)
-add_executable(edflow-vp main.cpp child_runs.cpp fifo_retimed_probes.cpp fifo_search.cpp fifo_size_table.cpp flow_render.cpp trace_options.cpp
+add_executable(edflow-vp main.cpp child_runs.cpp fifo_retimed_probes.cpp fifo_search.cpp fifo_size_saving.cpp fifo_size_table.cpp flow_render.cpp trace_options.cpp
                series_power.cpp video_output.cpp event_view.cpp event_match.cpp render_event.cpp ${command_sources} ${sweep_sources})
 target_compile_definitions(edflow-vp PRIVATE EDFLOW_VP_VERSION="${PROJECT_VERSION}")
 target_link_libraries(edflow-vp PRIVATE CLI11::CLI11 fmt::fmt nlohmann_json::nlohmann_json edflow_warnings

@@ -3,7 +3,7 @@
 // place and reason) and keep their throughput and p99 latency (within the
 // tolerances), one FIFO at a time at the others' as-built depths; then all
 // at their advised depths together, confirmed by full runs, and what that
-// saves in BRAM18K by the resource model. A FIFO the as-built runs do not
+// saves in BRAM18K, LUT and FF by the resource model (fifo_size_saving.h). A FIFO the as-built runs do not
 // exercise (not_exercised(): the PS's without firmware) is not probed. The
 // as-built run of each recording records its work trace; a probe that
 // changes only what the re-timer covers (retime/chain_retimer.h) is
@@ -26,14 +26,12 @@
 #include "apps/command.h"
 #include "apps/fifo_retimed_probes.h"
 #include "apps/fifo_search.h"
+#include "apps/fifo_size_saving.h"
 #include "apps/fifo_size_table.h"
 #include "common/output_file.h"
 #include "common/output_guard.h"
 #include "platforms/davis346zynq/run_platform.h"
-#include "power/design_config.h"
-#include "power/profile.h"
 #include "power/report_section.h"
-#include "power/resources.h"
 #include "retime/chain_retimer.h"
 
 namespace {
@@ -244,29 +242,6 @@ class Sizer {
   std::vector<std::string> fell_back_;
 };
 
-// The resource model's BRAM18K total for the run configuration with these
-// depths, or the model's reason for rejecting them (a depth below its range).
-json bram18k(json config, const std::vector<std::string>& sets) {
-  for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (config.contains(s.substr(0, eq))) config[s.substr(0, eq)]["value"] = std::stoi(s.substr(eq + 1));
-  }
-  try {
-    const edflow::power::DesignConfig cfg = edflow::power::design_from(edflow::power::platform_from_effective(config));
-    const auto profile = edflow::power::load_profile(edflow::power::profile_path("xc7z100-1"));
-    return edflow::power::estimate_resources(cfg, profile.calibration).total().bram18k;
-  } catch (const std::exception& e) {
-    return std::string("the resource model rejects it: ") + e.what();
-  }
-}
-
-// as built - with, or the reason there is no figure.
-json saved(const json& as_built, const json& with) {
-  if (!as_built.is_number()) return as_built;
-  if (!with.is_number()) return with;
-  return as_built.get<int64_t>() - with.get<int64_t>();
-}
-
 struct Joint {
   std::vector<int> depths;  // per FIFO, as confirmed
   bool confirmed = false;
@@ -362,21 +337,25 @@ Joint joint(Sizer& sizer, std::vector<Search>& s) {
 json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& sizer, const std::vector<Figures>& base) {
   json out = {{"fifos", json::array()}};
   const json& cfg = sizer.base_config();
-  const json b0 = bram18k(cfg, {});
+  const json b0 = priced(cfg, {});
   for (size_t i = 0; i < s.size(); ++i) {
     const auto& p = s[i].param;
     if (!s[i].not_exercised.empty()) {
-      out["fifos"].push_back({{"name", p.name}, {"report_fifos", json::array()}, {"as_built", p.as_built},
-                              {"advised", nullptr}, {"joint", nullptr}, {"max_occupancy_as_built", nullptr},
-                              {"limit_below_advised", nullptr}, {"probes", 0}, {"bram18k_saved", nullptr},
-                              {"not_exercised", s[i].not_exercised}});
+      json row = {{"name", p.name}, {"report_fifos", json::array()}, {"as_built", p.as_built},
+                  {"advised", nullptr}, {"joint", nullptr}, {"max_occupancy_as_built", nullptr},
+                  {"limit_below_advised", nullptr}, {"probes", 0}};
+      add_savings(row, nullptr, false);
+      row["not_exercised"] = s[i].not_exercised;
+      out["fifos"].push_back(row);
       continue;
     }
     const int adv = s[i].hi();
     double occ = -1;
     for (const auto& f : s[i].report_fifos) occ = std::max(occ, base[0].fifos.at(f).second);
-    // The resource model prices a FIFO only if its depth changes the estimate.
-    const bool modelled = bram18k(cfg, p.sets(p.as_built * 2)) != b0;
+    // The resource model prices a FIFO only if its depth changes the
+    // estimate (its total's or the USB FIFO row's figures).
+    const json at_joint = priced(cfg, p.sets(j.depths[i]));
+    const bool modelled = priced(cfg, p.sets(p.as_built * 2)) != b0 || at_joint != b0;
     const std::string limit = s[i].probed.count(adv - 1) ? s[i].probed.at(adv - 1)
                               : adv == p.min                ? "range minimum"
                                                             : "";
@@ -387,19 +366,23 @@ json result_json(const std::vector<Search>& s, const Joint& j, const Sizer& size
                 {"joint", j.depths[i]},
                 {"max_occupancy_as_built", occ < 0 ? json(nullptr) : json(occ)},
                 {"limit_below_advised", limit},
-                {"probes", s[i].probed.size()},
-                {"bram18k_saved", modelled ? saved(b0, bram18k(cfg, p.sets(j.depths[i]))) : json(nullptr)}};
+                {"probes", s[i].probed.size()}};
+    add_savings(row, saved(b0, at_joint), modelled);
     if (!p.level.empty()) row["level"] = p.sets(j.depths[i]).back();
     if (s[i].non_monotone) row["non_monotone"] = s[i].non_monotone_note;
     out["fifos"].push_back(row);
   }
-  const json bj = bram18k(cfg, sets_of(s, j.depths, s.size()));
-  out["joint"] = {{"confirmed", j.confirmed}, {"history", j.history}, {"bram18k_as_built", b0},
-                  {"bram18k_joint", bj}, {"bram18k_saved", saved(b0, bj)},
-                  {"note", "BRAM18K total of the resource model (power/resources, Table 6.5's scope): the DVS "
-                           "and IP input FIFOs as block RAM, the HLS streams in LUTs up to 8192 bits (not "
-                           "counted here); the USB FIFO is its row usb.fifo, outside the total; the PS's "
-                           "UART FIFO is not in it"}};
+  const json bj = priced(cfg, sets_of(s, j.depths, s.size()));
+  auto bram = [](const json& p) { return p.is_string() ? p : p["total"]["bram18k"]; };
+  json joint = {{"confirmed", j.confirmed}, {"history", j.history}, {"bram18k_as_built", bram(b0)},
+                {"bram18k_joint", bram(bj)}, {"resources_as_built", b0}, {"resources_joint", bj}};
+  add_savings(joint, saved(b0, bj), true);
+  joint["note"] = "saved: as built less at the joint depths, by the resource model (power/resources): "
+                  "bram18k/lut/ff_saved of Table 6.5's total (the DVS and IP input FIFOs as block RAM, the "
+                  "HLS streams as shift registers or LUTRAM, block RAM past 8192 bits); usb_fifo: its row "
+                  "usb.fifo, outside that total (block RAM only: its control logic is in no public figure); "
+                  "the PS's UART FIFO is not in the model";
+  out["joint"] = joint;
   for (size_t r = 0; r < base.size(); ++r)
     out["runs"].push_back({{"throughput_as_built", base[r].throughput}, {"p99_us_as_built", base[r].p99_us},
                            {"throughput_joint", j.figures.empty() ? 0.0 : j.figures[r].throughput},

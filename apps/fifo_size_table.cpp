@@ -29,14 +29,42 @@ std::string saving_cell(const json& v) {
   return v.is_string() ? "outside the model's range" : cell(v);
 }
 
+// LUT and FF of the model are fitted (not whole): whole numbers in the
+// table, two decimals in the CSV, exact in the JSON.
+std::string luts(const json& v, const char* format) {
+  return v.is_number() ? fmt::format(fmt::runtime(format), v.get<double>()) : "";
+}
+
+// "BRAM18K / LUT / FF" saved, of a row or of the joint result.
+std::string savings_cell(const json& f) {
+  if (f["bram18k_saved"].is_null()) return "-";
+  if (f["bram18k_saved"].is_string()) return saving_cell(f["bram18k_saved"]);
+  return fmt::format("{} / {} / {}", cell(f["bram18k_saved"]), luts(f["lut_saved"], "{:.0f}"),
+                     luts(f["ff_saved"], "{:.0f}"));
+}
+
+std::string csv_savings(const json& f) {
+  std::string out = csv_cell(f["bram18k_saved"]);
+  for (const json* part : {&f, &f["usb_fifo"]}) {
+    if (part != &f) out += "," + csv_cell((*part)["bram18k_saved"]);
+    for (const char* k : {"lut_saved", "ff_saved"}) {
+      const json& v = (*part)[k];
+      out += "," + (v.is_number() ? luts(v, "{:.2f}") : csv_cell(v));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 void print_table(const json& r) {
   std::vector<std::vector<std::string>> rows = {
-      {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K saved", "at advised - 1"}};
+      {"FIFO", "as built", "advised", "joint", "max occupancy (as built)", "BRAM18K / LUT / FF saved",
+       "usb.fifo BRAM18K saved", "at advised - 1"}};
   for (const auto& f : r["fifos"])
     rows.push_back({cell(f["name"]), cell(f["as_built"]), cell(f["advised"]), cell(f["joint"]),
-                    cell(f["max_occupancy_as_built"]), saving_cell(f["bram18k_saved"]), limit_cell(f)});
+                    cell(f["max_occupancy_as_built"]), savings_cell(f), saving_cell(f["usb_fifo"]["bram18k_saved"]),
+                    limit_cell(f)});
   std::vector<size_t> w(rows[0].size(), 0);
   for (const auto& row : rows)
     for (size_t i = 0; i < row.size(); ++i) w[i] = std::max(w[i], row[i].size());
@@ -56,11 +84,16 @@ void print_table(const json& r) {
                            saving_cell(j["bram18k_joint"]),
                            j["bram18k_saved"].is_number() ? "saves " + cell(j["bram18k_saved"]) : cell(j["bram18k_saved"]),
                            cell(j["note"]));
+  if (j["bram18k_saved"].is_number())
+    std::cout << fmt::format("joint saves BRAM18K / LUT / FF: {} of Table 6.5's total; {} in the USB FIFO's row "
+                             "usb.fifo (outside that total)\n",
+                             savings_cell(j), savings_cell(j["usb_fifo"]));
 }
 
 std::string csv_of(const json& r) {
   std::ostringstream out;
-  out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,limit_below_advised\n";
+  out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,lut_saved,ff_saved,"
+         "usb_fifo_bram18k_saved,usb_fifo_lut_saved,usb_fifo_ff_saved,limit_below_advised\n";
   for (const auto& f : r["fifos"]) {
     // CSV quoting doubles each '"'. Copied char by char rather than by
     // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
@@ -70,7 +103,7 @@ std::string csv_of(const json& r) {
       if (c == '"') limit += '"';
     }
     out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), csv_cell(f["advised"]),
-                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_cell(f["bram18k_saved"]), limit);
+                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_savings(f), limit);
   }
   return out.str();
 }

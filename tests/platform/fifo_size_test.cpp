@@ -211,7 +211,9 @@ TEST(FifoSize, SavingsAreTheResourceModelsInLutsAndForTheUsbFifo) {
   // and the usb.fifo row.
   auto model = [](const std::string& sets) {
     int rc = 0;
-    const json m = json::parse(sh("resources --json" + sets, &rc))["resources"];
+    const std::string text = sh("resources --json" + sets, &rc);
+    EXPECT_EQ(rc, 0) << text;
+    const json m = json::parse(text)["resources"];
     json total = {{"lut", 0.0}, {"ff", 0.0}, {"bram18k", 0}};
     for (const auto& [row, v] : m.items())
       if (row.find('.') == std::string::npos)
@@ -222,7 +224,8 @@ TEST(FifoSize, SavingsAreTheResourceModelsInLutsAndForTheUsbFifo) {
   std::string joint_sets;
   ASSERT_EQ(r["fifos"].size(), 2u) << r.dump(2);
   for (const auto& f : r["fifos"]) {
-    const std::string set = " --set " + f["name"].get<std::string>() + "=" + std::to_string(f["joint"].get<int>());
+    std::string set = " --set " + f["name"].get<std::string>() + "=" + std::to_string(f["joint"].get<int>());
+    if (f.contains("level")) set += " --set " + f["level"].get<std::string>();  // usb.throttle_level below it
     joint_sets += set;
     const json with = model(set);
     ASSERT_TRUE(f["lut_saved"].is_number()) << f.dump(2);
