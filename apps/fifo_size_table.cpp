@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace edflow::app {
 
@@ -16,7 +17,20 @@ namespace {
 std::string cell(const json& v) {
   return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump();
 }
-std::string csv_cell(const json& v) { return v.is_null() ? "" : cell(v); }
+// A CSV field (RFC 4180): quoted, each '"' doubled, when it holds a
+// separator, a quote or a line break (a message of the resource model
+// holds commas), or always. Copied char by char rather than by
+// insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
+std::string csv_field(const std::string& s, bool always_quoted = false) {
+  if (!always_quoted && s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) {
+    q += c;
+    if (c == '"') q += '"';
+  }
+  return q + '"';
+}
+std::string csv_cell(const json& v) { return v.is_null() ? "" : csv_field(cell(v)); }
 
 // Why depth advised - 1 fails, or why the FIFO was not searched.
 std::string limit_cell(const json& f) {
@@ -43,16 +57,17 @@ std::string savings_cell(const json& f) {
                      luts(f["ff_saved"], "{:.0f}"));
 }
 
+// The six saving fields, the total's then the USB FIFO row's, comma-separated.
 std::string csv_savings(const json& f) {
-  std::string out = csv_cell(f["bram18k_saved"]);
+  std::vector<std::string> cells;
   for (const json* part : {&f, &f["usb_fifo"]}) {
-    if (part != &f) out += "," + csv_cell((*part)["bram18k_saved"]);
+    cells.push_back(csv_cell((*part)["bram18k_saved"]));
     for (const char* k : {"lut_saved", "ff_saved"}) {
       const json& v = (*part)[k];
-      out += "," + (v.is_number() ? luts(v, "{:.2f}") : csv_cell(v));
+      cells.push_back(v.is_number() ? luts(v, "{:.2f}") : csv_cell(v));
     }
   }
-  return out;
+  return fmt::format("{}", fmt::join(cells, ","));
 }
 
 }  // namespace
@@ -95,15 +110,9 @@ std::string csv_of(const json& r) {
   out << "fifo,as_built,advised,joint,max_occupancy_as_built,bram18k_saved,lut_saved,ff_saved,"
          "usb_fifo_bram18k_saved,usb_fifo_lut_saved,usb_fifo_ff_saved,limit_below_advised\n";
   for (const auto& f : r["fifos"]) {
-    // CSV quoting doubles each '"'. Copied char by char rather than by
-    // insert(p, "\""): GCC 12 warns -Wrestrict (a false positive) on that insert.
-    std::string limit;
-    for (char c : limit_cell(f)) {
-      limit += c;
-      if (c == '"') limit += '"';
-    }
-    out << fmt::format("{},{},{},{},{},{},\"{}\"\n", cell(f["name"]), cell(f["as_built"]), csv_cell(f["advised"]),
-                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_savings(f), limit);
+    out << fmt::format("{},{},{},{},{},{},{}\n", csv_cell(f["name"]), csv_cell(f["as_built"]), csv_cell(f["advised"]),
+                       csv_cell(f["joint"]), csv_cell(f["max_occupancy_as_built"]), csv_savings(f),
+                       csv_field(limit_cell(f), true));
   }
   return out.str();
 }

@@ -66,6 +66,10 @@ target_compile_definitions(platform_thesis_feedback_test PRIVATE EDFLOW_SOURCE_D
 add_dependencies(platform_thesis_feedback_test edflow-vp)
 edflow_add_test(platform_fifo_size_test SOURCES fifo_size_test.cpp LIBS edflow_test_support)
 add_dependencies(platform_fifo_size_test edflow-vp)
+# fifo-size's CSV writer alone (the command's table source, no platform).
+edflow_add_test(platform_fifo_size_csv_test SOURCES fifo_size_csv_test.cpp ${CMAKE_SOURCE_DIR}/apps/fifo_size_table.cpp
+                LIBS nlohmann_json::nlohmann_json fmt::fmt)
+target_include_directories(platform_fifo_size_csv_test PRIVATE ${CMAKE_SOURCE_DIR})
 edflow_add_test(platform_stall_injection_test SOURCES stall_injection_test.cpp LIBS edflow_test_support)
 add_dependencies(platform_stall_injection_test edflow-vp)
 edflow_add_test(platform_slice_count_test SOURCES slice_count_test.cpp LIBS edflow_test_support)
