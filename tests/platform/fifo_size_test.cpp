@@ -58,6 +58,29 @@ bool as_good(const json& probe, const json& base) {
   return rate(probe) >= rate(base) && probe["output"]["host"]["latency_us"]["p99"] <= base["output"]["host"]["latency_us"]["p99"];
 }
 
+// fifo-size on demo01's first 20 ms for these --fifo arguments: its JSON,
+// its CSV (the temporary files removed) and what it printed.
+struct Sized {
+  json r;
+  std::string csv, out;
+};
+Sized size_demo01_window(const std::string& tag, const std::string& fifos) {
+  const std::string stem = "edflow_fifo_size_" + tag + "_" + std::to_string(::getpid());
+  const fs::path j = fs::temp_directory_path() / (stem + ".json");
+  const fs::path c = fs::temp_directory_path() / (stem + ".csv");
+  int code = 0;
+  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --csv " + c.string() + " --input " +
+                                 std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4 --to 20000 " + fifos,
+                             &code);
+  EXPECT_EQ(code, 0) << out;
+  std::ifstream in(j), cin(c);
+  Sized sized{json::parse(in, nullptr, false),
+              std::string((std::istreambuf_iterator<char>(cin)), std::istreambuf_iterator<char>()), out};
+  fs::remove(j);
+  fs::remove(c);
+  return sized;
+}
+
 }  // namespace
 
 TEST(FifoSize, AdvisedDepthsAreMinimalAndTheJointRunLosesNothing) {
@@ -121,19 +144,8 @@ TEST(FifoSize, BadInputIsNamed) {
 // report: depth 1 would "lose nothing" vacuously. fifo-size must not probe
 // it, must say why, and must leave it at its as-built depth in the joint run.
 TEST(FifoSize, AFifoNotInThePlainRunIsNotExercised) {
-  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_u_" + std::to_string(::getpid()) + ".json");
-  const fs::path c = fs::temp_directory_path() / ("edflow_fifo_size_u_" + std::to_string(::getpid()) + ".csv");
-  int code = 0;
-  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --csv " + c.string() + " --input " +
-                                 std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4 --to 20000" +
-                                 " --fifo ps.uart_fifo --fifo edflow.fifo.output", &code);
-  ASSERT_EQ(code, 0) << out;
-  std::ifstream in(j);
-  const json r = json::parse(in);
-  std::ifstream cin(c);
-  const std::string csv((std::istreambuf_iterator<char>(cin)), std::istreambuf_iterator<char>());
-  fs::remove(j);
-  fs::remove(c);
+  const auto [r, csv, out] = size_demo01_window("u", "--fifo ps.uart_fifo --fifo edflow.fifo.output");
+  ASSERT_TRUE(r.is_object());
   ASSERT_EQ(r["fifos"].size(), 2u) << r.dump(2);
   const json& u = r["fifos"][0]["name"] == "ps.uart_fifo" ? r["fifos"][0] : r["fifos"][1];
   ASSERT_EQ(u["name"], "ps.uart_fifo");
@@ -194,19 +206,8 @@ TEST(FifoSize, WithAScriptTheUartFifoIsSizedByFullRuns) {
 // and, apart, the USB FIFO's row usb.fifo, whose block RAM 2 words instead
 // of 16384 frees although the total does not count it.
 TEST(FifoSize, SavingsAreTheResourceModelsInLutsAndForTheUsbFifo) {
-  const fs::path j = fs::temp_directory_path() / ("edflow_fifo_size_r_" + std::to_string(::getpid()) + ".json");
-  const fs::path c = fs::temp_directory_path() / ("edflow_fifo_size_r_" + std::to_string(::getpid()) + ".csv");
-  int code = 0;
-  const std::string out = sh("fifo-size -q -j 2 --json " + j.string() + " --csv " + c.string() + " --input " +
-                                 std::string(EDFLOW_SHARED_DIR) + "/data/davis346-emlb-demo01.aedat4 --to 20000" +
-                                 " --fifo edflow.fifo.abmof_event --fifo usb.fifo_depth", &code);
-  ASSERT_EQ(code, 0) << out;
-  std::ifstream in(j);
-  const json r = json::parse(in);
-  std::ifstream cin(c);
-  const std::string csv((std::istreambuf_iterator<char>(cin)), std::istreambuf_iterator<char>());
-  fs::remove(j);
-  fs::remove(c);
+  const auto [r, csv, out] = size_demo01_window("r", "--fifo edflow.fifo.abmof_event --fifo usb.fifo_depth");
+  ASSERT_TRUE(r.is_object());
   // `resources --json --set ...`: Table 6.5's total (the rows without a dot)
   // and the usb.fifo row.
   auto model = [](const std::string& sets) {
