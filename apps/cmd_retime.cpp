@@ -34,7 +34,6 @@ struct Options {
   edflow::io::ReplayOptions replay;
   std::string crop;
   bool quiet = false;
-  bool event_major = false;
 };
 
 bool is_covered(const std::string& set) { return rt::is_covered(set.substr(0, set.find('='))); }
@@ -65,8 +64,7 @@ int retime(const Options& o) {
     if (is_covered(s)) covered.push_back(s);
   const rt::ChainParams chain = edflow::davis::chain_params(cfg);
   const auto t0 = std::chrono::steady_clock::now();
-  const rt::Retimed r = rt::retime_chain(t, chain, rt::back_end_params(t, covered),
-                                            o.event_major ? rt::ChainOrder::event_major : rt::ChainOrder::wavefront);
+  const rt::Retimed r = rt::retime_chain(t, chain, rt::back_end_params(t, covered));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   json out = r.report;
   if (r.changed) {
@@ -111,8 +109,6 @@ edflow::app::CommandSetup setup = [](CLI::App& sub) -> std::function<int()> {
   sub.add_option("--rate-cap", o->replay.rate_cap_eps, "the run's --rate-cap");
   sub.add_option("--json", o->json_out, "write the re-timed figures (report-shaped JSON) here");
   sub.add_flag("--quiet,-q", o->quiet, "no summary line");
-  sub.add_flag("--event-major", o->event_major,
-               "re-time event by event through every stage (the reference order the wavefront is checked against)");
   return [o] {
     if (!o->crop.empty()) o->replay.crop = edflow::io::parse_crop(o->crop);
     return retime(*o);

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <bit>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -112,7 +111,7 @@ using Fifo = RetimedFifo<sim::TimesOnly>;
 
 class Chain {
  public:
-  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, FrontEnd& front, ChainOrder order)
+  Chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, FrontEnd& front)
       : t_(t), p_(p), front_(front), period_(back.pl_period()), back_(t, back) {
     const json& fifos = t.footer().at("fifos");
     for (const Link& l : layout(p)) {
@@ -125,9 +124,6 @@ class Chain {
     }
     while (stages_[split_]->kind != Kind::dvs) ++split_;
     skip_ = p.abmof.skip_when_half_full;
-    wave_ = !skip_ && order == ChainOrder::wavefront;
-    ring_.resize(std::bit_ceil(stages_.size() + 1));
-    carry_.assign(stages_.size() + 1, 0);
   }
 
   // The trace's next event (in order); false at a change.
@@ -143,12 +139,6 @@ class Chain {
   bool feed(uint64_t i, const WorkItem& it);
   // Stages [from, to) on event i; the last writes into the back end.
   bool steps(uint64_t i, const WorkItem& it, size_t from, size_t to);
-  // Stage k on event i: up is the token's stream_end from stage k - 1;
-  // stage k's goes to *up_out.
-  bool cell(uint64_t i, const WorkItem& it, size_t k, Tick up, Tick* up_out);
-  // Step t of the wavefront: stage k on event t - k for every stage with
-  // such an event; in: event t (null once the trace is over).
-  bool wave_step(uint64_t t, const WorkItem* in);
   // Runs SFAST on the events ahead as far as ABMOF's input has room, and
   // ABMOF on those whose half-full decision is known.
   bool advance(bool trace_over);
@@ -175,12 +165,6 @@ class Chain {
   bool skip_ = false;
   std::deque<WorkItem> ahead_;
   uint64_t pushed_ = 0, front_done_ = 0, back_done_ = 0;
-  // The wavefront (without the skip): the last events (event i in
-  // ring_[i & mask]) and what passes from stage k - 1 to k (carry_[k],
-  // stage k - 1's stream_end of the event it handed on last step).
-  bool wave_ = false;
-  std::vector<WorkItem> ring_;
-  std::vector<Tick> carry_;
 };
 
 // The front end (front_end_retimer.h) times event i's write into the IP
@@ -229,7 +213,6 @@ std::optional<Cost> Chain::cost(const Stage& s, const IpWork& ip) const {
 // SFAST runs ahead (its writes need only the reads of D events back).
 bool Chain::event(const WorkItem& it) {
   const uint64_t i = pushed_++;
-  if (wave_) return wave_step(i, &it);
   if (!skip_) return feed(i, it) && steps(i, it, 0, stages_.size());
   ahead_.push_back(it);
   return advance(false);
@@ -237,9 +220,6 @@ bool Chain::event(const WorkItem& it) {
 
 bool Chain::finish() {
   if (skip_ && !advance(true)) return false;
-  if (wave_ && pushed_)
-    for (uint64_t t = pushed_; t < pushed_ + stages_.size() - 1; ++t)
-      if (!wave_step(t, nullptr)) return false;
   front_.last_pause(*fifos_[0]);
   if (!front_.finish()) {
     changed_ = front_.changed();
@@ -278,65 +258,39 @@ bool Chain::advance(bool trace_over) {
 
 // Stages [from, to) on event i (Stage::step), the last into the back end.
 bool Chain::steps(uint64_t i, const WorkItem& it, size_t from, size_t to) {
-  Tick up = 0;  // the token's stream_end (none enters SFAST or ABMOF)
-  for (size_t k = from; k < to; ++k)
-    if (!cell(i, it, k, up, &up)) return false;
-  return true;
-}
-
-// The wavefront schedule: cell (event i, stage k) needs (i, k - 1) (its
-// input's write, the stream end), (i - 1, k) (the PE's ready, the FIFO's
-// last read and write) and FIFO k + 1's read of item i - D by stage k + 1
-// (D >= 1), so the cells (t - k, k) of step t are independent: the core
-// overlaps ~26 dependency chains where event by event it has one. Within a
-// step the stages go from the last back, so that stage k + 1 has read
-// item t - k - 1 before stage k writes item t - k (the D = 1 case) and the
-// front end writes event t before stage 0 reads it. Each FIFO, PE and the
-// back end sees its writes and reads in the same order as event by event,
-// and every figure is a count or histogram of them: the report is the same
-// (tests/retime/wavefront_equivalence.py).
-bool Chain::wave_step(uint64_t t, const WorkItem* in) {
-  const size_t n = stages_.size();
-  const uint64_t mask = ring_.size() - 1;
-  const size_t lo = in ? 1 : static_cast<size_t>(t - pushed_ + 1);  // events before pushed_ only
-  for (size_t k = static_cast<size_t>(std::min<uint64_t>(t, n - 1)); k >= lo; --k)
-    if (!cell(t - k, ring_[(t - k) & mask], k, carry_[k], &carry_[k + 1])) return false;
-  if (!in) return true;
-  const WorkItem& it = ring_[t & mask] = *in;
-  return feed(t, it) && cell(t, it, 0, 0, &carry_[1]);
-}
-
-[[gnu::always_inline]] inline bool Chain::cell(uint64_t i, const WorkItem& it, size_t k, Tick up, Tick* up_out) {
   const Tick P = period_;
+  Tick upstream_end = 0;  // the token's stream_end (none enters SFAST or ABMOF)
   const size_t n = stages_.size();
-  Stage& s = *stages_[k];
-  const Tick r = fifos_[k]->read(s.pe.ready());
-  s.pe.begin(r);
-  if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
-    // This event plus those still waiting behind it (DvsInterface::process).
-    const size_t level = fifos_[k]->q.count_written_by(r) + 1;
-    if ((2 * level >= fifos_[k]->q.depth()) != it.ip.skipped)
-      return change(it, i, s.name, it.ip.skipped ? "the half-full skip of the recorded run would not happen"
-                                                 : "a half-full skip the recorded run did not have");
+  for (size_t k = from; k < to; ++k) {
+    Stage& s = *stages_[k];
+    const Tick r = fifos_[k]->read(s.pe.ready());
+    s.pe.begin(r);
+    if (k == split_ && skip_ && (it.ip.matched || it.ip.skipped)) {
+      // This event plus those still waiting behind it (DvsInterface::process).
+      const size_t level = fifos_[k]->q.count_written_by(r) + 1;
+      if ((2 * level >= fifos_[k]->q.depth()) != it.ip.skipped)
+        return change(it, i, s.name, it.ip.skipped ? "the half-full skip of the recorded run would not happen"
+                                                   : "a half-full skip the recorded run did not have");
+    }
+    const std::optional<Cost> c = cost(s, it.ip);
+    if (!c)
+      return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
+                                   "per-access schedule, not re-timed)");
+    s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
+    Tick end = r + P * c->ii;
+    uint64_t busy = c->ii;
+    if (upstream_end && upstream_end + P > end) {
+      end = upstream_end + P;
+      busy = (end - r) / P;
+    }
+    upstream_end = c->streaming ? end : 0;
+    const uint64_t latency = c->streaming ? c->latency : std::max(c->latency, busy);
+    const Tick want = s.pe.want(P * latency);
+    const Tick w = k + 1 < n ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
+    s.pe.emitted(want, w);
+    if (c->streaming) s.stream_end.sample(end - r + (w - want));
+    s.pe.retire(P * busy);
   }
-  const std::optional<Cost> c = cost(s, it.ip);
-  if (!c)
-    return change(it, i, s.name, "more slice words to clear than its closed-form schedule covers (RWSlices' "
-                                 "per-access schedule, not re-timed)");
-  s.service.add(static_cast<size_t>(kind_at(s.kind, it.ip)), c->ii);
-  Tick end = r + P * c->ii;
-  uint64_t busy = c->ii;
-  if (up && up + P > end) {
-    end = up + P;
-    busy = (end - r) / P;
-  }
-  *up_out = c->streaming ? end : 0;
-  const uint64_t latency = c->streaming ? c->latency : std::max(c->latency, busy);
-  const Tick want = s.pe.want(P * latency);
-  const Tick w = k + 1 < n ? fifos_[k + 1]->write_blocking(want) : back_.event_from_chain(it, want);
-  s.pe.emitted(want, w);
-  if (c->streaming) s.stream_end.sample(end - r + (w - want));
-  s.pe.retire(P * busy);
   return true;
 }
 
@@ -385,30 +339,21 @@ bool run_all(const WorkTrace& t, Chain& c) {
   return ok && c.finish();
 }
 
-// One re-timing in the given order (the front end's state is its own).
-Retimed retime_in(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, ChainOrder order) {
+}  // namespace
+
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back) {
+  if (t.key().value("with_ps", false))
+    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
   FrontEnd front(t, p.aer, static_cast<size_t>(p.fifo.ip_throttle.get()), back.pl_period());
-  Chain c(t, p, back, front, order);
+  Chain c(t, p, back, front);
   Retimed out;
   const bool ok = run_all(t, c);
   out.events = c.events();
-  if (ok) out.report = c.report();
-  else out.changed = c.changed();
-  return out;
-}
-
-}  // namespace
-
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back, ChainOrder order) {
-  if (t.key().value("with_ps", false))
-    throw std::invalid_argument("work trace " + t.path() + ": recorded with the PS running; the re-timer covers plain runs");
-  Retimed out = retime_in(t, p, back, order);
-  // The wavefront can meet a later stage's change of an earlier event after
-  // an earlier stage's of a later one: the change reported (and the events
-  // counted up to it) is event by event's, from the start again. Flagged
-  // configurations are the few (a sweep's probes mostly re-time).
-  if (out.changed && order == ChainOrder::wavefront) out = retime_in(t, p, back, ChainOrder::event_major);
-  if (out.changed) return out;
+  if (!ok) {
+    out.changed = c.changed();
+    return out;
+  }
+  out.report = c.report();
   // A FIFO no part re-times (none in a plain run) keeps the recorded run's
   // entry: its maximum holds, its time shares are of the recorded run's length.
   json kept = json::array();

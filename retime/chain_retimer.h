@@ -9,11 +9,8 @@
 // the PE's own formula (models/pe/sfast_cost.h, abmof_cost.h) applied to
 // what the trace recorded of the event, the column-streaming end times
 // handed on as Stage does; each FIFO the rules of sim/fifo_timing.h.
-// Cells (event i, stage k) run in a wavefront: step t runs stage k on
-// event t - k for every k (chain_retimer.cpp, Chain::wave_step), ~26
-// independent recurrences for the core to overlap; every time a stage's
-// FIFO rule needs (the read of item n - D) is an earlier step's or, for
-// D = 1, its own step's, run first (the stages go from the last back).
+// Events go through the whole chain one after another: every time a
+// stage's FIFO rule needs (the read of item n - D) is an earlier event's.
 // With ABMOF's half-full skip SFAST runs up to ABMOF's input depth ahead
 // (chain_retimer.cpp, Chain::advance): the decision reads the later
 // events written by the accept.
@@ -59,14 +56,8 @@ struct ChainParams {
   davis::AerConfig aer;        // the front end's (front_end_retimer.h), which writes ip_input
 };
 
-// The order of the cells: the wavefront, or event by event through every
-// stage (the reference the wavefront is tested against; the same report
-// and change). With the half-full skip, always SFAST ahead of ABMOF.
-enum class ChainOrder { wavefront, event_major };
-
 // The whole IP and the back end re-timed (Retimed::report with the IP's
-// FIFOs and PEs as well), or the first change (in event order).
-Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back,
-                     ChainOrder order = ChainOrder::wavefront);
+// FIFOs and PEs as well), or the first change.
+Retimed retime_chain(const WorkTrace& t, const ChainParams& p, const BackEndParams& back);
 
 }  // namespace edflow::retime
