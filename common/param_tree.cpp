@@ -1,6 +1,7 @@
 #include "common/param_tree.h"
 
 #include <cstdio>
+#include <map>
 #include <stdexcept>
 
 #include "common/strict_toml.h"
@@ -103,8 +104,36 @@ void ParamTree::set_assignment(const std::string& a, const std::string& origin) 
   set(a.substr(0, eq), a.substr(eq + 1), origin);
 }
 
+namespace {
+
+// What one file has set so far, to refuse a second setting of one value:
+// TOML refuses a repeated key, but `npc = [...]` and `"npc[1]" = v`, or
+// `"usb.fifo_depth" = v` and `[usb] fifo_depth = w`, are different keys
+// for one value, of which the later silently won.
+class SetOnce {
+ public:
+  // Throws naming the earlier place if `name` (base, or base[index]) was set.
+  void claim(const std::string& base, size_t index, const std::string& name, const std::string& at) {
+    auto& seen = by_base_[base];
+    const auto clash = index == std::string::npos ? seen.begin() : seen.find(std::string::npos);
+    const auto same = seen.find(index);
+    const auto other = clash != seen.end() ? clash : same;
+    if (other != seen.end())
+      throw std::invalid_argument(name + " is set twice in this file (also by " + other->second.first + " at " +
+                                  other->second.second + ")");
+    seen[index] = {name, at};
+  }
+
+ private:
+  // Per parameter: what set it (npos: the whole value), by whom and where.
+  std::map<std::string, std::map<size_t, std::pair<std::string, std::string>>> by_base_;
+};
+
+}  // namespace
+
 void ParamTree::load_toml(const std::string& path, const std::string& label) {
   const TomlFile file = TomlFile::parse(path);
+  SetOnce once;
   std::function<void(const toml::table&, const std::string&)> walk =
       [&](const toml::table& t, const std::string& prefix) {
         for (auto& [k, v] : t) {
@@ -118,6 +147,9 @@ void ParamTree::load_toml(const std::string& path, const std::string& label) {
           try {
             // TOML's own types become the text the one parser reads: a TOML
             // float nan or inf is refused there, like the same text after --set.
+            size_t index = 0;
+            const std::string base = split_element(key, index);
+            once.claim(base, index, key, at);
             set(key, value_text(v), origin);
           } catch (const std::invalid_argument& e) {
             const std::string msg = e.what();

@@ -82,6 +82,28 @@ TEST(ParamTree, NanAndInfinitiesAreRefused) {
   EXPECT_THROW(cfg.usb.bandwidth_mbyte_s = std::numeric_limits<double>::quiet_NaN(), std::invalid_argument);
 }
 
+// One file may name a parameter once: an array and one of its elements, or
+// a quoted dotted key and the same key in its table, are two TOML keys for
+// one value, and the later silently won (fuzz_toml_config: "npc[1]" = 13
+// after npc = [1, 1, 1] bound 13 to the element the array gave 1).
+TEST(ParamTree, AFileThatSetsAParameterTwiceIsRefused) {
+  for (const char* text : {"[match]\nnpc = [1, 1, 1]\n\"npc[1]\" = 3\n",
+                           "[match]\n\"npc[1]\" = 3\nnpc = [1, 1, 1]\n",
+                           "[match]\n\"npc[2]\" = 3\n\"npc[02]\" = 2\n",
+                           "\"usb.fifo_depth\" = 64\n[usb]\nfifo_depth = 128\n"}) {
+    const auto f = temp_toml("twice.toml", text);
+    const std::string e = error_of(file(f));
+    EXPECT_NE(e.find("set twice"), std::string::npos) << text << ": " << e;
+    EXPECT_NE(e.find(f.string() + ":"), std::string::npos) << e;
+    fs::remove(f);
+  }
+  // Different elements of one array are fine.
+  const auto f = temp_toml("elements.toml", "[match]\n\"npc[0]\" = 2\n\"npc[2]\" = 3\n");
+  Camera c(file(f));
+  EXPECT_EQ(c.tree.effective()["match.npc"]["value"], nlohmann::json::array({2, 1, 3}));  // npc[1] as built
+  fs::remove(f);
+}
+
 TEST(ParamTree, TheWholeTokenIsTheValue) {
   for (const char* a : {"usb.fifo_depth=12abc", "usb.fifo_depth= 4096", "usb.fifo_depth=4096 ",
                         "usb.fifo_depth=+4096", "usb.fifo_depth=1e3", "usb.fifo_depth=", "usb.fifo_depth=0x",
