@@ -184,28 +184,22 @@ std::string load_error(const std::string& name, const std::string& head) {
   return what;
 }
 
-// A version 3 trace codes its records the old way: refused by its version.
-TEST(WorkTrace, RefusesAVersion3TraceByName) {
-  const std::string e = load_error("v3", "edflow-vp work trace 3\n{}\n");
-  ASSERT_FALSE(e.empty()) << "a version 3 trace loaded";
-  EXPECT_NE(e.find("version 3"), std::string::npos) << e;
-  EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
+// A trace of an earlier version is refused by its version, telling how to
+// record it again where `names_record_work`.
+void expect_refused_by_version(int version, bool names_record_work) {
+  const std::string v = std::to_string(version);
+  const std::string e = load_error("v" + v, "edflow-vp work trace " + v + "\n{}\n");
+  ASSERT_FALSE(e.empty()) << "a version " << v << " trace loaded";
+  EXPECT_NE(e.find("version " + v), std::string::npos) << e;
+  if (names_record_work) EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
 }
 
-// A version 2 trace has no front-end part: refused by its version.
-TEST(WorkTrace, RefusesAVersion2TraceByName) {
-  const std::string e = load_error("v2", "edflow-vp work trace 2\n{}\n");
-  ASSERT_FALSE(e.empty()) << "a version 2 trace loaded";
-  EXPECT_NE(e.find("version 2"), std::string::npos) << e;
-}
-
-// A trace of the first format has no IP part: refused by its version.
-TEST(WorkTrace, RefusesAVersion1TraceByName) {
-  const std::string e = load_error("v1", "edflow-vp work trace 1\n{}\n");
-  ASSERT_FALSE(e.empty()) << "a version 1 trace loaded";
-  EXPECT_NE(e.find("version 1"), std::string::npos) << e;
-  EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
-}
+// Version 3 codes its records the old way.
+TEST(WorkTrace, RefusesAVersion3TraceByName) { expect_refused_by_version(3, true); }
+// Version 2 has no front-end part.
+TEST(WorkTrace, RefusesAVersion2TraceByName) { expect_refused_by_version(2, false); }
+// Version 1 has no IP part.
+TEST(WorkTrace, RefusesAVersion1TraceByName) { expect_refused_by_version(1, true); }
 
 TEST(WorkTrace, FlagsAWriteAtItsSlotsFreeTime) {
   const fs::path p = temp("bound");
