@@ -191,7 +191,9 @@ void expect_refused_by_version(int version, bool names_record_work) {
   const std::string e = load_error("v" + v, "edflow-vp work trace " + v + "\n{}\n");
   ASSERT_FALSE(e.empty()) << "a version " << v << " trace loaded";
   EXPECT_NE(e.find("version " + v), std::string::npos) << e;
-  if (names_record_work) EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
+  if (names_record_work) {
+    EXPECT_NE(e.find("--record-work"), std::string::npos) << e;
+  }
 }
 
 // Version 3 codes its records the old way.
