@@ -22,13 +22,9 @@ json difference(const json& a, const json& b) {
 
 }  // namespace
 
-json priced(json config, const std::vector<std::string>& sets) {
-  for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (config.contains(s.substr(0, eq))) config[s.substr(0, eq)]["value"] = std::stoi(s.substr(eq + 1));
-  }
+json priced(const json& config, const std::vector<std::string>& sets) {
   try {
-    const power::DesignConfig cfg = power::design_from(power::platform_from_effective(config));
+    const power::DesignConfig cfg = power::design_from(power::platform_from_effective(config, sets));
     const auto profile = power::load_profile(power::profile_path("xc7z100-1"));
     const power::ResourceTable t = power::estimate_resources(cfg, profile.calibration);
     return {{"total", figures(t.total())}, {"usb_fifo", figures(t.at("usb.fifo"))}};

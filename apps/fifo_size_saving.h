@@ -14,7 +14,7 @@ namespace edflow::app {
 // "config") with these "--set name=value" depths:
 // {"total": {"bram18k", "lut", "ff"}, "usb_fifo": {...}}, or the model's
 // reason for rejecting them (a depth below its range) as a string.
-nlohmann::json priced(nlohmann::json config, const std::vector<std::string>& sets);
+nlohmann::json priced(const nlohmann::json& config, const std::vector<std::string>& sets);
 
 // as built - with, per part and figure ({"total": {"bram18k", "lut", "ff"},
 // "usb_fifo": {...}}), or the reason there is no figure (a string).

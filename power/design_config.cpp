@@ -46,7 +46,7 @@ static std::string value_text(const nlohmann::json& v) {
   return s;
 }
 
-davis::PlatformConfig platform_from_effective(const nlohmann::json& effective) {
+davis::PlatformConfig platform_from_effective(const nlohmann::json& effective, const std::vector<std::string>& sets) {
   davis::PlatformConfig cfg;
   ParamTree tree;
   tree.bind(cfg);
@@ -55,6 +55,7 @@ davis::PlatformConfig platform_from_effective(const nlohmann::json& effective) {
     const auto& v = entry["value"];
     tree.set(name, value_text(v), "run configuration");
   }
+  for (const auto& s : sets) tree.set_assignment(s, "--set");
   return cfg;
 }
 

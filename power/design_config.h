@@ -4,6 +4,9 @@
 // lives); tests/power/param_walk_test.cpp checks that exactly those move the
 // estimate.
 #pragma once
+#include <string>
+#include <vector>
+
 #include <nlohmann/json_fwd.hpp>
 
 #include "platforms/davis346zynq/camera_config.h"
@@ -17,6 +20,8 @@ DesignConfig design_from(const davis::PlatformConfig& cfg);
 // ParamTree::effective writes it), each value set again by its name: how
 // `run --power` prices the run it reports. Throws std::invalid_argument on
 // an unknown name or a bad value.
-davis::PlatformConfig platform_from_effective(const nlohmann::json& effective);
+// `sets` ("name=value", as --set) are applied after it, by the same parser.
+davis::PlatformConfig platform_from_effective(const nlohmann::json& effective,
+                                              const std::vector<std::string>& sets = {});
 
 }  // namespace edflow::power
