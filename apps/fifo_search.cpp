@@ -83,10 +83,6 @@ Figures figures_of(const json& r, int exit_code, const std::string& error) {
   f.p99_us = host["latency_us"]["p99"].is_number() ? host["latency_us"]["p99"].get<double>() : 0;
   for (const auto& [name, q] : r["fifos"].items())
     f.fifos[name] = {q.value("depth", 0), q["occupancy"].value("max", 0.0)};
-  // The PS's UART (only in a run with firmware) loses a received character
-  // when its RX FIFO is full: an overrun, not one of the PL's drops.
-  if (const auto& out = r["output"]; out.contains("ps") && out["ps"].contains("uart"))
-    if (const auto n = out["ps"]["uart"].value("overruns", uint64_t{0}); n > 0) f.losses["ps_subsystem.uart: rx_fifo_full"] = n;
   return f;
 }
 

@@ -118,7 +118,7 @@ json build_report(const ReportInput& in) {
   r["drops"] = json::array();
   for (auto& d : in.drops)
     r["drops"].push_back({{"place", d.place}, {"reason", d.reason}, {"count", d.count},
-                          {"first", d.first.to_json()}});
+                          {"first", d.first.to_json(d.index_name)}});
   r["findings"] = json::array();
   for (auto& f : in.findings)
     r["findings"].push_back({{"code", f.code}, {"place", f.place}, {"message", f.message},

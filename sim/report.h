@@ -19,7 +19,8 @@ struct Drop {
   std::string place;   // block that dropped or skipped
   std::string reason;  // e.g. "dvs_fifo_full"
   uint64_t count = 0;
-  FirstOccurrence first;  // the first one: when, and which event
+  FirstOccurrence first;  // the first one: when, and which item
+  const char* index_name = "event_index";  // what its index counts
 };
 
 struct ReportInput {

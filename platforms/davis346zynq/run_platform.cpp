@@ -190,6 +190,11 @@ RunResult run_platform(const RunRequest& req) {
   in.interrupted = top.sensor().stopped_by_interrupt() || (ps && ps->firmware_interrupted());
   in.outcome = outcome;
   in.drops = top.drops();
+  if (ps) {  // the PS's UART loses a received character when its RX FIFO is full
+    const PsUart& uart = ps->subsystem().uart();
+    in.drops.push_back({std::string(ps->subsystem().name()) + ".uart", "rx_fifo_full", uart.overruns(),
+                        uart.first_overrun(), "byte_index"});
+  }
   in.findings = top.findings();
   if (auto f = sensor_mismatch(reader->info(), cfg)) in.findings.push_back(*f);
   const auto& rc = reader->replay_counts();

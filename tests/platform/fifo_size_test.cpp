@@ -197,6 +197,17 @@ TEST(FifoSize, WithAScriptTheUartFifoIsSizedByFullRuns) {
   EXPECT_EQ(adv, 30) << u.dump(2);
   EXPECT_EQ(overruns(adv), 0);
   EXPECT_GT(overruns(adv - 1), 0);
+  // A lost character is one of the run's drops, as every other loss (the
+  // report's "drops": place, reason, count, the first one).
+  const json lossy = run(src, " --set ps.uart_fifo=" + std::to_string(adv - 1));
+  bool listed = false;
+  for (const auto& d : lossy["drops"])
+    if (d["place"] == "ps_subsystem.uart" && d["reason"] == "rx_fifo_full") {
+      listed = true;
+      EXPECT_EQ(d["count"], lossy["output"]["ps"]["uart"]["overruns"]) << d.dump();
+      EXPECT_TRUE(d["first"]["byte_index"].is_number()) << d.dump();
+    }
+  EXPECT_TRUE(listed) << lossy["drops"].dump(2);
   fs::remove(keys);
 }
 

@@ -64,8 +64,13 @@ void PsUart::poll_live(sim::Tick t) {
 
 void PsUart::take_arrivals(sim::Tick t) {
   while (!incoming_.empty() && incoming_.front().first <= t) {
-    if (rx_fifo_.size() >= depth_) ++overruns_;
-    else rx_fifo_.push_back(incoming_.front().second);
+    if (rx_fifo_.size() >= depth_) {
+      ++overruns_;
+      first_overrun_.note(incoming_.front().first, arrived_);
+    } else {
+      rx_fifo_.push_back(incoming_.front().second);
+    }
+    ++arrived_;
     incoming_.pop_front();
   }
 }

@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "sim/first_occurrence.h"
 #include "sim/time.h"
 
 namespace edflow::davis {
@@ -52,6 +53,8 @@ class PsUart {
   // Output lines with the time their first byte was written.
   const std::vector<std::pair<sim::Tick, std::string>>& lines() const { return lines_; }
   uint64_t overruns() const { return overruns_; }
+  // The first character lost to a full RX FIFO: when, and its index among those that arrived.
+  const sim::FirstOccurrence& first_overrun() const { return first_overrun_; }
   uint64_t received() const { return received_; }
 
  private:
@@ -72,6 +75,8 @@ class PsUart {
   std::vector<std::pair<sim::Tick, std::string>> lines_;
   bool line_open_ = false;
   uint64_t overruns_ = 0;
+  sim::FirstOccurrence first_overrun_;
+  uint64_t arrived_ = 0;  // characters that reached the RX side
   uint64_t received_ = 0;
 };
 
